@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.25)
+project(scx LANGUAGES CXX C)
+
+# One library target per folder (see ../shared/DESIGN.md); the `scx` CLI; one GoogleTest executable
+# per test file (run by ctest); one Google Benchmark executable `scx_bench` (built, not run by ctest).
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(octomap REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings are errors on project code only (dependencies are included as SYSTEM).
+set(SCX_WARNINGS -Wall -Wextra -Werror)
+
+# scx_add_library(<folder> [DEPS <targets>...]): target scx_<folder> from <folder>/src/*.cpp with
+# public headers in <folder>/include. Sources are globbed so that adding a file needs no edit here.
+function(scx_add_library folder)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/src/*.cpp)
+  add_library(scx_${folder} STATIC ${sources})
+  target_include_directories(scx_${folder} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/include)
+  target_compile_options(scx_${folder} PRIVATE ${SCX_WARNINGS})
+  target_link_libraries(scx_${folder} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+# scx_add_tests(<folder> [DEPS <targets>...]): one executable per tests/<folder>/*.cpp.
+function(scx_add_tests folder)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target scx_test_${folder}_${name})
+    add_executable(${target} ${src})
+    target_compile_options(${target} PRIVATE ${SCX_WARNINGS})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE SCX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  endforeach()
+endfunction()
+
+include(GoogleTest)
+enable_testing()
+
+scx_add_library(core DEPS Eigen3::Eigen yaml-cpp PRIVATE_DEPS PkgConfig::STB ZLIB::ZLIB)
+scx_add_library(sim DEPS scx_core PRIVATE_DEPS embree assimp::assimp)
+scx_add_library(maps DEPS scx_core ${OCTOMAP_LIBRARIES})
+target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+
+scx_add_tests(core DEPS scx_core)
+scx_add_tests(sim DEPS scx_sim)
+scx_add_tests(maps DEPS scx_maps scx_sim)
+
+# The CLI and the benchmarks live in experiments/.
+file(GLOB experiments_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/src/*.cpp)
+add_library(scx_experiments STATIC ${experiments_sources})
+target_include_directories(scx_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
+target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
+target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps
+  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
+
+add_executable(scx experiments/app/main.cpp)
+target_compile_options(scx PRIVATE ${SCX_WARNINGS})
+target_link_libraries(scx PRIVATE scx_experiments)
+
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/bench/*.cpp)
+if(bench_sources)
+  add_executable(scx_bench ${bench_sources})
+  target_compile_options(scx_bench PRIVATE ${SCX_WARNINGS})
+  target_link_libraries(scx_bench PRIVATE scx_experiments benchmark::benchmark benchmark::benchmark_main)
+endif()
+
+scx_add_tests(experiments DEPS scx_experiments)

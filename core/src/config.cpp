@@ -1,0 +1,175 @@
+#include "scx/core/config.h"
+
+#include <fstream>
+
+#include "scx/core/files.h"
+
+namespace scx::core {
+namespace {
+
+std::string describe(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+template <class T>
+T scalarAs(const YAML::Node& n, const std::string& path, const char* what) {
+  if (!n.IsScalar()) throw Error(path + ": expected " + what + ", got " + describe(n));
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw Error(path + ": expected " + what + ", got " + describe(n));
+  }
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(YAML::Node node, std::string path) : node_(node), path_(std::move(path)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    throw Error((path_.empty() ? std::string("config") : path_) + ": expected a mapping, got " +
+                describe(node_));
+}
+
+bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+void ConfigNode::getChoice(const std::string& key, std::string& value,
+                           const std::vector<std::string>& allowed) {
+  std::string v = value;
+  get(key, v);
+  for (const auto& a : allowed)
+    if (a == v) {
+      value = v;
+      return;
+    }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw Error(pathOf(key) + ": unknown value '" + v + "'; expected one of " + list);
+}
+
+ConfigNode ConfigNode::child(const std::string& key) {
+  read_.insert(key);
+  if (!has(key)) return ConfigNode(YAML::Node(), pathOf(key));
+  return ConfigNode(node_[key], pathOf(key));
+}
+
+std::vector<ConfigNode> ConfigNode::children(const std::string& key) {
+  read_.insert(key);
+  std::vector<ConfigNode> out;
+  if (!has(key)) return out;
+  const YAML::Node seq = node_[key];
+  if (!seq.IsSequence()) throw Error(pathOf(key) + ": expected a list, got " + describe(seq));
+  for (size_t i = 0; i < seq.size(); ++i)
+    out.emplace_back(seq[i], pathOf(key) + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+void ConfigNode::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!read_.count(key)) throw Error(pathOf(key) + ": unknown key");
+  }
+}
+
+YAML::Node loadYamlFile(const std::string& path) {
+  const std::string text = readText(path);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+}
+
+namespace {
+
+YAML::Node parseValue(const std::string& text, const std::string& assignment) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error("--set " + assignment + ": malformed value: " + e.msg);
+  }
+}
+
+void setPath(YAML::Node node, const std::vector<std::string>& keys, size_t i, const YAML::Node& value,
+             const std::string& assignment) {
+  if (node.IsDefined() && !node.IsNull() && !node.IsMap())
+    throw Error("--set " + assignment + ": '" + keys[i - 1] + "' is not a mapping");
+  if (i + 1 == keys.size()) {
+    node[keys[i]] = value;
+    return;
+  }
+  YAML::Node next = node[keys[i]];
+  if (!next.IsDefined() || next.IsNull()) {
+    node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    next = node[keys[i]];
+  }
+  setPath(next, keys, i + 1, value, assignment);
+}
+
+}  // namespace
+
+void applyOverride(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw Error("--set " + assignment + ": expected key.path=value");
+  std::vector<std::string> keys;
+  const std::string path = assignment.substr(0, eq);
+  size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    keys.push_back(path.substr(start, dot - start));
+    if (keys.back().empty()) throw Error("--set " + assignment + ": empty key in '" + path + "'");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::string text = assignment.substr(eq + 1);
+  // "x,y,z" without brackets is a list, for --set world.start=1,2,1.2
+  if (text.find(',') != std::string::npos && text.front() != '[') text = "[" + text + "]";
+  setPath(root, keys, 0, parseValue(text, assignment), assignment);
+}
+
+void convert(const YAML::Node& n, const std::string& path, double& out) {
+  out = scalarAs<double>(n, path, "a number");
+}
+void convert(const YAML::Node& n, const std::string& path, float& out) {
+  out = scalarAs<float>(n, path, "a number");
+}
+void convert(const YAML::Node& n, const std::string& path, int& out) {
+  out = scalarAs<int>(n, path, "an integer");
+}
+void convert(const YAML::Node& n, const std::string& path, uint64_t& out) {
+  out = scalarAs<uint64_t>(n, path, "a non-negative integer");
+}
+void convert(const YAML::Node& n, const std::string& path, bool& out) {
+  out = scalarAs<bool>(n, path, "true or false");
+}
+void convert(const YAML::Node& n, const std::string& path, std::string& out) {
+  out = scalarAs<std::string>(n, path, "a string");
+}
+void convert(const YAML::Node& n, const std::string& path, std::vector<double>& out) {
+  if (!n.IsSequence()) throw Error(path + ": expected a list of numbers, got " + describe(n));
+  out.clear();
+  for (size_t i = 0; i < n.size(); ++i)
+    out.push_back(scalarAs<double>(n[i], path + "[" + std::to_string(i) + "]", "a number"));
+}
+void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out) {
+  std::vector<double> v;
+  convert(n, path, v);
+  if (v.size() != 2) throw Error(path + ": expected 2 numbers, got " + std::to_string(v.size()));
+  out = {v[0], v[1]};
+}
+void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out) {
+  std::vector<double> v;
+  convert(n, path, v);
+  if (v.size() != 3) throw Error(path + ": expected 3 numbers, got " + std::to_string(v.size()));
+  out = {v[0], v[1], v[2]};
+}
+
+void require(bool condition, const std::string& path, const std::string& problem) {
+  if (!condition) throw Error(path + ": " + problem);
+}
+
+}  // namespace scx::core

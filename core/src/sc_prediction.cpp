@@ -1,0 +1,55 @@
+#include "scx/core/sc_prediction.h"
+
+#include <cmath>
+
+#include "scx/core/config.h"
+#include "scx/core/pose.h"
+
+namespace scx::core {
+
+VoxelIndex ScVolumeOptions::origin(const Eigen::Isometry3d& T_W_C) const {
+  const double heading = cameraHeading(T_W_C);
+  const Eigen::Vector3d c = T_W_C.translation();
+  const double centre_x = c.x() + ahead * std::cos(heading);
+  const double centre_y = c.y() + ahead * std::sin(heading);
+  // Snap the minimum corner to the map grid (nearest voxel boundary).
+  return {static_cast<int>(std::lround(centre_x / voxel_size - 0.5 * dims.x())),
+          static_cast<int>(std::lround(centre_y / voxel_size - 0.5 * dims.y())),
+          static_cast<int>(std::lround(z_min / voxel_size))};
+}
+
+void ScVolumeOptions::validate(const std::string& path) const {
+  require((dims.array() > 0).all() && (dims.array() <= 512).all(), path + ".dims", "must be in 1..512");
+  require(std::isfinite(voxel_size) && voxel_size > 0, path + ".voxel_size", "must be positive");
+  require(std::isfinite(ahead), path + ".ahead", "must be finite");
+  require(std::isfinite(z_min), path + ".z_min", "must be finite");
+}
+
+ScPrediction ScPrediction::empty(const ScVolumeOptions& options, const Eigen::Isometry3d& T_W_C, double time) {
+  ScPrediction p;
+  p.time = time;
+  p.T_W_C = T_W_C;
+  p.voxel_size = options.voxel_size;
+  p.origin = options.origin(T_W_C);
+  p.dims = options.dims;
+  p.probs.assign(p.voxelCount() * kNumClasses, 0.0f);
+  p.valid.assign(p.voxelCount(), 0);
+  return p;
+}
+
+VoxelIndex ScPrediction::voxelAt(size_t linear) const {
+  const int x = static_cast<int>(linear % dims.x());
+  const int y = static_cast<int>((linear / dims.x()) % dims.y());
+  const int z = static_cast<int>(linear / (static_cast<size_t>(dims.x()) * dims.y()));
+  return origin + VoxelIndex(x, y, z);
+}
+
+int ScPrediction::argmax(size_t linear) const {
+  const float* p = classProbs(linear);
+  int best = 0;
+  for (int c = 1; c < kNumClasses; ++c)
+    if (p[c] > p[best]) best = c;
+  return best;
+}
+
+}  // namespace scx::core

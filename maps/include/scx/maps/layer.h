@@ -1,0 +1,114 @@
+#pragma once
+// Block-hashed voxel layers as in voxblox: blocks of kBlockSize^3 plain voxel structs, allocated on
+// demand and found through a hash map from block index. All layers of one voxel size share the grid
+// of core/voxel_index.h, so a voxel of the measured layer and of the SC layer correspond one to one.
+#include <algorithm>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/voxel_index.h"
+
+namespace scx::maps {
+
+constexpr int kBlockSize = 16;
+constexpr int kBlockVoxels = kBlockSize * kBlockSize * kBlockSize;
+
+template <class Voxel>
+class Block {
+ public:
+  explicit Block(const core::BlockIndex& index) : index_(index), voxels_(new Voxel[kBlockVoxels]()) {}
+
+  const core::BlockIndex& index() const { return index_; }
+  core::VoxelIndex firstVoxel() const { return index_ * kBlockSize; }
+
+  static int linear(const Eigen::Vector3i& local) {
+    return local.x() + kBlockSize * (local.y() + kBlockSize * local.z());
+  }
+  static Eigen::Vector3i local(int linear) {
+    return {linear % kBlockSize, (linear / kBlockSize) % kBlockSize, linear / (kBlockSize * kBlockSize)};
+  }
+  Voxel& voxel(int linear) { return voxels_[linear]; }
+  const Voxel& voxel(int linear) const { return voxels_[linear]; }
+  Voxel& voxelAt(const core::VoxelIndex& global) { return voxels_[linear(global - firstVoxel())]; }
+  const Voxel& voxelAt(const core::VoxelIndex& global) const {
+    return voxels_[linear(global - firstVoxel())];
+  }
+
+  // Set by integrators, cleared by consumers such as the ESDF (voxblox's "updated" flag).
+  bool updated = false;
+
+ private:
+  core::BlockIndex index_;
+  std::unique_ptr<Voxel[]> voxels_;
+};
+
+template <class Voxel>
+class Layer {
+ public:
+  using BlockType = Block<Voxel>;
+  using BlockMap = std::unordered_map<core::BlockIndex, std::unique_ptr<BlockType>, core::IndexHash>;
+
+  explicit Layer(double voxel_size) : voxel_size_(voxel_size) {}
+
+  double voxelSize() const { return voxel_size_; }
+  double blockSize() const { return voxel_size_ * kBlockSize; }
+  size_t blockCount() const { return blocks_.size(); }
+  size_t allocatedVoxels() const { return blocks_.size() * kBlockVoxels; }
+
+  BlockType* block(const core::BlockIndex& b) {
+    const auto it = blocks_.find(b);
+    return it == blocks_.end() ? nullptr : it->second.get();
+  }
+  const BlockType* block(const core::BlockIndex& b) const {
+    const auto it = blocks_.find(b);
+    return it == blocks_.end() ? nullptr : it->second.get();
+  }
+  BlockType& allocateBlock(const core::BlockIndex& b) {
+    auto& slot = blocks_[b];
+    if (!slot) slot = std::make_unique<BlockType>(b);
+    return *slot;
+  }
+  void removeBlock(const core::BlockIndex& b) { blocks_.erase(b); }
+  void clear() { blocks_.clear(); }
+
+  // nullptr when the voxel's block is not allocated.
+  Voxel* voxel(const core::VoxelIndex& v) {
+    BlockType* b = block(core::blockIndex(v, kBlockSize));
+    return b ? &b->voxelAt(v) : nullptr;
+  }
+  const Voxel* voxel(const core::VoxelIndex& v) const {
+    const BlockType* b = block(core::blockIndex(v, kBlockSize));
+    return b ? &b->voxelAt(v) : nullptr;
+  }
+  Voxel& allocateVoxel(const core::VoxelIndex& v) {
+    return allocateBlock(core::blockIndex(v, kBlockSize)).voxelAt(v);
+  }
+  const Voxel* voxelAt(const Eigen::Vector3d& p) const { return voxel(core::voxelIndex(p, voxel_size_)); }
+
+  BlockMap& blocks() { return blocks_; }
+  const BlockMap& blocks() const { return blocks_; }
+  // Block indices in a fixed (sorted) order, for deterministic iteration and files.
+  std::vector<core::BlockIndex> sortedBlockIndices() const;
+
+ private:
+  double voxel_size_;
+  BlockMap blocks_;
+};
+
+template <class Voxel>
+std::vector<core::BlockIndex> Layer<Voxel>::sortedBlockIndices() const {
+  std::vector<core::BlockIndex> out;
+  out.reserve(blocks_.size());
+  for (const auto& kv : blocks_) out.push_back(kv.first);
+  std::sort(out.begin(), out.end(), [](const core::BlockIndex& a, const core::BlockIndex& b) {
+    if (a.z() != b.z()) return a.z() < b.z();
+    if (a.y() != b.y()) return a.y() < b.y();
+    return a.x() < b.x();
+  });
+  return out;
+}
+
+}  // namespace scx::maps

@@ -1,0 +1,34 @@
+#pragma once
+// The measured map layer (Sec. IV-C): sensor measurements only. Implemented by the TSDF layer
+// (voxblox-style, with its ESDF) and by the OctoMap layer (SCFusion baseline), so that every planner
+// and metric runs on either.
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "scx/core/depth_frame.h"
+#include "scx/core/voxel_index.h"
+#include "scx/core/voxel_state.h"
+
+namespace scx::maps {
+
+class MeasuredLayer {
+ public:
+  virtual ~MeasuredLayer() = default;
+
+  virtual std::string kind() const = 0;
+  virtual double voxelSize() const = 0;
+  virtual void integrate(const core::DepthFrame& frame) = 0;
+
+  virtual core::VoxelState state(const core::VoxelIndex& v) const = 0;
+  core::VoxelState stateAt(const Eigen::Vector3d& p) const {
+    return state(core::voxelIndex(p, voxelSize()));
+  }
+  // Observed by the sensor at least once (state is not Unknown).
+  bool observed(const core::VoxelIndex& v) const { return state(v) != core::VoxelState::Unknown; }
+
+  virtual void save(const std::string& path) const = 0;
+};
+
+}  // namespace scx::maps

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that scx's build, tests and main job need. Idempotent:
+# packages already present are skipped by apt-get; runs through sudo when not root.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config ccache git
+  # libraries of the fixed stack (see ../shared/DESIGN.md)
+  libeigen3-dev liboctomap-dev libfcl-dev libompl-dev libceres-dev libsundials-dev
+  libtorch-dev libembree-dev libassimp-dev
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libstb-dev zlib1g-dev
+  # OMPL 1.5.2's CMake config names these boost .so files
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  # tests, benchmarks, plots
+  libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+)
+
+if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -q
+"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
