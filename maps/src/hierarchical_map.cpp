@@ -1,0 +1,116 @@
+#include "scx/maps/hierarchical_map.h"
+
+#include <cmath>
+#include <limits>
+
+#include "scx/core/error.h"
+
+namespace scx::maps {
+namespace {
+
+const std::vector<std::string> kVariantNames = {"measured", "sc_layer", "hierarchical", "confidence",
+                                                "scfusion"};
+
+MapVariant variantNamed(const std::string& name, const std::string& path) {
+  for (size_t i = 0; i < kVariantNames.size(); ++i)
+    if (kVariantNames[i] == name) return static_cast<MapVariant>(i);
+  std::string names;
+  for (const auto& n : kVariantNames) names += (names.empty() ? "" : ", ") + n;
+  throw Error(path + ": unknown value '" + name + "'; expected one of " + names);
+}
+
+// eq:confidence; at tau_c = 1 only p = 1 (resp. 0) would qualify, which no clamped voxel reaches.
+float confidenceCutoff(double tau_c) {
+  if (tau_c >= 1.0) return std::numeric_limits<float>::infinity();
+  return static_cast<float>(std::log((1.0 + tau_c) / (1.0 - tau_c)));
+}
+
+}  // namespace
+
+const std::vector<std::string>& mapVariants() { return kVariantNames; }
+
+void MapOptions::read(core::ConfigNode node) {
+  node.getChoice("kind", kind, kVariantNames);
+  node.get("tau_c", tau_c);
+  node.finish();
+}
+
+void MapOptions::validate(const std::string& path) const {
+  variantNamed(kind, path + ".kind");
+  core::require(tau_c >= 0.0 && tau_c <= 1.0, path + ".tau_c", "must be in [0, 1]");
+}
+
+HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const MeasuredLayer* measured,
+                                 const ScLayer* sc, const MeasuredLogOdds* measured_log_odds)
+    : variant_(variant),
+      tau_c_(tau_c),
+      occupied_log_odds_(confidenceCutoff(tau_c)),
+      free_log_odds_(-confidenceCutoff(tau_c)),
+      measured_(measured),
+      sc_(sc),
+      measured_log_odds_(measured_log_odds) {
+  const std::string context = "map variant '" + name() + "'";
+  core::require(tau_c >= 0.0 && tau_c <= 1.0, context, "tau_c must be in [0, 1]");
+  core::require(measured || variant == MapVariant::ScLayerOnly, context, "needs a measured layer");
+  core::require(sc || variant == MapVariant::Measured, context, "needs an SC layer");
+  core::require(measured_log_odds || variant != MapVariant::ScFusion, context,
+                "needs a measured layer with occupancy log-odds (OctoMap)");
+  core::require(!measured || !sc || measured->voxelSize() == sc->voxelSize(), context,
+                "the measured and SC layers must share one voxel size");
+}
+
+HierarchicalMap::HierarchicalMap(const MapOptions& options, const MeasuredLayer* measured,
+                                 const ScLayer* sc, const MeasuredLogOdds* measured_log_odds)
+    : HierarchicalMap(variantNamed(options.kind, "map.kind"),
+                      variantNamed(options.kind, "map.kind") == MapVariant::Confidence ? options.tau_c : 0.0,
+                      measured, sc, measured_log_odds) {}
+
+const std::string& HierarchicalMap::name() const { return kVariantNames[static_cast<size_t>(variant_)]; }
+
+double HierarchicalMap::voxelSize() const { return measured_ ? measured_->voxelSize() : sc_->voxelSize(); }
+
+MapAnswer HierarchicalMap::query(const core::VoxelIndex& v) const {
+  if (variant_ == MapVariant::ScLayerOnly) return predictedAnswer(v);
+  const core::VoxelState measured_state = measured_->state(v);
+  switch (variant_) {
+    case MapVariant::Measured:
+      return measuredAnswer(v, measured_state);
+    case MapVariant::ScFusion:
+      return scfusionAnswer(v, measured_state);
+    default:
+      return measured_state != core::VoxelState::Unknown ? measuredAnswer(v, measured_state) : predictedAnswer(v);
+  }
+}
+
+MapAnswer HierarchicalMap::measuredAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const {
+  if (measured_state == core::VoxelState::Unknown) return {};
+  float l;
+  const float probability = measured_log_odds_ && measured_log_odds_->logOdds(v, l)
+                                ? probabilityOf(l)
+                                : (measured_state == core::VoxelState::Occupied ? 1.0f : 0.0f);
+  return {measured_state, core::Source::Measured, probability};
+}
+
+MapAnswer HierarchicalMap::predictedAnswer(const core::VoxelIndex& v) const {
+  const ScVoxel* voxel = sc_->voxel(v);
+  if (!voxel || !voxel->predicted()) return {};
+  const float l = voxel->log_odds;
+  const core::VoxelState state = l >= occupied_log_odds_ ? core::VoxelState::Occupied
+                                 : l <= free_log_odds_   ? core::VoxelState::Free
+                                                         : core::VoxelState::Unknown;
+  return {state, core::Source::Predicted, probabilityOf(l)};
+}
+
+MapAnswer HierarchicalMap::scfusionAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const {
+  if (measured_state == core::VoxelState::Unknown) return predictedAnswer(v);
+  const ScVoxel* voxel = sc_->voxel(v);
+  float l;
+  if (!voxel || !voxel->predicted() || !measured_log_odds_->logOdds(v, l))
+    return measuredAnswer(v, measured_state);
+  // One grid: the measurements add to the log-odds the prediction left there.
+  l += voxel->log_odds;
+  return {l >= 0.0f ? core::VoxelState::Occupied : core::VoxelState::Free, core::Source::Measured,
+          probabilityOf(l)};
+}
+
+}  // namespace scx::maps
