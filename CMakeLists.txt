@@ -73,16 +73,19 @@ scx_add_library(sim DEPS scx_core PRIVATE_DEPS embree assimp::assimp)
 scx_add_library(maps DEPS scx_core ${OCTOMAP_LIBRARIES})
 target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
+scx_add_library(learning DEPS scx_core scx_maps scx_sim)
+
 scx_add_tests(core DEPS scx_core)
 scx_add_tests(sim DEPS scx_sim)
 scx_add_tests(maps DEPS scx_maps scx_sim)
+scx_add_tests(learning DEPS scx_learning)
 
 # The CLI and the benchmarks live in experiments/.
 file(GLOB experiments_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/src/*.cpp)
 add_library(scx_experiments STATIC ${experiments_sources})
 target_include_directories(scx_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
 target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
-target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps
+target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
 
 add_executable(scx experiments/app/main.cpp)

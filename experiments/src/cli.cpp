@@ -2,19 +2,35 @@
 
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
+#include "commands.h"
+#include "scx/core/config.h"
 #include "scx/core/error.h"
 
 namespace scx::experiments {
 
+YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides) {
+  YAML::Node root = config_file.empty() ? YAML::Node(YAML::NodeType::Map) : core::loadYamlFile(config_file);
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw Error(config_file + ": a scenario file must be a YAML mapping");
+  for (const auto& o : overrides) core::applyOverride(root, o);
+  return root;
+}
+
 int runCli(int argc, char** argv) {
-  CLI::App app{"scx: scene-completion-aware exploration sandbox"};
+  CLI::App app{"scx: scene-completion-aware exploration mapping and planning sandbox"};
   app.require_subcommand(1);
+  addWorldCommand(app);
+  addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const scx::Error& e) {
+    std::cerr << "scx: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "scx: internal error: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

@@ -1,0 +1,18 @@
+#pragma once
+// The subcommands of the `scx` CLI, one file each. Each adds itself to the app; its callback throws
+// scx::Error on user error, which runCli prints as one line (exit code 2).
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+namespace scx::experiments {
+
+void addWorldCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+
+// The scenario YAML of --config FILE (an empty mapping without one) with every --set applied.
+YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides);
+
+}  // namespace scx::experiments

@@ -1,0 +1,59 @@
+#include "scx/sim/top_down_image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "scx/core/image_io.h"
+#include "scx/core/semantic_class.h"
+
+namespace scx::sim {
+namespace {
+constexpr double kSliceHeight = 2.0;  // [m]
+}  // namespace
+
+void writeTopDownPng(const core::GroundTruthGrid& grid, const std::string& path, int pixels_per_voxel) {
+  const Eigen::Vector3i d = grid.dims();
+  const int s = std::max(1, pixels_per_voxel);
+  const int width = d.x() * s, height = d.y() * s;
+  std::vector<uint8_t> rgb(static_cast<size_t>(width) * height * 3, 255);
+  const uint8_t floor = static_cast<uint8_t>(core::SemanticClass::Floor);
+  const uint8_t ceiling = static_cast<uint8_t>(core::SemanticClass::Ceiling);
+  // Columns are read below 2 m, so doorways show as gaps under their lintels.
+  const int slice_top = static_cast<int>(std::floor(kSliceHeight / grid.voxelSize())) - grid.origin().z();
+  for (int y = 0; y < d.y(); ++y)
+    for (int x = 0; x < d.x(); ++x) {
+      // The highest voxel of the column that is neither floor nor ceiling, else floor if any.
+      int label = 0;
+      for (int z = std::min(d.z(), slice_top) - 1; z >= 0; --z) {
+        const uint8_t l = grid.label(grid.origin() + core::VoxelIndex(x, y, z));
+        if (l == floor) label = floor;
+        if (l != 0 && l != floor && l != ceiling) {
+          label = l;
+          break;
+        }
+      }
+      std::array<uint8_t, 3> c = {255, 255, 255};
+      if (label == floor) c = {235, 235, 225};
+      else if (label != 0) c = core::classColor(label);
+      if (label == static_cast<int>(core::SemanticClass::Wall)) c = {60, 60, 60};
+      for (int py = 0; py < s; ++py)
+        for (int px = 0; px < s; ++px) {
+          // Image rows go down; world y goes up.
+          const size_t i = (static_cast<size_t>(height - 1 - (y * s + py)) * width + x * s + px) * 3;
+          std::copy(c.begin(), c.end(), rgb.begin() + i);
+        }
+    }
+  const core::VoxelIndex start = core::voxelIndex(grid.start(), grid.voxelSize()) - grid.origin();
+  const int cx = start.x() * s + s / 2, cy = height - 1 - (start.y() * s + s / 2);
+  for (int k = -3 * s; k <= 3 * s; ++k)
+    for (int t = -1; t <= 1; ++t)
+      for (const auto& [px, py] : {std::pair{cx + k, cy + t}, std::pair{cx + t, cy + k}})
+        if (px >= 0 && py >= 0 && px < width && py < height) {
+          const size_t i = (static_cast<size_t>(py) * width + px) * 3;
+          rgb[i] = 220, rgb[i + 1] = 20, rgb[i + 2] = 20;
+        }
+  core::writePngRgb(path, width, height, rgb);
+}
+
+}  // namespace scx::sim

@@ -1,0 +1,292 @@
+#include "scx/sim/world_loader.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "point_cloud_file.h"
+#include "scx/core/error.h"
+#include "scx/core/files.h"
+#include "scx/core/semantic_class.h"
+#include "scx/sim/building.h"
+
+namespace scx::sim {
+namespace {
+
+constexpr double kAutoStartHeight = 1.2;  // [m] above the lowest geometry
+
+uint8_t classOf(core::ConfigNode& node, const std::string& fallback) {
+  std::string name = fallback;
+  node.get("class", name);
+  return static_cast<uint8_t>(core::classFromName(name, node.pathOf("class")));
+}
+
+TriangleMesh loadMesh(const std::string& path, double scale, const Eigen::Vector3d& offset, uint8_t label) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": mesh file does not exist");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  if (!scene) throw Error(path + ": cannot read mesh: " + importer.GetErrorString());
+  TriangleMesh mesh;
+  mesh.label = label;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* in = scene->mMeshes[m];
+    const int base = static_cast<int>(mesh.vertices.size());
+    for (unsigned v = 0; v < in->mNumVertices; ++v) {
+      const aiVector3D& p = in->mVertices[v];
+      const Eigen::Vector3d q = Eigen::Vector3d(p.x, p.y, p.z) * scale + offset;
+      if (!q.allFinite()) throw Error(path + ": vertex " + std::to_string(v) + " is not finite");
+      mesh.vertices.push_back(q);
+    }
+    for (unsigned f = 0; f < in->mNumFaces; ++f)
+      if (in->mFaces[f].mNumIndices == 3)
+        mesh.triangles.emplace_back(base + static_cast<int>(in->mFaces[f].mIndices[0]),
+                                    base + static_cast<int>(in->mFaces[f].mIndices[1]),
+                                    base + static_cast<int>(in->mFaces[f].mIndices[2]));
+  }
+  if (mesh.triangles.empty()) throw Error(path + ": mesh contains no triangles");
+  return mesh;
+}
+
+PointCloud loadCloud(const std::string& path, double scale, double inflation, double resolution, uint8_t label) {
+  PointCloud cloud;
+  cloud.points = detail::readPcd(path);
+  for (auto& p : cloud.points) p *= scale;
+  cloud.inflation = inflation;
+  cloud.resolution = resolution;
+  cloud.label = label;
+  return cloud;
+}
+
+// Centre of the bounds, 1.2 m above the lowest geometry: the start of imported worlds without one.
+Eigen::Vector3d automaticStart(const World& world) {
+  const Eigen::AlignedBox3d b = world.bounds();
+  const Eigen::Vector3d c = b.center();
+  return {c.x(), c.y(), std::min(b.min().z() + kAutoStartHeight, c.z())};
+}
+
+double unitScale(core::ConfigNode& node, const std::string& path) {
+  if (!node.has("units")) throw Error(path + ": world file has no 'units' (one of m, cm, mm)");
+  std::string units;
+  node.getChoice("units", units, {"m", "cm", "mm"});
+  return units == "m" ? 1.0 : units == "cm" ? 0.01 : 0.001;
+}
+
+Opening::Kind openingKind(core::ConfigNode& node) {
+  std::string kind = "doorway";
+  node.getChoice("kind", kind, {"doorway", "closed_door", "window"});
+  return kind == "doorway" ? Opening::Kind::Doorway
+                           : kind == "window" ? Opening::Kind::Window : Opening::Kind::ClosedDoor;
+}
+
+Opening readOpening(core::ConfigNode node, double s) {
+  Opening o;
+  o.kind = openingKind(node);
+  if (!node.has("from") || !node.has("to")) throw Error(node.path() + ": an opening needs 'from' and 'to'");
+  node.get("from", o.from);
+  node.get("to", o.to);
+  o.top = o.kind == Opening::Kind::Window ? 2.0 / s : 2.1 / s;
+  o.bottom = o.kind == Opening::Kind::Window ? 0.9 / s : 0.0;
+  node.get("bottom", o.bottom);
+  node.get("top", o.top);
+  node.finish();
+  o.from *= s;
+  o.to *= s;
+  o.bottom *= s;
+  o.top *= s;
+  return o;
+}
+
+// A room: floor slab below z = 0, ceiling slab above its height, four walls on its rectangle (wall
+// centre lines on the rectangle), openings given per side.
+void readRoom(core::ConfigNode node, double s, World& world) {
+  Eigen::Vector2d lo, hi;
+  if (!node.has("min") || !node.has("max")) throw Error(node.path() + ": a room needs 'min' and 'max'");
+  node.get("min", lo);
+  node.get("max", hi);
+  lo *= s;
+  hi *= s;
+  if (!(hi.array() > lo.array()).all()) throw Error(node.path() + ": max must exceed min");
+  double height = 2.6 / s, thickness = 0.15 / s;
+  node.get("height", height);
+  node.get("wall_thickness", thickness);
+  height *= s;
+  thickness *= s;
+  const double m = 0.5 * thickness;
+  world.boxes.push_back({Eigen::Vector3d(lo.x() - m, lo.y() - m, -0.1), Eigen::Vector3d(hi.x() + m, hi.y() + m, 0.0),
+                         static_cast<uint8_t>(core::SemanticClass::Floor)});
+  world.boxes.push_back({Eigen::Vector3d(lo.x() - m, lo.y() - m, height),
+                         Eigen::Vector3d(hi.x() + m, hi.y() + m, height + 0.1),
+                         static_cast<uint8_t>(core::SemanticClass::Ceiling)});
+  const char* sides[4] = {"south", "east", "north", "west"};
+  Wall walls[4];
+  walls[0].start = lo, walls[0].end = {hi.x(), lo.y()};
+  walls[1].start = {hi.x(), lo.y()}, walls[1].end = hi;
+  walls[2].start = {lo.x(), hi.y()}, walls[2].end = hi;
+  walls[3].start = lo, walls[3].end = {lo.x(), hi.y()};
+  for (auto& w : walls) {
+    w.thickness = thickness;
+    w.height = height;
+  }
+  for (core::ConfigNode o : node.children("openings")) {
+    std::string side = "south";
+    o.getChoice("side", side, {"south", "east", "north", "west"});
+    const int k = side == "south" ? 0 : side == "east" ? 1 : side == "north" ? 2 : 3;
+    walls[k].openings.push_back(readOpening(o, s));
+  }
+  node.finish();
+  for (int k = 0; k < 4; ++k) addWall(world, walls[k], node.path() + "." + sides[k] + " wall");
+}
+
+World loadYamlWorld(const std::string& path) {
+  const YAML::Node root = core::loadYamlFile(path);
+  if (!root || root.IsNull()) throw Error(path + ": world file is empty");
+  core::ConfigNode node(root, "");
+  const double s = unitScale(node, path);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  auto resolve = [&](const std::string& f) {
+    return std::filesystem::path(f).is_absolute() || dir.empty() ? f : dir + "/" + f;
+  };
+  World world;
+  world.name = std::filesystem::path(path).stem().string();
+  node.get("name", world.name);
+  for (core::ConfigNode r : node.children("rooms")) readRoom(r, s, world);
+  for (core::ConfigNode w : node.children("walls")) {
+    Wall wall;
+    if (!w.has("from") || !w.has("to")) throw Error(w.path() + ": a wall needs 'from' and 'to'");
+    w.get("from", wall.start);
+    w.get("to", wall.end);
+    wall.thickness = 0.15 / s;
+    wall.height = 2.6 / s;
+    w.get("thickness", wall.thickness);
+    w.get("height", wall.height);
+    w.get("z_min", wall.z_min);
+    wall.start *= s;
+    wall.end *= s;
+    wall.thickness *= s;
+    wall.height *= s;
+    wall.z_min *= s;
+    for (core::ConfigNode o : w.children("openings")) wall.openings.push_back(readOpening(o, s));
+    w.finish();
+    addWall(world, wall, w.path());
+  }
+  for (core::ConfigNode b : node.children("boxes")) {
+    Box box;
+    if (!b.has("min") || !b.has("max")) throw Error(b.path() + ": a box needs 'min' and 'max'");
+    b.get("min", box.min);
+    b.get("max", box.max);
+    box.min *= s;
+    box.max *= s;
+    box.label = classOf(b, "furniture");
+    b.finish();
+    if (!(box.max.array() > box.min.array()).all()) throw Error(b.path() + ": max must exceed min");
+    world.boxes.push_back(box);
+  }
+  for (core::ConfigNode c : node.children("cylinders")) {
+    Cylinder cyl;
+    Eigen::Vector2d z;
+    if (!c.has("center") || !c.has("radius") || !c.has("z"))
+      throw Error(c.path() + ": a cylinder needs 'center', 'radius' and 'z' [bottom, top]");
+    c.get("center", cyl.center);
+    c.get("radius", cyl.radius);
+    c.get("z", z);
+    cyl.center *= s;
+    cyl.radius *= s;
+    cyl.z_min = z.x() * s;
+    cyl.z_max = z.y() * s;
+    cyl.label = classOf(c, "objects");
+    c.finish();
+    if (!(cyl.radius > 0) || !(cyl.z_max > cyl.z_min)) throw Error(c.path() + ": needs radius > 0 and z top > bottom");
+    world.cylinders.push_back(cyl);
+  }
+  for (core::ConfigNode m : node.children("meshes")) {
+    std::string file;
+    m.get("file", file);
+    if (file.empty()) throw Error(m.path() + ": a mesh needs 'file'");
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    m.get("offset", offset);
+    const uint8_t label = classOf(m, "objects");
+    m.finish();
+    world.meshes.push_back(loadMesh(resolve(file), s, offset * s, label));
+  }
+  for (core::ConfigNode c : node.children("point_clouds")) {
+    std::string file;
+    double inflation = 0.0, resolution = 0.1 / s;
+    c.get("file", file);
+    if (file.empty()) throw Error(c.path() + ": a point cloud needs 'file'");
+    c.get("inflation", inflation);
+    c.get("resolution", resolution);
+    const uint8_t label = classOf(c, "objects");
+    c.finish();
+    if (inflation < 0 || !(resolution > 0)) throw Error(c.path() + ": needs inflation >= 0 and resolution > 0");
+    world.clouds.push_back(loadCloud(resolve(file), s, inflation * s, resolution * s, label));
+  }
+  const bool has_start = node.has("start");
+  node.get("start", world.start);
+  world.start *= s;
+  node.finish();
+  if (world.empty()) throw Error(path + ": world has no geometry");
+  if (!has_start) world.start = automaticStart(world);
+  return world;
+}
+
+}  // namespace
+
+World loadWorldFile(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": world file does not exist");
+  const std::string ext = core::fileExtension(path);
+  World world;
+  if (ext == "yaml" || ext == "yml") return loadYamlWorld(path);
+  if (ext == "obj" || ext == "ply") {
+    world.meshes.push_back(loadMesh(path, 1.0, Eigen::Vector3d::Zero(), static_cast<uint8_t>(core::SemanticClass::Objects)));
+  } else if (ext == "pcd") {
+    world.clouds.push_back(loadCloud(path, 1.0, 0.0, 0.1, static_cast<uint8_t>(core::SemanticClass::Objects)));
+  } else {
+    throw Error(path + ": unknown world file type '." + ext + "'; expected .yaml, .yml, .obj, .ply or .pcd");
+  }
+  world.name = std::filesystem::path(path).stem().string();
+  world.start = automaticStart(world);
+  return world;
+}
+
+void WorldOptions::read(core::ConfigNode node) {
+  node.get("file", file);
+  generator.read(node.child("generator"));
+  node.get("seed", generator.seed);
+  if (node.has("start")) {
+    Eigen::Vector3d s;
+    node.get("start", s);
+    start = s;
+  }
+  node.finish();
+}
+
+void WorldOptions::validate(const std::string& path) const {
+  if (file.empty()) generator.validate(path + ".generator");
+  if (start) core::require(start->allFinite(), path + ".start", "must be finite");
+}
+
+World loadWorld(const WorldOptions& options) {
+  options.validate("world");
+  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(options.file);
+  if (options.start) world.start = *options.start;
+  return world;
+}
+
+World loadWorldSpec(const std::string& spec) {
+  if (spec.rfind("seed:", 0) == 0) {
+    GeneratorOptions g;
+    const std::string n = spec.substr(5);
+    char* end = nullptr;
+    const unsigned long long seed = std::strtoull(n.c_str(), &end, 10);
+    if (n.empty() || *end != '\0') throw Error("world '" + spec + "': expected seed:N with a non-negative integer N");
+    g.seed = seed;
+    return generateWorld(g);
+  }
+  return loadWorldFile(spec);
+}
+
+}  // namespace scx::sim
