@@ -34,6 +34,8 @@ find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# LibTorch (Debian's, CPU) is used only inside learning/src (see ../shared/DESIGN.md).
+find_package(Torch REQUIRED)
 
 # Warnings are errors on project code only (dependencies are included as SYSTEM).
 set(SCX_WARNINGS -Wall -Wextra -Werror)
@@ -73,7 +75,7 @@ scx_add_library(sim DEPS scx_core PRIVATE_DEPS embree assimp::assimp)
 scx_add_library(maps DEPS scx_core ${OCTOMAP_LIBRARIES})
 target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
-scx_add_library(learning DEPS scx_core scx_maps scx_sim)
+scx_add_library(learning DEPS scx_core scx_maps scx_sim PRIVATE_DEPS ZLIB::ZLIB)
 
 scx_add_tests(core DEPS scx_core)
 scx_add_tests(sim DEPS scx_sim)

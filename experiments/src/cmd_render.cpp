@@ -1,4 +1,4 @@
-// scx render --world (FILE | seed:N) --pose x,y,z,yaw --out DIR
+// scx render --world (FILE | seed:N) [--pose x,y,z,yaw] --out DIR
 // Writes depth.png (16-bit, millimetres, 0 = no return), depth.pfm (float metres), labels.png (class
 // colours) and camera.yaml (intrinsics and T_W_C).
 #include <cmath>
@@ -42,14 +42,16 @@ void writeCameraYaml(const std::string& path, const core::DepthFrame& frame) {
 }
 
 void runRender(const RenderArgs& args) {
-  if (args.pose.size() != 4) throw Error("--pose: expected x,y,z,yaw (yaw in degrees)");
   for (double v : args.pose)
     if (!std::isfinite(v)) throw Error("--pose: values must be finite");
   const sim::World world = sim::loadWorldSpec(args.world);
+  // Without --pose the camera sits at the world's start, looking along +x.
+  const std::vector<double> pose =
+      args.pose.empty() ? std::vector<double>{world.start.x(), world.start.y(), world.start.z(), 0.0} : args.pose;
   const sim::RayScene scene(world);
   const sim::DepthCamera camera(scene, args.camera);
-  const Eigen::Isometry3d T_W_C = core::cameraPose(Eigen::Vector3d(args.pose[0], args.pose[1], args.pose[2]),
-                                                   args.pose[3] * M_PI / 180.0, args.pitch_deg * M_PI / 180.0);
+  const Eigen::Isometry3d T_W_C = core::cameraPose(Eigen::Vector3d(pose[0], pose[1], pose[2]),
+                                                   pose[3] * M_PI / 180.0, args.pitch_deg * M_PI / 180.0);
   core::Rng rng(args.noise_seed);
   const core::DepthFrame frame = camera.render(T_W_C, 0.0, &rng);
 
@@ -75,7 +77,9 @@ void addRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "render depth and classes of a world from a pose");
   cmd->add_option("--world", args->world, "world file (.yaml, .obj, .ply, .pcd) or seed:N")->required();
-  cmd->add_option("--pose", args->pose, "camera position and yaw: x,y,z,yaw_deg")->required()->delimiter(',')->expected(4);
+  cmd->add_option("--pose", args->pose, "camera position and yaw: x,y,z,yaw_deg (default: the world's start, yaw 0)")
+      ->delimiter(',')
+      ->expected(4);
   cmd->add_option("--pitch", args->pitch_deg, "downward pitch [deg]");
   cmd->add_option("--width", args->camera.width, "image width [px]");
   cmd->add_option("--height", args->camera.height, "image height [px]");

@@ -1,0 +1,58 @@
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "scx/core/files.h"
+#include "scx/core/ground_truth_grid.h"
+#include "scx/core/image_io.h"
+#include "scx/experiments/cli.h"
+#include "test_util.h"
+
+namespace {
+
+int run(std::initializer_list<std::string> args) {
+  std::vector<std::string> storage{"scx"};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : storage) argv.push_back(s.data());
+  return scx::experiments::runCli(static_cast<int>(argv.size()), argv.data());
+}
+
+}  // namespace
+
+TEST(Cli, WorldWritesMeshGroundTruthAndFloorPlan) {
+  const std::string out = scx::test::tempPath("cli_world");
+  ASSERT_EQ(run({"world", "--seed", "2", "--set", "world.generator.size=6,5", "--set", "world.generator.max_rooms=2",
+                 "--set", "world.generator.min_rooms=2", "--out", out}),
+            0);
+  for (const char* f : {"/world.ply", "/ground_truth.bin", "/floor_plan.png"})
+    EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
+  const auto grid = scx::core::GroundTruthGrid::load(out + "/ground_truth.bin");
+  EXPECT_GT(grid.observableCount(), 0u);
+  EXPECT_NEAR(grid.dims().x() * 0.08, 6.0, 0.5);
+}
+
+TEST(Cli, RenderWritesDepthInMillimetres) {
+  const std::string world = scx::test::tempPath("cli_room.yaml");
+  scx::core::writeTextAtomic(world, "units: m\nrooms:\n  - {min: [-0.1, -0.1], max: [4.1, 3.1], height: 2.5, "
+                                    "wall_thickness: 0.2}\nstart: [2, 1.5, 1.2]\n");
+  const std::string out = scx::test::tempPath("cli_render");
+  ASSERT_EQ(run({"render", "--world", world, "--pose", "3,1.5,1.25,0", "--out", out}), 0);
+  const auto depth = scx::core::readPngGray16(out + "/depth.png");
+  ASSERT_EQ(depth.width, 160);
+  ASSERT_EQ(depth.height, 120);
+  EXPECT_EQ(depth.values[60 * 160 + 80], 1000);  // the wall at x = 4 is 1 m ahead
+  for (const char* f : {"/depth.pfm", "/labels.png", "/camera.yaml"}) EXPECT_TRUE(std::filesystem::exists(out + f));
+}
+
+TEST(Cli, UserErrorsExitWithTwo) {
+  const std::string out = scx::test::tempPath("cli_errors");
+  EXPECT_EQ(run({"render", "--world", "seed:0", "--pose", "1,2,3", "--out", out}), 2);
+  EXPECT_EQ(run({"render", "--world", "/nonexistent.yaml", "--pose", "1,2,1,0", "--out", out}), 2);
+  EXPECT_EQ(run({"world", "--seed", "1", "--set", "world.generator.stlye=office", "--out", out}), 2);
+  EXPECT_EQ(run({"world", "--seed", "1", "--set", "world.generator.size=1,1", "--out", out}), 2);
+  EXPECT_EQ(run({"nosuchcommand"}), 2);
+}
