@@ -1,0 +1,44 @@
+#pragma once
+// Velocity-ramp timing of straight segments (the paper's segment cost, Sec. IV-D, as in Active3D):
+// position and yaw each follow a trapezoidal velocity profile from rest to rest, concurrently; the
+// segment takes as long as the slower of the two.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/config.h"
+#include "scx/dynamics/trajectory.h"
+
+namespace scx::dynamics {
+
+struct RampLimits {
+  double v_max = 1.0;                  // [m/s]
+  double a_max = 1.0;                  // [m/s^2]
+  double yaw_rate_max = 0.5 * M_PI;    // [rad/s] (90 deg/s)
+  double yaw_accel_max = 0.5 * M_PI;   // [rad/s^2]
+  double sample_rate = 20.0;           // [Hz] of the sampled trajectory
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+// Time to travel `distance` from rest to rest with speed limit v and acceleration limit a:
+// d / v + v / a when the cruise speed is reached (d >= v^2 / a), else 2 sqrt(d / a).
+double rampTime(double distance, double v_max, double a_max);
+// Distance and speed after time t along that profile (0 <= t <= rampTime).
+void rampState(double t, double distance, double v_max, double a_max, double& s, double& v, double& a);
+
+struct Waypoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+// Execution time of the straight segment from -> to (position and yaw concurrently).
+double segmentTime(const Waypoint& from, const Waypoint& to, const RampLimits& limits);
+
+// The path through the waypoints, each segment timed by its ramps and sampled at limits.sample_rate
+// (plus the exact segment ends), starting at time `start_time`.
+Trajectory rampTrajectory(const std::vector<Waypoint>& path, const RampLimits& limits, double start_time = 0.0);
+
+}  // namespace scx::dynamics

@@ -1,0 +1,103 @@
+#include "scx/dynamics/velocity_ramp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scx::dynamics {
+
+void RampLimits::read(core::ConfigNode node) {
+  node.get("v_max", v_max);
+  node.get("a_max", a_max);
+  double yaw_rate_deg = yaw_rate_max * 180.0 / M_PI, yaw_accel_deg = yaw_accel_max * 180.0 / M_PI;
+  node.get("yaw_rate_deg", yaw_rate_deg);
+  node.get("yaw_accel_deg", yaw_accel_deg);
+  yaw_rate_max = yaw_rate_deg * M_PI / 180.0;
+  yaw_accel_max = yaw_accel_deg * M_PI / 180.0;
+  node.get("sample_rate", sample_rate);
+  node.finish();
+}
+
+void RampLimits::validate(const std::string& path) const {
+  using core::require;
+  require(std::isfinite(v_max) && v_max > 0, path + ".v_max", "must be positive");
+  require(std::isfinite(a_max) && a_max > 0, path + ".a_max", "must be positive");
+  require(std::isfinite(yaw_rate_max) && yaw_rate_max > 0, path + ".yaw_rate_deg", "must be positive");
+  require(std::isfinite(yaw_accel_max) && yaw_accel_max > 0, path + ".yaw_accel_deg", "must be positive");
+  require(std::isfinite(sample_rate) && sample_rate >= 1 && sample_rate <= 1000, path + ".sample_rate",
+          "must be in [1, 1000] Hz");
+}
+
+double rampTime(double distance, double v_max, double a_max) {
+  if (distance <= 0.0) return 0.0;
+  if (distance >= v_max * v_max / a_max) return distance / v_max + v_max / a_max;
+  return 2.0 * std::sqrt(distance / a_max);
+}
+
+void rampState(double t, double distance, double v_max, double a_max, double& s, double& v, double& a) {
+  const double total = rampTime(distance, v_max, a_max);
+  t = std::clamp(t, 0.0, total);
+  // Peak speed: v_max on a trapezoid, sqrt(a d) on a triangle; accelerate and decelerate for t_a each.
+  const double peak = std::min(v_max, std::sqrt(a_max * distance));
+  const double t_a = peak / a_max;
+  if (t < t_a) {
+    s = 0.5 * a_max * t * t;
+    v = a_max * t;
+    a = a_max;
+  } else if (t <= total - t_a) {
+    s = 0.5 * a_max * t_a * t_a + peak * (t - t_a);
+    v = peak;
+    a = 0.0;
+  } else {
+    const double r = total - t;
+    s = distance - 0.5 * a_max * r * r;
+    v = a_max * r;
+    a = -a_max;
+  }
+}
+
+double segmentTime(const Waypoint& from, const Waypoint& to, const RampLimits& limits) {
+  const double translation = rampTime((to.position - from.position).norm(), limits.v_max, limits.a_max);
+  const double rotation =
+      rampTime(std::abs(angleDifference(to.yaw, from.yaw)), limits.yaw_rate_max, limits.yaw_accel_max);
+  return std::max(translation, rotation);
+}
+
+Trajectory rampTrajectory(const std::vector<Waypoint>& path, const RampLimits& limits, double start_time) {
+  std::vector<TrajectoryPoint> samples;
+  if (path.empty()) return Trajectory();
+  double t0 = start_time;
+  TrajectoryPoint first;
+  first.time = t0;
+  first.position = path.front().position;
+  first.yaw = path.front().yaw;
+  samples.push_back(first);
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Waypoint& a = path[i - 1];
+    const Waypoint& b = path[i];
+    const Eigen::Vector3d delta = b.position - a.position;
+    const double length = delta.norm();
+    const Eigen::Vector3d dir = length > 0 ? Eigen::Vector3d(delta / length) : Eigen::Vector3d::Zero();
+    const double turn = angleDifference(b.yaw, a.yaw);
+    const double sign = turn < 0 ? -1.0 : 1.0;
+    const double duration = segmentTime(a, b, limits);
+    const int steps = std::max(1, static_cast<int>(std::ceil(duration * limits.sample_rate - 1e-9)));
+    for (int k = 1; k <= steps; ++k) {
+      const double t = std::min(duration, k / limits.sample_rate);
+      double s, v, acc, ys, yv, ya;
+      rampState(t, length, limits.v_max, limits.a_max, s, v, acc);
+      rampState(t, std::abs(turn), limits.yaw_rate_max, limits.yaw_accel_max, ys, yv, ya);
+      TrajectoryPoint p;
+      p.time = t0 + t;
+      p.position = a.position + s * dir;
+      p.velocity = v * dir;
+      p.acceleration = acc * dir;
+      p.yaw = a.yaw + sign * ys;
+      p.yaw_rate = sign * yv;
+      samples.push_back(p);
+    }
+    t0 += duration;
+  }
+  return Trajectory(std::move(samples));
+}
+
+}  // namespace scx::dynamics

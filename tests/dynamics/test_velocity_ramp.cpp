@@ -1,0 +1,73 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "scx/core/error.h"
+#include "scx/dynamics/velocity_ramp.h"
+
+using namespace scx::dynamics;
+
+TEST(VelocityRamp, ClosedFormTrapezoidAndTriangle) {
+  // Trapezoid: 1 s up to 1 m/s (0.5 m), cruise, 1 s down (0.5 m).
+  EXPECT_DOUBLE_EQ(rampTime(2.0, 1.0, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(rampTime(1.0, 1.0, 1.0), 2.0);  // exactly reaches v_max
+  // Triangle: 0.5 m = 2 * (a t^2 / 2) with t = sqrt(0.25) = 0.5 s each way.
+  EXPECT_DOUBLE_EQ(rampTime(0.5, 1.0, 1.0), 2.0 * std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(rampTime(0.0, 1.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(rampTime(10.0, 2.0, 0.5), 10.0 / 2.0 + 2.0 / 0.5);
+}
+
+TEST(VelocityRamp, ProfileStateIntegratesToTheDistance) {
+  double s, v, a;
+  rampState(1.5, 2.0, 1.0, 1.0, s, v, a);  // mid-cruise
+  EXPECT_DOUBLE_EQ(s, 1.0);
+  EXPECT_DOUBLE_EQ(v, 1.0);
+  rampState(3.0, 2.0, 1.0, 1.0, s, v, a);
+  EXPECT_DOUBLE_EQ(s, 2.0);
+  EXPECT_DOUBLE_EQ(v, 0.0);
+  rampState(0.5, 2.0, 1.0, 1.0, s, v, a);
+  EXPECT_DOUBLE_EQ(s, 0.125);
+  EXPECT_DOUBLE_EQ(a, 1.0);
+}
+
+TEST(VelocityRamp, SegmentTimeIsTheSlowerOfTranslationAndYaw) {
+  RampLimits limits;  // 1 m/s, 1 m/s^2, 90 deg/s, 90 deg/s^2
+  const Waypoint a{{0, 0, 1}, 0.0};
+  EXPECT_DOUBLE_EQ(segmentTime(a, {{2, 0, 1}, 0.0}, limits), 3.0);
+  // A half turn in place: pi rad at pi/2 rad/s, pi/2 rad/s^2 -> pi / (pi/2) + 1 = 3 s.
+  EXPECT_NEAR(segmentTime(a, {{0, 0, 1}, M_PI}, limits), 3.0, 1e-12);
+  // 0.5 m with a quarter turn: max(sqrt(2), 2 sqrt((pi/2) / (pi/2)) = 2).
+  EXPECT_NEAR(segmentTime(a, {{0.5, 0, 1}, M_PI / 2}, limits), 2.0, 1e-12);
+  // Yaw takes the short way round: 350 deg is -10 deg.
+  EXPECT_NEAR(segmentTime(a, {{0, 0, 1}, 350 * M_PI / 180}, limits),
+              rampTime(10 * M_PI / 180, limits.yaw_rate_max, limits.yaw_accel_max), 1e-12);
+}
+
+TEST(VelocityRamp, SampledTrajectoryRespectsLimitsAndEndsAtTheWaypoints) {
+  RampLimits limits;
+  const std::vector<Waypoint> path = {{{0, 0, 1}, 0.0}, {{3, 0, 1}, 1.0}, {{3, 0.4, 1.5}, -2.5}};
+  const Trajectory t = rampTrajectory(path, limits, 10.0);
+  const double expected = segmentTime(path[0], path[1], limits) + segmentTime(path[1], path[2], limits);
+  EXPECT_NEAR(t.duration(), expected, 1e-12);
+  EXPECT_DOUBLE_EQ(t.startTime(), 10.0);
+  EXPECT_TRUE(t.sample(1e9).position.isApprox(path[2].position));
+  EXPECT_NEAR(angleDifference(t.sample(1e9).yaw, -2.5), 0.0, 1e-12);
+  for (const auto& p : t.samples()) {
+    EXPECT_LE(p.velocity.norm(), limits.v_max + 1e-12);
+    EXPECT_LE(p.acceleration.norm(), limits.a_max + 1e-12);
+    EXPECT_LE(std::abs(p.yaw_rate), limits.yaw_rate_max + 1e-12);
+  }
+  // The first segment ends exactly at its waypoint, at rest.
+  const double t1 = 10.0 + segmentTime(path[0], path[1], limits);
+  EXPECT_TRUE(t.sample(t1).position.isApprox(path[1].position, 1e-12));
+  EXPECT_NEAR(t.sample(t1).velocity.norm(), 0.0, 1e-12);
+}
+
+TEST(VelocityRamp, OptionsAreValidated) {
+  RampLimits limits;
+  limits.read(scx::core::ConfigNode(YAML::Load("v_max: 2\nyaw_rate_deg: 45"), "planner.ramp"));
+  EXPECT_DOUBLE_EQ(limits.v_max, 2.0);
+  EXPECT_NEAR(limits.yaw_rate_max, M_PI / 4, 1e-12);
+  limits.a_max = 0.0;
+  EXPECT_THROW(limits.validate("planner.ramp"), scx::Error);
+}
