@@ -37,6 +37,9 @@ find_package(Threads REQUIRED)
 # LibTorch (Debian's, CPU) is used only inside learning/src (see ../shared/DESIGN.md).
 find_package(Torch REQUIRED)
 find_package(SUNDIALS REQUIRED)
+find_package(ompl REQUIRED)      # lowercase in OMPL 1.5.2; no imported target, plain variables
+find_package(Ceres REQUIRED)
+find_package(fcl REQUIRED)
 
 # Warnings are errors on project code only (dependencies are included as SYSTEM).
 set(SCX_WARNINGS -Wall -Wextra -Werror)
@@ -77,6 +80,8 @@ scx_add_library(maps DEPS scx_core ${OCTOMAP_LIBRARIES})
 target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 scx_add_library(dynamics DEPS scx_core PRIVATE_DEPS SUNDIALS::cvode SUNDIALS::nvecserial)
+scx_add_library(planners DEPS scx_core scx_maps scx_dynamics ${OMPL_LIBRARIES} Ceres::ceres)
+target_include_directories(scx_planners SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 scx_add_library(learning DEPS scx_core scx_maps scx_sim PRIVATE_DEPS ZLIB::ZLIB)
 
 scx_add_tests(core DEPS scx_core)
@@ -84,13 +89,14 @@ scx_add_tests(sim DEPS scx_sim)
 scx_add_tests(maps DEPS scx_maps scx_sim)
 scx_add_tests(learning DEPS scx_learning)
 scx_add_tests(dynamics DEPS scx_dynamics)
+scx_add_tests(planners DEPS scx_planners scx_sim)
 
 # The CLI and the benchmarks live in experiments/.
 file(GLOB experiments_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/src/*.cpp)
 add_library(scx_experiments STATIC ${experiments_sources})
 target_include_directories(scx_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
 target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
-target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning scx_dynamics
+target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning scx_dynamics scx_planners fcl
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
 
 add_executable(scx experiments/app/main.cpp)
