@@ -1,0 +1,72 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "scx/experiments/metrics.h"
+
+using namespace scx;
+using core::Source;
+using core::VoxelState;
+
+namespace {
+
+// A 10-voxel line, all observable: voxels 0..5 free, 6..9 occupied.
+core::GroundTruthGrid lineWorld() {
+  core::GroundTruthGrid g(1.0, core::VoxelIndex(0, 0, 0), Eigen::Vector3i(10, 1, 1));
+  for (int x = 6; x < 10; ++x) g.setLabel({x, 0, 0}, 3);
+  // The start at voxel 0: free 0..5 are 6-connected, and 6 is 26-adjacent; 7..9 are not observable.
+  g.computeObservable(Eigen::Vector3d(0.5, 0.5, 0.5));
+  return g;
+}
+
+}  // namespace
+
+TEST(Metrics, HandMadeMapHasKnownAnswers) {
+  const auto g = lineWorld();
+  ASSERT_EQ(g.observableCount(), 7u);  // 0..6
+  // Map: 0,1 measured free (right); 2 measured occupied (wrong); 3 predicted free (right);
+  // 4 predicted occupied (wrong); 5 unknown; 6 predicted occupied (right).
+  auto query = [](const core::VoxelIndex& v) {
+    switch (v.x()) {
+      case 0: case 1: return maps::MapAnswer{VoxelState::Free, Source::Measured, 0.f};
+      case 2: return maps::MapAnswer{VoxelState::Occupied, Source::Measured, 1.f};
+      case 3: return maps::MapAnswer{VoxelState::Free, Source::Predicted, 0.2f};
+      case 4: return maps::MapAnswer{VoxelState::Occupied, Source::Predicted, 0.8f};
+      case 6: return maps::MapAnswer{VoxelState::Occupied, Source::Predicted, 0.9f};
+      default: return maps::MapAnswer{};
+    }
+  };
+  const auto s = experiments::evaluateMap(g, query, 30.0);
+  EXPECT_EQ(s.time, 30.0);
+  EXPECT_DOUBLE_EQ(s.all.E, 6.0 / 7);
+  EXPECT_DOUBLE_EQ(s.all.C, 4.0 / 7);
+  EXPECT_DOUBLE_EQ(s.all.M, 3.0 / 7);
+  EXPECT_DOUBLE_EQ(s.all.P, 4.0 / 6);
+  EXPECT_DOUBLE_EQ(s.all.P_f, 3.0 / 3);   // map free: 0, 1, 3 - all truly free
+  EXPECT_DOUBLE_EQ(s.all.P_o, 1.0 / 3);   // map occupied: 2, 4, 6 - only 6 truly occupied
+  EXPECT_DOUBLE_EQ(s.all.R_f, 3.0 / 5);   // truly free and known: 0..4
+  EXPECT_DOUBLE_EQ(s.all.R_o, 1.0 / 1);   // truly occupied and known: 6
+  // Unobserved by the sensor: 3, 4, 5, 6.
+  EXPECT_DOUBLE_EQ(s.unobserved.E, 3.0 / 4);
+  EXPECT_DOUBLE_EQ(s.unobserved.C, 2.0 / 4);
+  EXPECT_DOUBLE_EQ(s.unobserved.M, 0.0);
+  EXPECT_DOUBLE_EQ(s.unobserved.P_o, 1.0 / 2);
+}
+
+TEST(Metrics, EmptyMapHasNaNPrecision) {
+  const auto s = experiments::evaluateMap(lineWorld(), [](const core::VoxelIndex&) { return maps::MapAnswer{}; }, 0);
+  EXPECT_DOUBLE_EQ(s.all.E, 0.0);
+  EXPECT_TRUE(std::isnan(s.all.P));
+  EXPECT_TRUE(std::isnan(s.all.R_o));
+}
+
+TEST(Metrics, TimeToReachAndExpectedPerformance) {
+  const std::vector<double> t = {0, 30, 60, 90};
+  const std::vector<double> c = {0.0, 0.4, 0.6, 0.9};
+  EXPECT_EQ(experiments::timeToReach(t, c, 0.5), 60.0);
+  EXPECT_EQ(experiments::timeToReach(t, c, 0.9), 90.0);
+  EXPECT_FALSE(experiments::timeToReach(t, c, 0.95).has_value());
+  // Trapezoids: (0.2 + 0.5 + 0.75) * 30 / 90.
+  EXPECT_DOUBLE_EQ(experiments::expectedPerformance(t, c), (0.2 + 0.5 + 0.75) * 30.0 / 90.0);
+  EXPECT_DOUBLE_EQ(experiments::expectedPerformance({0, 10}, {0.5, 0.5}), 0.5);
+}
