@@ -37,6 +37,13 @@ class Block {
     return voxels_[linear(global - firstVoxel())];
   }
 
+  // Re-labels the block and clears every voxel, so that an allocation can be reused.
+  void reset(const core::BlockIndex& index) {
+    index_ = index;
+    updated = false;
+    std::fill(voxels_.get(), voxels_.get() + kBlockVoxels, Voxel());
+  }
+
   // Set by integrators, cleared by consumers such as the ESDF (voxblox's "updated" flag).
   bool updated = false;
 
@@ -57,6 +64,12 @@ class Layer {
   double blockSize() const { return voxel_size_ * kBlockSize; }
   size_t blockCount() const { return blocks_.size(); }
   size_t allocatedVoxels() const { return blocks_.size() * kBlockVoxels; }
+  // Heap bytes of the layer: voxel arrays, block objects, hash nodes and buckets.
+  size_t memoryBytes() const {
+    constexpr size_t node = sizeof(typename BlockMap::value_type) + sizeof(void*) + sizeof(size_t);
+    return blocks_.size() * (kBlockVoxels * sizeof(Voxel) + sizeof(BlockType) + node) +
+           blocks_.bucket_count() * sizeof(void*);
+  }
 
   BlockType* block(const core::BlockIndex& b) {
     const auto it = blocks_.find(b);
@@ -69,6 +82,12 @@ class Layer {
   BlockType& allocateBlock(const core::BlockIndex& b) {
     auto& slot = blocks_[b];
     if (!slot) slot = std::make_unique<BlockType>(b);
+    return *slot;
+  }
+  // Takes a block filled elsewhere (e.g. by an integrator thread); replaces one of the same index.
+  BlockType& insertBlock(std::unique_ptr<BlockType> block) {
+    auto& slot = blocks_[block->index()];
+    slot = std::move(block);
     return *slot;
   }
   void removeBlock(const core::BlockIndex& b) { blocks_.erase(b); }

@@ -1,7 +1,7 @@
 #pragma once
 // The measured map layer (Sec. IV-C): sensor measurements only. Implemented by the TSDF layer
 // (voxblox-style, with its ESDF) and by the OctoMap layer (SCFusion baseline), so that every planner
-// and metric runs on either.
+// and metric runs on either. Kinds are chosen by name in measured_layer_registry.h.
 #include <memory>
 #include <string>
 
@@ -28,6 +28,12 @@ class MeasuredLayer {
   // Observed by the sensor at least once (state is not Unknown).
   bool observed(const core::VoxelIndex& v) const { return state(v) != core::VoxelState::Unknown; }
 
+  // Whether a sphere is clear of measured obstacles; with unknown_blocks, unobserved space blocks too.
+  // The default scans the voxels whose centres lie in the sphere: none may be Occupied (nor Unknown,
+  // with unknown_blocks). The TSDF layer answers from its ESDF instead.
+  virtual bool isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const;
+
+  // A map file (layer_file.h) that loadMeasuredLayer() reads back.
   virtual void save(const std::string& path) const = 0;
 };
 

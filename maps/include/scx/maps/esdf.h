@@ -1,0 +1,80 @@
+#pragma once
+// The Euclidean signed distance field of the TSDF layer (voxblox's ESDF layer), for collision
+// checking and clearance costs: the truncation band (3 voxels, 0.24 m) is thinner than the robot.
+//
+// Every observed voxel in front of a surface holds the distance to the nearest surface, up to
+// max_distance: |c_v - c_s| + offset(s) for the surface voxel s of smallest |c_v - c_s| (an exact
+// Euclidean distance transform of the surface voxels, ties broken by the smaller offset). Surface
+// voxels are observed voxels in front of a surface within one voxel of it: TSDF in [0, 1 voxel), or
+// an observed 6-neighbour behind the surface (offset: the linear zero crossing towards it). Voxels
+// behind a surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
+//
+// update() recomputes only the voxels within max_distance of the TSDF blocks flagged `updated`: the
+// value of a voxel depends only on the surface voxels within max_distance, so an incremental update
+// equals a full rebuild exactly.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/config.h"
+#include "scx/maps/layer.h"
+#include "scx/maps/tsdf_voxel.h"
+
+namespace scx::maps {
+
+struct EsdfVoxel {
+  float distance = 0.0f;  // [m], meaningful where observed
+  uint8_t observed = 0;
+  uint8_t padding[3] = {0, 0, 0};
+};
+static_assert(sizeof(EsdfVoxel) == 8, "EsdfVoxel must stay at 8 bytes");
+
+struct EsdfOptions {
+  double max_distance = 2.0;    // [m] distances are capped here
+  double sphere_radius = 0.35;  // [m] default radius of isSphereFree (the paper's collision radius)
+  bool unknown_blocks = true;   // default of isSphereFree: unknown space blocks (conservative)
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+class Esdf {
+ public:
+  Esdf(double voxel_size, const EsdfOptions& options);
+
+  // Recomputes what the TSDF blocks flagged `updated` can change, then clears their flags.
+  void update(Layer<TsdfVoxel>& tsdf);
+  // Recomputes everything from the TSDF (flags are left as they are).
+  void rebuild(const Layer<TsdfVoxel>& tsdf);
+
+  // Distance at the voxel holding p; false where that voxel is unobserved.
+  bool distance(const Eigen::Vector3d& p, double& d) const;
+  bool distanceAt(const core::VoxelIndex& v, double& d) const;
+  // Central differences of the distance at the voxel holding p (one-sided next to unobserved
+  // voxels; zero along an axis without observed neighbours); false where p's voxel is unobserved.
+  bool gradient(const Eigen::Vector3d& p, Eigen::Vector3d& g) const;
+  // Whether a sphere keeps clear of every observed surface: the distance from the centre, estimated
+  // as min over observed voxels o in the sphere of (distance(o) + |c_o - center|), is at least the
+  // radius. With unknown_blocks, any unobserved voxel in the sphere blocks it as well.
+  bool isSphereFree(const Eigen::Vector3d& center) const {
+    return isSphereFree(center, options_.sphere_radius, options_.unknown_blocks);
+  }
+  bool isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const;
+
+  const Layer<EsdfVoxel>& layer() const { return layer_; }
+  const EsdfOptions& options() const { return options_; }
+
+ private:
+  void recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::BlockIndex>& changed);
+
+  EsdfOptions options_;
+  Layer<EsdfVoxel> layer_;
+  // Scratch of the distance transform, kept between updates.
+  std::vector<double> grid_;
+  std::vector<double> line_, bounds_;
+  std::vector<int> sites_;
+};
+
+}  // namespace scx::maps

@@ -1,0 +1,58 @@
+#pragma once
+// The measured layer as a probabilistic occupancy octree (octomap::OcTree), as the SCFusion baseline
+// keeps it: rays of a frame are inserted exactly (insertPointCloud, not discretized), with OctoMap's
+// usual hit/miss probabilities and clamping.
+#include <memory>
+#include <string>
+
+#include "scx/core/config.h"
+#include "scx/maps/measured_layer.h"
+
+namespace octomap {
+class OcTree;
+class OcTreeNode;
+}
+
+namespace scx::maps {
+
+struct OctomapLayerOptions {
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamping_min = 0.1192;
+  double clamping_max = 0.971;
+  double occupancy_threshold = 0.5;
+  double max_range = 5.0;  // [m] along the ray; longer rays and rays without return only free space
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+class OctomapLayer final : public MeasuredLayer {
+ public:
+  static constexpr const char* kVoxelType = "octomap";
+
+  OctomapLayer(double voxel_size, const OctomapLayerOptions& options);
+  ~OctomapLayer() override;
+  static std::unique_ptr<OctomapLayer> load(const std::string& path, double voxel_size,
+                                            const OctomapLayerOptions& options);
+
+  std::string kind() const override { return "octomap"; }
+  double voxelSize() const override { return voxel_size_; }
+  void integrate(const core::DepthFrame& frame) override;
+  // Unknown where the tree has no node; Occupied at or above the occupancy threshold; else Free.
+  core::VoxelState state(const core::VoxelIndex& v) const override;
+  void save(const std::string& path) const override;
+
+  // Occupancy probability at voxel v; false where unknown.
+  bool probability(const core::VoxelIndex& v, double& p) const;
+  const octomap::OcTree& tree() const { return *tree_; }
+
+ private:
+  const octomap::OcTreeNode* find(const core::VoxelIndex& v) const;
+
+  double voxel_size_;
+  OctomapLayerOptions options_;
+  std::unique_ptr<octomap::OcTree> tree_;
+};
+
+}  // namespace scx::maps

@@ -1,0 +1,87 @@
+#include "scx/maps/measured_layer_registry.h"
+
+#include <cmath>
+
+#include "scx/core/error.h"
+#include "scx/maps/layer_file.h"
+
+namespace scx::maps {
+namespace {
+
+struct LayerEntry {
+  const char* name;
+  const char* voxel_type;  // in map files
+  std::unique_ptr<MeasuredLayer> (*make)(const MeasuredLayerOptions&);
+  std::unique_ptr<MeasuredLayer> (*load)(const std::string&, const MeasuredLayerOptions&);
+};
+
+// The registration table: adding a layer kind is one line here.
+const LayerEntry kLayers[] = {
+    {"tsdf", TsdfLayer::kVoxelType,
+     [](const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
+       return std::make_unique<TsdfLayer>(o.voxel_size, o.tsdf);
+     },
+     [](const std::string& path, const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
+       return TsdfLayer::load(path, o.voxel_size, o.tsdf);
+     }},
+    {"octomap", OctomapLayer::kVoxelType,
+     [](const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
+       return std::make_unique<OctomapLayer>(o.voxel_size, o.octomap);
+     },
+     [](const std::string& path, const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
+       return OctomapLayer::load(path, o.voxel_size, o.octomap);
+     }},
+};
+
+std::string kindList() {
+  std::string list;
+  for (const auto& e : kLayers) list += (list.empty() ? "" : ", ") + std::string(e.name);
+  return list;
+}
+
+}  // namespace
+
+const std::vector<std::string>& measuredLayerKinds() {
+  static const std::vector<std::string> kinds = [] {
+    std::vector<std::string> out;
+    for (const auto& e : kLayers) out.emplace_back(e.name);
+    return out;
+  }();
+  return kinds;
+}
+
+void MeasuredLayerOptions::read(core::ConfigNode node) {
+  node.getChoice("kind", kind, measuredLayerKinds());
+  node.get("voxel_size", voxel_size);
+  tsdf.read(node.child("tsdf"));
+  octomap.read(node.child("octomap"));
+  node.finish();
+  validate(node.path());
+}
+
+void MeasuredLayerOptions::validate(const std::string& path) const {
+  const auto at = [&](const char* key) { return path.empty() ? std::string(key) : path + "." + key; };
+  bool known = false;
+  for (const auto& e : kLayers) known |= kind == e.name;
+  core::require(known, at("kind"), "unknown value '" + kind + "'; expected one of " + kindList());
+  core::require(std::isfinite(voxel_size) && voxel_size > 0.0, at("voxel_size"), "must be positive");
+  tsdf.validate(at("tsdf"));
+  octomap.validate(at("octomap"));
+}
+
+std::unique_ptr<MeasuredLayer> makeMeasuredLayer(const MeasuredLayerOptions& options) {
+  options.validate("measured");
+  for (const auto& e : kLayers)
+    if (options.kind == e.name) return e.make(options);
+  return nullptr;  // unreachable: validate() refuses unknown kinds
+}
+
+std::unique_ptr<MeasuredLayer> loadMeasuredLayer(const std::string& path, const MeasuredLayerOptions& options) {
+  options.validate("measured");
+  const std::string type = mapFileVoxelType(path);
+  for (const auto& e : kLayers)
+    if (type == e.voxel_type) return e.load(path, options);
+  throw Error(path + ": voxel type '" + type + "' is no measured layer (expected one of " + kindList() + ")");
+}
+
+}  // namespace scx::maps

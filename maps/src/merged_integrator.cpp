@@ -1,0 +1,120 @@
+// voxblox's merged-ray integrator: the points of a frame that fall into one voxel are merged into
+// their mean, and one ray per merged point is walked from the camera (or from the start of the
+// truncation band without carving) to the end of the band, updating each voxel it passes with the
+// merged weight. Rays without a return within the range carve free space (TsdfUpdate::carveRange).
+#include <algorithm>
+#include <cstdint>
+
+#include <Eigen/Geometry>
+
+#include "tsdf_integration.h"
+#include "voxel_walk.h"
+
+namespace scx::maps::internal {
+namespace {
+
+class MergedIntegrator final : public TsdfIntegrator {
+ public:
+  explicit MergedIntegrator(const TsdfIntegratorOptions& options) : options_(options) {}
+
+  void integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) override;
+
+ private:
+  struct Point {
+    uint64_t key;      // voxel of the point, with the carving flag in the top bit
+    uint32_t pixel;
+  };
+  struct Merged {
+    Eigen::Vector3d point;
+    double weight;
+    double scale;
+    bool carve;
+  };
+
+  void castRay(const Eigen::Vector3d& origin, const Merged& m, const TsdfUpdate& update,
+               Layer<TsdfVoxel>& layer) const;
+
+  TsdfIntegratorOptions options_;
+  std::vector<PixelSample> pixels_;
+  std::vector<Point> points_;
+  std::vector<Eigen::Vector3d> world_points_;
+};
+
+uint64_t packVoxel(const core::VoxelIndex& v) {
+  constexpr int64_t kOffset = 1 << 20;  // 21 bits per axis: +-1M voxels
+  const auto c = [&](int i) { return static_cast<uint64_t>(v[i] + kOffset) & 0x1FFFFF; };
+  return c(0) | (c(1) << 21) | (c(2) << 42);
+}
+
+void MergedIntegrator::castRay(const Eigen::Vector3d& origin, const Merged& m, const TsdfUpdate& update,
+                               Layer<TsdfVoxel>& layer) const {
+  const double length = (m.point - origin).norm();
+  if (length <= 0.0) return;
+  const Eigen::Vector3d dir = (m.point - origin) / length;
+  // The band reaches the truncation behind the point along the ray, and in front of it as far as
+  // the corrected distance stays within the truncation.
+  double t_start = 0.0, t_end = length;
+  if (!m.carve) {
+    t_end = length + update.truncation;
+    if (!update.carve) t_start = std::max(0.0, length - update.truncation / m.scale);
+  }
+  const double v = layer.voxelSize();
+  const float weight = static_cast<float>(m.weight);
+  const float scale = static_cast<float>(m.scale);
+  Block<TsdfVoxel>* block = nullptr;
+  walkVoxels(origin + dir * t_start, origin + dir * t_end, v, [&](const core::VoxelIndex& voxel) {
+    const core::BlockIndex b = core::blockIndex(voxel, kBlockSize);
+    if (!block || block->index() != b) block = &layer.allocateBlock(b);
+    const double t = (core::voxelCenter(voxel, v) - origin).dot(dir);
+    const float ray_sdf = m.carve ? update.truncation : static_cast<float>(length - t);
+    block->updated |= update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? 1.0f : scale, weight);
+  });
+}
+
+void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
+  preparePixels(frame, options_, pixels_);
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  const double v = layer.voxelSize();
+  const TsdfUpdate update(options_, v);
+  points_.clear();
+  world_points_.resize(pixels_.size());
+  for (int row = 0; row < k.height; ++row)
+    for (int u = 0; u < k.width; ++u) {
+      const uint32_t i = static_cast<uint32_t>(row * k.width + u);
+      const PixelSample& s = pixels_[i];
+      const Eigen::Vector3d ray = k.pixelRay(u, row);
+      const bool carve = s.depth == 0.0f;
+      if (carve && !update.carve) continue;
+      const Eigen::Vector3d p_C = carve ? Eigen::Vector3d(ray.normalized() * update.carveRange())
+                                        : Eigen::Vector3d(ray * s.depth);
+      world_points_[i] = frame.T_W_C * p_C;
+      points_.push_back({packVoxel(core::voxelIndex(world_points_[i], v)) | (uint64_t(carve) << 63), i});
+    }
+  std::sort(points_.begin(), points_.end(),
+            [](const Point& a, const Point& b) { return a.key != b.key ? a.key < b.key : a.pixel < b.pixel; });
+  const Eigen::Vector3d origin = frame.T_W_C.translation();
+  const float carve_weight = update.measurementWeight(update.max_range);
+  for (size_t begin = 0; begin < points_.size();) {
+    size_t end = begin;
+    Merged m{Eigen::Vector3d::Zero(), 0.0, 0.0, (points_[begin].key >> 63) != 0};
+    for (; end < points_.size() && points_[end].key == points_[begin].key; ++end) {
+      const PixelSample& s = pixels_[points_[end].pixel];
+      m.point += world_points_[points_[end].pixel];
+      m.weight += m.carve ? carve_weight : update.measurementWeight(s.depth);
+      m.scale += s.scale;
+    }
+    const double n = static_cast<double>(end - begin);
+    m.point /= n;
+    m.scale /= n;
+    castRay(origin, m, update, layer);
+    begin = end;
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<TsdfIntegrator> makeMergedIntegrator(const TsdfIntegratorOptions& options) {
+  return std::make_unique<MergedIntegrator>(options);
+}
+
+}  // namespace scx::maps::internal

@@ -1,0 +1,174 @@
+// The projective TSDF integrator: every voxel of every block that meets the view frustum is projected
+// into the image once, so the work is proportional to the voxels in the frustum and does not grow
+// with the image resolution. Blocks are independent, which is what makes the threads option exact:
+// the result does not depend on the number of threads.
+#include <cmath>
+#include <thread>
+
+#include <Eigen/Geometry>
+
+#include "tsdf_integration.h"
+
+namespace scx::maps::internal {
+namespace {
+
+class ProjectiveIntegrator final : public TsdfIntegrator {
+ public:
+  explicit ProjectiveIntegrator(const TsdfIntegratorOptions& options) : options_(options) {}
+
+  void integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) override;
+
+ private:
+  // What one frame's voxel loop needs, in the camera frame and in float.
+  struct View {
+    Eigen::Matrix3f R_C_W;
+    Eigen::Vector3f t_C_W;
+    float fx, fy, cx, cy;
+    int width, height;
+  };
+  // One thread's share of the candidate blocks; new blocks are kept until the map can take them.
+  struct Worker {
+    std::unique_ptr<Block<TsdfVoxel>> spare;
+    std::vector<std::unique_ptr<Block<TsdfVoxel>>> created;
+  };
+
+  void collectCandidates(const core::DepthFrame& frame, const Layer<TsdfVoxel>& layer);
+  bool integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update,
+                      double voxel_size) const;
+  void runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update,
+                 Layer<TsdfVoxel>& layer, Worker& worker) const;
+
+  TsdfIntegratorOptions options_;
+  std::vector<PixelSample> pixels_;
+  std::vector<core::BlockIndex> candidates_;
+  std::vector<Worker> workers_;
+};
+
+void ProjectiveIntegrator::collectCandidates(const core::DepthFrame& frame, const Layer<TsdfVoxel>& layer) {
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  const double range = options_.max_range;
+  // Side planes of the frustum through the optical centre, inward unit normals.
+  const double xl = -k.cx / k.fx, xr = (k.width - k.cx) / k.fx;
+  const double yt = -k.cy / k.fy, yb = (k.height - k.cy) / k.fy;
+  const Eigen::Vector3d planes[4] = {Eigen::Vector3d(1, 0, -xl).normalized(),
+                                     Eigen::Vector3d(-1, 0, xr).normalized(),
+                                     Eigen::Vector3d(0, 1, -yt).normalized(),
+                                     Eigen::Vector3d(0, -1, yb).normalized()};
+  // The pyramid cut at z = range holds every point of the frustum within the range.
+  Eigen::AlignedBox3d box;
+  box.extend(frame.T_W_C.translation());
+  for (double x : {xl, xr})
+    for (double y : {yt, yb}) box.extend(frame.T_W_C * (Eigen::Vector3d(x, y, 1.0) * range));
+  const double bs = layer.blockSize();
+  const core::BlockIndex lo = core::voxelIndex(box.min(), bs), hi = core::voxelIndex(box.max(), bs);
+  const double radius = 0.5 * std::sqrt(3.0) * bs;
+  const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
+  candidates_.clear();
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Eigen::Vector3d c = T_C_W * ((Eigen::Vector3d(x, y, z) + Eigen::Vector3d::Constant(0.5)) * bs);
+        if (c.z() < -radius || c.norm() > range + radius) continue;
+        bool inside = true;
+        for (const auto& n : planes) inside &= n.dot(c) >= -radius;
+        if (inside) candidates_.emplace_back(x, y, z);
+      }
+}
+
+bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view,
+                                          const TsdfUpdate& update, double voxel_size) const {
+  const float v = static_cast<float>(voxel_size);
+  const Eigen::Vector3f first = core::voxelCenter(block.firstVoxel(), voxel_size).cast<float>();
+  const Eigen::Vector3f p0 = view.R_C_W * first + view.t_C_W;
+  const Eigen::Vector3f dx = view.R_C_W.col(0) * v, dy = view.R_C_W.col(1) * v, dz = view.R_C_W.col(2) * v;
+  const float range2 = update.max_range * update.max_range;
+  const float carve_weight = update.measurementWeight(update.max_range);
+  const float carve_range2 = update.carveRange() * update.carveRange();
+  bool touched = false;
+  int linear = 0;
+  for (int z = 0; z < kBlockSize; ++z) {
+    for (int y = 0; y < kBlockSize; ++y) {
+      Eigen::Vector3f p = p0 + dy * static_cast<float>(y) + dz * static_cast<float>(z);
+      for (int x = 0; x < kBlockSize; ++x, ++linear, p += dx) {
+        if (p.z() <= 0.0f) continue;
+        const float inv_z = 1.0f / p.z();
+        const float uf = view.fx * p.x() * inv_z + view.cx;
+        const float vf = view.fy * p.y() * inv_z + view.cy;
+        if (!(uf >= 0.0f && vf >= 0.0f && uf < view.width && vf < view.height)) continue;
+        const float r2 = p.squaredNorm();
+        if (r2 > range2) continue;
+        const PixelSample& s = pixels_[static_cast<size_t>(vf) * view.width + static_cast<size_t>(uf)];
+        TsdfVoxel& voxel = block.voxel(linear);
+        const float r = std::sqrt(r2);
+        // A voxel within a pixel of a silhouette may be sampled by a ray passing the object; where a
+        // pixel around holds a surface more than the truncation nearer, that surface is trusted.
+        const float depth = s.depth > 0.0f ? s.depth : INFINITY;
+        if (s.nearest > 0.0f && s.nearest < depth - update.truncation) {
+          touched |= update.apply(voxel, (s.nearest - p.z()) * r * inv_z, 1.0f, update.measurementWeight(s.nearest));
+          continue;
+        }
+        if (s.depth == 0.0f) {
+          if (update.carve && r2 <= carve_range2)
+            touched |= update.apply(voxel, update.truncation, 1.0f, carve_weight);
+          continue;
+        }
+        // Distance along the ray through the voxel centre.
+        touched |= update.apply(voxel, (s.depth - p.z()) * r * inv_z, s.scale, update.measurementWeight(s.depth));
+      }
+    }
+  }
+  return touched;
+}
+
+void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& view,
+                                     const TsdfUpdate& update, Layer<TsdfVoxel>& layer,
+                                     Worker& worker) const {
+  for (size_t i = first; i < candidates_.size(); i += stride) {
+    const core::BlockIndex& index = candidates_[i];
+    if (Block<TsdfVoxel>* block = layer.block(index)) {
+      block->updated |= integrateBlock(*block, view, update, layer.voxelSize());
+      continue;
+    }
+    // A block is allocated only when one of its voxels is updated; an untouched one is reused.
+    if (!worker.spare) worker.spare = std::make_unique<Block<TsdfVoxel>>(index);
+    else worker.spare->reset(index);
+    if (integrateBlock(*worker.spare, view, update, layer.voxelSize())) {
+      worker.spare->updated = true;
+      worker.created.push_back(std::move(worker.spare));
+    }
+  }
+}
+
+void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
+  preparePixels(frame, options_, pixels_);
+  collectCandidates(frame, layer);
+  const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  const View view{T_C_W.linear().cast<float>(), T_C_W.translation().cast<float>(),
+                  static_cast<float>(k.fx), static_cast<float>(k.fy), static_cast<float>(k.cx),
+                  static_cast<float>(k.cy), k.width, k.height};
+  const TsdfUpdate update(options_, layer.voxelSize());
+  const size_t threads = static_cast<size_t>(options_.threads);
+  workers_.resize(threads);
+  if (threads == 1) {
+    runWorker(0, 1, view, update, layer, workers_[0]);
+  } else {
+    // The map is only read while the workers run (existing blocks are disjoint between them).
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] { runWorker(t, threads, view, update, layer, workers_[t]); });
+    for (auto& th : pool) th.join();
+  }
+  for (auto& worker : workers_) {
+    for (auto& block : worker.created) layer.insertBlock(std::move(block));
+    worker.created.clear();
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<TsdfIntegrator> makeProjectiveIntegrator(const TsdfIntegratorOptions& options) {
+  return std::make_unique<ProjectiveIntegrator>(options);
+}
+
+}  // namespace scx::maps::internal

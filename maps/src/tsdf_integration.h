@@ -1,0 +1,68 @@
+#pragma once
+// Internal to the TSDF integrators: what they share (the per-pixel preparation of a frame and the
+// per-voxel update) and the constructors the registration table calls.
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/depth_frame.h"
+#include "scx/maps/tsdf_integrator.h"
+
+namespace scx::maps::internal {
+
+// One pixel of a frame as the integrators use it.
+struct PixelSample {
+  float depth;  // [m] z of a return within the max range; 0 = no return: carve free space
+  float scale;  // cosine of the incidence angle (ray vs surface normal), 1 without a reliable normal
+  float nearest;  // [m] smallest depth of a return in the 3 x 3 pixels around; 0 = none
+};
+
+// Fills `pixels` (resized to the image, reused between frames).
+void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options,
+                   std::vector<PixelSample>& pixels);
+
+// The numbers of the per-voxel update for one frame.
+struct TsdfUpdate {
+  float truncation;   // [m]
+  float voxel_size;   // [m]
+  float max_weight;
+  float max_range;    // [m]
+  bool constant_weight;
+  bool dropoff;
+  bool carve;
+
+  TsdfUpdate(const TsdfIntegratorOptions& options, double voxel);
+
+  // How far a ray without a return carves: a surface may lie just beyond the max range, so only the
+  // voxels at least one truncation distance before it are known to be free of it.
+  float carveRange() const { return std::max(0.0f, max_range - truncation); }
+
+  // Weight of one measurement at depth z (for carving rays: at the max range).
+  float measurementWeight(float z) const { return constant_weight ? 1.0f : 1.0f / (z * z); }
+
+  // The running weighted average of voxblox, for a voxel `ray_sdf` in front of the measured point
+  // along the ray and an incidence cosine `scale`. Behind the surface the band is measured along the
+  // ray, so that an underestimated cosine can never pull voxels deep behind a surface into it.
+  // Returns false when the voxel lies outside the band this frame updates.
+  bool apply(TsdfVoxel& voxel, float ray_sdf, float scale, float weight) const {
+    if (ray_sdf < -truncation) return false;
+    float sdf = ray_sdf * scale;
+    if (sdf > truncation) {
+      if (!carve) return false;
+      sdf = truncation;
+    }
+    if (dropoff && sdf < -voxel_size) weight *= (truncation + sdf) / (truncation - voxel_size);
+    if (weight <= 0.0f) return false;
+    const float total = voxel.weight + weight;
+    voxel.distance = (voxel.distance * voxel.weight + sdf * weight) / total;
+    voxel.weight = std::min(total, max_weight);
+    return true;
+  }
+};
+
+std::unique_ptr<TsdfIntegrator> makeProjectiveIntegrator(const TsdfIntegratorOptions& options);
+std::unique_ptr<TsdfIntegrator> makeMergedIntegrator(const TsdfIntegratorOptions& options);
+
+}  // namespace scx::maps::internal

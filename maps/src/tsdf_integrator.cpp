@@ -1,0 +1,143 @@
+#include "scx/maps/tsdf_integrator.h"
+
+#include <cmath>
+
+#include "tsdf_integration.h"
+
+namespace scx::maps {
+namespace {
+
+struct IntegratorEntry {
+  const char* name;
+  std::unique_ptr<TsdfIntegrator> (*make)(const TsdfIntegratorOptions&);
+};
+
+// The registration table: adding an integrator is one line here.
+constexpr IntegratorEntry kIntegrators[] = {
+    {"projective", internal::makeProjectiveIntegrator},
+    {"merged", internal::makeMergedIntegrator},
+};
+
+// Below this cosine (incidence beyond ~84 deg) the normal estimated from neighbouring pixels is too
+// unreliable to shrink the distance along the ray further.
+constexpr float kMinIncidenceCosine = 0.1f;
+// The two halves of a central tangent may bend by at most ~18 deg (a smooth surface; a row of pixels
+// on a plane gives a straight line).
+constexpr float kMinTangentCosine = 0.95f;
+
+}  // namespace
+
+const std::vector<std::string>& tsdfIntegratorKinds() {
+  static const std::vector<std::string> kinds = [] {
+    std::vector<std::string> out;
+    for (const auto& e : kIntegrators) out.emplace_back(e.name);
+    return out;
+  }();
+  return kinds;
+}
+
+std::unique_ptr<TsdfIntegrator> makeTsdfIntegrator(const TsdfIntegratorOptions& options) {
+  options.validate("tsdf.integrator");
+  for (const auto& e : kIntegrators)
+    if (options.kind == e.name) return e.make(options);
+  return nullptr;  // unreachable: validate() refuses unknown kinds
+}
+
+void TsdfIntegratorOptions::read(core::ConfigNode node) {
+  node.getChoice("kind", kind, tsdfIntegratorKinds());
+  node.get("truncation_voxels", truncation_voxels);
+  node.getChoice("weighting", weighting, {"constant", "depth"});
+  node.get("weight_dropoff", weight_dropoff);
+  node.get("max_weight", max_weight);
+  node.get("max_range", max_range);
+  node.get("carve_free_space", carve_free_space);
+  node.get("normal_correction", normal_correction);
+  node.get("threads", threads);
+  node.finish();
+  validate(node.path());
+}
+
+void TsdfIntegratorOptions::validate(const std::string& path) const {
+  const auto at = [&](const char* key) { return path.empty() ? std::string(key) : path + "." + key; };
+  bool known = false;
+  std::string list;
+  for (const auto& e : kIntegrators) {
+    known |= kind == e.name;
+    list += (list.empty() ? "" : ", ") + std::string(e.name);
+  }
+  core::require(known, at("kind"), "unknown value '" + kind + "'; expected one of " + list);
+  core::require(weighting == "constant" || weighting == "depth", at("weighting"),
+                "unknown value '" + weighting + "'; expected one of constant, depth");
+  core::require(std::isfinite(truncation_voxels) && truncation_voxels >= 1.0, at("truncation_voxels"),
+                "must be at least 1");
+  core::require(!weight_dropoff || truncation_voxels > 1.0, at("weight_dropoff"),
+                "needs truncation_voxels above 1 (weights fall from -1 voxel to -truncation)");
+  core::require(std::isfinite(max_weight) && max_weight > 0.0, at("max_weight"), "must be positive");
+  core::require(std::isfinite(max_range) && max_range > 0.0, at("max_range"), "must be positive");
+  core::require(threads >= 1 && threads <= 256, at("threads"), "must be in [1, 256]");
+  core::require(threads == 1 || kind == "projective", at("threads"),
+                "only the projective integrator runs on several threads");
+}
+
+namespace internal {
+
+TsdfUpdate::TsdfUpdate(const TsdfIntegratorOptions& options, double voxel)
+    : truncation(static_cast<float>(options.truncation_voxels * voxel)),
+      voxel_size(static_cast<float>(voxel)),
+      max_weight(static_cast<float>(options.max_weight)),
+      max_range(static_cast<float>(options.max_range)),
+      constant_weight(options.weighting == "constant"),
+      dropoff(options.weight_dropoff),
+      carve(options.carve_free_space) {}
+
+void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options,
+                   std::vector<PixelSample>& pixels) {
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  const int w = k.width;
+  const int h = k.height;
+  pixels.resize(static_cast<size_t>(w) * h);
+  const auto point = [&](int u, int v, float z) {
+    return Eigen::Vector3f(static_cast<float>((u + 0.5 - k.cx) / k.fx) * z,
+                           static_cast<float>((v + 0.5 - k.cy) / k.fy) * z, z);
+  };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const float z = frame.at(u, v);
+      PixelSample& s = pixels[static_cast<size_t>(v) * w + u];
+      s.scale = 1.0f;
+      const Eigen::Vector3f p = point(u, v, z);
+      s.depth = (z > 0.0f && p.norm() <= options.max_range) ? z : 0.0f;
+      if (!options.normal_correction || s.depth == 0.0f) continue;
+      // Central tangents, used only where the surface runs on smoothly through both neighbours on
+      // each image axis (at depth edges and silhouettes the normal would be made up).
+      const auto tangent = [&](int du, int dv, Eigen::Vector3f& t) {
+        const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
+        if (u0 < 0 || v0 < 0 || u1 >= w || v1 >= h) return false;
+        const float z0 = frame.at(u0, v0), z1 = frame.at(u1, v1);
+        if (z0 <= 0.0f || z1 <= 0.0f) return false;
+        const Eigen::Vector3f a = p - point(u0, v0, z0), b = point(u1, v1, z1) - p;
+        t = a + b;
+        return a.dot(b) >= kMinTangentCosine * a.norm() * b.norm();
+      };
+      Eigen::Vector3f tu, tv;
+      if (!tangent(1, 0, tu) || !tangent(0, 1, tv)) continue;
+      const Eigen::Vector3f n = tu.cross(tv);
+      const float nn = n.norm() * p.norm();
+      if (nn <= 0.0f) continue;
+      s.scale = std::max(std::abs(n.dot(p)) / nn, kMinIncidenceCosine);
+    }
+  }
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      float nearest = INFINITY;
+      for (int dv = std::max(0, v - 1); dv <= std::min(h - 1, v + 1); ++dv)
+        for (int du = std::max(0, u - 1); du <= std::min(w - 1, u + 1); ++du) {
+          const float z = pixels[static_cast<size_t>(dv) * w + du].depth;
+          if (z > 0.0f) nearest = std::min(nearest, z);
+        }
+      pixels[static_cast<size_t>(v) * w + u].nearest = nearest < INFINITY ? nearest : 0.0f;
+    }
+}
+
+}  // namespace internal
+}  // namespace scx::maps

@@ -1,0 +1,160 @@
+// The ESDF against the exact distance field of the analytic test world, incremental updates against
+// full rebuilds, gradients and sphere queries.
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "analytic_scene.h"
+#include "scx/core/camera.h"
+#include "scx/maps/tsdf_layer.h"
+
+using namespace scx;
+using namespace scx::maps;
+
+namespace {
+
+constexpr double kVoxel = 0.08;
+
+core::CameraIntrinsics camera() { return core::CameraIntrinsics::fromHorizontalFov(320, 240, M_PI / 2, 5.0); }
+
+void expectSameLayer(const Layer<EsdfVoxel>& a, const Layer<EsdfVoxel>& b) {
+  ASSERT_EQ(a.sortedBlockIndices(), b.sortedBlockIndices());
+  for (const auto& [index, block] : a.blocks()) {
+    const Block<EsdfVoxel>* other = b.block(index);
+    for (int i = 0; i < kBlockVoxels; ++i) {
+      const EsdfVoxel &x = block->voxel(i), &y = other->voxel(i);
+      ASSERT_EQ(x.observed, y.observed) << index.transpose() << " voxel " << i;
+      if (x.observed) {
+        ASSERT_EQ(x.distance, y.distance) << index.transpose() << " voxel " << i;
+      }
+    }
+  }
+}
+
+// Errors against the exact distance over observed free voxels whose nearest surface point has been
+// observed (the ESDF knows observed surfaces only), below the cap.
+struct DistanceErrors {
+  size_t compared = 0;
+  size_t within_voxel = 0;
+  double rmse = 0.0;
+  double max = 0.0;
+};
+
+DistanceErrors esdfErrors(const Esdf& esdf, const Layer<TsdfVoxel>& tsdf, const test::AnalyticScene& scene) {
+  DistanceErrors e;
+  double sum2 = 0.0;
+  for (const auto& [index, block] : esdf.layer().blocks())
+    for (int i = 0; i < kBlockVoxels; ++i) {
+      if (!block->voxel(i).observed) continue;
+      const Eigen::Vector3d c = core::voxelCenter(block->firstVoxel() + Block<EsdfVoxel>::local(i), kVoxel);
+      const double exact = scene.signedDistance(c);
+      if (exact <= 0.0 || exact >= esdf.options().max_distance - kVoxel) continue;
+      const TsdfVoxel* surface = tsdf.voxel(core::voxelIndex(scene.closestSurfacePoint(c), kVoxel));
+      if (!surface || surface->weight <= 0.0f) continue;
+      const double err = std::abs(block->voxel(i).distance - exact);
+      e.max = std::max(e.max, err);
+      sum2 += err * err;
+      e.within_voxel += err < kVoxel;
+      ++e.compared;
+    }
+  e.rmse = std::sqrt(sum2 / static_cast<double>(e.compared));
+  std::printf("ESDF: %zu voxels compared, RMSE %.4f m, %.3f %% within one voxel, max error %.4f m (%.2f voxel)\n",
+              e.compared, e.rmse, 100.0 * e.within_voxel / e.compared, e.max, e.max / kVoxel);
+  return e;
+}
+
+}  // namespace
+
+// The distance transform alone, as voxblox tests its ESDF: from the exact TSDF of the world (every
+// voxel of the room and the truncation band behind its surfaces observed).
+TEST(Esdf, FromTheExactTsdfWithinOneVoxelOfTheExactDistance) {
+  const test::AnalyticScene scene = test::boxesAndSpheres();
+  const double truncation = 3 * kVoxel;
+  Layer<TsdfVoxel> tsdf(kVoxel);
+  const core::VoxelIndex lo = core::voxelIndex(scene.room.min(), kVoxel) - core::VoxelIndex::Constant(4);
+  const core::VoxelIndex hi = core::voxelIndex(scene.room.max(), kVoxel) + core::VoxelIndex::Constant(4);
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const core::VoxelIndex g(x, y, z);
+        const double d = scene.signedDistance(core::voxelCenter(g, kVoxel));
+        if (d < -truncation) continue;
+        TsdfVoxel& v = tsdf.allocateVoxel(g);
+        v.distance = static_cast<float>(std::min(d, truncation));
+        v.weight = 1.0f;
+      }
+  for (auto& kv : tsdf.blocks()) kv.second->updated = true;
+  Esdf esdf(kVoxel, EsdfOptions());
+  esdf.update(tsdf);
+  const DistanceErrors e = esdfErrors(esdf, tsdf, scene);
+  EXPECT_GT(e.compared, 150000u);
+  EXPECT_LT(e.max, kVoxel);
+}
+
+// Integrated frames: the TSDF's own errors (surfaces seen only at grazing angles, occluded voxels
+// taken for the inside of an object) carry into the distances.
+TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
+  const test::AnalyticScene scene = test::boxesAndSpheres();
+  TsdfLayer layer(kVoxel, TsdfLayerOptions());
+  for (const auto& pose : test::surveyPoses()) layer.integrate(scene.render(pose, camera()));
+  const DistanceErrors e = esdfErrors(layer.esdf(), layer.tsdf(), scene);
+  EXPECT_GT(e.compared, 140000u);
+  EXPECT_LT(e.rmse, 0.5 * kVoxel);
+  EXPECT_GT(e.within_voxel, 0.99 * e.compared);
+}
+
+TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {
+  const test::AnalyticScene scene = test::boxesAndSpheres();
+  TsdfLayer layer(kVoxel, TsdfLayerOptions());
+  const auto poses = test::surveyPoses();
+  for (size_t i = 0; i + 1 < poses.size(); ++i) layer.integrate(scene.render(poses[i], camera()));
+  // One more frame, updated incrementally inside integrate().
+  layer.integrate(scene.render(poses.back(), camera()));
+  Esdf rebuilt(kVoxel, EsdfOptions());
+  rebuilt.rebuild(layer.tsdf());
+  expectSameLayer(layer.esdf().layer(), rebuilt.layer());
+}
+
+TEST(Esdf, GradientPointsAwayFromTheNearestSurface) {
+  const test::AnalyticScene scene = test::boxesAndSpheres();
+  TsdfLayer layer(kVoxel, TsdfLayerOptions());
+  for (const auto& pose : test::surveyPoses()) layer.integrate(scene.render(pose, camera()));
+  // 0.5 m in front of the wall x = 6 and 0.5 m beside box A's face x = 2.98.
+  Eigen::Vector3d g;
+  ASSERT_TRUE(layer.esdf().gradient(Eigen::Vector3d(5.5, 1.2, 2.3), g));
+  EXPECT_NEAR(g.x(), -1.0, 0.1);
+  EXPECT_NEAR(g.y(), 0.0, 0.1);
+  ASSERT_TRUE(layer.esdf().gradient(Eigen::Vector3d(3.48, 2.0, 0.9), g));
+  EXPECT_NEAR(g.x(), 1.0, 0.1);
+  double d;
+  ASSERT_TRUE(layer.esdf().distance(Eigen::Vector3d(3.48, 2.0, 0.9), d));
+  EXPECT_NEAR(d, scene.signedDistance(core::voxelCenter(core::voxelIndex({3.48, 2.0, 0.9}, kVoxel), kVoxel)), kVoxel);
+  EXPECT_FALSE(layer.esdf().distance(Eigen::Vector3d(2.5, 2.0, 0.9), d));  // deep inside box A
+}
+
+TEST(Esdf, SphereQueriesInBothModes) {
+  const test::AnalyticScene scene = test::boxesAndSpheres();
+  TsdfLayerOptions options;
+  TsdfLayer layer(kVoxel, options);
+  // One view from the middle along +x: the space behind the camera stays unknown.
+  const Eigen::Isometry3d pose = core::cameraPose(Eigen::Vector3d(3.4, 2.9, 1.6), 0.0);
+  layer.integrate(scene.render(pose, camera()));
+  const double r = options.esdf.sphere_radius;
+  EXPECT_DOUBLE_EQ(r, 0.35);
+  const Eigen::Vector3d open(5.1, 2.5, 1.9);       // seen, 0.7 m and more from every surface
+  const Eigen::Vector3d near_wall(5.8, 2.5, 1.6);  // 0.2 m in front of the wall x = 6
+  const Eigen::Vector3d behind(2.0, 2.9, 2.3);     // behind the camera: never seen
+  // Seen and 0.42 m from box B, but its bottom leaves the view (below z = 0.85 at x = 4.4).
+  const Eigen::Vector3d edge(4.4, 2.6, 1.0);
+  for (bool unknown_blocks : {true, false}) {
+    EXPECT_TRUE(layer.esdf().isSphereFree(open, r, unknown_blocks));
+    EXPECT_FALSE(layer.esdf().isSphereFree(near_wall, r, unknown_blocks));
+    EXPECT_EQ(layer.esdf().isSphereFree(behind, r, unknown_blocks), !unknown_blocks);
+  }
+  EXPECT_FALSE(layer.esdf().isSphereFree(edge, r, true));
+  EXPECT_TRUE(layer.esdf().isSphereFree(edge, r, false));
+  // The defaults are the conservative 0.35 m sphere, and the layer answers through its ESDF.
+  EXPECT_FALSE(layer.esdf().isSphereFree(edge));
+  EXPECT_EQ(layer.isSphereFree(edge, r, false), layer.esdf().isSphereFree(edge, r, false));
+}
