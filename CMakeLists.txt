@@ -82,7 +82,7 @@ target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 scx_add_library(dynamics DEPS scx_core PRIVATE_DEPS SUNDIALS::cvode SUNDIALS::nvecserial)
 scx_add_library(planners DEPS scx_core scx_maps scx_dynamics ${OMPL_LIBRARIES} Ceres::ceres)
 target_include_directories(scx_planners SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-scx_add_library(learning DEPS scx_core scx_maps scx_sim PRIVATE_DEPS ZLIB::ZLIB)
+scx_add_library(learning DEPS scx_core scx_maps scx_sim PRIVATE_DEPS ZLIB::ZLIB ${TORCH_LIBRARIES})
 
 scx_add_tests(core DEPS scx_core)
 scx_add_tests(sim DEPS scx_sim)

@@ -81,43 +81,41 @@ bool RayScene::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direct
   return true;
 }
 
-void RayScene::castFrom(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions,
-                        const std::vector<float>& t_max, std::vector<Hit>& hits) const {
-  constexpr size_t kPacket = 16;
-  hits.assign(directions.size(), Hit{});
+void RayScene::castPacket(const Eigen::Vector3f& origin, const Eigen::Vector3f* directions, const float* t_max,
+                          int count, Hit* hits) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  for (size_t first = 0; first < directions.size(); first += kPacket) {
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[kPacket];
-    for (size_t k = 0; k < kPacket; ++k) {
-      const size_t i = first + k;
-      valid[k] = i < directions.size() ? -1 : 0;
-      const Eigen::Vector3f d = i < directions.size() ? directions[i] : Eigen::Vector3f::UnitZ();
-      rh.ray.org_x[k] = origin.x();
-      rh.ray.org_y[k] = origin.y();
-      rh.ray.org_z[k] = origin.z();
-      rh.ray.dir_x[k] = d.x();
-      rh.ray.dir_y[k] = d.y();
-      rh.ray.dir_z[k] = d.z();
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = i < directions.size() ? t_max[i] : 0.0f;
-      rh.ray.mask[k] = 0xFFFFFFFFu;
-      rh.ray.flags[k] = 0;
-      rh.ray.time[k] = 0.0f;
-      rh.ray.id[k] = static_cast<unsigned>(k);
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[kPacket];
+  for (int k = 0; k < kPacket; ++k) {
+    const bool used = k < count;
+    valid[k] = used ? -1 : 0;
+    rh.ray.org_x[k] = origin.x();
+    rh.ray.org_y[k] = origin.y();
+    rh.ray.org_z[k] = origin.z();
+    rh.ray.dir_x[k] = used ? directions[k].x() : 0.0f;
+    rh.ray.dir_y[k] = used ? directions[k].y() : 0.0f;
+    rh.ray.dir_z[k] = used ? directions[k].z() : 1.0f;
+    rh.ray.tnear[k] = 0.0f;
+    rh.ray.tfar[k] = used ? t_max[k] : 0.0f;
+    rh.ray.mask[k] = 0xFFFFFFFFu;
+    rh.ray.flags[k] = 0;
+    rh.ray.time[k] = 0.0f;
+    rh.ray.id[k] = static_cast<unsigned>(k);
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, impl_->scene, &context, &rh);
+  for (int k = 0; k < count; ++k) {
+    Hit& h = hits[k];
+    if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+      h = Hit{};
+      continue;
     }
-    rtcIntersect16(valid, impl_->scene, &context, &rh);
-    for (size_t k = 0; k < kPacket && first + k < directions.size(); ++k) {
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      Hit& h = hits[first + k];
-      h.t = rh.ray.tfar[k];
-      h.label = impl_->labels[rh.hit.primID[k]];
-      h.normal = impl_->normals[rh.hit.primID[k]];
-    }
+    h.t = rh.ray.tfar[k];
+    h.label = impl_->labels[rh.hit.primID[k]];
+    h.normal = impl_->normals[rh.hit.primID[k]];
   }
 }
 
@@ -167,44 +165,56 @@ core::DepthFrame DepthCamera::render(const Eigen::Isometry3d& T_W_C, double time
   if (options_.noise.enabled && !rng) throw Error("depth camera: noise is enabled but no random engine was given");
   const int w = intrinsics_.width, h = intrinsics_.height;
   const size_t n = static_cast<size_t>(w) * h;
-  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
-  std::vector<Eigen::Vector3f> directions(n);
-  std::vector<float> t_max(n);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3f ray = intrinsics_.pixelRay(u, v).cast<float>();  // z = 1: t is the depth
-      const size_t i = static_cast<size_t>(v) * w + u;
-      directions[i] = R * ray;
-      t_max[i] = static_cast<float>(intrinsics_.max_range) / ray.norm();
-    }
-  std::vector<RayScene::Hit> hits;
-  scene_.castFrom(T_W_C.translation().cast<float>(), directions, t_max, hits);
-
   core::DepthFrame frame;
   frame.time = time;
   frame.T_W_C = T_W_C;
   frame.intrinsics = intrinsics_;
   frame.depth.assign(n, 0.0f);
   frame.labels.assign(n, 0);
+  std::vector<float> cos_incidence(n, 1.0f);
+
+  // 4 x 4 pixel tiles: one packet of nearly parallel rays each.
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Eigen::Vector3f origin = T_W_C.translation().cast<float>();
+  Eigen::Vector3f directions[RayScene::kPacket];
+  float t_max[RayScene::kPacket];
+  size_t pixel[RayScene::kPacket];
+  RayScene::Hit hits[RayScene::kPacket];
+  for (int v0 = 0; v0 < h; v0 += 4)
+    for (int u0 = 0; u0 < w; u0 += 4) {
+      int count = 0;
+      for (int v = v0; v < std::min(v0 + 4, h); ++v)
+        for (int u = u0; u < std::min(u0 + 4, w); ++u) {
+          const Eigen::Vector3f ray = intrinsics_.pixelRay(u, v).cast<float>();  // z = 1: t is the depth
+          directions[count] = R * ray;
+          t_max[count] = static_cast<float>(intrinsics_.max_range) / ray.norm();
+          pixel[count++] = static_cast<size_t>(v) * w + u;
+        }
+      scene_.castPacket(origin, directions, t_max, count, hits);
+      for (int k = 0; k < count; ++k) {
+        if (hits[k].t <= 0.0f) continue;
+        frame.depth[pixel[k]] = hits[k].t;
+        frame.labels[pixel[k]] = hits[k].label;
+        cos_incidence[pixel[k]] = std::abs(hits[k].normal.dot(directions[k].normalized()));
+      }
+    }
+  if (!options_.noise.enabled) return frame;
+
   const auto& noise = options_.noise;
   const double start = noise.grazing_start_deg * M_PI / 180.0, full = noise.grazing_full_deg * M_PI / 180.0;
   for (size_t i = 0; i < n; ++i) {
-    if (hits[i].t <= 0.0f) continue;
-    float depth = hits[i].t;
-    if (noise.enabled) {
-      // Two draws per hit pixel in raster order, so a seed gives the same noise on every run.
-      const double gauss = rng->normal();
-      const double drop = rng->uniform();
-      const double cos_incidence =
-          std::abs(hits[i].normal.dot(directions[i].normalized()));
-      const double angle = std::acos(std::min(1.0, cos_incidence));
-      const double p_drop = std::clamp((angle - start) / (full - start), 0.0, 1.0);
-      if (drop < p_drop) continue;
-      depth += static_cast<float>(gauss * (noise.axial_base + noise.axial_quadratic * depth * depth));
-      if (depth <= 0.0f) continue;
+    float& depth = frame.depth[i];
+    if (depth <= 0.0f) continue;
+    // Two draws per hit pixel in raster order, so a seed gives the same noise on every run.
+    const double gauss = rng->normal();
+    const double drop = rng->uniform();
+    const double angle = std::acos(std::min(1.0f, cos_incidence[i]));
+    const double p_drop = std::clamp((angle - start) / (full - start), 0.0, 1.0);
+    depth += static_cast<float>(gauss * (noise.axial_base + noise.axial_quadratic * depth * depth));
+    if (drop < p_drop || depth <= 0.0f) {
+      depth = 0.0f;
+      frame.labels[i] = 0;
     }
-    frame.depth[i] = depth;
-    frame.labels[i] = hits[i].label;
   }
   return frame;
 }

@@ -54,10 +54,11 @@ class RayScene {
   };
   // Casts one ray; false when nothing is hit in (0, t_max].
   bool cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max, Hit& hit) const;
-  // Casts many rays sharing one origin (in coherent packets); hits[i].t = 0 where ray i hits nothing
-  // within t_max[i]. Directions need not be unit length: t is in units of the direction's length.
-  void castFrom(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions,
-                const std::vector<float>& t_max, std::vector<Hit>& hits) const;
+  // Casts up to kPacket rays sharing one origin as one coherent Embree packet; hits[i].t = 0 where
+  // ray i hits nothing within t_max[i]. Directions need not be unit length: t is in their units.
+  static constexpr int kPacket = 16;
+  void castPacket(const Eigen::Vector3f& origin, const Eigen::Vector3f* directions, const float* t_max, int count,
+                  Hit* hits) const;
 
  private:
   struct Impl;
