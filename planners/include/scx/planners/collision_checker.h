@@ -1,0 +1,60 @@
+#pragma once
+// Collision checking of the robot's sphere on the planning map (Sec. IV-E), one mode chosen by name:
+//   conservative  only measured free space is traversable (the robot stays as safe as without SC)
+//   optimistic    space predicted free is traversable too
+// In both modes a voxel is blocked when it is occupied (measured or predicted), when it lies outside
+// the planning bounds, or when the ESDF of the measured layer puts a surface within the radius
+// (distance(o) + |c_o - p| < radius, as Esdf::isSphereFree); unknown space within the clearing
+// radius of the robot counts as free, since the camera never sees the sphere around itself.
+// The sphere is the set of voxels whose centres lie within the collision radius of the position.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/config.h"
+#include "scx/planners/planning_map.h"
+
+namespace scx::planners {
+
+// The registration table of collision modes.
+const std::vector<std::string>& collisionModes();
+
+struct CollisionOptions {
+  std::string mode = "conservative";  // one of collisionModes()
+  double radius = 0.35;               // [m] the paper's collision radius
+  double clearing_radius = 1.0;       // [m] around the robot, unknown counts as free (Active3D)
+  double motion_resolution = 0.1;     // [m] spacing of the sphere checks along a motion
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+// What a voxel code means for the robot in a mode.
+enum class Traversal : uint8_t { Free, Blocked, FreeIfCleared };
+
+class CollisionChecker {
+ public:
+  CollisionChecker(const PlanningMap& map, const CollisionOptions& options);
+
+  const CollisionOptions& options() const { return options_; }
+  Traversal traversal(VoxelCode code) const { return table_[code]; }
+  // Whether the voxel may lie in the robot's sphere while the robot is at `robot`.
+  bool traversable(const core::VoxelIndex& v, const Eigen::Vector3d& robot) const;
+
+  // The robot's current position, the centre of the clearing sphere.
+  void setRobotPosition(const Eigen::Vector3d& robot) { robot_ = robot; }
+  const Eigen::Vector3d& robotPosition() const { return robot_; }
+
+  bool isValid(const Eigen::Vector3d& p) const;
+  // Every sphere along the straight motion, at motion_resolution and at both ends.
+  bool isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
+ private:
+  const PlanningMap& map_;
+  CollisionOptions options_;
+  Traversal table_[kVoxelCodes];
+  Eigen::Vector3d robot_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace scx::planners

@@ -1,0 +1,85 @@
+#pragma once
+// Information gains (Sec. IV-F), one chosen by name, all of one structure: a value per voxel class
+// summed over the visible voxels (eq:ray_casting), optionally weighted by the SC confidence.
+// With S the measured voxels and P the unmeasured voxels whose hierarchical state is Occupied or
+// Free with source Predicted:
+//   exp     eq:gain_exploration  0 on S, 1 elsewhere
+//   sc      eq:gain_sc           1 on P, 0 elsewhere
+//   hybrid  eq:gain_hybrid       2 on P, 0 on S, 1 elsewhere (= exp + sc)
+//   occ     eq:gain_occ          1 on P predicted occupied, 0 elsewhere
+//   conf    eq:gain_conf         |0.5 - p(v)| on P, 0 elsewhere
+// The oracle planner uses `sc` on its ground-truth map, where P is the observable voxels not yet
+// measured.
+//
+// Yaw optimisation (eq:yaw_optimization): the visible voxels of the whole circle are summed per
+// azimuth section (12 of 30 deg); the yaw is the centre of the window of consecutive sections (3:
+// the camera's 90 deg) with the largest sum; among equal windows the one facing the direction of
+// travel wins. The gain is that window's sum.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/config.h"
+#include "scx/planners/planning_map.h"
+#include "scx/planners/ray_caster.h"
+
+namespace scx::planners {
+
+// The registration table of gains.
+const std::vector<std::string>& gainKinds();
+
+// The value of a voxel by its class; confidence-weighted gains multiply it by |0.5 - p(v)|.
+struct VoxelValues {
+  float measured = 0.0f;
+  float predicted_occupied = 0.0f;
+  float predicted_free = 0.0f;
+  float other = 0.0f;  // unknown in both layers, or predicted below the confidence cut-offs
+  bool confidence = false;
+};
+VoxelValues gainValues(const std::string& kind);
+// The class of a voxel code in a VoxelValues, e.g. for brute-force checks.
+float voxelValue(const VoxelValues& values, VoxelCode code);
+
+struct GainOptions {
+  std::string kind = "hybrid";  // one of gainKinds()
+  int yaw_sections = 12;
+  int yaw_window = 3;           // sections the camera's horizontal FoV spans
+  RayCastingOptions ray_casting;
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+struct ViewGain {
+  double gain = 0.0;
+  double yaw = 0.0;
+  int first_section = 0;  // the chosen window: sections first_section .. first_section + window - 1
+};
+
+class GainEvaluator {
+ public:
+  GainEvaluator(const PlanningMap& map, const GainOptions& options);
+
+  const GainOptions& options() const { return options_; }
+  const VoxelValues& values() const { return values_; }
+  // The yaw-optimised gain at `position`; travel_yaw breaks ties between equal windows.
+  ViewGain evaluate(const Eigen::Vector3d& position, double travel_yaw);
+  // The same, recording the visible voxels of the whole circle.
+  ViewGain evaluate(const Eigen::Vector3d& position, double travel_yaw, std::vector<VisibleVoxel>& visible);
+  // The centre yaw of the window starting at `first_section`.
+  double windowYaw(int first_section) const;
+
+  RayCaster& rayCaster() { return caster_; }
+
+ private:
+  ViewGain choose(double travel_yaw) const;
+
+  GainOptions options_;
+  VoxelValues values_;
+  float table_[kVoxelCodes];
+  RayCaster caster_;
+  std::vector<double> sums_;
+};
+
+}  // namespace scx::planners

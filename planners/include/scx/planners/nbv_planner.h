@@ -1,0 +1,105 @@
+#pragma once
+// The sampling-based next-best-view planner of Sec. IV-D (Active3D's) as an OMPL planner: solve()
+// expands the NbvTree one sampling attempt at a time until the termination condition holds.
+//
+// One expansion: sample a position uniformly in the bounds (the space's sampler, on the run's
+// core::Rng); extend from the nearest node by at most extension_range; reject it within
+// min_node_distance of a node, in collision, or when the motion from the nearest node is not valid;
+// evaluate its yaw-optimised gain (ties face the direction of travel from the nearest node); hang it
+// from the one of the `neighbours` nearest nodes within neighbour_radius that maximises its
+// utility (eq:global_utility) and reaches it by a valid motion; then rewire every other such
+// neighbour (not an ancestor) through it where that raises the neighbour's utility. A segment's
+// cost is its velocity-ramp execution time (dynamics::segmentTime), position and yaw concurrently.
+//
+// Execution: advanceRoot() makes the root's best child (argmax of u, ties at random) the root, the
+// rest of the tree hanging from it (root moves of NbvTree); refresh() re-evaluates the gains of the
+// nodes near the robot and prunes the subtrees whose segments the map now blocks.
+//
+// Every parameter is an OMPL parameter (declareParam), e.g. planner.params().setParam("neighbours", "20").
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include "scx/core/config.h"
+#include "scx/core/rng.h"
+#include "scx/dynamics/velocity_ramp.h"
+#include "scx/planners/gain.h"
+#include "scx/planners/nbv_tree.h"
+
+namespace scx::planners {
+
+struct NbvPlannerOptions {
+  double extension_range = 2.5;    // [m] SC-Explorer's configuration of Active3D
+  double min_node_distance = 0.8;  // [m] Active3D's density range
+  int neighbours = 30;             // candidates for the best parent and for rewiring
+  double neighbour_radius = 2.6;   // [m]
+  // The planning budget: sampling attempts per simulated second (provisional; the missions issue
+  // fixes it from the convergence of T_C80 on the default world).
+  double sampling_attempts_per_second = 100.0;
+  double update_range = 5.0;       // [m] around the robot, gains are refreshed at each root move
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+class NbvPlanner : public ompl::base::Planner {
+ public:
+  // The gain evaluator (on the planning map the space's checkers use) must outlive the planner.
+  NbvPlanner(const ompl::base::SpaceInformationPtr& si, const NbvPlannerOptions& options, GainEvaluator& gain,
+             const dynamics::RampLimits& limits, core::Rng& rng);
+  ~NbvPlanner() override;
+
+  // Expands until ptc says stop (each check of ptc is one sampling attempt away from the last).
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  // Clears the tree and plants its root at the robot.
+  void reset(const dynamics::Waypoint& root);
+  // One sampling attempt; true when it added a node.
+  bool expand();
+  // `attempts` sampling attempts; returns the nodes added.
+  int expand(int attempts);
+
+  // Moves the root to its best child and returns that child's id, or -1 when no child has a
+  // positive utility (the caller recovers). Children whose segment the map now blocks are pruned.
+  int advanceRoot();
+  // Re-evaluates gains and yaws of the nodes within update_range of `robot`, prunes the subtrees
+  // whose segments are no longer valid, and recomputes all sums and utilities.
+  void refresh(const Eigen::Vector3d& robot);
+
+  const NbvTree& tree() const { return tree_; }
+  const NbvPlannerOptions& options() const { return options_; }
+  NbvPlannerOptions& options() { return options_; }
+  double segmentCost(const dynamics::Waypoint& from, const dynamics::Waypoint& to) const {
+    return dynamics::segmentTime(from, to, limits_);
+  }
+  size_t attempts() const { return attempts_; }
+  size_t expansions() const { return expansions_; }
+
+ private:
+  bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  std::vector<int> neighboursOf(const Eigen::Vector3d& p);
+  void rebuildNearestNeighbours();
+  void removeSubtree(int id);
+  dynamics::Waypoint waypoint(int id) const { return {tree_.node(id).position, tree_.node(id).yaw}; }
+
+  NbvPlannerOptions options_;
+  GainEvaluator& gain_;
+  dynamics::RampLimits limits_;
+  core::Rng& rng_;
+  NbvTree tree_;
+  // Nearest neighbours by position; the id -1 stands for the point being queried.
+  ompl::NearestNeighborsGNATNoThreadSafety<int> nn_;
+  Eigen::Vector3d query_ = Eigen::Vector3d::Zero();
+  ompl::base::StateSamplerPtr sampler_;
+  ompl::base::State* sample_ = nullptr;
+  ompl::base::State* from_ = nullptr;
+  ompl::base::State* to_ = nullptr;
+  mutable std::vector<ompl::base::State*> data_states_;
+  size_t attempts_ = 0, expansions_ = 0;
+};
+
+}  // namespace scx::planners

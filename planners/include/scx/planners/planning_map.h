@@ -1,0 +1,121 @@
+#pragma once
+// What the planner knows of the world, as a dense snapshot over the planning bounds: per voxel the
+// hierarchical map's answer (state, source, probability) and the ESDF distance of the measured
+// layer. Gains, ray casting and collision checks read this grid by index instead of hashing into the
+// layers for every voxel of every ray; the mission refreshes it after each map update (only around
+// the robot, where the sensor and the predictions can have changed anything).
+//
+// Two sources fill it:
+//   fromMap       the hierarchical map (every planner of the paper) and, optionally, the ESDF
+//   fromGroundTruth  the oracle (Sec. VI-G): occupancy from the GroundTruthGrid, source Measured
+//                 where the hierarchical map has measured the voxel, Predicted for the observable
+//                 voxels not yet measured, None (state Unknown) for free space that is not observable
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "scx/core/config.h"
+#include "scx/core/ground_truth_grid.h"
+#include "scx/core/voxel_index.h"
+#include "scx/core/voxel_state.h"
+#include "scx/maps/esdf.h"
+#include "scx/maps/hierarchical_map.h"
+
+namespace scx::planners {
+
+// The axis-aligned box the planner samples in and sees in; everything outside is blocked and counts
+// no gain.
+struct PlanningBounds {
+  Eigen::Vector3d min{-1.0, -1.0, 0.0};  // [m]
+  Eigen::Vector3d max{13.0, 11.0, 3.0};  // [m]
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+  Eigen::AlignedBox3d box() const { return {min, max}; }
+};
+
+// A voxel's answer packed in one byte: state in bits 0-1, source in bits 2-3 (16 codes, so that
+// gains, ray casting and collision modes are lookup tables over codes).
+using VoxelCode = uint8_t;
+constexpr int kVoxelCodes = 16;
+inline VoxelCode voxelCode(core::VoxelState state, core::Source source) {
+  return static_cast<VoxelCode>(static_cast<uint8_t>(state) | (static_cast<uint8_t>(source) << 2));
+}
+inline core::VoxelState codeState(VoxelCode c) { return static_cast<core::VoxelState>(c & 3); }
+inline core::Source codeSource(VoxelCode c) { return static_cast<core::Source>((c >> 2) & 3); }
+
+// Where the mission's map lives; the planner reads it through PlanningMap only.
+struct MapView {
+  const maps::HierarchicalMap* map = nullptr;          // required
+  const maps::Esdf* esdf = nullptr;                    // optional: the measured layer's ESDF
+  const core::GroundTruthGrid* ground_truth = nullptr; // the oracle planner's knowledge
+  // Changes whenever the map changed (e.g. the number of integrated frames); the planner refreshes
+  // its snapshot when it differs from the last one it saw.
+  uint64_t revision = 0;
+};
+
+class PlanningMap {
+ public:
+  static constexpr float kNoDistance = std::numeric_limits<float>::infinity();
+
+  PlanningMap(const PlanningBounds& bounds, double voxel_size);
+
+  // Refreshes the voxels whose centres lie within `radius` of `center` (all voxels for an infinite
+  // radius) from the hierarchical map and the ESDF.
+  void updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf, const Eigen::Vector3d& center,
+                     double radius = std::numeric_limits<double>::infinity());
+  // The same for the oracle (see above); `map` tells which voxels are measured already.
+  void updateFromGroundTruth(const core::GroundTruthGrid& truth, const maps::HierarchicalMap& map,
+                             const Eigen::Vector3d& center,
+                             double radius = std::numeric_limits<double>::infinity());
+
+  double voxelSize() const { return voxel_size_; }
+  const PlanningBounds& bounds() const { return bounds_; }
+  // The grid covers the voxels whose index lies in [origin, origin + dims).
+  const core::VoxelIndex& origin() const { return origin_; }
+  const Eigen::Vector3i& dims() const { return dims_; }
+  size_t size() const { return codes_.size(); }
+
+  bool contains(const core::VoxelIndex& v) const {
+    const core::VoxelIndex l = v - origin_;
+    return l.x() >= 0 && l.y() >= 0 && l.z() >= 0 && l.x() < dims_.x() && l.y() < dims_.y() && l.z() < dims_.z();
+  }
+  bool containsPoint(const Eigen::Vector3d& p) const { return bounds_.box().contains(p) && contains(index(p)); }
+  core::VoxelIndex index(const Eigen::Vector3d& p) const { return core::voxelIndex(p, voxel_size_); }
+  size_t linear(const core::VoxelIndex& v) const {
+    const core::VoxelIndex l = v - origin_;
+    return static_cast<size_t>(l.x()) + stride_y_ * static_cast<size_t>(l.y()) + stride_z_ * static_cast<size_t>(l.z());
+  }
+  core::VoxelIndex voxelAt(size_t linear) const;
+  size_t strideY() const { return stride_y_; }
+  size_t strideZ() const { return stride_z_; }
+
+  VoxelCode code(size_t i) const { return codes_[i]; }
+  float probability(size_t i) const { return probability_[i]; }
+  // ESDF distance [m]; kNoDistance where the ESDF holds none (unobserved, or no ESDF given).
+  float distance(size_t i) const { return distance_[i]; }
+  const VoxelCode* codes() const { return codes_.data(); }
+  const float* probabilities() const { return probability_.data(); }
+
+  // Sets one voxel by hand (tests build maps this way).
+  void set(const core::VoxelIndex& v, core::VoxelState state, core::Source source, float probability,
+           float distance = kNoDistance);
+
+ private:
+  template <class Answer>
+  void update(const Eigen::Vector3d& center, double radius, Answer&& answer);
+
+  PlanningBounds bounds_;
+  double voxel_size_;
+  core::VoxelIndex origin_;
+  Eigen::Vector3i dims_;
+  size_t stride_y_ = 0, stride_z_ = 0;
+  std::vector<VoxelCode> codes_;
+  std::vector<float> probability_;
+  std::vector<float> distance_;
+};
+
+}  // namespace scx::planners

@@ -1,0 +1,96 @@
+#pragma once
+// Iterative ray casting of the visible voxels (eq:ray_casting) around a position, over the full
+// circle of azimuths, for yaw optimisation (eq:yaw_optimization) to pick the window afterwards.
+//
+// The sensor model: a voxel is in view of a position p when its centre c lies within the range of p
+// and within the vertical field of view (elevation of c - p at most vfov/2 above or below the
+// horizon); the horizontal field of view is a window of azimuth sections. It is visible when in view
+// and some ray reaches it: rays walk the grid voxel by voxel (every voxel they cross) and stop after
+// the first blocking voxel, which is visible itself; unknown space never blocks.
+//   blocking      measured and predicted occupied voxels block (SC-blocking)
+//   non_blocking  only measured occupied voxels block
+// Rays leaving the planning bounds end there: nothing outside counts.
+//
+// Iterative casting (Active3D's): a coarse grid of ray directions near the sensor is refined 2 x 2
+// each time the distance doubles, so that rays are never more than `ray_spacing` voxels apart; a ray
+// that is blocked has no children. With ray_spacing <= 1 rays are denser than voxels and every voxel
+// counts once (weight 1). With sparser rays each voxel a ray crosses stands for the volume of the
+// ray's cone inside it, weight = (solid angle of the ray) r^2 (length in the voxel) / v^3, so that
+// summed weights estimate voxel counts. Every voxel is visited at most once per cast.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "scx/core/config.h"
+#include "scx/planners/planning_map.h"
+
+namespace scx::planners {
+
+// The registration table of ray casting modes.
+const std::vector<std::string>& rayCastingModes();
+
+struct RayCastingOptions {
+  std::string mode = "blocking";  // one of rayCastingModes()
+  double range = 5.0;             // [m] sensing range of the paper
+  double vertical_fov_deg = 73.7; // the paper's 90 x 73.7 deg camera
+  double ray_spacing = 4.0;       // [voxels] largest distance between neighbouring rays
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+// One visible voxel: its linear index in the planning map, its azimuth section and its weight.
+struct VisibleVoxel {
+  uint32_t index;
+  uint16_t section;
+  float weight;
+};
+
+class RayCaster {
+ public:
+  // `sections`: the number of equal azimuth sections, starting at azimuth 0 counter-clockwise.
+  RayCaster(const PlanningMap& map, const RayCastingOptions& options, int sections);
+
+  const RayCastingOptions& options() const { return options_; }
+  int sections() const { return sections_; }
+  bool blocks(VoxelCode code) const { return blocks_[code]; }
+  // Section of the azimuth of (dx, dy): floor(atan2(dy, dx) / (2 pi / sections)) mod sections.
+  int sectionOf(double dx, double dy) const;
+  // Whether a voxel centre at offset d from the sensor is in view (range and vertical FoV).
+  bool inView(const Eigen::Vector3d& d) const;
+
+  // Casts from `origin`, adding weight * value[code] (times |0.5 - p| where `confidence`) of every
+  // visible voxel to section_sums[section]; records the visible voxels in `visible` when non-null.
+  void cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+            std::vector<VisibleVoxel>* visible);
+
+  size_t raysCast() const { return rays_cast_; }
+
+ private:
+  struct Level {
+    int azimuths = 0, elevations = 0;   // grid size; elevations include both boundary rows
+    double d_azimuth = 0.0, d_elevation = 0.0;
+    double t_begin = 0.0, t_end = 0.0;  // [m] the stretch of each ray cast at this level
+    std::vector<Eigen::Vector3d> directions;  // azimuth fastest
+    std::vector<double> solid_angle;          // per direction (boundary rows count half)
+  };
+  struct Ray {
+    int level, azimuth, elevation;
+  };
+
+  const PlanningMap& map_;
+  RayCastingOptions options_;
+  int sections_;
+  bool blocks_[kVoxelCodes];
+  double tan_half_vfov_;
+  std::vector<Level> levels_;
+  std::vector<Eigen::Vector2d> section_bounds_;  // unit vectors at the section starts (one extra)
+  std::vector<uint32_t> stamp_;                  // cast counter per voxel: visited once per cast
+  uint32_t cast_id_ = 0;
+  std::vector<Ray> stack_;
+  size_t rays_cast_ = 0;
+};
+
+}  // namespace scx::planners

@@ -1,0 +1,71 @@
+#pragma once
+// Trajectory back-ends (Sec. IV-D), chosen by name: they turn the executed path (waypoints with
+// yaw) into a time-parametrised dynamics::Trajectory.
+//   ramp   the straight segments, each timed by velocity ramps (dynamics::rampTrajectory; the paper's)
+//   ceres  a uniform cubic B-spline through the path, refined with Ceres for smoothness, ESDF
+//          clearance and closeness to the path, timed within v_max and a_max, and checked against
+//          the planning map; falls back to `ramp` when the check (or the solver) fails
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scx/core/config.h"
+#include "scx/dynamics/trajectory.h"
+#include "scx/dynamics/velocity_ramp.h"
+#include "scx/maps/esdf.h"
+#include "scx/planners/collision_checker.h"
+
+namespace scx::planners {
+
+// The registration table of back-ends.
+const std::vector<std::string>& trajectoryBackends();
+
+struct CeresBackendOptions {
+  double control_spacing = 0.3;    // [m] between B-spline control points along the path
+  double smoothness_weight = 1.0;  // on second differences of the control points (acceleration)
+  double clearance_weight = 4.0;   // on (clearance - ESDF distance) where the distance is smaller
+  double clearance = 0.7;          // [m] desired ESDF distance of the control points
+  double path_weight = 0.5;        // on the distance of a control point from its start on the path
+  int max_iterations = 50;
+  // Share of a_max the curvature may take (centripetal v^2 kappa); the rest, sqrt(1 - share^2) a_max,
+  // goes to speeding up and slowing down, so that |a| <= a_max.
+  double curvature_share = 0.6;
+  double sample_spacing = 0.04;    // [m] of the timed samples along the curve
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+struct TrajectoryOptions {
+  std::string backend = "ramp";    // one of trajectoryBackends()
+  CeresBackendOptions ceres;
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+// What a back-end may consult: the planner's collision checker (for the final check) and the
+// measured layer's ESDF (for clearance; may be null).
+struct TrajectoryContext {
+  const CollisionChecker* checker = nullptr;
+  const maps::Esdf* esdf = nullptr;
+};
+
+struct TimedPath {
+  dynamics::Trajectory trajectory;
+  std::string backend;  // the back-end that produced it (`ramp` after a fallback)
+};
+
+class TrajectoryBackend {
+ public:
+  virtual ~TrajectoryBackend() = default;
+  virtual std::string name() const = 0;
+  // The path must hold at least one waypoint; the trajectory starts at rest at start_time.
+  virtual TimedPath plan(const std::vector<dynamics::Waypoint>& path, double start_time,
+                         const TrajectoryContext& context) const = 0;
+};
+
+std::unique_ptr<TrajectoryBackend> makeTrajectoryBackend(const TrajectoryOptions& options,
+                                                         const dynamics::RampLimits& limits);
+
+}  // namespace scx::planners

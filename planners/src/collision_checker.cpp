@@ -1,0 +1,136 @@
+#include "scx/planners/collision_checker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scx/core/error.h"
+
+namespace scx::planners {
+namespace {
+
+using core::Source;
+using core::VoxelState;
+
+struct CollisionModeEntry {
+  const char* name;
+  bool predicted_free_traversable;
+};
+
+// The registration table: adding a mode is one line here.
+const CollisionModeEntry kModes[] = {
+    {"conservative", false},
+    {"optimistic", true},
+};
+
+const CollisionModeEntry& modeNamed(const std::string& name, const std::string& path) {
+  for (const auto& m : kModes)
+    if (name == m.name) return m;
+  std::string list;
+  for (const auto& m : kModes) list += (list.empty() ? "" : ", ") + std::string(m.name);
+  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
+}
+
+}  // namespace
+
+const std::vector<std::string>& collisionModes() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& m : kModes) out.emplace_back(m.name);
+    return out;
+  }();
+  return names;
+}
+
+void CollisionOptions::read(core::ConfigNode node) {
+  node.getChoice("mode", mode, collisionModes());
+  node.get("radius", radius);
+  node.get("clearing_radius", clearing_radius);
+  node.get("motion_resolution", motion_resolution);
+  node.finish();
+}
+
+void CollisionOptions::validate(const std::string& path) const {
+  modeNamed(mode, path + ".mode");
+  core::require(radius > 0.0, path + ".radius", "must be positive");
+  core::require(clearing_radius >= 0.0, path + ".clearing_radius", "must not be negative");
+  core::require(motion_resolution > 0.0, path + ".motion_resolution", "must be positive");
+}
+
+CollisionChecker::CollisionChecker(const PlanningMap& map, const CollisionOptions& options)
+    : map_(map), options_(options) {
+  options.validate("planner.collision");
+  const bool optimistic = modeNamed(options.mode, "planner.collision.mode").predicted_free_traversable;
+  for (int c = 0; c < kVoxelCodes; ++c) {
+    const VoxelCode code = static_cast<VoxelCode>(c);
+    const VoxelState state = codeState(code);
+    const Source source = codeSource(code);
+    if (state == VoxelState::Occupied)
+      table_[c] = Traversal::Blocked;
+    else if (state == VoxelState::Free && (source == Source::Measured || (optimistic && source == Source::Predicted)))
+      table_[c] = Traversal::Free;
+    else
+      table_[c] = Traversal::FreeIfCleared;
+  }
+}
+
+bool CollisionChecker::traversable(const core::VoxelIndex& v, const Eigen::Vector3d& robot) const {
+  if (!map_.contains(v)) return false;
+  switch (table_[map_.code(map_.linear(v))]) {
+    case Traversal::Free:
+      return true;
+    case Traversal::Blocked:
+      return false;
+    default:
+      return (core::voxelCenter(v, map_.voxelSize()) - robot).squaredNorm() <=
+             options_.clearing_radius * options_.clearing_radius;
+  }
+}
+
+bool CollisionChecker::isValid(const Eigen::Vector3d& p) const {
+  if (!map_.bounds().box().contains(p)) return false;
+  const double v = map_.voxelSize();
+  const double r = options_.radius;
+  const double r2 = r * r;
+  const double clear2 = options_.clearing_radius * options_.clearing_radius;
+  const core::VoxelIndex lo = core::voxelIndex(p - Eigen::Vector3d::Constant(r), v);
+  const core::VoxelIndex hi = core::voxelIndex(p + Eigen::Vector3d::Constant(r), v);
+  const VoxelCode* codes = map_.codes();
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    const double dz = (z + 0.5) * v - p.z();
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const double dy = (y + 0.5) * v - p.y();
+      const double rest = r2 - dy * dy - dz * dz;
+      if (rest < 0.0) continue;
+      // The voxels of this row whose centres lie in the sphere: |(x + 0.5) v - p.x| <= sqrt(rest).
+      const double half = std::sqrt(rest);
+      const int x0 = std::max(lo.x(), static_cast<int>(std::ceil((p.x() - half) / v - 0.5)));
+      const int x1 = std::min(hi.x(), static_cast<int>(std::floor((p.x() + half) / v - 0.5)));
+      if (x0 > x1) continue;
+      // Voxels outside the planning bounds are blocked.
+      if (!map_.contains({x0, y, z}) || !map_.contains({x1, y, z})) return false;
+      size_t i = map_.linear({x0, y, z});
+      for (int x = x0; x <= x1; ++x, ++i) {
+        const double dx = (x + 0.5) * v - p.x();
+        const Traversal t = table_[codes[i]];
+        if (t == Traversal::Blocked) return false;
+        const Eigen::Vector3d c(x + 0.5, y + 0.5, z + 0.5);
+        if (t == Traversal::FreeIfCleared && (c * v - robot_).squaredNorm() > clear2) return false;
+        const float d = map_.distance(i);
+        if (d != PlanningMap::kNoDistance && d + std::sqrt(dx * dx + dy * dy + dz * dz) < r) return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool CollisionChecker::isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const double length = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / options_.motion_resolution)));
+  // Ends first: most rejected motions end in a blocked place.
+  if (!isValid(b) || !isValid(a)) return false;
+  for (int i = 1; i < steps; ++i)
+    if (!isValid(a + (b - a) * (static_cast<double>(i) / steps))) return false;
+  return true;
+}
+
+}  // namespace scx::planners

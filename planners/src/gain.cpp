@@ -1,0 +1,122 @@
+#include "scx/planners/gain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scx/core/error.h"
+#include "scx/dynamics/trajectory.h"
+
+namespace scx::planners {
+namespace {
+
+using core::Source;
+using core::VoxelState;
+
+struct GainEntry {
+  const char* name;
+  VoxelValues values;  // measured, predicted occupied, predicted free, other, confidence
+};
+
+// The registration table: adding a gain is one line here.
+const GainEntry kGains[] = {
+    {"exp", {0.0f, 1.0f, 1.0f, 1.0f, false}},     // eq:gain_exploration
+    {"sc", {0.0f, 1.0f, 1.0f, 0.0f, false}},      // eq:gain_sc
+    {"hybrid", {0.0f, 2.0f, 2.0f, 1.0f, false}},  // eq:gain_hybrid
+    {"occ", {0.0f, 1.0f, 0.0f, 0.0f, false}},     // eq:gain_occ
+    {"conf", {0.0f, 1.0f, 1.0f, 0.0f, true}},     // eq:gain_conf
+};
+
+const GainEntry& gainNamed(const std::string& name, const std::string& path) {
+  for (const auto& g : kGains)
+    if (name == g.name) return g;
+  std::string list;
+  for (const auto& g : kGains) list += (list.empty() ? "" : ", ") + std::string(g.name);
+  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
+}
+
+}  // namespace
+
+const std::vector<std::string>& gainKinds() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& g : kGains) out.emplace_back(g.name);
+    return out;
+  }();
+  return names;
+}
+
+VoxelValues gainValues(const std::string& kind) { return gainNamed(kind, "planner.gain.kind").values; }
+
+float voxelValue(const VoxelValues& values, VoxelCode code) {
+  const Source source = codeSource(code);
+  const VoxelState state = codeState(code);
+  if (source == Source::Measured) return values.measured;
+  if (source == Source::Predicted && state == VoxelState::Occupied) return values.predicted_occupied;
+  if (source == Source::Predicted && state == VoxelState::Free) return values.predicted_free;
+  return values.other;
+}
+
+void GainOptions::read(core::ConfigNode node) {
+  node.getChoice("kind", kind, gainKinds());
+  node.get("yaw_sections", yaw_sections);
+  node.get("yaw_window", yaw_window);
+  ray_casting.read(node.child("ray_casting"));
+  node.finish();
+}
+
+void GainOptions::validate(const std::string& path) const {
+  gainNamed(kind, path + ".kind");
+  core::require(yaw_sections >= 1, path + ".yaw_sections", "must be at least 1");
+  core::require(yaw_window >= 1 && yaw_window <= yaw_sections, path + ".yaw_window",
+                "must be in [1, yaw_sections]");
+  ray_casting.validate(path + ".ray_casting");
+}
+
+GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
+    : options_(options),
+      values_(gainNamed(options.kind, "planner.gain.kind").values),
+      caster_(map, options.ray_casting, options.yaw_sections),
+      sums_(static_cast<size_t>(options.yaw_sections), 0.0) {
+  options.validate("planner.gain");
+  for (int c = 0; c < kVoxelCodes; ++c) table_[c] = voxelValue(values_, static_cast<VoxelCode>(c));
+}
+
+double GainEvaluator::windowYaw(int first_section) const {
+  const double width = 2.0 * M_PI / options_.yaw_sections;
+  return dynamics::angleDifference((first_section + 0.5 * options_.yaw_window) * width, 0.0);
+}
+
+ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_yaw) {
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  caster_.cast(position, table_, values_.confidence, sums_.data(), nullptr);
+  return choose(travel_yaw);
+}
+
+ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_yaw,
+                                 std::vector<VisibleVoxel>& visible) {
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  caster_.cast(position, table_, values_.confidence, sums_.data(), &visible);
+  return choose(travel_yaw);
+}
+
+ViewGain GainEvaluator::choose(double travel_yaw) const {
+  const int n = options_.yaw_sections;
+  ViewGain best;
+  best.gain = -1.0;
+  double best_turn = 0.0;
+  for (int first = 0; first < n; ++first) {
+    double sum = 0.0;
+    for (int k = 0; k < options_.yaw_window; ++k) sum += sums_[static_cast<size_t>((first + k) % n)];
+    const double yaw = windowYaw(first);
+    const double turn = std::abs(dynamics::angleDifference(yaw, travel_yaw));
+    // Sums of equal windows may differ by rounding only.
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(best.gain));
+    if (sum > best.gain + tolerance || (sum >= best.gain - tolerance && turn < best_turn)) {
+      best = {sum, yaw, first};
+      best_turn = turn;
+    }
+  }
+  return best;
+}
+
+}  // namespace scx::planners

@@ -1,0 +1,247 @@
+#include "scx/planners/nbv_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ompl/base/PlannerData.h>
+
+#include "scx/core/error.h"
+#include "scx/planners/ompl_space.h"
+
+namespace scx::planners {
+namespace ob = ompl::base;
+
+void NbvPlannerOptions::read(core::ConfigNode node) {
+  node.get("extension_range", extension_range);
+  node.get("min_node_distance", min_node_distance);
+  node.get("neighbours", neighbours);
+  node.get("neighbour_radius", neighbour_radius);
+  node.get("sampling_attempts_per_second", sampling_attempts_per_second);
+  node.get("update_range", update_range);
+  node.finish();
+}
+
+void NbvPlannerOptions::validate(const std::string& path) const {
+  core::require(extension_range > 0.0, path + ".extension_range", "must be positive");
+  core::require(min_node_distance >= 0.0, path + ".min_node_distance", "must not be negative");
+  core::require(neighbours >= 1, path + ".neighbours", "must be at least 1");
+  core::require(neighbour_radius >= extension_range, path + ".neighbour_radius",
+                "must be at least extension_range (the nearest node is always a candidate parent)");
+  core::require(sampling_attempts_per_second > 0.0, path + ".sampling_attempts_per_second", "must be positive");
+  core::require(update_range >= 0.0, path + ".update_range", "must not be negative");
+}
+
+NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const NbvPlannerOptions& options, GainEvaluator& gain,
+                       const dynamics::RampLimits& limits, core::Rng& rng)
+    : ob::Planner(si, "NbvTree"), options_(options), gain_(gain), limits_(limits), rng_(rng) {
+  options.validate("planner.tree");
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = false;
+  nn_.setDistanceFunction([this](const int& a, const int& b) {
+    const Eigen::Vector3d& pa = a < 0 ? query_ : tree_.node(a).position;
+    const Eigen::Vector3d& pb = b < 0 ? query_ : tree_.node(b).position;
+    return (pa - pb).norm();
+  });
+  const auto declare = [this](const char* name, double NbvPlannerOptions::*field, const char* range) {
+    params_.declareParam<double>(
+        name, [this, field](double x) { options_.*field = x; }, [this, field] { return options_.*field; });
+    params_[name].setRangeSuggestion(range);
+  };
+  declare("extension_range", &NbvPlannerOptions::extension_range, "0.1:0.1:10.0");
+  declare("min_node_distance", &NbvPlannerOptions::min_node_distance, "0.0:0.1:5.0");
+  declare("neighbour_radius", &NbvPlannerOptions::neighbour_radius, "0.1:0.1:10.0");
+  declare("sampling_attempts_per_second", &NbvPlannerOptions::sampling_attempts_per_second, "1:1:10000");
+  declare("update_range", &NbvPlannerOptions::update_range, "0.0:0.5:20.0");
+  params_.declareParam<int>(
+      "neighbours", [this](int k) { options_.neighbours = k; }, [this] { return options_.neighbours; });
+  params_["neighbours"].setRangeSuggestion("1:1:100");
+  sampler_ = si_->allocStateSampler();
+  sample_ = si_->allocState();
+  from_ = si_->allocState();
+  to_ = si_->allocState();
+}
+
+NbvPlanner::~NbvPlanner() {
+  si_->freeState(sample_);
+  si_->freeState(from_);
+  si_->freeState(to_);
+  for (ob::State* s : data_states_) si_->freeState(s);
+}
+
+void NbvPlanner::clear() {
+  ob::Planner::clear();
+  nn_.clear();
+  tree_ = NbvTree();
+}
+
+void NbvPlanner::reset(const dynamics::Waypoint& root) {
+  nn_.clear();
+  tree_.reset(root.position, root.yaw);
+  nn_.add(tree_.root());
+}
+
+ob::PlannerStatus NbvPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+  if (tree_.size() == 0) return ob::PlannerStatus::INVALID_START;
+  while (!ptc) expand();
+  return tree_.node(tree_.root()).utility > 0.0 ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+}
+
+int NbvPlanner::expand(int attempts) {
+  int added = 0;
+  for (int i = 0; i < attempts; ++i) added += expand() ? 1 : 0;
+  return added;
+}
+
+bool NbvPlanner::motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  setState(from_, a, 0.0);
+  setState(to_, b, 0.0);
+  return si_->checkMotion(from_, to_);
+}
+
+std::vector<int> NbvPlanner::neighboursOf(const Eigen::Vector3d& p) {
+  query_ = p;
+  std::vector<int> near;
+  nn_.nearestK(-1, static_cast<size_t>(options_.neighbours), near);
+  near.erase(std::remove_if(near.begin(), near.end(),
+                            [&](int id) { return (tree_.node(id).position - p).norm() > options_.neighbour_radius; }),
+             near.end());
+  return near;
+}
+
+bool NbvPlanner::expand() {
+  ++attempts_;
+  sampler_->sampleUniform(sample_);
+  const Eigen::Vector3d goal = statePosition(sample_);
+  query_ = goal;
+  const int nearest = nn_.nearest(-1);
+  const Eigen::Vector3d from = tree_.node(nearest).position;
+  Eigen::Vector3d p = goal;
+  const double length = (goal - from).norm();
+  if (length > options_.extension_range) p = from + (goal - from) * (options_.extension_range / length);
+  query_ = p;
+  if ((tree_.node(nn_.nearest(-1)).position - p).norm() < options_.min_node_distance) return false;
+  setState(to_, p, 0.0);
+  if (!si_->isValid(to_) || !motionValid(from, p)) return false;
+
+  const double travel_yaw = std::atan2(p.y() - from.y(), p.x() - from.x());
+  const ViewGain view = gain_.evaluate(p, travel_yaw);
+  const dynamics::Waypoint here{p, view.yaw};
+
+  // Best parent: the candidates by the utility the new node would have under them.
+  std::vector<int> candidates = neighboursOf(p);
+  if (std::find(candidates.begin(), candidates.end(), nearest) == candidates.end()) candidates.push_back(nearest);
+  struct Option {
+    int id;
+    double cost, utility;
+  };
+  std::vector<Option> options;
+  for (int c : candidates) {
+    const TreeNode& n = tree_.node(c);
+    const double cost = segmentCost(waypoint(c), here);
+    options.push_back({c, cost, (n.path_gain + view.gain) / (n.path_cost + cost)});
+  }
+  std::stable_sort(options.begin(), options.end(),
+                   [](const Option& a, const Option& b) { return a.utility > b.utility; });
+  int parent = -1;
+  double parent_cost = 0.0;
+  for (const Option& o : options)
+    if (o.id == nearest || motionValid(tree_.node(o.id).position, p)) {
+      parent = o.id;
+      parent_cost = o.cost;
+      break;
+    }
+  const int id = tree_.insert(parent, p, view.yaw, view.gain, parent_cost);
+  nn_.add(id);
+  ++expansions_;
+
+  // Rewiring through the new node where it raises a neighbour's utility.
+  for (int c : candidates) {
+    if (c == parent || c == tree_.root() || tree_.isAncestor(c, id)) continue;
+    const double cost = segmentCost(here, waypoint(c));
+    const double u = tree_.utilityIfRewired(c, id, cost);
+    if (u > tree_.node(c).utility * (1.0 + 1e-12) && motionValid(p, tree_.node(c).position)) tree_.rewire(c, id, cost);
+  }
+  return true;
+}
+
+void NbvPlanner::rebuildNearestNeighbours() {
+  nn_.clear();
+  const std::vector<int> ids = tree_.ids();
+  nn_.add(ids);
+}
+
+void NbvPlanner::removeSubtree(int id) {
+  tree_.removeSubtree(id);
+  rebuildNearestNeighbours();
+}
+
+int NbvPlanner::advanceRoot() {
+  for (;;) {
+    const int best = tree_.bestChild(rng_);
+    if (best == -1 || tree_.node(best).utility <= 0.0) return -1;
+    const int old_root = tree_.root();
+    if (!motionValid(tree_.node(old_root).position, tree_.node(best).position)) {
+      removeSubtree(best);
+      continue;
+    }
+    const double back = segmentCost(waypoint(best), waypoint(old_root));
+    tree_.moveRoot(
+        best,
+        [this](int root, int node) {
+          return motionValid(tree_.node(root).position, tree_.node(node).position)
+                     ? segmentCost(waypoint(root), waypoint(node))
+                     : -1.0;
+        },
+        back);
+    rebuildNearestNeighbours();
+    return best;
+  }
+}
+
+void NbvPlanner::refresh(const Eigen::Vector3d& robot) {
+  const double range2 = options_.update_range * options_.update_range;
+  bool pruned = false;
+  // Parents before children, so that a pruned subtree is not visited.
+  std::vector<int> order{tree_.root()};
+  for (size_t i = 0; i < order.size(); ++i) {
+    const int id = order[i];
+    if (!tree_.node(id).alive) continue;
+    if (id != tree_.root() && (tree_.node(id).position - robot).squaredNorm() <= range2) {
+      const TreeNode& parent = tree_.node(tree_.node(id).parent);
+      if (!motionValid(parent.position, tree_.node(id).position)) {
+        tree_.removeSubtree(id);
+        pruned = true;
+        continue;
+      }
+      const Eigen::Vector3d d = tree_.node(id).position - parent.position;
+      const ViewGain view = gain_.evaluate(tree_.node(id).position, std::atan2(d.y(), d.x()));
+      tree_.setView(id, view.yaw, view.gain);
+    }
+    const auto& children = tree_.node(id).children;
+    order.insert(order.end(), children.begin(), children.end());
+  }
+  // Yaws may have changed: every segment cost follows.
+  for (int id : tree_.ids())
+    if (id != tree_.root()) tree_.setCost(id, segmentCost(waypoint(tree_.node(id).parent), waypoint(id)));
+  tree_.recomputeAll();
+  if (pruned) rebuildNearestNeighbours();
+}
+
+void NbvPlanner::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  // PlannerData keeps pointers to the states: they live until the next call.
+  for (ob::State* s : data_states_) si_->freeState(s);
+  data_states_.clear();
+  std::vector<unsigned> index(tree_.ids().empty() ? 0 : static_cast<size_t>(tree_.ids().back()) + 1);
+  for (int id : tree_.ids()) {
+    ob::State* s = data_states_.emplace_back(si_->allocState());
+    setState(s, tree_.node(id).position, tree_.node(id).yaw);
+    index[static_cast<size_t>(id)] = id == tree_.root() ? data.addStartVertex(ob::PlannerDataVertex(s, id))
+                                                        : data.addVertex(ob::PlannerDataVertex(s, id));
+  }
+  for (int id : tree_.ids())
+    if (id != tree_.root())
+      data.addEdge(index[static_cast<size_t>(tree_.node(id).parent)], index[static_cast<size_t>(id)]);
+}
+
+}  // namespace scx::planners

@@ -1,0 +1,98 @@
+#include "scx/planners/planning_map.h"
+
+#include <cmath>
+
+#include "scx/core/error.h"
+
+namespace scx::planners {
+
+void PlanningBounds::read(core::ConfigNode node) {
+  node.get("min", min);
+  node.get("max", max);
+  node.finish();
+}
+
+void PlanningBounds::validate(const std::string& path) const {
+  core::require(min.allFinite() && max.allFinite(), path, "bounds must be finite");
+  core::require((max.array() > min.array()).all(), path + ".max", "must exceed min on every axis");
+}
+
+PlanningMap::PlanningMap(const PlanningBounds& bounds, double voxel_size)
+    : bounds_(bounds), voxel_size_(voxel_size) {
+  bounds.validate("planner.bounds");
+  core::require(voxel_size > 0.0, "planning map", "voxel size must be positive");
+  origin_ = core::voxelIndex(bounds.min, voxel_size);
+  const Eigen::Vector3d upper = (bounds.max / voxel_size).array().ceil();
+  dims_ = upper.cast<int>() - origin_;
+  stride_y_ = static_cast<size_t>(dims_.x());
+  stride_z_ = stride_y_ * static_cast<size_t>(dims_.y());
+  const size_t n = stride_z_ * static_cast<size_t>(dims_.z());
+  codes_.assign(n, voxelCode(core::VoxelState::Unknown, core::Source::None));
+  probability_.assign(n, 0.5f);
+  distance_.assign(n, kNoDistance);
+}
+
+core::VoxelIndex PlanningMap::voxelAt(size_t i) const {
+  const int x = static_cast<int>(i % stride_y_);
+  const int y = static_cast<int>((i / stride_y_) % static_cast<size_t>(dims_.y()));
+  const int z = static_cast<int>(i / stride_z_);
+  return origin_ + core::VoxelIndex(x, y, z);
+}
+
+void PlanningMap::set(const core::VoxelIndex& v, core::VoxelState state, core::Source source, float probability,
+                      float distance) {
+  const size_t i = linear(v);
+  codes_[i] = voxelCode(state, source);
+  probability_[i] = probability;
+  distance_[i] = distance;
+}
+
+template <class Answer>
+void PlanningMap::update(const Eigen::Vector3d& center, double radius, Answer&& answer) {
+  core::VoxelIndex lo = origin_, hi = origin_ + dims_ - core::VoxelIndex::Ones();
+  const bool everywhere = !std::isfinite(radius);
+  if (!everywhere) {
+    lo = lo.cwiseMax(core::voxelIndex(center - Eigen::Vector3d::Constant(radius), voxel_size_));
+    hi = hi.cwiseMin(core::voxelIndex(center + Eigen::Vector3d::Constant(radius), voxel_size_));
+  }
+  const double r2 = radius * radius;
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const core::VoxelIndex v(x, y, z);
+        if (!everywhere && (core::voxelCenter(v, voxel_size_) - center).squaredNorm() > r2) continue;
+        const size_t i = linear(v);
+        answer(v, codes_[i], probability_[i], distance_[i]);
+      }
+}
+
+void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf,
+                                const Eigen::Vector3d& center, double radius) {
+  update(center, radius, [&](const core::VoxelIndex& v, VoxelCode& code, float& p, float& d) {
+    const maps::MapAnswer a = map.query(v);
+    code = voxelCode(a.state, a.source);
+    p = a.probability;
+    double distance;
+    d = esdf && esdf->distanceAt(v, distance) ? static_cast<float>(distance) : kNoDistance;
+  });
+}
+
+void PlanningMap::updateFromGroundTruth(const core::GroundTruthGrid& truth, const maps::HierarchicalMap& map,
+                                        const Eigen::Vector3d& center, double radius) {
+  update(center, radius, [&](const core::VoxelIndex& v, VoxelCode& code, float& p, float& d) {
+    const bool occupied = truth.occupied(v);
+    const core::VoxelState state = occupied ? core::VoxelState::Occupied : core::VoxelState::Free;
+    // The gain counts the observable voxels not measured yet (source Predicted); rays and collisions
+    // follow the true occupancy everywhere (an unobservable occupied voxel keeps source None).
+    if (map.query(v).source == core::Source::Measured)
+      code = voxelCode(state, core::Source::Measured);
+    else if (truth.observable(v))
+      code = voxelCode(state, core::Source::Predicted);
+    else
+      code = voxelCode(occupied ? state : core::VoxelState::Unknown, core::Source::None);
+    p = occupied ? 1.0f : 0.0f;
+    d = kNoDistance;
+  });
+}
+
+}  // namespace scx::planners

@@ -1,0 +1,227 @@
+#include "scx/planners/ray_caster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "scx/core/error.h"
+
+namespace scx::planners {
+namespace {
+
+using core::Source;
+using core::VoxelState;
+
+struct RayCastingModeEntry {
+  const char* name;
+  bool predicted_blocks;
+};
+
+// The registration table: adding a mode is one line here.
+const RayCastingModeEntry kModes[] = {
+    {"blocking", true},
+    {"non_blocking", false},
+};
+
+const RayCastingModeEntry& modeNamed(const std::string& name, const std::string& path) {
+  for (const auto& m : kModes)
+    if (name == m.name) return m;
+  std::string list;
+  for (const auto& m : kModes) list += (list.empty() ? "" : ", ") + std::string(m.name);
+  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
+}
+
+// The coarsest rays are at most this far apart (radians): the grid of level 0.
+constexpr double kCoarsestSpacing = 0.25 * M_PI;
+
+}  // namespace
+
+const std::vector<std::string>& rayCastingModes() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& m : kModes) out.emplace_back(m.name);
+    return out;
+  }();
+  return names;
+}
+
+void RayCastingOptions::read(core::ConfigNode node) {
+  node.getChoice("mode", mode, rayCastingModes());
+  node.get("range", range);
+  node.get("vertical_fov_deg", vertical_fov_deg);
+  node.get("ray_spacing", ray_spacing);
+  node.finish();
+}
+
+void RayCastingOptions::validate(const std::string& path) const {
+  modeNamed(mode, path + ".mode");
+  core::require(range > 0.0, path + ".range", "must be positive");
+  core::require(vertical_fov_deg > 0.0 && vertical_fov_deg < 180.0, path + ".vertical_fov_deg",
+                "must be in (0, 180)");
+  core::require(ray_spacing > 0.0, path + ".ray_spacing", "must be positive");
+}
+
+RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, int sections)
+    : map_(map), options_(options), sections_(sections) {
+  options.validate("planner.gain.ray_casting");
+  core::require(sections >= 1, "planner.gain.yaw_sections", "must be at least 1");
+  const bool predicted_blocks = modeNamed(options.mode, "planner.gain.ray_casting.mode").predicted_blocks;
+  for (int c = 0; c < kVoxelCodes; ++c) {
+    const VoxelCode code = static_cast<VoxelCode>(c);
+    blocks_[c] = codeState(code) == VoxelState::Occupied &&
+                 (codeSource(code) != Source::Predicted || predicted_blocks);
+  }
+  const double half_vfov = 0.5 * options.vertical_fov_deg * M_PI / 180.0;
+  tan_half_vfov_ = std::tan(half_vfov);
+
+  // Levels: the finest has rays ray_spacing voxels apart at the range; each coarser level has twice
+  // the spacing and covers half the distances.
+  const double v = map.voxelSize();
+  const double finest = options.ray_spacing * v / options.range;
+  const int finest_level = std::max(0, static_cast<int>(std::ceil(std::log2(kCoarsestSpacing / finest))));
+  const double coarsest = finest * std::ldexp(1.0, finest_level);
+  const int azimuths0 = std::max(4, static_cast<int>(std::ceil(2.0 * M_PI / coarsest)));
+  const int intervals0 = std::max(1, static_cast<int>(std::ceil(2.0 * half_vfov / coarsest)));
+  levels_.resize(static_cast<size_t>(finest_level) + 1);
+  for (int k = 0; k <= finest_level; ++k) {
+    Level& level = levels_[static_cast<size_t>(k)];
+    level.azimuths = azimuths0 << k;
+    const int intervals = intervals0 << k;
+    level.elevations = intervals + 1;
+    level.d_azimuth = 2.0 * M_PI / level.azimuths;
+    level.d_elevation = 2.0 * half_vfov / intervals;
+    level.t_end = k == finest_level ? options.range + v : std::ldexp(options.range, k - finest_level);
+    level.t_begin = k == 0 ? 0.0 : std::ldexp(options.range, k - 1 - finest_level);
+    for (int e = 0; e < level.elevations; ++e) {
+      const double el = -half_vfov + e * level.d_elevation;
+      const double rows = (e == 0 || e == intervals) ? 0.5 : 1.0;
+      for (int a = 0; a < level.azimuths; ++a) {
+        const double az = a * level.d_azimuth;
+        level.directions.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        level.solid_angle.push_back(rows * level.d_azimuth * level.d_elevation * std::cos(el));
+      }
+    }
+  }
+  for (int j = 0; j <= sections; ++j) {
+    const double az = 2.0 * M_PI * j / sections;
+    section_bounds_.emplace_back(std::cos(az), std::sin(az));
+  }
+  stamp_.assign(map.size(), 0);
+}
+
+int RayCaster::sectionOf(double dx, double dy) const {
+  double az = std::atan2(dy, dx);
+  if (az < 0.0) az += 2.0 * M_PI;
+  int j = std::min(sections_ - 1, static_cast<int>(az / (2.0 * M_PI) * sections_));
+  // Settle rounding at the boundaries with exact side tests against the boundary directions.
+  const auto left_of = [&](int b) {
+    return section_bounds_[static_cast<size_t>(b)].x() * dy - section_bounds_[static_cast<size_t>(b)].y() * dx;
+  };
+  if (sections_ > 2) {
+    if (left_of(j) < 0.0) j = (j + sections_ - 1) % sections_;
+    else if (left_of(j + 1) >= 0.0) j = (j + 1) % sections_;
+  }
+  return j;
+}
+
+bool RayCaster::inView(const Eigen::Vector3d& d) const {
+  return d.squaredNorm() <= options_.range * options_.range &&
+         d.z() * d.z() <= tan_half_vfov_ * tan_half_vfov_ * (d.x() * d.x() + d.y() * d.y());
+}
+
+void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+                     std::vector<VisibleVoxel>* visible) {
+  if (visible) visible->clear();
+  if (!map_.containsPoint(origin)) return;
+  if (++cast_id_ == 0) {  // wrapped: forget all stamps
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    cast_id_ = 1;
+  }
+  const double v = map_.voxelSize();
+  const double v2 = v * v, v3 = v2 * v;
+  const Eigen::Vector3i dims = map_.dims();
+  const Eigen::Vector3d grid_origin = map_.origin().cast<double>() * v;  // world corner of voxel 0
+  const long stride[3] = {1, static_cast<long>(map_.strideY()), static_cast<long>(map_.strideZ())};
+  const VoxelCode* codes = map_.codes();
+  const float* probabilities = map_.probabilities();
+  const int finest = static_cast<int>(levels_.size()) - 1;
+
+  stack_.clear();
+  for (int e = 0; e < levels_[0].elevations; ++e)
+    for (int a = 0; a < levels_[0].azimuths; ++a) stack_.push_back({0, a, e});
+
+  while (!stack_.empty()) {
+    const Ray ray = stack_.back();
+    stack_.pop_back();
+    ++rays_cast_;
+    const Level& level = levels_[static_cast<size_t>(ray.level)];
+    const size_t dir = static_cast<size_t>(ray.elevation) * level.azimuths + ray.azimuth;
+    const Eigen::Vector3d& d = level.directions[dir];
+    const double solid_angle = level.solid_angle[dir];
+    const double t0 = level.t_begin, t1 = level.t_end;
+
+    // Voxel traversal (Amanatides & Woo) from the point at t0, in grid coordinates.
+    const Eigen::Vector3d q = (origin + d * t0 - grid_origin) / v;
+    int l[3], step[3];
+    double t_max[3], t_delta[3];
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) {
+      l[i] = static_cast<int>(std::floor(q[i]));
+      inside &= l[i] >= 0 && l[i] < dims[i];
+      step[i] = d[i] > 0.0 ? 1 : -1;
+      if (d[i] != 0.0) {
+        const double boundary = d[i] > 0.0 ? l[i] + 1.0 : static_cast<double>(l[i]);
+        t_max[i] = t0 + (boundary - q[i]) * v / d[i];
+        t_delta[i] = v / std::abs(d[i]);
+      } else {
+        t_max[i] = t_delta[i] = std::numeric_limits<double>::infinity();
+      }
+    }
+    if (!inside) continue;
+    long idx = l[0] + stride[1] * l[1] + stride[2] * l[2];
+    double t = t0;
+    bool open = true;  // neither blocked nor out of the bounds
+    while (t < t1) {
+      const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+      const double t_next = std::min(t_max[axis], t1);
+      const VoxelCode code = codes[idx];
+      if (stamp_[static_cast<size_t>(idx)] != cast_id_) {
+        stamp_[static_cast<size_t>(idx)] = cast_id_;
+        const Eigen::Vector3d c = grid_origin + (Eigen::Vector3d(l[0], l[1], l[2]) + Eigen::Vector3d::Constant(0.5)) * v - origin;
+        if (inView(c)) {
+          const double mid = 0.5 * (t + t_next);
+          const double area = solid_angle * mid * mid;
+          const double weight = area <= v2 ? 1.0 : area * (t_next - t) / v3;
+          const int section = sectionOf(c.x(), c.y());
+          double contribution = weight * value[code];
+          if (confidence) contribution *= std::abs(0.5 - static_cast<double>(probabilities[idx]));
+          section_sums[section] += contribution;
+          if (visible) visible->push_back({static_cast<uint32_t>(idx), static_cast<uint16_t>(section), static_cast<float>(weight)});
+        }
+      }
+      if (blocks_[code]) {
+        open = false;
+        break;
+      }
+      if (t_max[axis] >= t1) break;
+      t = t_max[axis];
+      l[axis] += step[axis];
+      if (l[axis] < 0 || l[axis] >= dims[axis]) {
+        open = false;
+        break;
+      }
+      idx += step[axis] * stride[axis];
+      t_max[axis] += t_delta[axis];
+    }
+    if (open && ray.level < finest) {
+      const Level& next = levels_[static_cast<size_t>(ray.level) + 1];
+      for (int de = 0; de < 2; ++de) {
+        const int e = 2 * ray.elevation + de;
+        if (e >= next.elevations) continue;
+        for (int da = 0; da < 2; ++da) stack_.push_back({ray.level + 1, 2 * ray.azimuth + da, e});
+      }
+    }
+  }
+}
+
+}  // namespace scx::planners

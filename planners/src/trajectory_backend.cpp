@@ -1,0 +1,87 @@
+#include "scx/planners/trajectory_backend.h"
+
+#include "scx/core/error.h"
+#include "scx/planners/ceres_backend.h"
+#include "scx/planners/ramp_backend.h"
+
+namespace scx::planners {
+namespace {
+
+struct BackendEntry {
+  const char* name;
+  std::unique_ptr<TrajectoryBackend> (*make)(const TrajectoryOptions&, const dynamics::RampLimits&);
+};
+
+// The registration table: adding a back-end is one line here.
+const BackendEntry kBackends[] = {
+    {"ramp",
+     [](const TrajectoryOptions&, const dynamics::RampLimits& l) -> std::unique_ptr<TrajectoryBackend> {
+       return std::make_unique<RampBackend>(l);
+     }},
+    {"ceres",
+     [](const TrajectoryOptions& o, const dynamics::RampLimits& l) -> std::unique_ptr<TrajectoryBackend> {
+       return std::make_unique<CeresBackend>(o.ceres, l);
+     }},
+};
+
+const BackendEntry& backendNamed(const std::string& name, const std::string& path) {
+  for (const auto& b : kBackends)
+    if (name == b.name) return b;
+  std::string list;
+  for (const auto& b : kBackends) list += (list.empty() ? "" : ", ") + std::string(b.name);
+  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
+}
+
+}  // namespace
+
+const std::vector<std::string>& trajectoryBackends() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& b : kBackends) out.emplace_back(b.name);
+    return out;
+  }();
+  return names;
+}
+
+void CeresBackendOptions::read(core::ConfigNode node) {
+  node.get("control_spacing", control_spacing);
+  node.get("smoothness_weight", smoothness_weight);
+  node.get("clearance_weight", clearance_weight);
+  node.get("clearance", clearance);
+  node.get("path_weight", path_weight);
+  node.get("max_iterations", max_iterations);
+  node.get("curvature_share", curvature_share);
+  node.get("sample_spacing", sample_spacing);
+  node.finish();
+}
+
+void CeresBackendOptions::validate(const std::string& path) const {
+  core::require(control_spacing > 0.0, path + ".control_spacing", "must be positive");
+  core::require(smoothness_weight >= 0.0, path + ".smoothness_weight", "must not be negative");
+  core::require(clearance_weight >= 0.0, path + ".clearance_weight", "must not be negative");
+  core::require(clearance >= 0.0, path + ".clearance", "must not be negative");
+  core::require(path_weight > 0.0, path + ".path_weight", "must be positive");
+  core::require(max_iterations >= 1, path + ".max_iterations", "must be at least 1");
+  core::require(curvature_share > 0.0 && curvature_share < 1.0, path + ".curvature_share", "must be in (0, 1)");
+  core::require(sample_spacing > 0.0, path + ".sample_spacing", "must be positive");
+}
+
+void TrajectoryOptions::read(core::ConfigNode node) {
+  node.getChoice("backend", backend, trajectoryBackends());
+  ceres.read(node.child("ceres"));
+  node.finish();
+}
+
+void TrajectoryOptions::validate(const std::string& path) const {
+  backendNamed(backend, path + ".backend");
+  ceres.validate(path + ".ceres");
+}
+
+std::unique_ptr<TrajectoryBackend> makeTrajectoryBackend(const TrajectoryOptions& options,
+                                                         const dynamics::RampLimits& limits) {
+  options.validate("planner.trajectory");
+  limits.validate("planner.limits");
+  return backendNamed(options.backend, "planner.trajectory.backend").make(options, limits);
+}
+
+}  // namespace scx::planners
