@@ -21,6 +21,10 @@ int runCli(int argc, char** argv) {
   app.require_subcommand(1);
   addWorldCommand(app);
   addRenderCommand(app);
+  addDatasetCommand(app);
+  addTrainCommand(app);
+  addEvalScCommand(app);
+  addCalibrateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -16,6 +16,10 @@ std::unique_ptr<ScPredictor> makeReplay(const PredictorOptions& options, const P
   return std::make_unique<ReplayPredictor>(std::make_shared<const Recording>(Recording::load(options.replay.file)));
 }
 
+std::unique_ptr<ScPredictor> makeNetwork(const PredictorOptions& options, const PredictorInputs&) {
+  return NetworkPredictor::fromOptions(options.network, options.volume);
+}
+
 struct PredictorEntry {
   const char* name;
   std::unique_ptr<ScPredictor> (*make)(const PredictorOptions&, const PredictorInputs&);
@@ -25,6 +29,7 @@ struct PredictorEntry {
 const PredictorEntry kPredictors[] = {
     {"oracle", makeOracle},
     {"replay", makeReplay},
+    {"network", makeNetwork},
 };
 
 void readVolume(core::ConfigNode node, core::ScVolumeOptions& volume) {
@@ -60,6 +65,7 @@ void PredictorOptions::read(core::ConfigNode node) {
   readVolume(node.child("volume"), volume);
   oracle.read(node.child("oracle"));
   replay.read(node.child("replay"));
+  network.read(node.child("network"));
   node.finish();
 }
 
@@ -70,6 +76,7 @@ void PredictorOptions::validate(const std::string& path) const {
   volume.validate(path + ".volume");
   oracle.validate(path + ".oracle");
   if (kind == "replay") replay.validate(path + ".replay");
+  if (kind == "network") network.validate(path + ".network");
 }
 
 std::unique_ptr<ScPredictor> makePredictor(const PredictorOptions& options, const PredictorInputs& inputs) {

@@ -2,7 +2,7 @@
 // Scene-completion predictors chosen by name from one table (../shared/DESIGN.md):
 //   oracle   the ground truth (learning/oracle_predictor.h)
 //   replay   a recording of an earlier run (learning/replay_predictor.h)
-// The network predictor plugs into the same table.
+//   network  the trained scene-completion network (learning/network_predictor.h)
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +10,7 @@
 #include "scx/core/config.h"
 #include "scx/core/ground_truth_grid.h"
 #include "scx/core/sc_prediction.h"
+#include "scx/learning/network_predictor.h"
 #include "scx/learning/oracle_predictor.h"
 #include "scx/learning/replay_predictor.h"
 #include "scx/learning/sc_predictor.h"
@@ -22,6 +23,7 @@ struct PredictorOptions {
   core::ScVolumeOptions volume;  // keys dims, voxel_size, ahead, z_min
   OracleOptions oracle;
   ReplayOptions replay;
+  NetworkOptions network;
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;

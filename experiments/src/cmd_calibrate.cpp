@@ -1,0 +1,40 @@
+// scx calibrate --model MODEL --data DIR [--threads T]
+// Computes the class-wise confidences p(c) of eq:fusion_occupancy on a (validation) dataset and
+// stores them in the model file (learning/calibration.h).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "scx/learning/calibration.h"
+#include "scx/learning/network_predictor.h"
+
+namespace scx::experiments {
+
+void addCalibrateCommand(CLI::App& app) {
+  struct Args {
+    std::string model, data;
+    int threads = 2;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "store class-wise confidences p(c) in a model");
+  cmd->add_option("--model", args->model, "model file (rewritten with its calibration)")->required();
+  cmd->add_option("--data", args->data, "validation dataset directory")->required();
+  cmd->add_option("--threads", args->threads, "LibTorch threads");
+  cmd->callback([args] {
+    const learning::ScDataset data = learning::loadDataset(args->data);
+    auto network = std::make_shared<learning::ScNetwork>(learning::ScNetwork::load(args->model));
+    learning::setTorchThreads(args->threads);
+    learning::NetworkPredictor predictor(network);
+    const learning::Calibration calibration = learning::calibrate(predictor, data);
+    const auto confidence = calibration.confidence();
+    network->setClassConfidence(confidence);
+    network->save(args->model);
+    for (int c = 0; c < core::kNumClasses; ++c)
+      std::printf("%-10s p(c) %.4f  (%llu voxels predicted)\n", core::className(c).c_str(), confidence[c],
+                  static_cast<unsigned long long>(calibration.predicted[c]));
+    std::cout << "wrote the calibration into " << args->model << "\n";
+  });
+}
+
+}  // namespace scx::experiments

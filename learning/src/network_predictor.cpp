@@ -1,0 +1,43 @@
+#include "scx/learning/network_predictor.h"
+
+#include <cmath>
+
+#include "scx/core/error.h"
+
+namespace scx::learning {
+
+void NetworkOptions::read(core::ConfigNode node) {
+  node.get("model", model);
+  node.get("threads", threads);
+  node.finish();
+}
+
+void NetworkOptions::validate(const std::string& path) const {
+  core::require(!model.empty(), path + ".model", "is required");
+  core::require(threads >= 1 && threads <= 256, path + ".threads", "must be in 1..256");
+}
+
+NetworkPredictor::NetworkPredictor(std::shared_ptr<ScNetwork> network) : network_(std::move(network)) {
+  if (!network_) throw Error("network predictor: no network");
+}
+
+std::unique_ptr<NetworkPredictor> NetworkPredictor::fromOptions(const NetworkOptions& options,
+                                                                const core::ScVolumeOptions& volume) {
+  options.validate("predictor.network");
+  auto network = std::make_shared<ScNetwork>(ScNetwork::load(options.model));
+  const core::ScVolumeOptions& trained = network->conventions().volume;
+  if (trained.dims != volume.dims || std::abs(trained.voxel_size - volume.voxel_size) > 1e-9 ||
+      std::abs(trained.ahead - volume.ahead) > 1e-9 || std::abs(trained.z_min - volume.z_min) > 1e-9)
+    throw Error(options.model + ": incompatible model: trained for another prediction volume than predictor.volume");
+  setTorchThreads(options.threads);
+  return std::make_unique<NetworkPredictor>(std::move(network));
+}
+
+core::ScPrediction NetworkPredictor::predict(const core::DepthFrame& frame) { return network_->predict(frame); }
+
+void applyCalibration(const ScNetwork& network, maps::FusionOptions& options) {
+  if (!network.calibrated()) throw Error("network: the model carries no calibration (run scx calibrate)");
+  for (int c = 1; c < core::kNumClasses; ++c) options.class_confidence[c] = network.classConfidence()[c];
+}
+
+}  // namespace scx::learning
