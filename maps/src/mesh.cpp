@@ -21,9 +21,16 @@ struct Edge {
 // about its outward normal, every crossing into the inside is joined to the next crossing out of it.
 // Each crossing edge lies on two faces, entered on one and left on the other, so the segments close
 // into loops; their orientation puts the free side in front.
+// A polygon is cut into a fan from its apex-th vertex, unless a diagonal of every fan would run
+// along a cube face (where the neighbouring cube may cut the same pair of vertices: four triangles
+// on one edge); then from a new vertex at its centroid (apex = -1).
+struct Polygon {
+  std::vector<int> loop;
+  int apex;
+};
 struct CaseTable {
   std::array<Edge, 12> edges;
-  std::array<std::vector<std::vector<int>>, 256> polygons;
+  std::array<std::vector<Polygon>, 256> polygons;
 };
 
 CaseTable buildCaseTable() {
@@ -39,6 +46,17 @@ CaseTable buildCaseTable() {
   const auto edgeBetween = [&](int p, int q) {
     const int lo = p & q, axis = (p ^ q) == 1 ? 0 : ((p ^ q) == 2 ? 1 : 2);
     return edge_id[lo][axis];
+  };
+  const auto shareFace = [&](int e, int f) {
+    const int corners[4] = {t.edges[e].a, t.edges[e].a | (1 << t.edges[e].axis), t.edges[f].a,
+                            t.edges[f].a | (1 << t.edges[f].axis)};
+    for (int k = 0; k < 3; ++k)
+      for (int s = 0; s < 2; ++s) {
+        bool all = true;
+        for (int c : corners) all &= ((c >> k) & 1) == s;
+        if (all) return true;
+      }
+    return false;
   };
   for (int pattern = 0; pattern < 256; ++pattern) {
     const auto inside = [&](int c) { return (pattern >> c) & 1; };
@@ -69,7 +87,14 @@ CaseTable buildCaseTable() {
         used[e] = true;
         loop.push_back(e);
       }
-      t.polygons[pattern].push_back(std::move(loop));
+      int apex = -1;
+      const int n = static_cast<int>(loop.size());
+      for (int i = 0; i < n && apex < 0; ++i) {
+        bool clean = true;
+        for (int j = 2; j + 1 < n; ++j) clean &= !shareFace(loop[i], loop[(i + j) % n]);
+        if (clean) apex = i;
+      }
+      t.polygons[pattern].push_back({std::move(loop), apex});
     }
   }
   return t;
@@ -122,10 +147,19 @@ Mesh extractMesh(const Layer<TsdfVoxel>& tsdf) {
         }
         return it->second;
       };
-      for (const auto& loop : table.polygons[pattern]) {
-        const int first = vertex(loop[0]);
-        for (size_t k = 1; k + 1 < loop.size(); ++k)
-          mesh.triangles.emplace_back(first, vertex(loop[k]), vertex(loop[k + 1]));
+      for (const Polygon& polygon : table.polygons[pattern]) {
+        const int n = static_cast<int>(polygon.loop.size());
+        int ring[12];
+        for (int k = 0; k < n; ++k) ring[k] = vertex(polygon.loop[(k + std::max(polygon.apex, 0)) % n]);
+        if (polygon.apex >= 0) {
+          for (int k = 1; k + 1 < n; ++k) mesh.triangles.emplace_back(ring[0], ring[k], ring[k + 1]);
+          continue;
+        }
+        Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+        for (int k = 0; k < n; ++k) centroid += mesh.vertices[ring[k]];
+        const int c = static_cast<int>(mesh.vertices.size());
+        mesh.vertices.push_back(centroid / static_cast<float>(n));
+        for (int k = 0; k < n; ++k) mesh.triangles.emplace_back(c, ring[k], ring[(k + 1) % n]);
       }
     }
   }

@@ -44,8 +44,8 @@ struct TsdfUpdate {
 
   // The running weighted average of voxblox, for a voxel `ray_sdf` in front of the measured point
   // along the ray and an incidence cosine `scale`. Behind the surface the band is measured along the
-  // ray, so that an underestimated cosine can never pull voxels deep behind a surface into it.
-  // Returns false when the voxel lies outside the band this frame updates.
+  // ray: deeper voxels are as often free space occluded by the surface as the inside of an object,
+  // and a cosine that is too small must not pull them in. Returns false outside the band.
   bool apply(TsdfVoxel& voxel, float ray_sdf, float scale, float weight) const {
     if (ray_sdf < -truncation) return false;
     float sdf = ray_sdf * scale;

@@ -17,7 +17,8 @@ void TsdfLayerOptions::validate(const std::string& path) const {
 
 core::VoxelState classifyTsdf(const TsdfVoxel& voxel, double voxel_size) {
   if (voxel.weight <= 0.0f) return core::VoxelState::Unknown;
-  return voxel.distance < voxel_size ? core::VoxelState::Occupied : core::VoxelState::Free;
+  // In float, as the voxel stores it: 0.08f is below 0.08.
+  return voxel.distance < static_cast<float>(voxel_size) ? core::VoxelState::Occupied : core::VoxelState::Free;
 }
 
 TsdfLayer::TsdfLayer(double voxel_size, const TsdfLayerOptions& options)

@@ -18,7 +18,8 @@ struct Mesh {
 // Cubes span eight observed voxel centres (cubes touching unobserved voxels are skipped). A vertex
 // on a cube edge is shared by every cube around that edge, and each face's ambiguity is resolved
 // from the face alone (its inside corners are cut apart), so neighbouring cubes always agree and a
-// closed zero level gives a closed mesh.
+// closed zero level gives a closed mesh. Polygons whose every fan would put a diagonal on a cube face
+// get a vertex at their centroid instead, so that every edge has exactly two triangles.
 Mesh extractMesh(const Layer<TsdfVoxel>& tsdf);
 
 // Binary little-endian PLY (float vertices, int triangles), written atomically.
