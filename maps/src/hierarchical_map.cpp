@@ -41,29 +41,29 @@ void MapOptions::validate(const std::string& path) const {
 }
 
 HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const MeasuredLayer* measured,
-                                 const ScLayer* sc, const MeasuredLogOdds* measured_log_odds)
+                                 const ScLayer* sc, const MeasuredOccupancy* measured_occupancy)
     : variant_(variant),
       tau_c_(tau_c),
       occupied_log_odds_(confidenceCutoff(tau_c)),
       free_log_odds_(-confidenceCutoff(tau_c)),
       measured_(measured),
       sc_(sc),
-      measured_log_odds_(measured_log_odds) {
+      measured_occupancy_(measured_occupancy) {
   const std::string context = "map variant '" + name() + "'";
   core::require(tau_c >= 0.0 && tau_c <= 1.0, context, "tau_c must be in [0, 1]");
   core::require(measured || variant == MapVariant::ScLayerOnly, context, "needs a measured layer");
   core::require(sc || variant == MapVariant::Measured, context, "needs an SC layer");
-  core::require(measured_log_odds || variant != MapVariant::ScFusion, context,
+  core::require(measured_occupancy || variant != MapVariant::ScFusion, context,
                 "needs a measured layer with occupancy log-odds (OctoMap)");
   core::require(!measured || !sc || measured->voxelSize() == sc->voxelSize(), context,
                 "the measured and SC layers must share one voxel size");
 }
 
 HierarchicalMap::HierarchicalMap(const MapOptions& options, const MeasuredLayer* measured,
-                                 const ScLayer* sc, const MeasuredLogOdds* measured_log_odds)
+                                 const ScLayer* sc, const MeasuredOccupancy* measured_occupancy)
     : HierarchicalMap(variantNamed(options.kind, "map.kind"),
                       variantNamed(options.kind, "map.kind") == MapVariant::Confidence ? options.tau_c : 0.0,
-                      measured, sc, measured_log_odds) {}
+                      measured, sc, measured_occupancy) {}
 
 const std::string& HierarchicalMap::name() const { return kVariantNames[static_cast<size_t>(variant_)]; }
 
@@ -84,9 +84,9 @@ MapAnswer HierarchicalMap::query(const core::VoxelIndex& v) const {
 
 MapAnswer HierarchicalMap::measuredAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const {
   if (measured_state == core::VoxelState::Unknown) return {};
-  float l;
-  const float probability = measured_log_odds_ && measured_log_odds_->logOdds(v, l)
-                                ? probabilityOf(l)
+  double p;
+  const float probability = measured_occupancy_ && measured_occupancy_->probability(v, p)
+                                ? static_cast<float>(p)
                                 : (measured_state == core::VoxelState::Occupied ? 1.0f : 0.0f);
   return {measured_state, core::Source::Measured, probability};
 }
@@ -104,11 +104,11 @@ MapAnswer HierarchicalMap::predictedAnswer(const core::VoxelIndex& v) const {
 MapAnswer HierarchicalMap::scfusionAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const {
   if (measured_state == core::VoxelState::Unknown) return predictedAnswer(v);
   const ScVoxel* voxel = sc_->voxel(v);
-  float l;
-  if (!voxel || !voxel->predicted() || !measured_log_odds_->logOdds(v, l))
+  double p;
+  if (!voxel || !voxel->predicted() || !measured_occupancy_->probability(v, p))
     return measuredAnswer(v, measured_state);
   // One grid: the measurements add to the log-odds the prediction left there.
-  l += voxel->log_odds;
+  const float l = logOdds(p) + voxel->log_odds;
   return {l >= 0.0f ? core::VoxelState::Occupied : core::VoxelState::Free, core::Source::Measured,
           probabilityOf(l)};
 }

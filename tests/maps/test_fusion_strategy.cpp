@@ -1,5 +1,7 @@
 // Fusion strategies against hand-computed log-odds sequences (eq:fusion_logodds,
 // eq:fusion_incremental, eq:fusion_occupancy), and the block-wise fusion of whole predictions.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "scx/core/error.h"
@@ -101,6 +103,17 @@ TEST(FusionStrategy, ProbabilisticIsTheBayesianProduct) {
                  {1.3862944f, 0.5389965f, 2.7362211f, kMax});
   // Certain inputs (the oracle's) stay finite and land on the bounds.
   expectSequence(sequence(s, v, {{kEmpty, 0.0f}, {kFurniture, 1.0f}}), {kMin, kMax});
+}
+
+TEST(FusionStrategy, MeasurementLogOddsAreAccurate) {
+  // `none` leaves logit(p) itself, for every p inside the clamp (0.12, 0.97).
+  const auto s = strategy("none");
+  for (double p = 0.1201; p < 0.97; p += 0.0007) {
+    ScVoxel v;
+    s.update(v, kEmpty, static_cast<float>(p), false);
+    const double expected = std::log(static_cast<float>(p) / (1.0 - static_cast<float>(p)));
+    EXPECT_NEAR(v.log_odds, expected, 4e-7 * std::max(1.0, std::abs(expected))) << p;
+  }
 }
 
 TEST(FusionStrategy, CountingIsTheOccupiedFraction) {

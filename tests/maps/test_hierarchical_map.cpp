@@ -19,7 +19,7 @@ using scx::maps::ScLayer;
 namespace {
 
 // A measured layer by hand: the voxels it lists, with occupancy log-odds as an OctoMap keeps them.
-class HandMeasuredLayer : public scx::maps::MeasuredLayer, public scx::maps::MeasuredLogOdds {
+class HandMeasuredLayer : public scx::maps::MeasuredLayer, public scx::maps::MeasuredOccupancy {
  public:
   void set(const VoxelIndex& v, float log_odds) { voxels_[v] = log_odds; }
 
@@ -31,10 +31,10 @@ class HandMeasuredLayer : public scx::maps::MeasuredLayer, public scx::maps::Mea
     if (it == voxels_.end()) return VoxelState::Unknown;
     return it->second >= 0.0f ? VoxelState::Occupied : VoxelState::Free;
   }
-  bool logOdds(const VoxelIndex& v, float& log_odds) const override {
+  bool probability(const VoxelIndex& v, double& p) const override {
     const auto it = voxels_.find(v);
     if (it == voxels_.end()) return false;
-    log_odds = it->second;
+    p = scx::maps::probabilityOf(it->second);
     return true;
   }
   void save(const std::string&) const override {}

@@ -12,6 +12,7 @@
 //   none           every prediction overwrites the voxel with its own occupancy probability.
 // The predicted class of a voxel is the argmax of its class probabilities. The fused log-odds are
 // clamped to the log-odds of the configured probability bounds after every update.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -71,7 +72,12 @@ class FusionStrategy {
   void writeAtClampBounds(const core::ScPrediction& prediction, ScLayer& layer) const;
 
  private:
-  float clampLogOdds(float l) const { return l < min_log_odds_ ? min_log_odds_ : (l > max_log_odds_ ? max_log_odds_ : l); }
+  struct VoxelRow;
+  // The strategy resolved at compile time, so that the per-voxel loop has no dispatch in it.
+  // observed(k): the sensor observed the row's k-th voxel (asked by scfusion only).
+  template <FusionKind kKind, class Observed>
+  void updateRow(VoxelRow& row, Observed&& observed) const;
+  float clampLogOdds(float l) const { return std::min(std::max(l, min_log_odds_), max_log_odds_); }
 
   FusionKind kind_;
   float min_log_odds_;

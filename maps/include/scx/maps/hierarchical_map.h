@@ -31,12 +31,13 @@ enum class MapVariant : uint8_t { Measured, ScLayerOnly, Hierarchical, Confidenc
 // The names of the variants, in the order of MapVariant.
 const std::vector<std::string>& mapVariants();
 
-// Occupancy log-odds of a measured layer that keeps them (the OctoMap layer), which the `scfusion`
-// variant merges with the SC layer's. Returns false where the voxel holds no measurement.
-class MeasuredLogOdds {
+// Occupancy probabilities of a measured layer that keeps them (the OctoMap layer, whose
+// OctomapLayer::probability has this signature), which the `scfusion` variant merges with the SC
+// layer's log-odds. Returns false where the voxel holds no measurement.
+class MeasuredOccupancy {
  public:
-  virtual ~MeasuredLogOdds() = default;
-  virtual bool logOdds(const core::VoxelIndex& v, float& log_odds) const = 0;
+  virtual ~MeasuredOccupancy() = default;
+  virtual bool probability(const core::VoxelIndex& v, double& p) const = 0;
 };
 
 struct MapOptions {
@@ -52,7 +53,7 @@ struct MapAnswer {
   // Measured: the sensor observed the voxel. Predicted: a prediction reached it (its state may still
   // be Unknown below the confidence cut-offs). None: neither.
   core::Source source = core::Source::None;
-  // Occupancy probability: the fused SC probability, the measured one where the layer has log-odds,
+  // Occupancy probability: the fused SC probability, the measured one where the layer keeps it,
   // else 1 for measured occupied, 0 for measured free, 0.5 without information.
   float probability = 0.5f;
 };
@@ -60,12 +61,12 @@ struct MapAnswer {
 class HierarchicalMap {
  public:
   // The variant's layers must be given: measured for all but sc_layer, sc for all but measured,
-  // measured_log_odds for scfusion; throws scx::Error otherwise. The layers must outlive the view.
+  // measured_occupancy for scfusion; throws scx::Error otherwise. The layers must outlive the view.
   HierarchicalMap(MapVariant variant, double tau_c, const MeasuredLayer* measured, const ScLayer* sc,
-                  const MeasuredLogOdds* measured_log_odds = nullptr);
+                  const MeasuredOccupancy* measured_occupancy = nullptr);
   // The variant named by options.kind.
   HierarchicalMap(const MapOptions& options, const MeasuredLayer* measured, const ScLayer* sc,
-                  const MeasuredLogOdds* measured_log_odds = nullptr);
+                  const MeasuredOccupancy* measured_occupancy = nullptr);
 
   MapVariant variant() const { return variant_; }
   const std::string& name() const;
@@ -90,7 +91,7 @@ class HierarchicalMap {
   float free_log_odds_;
   const MeasuredLayer* measured_;
   const ScLayer* sc_;
-  const MeasuredLogOdds* measured_log_odds_;
+  const MeasuredOccupancy* measured_occupancy_;
 };
 
 }  // namespace scx::maps
