@@ -148,7 +148,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
 
   stack_.clear();
   for (int e = 0; e < levels_[0].elevations; ++e)
-    for (int a = 0; a < levels_[0].azimuths; ++a) stack_.push_back({0, a, e});
+    for (int a = 0; a < levels_[0].azimuths; ++a) stack_.push_back({0, a, e, 0.0});
 
   while (!stack_.empty()) {
     const Ray ray = stack_.back();
@@ -158,7 +158,8 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     const size_t dir = static_cast<size_t>(ray.elevation) * level.azimuths + ray.azimuth;
     const Eigen::Vector3d& d = level.directions[dir];
     const double solid_angle = level.solid_angle[dir];
-    const double t0 = level.t_begin, t1 = level.t_end;
+    const double t0 = ray.t_begin, t1 = level.t_end;
+    const bool refinable = ray.level < finest;
 
     // Voxel traversal (Amanatides & Woo) from the point at t0, in grid coordinates.
     const Eigen::Vector3d q = (origin + d * t0 - grid_origin) / v;
@@ -181,17 +182,24 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     long idx = l[0] + stride[1] * l[1] + stride[2] * l[2];
     double t = t0;
     bool open = true;  // neither blocked nor out of the bounds
+    double blocked_at = -1.0;
     while (t < t1) {
       const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
       const double t_next = std::min(t_max[axis], t1);
       const VoxelCode code = codes[idx];
-      if (stamp_[static_cast<size_t>(idx)] != cast_id_) {
+      if (blocks_[code] && refinable) {
+        blocked_at = t;  // the finer rays find the obstacle's outline (and count it)
+        break;
+      }
+      const double mid = 0.5 * (t + t_next);
+      const double area = solid_angle * mid * mid;
+      // Rays denser than voxels count each voxel once; sparser rays sample the volume of their cones.
+      const bool dense = area <= v2;
+      if (!dense || stamp_[static_cast<size_t>(idx)] != cast_id_) {
         stamp_[static_cast<size_t>(idx)] = cast_id_;
         const Eigen::Vector3d c = grid_origin + (Eigen::Vector3d(l[0], l[1], l[2]) + Eigen::Vector3d::Constant(0.5)) * v - origin;
         if (inView(c)) {
-          const double mid = 0.5 * (t + t_next);
-          const double area = solid_angle * mid * mid;
-          const double weight = area <= v2 ? 1.0 : area * (t_next - t) / v3;
+          const double weight = dense ? 1.0 : area * (t_next - t) / v3;
           const int section = sectionOf(c.x(), c.y());
           double contribution = weight * value[code];
           if (confidence) contribution *= std::abs(0.5 - static_cast<double>(probabilities[idx]));
@@ -213,12 +221,13 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
       idx += step[axis] * stride[axis];
       t_max[axis] += t_delta[axis];
     }
-    if (open && ray.level < finest) {
+    if ((open || blocked_at >= 0.0) && refinable) {
       const Level& next = levels_[static_cast<size_t>(ray.level) + 1];
+      const double start = blocked_at >= 0.0 ? blocked_at : next.t_begin;
       for (int de = 0; de < 2; ++de) {
         const int e = 2 * ray.elevation + de;
         if (e >= next.elevations) continue;
-        for (int da = 0; da < 2; ++da) stack_.push_back({ray.level + 1, 2 * ray.azimuth + da, e});
+        for (int da = 0; da < 2; ++da) stack_.push_back({ray.level + 1, 2 * ray.azimuth + da, e, start});
       }
     }
   }

@@ -12,11 +12,13 @@
 // Rays leaving the planning bounds end there: nothing outside counts.
 //
 // Iterative casting (Active3D's): a coarse grid of ray directions near the sensor is refined 2 x 2
-// each time the distance doubles, so that rays are never more than `ray_spacing` voxels apart; a ray
-// that is blocked has no children. With ray_spacing <= 1 rays are denser than voxels and every voxel
+// each time the distance doubles, so that rays are never more than `ray_spacing` voxels apart. A ray
+// that meets a blocking voxel hands over to its four finer rays from there, down to the finest
+// level, whose rays count the blocking voxel and stop: obstacles' outlines are found at the finest
+// spacing. With ray_spacing <= 1 rays are denser than voxels and every voxel
 // counts once (weight 1). With sparser rays each voxel a ray crosses stands for the volume of the
 // ray's cone inside it, weight = (solid angle of the ray) r^2 (length in the voxel) / v^3, so that
-// summed weights estimate voxel counts. Every voxel is visited at most once per cast.
+// summed weights estimate voxel counts (a voxel crossed by two sparse rays is two samples).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -78,6 +80,7 @@ class RayCaster {
   };
   struct Ray {
     int level, azimuth, elevation;
+    double t_begin;  // [m] where this ray starts: its level's start, or where its parent met an obstacle
   };
 
   const PlanningMap& map_;
@@ -87,7 +90,7 @@ class RayCaster {
   double tan_half_vfov_;
   std::vector<Level> levels_;
   std::vector<Eigen::Vector2d> section_bounds_;  // unit vectors at the section starts (one extra)
-  std::vector<uint32_t> stamp_;                  // cast counter per voxel: visited once per cast
+  std::vector<uint32_t> stamp_;                  // cast counter per voxel: dense rays count it once
   uint32_t cast_id_ = 0;
   std::vector<Ray> stack_;
   size_t rays_cast_ = 0;

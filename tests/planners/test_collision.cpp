@@ -1,0 +1,160 @@
+// Collision modes against a brute-force scan of the robot's sphere: conservative and optimistic
+// differ exactly on predicted free space; the clearing radius, the planning bounds and the ESDF.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "scx/core/error.h"
+#include "scx/core/rng.h"
+#include "scx/planners/collision_checker.h"
+
+using scx::core::Source;
+using scx::core::VoxelIndex;
+using scx::core::VoxelState;
+using scx::planners::CollisionChecker;
+using scx::planners::CollisionOptions;
+using scx::planners::PlanningBounds;
+using scx::planners::PlanningMap;
+
+namespace {
+
+constexpr double kVoxel = 0.08;
+
+PlanningBounds bounds() {
+  PlanningBounds b;
+  b.min = {0.0, 0.0, 0.0};
+  b.max = {3.0, 3.0, 2.0};
+  return b;
+}
+
+CollisionOptions options(const std::string& mode) {
+  CollisionOptions o;
+  o.mode = mode;
+  return o;
+}
+
+// The voxels whose centres lie within r of p, by scanning a box around it.
+template <class F>
+void forSphere(const Eigen::Vector3d& p, double r, F&& f) {
+  const VoxelIndex lo = scx::core::voxelIndex(p - Eigen::Vector3d::Constant(r + kVoxel), kVoxel);
+  const VoxelIndex hi = scx::core::voxelIndex(p + Eigen::Vector3d::Constant(r + kVoxel), kVoxel);
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x)
+        if ((scx::core::voxelCenter({x, y, z}, kVoxel) - p).norm() <= r) f(VoxelIndex(x, y, z));
+}
+
+// A map of regions: measured free (x < 1), predicted free (1 <= x < 1.6), then measured free with
+// scattered measured and predicted occupied and unknown voxels.
+PlanningMap randomMap(scx::core::Rng& rng) {
+  PlanningMap map(bounds(), kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) {
+    const VoxelIndex v = map.voxelAt(i);
+    const double x = scx::core::voxelCenter(v, kVoxel).x();
+    const double u = rng.uniform();
+    if (x < 1.0) map.set(v, VoxelState::Free, Source::Measured, 0.0f);
+    else if (x < 1.6) map.set(v, u < 0.002 ? VoxelState::Unknown : VoxelState::Free, Source::Predicted, 0.2f);
+    else if (u < 0.004) map.set(v, VoxelState::Unknown, Source::None, 0.5f);
+    else if (u < 0.006) map.set(v, VoxelState::Occupied, Source::Predicted, 0.8f);
+    else if (u < 0.008) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+    else if (u < 0.05) map.set(v, VoxelState::Free, Source::Predicted, 0.2f);
+    else map.set(v, VoxelState::Free, Source::Measured, 0.0f);
+  }
+  return map;
+}
+
+}  // namespace
+
+TEST(Collision, ModesDifferExactlyOnPredictedFreeSpace) {
+  scx::core::Rng rng(1);
+  const PlanningMap map = randomMap(rng);
+  const CollisionChecker conservative(map, options("conservative"));
+  const CollisionChecker optimistic(map, options("optimistic"));
+  const Eigen::Vector3d robot(0.3, 0.3, 0.3);  // far away: no clearing
+  // Per voxel: the traversal differs exactly on predicted free voxels.
+  for (size_t i = 0; i < map.size(); ++i) {
+    const VoxelIndex v = map.voxelAt(i);
+    const bool predicted_free = scx::planners::codeState(map.code(i)) == VoxelState::Free &&
+                                scx::planners::codeSource(map.code(i)) == Source::Predicted;
+    const bool far = (scx::core::voxelCenter(v, kVoxel) - robot).norm() > 1.0;
+    if (far) {
+      EXPECT_EQ(conservative.traversable(v, robot) != optimistic.traversable(v, robot), predicted_free);
+    }
+  }
+  // Per position: each mode equals the brute-force scan of its sphere.
+  int differ = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d p(rng.uniform(0.2, 2.8), rng.uniform(0.2, 2.8), rng.uniform(0.2, 1.8));
+    bool cons = map.bounds().box().contains(p), opt = cons, only_predicted_free_blocks = true;
+    forSphere(p, 0.35, [&](const VoxelIndex& v) {
+      const bool c = conservative.traversable(v, robot), o = optimistic.traversable(v, robot);
+      cons &= c;
+      opt &= o;
+      if (!c && o) return;  // a predicted free voxel
+      only_predicted_free_blocks &= c;
+    });
+    CollisionChecker c2(map, options("conservative")), o2(map, options("optimistic"));
+    c2.setRobotPosition(robot);
+    o2.setRobotPosition(robot);
+    EXPECT_EQ(c2.isValid(p), cons) << p.transpose();
+    EXPECT_EQ(o2.isValid(p), opt) << p.transpose();
+    // They differ exactly where predicted free voxels are all that blocks the conservative sphere.
+    EXPECT_EQ(cons != opt, !cons && only_predicted_free_blocks);
+    differ += cons != opt;
+  }
+  EXPECT_GT(differ, 10);
+}
+
+TEST(Collision, UnknownSpaceIsFreeWithinTheClearingRadius) {
+  PlanningMap map(bounds(), kVoxel);  // all unknown
+  for (const std::string mode : {"conservative", "optimistic"}) {
+    CollisionChecker checker(map, options(mode));
+    checker.setRobotPosition({1.5, 1.5, 1.0});
+    EXPECT_TRUE(checker.isValid({1.5, 1.5, 1.0}));
+    EXPECT_TRUE(checker.isValid({1.8, 1.5, 1.0}));   // sphere reaches 0.65 m from the robot
+    EXPECT_FALSE(checker.isValid({2.2, 1.5, 1.0}));  // reaches 1.05 m: outside the clearing sphere
+    EXPECT_TRUE(checker.isMotionValid({1.5, 1.5, 1.0}, {1.5, 1.8, 1.2}));
+    EXPECT_FALSE(checker.isMotionValid({1.5, 1.5, 1.0}, {1.5, 2.5, 1.0}));
+  }
+}
+
+TEST(Collision, EverythingOutsideTheBoundsIsBlocked) {
+  PlanningMap map(bounds(), kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
+  const CollisionChecker checker(map, options("optimistic"));
+  EXPECT_TRUE(checker.isValid({1.5, 1.5, 1.0}));
+  EXPECT_FALSE(checker.isValid({3.5, 1.5, 1.0}));   // centre outside
+  EXPECT_FALSE(checker.isValid({2.8, 1.5, 1.0}));   // sphere pokes out
+  EXPECT_FALSE(checker.isValid({1.5, 1.5, 0.2}));   // through the floor of the bounds
+  EXPECT_TRUE(checker.isValid({2.6, 1.5, 1.0}));
+  EXPECT_FALSE(checker.isMotionValid({1.5, 1.5, 1.0}, {3.5, 1.5, 1.0}));
+}
+
+TEST(Collision, EsdfSurfacesWithinTheRadiusBlock) {
+  PlanningMap map(bounds(), kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) {
+    // Measured free everywhere; the ESDF says a surface lies at x = 2.0.
+    const VoxelIndex v = map.voxelAt(i);
+    const double d = std::abs(scx::core::voxelCenter(v, kVoxel).x() - 2.0);
+    map.set(v, VoxelState::Free, Source::Measured, 0.0f, static_cast<float>(d));
+  }
+  const CollisionChecker checker(map, options("conservative"));
+  EXPECT_TRUE(checker.isValid({1.5, 1.5, 1.0}));
+  EXPECT_TRUE(checker.isValid({1.6, 1.5, 1.0}));
+  EXPECT_FALSE(checker.isValid({1.7, 1.5, 1.0}));  // 0.3 m from the surface
+}
+
+TEST(Collision, OptionsNameTheirField) {
+  CollisionOptions o;
+  o.mode = "careful";
+  try {
+    o.validate("planner.collision");
+    FAIL();
+  } catch (const scx::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "planner.collision.mode: unknown value 'careful'; expected one of conservative, optimistic");
+  }
+  o = CollisionOptions{};
+  o.radius = -1.0;
+  EXPECT_THROW(o.validate("planner.collision"), scx::Error);
+}
