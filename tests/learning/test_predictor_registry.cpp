@@ -27,7 +27,7 @@ PredictorOptions read(const std::string& yaml) {
 }  // namespace
 
 TEST(PredictorRegistry, Kinds) {
-  EXPECT_EQ(scx::learning::predictorKinds(), (std::vector<std::string>{"oracle", "replay"}));
+  EXPECT_EQ(scx::learning::predictorKinds(), (std::vector<std::string>{"oracle", "replay", "network"}));
 }
 
 TEST(PredictorRegistry, ReadsOptions) {
@@ -37,7 +37,7 @@ TEST(PredictorRegistry, ReadsOptions) {
   EXPECT_DOUBLE_EQ(o.volume.z_min, 0.0);
   EXPECT_FALSE(o.oracle.bypass_fusion);
   EXPECT_EQ(errorOf([] { read("kind: oracel"); }),
-            "predictor.kind: unknown value 'oracel'; expected one of oracle, replay");
+            "predictor.kind: unknown value 'oracel'; expected one of oracle, replay, network");
   EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20.5, 10]}"); }), "predictor.volume.dims: expected 3 integers");
   EXPECT_EQ(errorOf([] { read("oracle: {bypass: true}"); }), "predictor.oracle.bypass: unknown key");
 }
