@@ -1,0 +1,74 @@
+#pragma once
+// A closed-loop exploration mission (Sec. III, V): the MAV flies the planner's trajectories in the
+// dynamics simulator; depth is rendered from the flown states at mission.render_rate and integrated
+// into the measured layer; scene completions are predicted and fused at mission.predict_rate; the
+// planner expands its tree by its sampling budget every step and replans when the NBV is reached;
+// metrics are computed every eval_period. The mission stops at the budget or at a collision of the
+// body sphere with the world (its metrics then stay frozen). A pure function of the scenario: the
+// wall clock is only measured, never consulted.
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scx/dynamics/mav_model.h"
+#include "scx/experiments/metrics.h"
+#include "scx/experiments/scenario.h"
+#include "scx/maps/layer.h"
+#include "scx/maps/measured_layer.h"
+#include "scx/maps/sc_layer.h"
+#include "scx/planners/exploration_planner.h"
+
+namespace scx::experiments {
+
+// The stages whose wall time the summary reports.
+enum class Stage { Render, Integrate, Predict, Fuse, Plan, Dynamics, Metrics, Count };
+const char* toString(Stage stage);
+
+struct NbvRecord {
+  double time = 0.0;
+  planners::MotionKind kind = planners::MotionKind::Explore;
+  dynamics::Waypoint target;
+  double utility = 0.0;
+  std::string backend;
+};
+
+struct MissionResult {
+  std::vector<MetricsSample> metrics;       // every eval_period from 0 to the budget
+  std::vector<dynamics::MavState> flown;    // at the render rate
+  std::vector<NbvRecord> nbvs;
+  double sim_time_s = 0.0;                  // simulated time flown (the collision time if any)
+  std::optional<double> collision_time;
+  std::array<double, static_cast<size_t>(Stage::Count)> stage_wall_s{};
+  double wall_time_s = 0.0;
+  size_t frames = 0, predictions = 0;
+};
+
+struct MissionProgress {
+  double sim_time = 0.0, budget = 0.0, coverage = 0.0, wall_time = 0.0;
+};
+
+class Mission {
+ public:
+  // Builds the world, ground truth, layers, predictor, planner and MAV (throws scx::Error naming what
+  // is wrong). `record_path`: write the run's frames and predictions there (learning/recording.h).
+  explicit Mission(const Scenario& scenario, std::string record_path = "");
+  ~Mission();
+
+  MissionResult run(const std::function<void(const MissionProgress&)>& progress = {});
+
+  // The final maps, for the outputs.
+  const maps::MeasuredLayer& measured() const;
+  const maps::ScLayer& scLayer() const;
+  // The class of the latest occupied prediction per SC voxel (0 where none), for colouring.
+  const maps::Layer<uint8_t>& scLabels() const;
+  const Scenario& scenario() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+  std::string recording_path_;
+};
+
+}  // namespace scx::experiments

@@ -1,0 +1,27 @@
+#pragma once
+// What `scx explore` writes for a mission:
+//   metrics.csv      one row per evaluation time: the metrics over V, then over the unobserved voxels
+//   summary.json     resolved config, seed, sim and wall time, wall time per stage, collisions,
+//                    final metrics, time_to {C50, C80, M50, M80} (null where not reached),
+//                    expected {E_E, E_P, E_C, E_M}
+//   trajectory.csv   the flown states (render rate); nbv.csv the planned motions
+//   measured_mesh.ply (TSDF layers), sc_voxels.ply (occupied predicted, unmeasured voxels coloured
+//                    by class), measured.map and sc_layer.map (maps/layer_file.h)
+//   coverage.png, quality.png  the metric curves (gnuplot)
+// metrics.csv depends on (scenario, seed) only; wall times go to summary.json alone.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scx/experiments/mission.h"
+
+namespace scx::experiments {
+
+void writeMetricsCsv(const std::vector<MetricsSample>& metrics, const std::string& path);
+nlohmann::json missionSummary(const Mission& mission, const MissionResult& result);
+void writeMissionOutputs(const Mission& mission, const MissionResult& result, const std::string& dir);
+
+// A YAML tree as JSON (scalars become numbers or booleans where they parse as such).
+nlohmann::json yamlToJson(const YAML::Node& node);
+
+}  // namespace scx::experiments

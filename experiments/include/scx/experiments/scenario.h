@@ -1,0 +1,72 @@
+#pragma once
+// A scenario file: everything a mission is a pure function of, together with its seed.
+//
+//   seed: 0                       # the run's seed (planner sampling, sensor noise)
+//   world: {...}                  # sim::WorldOptions: file, or the generator and its seed
+//   camera: {...}                 # sim::DepthCameraOptions
+//   map:
+//     measured: {...}             # maps::MeasuredLayerOptions (kind tsdf | octomap, voxel_size)
+//     fusion: {...}               # maps::FusionOptions (kind occupancy | probabilistic | ...)
+//     view: {...}                 # maps::MapOptions (kind measured | sc_layer | hierarchical | ...)
+//   predictor: {...}              # learning::PredictorOptions (kind network | oracle | replay)
+//   planner: {...}                # planners::ExplorationPlannerOptions (kind nbv | oracle, gain, ...)
+//   dynamics: {...}               # dynamics::MavOptions
+//   mission: {...}                # MissionOptions below
+// Unknown keys anywhere are errors naming their path.
+#include <cstdint>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scx/core/config.h"
+#include "scx/dynamics/mav_model.h"
+#include "scx/learning/predictor_registry.h"
+#include "scx/maps/fusion_strategy.h"
+#include "scx/maps/hierarchical_map.h"
+#include "scx/maps/measured_layer_registry.h"
+#include "scx/planners/exploration_planner.h"
+#include "scx/sim/depth_camera.h"
+#include "scx/sim/world_loader.h"
+
+namespace scx::experiments {
+
+struct MissionOptions {
+  double budget_s = 900.0;        // [s] simulated (the paper's 15 minutes)
+  double render_rate = 5.0;       // [Hz] depth frames integrated into the measured layer
+  double predict_rate = 1.0;      // [Hz] scene completions (the paper's network rate)
+  double eval_period = 30.0;      // [s] metrics against the ground truth
+  double body_radius = 0.25;      // [m] the airframe, checked against the world with FCL
+  double start_yaw_deg = 0.0;     // [deg]
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+struct MapSetup {
+  maps::MeasuredLayerOptions measured;
+  maps::FusionOptions fusion;
+  maps::MapOptions view;
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+};
+
+struct Scenario {
+  uint64_t seed = 0;
+  sim::WorldOptions world;
+  sim::DepthCameraOptions camera;
+  MapSetup map;
+  learning::PredictorOptions predictor;
+  planners::ExplorationPlannerOptions planner;
+  dynamics::MavOptions dynamics;
+  MissionOptions mission;
+  YAML::Node resolved;  // the YAML the scenario was read from, with every override applied
+  // planner.bounds absent: the mission plans within the world's bounds.
+  bool planner_bounds_from_world = true;
+
+  // Reads and validates; throws scx::Error naming the offending path.
+  static Scenario fromYaml(const YAML::Node& root);
+  void validate() const;
+};
+
+}  // namespace scx::experiments

@@ -1,0 +1,249 @@
+#include "scx/experiments/mission.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "scx/core/error.h"
+#include "scx/core/pose.h"
+#include "scx/core/rng.h"
+#include "scx/experiments/world_collision.h"
+#include "scx/learning/network_predictor.h"
+#include "scx/learning/recording.h"
+#include "scx/maps/octomap_layer.h"
+#include "scx/maps/tsdf_layer.h"
+#include "scx/sim/ground_truth.h"
+
+namespace scx::experiments {
+namespace {
+
+constexpr double kTimeEpsilon = 1e-9;
+
+const char* const kStageNames[] = {"render", "integrate", "predict", "fuse", "plan", "dynamics", "metrics"};
+
+// The OctoMap layer's probabilities, for the `scfusion` map variant.
+class OctomapOccupancy final : public maps::MeasuredOccupancy {
+ public:
+  explicit OctomapOccupancy(const maps::OctomapLayer& layer) : layer_(layer) {}
+  bool probability(const core::VoxelIndex& v, double& p) const override { return layer_.probability(v, p); }
+
+ private:
+  const maps::OctomapLayer& layer_;
+};
+
+// Adds the wall time of a scope to one stage.
+class StageTimer {
+ public:
+  StageTimer(MissionResult& r, Stage s) : slot_(r.stage_wall_s[static_cast<size_t>(s)]), start_(Clock::now()) {}
+  ~StageTimer() { slot_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double& slot_;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+const char* toString(Stage stage) { return kStageNames[static_cast<size_t>(stage)]; }
+
+struct Mission::State {
+  explicit State(const Scenario& sc)
+      : scenario(sc),
+        world(sim::loadWorld(sc.world)),
+        truth(sim::buildGroundTruth(world, sc.map.measured.voxel_size)),
+        scene(world),
+        camera(scene, sc.camera),
+        collision(world),
+        measured(maps::makeMeasuredLayer(sc.map.measured)),
+        sc_layer(sc.map.measured.voxel_size),
+        labels(sc.map.measured.voxel_size),
+        noise_seeds(sc.seed ^ 0x5eedf00dULL) {
+    learning::PredictorInputs inputs;
+    inputs.ground_truth = &truth;
+    predictor = learning::makePredictor(sc.predictor, inputs);
+    maps::FusionOptions fusion_options = sc.map.fusion;
+    // The class confidences p(c) of eq:fusion_occupancy belong to the network that was calibrated.
+    if (const auto* network = dynamic_cast<const learning::NetworkPredictor*>(predictor.get()))
+      learning::applyCalibration(network->network(), fusion_options);
+    fusion = std::make_unique<maps::FusionStrategy>(fusion_options);
+    if (const auto* octo = dynamic_cast<const maps::OctomapLayer*>(measured.get()))
+      occupancy = std::make_unique<OctomapOccupancy>(*octo);
+    map = std::make_unique<maps::HierarchicalMap>(sc.map.view, measured.get(), &sc_layer, occupancy.get());
+    if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(measured.get())) esdf = &tsdf->esdf();
+    if (sc.planner_bounds_from_world) {
+      const Eigen::AlignedBox3d b = world.bounds();
+      scenario.planner.bounds.min = b.min();
+      scenario.planner.bounds.max = b.max();
+    }
+    planner = std::make_unique<planners::ExplorationPlanner>(scenario.planner, sc.seed);
+    mav = std::make_unique<dynamics::MavSimulator>(sc.dynamics);
+    dynamics::MavState start;
+    start.position = world.start;
+    start.yaw = sc.mission.start_yaw_deg * M_PI / 180.0;
+    mav->reset(start);
+  }
+
+  Scenario scenario;
+  sim::World world;
+  core::GroundTruthGrid truth;
+  sim::RayScene scene;
+  sim::DepthCamera camera;
+  WorldCollision collision;
+  std::unique_ptr<maps::MeasuredLayer> measured;
+  maps::ScLayer sc_layer;
+  maps::Layer<uint8_t> labels;
+  std::unique_ptr<learning::ScPredictor> predictor;
+  std::unique_ptr<maps::FusionStrategy> fusion;
+  std::unique_ptr<OctomapOccupancy> occupancy;
+  std::unique_ptr<maps::HierarchicalMap> map;
+  const maps::Esdf* esdf = nullptr;
+  std::unique_ptr<planners::ExplorationPlanner> planner;
+  std::unique_ptr<dynamics::MavSimulator> mav;
+  std::unique_ptr<learning::Recording> recording;
+  core::Rng noise_seeds;
+  uint64_t revision = 0;
+
+  // Renders the flown pose, integrates it, and predicts and fuses when `predict` is set.
+  void sense(double time, bool predict, MissionResult& result) {
+    const dynamics::MavState& st = mav->state();
+    const Eigen::Isometry3d T_W_C = core::cameraPose(st.position, st.yaw);
+    const uint64_t noise_seed = noise_seeds.next();
+    core::DepthFrame frame;
+    {
+      StageTimer t(result, Stage::Render);
+      frame = learning::renderFrame(camera, T_W_C, time, noise_seed);
+    }
+    {
+      StageTimer t(result, Stage::Integrate);
+      measured->integrate(frame);
+    }
+    ++result.frames;
+    ++revision;
+    if (recording) recording->addFrame(frame, noise_seed);
+    if (!predict) return;
+    core::ScPrediction prediction;
+    {
+      StageTimer t(result, Stage::Predict);
+      prediction = predictor->predict(frame);
+    }
+    {
+      StageTimer t(result, Stage::Fuse);
+      if (predictor->bypassesFusion())
+        fusion->writeAtClampBounds(prediction, sc_layer);
+      else
+        fusion->fuse(prediction, sc_layer, measured.get());
+      rememberLabels(prediction);
+    }
+    ++result.predictions;
+    if (recording) recording->addPrediction(prediction);
+  }
+
+  void rememberLabels(const core::ScPrediction& p) {
+    for (size_t i = 0; i < p.voxelCount(); ++i) {
+      if (!p.valid[i]) continue;
+      const int label = p.argmax(i);
+      if (label != 0) labels.allocateVoxel(p.voxelAt(i)) = static_cast<uint8_t>(label);
+    }
+  }
+
+  MetricsSample evaluate(double time, MissionResult& result) const {
+    StageTimer t(result, Stage::Metrics);
+    return evaluateMap(truth, [this](const core::VoxelIndex& v) { return map->query(v); }, time);
+  }
+};
+
+Mission::Mission(const Scenario& scenario, std::string record_path) : s_(std::make_unique<State>(scenario)) {
+  if (record_path.empty()) return;
+  learning::RecordingHeader header;
+  header.predictor = s_->predictor->kind();
+  header.bypass_fusion = s_->predictor->bypassesFusion();
+  header.seed = scenario.seed;
+  YAML::Emitter e;
+  e << scenario.resolved;
+  header.scenario = e.c_str();
+  s_->recording = std::make_unique<learning::Recording>(header);
+  s_->recording->save(record_path);  // fail early on an unwritable path
+  recording_path_ = std::move(record_path);
+}
+
+Mission::~Mission() = default;
+
+MissionResult Mission::run(const std::function<void(const MissionProgress&)>& progress) {
+  State& s = *s_;
+  const MissionOptions& o = s.scenario.mission;
+  MissionResult result;
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+
+  const double dt = 1.0 / o.render_rate;
+  const double predict_period = o.predict_rate > 0 ? 1.0 / o.predict_rate : INFINITY;
+  double next_predict = 0.0, next_eval = 0.0;
+  auto sense = [&](double t) {
+    const bool predict = t >= next_predict - kTimeEpsilon;
+    if (predict) next_predict += predict_period;
+    s.sense(t, predict, result);
+    if (t >= next_eval - kTimeEpsilon) {
+      result.metrics.push_back(s.evaluate(t, result));
+      next_eval += o.eval_period;
+    }
+    result.flown.push_back(s.mav->state());
+  };
+
+  sense(0.0);
+  dynamics::Trajectory current({dynamics::TrajectoryPoint{0.0, s.world.start}});
+  const long steps = static_cast<long>(std::floor(o.budget_s / dt + kTimeEpsilon));
+  for (long step = 0; step < steps; ++step) {
+    const double t = step * dt;
+    const dynamics::MavState now = s.mav->state();
+    {
+      StageTimer timer(result, Stage::Plan);
+      const planners::MapView view{s.map.get(), s.esdf, s.scenario.planner.kind == "oracle" ? &s.truth : nullptr,
+                                   s.revision};
+      const int attempts = s.planner->samplingAttempts(dt);
+      if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, attempts)) {
+        current = motion->trajectory;
+        result.nbvs.push_back({t, motion->kind, motion->path.back(), motion->utility, motion->backend});
+      }
+    }
+    std::vector<dynamics::MavState> flown;
+    {
+      StageTimer timer(result, Stage::Dynamics);
+      flown = s.mav->fly(current, (step + 1) * dt);
+    }
+    for (const auto& st : flown)
+      if (s.collision.collides(st.position, o.body_radius)) {
+        result.collision_time = st.time;
+        break;
+      }
+    if (result.collision_time) break;
+    sense((step + 1) * dt);
+    if (progress) {
+      const double c = result.metrics.back().all.C;
+      progress({(step + 1) * dt, o.budget_s, std::isnan(c) ? 0.0 : c, wall()});
+    }
+  }
+  result.sim_time_s = result.collision_time ? *result.collision_time : steps * dt;
+  // A collision freezes the metrics for the rest of the budget; the last sample lands on the budget.
+  const MetricsSample last = result.collision_time ? s.evaluate(*result.collision_time, result) : result.metrics.back();
+  for (; next_eval <= o.budget_s + kTimeEpsilon; next_eval += o.eval_period) {
+    if (!result.collision_time) break;
+    MetricsSample frozen = last;
+    frozen.time = next_eval;
+    result.metrics.push_back(frozen);
+  }
+  if (result.metrics.back().time < o.budget_s - kTimeEpsilon) {
+    MetricsSample end = result.collision_time ? last : s.evaluate(result.sim_time_s, result);
+    end.time = o.budget_s;
+    result.metrics.push_back(end);
+  }
+  if (s.recording) s.recording->save(recording_path_);
+  result.wall_time_s = wall();
+  return result;
+}
+
+const maps::MeasuredLayer& Mission::measured() const { return *s_->measured; }
+const maps::ScLayer& Mission::scLayer() const { return s_->sc_layer; }
+const maps::Layer<uint8_t>& Mission::scLabels() const { return s_->labels; }
+const Scenario& Mission::scenario() const { return s_->scenario; }
+
+}  // namespace scx::experiments

@@ -1,0 +1,177 @@
+#include "scx/experiments/mission_outputs.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "scx/core/files.h"
+#include "scx/core/semantic_class.h"
+#include "scx/experiments/plot.h"
+#include "scx/maps/layer_file.h"
+#include "scx/maps/mesh.h"
+#include "scx/maps/tsdf_layer.h"
+
+namespace scx::experiments {
+namespace {
+
+std::string number(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.6f}", v); }
+
+nlohmann::json jsonNumber(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+nlohmann::json metricsJson(const MapMetrics& m) {
+  return {{"E", jsonNumber(m.E)},     {"C", jsonNumber(m.C)},     {"M", jsonNumber(m.M)},
+          {"P", jsonNumber(m.P)},     {"P_f", jsonNumber(m.P_f)}, {"P_o", jsonNumber(m.P_o)},
+          {"R_f", jsonNumber(m.R_f)}, {"R_o", jsonNumber(m.R_o)}};
+}
+
+// One metric over the evaluation times.
+std::vector<double> series(const std::vector<MetricsSample>& m, double MapMetrics::*field) {
+  std::vector<double> out;
+  for (const auto& s : m) out.push_back(std::isnan(s.all.*field) ? 0.0 : s.all.*field);
+  return out;
+}
+
+void writeScVoxelsPly(const Mission& mission, const std::string& path) {
+  const maps::ScLayer& sc = mission.scLayer();
+  const maps::MeasuredLayer& measured = mission.measured();
+  std::vector<std::pair<Eigen::Vector3f, std::array<uint8_t, 3>>> points;
+  for (const core::BlockIndex& b : sc.sortedBlockIndices()) {
+    const auto* block = sc.block(b);
+    for (int i = 0; i < maps::kBlockVoxels; ++i) {
+      const maps::ScVoxel& v = block->voxel(i);
+      if (!v.predicted() || v.log_odds < 0.0f) continue;
+      const core::VoxelIndex index = block->firstVoxel() + maps::Block<maps::ScVoxel>::local(i);
+      if (measured.observed(index)) continue;
+      const uint8_t* label = mission.scLabels().voxel(index);
+      points.emplace_back(core::voxelCenter(index, sc.voxelSize()).cast<float>(),
+                          core::classColor(label && *label ? *label : static_cast<int>(core::SemanticClass::Objects)));
+    }
+  }
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment scx SC voxels: predicted occupied, not measured\n"
+                    "element vertex " + std::to_string(points.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for (const auto& [p, c] : points) {
+    out.append(reinterpret_cast<const char*>(p.data()), 12);
+    out.append(reinterpret_cast<const char*>(c.data()), 3);
+  }
+  core::writeTextAtomic(path, out);
+}
+
+}  // namespace
+
+nlohmann::json yamlToJson(const YAML::Node& node) {
+  if (!node || node.IsNull()) return nullptr;
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : node) j[kv.first.Scalar()] = yamlToJson(kv.second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& e : node) j.push_back(yamlToJson(e));
+    return j;
+  }
+  const std::string& s = node.Scalar();
+  if (s == "true" || s == "false") return s == "true";
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (!s.empty() && *end == '\0' && std::isfinite(v)) return v;
+  return s;
+}
+
+void writeMetricsCsv(const std::vector<MetricsSample>& metrics, const std::string& path) {
+  std::ostringstream csv;
+  const char* names = "E,C,M,P,P_f,P_o,R_f,R_o";
+  csv << "time_s," << names << ",unobserved_E,unobserved_C,unobserved_M,unobserved_P,unobserved_P_f,"
+      << "unobserved_P_o,unobserved_R_f,unobserved_R_o\n";
+  for (const auto& s : metrics) {
+    csv << fmt::format("{:.3f}", s.time);
+    for (const MapMetrics* m : {&s.all, &s.unobserved})
+      for (const double v : {m->E, m->C, m->M, m->P, m->P_f, m->P_o, m->R_f, m->R_o}) csv << "," << number(v);
+    csv << "\n";
+  }
+  core::writeTextAtomic(path, csv.str());
+}
+
+nlohmann::json missionSummary(const Mission& mission, const MissionResult& result) {
+  const Scenario& sc = mission.scenario();
+  std::vector<double> times;
+  for (const auto& s : result.metrics) times.push_back(s.time);
+  auto time_to = [&](double MapMetrics::*field, double target) -> nlohmann::json {
+    const auto t = timeToReach(times, series(result.metrics, field), target);
+    return t ? nlohmann::json(*t) : nlohmann::json(nullptr);
+  };
+  nlohmann::json stages = nlohmann::json::object();
+  for (size_t i = 0; i < static_cast<size_t>(Stage::Count); ++i)
+    stages[toString(static_cast<Stage>(i))] = result.stage_wall_s[i];
+  return {{"config", yamlToJson(sc.resolved)},
+          {"seed", sc.seed},
+          {"sim_time_s", result.sim_time_s},
+          {"budget_s", sc.mission.budget_s},
+          {"wall_time_s", result.wall_time_s},
+          {"speed_up", result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0},
+          {"stage_wall_time_s", stages},
+          {"frames", result.frames},
+          {"predictions", result.predictions},
+          {"motions", result.nbvs.size()},
+          {"collisions", result.collision_time ? 1 : 0},
+          {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
+          {"final", metricsJson(result.metrics.back().all)},
+          {"final_unobserved", metricsJson(result.metrics.back().unobserved)},
+          {"time_to",
+           {{"C50", time_to(&MapMetrics::C, 0.5)},
+            {"C80", time_to(&MapMetrics::C, 0.8)},
+            {"M50", time_to(&MapMetrics::M, 0.5)},
+            {"M80", time_to(&MapMetrics::M, 0.8)}}},
+          {"expected",
+           {{"E_E", expectedPerformance(times, series(result.metrics, &MapMetrics::E))},
+            {"E_P", expectedPerformance(times, series(result.metrics, &MapMetrics::P))},
+            {"E_C", expectedPerformance(times, series(result.metrics, &MapMetrics::C))},
+            {"E_M", expectedPerformance(times, series(result.metrics, &MapMetrics::M))}}}};
+}
+
+void writeMissionOutputs(const Mission& mission, const MissionResult& result, const std::string& dir) {
+  core::makeDirectories(dir);
+  writeMetricsCsv(result.metrics, dir + "/metrics.csv");
+  core::writeTextAtomic(dir + "/summary.json", missionSummary(mission, result).dump(2) + "\n");
+
+  std::ostringstream traj;
+  traj << "time_s,x,y,z,yaw,vx,vy,vz\n";
+  for (const auto& s : result.flown)
+    traj << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", s.time, s.position.x(),
+                        s.position.y(), s.position.z(), s.yaw, s.velocity.x(), s.velocity.y(), s.velocity.z());
+  core::writeTextAtomic(dir + "/trajectory.csv", traj.str());
+  std::ostringstream nbv;
+  nbv << "time_s,kind,x,y,z,yaw,utility,backend\n";
+  for (const auto& n : result.nbvs)
+    nbv << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{}\n", n.time, planners::toString(n.kind),
+                       n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw, n.utility,
+                       n.backend);
+  core::writeTextAtomic(dir + "/nbv.csv", nbv.str());
+
+  mission.measured().save(dir + "/measured.map");
+  maps::writeLayerFile(mission.scLayer(), dir + "/sc_layer.map", "sc");
+  if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(&mission.measured()))
+    maps::writeMeshPly(maps::extractMesh(tsdf->tsdf()), dir + "/measured_mesh.ply");
+  writeScVoxelsPly(mission, dir + "/sc_voxels.ply");
+
+  std::vector<double> minutes;
+  for (const auto& s : result.metrics) minutes.push_back(s.time / 60.0);
+  plotLines(dir + "/coverage",
+            {{"exploration E", minutes, series(result.metrics, &MapMetrics::E), {}},
+             {"coverage C", minutes, series(result.metrics, &MapMetrics::C), {}},
+             {"measured M", minutes, series(result.metrics, &MapMetrics::M), {}}},
+            {"coverage over time", "time [min]", "fraction of observable voxels", 0, 1});
+  plotLines(dir + "/quality",
+            {{"precision P", minutes, series(result.metrics, &MapMetrics::P), {}},
+             {"P_o", minutes, series(result.metrics, &MapMetrics::P_o), {}},
+             {"P_f", minutes, series(result.metrics, &MapMetrics::P_f), {}},
+             {"R_o", minutes, series(result.metrics, &MapMetrics::R_o), {}}},
+            {"map quality over time", "time [min]", "fraction", 0, 1});
+}
+
+}  // namespace scx::experiments
