@@ -21,6 +21,7 @@ int runCli(int argc, char** argv) {
   app.require_subcommand(1);
   addWorldCommand(app);
   addRenderCommand(app);
+  addExploreCommand(app);
   addDatasetCommand(app);
   addTrainCommand(app);
   addEvalScCommand(app);
