@@ -35,7 +35,7 @@ class MergedIntegrator final : public TsdfIntegrator {
                Layer<TsdfVoxel>& layer) const;
 
   TsdfIntegratorOptions options_;
-  std::vector<PixelSample> pixels_;
+  PixelImage image_;
   std::vector<Point> points_;
   std::vector<Eigen::Vector3d> world_points_;
 };
@@ -72,16 +72,17 @@ void MergedIntegrator::castRay(const Eigen::Vector3d& origin, const Merged& m, c
 }
 
 void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
-  preparePixels(frame, options_, pixels_);
+  preparePixels(frame, options_, image_);
+  const std::vector<PixelSample>& pixels = image_.pixels;
   const core::CameraIntrinsics& k = frame.intrinsics;
   const double v = layer.voxelSize();
   const TsdfUpdate update(options_, v);
   points_.clear();
-  world_points_.resize(pixels_.size());
+  world_points_.resize(pixels.size());
   for (int row = 0; row < k.height; ++row)
     for (int u = 0; u < k.width; ++u) {
       const uint32_t i = static_cast<uint32_t>(row * k.width + u);
-      const PixelSample& s = pixels_[i];
+      const PixelSample& s = pixels[i];
       const Eigen::Vector3d ray = k.pixelRay(u, row);
       const bool carve = s.depth == 0.0f;
       if (carve && !update.carve) continue;
@@ -98,7 +99,7 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
     size_t end = begin;
     Merged m{Eigen::Vector3d::Zero(), 0.0, 0.0, (points_[begin].key >> 63) != 0};
     for (; end < points_.size() && points_[end].key == points_[begin].key; ++end) {
-      const PixelSample& s = pixels_[points_[end].pixel];
+      const PixelSample& s = pixels[points_[end].pixel];
       m.point += world_points_[points_[end].pixel];
       m.weight += m.carve ? carve_weight : update.measurementWeight(s.depth);
       m.scale += s.scale;

@@ -39,7 +39,7 @@ class ProjectiveIntegrator final : public TsdfIntegrator {
                  Layer<TsdfVoxel>& layer, Worker& worker) const;
 
   TsdfIntegratorOptions options_;
-  std::vector<PixelSample> pixels_;
+  PixelImage image_;
   std::vector<core::BlockIndex> candidates_;
   std::vector<Worker> workers_;
 };
@@ -97,7 +97,7 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         if (!(uf >= 0.0f && vf >= 0.0f && uf < view.width && vf < view.height)) continue;
         const float r2 = p.squaredNorm();
         if (r2 > range2) continue;
-        const PixelSample& s = pixels_[static_cast<size_t>(vf) * view.width + static_cast<size_t>(uf)];
+        const PixelSample& s = image_.pixels[static_cast<size_t>(vf) * view.width + static_cast<size_t>(uf)];
         TsdfVoxel& voxel = block.voxel(linear);
         const float r = std::sqrt(r2);
         // A voxel within a pixel of a silhouette may be sampled by a ray passing the object; where a
@@ -140,7 +140,7 @@ void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& vi
 }
 
 void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
-  preparePixels(frame, options_, pixels_);
+  preparePixels(frame, options_, image_);
   collectCandidates(frame, layer);
   const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const core::CameraIntrinsics& k = frame.intrinsics;

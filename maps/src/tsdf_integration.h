@@ -19,9 +19,14 @@ struct PixelSample {
   float nearest;  // [m] smallest depth of a return in the 3 x 3 pixels around; 0 = none
 };
 
-// Fills `pixels` (resized to the image, reused between frames).
-void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options,
-                   std::vector<PixelSample>& pixels);
+// The prepared pixels of a frame, with the scratch that fills them (kept between frames).
+struct PixelImage {
+  std::vector<PixelSample> pixels;
+  std::vector<float> ray_x, ray_y;  // pixel ray (x, y) at z = 1, per column and row
+  std::vector<float> row_min;
+};
+
+void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options, PixelImage& image);
 
 // The numbers of the per-voxel update for one frame.
 struct TsdfUpdate {

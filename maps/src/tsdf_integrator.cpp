@@ -90,23 +90,28 @@ TsdfUpdate::TsdfUpdate(const TsdfIntegratorOptions& options, double voxel)
       dropoff(options.weight_dropoff),
       carve(options.carve_free_space) {}
 
-void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options,
-                   std::vector<PixelSample>& pixels) {
+void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options, PixelImage& image) {
   const core::CameraIntrinsics& k = frame.intrinsics;
   const int w = k.width;
   const int h = k.height;
+  std::vector<PixelSample>& pixels = image.pixels;
   pixels.resize(static_cast<size_t>(w) * h);
+  image.ray_x.resize(w);
+  image.ray_y.resize(h);
+  for (int u = 0; u < w; ++u) image.ray_x[u] = static_cast<float>((u + 0.5 - k.cx) / k.fx);
+  for (int v = 0; v < h; ++v) image.ray_y[v] = static_cast<float>((v + 0.5 - k.cy) / k.fy);
   const auto point = [&](int u, int v, float z) {
-    return Eigen::Vector3f(static_cast<float>((u + 0.5 - k.cx) / k.fx) * z,
-                           static_cast<float>((v + 0.5 - k.cy) / k.fy) * z, z);
+    return Eigen::Vector3f(image.ray_x[u] * z, image.ray_y[v] * z, z);
   };
+  const float range2 = static_cast<float>(options.max_range * options.max_range);
+  constexpr float kTangentCosine2 = kMinTangentCosine * kMinTangentCosine;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const float z = frame.at(u, v);
       PixelSample& s = pixels[static_cast<size_t>(v) * w + u];
       s.scale = 1.0f;
       const Eigen::Vector3f p = point(u, v, z);
-      s.depth = (z > 0.0f && p.norm() <= options.max_range) ? z : 0.0f;
+      s.depth = (z > 0.0f && p.squaredNorm() <= range2) ? z : 0.0f;
       if (!options.normal_correction || s.depth == 0.0f) continue;
       // Central tangents, used only where the surface runs on smoothly through both neighbours on
       // each image axis (at depth edges and silhouettes the normal would be made up).
@@ -117,25 +122,35 @@ void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& o
         if (z0 <= 0.0f || z1 <= 0.0f) return false;
         const Eigen::Vector3f a = p - point(u0, v0, z0), b = point(u1, v1, z1) - p;
         t = a + b;
-        return a.dot(b) >= kMinTangentCosine * a.norm() * b.norm();
+        const float ab = a.dot(b);
+        return ab > 0.0f && ab * ab >= kTangentCosine2 * a.squaredNorm() * b.squaredNorm();
       };
       Eigen::Vector3f tu, tv;
       if (!tangent(1, 0, tu) || !tangent(0, 1, tv)) continue;
       const Eigen::Vector3f n = tu.cross(tv);
-      const float nn = n.norm() * p.norm();
+      const float nn = std::sqrt(n.squaredNorm() * p.squaredNorm());
       if (nn <= 0.0f) continue;
       s.scale = std::max(std::abs(n.dot(p)) / nn, kMinIncidenceCosine);
     }
   }
+  // The 3 x 3 minimum of the returns, separably: along rows into row_min, then along columns.
+  constexpr float kNone = INFINITY;
+  image.row_min.resize(pixels.size());
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
-      float nearest = INFINITY;
+      float m = kNone;
+      for (int du = std::max(0, u - 1); du <= std::min(w - 1, u + 1); ++du) {
+        const float z = pixels[static_cast<size_t>(v) * w + du].depth;
+        if (z > 0.0f) m = std::min(m, z);
+      }
+      image.row_min[static_cast<size_t>(v) * w + u] = m;
+    }
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      float m = kNone;
       for (int dv = std::max(0, v - 1); dv <= std::min(h - 1, v + 1); ++dv)
-        for (int du = std::max(0, u - 1); du <= std::min(w - 1, u + 1); ++du) {
-          const float z = pixels[static_cast<size_t>(dv) * w + du].depth;
-          if (z > 0.0f) nearest = std::min(nearest, z);
-        }
-      pixels[static_cast<size_t>(v) * w + u].nearest = nearest < INFINITY ? nearest : 0.0f;
+        m = std::min(m, image.row_min[static_cast<size_t>(dv) * w + u]);
+      pixels[static_cast<size_t>(v) * w + u].nearest = m < kNone ? m : 0.0f;
     }
 }
 
