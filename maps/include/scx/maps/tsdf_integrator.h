@@ -6,6 +6,9 @@
 //               per merged point is walked through the grid
 // Both share the per-voxel update (weighted running average, truncation, depth weights, the drop-off
 // of weights behind the surface, free-space carving) and the per-pixel normal correction below.
+// Rays without a return within max_range carve free space up to max_range less the truncation (a
+// surface may lie just beyond the range). The projective integrator also trusts, for a voxel within a
+// pixel of a silhouette, the nearest surface among the 3 x 3 pixels around its projection.
 #include <memory>
 #include <string>
 #include <vector>
