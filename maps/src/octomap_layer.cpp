@@ -5,6 +5,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "frame_size.h"
 #include "scx/maps/layer_file.h"
 
 namespace scx::maps {
@@ -71,6 +72,7 @@ std::unique_ptr<OctomapLayer> OctomapLayer::load(const std::string& path, double
 }
 
 void OctomapLayer::integrate(const core::DepthFrame& frame) {
+  internal::requireFrameSize(frame, "octomap layer");
   const core::CameraIntrinsics& k = frame.intrinsics;
   octomap::Pointcloud cloud;
   cloud.reserve(static_cast<size_t>(k.width) * k.height);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "frame_size.h"
 #include "tsdf_integration.h"
 
 namespace scx::maps {
@@ -91,6 +92,7 @@ TsdfUpdate::TsdfUpdate(const TsdfIntegratorOptions& options, double voxel)
       carve(options.carve_free_space) {}
 
 void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options, PixelImage& image) {
+  requireFrameSize(frame, "TSDF integrator");
   const core::CameraIntrinsics& k = frame.intrinsics;
   const int w = k.width;
   const int h = k.height;

@@ -97,6 +97,18 @@ TEST(TsdfLayer, RaysWithoutReturnCarveUpToTheRangeLessTheTruncation) {
   }
 }
 
+TEST(TsdfLayer, FramesOfTheWrongSizeAreRefused) {
+  core::DepthFrame frame = wallFrame(2.0);
+  frame.depth.pop_back();
+  for (const auto& kind : measuredLayerKinds()) {
+    MeasuredLayerOptions options;
+    options.kind = kind;
+    EXPECT_NE(errorOf([&] { makeMeasuredLayer(options)->integrate(frame); }).find("depth image of 19199 pixels"),
+              std::string::npos)
+        << kind;
+  }
+}
+
 TEST(Registry, KindsAndConstruction) {
   EXPECT_EQ(measuredLayerKinds(), (std::vector<std::string>{"tsdf", "octomap"}));
   EXPECT_EQ(tsdfIntegratorKinds(), (std::vector<std::string>{"projective", "merged"}));
