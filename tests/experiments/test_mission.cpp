@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include "scx/core/error.h"
+#include "scx/core/files.h"
+#include "scx/experiments/mission.h"
+#include "scx/experiments/mission_outputs.h"
+#include "test_util.h"
+
+using namespace scx;
+using experiments::Mission;
+using experiments::Scenario;
+
+namespace {
+
+// A single closed room of the generator, mapped with the measured TSDF only (no scene completion).
+const char* kRoomScenario = R"(
+seed: 1
+world:
+  seed: 5
+  generator: {size: [4.5, 4.0], min_rooms: 1, max_rooms: 1}
+map:
+  measured: {kind: tsdf, voxel_size: 0.08}
+  view: {kind: measured}
+predictor: {kind: oracle}
+planner:
+  gain: {kind: exp}
+  collision: {mode: conservative}
+mission: {budget_s: 30, predict_rate: 0, eval_period: 10}
+)";
+
+Scenario scenario(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  YAML::Node root = YAML::Load(yaml);
+  for (const auto& o : overrides) core::applyOverride(root, o);
+  return Scenario::fromYaml(root);
+}
+
+std::string metricsCsv(const experiments::MissionResult& r, const std::string& name) {
+  const std::string path = test::tempPath(name);
+  experiments::writeMetricsCsv(r.metrics, path);
+  return core::readText(path);
+}
+
+}  // namespace
+
+TEST(Mission, SingleClosedRoomIsCoveredWithinItsBudget) {
+  Mission mission(scenario(kRoomScenario));
+  const auto r = mission.run();
+  EXPECT_FALSE(r.collision_time.has_value());
+  ASSERT_EQ(r.metrics.size(), 4u);  // 0, 10, 20, 30 s
+  EXPECT_DOUBLE_EQ(r.metrics.back().time, 30.0);
+  EXPECT_GT(r.metrics.back().all.C, 0.8);
+  EXPECT_EQ(r.frames, 151u);  // 5 Hz over 30 s, plus the first frame
+  EXPECT_GT(r.nbvs.size(), 2u);
+}
+
+TEST(Mission, SameScenarioAndSeedGiveIdenticalMetrics) {
+  const auto overrides = std::vector<std::string>{"mission.budget_s=20"};
+  Mission a(scenario(kRoomScenario, overrides)), b(scenario(kRoomScenario, overrides));
+  const auto ra = a.run(), rb = b.run();
+  EXPECT_EQ(metricsCsv(ra, "a.csv"), metricsCsv(rb, "b.csv"));
+  ASSERT_EQ(ra.flown.size(), rb.flown.size());
+  for (size_t i = 0; i < ra.flown.size(); ++i) EXPECT_EQ(ra.flown[i].position, rb.flown[i].position);
+}
+
+TEST(Mission, CollisionEndsTheRunAndFreezesItsMetrics) {
+  // A body larger than the start's clearance touches the world at once.
+  Mission mission(scenario(kRoomScenario, {"mission.body_radius=1.5"}));
+  const auto r = mission.run();
+  ASSERT_TRUE(r.collision_time.has_value());
+  EXPECT_LT(*r.collision_time, 0.5);
+  ASSERT_EQ(r.metrics.size(), 4u);
+  for (size_t i = 2; i < r.metrics.size(); ++i) EXPECT_EQ(r.metrics[i].all.C, r.metrics[1].all.C);
+  EXPECT_DOUBLE_EQ(r.metrics.back().time, 30.0);
+}
+
+TEST(Mission, ConservativePlanningFliesFiveSeedsOfTheDefaultWorldWithoutCollision) {
+  for (int seed = 0; seed < 5; ++seed) {
+    Mission mission(scenario(R"(
+world: {seed: 0}
+map: {measured: {kind: tsdf}, view: {kind: measured}}
+predictor: {kind: oracle}
+planner: {gain: {kind: exp}, collision: {mode: conservative}}
+mission: {budget_s: 30, predict_rate: 0}
+)", {"seed=" + std::to_string(seed)}));
+    const auto r = mission.run();
+    EXPECT_FALSE(r.collision_time.has_value()) << "seed " << seed << " collided at " << r.collision_time.value_or(0);
+    EXPECT_GT(r.metrics.back().all.M, 0.05) << "seed " << seed;
+  }
+}
+
+TEST(Mission, BadScenariosAreRefusedByPath) {
+  auto error = [](const std::string& yaml) {
+    try {
+      Scenario::fromYaml(YAML::Load(yaml));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error("missio: {budget_s: 10}"), "missio: unknown key");
+  EXPECT_EQ(error("planner: {gain: {kind: sc_gian}}").find("planner.gain.kind: unknown value 'sc_gian'"), 0u);
+  EXPECT_NE(error("map: {measured: {voxel_size: 0.1}}").find("differs from map.measured.voxel_size"),
+            std::string::npos);
+  EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
+  EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind: octomap"), std::string::npos);
+}
