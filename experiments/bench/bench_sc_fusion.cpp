@@ -4,7 +4,8 @@
 // (steady state of a mission); every voxel is reset before each fusion, untimed, so that `scfusion`
 // marks (and asks the measured layer about) every occupied voxel each time, as on first contact.
 // The measured layer has observed half of the volume and answers through a block hash, as real
-// layers do. BM_ScWriteAtClampBounds: the oracle's bypass.
+// layers do. BM_ScWriteAtClampBounds: the oracle's bypass. Counters: bytes per voxel of the SC layer
+// and of a TSDF layer with the same blocks (voxel arrays, block objects and hash map).
 #include <algorithm>
 
 #include <benchmark/benchmark.h>
@@ -13,6 +14,7 @@
 #include "scx/core/rng.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/maps/fusion_strategy.h"
+#include "scx/maps/tsdf_voxel.h"
 
 namespace {
 
@@ -71,7 +73,13 @@ void fuseRepeatedly(benchmark::State& state, Fuse&& fuse) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * prediction.voxelCount()));
-  state.counters["sc_bytes_per_voxel"] = sizeof(scx::maps::ScVoxel);
+  // Memory against a TSDF layer holding the same blocks (the paper's +33 % assumes a 12-byte TSDF
+  // voxel and a 4-byte SC voxel).
+  scx::maps::Layer<scx::maps::TsdfVoxel> tsdf(prediction.voxel_size);
+  for (const auto& [index, block] : layer.blocks()) tsdf.allocateBlock(index);
+  const auto voxels = static_cast<double>(layer.allocatedVoxels());
+  state.counters["sc_bytes_per_voxel"] = static_cast<double>(layer.memoryBytes()) / voxels;
+  state.counters["tsdf_bytes_per_voxel"] = static_cast<double>(tsdf.memoryBytes()) / voxels;
 }
 
 void BM_ScFuse(benchmark::State& state, const std::string& kind) {

@@ -178,8 +178,7 @@ FusionStrategy::FusionStrategy(const FusionOptions& options) {
   kind_ = static_cast<FusionKind>(k);
   min_log_odds_ = logOdds(options.clamp.x());
   max_log_odds_ = logOdds(options.clamp.y());
-  free_increment_ = logOdds(options.free_probability);
-  class_increment_[0] = free_increment_;
+  class_increment_[0] = logOdds(options.free_probability);
   for (int c = 1; c < core::kNumClasses; ++c) {
     const double p = options.class_confidence[c];
     class_increment_[c] = static_cast<float>(std::log((1.0 + p) / (1.0 - p)));

@@ -54,7 +54,7 @@ HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const Measure
   core::require(measured || variant == MapVariant::ScLayerOnly, context, "needs a measured layer");
   core::require(sc || variant == MapVariant::Measured, context, "needs an SC layer");
   core::require(measured_occupancy || variant != MapVariant::ScFusion, context,
-                "needs a measured layer with occupancy log-odds (OctoMap)");
+                "needs the measured layer's occupancy probabilities (OctoMap)");
   core::require(!measured || !sc || measured->voxelSize() == sc->voxelSize(), context,
                 "the measured and SC layers must share one voxel size");
 }

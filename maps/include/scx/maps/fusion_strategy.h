@@ -82,8 +82,7 @@ class FusionStrategy {
   FusionKind kind_;
   float min_log_odds_;
   float max_log_odds_;
-  float free_increment_;
-  std::array<float, core::kNumClasses> class_increment_;
+  std::array<float, core::kNumClasses> class_increment_;  // eq:fusion_occupancy; [0] is logit(p_f)
   float scfusion_increment_;
 };
 
