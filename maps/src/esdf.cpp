@@ -133,8 +133,9 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
   all.reserve(tsdf.blockCount());
   for (const auto& kv : tsdf.blocks()) all.push_back(kv.first);
   const VoxelBox allocated = blockBounds(all);
-  // Voxels within max_distance of a change may change; their surface voxels lie within reach again.
-  const VoxelBox out = blockBounds(changed).dilated(reach).intersect(allocated);
+  // A change can make surface voxels of the voxels next to it (the zero-crossing rule), and a surface
+  // voxel reaches max_distance: those voxels may change. Their surface voxels lie within reach again.
+  const VoxelBox out = blockBounds(changed).dilated(reach + 1).intersect(allocated);
   const VoxelBox box = out.dilated(reach).intersect(allocated);
   const Eigen::Vector3i n = box.size();
   const ptrdiff_t sx = 1, sy = n.x(), sz = static_cast<ptrdiff_t>(n.x()) * n.y();

@@ -107,13 +107,13 @@ TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
-  const auto poses = test::surveyPoses();
-  for (size_t i = 0; i + 1 < poses.size(); ++i) layer.integrate(scene.render(poses[i], camera()));
-  // One more frame, updated incrementally inside integrate().
-  layer.integrate(scene.render(poses.back(), camera()));
-  Esdf rebuilt(kVoxel, EsdfOptions());
-  rebuilt.rebuild(layer.tsdf());
-  expectSameLayer(layer.esdf().layer(), rebuilt.layer());
+  // After every further frame (updated incrementally inside integrate()), bit for bit.
+  for (const auto& pose : test::surveyPoses()) {
+    layer.integrate(scene.render(pose, camera()));
+    Esdf rebuilt(kVoxel, EsdfOptions());
+    rebuilt.rebuild(layer.tsdf());
+    expectSameLayer(layer.esdf().layer(), rebuilt.layer());
+  }
 }
 
 TEST(Esdf, GradientPointsAwayFromTheNearestSurface) {

@@ -9,9 +9,9 @@
 // an observed 6-neighbour behind the surface (offset: the linear zero crossing towards it). Voxels
 // behind a surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
 //
-// update() recomputes only the voxels within max_distance of the TSDF blocks flagged `updated`: the
-// value of a voxel depends only on the surface voxels within max_distance, so an incremental update
-// equals a full rebuild exactly.
+// update() recomputes only the voxels within max_distance (plus one voxel, for the neighbour rule) of
+// the bounding box of the TSDF blocks flagged `updated`: the value of a voxel depends only on the
+// surface voxels within max_distance, so an incremental update equals a full rebuild exactly.
 #include <cstdint>
 #include <string>
 #include <vector>
