@@ -31,20 +31,29 @@ VoxelBox blockBounds(const Range& blocks) {
   return box;
 }
 
-// Felzenszwalb & Huttenlocher's 1D transform, f(p) <- min_q (p - q)^2 + f(q), in place along a line
-// of n samples `stride` apart, at global coordinates origin + index (so that the arithmetic, and
-// therefore the result, does not depend on where the box of the transform starts).
+// Felzenszwalb & Huttenlocher's 1D transform, f(p) <- min_q (p - q)^2 + f(q), along a line of n
+// samples `stride` apart, at global coordinates origin + index (so that the arithmetic, and therefore
+// the result, does not depend on where the box of the transform starts). The line is worked on in a
+// contiguous copy: the strided passes would otherwise miss the cache on every read.
 void transformLine(double* f, int n, ptrdiff_t stride, int origin, std::vector<int>& sites,
                    std::vector<double>& bounds, std::vector<double>& line) {
+  double* in = line.data();
+  double* out = line.data() + n;
+  bool any = false;
+  for (int q = 0; q < n; ++q) {
+    in[q] = f[q * stride];
+    any |= in[q] != kInf;
+  }
+  if (!any) return;
   int k = -1;
   for (int q = 0; q < n; ++q) {
-    const double fq = f[q * stride];
+    const double fq = in[q];
     if (fq == kInf) continue;
     const double gq = origin + q;
     double s = -kInf;
     while (k >= 0) {
       const double gv = origin + sites[k];
-      s = ((fq + gq * gq) - (f[sites[k] * stride] + gv * gv)) / (2.0 * (gq - gv));
+      s = ((fq + gq * gq) - (in[sites[k]] + gv * gv)) / (2.0 * (gq - gv));
       if (s > bounds[k]) break;
       --k;
       s = -kInf;
@@ -53,16 +62,15 @@ void transformLine(double* f, int n, ptrdiff_t stride, int origin, std::vector<i
     sites[k] = q;
     bounds[k] = s;
   }
-  if (k < 0) return;
   bounds[k + 1] = kInf;
   int j = 0;
   for (int q = 0; q < n; ++q) {
     const double gq = origin + q;
     while (bounds[j + 1] < gq) ++j;
     const double d = q - sites[j];
-    line[q] = d * d + f[sites[j] * stride];
+    out[q] = d * d + in[sites[j]];
   }
-  for (int q = 0; q < n; ++q) f[q * stride] = line[q];
+  for (int q = 0; q < n; ++q) f[q * stride] = out[q];
 }
 
 // The distance from a surface voxel's centre to the surface, or infinity for other voxels. Surface
@@ -159,7 +167,7 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
   const int longest = n.maxCoeff();
   sites_.resize(longest + 1);
   bounds_.resize(longest + 2);
-  line_.resize(longest + 1);
+  line_.resize(2 * static_cast<size_t>(longest));
   for (int z = 0; z < n.z(); ++z)
     for (int y = 0; y < n.y(); ++y)
       transformLine(&grid_[y * sy + z * sz], n.x(), sx, box.lo.x(), sites_, bounds_, line_);
