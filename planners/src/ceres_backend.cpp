@@ -159,8 +159,10 @@ TimedPath CeresBackend::plan(const std::vector<dynamics::Waypoint>& path, double
     const Eigen::Vector3d ab = b - a, bd = d - b, ad = d - a;
     const double area2 = ab.cross(bd).norm();
     kappa[i] = 2.0 * area2 / (ab.norm() * bd.norm() * ad.norm());
-    const Eigen::Vector3d toward = (a + d) * 0.5 - b;  // the centre of curvature's side
-    if (toward.norm() > 0.0) normal[i] = toward.normalized();
+    // Towards the centre of curvature, orthogonal to the tangent (so |a|^2 = a_t^2 + a_n^2).
+    const Eigen::Vector3d toward = (a + d) * 0.5 - b;
+    const Eigen::Vector3d across = toward - toward.dot(tangent[i]) * tangent[i];
+    if (across.norm() > 0.0) normal[i] = across.normalized();
   }
   const double a_max = limits_.a_max;
   const double a_normal = options_.curvature_share * a_max;

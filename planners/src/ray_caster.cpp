@@ -112,15 +112,22 @@ RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, i
 int RayCaster::sectionOf(double dx, double dy) const {
   double az = std::atan2(dy, dx);
   if (az < 0.0) az += 2.0 * M_PI;
-  int j = std::min(sections_ - 1, static_cast<int>(az / (2.0 * M_PI) * sections_));
-  // Settle rounding at the boundaries with exact side tests against the boundary directions.
-  const auto left_of = [&](int b) {
-    return section_bounds_[static_cast<size_t>(b)].x() * dy - section_bounds_[static_cast<size_t>(b)].y() * dx;
-  };
-  if (sections_ > 2) {
-    if (left_of(j) < 0.0) j = (j + sections_ - 1) % sections_;
-    else if (left_of(j + 1) >= 0.0) j = (j + 1) % sections_;
+  return sectionNear(dx, dy, std::min(sections_ - 1, static_cast<int>(az / (2.0 * M_PI) * sections_)));
+}
+
+int RayCaster::sectionNear(double dx, double dy, int j) const {
+  if (sections_ <= 2) {
+    double az = std::atan2(dy, dx);
+    if (az < 0.0) az += 2.0 * M_PI;
+    return std::min(sections_ - 1, static_cast<int>(az / (2.0 * M_PI) * sections_));
   }
+  // Exact side tests against the boundary directions, walking from the guess.
+  const auto left_of = [&](int b) {
+    const Eigen::Vector2d& u = section_bounds_[static_cast<size_t>(b)];
+    return u.x() * dy - u.y() * dx;
+  };
+  for (int k = 0; k < sections_ && left_of(j) < 0.0; ++k) j = (j + sections_ - 1) % sections_;
+  for (int k = 0; k < sections_ && left_of(j + 1) >= 0.0; ++k) j = (j + 1) % sections_;
   return j;
 }
 
@@ -141,6 +148,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
   const double v2 = v * v, v3 = v2 * v;
   const Eigen::Vector3i dims = map_.dims();
   const Eigen::Vector3d grid_origin = map_.origin().cast<double>() * v;  // world corner of voxel 0
+  const Eigen::Vector3d corner = grid_origin + Eigen::Vector3d::Constant(0.5 * v) - origin;  // voxel 0's centre, from the sensor
   const long stride[3] = {1, static_cast<long>(map_.strideY()), static_cast<long>(map_.strideZ())};
   const VoxelCode* codes = map_.codes();
   const float* probabilities = map_.probabilities();
@@ -180,6 +188,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     }
     if (!inside) continue;
     long idx = l[0] + stride[1] * l[1] + stride[2] * l[2];
+    int section = std::min(sections_ - 1, ray.azimuth * sections_ / level.azimuths);  // the voxels' guess
     double t = t0;
     bool open = true;  // neither blocked nor out of the bounds
     double blocked_at = -1.0;
@@ -195,12 +204,17 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
       const double area = solid_angle * mid * mid;
       // Rays denser than voxels count each voxel once; sparser rays sample the volume of their cones.
       const bool dense = area <= v2;
-      if (!dense || stamp_[static_cast<size_t>(idx)] != cast_id_) {
-        stamp_[static_cast<size_t>(idx)] = cast_id_;
-        const Eigen::Vector3d c = grid_origin + (Eigen::Vector3d(l[0], l[1], l[2]) + Eigen::Vector3d::Constant(0.5)) * v - origin;
+      bool count = true;
+      if (dense) {
+        uint32_t& stamp = stamp_[static_cast<size_t>(idx)];
+        count = stamp != cast_id_;
+        stamp = cast_id_;
+      }
+      if (count) {
+        const Eigen::Vector3d c(corner.x() + l[0] * v, corner.y() + l[1] * v, corner.z() + l[2] * v);
         if (inView(c)) {
           const double weight = dense ? 1.0 : area * (t_next - t) / v3;
-          const int section = sectionOf(c.x(), c.y());
+          section = sectionNear(c.x(), c.y(), section);
           double contribution = weight * value[code];
           if (confidence) contribution *= std::abs(0.5 - static_cast<double>(probabilities[idx]));
           section_sums[section] += contribution;

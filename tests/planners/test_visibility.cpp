@@ -254,6 +254,7 @@ TEST(Visibility, IterativeCastingEstimatesTheVisibleCountOnTheBenchmarkMap) {
     for (const auto& v : visible) estimate += v.weight;
     const double truth = static_cast<double>(
         bruteForceVisible(map, o, options.ray_casting.range, options.ray_casting.vertical_fov_deg, true).size());
+    RecordProperty("estimate_over_truth_" + std::to_string(&o - bench.viewpoints.data()), std::to_string(estimate / truth));
     EXPECT_NEAR(estimate / truth, 1.0, 0.05) << "at " << o.transpose() << ": " << estimate << " vs " << truth;
   }
 }

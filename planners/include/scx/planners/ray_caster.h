@@ -37,7 +37,8 @@ struct RayCastingOptions {
   std::string mode = "blocking";  // one of rayCastingModes()
   double range = 5.0;             // [m] sensing range of the paper
   double vertical_fov_deg = 73.7; // the paper's 90 x 73.7 deg camera
-  double ray_spacing = 4.0;       // [voxels] largest distance between neighbouring rays
+  // [voxels] largest distance between neighbouring rays (Active3D's downsampling of 5 at the range)
+  double ray_spacing = 5.0;
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
@@ -60,6 +61,8 @@ class RayCaster {
   bool blocks(VoxelCode code) const { return blocks_[code]; }
   // Section of the azimuth of (dx, dy): floor(atan2(dy, dx) / (2 pi / sections)) mod sections.
   int sectionOf(double dx, double dy) const;
+  // The same, searching from the guess `j` (cheap when the guess is close).
+  int sectionNear(double dx, double dy, int j) const;
   // Whether a voxel centre at offset d from the sensor is in view (range and vertical FoV).
   bool inView(const Eigen::Vector3d& d) const;
 

@@ -1,0 +1,197 @@
+// The mission-facing planner: configuration by YAML and by OMPL parameters, a mission step on the
+// benchmark map (a pure function of config and seed), recovery when nothing is worth visiting, and
+// the oracle planner on the ground truth.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "benchmark_map.h"
+#include "scx/core/error.h"
+#include "scx/planners/exploration_planner.h"
+
+using scx::planners::ExplorationPlanner;
+using scx::planners::ExplorationPlannerOptions;
+using scx::planners::MapView;
+using scx::planners::MotionKind;
+
+namespace {
+
+const scx::test::BenchmarkMap& bench() {
+  static const scx::test::BenchmarkMap map = scx::test::makeBenchmarkMap();
+  return map;
+}
+
+ExplorationPlannerOptions benchOptions() {
+  ExplorationPlannerOptions o;
+  o.bounds = bench().bounds;
+  return o;
+}
+
+MapView view(uint64_t revision = 1) {
+  MapView v;
+  v.map = bench().map.get();
+  v.esdf = &bench().measured->esdf();
+  v.ground_truth = &bench().truth;
+  v.revision = revision;
+  return v;
+}
+
+}  // namespace
+
+TEST(ExplorationPlanner, ReadsEveryPartFromYaml) {
+  ExplorationPlannerOptions o;
+  o.read(scx::core::ConfigNode(YAML::Load(R"(
+kind: oracle
+bounds: {min: [0, 0, 0], max: [5, 6, 3]}
+tree: {extension_range: 2.0, neighbours: 20, sampling_attempts_per_second: 250}
+gain: {kind: conf, yaw_sections: 8, yaw_window: 2, ray_casting: {mode: non_blocking, ray_spacing: 2}}
+collision: {mode: optimistic, radius: 0.4}
+trajectory: {backend: ceres, ceres: {clearance: 0.5}}
+execution: {recovery_turns: 1}
+)"),
+                                 "planner"));
+  EXPECT_EQ(o.kind, "oracle");
+  EXPECT_EQ(o.bounds.max, Eigen::Vector3d(5, 6, 3));
+  EXPECT_EQ(o.tree.neighbours, 20);
+  EXPECT_EQ(o.tree.sampling_attempts_per_second, 250.0);
+  EXPECT_EQ(o.gain.kind, "conf");
+  EXPECT_EQ(o.gain.ray_casting.mode, "non_blocking");
+  EXPECT_EQ(o.collision.radius, 0.4);
+  EXPECT_EQ(o.trajectory.backend, "ceres");
+  EXPECT_EQ(o.trajectory.ceres.clearance, 0.5);
+  EXPECT_EQ(o.execution.recovery_turns, 1);
+  o.validate("planner");
+  try {
+    ExplorationPlannerOptions bad;
+    bad.read(scx::core::ConfigNode(YAML::Load("gain: {kind: sc_gian}"), "planner"));
+    FAIL();
+  } catch (const scx::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "planner.gain.kind: unknown value 'sc_gian'; expected one of exp, sc, hybrid, occ, conf");
+  }
+  EXPECT_THROW(ExplorationPlannerOptions().read(scx::core::ConfigNode(YAML::Load("tree: {neighbors: 3}"), "planner")),
+               scx::Error);
+}
+
+TEST(ExplorationPlanner, TheTreeIsConfigurableThroughOmplParameters) {
+  ExplorationPlanner planner(benchOptions(), 1);
+  planner.step(view(), {bench().world.start, 0.0, 0.0}, 0);
+  auto& params = planner.nbv()->params();
+  for (const char* name : {"extension_range", "min_node_distance", "neighbours", "neighbour_radius",
+                           "sampling_attempts_per_second", "update_range"})
+    EXPECT_TRUE(params.hasParam(name)) << name;
+  EXPECT_TRUE(params.setParam("neighbours", "12"));
+  EXPECT_TRUE(params.setParam("extension_range", "1.5"));
+  EXPECT_EQ(planner.nbv()->options().neighbours, 12);
+  EXPECT_EQ(planner.nbv()->options().extension_range, 1.5);
+  std::string value;
+  EXPECT_TRUE(params.getParam("neighbours", value));
+  EXPECT_EQ(value, "12");
+}
+
+TEST(ExplorationPlanner, SamplingBudgetIsACountPerSimulatedSecond) {
+  ExplorationPlannerOptions o = benchOptions();
+  o.tree.sampling_attempts_per_second = 25.0;
+  ExplorationPlanner planner(o, 1);
+  int total = 0;
+  for (int i = 0; i < 100; ++i) total += planner.samplingAttempts(0.07);
+  EXPECT_EQ(total, 175);  // 25 / s over 7 s, fractions carried over
+}
+
+TEST(ExplorationPlanner, StepsExploreAndArePureFunctionsOfTheSeed) {
+  const Eigen::Vector3d start = bench().world.start;
+  std::vector<std::vector<scx::dynamics::Waypoint>> paths[2];
+  for (int run = 0; run < 2; ++run) {
+    ExplorationPlanner planner(benchOptions(), 42);
+    scx::planners::RobotState state{start, 0.0, 0.0};
+    for (int k = 0; k < 3; ++k) {
+      auto motion = planner.step(view(), state, 300);
+      ASSERT_TRUE(motion.has_value());
+      EXPECT_EQ(motion->kind, MotionKind::Explore);
+      EXPECT_GT(motion->utility, 0.0);
+      EXPECT_DOUBLE_EQ(motion->trajectory.startTime(), state.time);
+      EXPECT_TRUE(motion->path.front().position.isApprox(state.position));
+      // The executed node is the new root, and a valid place for the robot.
+      const auto& tree = planner.nbv()->tree();
+      EXPECT_TRUE(tree.node(tree.root()).position.isApprox(motion->path.back().position));
+      EXPECT_TRUE(planner.collisionChecker()->isValid(motion->path.back().position));
+      paths[run].push_back(motion->path);
+      // Halfway along, the target is not reached: no new motion.
+      const double mid = 0.5 * (motion->trajectory.startTime() + motion->trajectory.endTime());
+      scx::planners::RobotState halfway{motion->trajectory.sample(mid).position, motion->trajectory.sample(mid).yaw, mid};
+      EXPECT_FALSE(planner.step(view(), halfway, 50).has_value());
+      const auto end = motion->trajectory.samples().back();
+      state = {end.position, end.yaw, end.time};
+    }
+  }
+  ASSERT_EQ(paths[0].size(), paths[1].size());
+  for (size_t i = 0; i < paths[0].size(); ++i)
+    for (size_t j = 0; j < paths[0][i].size(); ++j) {
+      EXPECT_EQ(paths[0][i][j].position, paths[1][i][j].position);
+      EXPECT_EQ(paths[0][i][j].yaw, paths[1][i][j].yaw);
+    }
+}
+
+TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
+  // One step on the map with predictions, then the same measurements without any: the `sc` gain
+  // finds nothing worth visiting any more.
+  ExplorationPlannerOptions o = benchOptions();
+  o.gain.kind = "sc";
+  o.execution.recovery_turns = 2;
+  o.execution.map_update_radius = 100.0;
+  o.tree.update_range = 100.0;
+  ExplorationPlanner planner(o, 3);
+  const Eigen::Vector3d start = bench().world.start;
+  scx::planners::RobotState state{start, 0.0, 0.0};
+  auto first = planner.step(view(), state, 300);
+  ASSERT_TRUE(first.has_value());
+  ASSERT_EQ(first->kind, MotionKind::Explore);
+  const scx::maps::HierarchicalMap measured_only(scx::maps::MapVariant::Measured, 0.0, bench().measured.get(), nullptr);
+  MapView without = view(2);
+  without.map = &measured_only;
+  std::vector<MotionKind> kinds;
+  std::vector<double> yaws;
+  auto motion = first;
+  for (int k = 0; k < 3; ++k) {
+    const auto end = motion->trajectory.samples().back();
+    state = {end.position, end.yaw, end.time};
+    motion = planner.step(without, state, 100);
+    ASSERT_TRUE(motion.has_value());
+    kinds.push_back(motion->kind);
+    yaws.push_back(motion->path.back().yaw);
+  }
+  EXPECT_EQ(kinds, (std::vector<MotionKind>{MotionKind::Turn, MotionKind::Turn, MotionKind::Backtrack}));
+  EXPECT_NEAR(scx::dynamics::angleDifference(yaws[1], yaws[0]), 0.5 * M_PI, 1e-9);  // quarter turns
+  EXPECT_TRUE(motion->path.back().position.isApprox(start));  // back where the last segment began
+}
+
+TEST(ExplorationPlanner, OraclePlansOnTheGroundTruth) {
+  ExplorationPlannerOptions o = benchOptions();
+  o.kind = "oracle";
+  ExplorationPlanner planner(o, 5);
+  EXPECT_EQ(planner.options().gain.kind, "sc");
+  EXPECT_EQ(planner.options().collision.mode, "optimistic");
+  EXPECT_EQ(planner.options().gain.ray_casting.mode, "blocking");
+  auto motion = planner.step(view(), {bench().world.start, 0.0, 0.0}, 300);
+  ASSERT_TRUE(motion.has_value());
+  EXPECT_EQ(motion->kind, MotionKind::Explore);
+  // The oracle's map: true occupancy; measured voxels are the hierarchical map's.
+  const auto* map = planner.planningMap();
+  size_t checked = 0;
+  for (size_t i = 0; i < map->size(); i += 97) {
+    const auto v = map->voxelAt(i);
+    const bool measured = bench().map->query(v).source == scx::core::Source::Measured;
+    const auto source = scx::planners::codeSource(map->code(i));
+    if (measured) {
+      EXPECT_EQ(source, scx::core::Source::Measured);
+    } else if (bench().truth.observable(v)) {
+      EXPECT_EQ(source, scx::core::Source::Predicted);
+    }
+    EXPECT_EQ(scx::planners::codeState(map->code(i)) == scx::core::VoxelState::Occupied, bench().truth.occupied(v));
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000u);
+  MapView no_truth = view();
+  no_truth.ground_truth = nullptr;
+  EXPECT_THROW(ExplorationPlanner(o, 5).step(no_truth, {bench().world.start, 0.0, 0.0}, 0), scx::Error);
+}

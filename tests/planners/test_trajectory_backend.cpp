@@ -1,0 +1,143 @@
+// Segment costs and the trajectory back-ends: the tree's costs are the closed-form trapezoid times
+// of position and yaw; `ramp` times segments by them; `ceres` keeps within v_max and a_max, starts
+// and ends at rest on the path's ends, and falls back to `ramp` when its curve is not free.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "scx/core/rng.h"
+#include "scx/planners/ceres_backend.h"
+#include "scx/planners/ompl_space.h"
+#include "scx/planners/nbv_planner.h"
+#include "scx/planners/ramp_backend.h"
+
+using scx::core::Source;
+using scx::core::VoxelState;
+using scx::dynamics::Waypoint;
+using scx::planners::PlanningMap;
+
+namespace {
+
+constexpr double kVoxel = 0.08;
+
+// Rest to rest over d with speed v and acceleration a.
+double trapezoid(double d, double v, double a) { return d >= v * v / a ? d / v + v / a : 2.0 * std::sqrt(d / a); }
+
+double closedForm(const Waypoint& from, const Waypoint& to, const scx::dynamics::RampLimits& l) {
+  return std::max(trapezoid((to.position - from.position).norm(), l.v_max, l.a_max),
+                  trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), l.yaw_rate_max, l.yaw_accel_max));
+}
+
+PlanningMap openMap(VoxelState state = VoxelState::Free, Source source = Source::Measured) {
+  scx::planners::PlanningBounds b;
+  b.min = {0.0, 0.0, 0.0};
+  b.max = {6.0, 6.0, 2.4};
+  PlanningMap map(b, kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) map.set(map.voxelAt(i), state, source, 0.5f);
+  return map;
+}
+
+}  // namespace
+
+TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
+  PlanningMap map = openMap(VoxelState::Unknown, Source::None);
+  // Measured free half: gains differ, so yaws (and yaw-bound costs) vary.
+  for (size_t i = 0; i < map.size(); ++i)
+    if (map.voxelAt(i).x() < 30) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
+  const scx::planners::CollisionOptions collision{"optimistic", 0.35, 10.0, 0.1};
+  scx::planners::CollisionChecker checker(map, collision);
+  checker.setRobotPosition({3, 3, 1.2});
+  scx::planners::GainOptions gain_options;
+  gain_options.ray_casting.range = 2.0;
+  scx::planners::GainEvaluator gain(map, gain_options);
+  scx::core::Rng rng(5);
+  auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
+  const scx::dynamics::RampLimits limits;
+  scx::planners::NbvPlanner planner(si, scx::planners::NbvPlannerOptions{}, gain, limits, rng);
+  planner.setup();
+  planner.reset({{3, 3, 1.2}, 0.0});
+  planner.expand(300);
+  const auto& tree = planner.tree();
+  ASSERT_GT(tree.size(), 20u);
+  int yaw_bound = 0;
+  for (int id : tree.ids()) {
+    if (id == tree.root()) continue;
+    const auto& n = tree.node(id);
+    const auto& p = tree.node(n.parent);
+    const Waypoint from{p.position, p.yaw}, to{n.position, n.yaw};
+    EXPECT_NEAR(n.cost, closedForm(from, to, limits), 1e-9);
+    yaw_bound += trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), limits.yaw_rate_max,
+                           limits.yaw_accel_max) > trapezoid((to.position - from.position).norm(), limits.v_max, limits.a_max);
+  }
+  EXPECT_GT(yaw_bound, 0);  // some segments are bound by their turn, not their length
+}
+
+TEST(RampBackend, TimesEachSegmentByItsTrapezoid) {
+  const scx::dynamics::RampLimits limits;
+  const scx::planners::RampBackend ramp(limits);
+  const std::vector<Waypoint> path{{{1, 1, 1}, 0.0}, {{3, 1.5, 1}, 1.0}, {{3.2, 1.6, 1}, -2.5}};
+  const auto timed = ramp.plan(path, 10.0, {});
+  EXPECT_EQ(timed.backend, "ramp");
+  EXPECT_DOUBLE_EQ(timed.trajectory.startTime(), 10.0);
+  EXPECT_NEAR(timed.trajectory.duration(), closedForm(path[0], path[1], limits) + closedForm(path[1], path[2], limits), 1e-9);
+  EXPECT_TRUE(timed.trajectory.samples().back().position.isApprox(path.back().position));
+}
+
+TEST(CeresBackend, StaysWithinTheDynamicLimits) {
+  const PlanningMap map = openMap();
+  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
+  const scx::dynamics::RampLimits limits;
+  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  scx::core::Rng rng(9);
+  for (int trial = 0; trial < 10; ++trial) {
+    // A random zig-zag of 2 to 4 segments.
+    std::vector<Waypoint> path;
+    const int n = rng.uniformInt(3, 5);
+    for (int i = 0; i < n; ++i)
+      path.push_back({{rng.uniform(1, 5), rng.uniform(1, 5), rng.uniform(0.8, 1.6)}, rng.uniform(-M_PI, M_PI)});
+    const auto timed = ceres.plan(path, 2.0, {&checker, nullptr});
+    ASSERT_EQ(timed.backend, "ceres");
+    const auto& s = timed.trajectory.samples();
+    EXPECT_DOUBLE_EQ(s.front().time, 2.0);
+    EXPECT_TRUE(s.front().position.isApprox(path.front().position, 1e-9));
+    EXPECT_TRUE(s.back().position.isApprox(path.back().position, 1e-9));
+    EXPECT_EQ(s.front().velocity.norm(), 0.0);
+    EXPECT_EQ(s.back().velocity.norm(), 0.0);
+    EXPECT_NEAR(scx::dynamics::angleDifference(s.back().yaw, path.back().yaw), 0.0, 1e-9);
+    for (size_t i = 0; i < s.size(); ++i) {
+      EXPECT_LE(s[i].velocity.norm(), limits.v_max + 1e-9);
+      EXPECT_LE(s[i].acceleration.norm(), limits.a_max + 1e-9);
+      EXPECT_LE(std::abs(s[i].yaw_rate), limits.yaw_rate_max + 1e-9);
+      if (i == 0) continue;
+      const double dt = s[i].time - s[i - 1].time;
+      ASSERT_GT(dt, 0.0);
+      EXPECT_LE((s[i].position - s[i - 1].position).norm() / dt, limits.v_max + 1e-9);
+    }
+  }
+}
+
+TEST(CeresBackend, FallsBackToRampWhenTheCurveIsBlocked) {
+  PlanningMap map = openMap();
+  // A post inside a right-angled corner, 0.36 m from both straight segments (just clear of the
+  // 0.35 m sphere) but close enough to the corner that the smoothed curve, cutting it, hits it.
+  const Eigen::Vector2d post(2.68, 2.36);
+  for (size_t i = 0; i < map.size(); ++i)
+    if ((scx::core::voxelCenter(map.voxelAt(i), kVoxel).head<2>() - post).norm() < 0.01)
+      map.set(map.voxelAt(i), VoxelState::Occupied, Source::Measured, 1.0f);
+  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
+  scx::planners::CeresBackendOptions options;
+  options.control_spacing = 0.5;
+  const scx::planners::CeresBackend ceres(options, scx::dynamics::RampLimits{});
+  const std::vector<Waypoint> corner{{{1.0, 2.0, 1.2}, 0.0}, {{3.04, 2.0, 1.2}, 0.0}, {{3.04, 4.5, 1.2}, 0.0}};
+  ASSERT_TRUE(checker.isMotionValid(corner[0].position, corner[1].position));
+  ASSERT_TRUE(checker.isMotionValid(corner[1].position, corner[2].position));
+  const auto unchecked = ceres.plan(corner, 0.0, {nullptr, nullptr});
+  ASSERT_EQ(unchecked.backend, "ceres");
+  double closest = INFINITY;
+  for (const auto& s : unchecked.trajectory.samples()) closest = std::min(closest, (s.position.head<2>() - post).norm());
+  ASSERT_LT(closest, 0.3);  // the curve cuts the corner into the post's reach
+  const auto checked = ceres.plan(corner, 0.0, {&checker, nullptr});
+  EXPECT_EQ(checked.backend, "ramp");
+  EXPECT_NEAR(checked.trajectory.duration(), scx::planners::RampBackend({}).plan(corner, 0.0, {}).trajectory.duration(), 1e-12);
+}
