@@ -6,40 +6,9 @@
 #include "scx/core/error.h"
 
 namespace scx::planners {
-namespace {
 
 using core::Source;
 using core::VoxelState;
-
-struct CollisionModeEntry {
-  const char* name;
-  bool predicted_free_traversable;
-};
-
-// The registration table: adding a mode is one line here.
-const CollisionModeEntry kModes[] = {
-    {"conservative", false},
-    {"optimistic", true},
-};
-
-const CollisionModeEntry& modeNamed(const std::string& name, const std::string& path) {
-  for (const auto& m : kModes)
-    if (name == m.name) return m;
-  std::string list;
-  for (const auto& m : kModes) list += (list.empty() ? "" : ", ") + std::string(m.name);
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
-}
-
-}  // namespace
-
-const std::vector<std::string>& collisionModes() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& m : kModes) out.emplace_back(m.name);
-    return out;
-  }();
-  return names;
-}
 
 void CollisionOptions::read(core::ConfigNode node) {
   node.getChoice("mode", mode, collisionModes());
@@ -50,7 +19,7 @@ void CollisionOptions::read(core::ConfigNode node) {
 }
 
 void CollisionOptions::validate(const std::string& path) const {
-  modeNamed(mode, path + ".mode");
+  collisionModeEntry(mode, path + ".mode");
   core::require(radius > 0.0, path + ".radius", "must be positive");
   core::require(clearing_radius >= 0.0, path + ".clearing_radius", "must not be negative");
   core::require(motion_resolution > 0.0, path + ".motion_resolution", "must be positive");
@@ -59,7 +28,7 @@ void CollisionOptions::validate(const std::string& path) const {
 CollisionChecker::CollisionChecker(const PlanningMap& map, const CollisionOptions& options)
     : map_(map), options_(options) {
   options.validate("planner.collision");
-  const bool optimistic = modeNamed(options.mode, "planner.collision.mode").predicted_free_traversable;
+  const bool optimistic = collisionModeEntry(options.mode, "planner.collision.mode").predicted_free_traversable;
   for (int c = 0; c < kVoxelCodes; ++c) {
     const VoxelCode code = static_cast<VoxelCode>(c);
     const VoxelState state = codeState(code);

@@ -9,44 +9,6 @@
 #include "scx/planners/ompl_space.h"
 
 namespace scx::planners {
-namespace {
-
-struct PlannerEntry {
-  const char* name;
-  bool ground_truth;                             // plans on MapView::ground_truth
-  void (*configure)(ExplorationPlannerOptions&); // settings the kind implies
-};
-
-// The registration table: adding a planner kind is one line here.
-const PlannerEntry kPlanners[] = {
-    {"nbv", false, [](ExplorationPlannerOptions&) {}},
-    {"oracle", true,
-     [](ExplorationPlannerOptions& o) {
-       o.gain.kind = "sc";  // P = the observable voxels not measured yet (PlanningMap::updateFromGroundTruth)
-       o.gain.ray_casting.mode = "blocking";
-       o.collision.mode = "optimistic";
-     }},
-};
-
-const PlannerEntry& plannerNamed(const std::string& name, const std::string& path) {
-  for (const auto& p : kPlanners)
-    if (name == p.name) return p;
-  std::string list;
-  for (const auto& p : kPlanners) list += (list.empty() ? "" : ", ") + std::string(p.name);
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
-}
-
-}  // namespace
-
-const std::vector<std::string>& plannerKinds() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& p : kPlanners) out.emplace_back(p.name);
-    return out;
-  }();
-  return names;
-}
-
 const char* toString(MotionKind kind) {
   switch (kind) {
     case MotionKind::Explore:
@@ -90,7 +52,7 @@ void ExplorationPlannerOptions::read(core::ConfigNode node) {
 }
 
 void ExplorationPlannerOptions::validate(const std::string& path) const {
-  plannerNamed(kind, path + ".kind");
+  plannerEntry(kind, path + ".kind");
   bounds.validate(path + ".bounds");
   tree.validate(path + ".tree");
   gain.validate(path + ".gain");
@@ -103,7 +65,7 @@ void ExplorationPlannerOptions::validate(const std::string& path) const {
 ExplorationPlanner::ExplorationPlanner(const ExplorationPlannerOptions& options, uint64_t seed)
     : options_(options), rng_(seed) {
   options_.validate("planner");
-  plannerNamed(options_.kind, "planner.kind").configure(options_);
+  plannerEntry(options_.kind, "planner.kind").configure(options_);
   backend_ = makeTrajectoryBackend(options_.trajectory, options_.limits);
 }
 
@@ -118,7 +80,7 @@ int ExplorationPlanner::samplingAttempts(double dt) {
 
 void ExplorationPlanner::refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius) {
   core::require(view.map != nullptr, "planner", "the map view holds no hierarchical map");
-  if (plannerNamed(options_.kind, "planner.kind").ground_truth) {
+  if (plannerEntry(options_.kind, "planner.kind").ground_truth) {
     core::require(view.ground_truth != nullptr, "planner 'oracle'", "needs the ground truth in the map view");
     map_->updateFromGroundTruth(*view.ground_truth, *view.map, robot, radius);
   } else {

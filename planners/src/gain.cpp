@@ -7,45 +7,11 @@
 #include "scx/dynamics/trajectory.h"
 
 namespace scx::planners {
-namespace {
 
 using core::Source;
 using core::VoxelState;
 
-struct GainEntry {
-  const char* name;
-  VoxelValues values;  // measured, predicted occupied, predicted free, other, confidence
-};
-
-// The registration table: adding a gain is one line here.
-const GainEntry kGains[] = {
-    {"exp", {0.0f, 1.0f, 1.0f, 1.0f, false}},     // eq:gain_exploration
-    {"sc", {0.0f, 1.0f, 1.0f, 0.0f, false}},      // eq:gain_sc
-    {"hybrid", {0.0f, 2.0f, 2.0f, 1.0f, false}},  // eq:gain_hybrid
-    {"occ", {0.0f, 1.0f, 0.0f, 0.0f, false}},     // eq:gain_occ
-    {"conf", {0.0f, 1.0f, 1.0f, 0.0f, true}},     // eq:gain_conf
-};
-
-const GainEntry& gainNamed(const std::string& name, const std::string& path) {
-  for (const auto& g : kGains)
-    if (name == g.name) return g;
-  std::string list;
-  for (const auto& g : kGains) list += (list.empty() ? "" : ", ") + std::string(g.name);
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
-}
-
-}  // namespace
-
-const std::vector<std::string>& gainKinds() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& g : kGains) out.emplace_back(g.name);
-    return out;
-  }();
-  return names;
-}
-
-VoxelValues gainValues(const std::string& kind) { return gainNamed(kind, "planner.gain.kind").values; }
+VoxelValues gainValues(const std::string& kind) { return gainEntry(kind, "planner.gain.kind").values; }
 
 float voxelValue(const VoxelValues& values, VoxelCode code) {
   const Source source = codeSource(code);
@@ -65,7 +31,7 @@ void GainOptions::read(core::ConfigNode node) {
 }
 
 void GainOptions::validate(const std::string& path) const {
-  gainNamed(kind, path + ".kind");
+  gainEntry(kind, path + ".kind");
   core::require(yaw_sections >= 1, path + ".yaw_sections", "must be at least 1");
   core::require(yaw_window >= 1 && yaw_window <= yaw_sections, path + ".yaw_window",
                 "must be in [1, yaw_sections]");
@@ -74,7 +40,7 @@ void GainOptions::validate(const std::string& path) const {
 
 GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
     : options_(options),
-      values_(gainNamed(options.kind, "planner.gain.kind").values),
+      values_(gainEntry(options.kind, "planner.gain.kind").values),
       caster_(map, options.ray_casting, options.yaw_sections),
       sums_(static_cast<size_t>(options.yaw_sections), 0.0) {
   options.validate("planner.gain");

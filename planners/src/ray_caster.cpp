@@ -7,43 +7,16 @@
 #include "scx/core/error.h"
 
 namespace scx::planners {
-namespace {
 
 using core::Source;
 using core::VoxelState;
 
-struct RayCastingModeEntry {
-  const char* name;
-  bool predicted_blocks;
-};
-
-// The registration table: adding a mode is one line here.
-const RayCastingModeEntry kModes[] = {
-    {"blocking", true},
-    {"non_blocking", false},
-};
-
-const RayCastingModeEntry& modeNamed(const std::string& name, const std::string& path) {
-  for (const auto& m : kModes)
-    if (name == m.name) return m;
-  std::string list;
-  for (const auto& m : kModes) list += (list.empty() ? "" : ", ") + std::string(m.name);
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
-}
+namespace {
 
 // The coarsest rays are at most this far apart (radians): the grid of level 0.
 constexpr double kCoarsestSpacing = 0.25 * M_PI;
 
 }  // namespace
-
-const std::vector<std::string>& rayCastingModes() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& m : kModes) out.emplace_back(m.name);
-    return out;
-  }();
-  return names;
-}
 
 void RayCastingOptions::read(core::ConfigNode node) {
   node.getChoice("mode", mode, rayCastingModes());
@@ -54,7 +27,7 @@ void RayCastingOptions::read(core::ConfigNode node) {
 }
 
 void RayCastingOptions::validate(const std::string& path) const {
-  modeNamed(mode, path + ".mode");
+  rayCastingModeEntry(mode, path + ".mode");
   core::require(range > 0.0, path + ".range", "must be positive");
   core::require(vertical_fov_deg > 0.0 && vertical_fov_deg < 180.0, path + ".vertical_fov_deg",
                 "must be in (0, 180)");
@@ -65,7 +38,7 @@ RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, i
     : map_(map), options_(options), sections_(sections) {
   options.validate("planner.gain.ray_casting");
   core::require(sections >= 1, "planner.gain.yaw_sections", "must be at least 1");
-  const bool predicted_blocks = modeNamed(options.mode, "planner.gain.ray_casting.mode").predicted_blocks;
+  const bool predicted_blocks = rayCastingModeEntry(options.mode, "planner.gain.ray_casting.mode").predicted_blocks;
   for (int c = 0; c < kVoxelCodes; ++c) {
     const VoxelCode code = static_cast<VoxelCode>(c);
     blocks_[c] = codeState(code) == VoxelState::Occupied &&

@@ -1,48 +1,8 @@
 #include "scx/planners/trajectory_backend.h"
 
 #include "scx/core/error.h"
-#include "scx/planners/ceres_backend.h"
-#include "scx/planners/ramp_backend.h"
 
 namespace scx::planners {
-namespace {
-
-struct BackendEntry {
-  const char* name;
-  std::unique_ptr<TrajectoryBackend> (*make)(const TrajectoryOptions&, const dynamics::RampLimits&);
-};
-
-// The registration table: adding a back-end is one line here.
-const BackendEntry kBackends[] = {
-    {"ramp",
-     [](const TrajectoryOptions&, const dynamics::RampLimits& l) -> std::unique_ptr<TrajectoryBackend> {
-       return std::make_unique<RampBackend>(l);
-     }},
-    {"ceres",
-     [](const TrajectoryOptions& o, const dynamics::RampLimits& l) -> std::unique_ptr<TrajectoryBackend> {
-       return std::make_unique<CeresBackend>(o.ceres, l);
-     }},
-};
-
-const BackendEntry& backendNamed(const std::string& name, const std::string& path) {
-  for (const auto& b : kBackends)
-    if (name == b.name) return b;
-  std::string list;
-  for (const auto& b : kBackends) list += (list.empty() ? "" : ", ") + std::string(b.name);
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
-}
-
-}  // namespace
-
-const std::vector<std::string>& trajectoryBackends() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& b : kBackends) out.emplace_back(b.name);
-    return out;
-  }();
-  return names;
-}
-
 void CeresBackendOptions::read(core::ConfigNode node) {
   node.get("control_spacing", control_spacing);
   node.get("smoothness_weight", smoothness_weight);
@@ -73,7 +33,7 @@ void TrajectoryOptions::read(core::ConfigNode node) {
 }
 
 void TrajectoryOptions::validate(const std::string& path) const {
-  backendNamed(backend, path + ".backend");
+  trajectoryBackendEntry(backend, path + ".backend");
   ceres.validate(path + ".ceres");
 }
 
@@ -81,7 +41,7 @@ std::unique_ptr<TrajectoryBackend> makeTrajectoryBackend(const TrajectoryOptions
                                                          const dynamics::RampLimits& limits) {
   options.validate("planner.trajectory");
   limits.validate("planner.limits");
-  return backendNamed(options.backend, "planner.trajectory.backend").make(options, limits);
+  return trajectoryBackendEntry(options.backend, "planner.trajectory.backend").make(options, limits);
 }
 
 }  // namespace scx::planners

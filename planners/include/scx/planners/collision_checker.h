@@ -14,11 +14,9 @@
 
 #include "scx/core/config.h"
 #include "scx/planners/planning_map.h"
+#include "scx/planners/registry.h"
 
 namespace scx::planners {
-
-// The registration table of collision modes.
-const std::vector<std::string>& collisionModes();
 
 struct CollisionOptions {
   std::string mode = "conservative";  // one of collisionModes()

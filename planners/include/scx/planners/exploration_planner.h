@@ -2,7 +2,7 @@
 // The planner the mission flies with: the NBV tree (nbv_planner.h) on a planning map snapshot
 // (planning_map.h), with its gain, collision checker and trajectory back-end, chosen by name.
 //
-// Planner kinds (the registration table in planner_registry.cpp):
+// Planner kinds (registry.h):
 //   nbv     the paper's planner, on the hierarchical map (gain, ray casting and collision modes as
 //           configured)
 //   oracle  plans with full knowledge (Sec. VI-G): the map is the GroundTruthGrid (MapView::
@@ -34,12 +34,10 @@
 #include "scx/planners/gain.h"
 #include "scx/planners/nbv_planner.h"
 #include "scx/planners/planning_map.h"
+#include "scx/planners/registry.h"
 #include "scx/planners/trajectory_backend.h"
 
 namespace scx::planners {
-
-// The registration table of planner kinds.
-const std::vector<std::string>& plannerKinds();
 
 struct ExecutionOptions {
   double reach_distance = 0.1;   // [m] Active3D's replanning tolerance

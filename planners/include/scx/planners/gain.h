@@ -23,20 +23,11 @@
 #include "scx/core/config.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/ray_caster.h"
+#include "scx/planners/registry.h"
 
 namespace scx::planners {
 
-// The registration table of gains.
-const std::vector<std::string>& gainKinds();
-
-// The value of a voxel by its class; confidence-weighted gains multiply it by |0.5 - p(v)|.
-struct VoxelValues {
-  float measured = 0.0f;
-  float predicted_occupied = 0.0f;
-  float predicted_free = 0.0f;
-  float other = 0.0f;  // unknown in both layers, or predicted below the confidence cut-offs
-  bool confidence = false;
-};
+// The voxel values of the gain named `kind`.
 VoxelValues gainValues(const std::string& kind);
 // The class of a voxel code in a VoxelValues, e.g. for brute-force checks.
 float voxelValue(const VoxelValues& values, VoxelCode code);

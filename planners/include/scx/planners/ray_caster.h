@@ -27,11 +27,9 @@
 
 #include "scx/core/config.h"
 #include "scx/planners/planning_map.h"
+#include "scx/planners/registry.h"
 
 namespace scx::planners {
-
-// The registration table of ray casting modes.
-const std::vector<std::string>& rayCastingModes();
 
 struct RayCastingOptions {
   std::string mode = "blocking";  // one of rayCastingModes()

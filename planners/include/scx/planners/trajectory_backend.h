@@ -14,11 +14,9 @@
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/maps/esdf.h"
 #include "scx/planners/collision_checker.h"
+#include "scx/planners/registry.h"
 
 namespace scx::planners {
-
-// The registration table of back-ends.
-const std::vector<std::string>& trajectoryBackends();
 
 struct CeresBackendOptions {
   double control_spacing = 0.3;    // [m] between B-spline control points along the path

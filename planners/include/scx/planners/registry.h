@@ -1,0 +1,66 @@
+#pragma once
+// The registration tables of the planners' pluggable parts, all in registry.cpp: adding a gain, a
+// ray casting or collision mode, a trajectory back-end or a planner kind is one line there. Plain
+// constant arrays looked up by name (no static-initialiser registration); an unknown name is an
+// scx::Error naming the config path and the names that exist.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scx::dynamics {
+struct RampLimits;
+}
+
+namespace scx::planners {
+
+struct TrajectoryOptions;
+class TrajectoryBackend;
+struct ExplorationPlannerOptions;
+
+// The value of a voxel for a gain, by its class (gain.h); confidence-weighted gains multiply it by
+// |0.5 - p(v)|.
+struct VoxelValues {
+  float measured = 0.0f;
+  float predicted_occupied = 0.0f;
+  float predicted_free = 0.0f;
+  float other = 0.0f;  // unknown in both layers, or predicted below the confidence cut-offs
+  bool confidence = false;
+};
+
+struct GainEntry {
+  const char* name;
+  VoxelValues values;
+};
+struct RayCastingModeEntry {
+  const char* name;
+  bool predicted_blocks;  // predicted occupied voxels stop rays
+};
+struct CollisionModeEntry {
+  const char* name;
+  bool predicted_free_traversable;
+};
+struct TrajectoryBackendEntry {
+  const char* name;
+  std::unique_ptr<TrajectoryBackend> (*make)(const TrajectoryOptions&, const dynamics::RampLimits&);
+};
+struct PlannerEntry {
+  const char* name;
+  bool ground_truth;                              // plans on MapView::ground_truth
+  void (*configure)(ExplorationPlannerOptions&);  // the settings the kind implies
+};
+
+// Look-ups by name; `path` names the config field in errors.
+const GainEntry& gainEntry(const std::string& name, const std::string& path);
+const RayCastingModeEntry& rayCastingModeEntry(const std::string& name, const std::string& path);
+const CollisionModeEntry& collisionModeEntry(const std::string& name, const std::string& path);
+const TrajectoryBackendEntry& trajectoryBackendEntry(const std::string& name, const std::string& path);
+const PlannerEntry& plannerEntry(const std::string& name, const std::string& path);
+
+// The names of each table, in table order.
+const std::vector<std::string>& gainKinds();
+const std::vector<std::string>& rayCastingModes();
+const std::vector<std::string>& collisionModes();
+const std::vector<std::string>& trajectoryBackends();
+const std::vector<std::string>& plannerKinds();
+
+}  // namespace scx::planners
