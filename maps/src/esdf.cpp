@@ -18,6 +18,7 @@ struct VoxelBox {
   Eigen::Vector3i size() const { return hi - lo + Eigen::Vector3i::Ones(); }
   VoxelBox dilated(int r) const { return {lo - Eigen::Vector3i::Constant(r), hi + Eigen::Vector3i::Constant(r)}; }
   VoxelBox intersect(const VoxelBox& o) const { return {lo.cwiseMax(o.lo), hi.cwiseMin(o.hi)}; }
+  bool contains(const core::VoxelIndex& g) const { return (g.array() >= lo.array()).all() && (g.array() <= hi.array()).all(); }
 };
 
 template <class Range>
@@ -71,30 +72,6 @@ void transformLine(double* f, int n, ptrdiff_t stride, int origin, std::vector<i
     out[q] = d * d + in[sites[j]];
   }
   for (int q = 0; q < n; ++q) f[q * stride] = out[q];
-}
-
-// The distance from a surface voxel's centre to the surface, or infinity for other voxels. Surface
-// voxels are the observed voxels in front of a surface that either lie within one voxel of it or
-// have an observed neighbour behind it: the zero crossing between the two (linear along the axis)
-// is then within one voxel. The second kind catches surfaces seen only along their plane, where the
-// distance along the rays over-estimates the distance to the surface.
-double surfaceOffset(const Layer<TsdfVoxel>& tsdf, const Block<TsdfVoxel>& block, const core::VoxelIndex& g) {
-  const double v = tsdf.voxelSize();
-  const TsdfVoxel& t = block.voxelAt(g);
-  if (t.weight <= 0.0f || t.distance < 0.0f) return kInf;
-  double offset = t.distance;
-  if (offset < v) return offset;
-  const core::VoxelIndex first = block.firstVoxel();
-  for (int axis = 0; axis < 3; ++axis)
-    for (int step = -1; step <= 1; step += 2) {
-      core::VoxelIndex n = g;
-      n[axis] += step;
-      const int local = n[axis] - first[axis];
-      const TsdfVoxel* other = (local >= 0 && local < kBlockSize) ? &block.voxelAt(n) : tsdf.voxel(n);
-      if (other && other->weight > 0.0f && other->distance < 0.0f)
-        offset = std::min(offset, v * t.distance / (t.distance - other->distance));
-    }
-  return offset;
 }
 
 }  // namespace
@@ -152,16 +129,40 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
     const Eigen::Vector3i l = g - box.lo;
     return l.x() * sx + l.y() * sy + l.z() * sz;
   };
+  // Surface voxels (see esdf.h) enter the transform with their offset: their own distance below one
+  // voxel, or the zero crossing towards a neighbour behind the surface, whichever is smaller. The
+  // crossings are found from the (few) voxels behind surfaces, also just outside the box.
+  const float surface = static_cast<float>(v);
+  const auto enter = [&](const core::VoxelIndex& g, double offset) {
+    double& key = grid_[cell(g)];
+    key = std::min(key, kTieBreak * offset / v);
+  };
+  const VoxelBox around = box.dilated(1);
   for (const auto& [index, block] : tsdf.blocks()) {
     const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
-                           .intersect(box);
+                           .intersect(around);
     if (b.empty()) continue;
+    const core::VoxelIndex first = block->firstVoxel();
     for (int z = b.lo.z(); z <= b.hi.z(); ++z)
       for (int y = b.lo.y(); y <= b.hi.y(); ++y)
         for (int x = b.lo.x(); x <= b.hi.x(); ++x) {
           const core::VoxelIndex g(x, y, z);
-          const double offset = surfaceOffset(tsdf, *block, g);
-          if (offset < v) grid_[cell(g)] = kTieBreak * offset / v;
+          const TsdfVoxel& t = block->voxelAt(g);
+          if (t.weight <= 0.0f) continue;
+          if (t.distance >= 0.0f) {
+            if (t.distance < surface && box.contains(g)) enter(g, t.distance);
+            continue;
+          }
+          for (int axis = 0; axis < 3; ++axis)
+            for (int step = -1; step <= 1; step += 2) {
+              core::VoxelIndex nb = g;
+              nb[axis] += step;
+              if (!box.contains(nb)) continue;
+              const int local = nb[axis] - first[axis];
+              const TsdfVoxel* front = (local >= 0 && local < kBlockSize) ? &block->voxelAt(nb) : tsdf.voxel(nb);
+              if (front && front->weight > 0.0f && front->distance >= 0.0f)
+                enter(nb, v * front->distance / (front->distance - t.distance));
+            }
         }
   }
   const int longest = n.maxCoeff();

@@ -6,8 +6,10 @@
 // max_distance: |c_v - c_s| + offset(s) for the surface voxel s of smallest |c_v - c_s| (an exact
 // Euclidean distance transform of the surface voxels, ties broken by the smaller offset). Surface
 // voxels are observed voxels in front of a surface within one voxel of it: TSDF in [0, 1 voxel), or
-// an observed 6-neighbour behind the surface (offset: the linear zero crossing towards it). Voxels
-// behind a surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
+// an observed 6-neighbour behind the surface; the offset is the smaller of the TSDF (when below one
+// voxel) and the linear zero crossings towards such neighbours. The second kind catches surfaces
+// seen only along their plane, where the distance along the rays over-estimates the distance to
+// them. Voxels behind a surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
 //
 // update() recomputes only the voxels within max_distance (plus one voxel, for the neighbour rule) of
 // the bounding box of the TSDF blocks flagged `updated`: the value of a voxel depends only on the
