@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include <ompl/base/PlannerData.h>
 
 #include "scx/core/error.h"
-#include "scx/planners/ompl_space.h"
 
 namespace scx::planners {
 namespace ob = ompl::base;
@@ -56,6 +56,32 @@ NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const NbvPlannerOption
       "neighbours", [this](int k) { options_.neighbours = k; }, [this] { return options_.neighbours; });
   params_["neighbours"].setRangeSuggestion("1:1:100");
   sampler_ = si_->allocStateSampler();
+  rng_sampler_ = dynamic_cast<RngStateSampler*>(sampler_.get());
+  if (rng_sampler_) {
+    // The sampling box, as "x y z" corners.
+    const auto declare_corner = [this](const char* name, Eigen::Vector3d PlanningBounds::*corner) {
+      params_.declareParam<std::string>(
+          name,
+          [this, corner, name](const std::string& text) {
+            std::istringstream in(text);
+            Eigen::Vector3d p;
+            core::require(static_cast<bool>(in >> p.x() >> p.y() >> p.z()), std::string("planner.") + name,
+                          "expected three numbers 'x y z'");
+            PlanningBounds b = rng_sampler_->bounds();
+            b.*corner = p;
+            b.validate(std::string("planner.") + name);
+            rng_sampler_->setBounds(b);
+          },
+          [this, corner] {
+            const Eigen::Vector3d& p = rng_sampler_->bounds().*corner;
+            std::ostringstream out;
+            out << p.x() << ' ' << p.y() << ' ' << p.z();
+            return out.str();
+          });
+    };
+    declare_corner("sampling_bounds_min", &PlanningBounds::min);
+    declare_corner("sampling_bounds_max", &PlanningBounds::max);
+  }
   sample_ = si_->allocState();
   from_ = si_->allocState();
   to_ = si_->allocState();

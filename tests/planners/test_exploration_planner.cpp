@@ -87,6 +87,21 @@ TEST(ExplorationPlanner, TheTreeIsConfigurableThroughOmplParameters) {
   std::string value;
   EXPECT_TRUE(params.getParam("neighbours", value));
   EXPECT_EQ(value, "12");
+  // The sampling box: every new node lies in it.
+  EXPECT_TRUE(params.setParam("sampling_bounds_min", "10 3 0.5"));
+  EXPECT_TRUE(params.setParam("sampling_bounds_max", "12 5 1.5"));
+  EXPECT_TRUE(params.getParam("sampling_bounds_max", value));
+  EXPECT_EQ(value, "12 5 1.5");
+  planner.nbv()->expand(300);
+  const auto& tree = planner.nbv()->tree();
+  ASSERT_GT(tree.size(), 1u);
+  for (int id : tree.ids()) {
+    if (id == tree.root()) continue;
+    // Extension stops at most extension_range short of its sample.
+    const Eigen::AlignedBox3d box(Eigen::Vector3d(10, 3, 0.5), Eigen::Vector3d(12, 5, 1.5));
+    EXPECT_LE(box.exteriorDistance(tree.node(id).position), 1.5 + 1e-9);
+  }
+  EXPECT_THROW(params.setParam("sampling_bounds_max", "1 2"), scx::Error);
 }
 
 TEST(ExplorationPlanner, SamplingBudgetIsACountPerSimulatedSecond) {

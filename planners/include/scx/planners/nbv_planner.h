@@ -15,7 +15,9 @@
 // rest of the tree hanging from it (root moves of NbvTree); refresh() re-evaluates the gains of the
 // nodes near the robot and prunes the subtrees whose segments the map now blocks.
 //
-// Every parameter is an OMPL parameter (declareParam), e.g. planner.params().setParam("neighbours", "20").
+// Every parameter is an OMPL parameter (declareParam), e.g. planner.params().setParam("neighbours", "20"),
+// and so is the sampling box ("sampling_bounds_min", "sampling_bounds_max", each "x y z"; the
+// planning bounds by default).
 #include <string>
 #include <vector>
 
@@ -27,6 +29,7 @@
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/nbv_tree.h"
+#include "scx/planners/ompl_space.h"
 
 namespace scx::planners {
 
@@ -95,6 +98,7 @@ class NbvPlanner : public ompl::base::Planner {
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn_;
   Eigen::Vector3d query_ = Eigen::Vector3d::Zero();
   ompl::base::StateSamplerPtr sampler_;
+  RngStateSampler* rng_sampler_ = nullptr;  // sampler_, when the space's allocator made ours
   ompl::base::State* sample_ = nullptr;
   ompl::base::State* from_ = nullptr;
   ompl::base::State* to_ = nullptr;

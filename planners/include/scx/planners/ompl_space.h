@@ -30,6 +30,9 @@ class RngStateSampler : public ompl::base::StateSampler {
   void sampleUniform(ompl::base::State* state) override;
   void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
   void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stddev) override;
+  // The box uniform samples are drawn from (the planning bounds unless narrowed).
+  void setBounds(const PlanningBounds& bounds) { bounds_ = bounds; }
+  const PlanningBounds& bounds() const { return bounds_; }
 
  private:
   PlanningBounds bounds_;
