@@ -5,6 +5,8 @@
 //   BM_PlannerIteration NBV tree expansions: each iteration grows a fresh tree from the start to 60
 //                       nodes; items/s = expansions per second (an expansion = one accepted node
 //                       with its gain, best parent and rewiring; rejected attempts included in the time)
+//   BM_PlanningMapRefresh the snapshot refresh after a map update: the voxels within the default
+//                       map_update_radius (7 m) of the start, from the hierarchical map and the ESDF
 #include <benchmark/benchmark.h>
 
 #include "../../tests/planners/benchmark_map.h"
@@ -77,7 +79,16 @@ void BM_PlannerIteration(benchmark::State& state) {
   state.counters["attempts_per_expansion"] = static_cast<double>(attempts) / static_cast<double>(expansions);
 }
 
+void BM_PlanningMapRefresh(benchmark::State& state) {
+  const auto& b = benchmarkMap();
+  scx::planners::PlanningMap map(b.bounds, b.measured->voxelSize());
+  const double radius = scx::planners::ExecutionOptions{}.map_update_radius;
+  for (auto _ : state) map.updateFromMap(*b.map, &b.measured->esdf(), b.world.start, radius);
+  state.counters["voxels"] = static_cast<double>(map.size());
+}
+
 }  // namespace
 
 BENCHMARK(BM_GainEvaluation)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlannerIteration)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanningMapRefresh)->Unit(benchmark::kMillisecond);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "benchmark_map.h"
 #include "scx/core/rng.h"
 #include "scx/planners/ceres_backend.h"
 #include "scx/planners/ompl_space.h"
@@ -140,4 +141,41 @@ TEST(CeresBackend, FallsBackToRampWhenTheCurveIsBlocked) {
   const auto checked = ceres.plan(corner, 0.0, {&checker, nullptr});
   EXPECT_EQ(checked.backend, "ramp");
   EXPECT_NEAR(checked.trajectory.duration(), scx::planners::RampBackend({}).plan(corner, 0.0, {}).trajectory.duration(), 1e-12);
+}
+
+TEST(CeresBackend, ClearanceFromTheEsdfPushesCurvesAwayFromSurfaces) {
+  const scx::test::BenchmarkMap bench = scx::test::makeBenchmarkMap();
+  const scx::maps::Esdf& esdf = bench.measured->esdf();
+  PlanningMap map(bench.bounds, kVoxel);
+  map.updateFromMap(*bench.map, &esdf, bench.world.start);
+  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
+  checker.setRobotPosition(bench.world.start);
+  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, scx::dynamics::RampLimits{});
+  // Over the free control points (the tripled ends stay where the path starts and ends).
+  const auto min_distance = [&](const std::vector<Eigen::Vector3d>& points) {
+    double m = INFINITY, d;
+    for (size_t i = 3; i + 3 < points.size(); ++i)
+      if (esdf.distance(points[i], d)) m = std::min(m, d);
+    return m;
+  };
+  scx::core::Rng rng(13);
+  int segments = 0, improved = 0, timed = 0;
+  for (int k = 0; k < 2000 && segments < 15; ++k) {
+    const Eigen::Vector3d a = bench.world.start + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-0.4, 0.4));
+    const Eigen::Vector3d b = a + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0);
+    if (!checker.isMotionValid(a, b)) continue;
+    const std::vector<Waypoint> path{{a, 0.0}, {b, 1.0}};
+    const auto plain = ceres.refine(path, nullptr);
+    const double before = min_distance(plain);
+    if (!(before < 0.6)) continue;  // only segments that pass close to a surface
+    ++segments;
+    const auto refined = ceres.refine(path, &esdf);
+    improved += min_distance(refined) > before + 0.01;
+    const auto t = ceres.plan(path, 0.0, {&checker, &esdf});
+    timed += t.backend == "ceres";
+    for (const auto& s : t.trajectory.samples()) EXPECT_TRUE(checker.isValid(s.position));
+  }
+  ASSERT_GE(segments, 5);
+  EXPECT_GE(improved, segments * 2 / 3);
+  EXPECT_GT(timed, 0);
 }
