@@ -19,6 +19,13 @@
 // first segment of the best branch, or a recovery motion (turn in place by recovery_yaw, up to
 // recovery_turns times, then back-track one waypoint along the executed path). Between targets it
 // returns nothing: the current trajectory is still being flown.
+//
+// The view: `map` (the hierarchical map) always, `esdf` when the measured layer has one (collision
+// and the `ceres` clearance use it), `ground_truth` for the oracle. Bump `revision` after each map
+// update: the planner then refreshes its snapshot within map_update_radius of the robot (about 9 ms
+// for the default 7 m); the first step builds it whole. A first step with no attempts finds the tree
+// empty and turns in place (recovery), which is a sensible first move too. Every draw comes from the
+// seed: a mission is a pure function of (options, seed, the views and states it is given).
 #include <memory>
 #include <optional>
 #include <string>
