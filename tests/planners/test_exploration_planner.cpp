@@ -9,6 +9,7 @@
 #include "benchmark_map.h"
 #include "scx/core/error.h"
 #include "scx/planners/exploration_planner.h"
+#include "scx/sim/depth_camera.h"
 
 using scx::planners::ExplorationPlanner;
 using scx::planners::ExplorationPlannerOptions;
@@ -209,4 +210,54 @@ TEST(ExplorationPlanner, OraclePlansOnTheGroundTruth) {
   MapView no_truth = view();
   no_truth.ground_truth = nullptr;
   EXPECT_THROW(ExplorationPlanner(o, 5).step(no_truth, {bench().world.start, 0.0, 0.0}, 0), scx::Error);
+}
+
+TEST(ExplorationPlanner, ExploresTheDefaultWorldWithoutTouchingIt) {
+  // A small mission loop: render, integrate, plan, fly (the trajectory's samples, teleporting).
+  const auto& b = bench();
+  const scx::sim::RayScene scene(b.world);
+  const scx::sim::DepthCamera camera(scene, scx::sim::DepthCameraOptions{});
+  scx::maps::TsdfLayer measured(0.08, scx::maps::TsdfLayerOptions{});
+  scx::maps::ScLayer sc(0.08);
+  const scx::maps::HierarchicalMap map(scx::maps::MapVariant::Confidence, 0.1, &measured, &sc);
+  MapView v;
+  v.map = &map;
+  v.esdf = &measured.esdf();
+  ExplorationPlanner planner(benchOptions(), 7);
+  scx::planners::RobotState state{b.world.start, 0.0, 0.0};
+  const auto observed = [&] {
+    size_t n = 0;
+    for (const auto& [index, block] : measured.tsdf().blocks())
+      for (int i = 0; i < scx::maps::kBlockVoxels; ++i) n += block->voxel(i).weight > 0.0f;
+    return n;
+  };
+  int explored = 0;
+  size_t first = 0;
+  double closest = INFINITY;
+  for (int k = 0; k < 12; ++k) {
+    measured.integrate(camera.render(scx::core::cameraPose(state.position, state.yaw), state.time));
+    if (k == 0) first = observed();
+    ++v.revision;
+    auto motion = planner.step(v, state, 150);
+    ASSERT_TRUE(motion.has_value());  // teleporting to the end: every step reaches its target
+    explored += motion->kind == MotionKind::Explore;
+    for (const auto& s : motion->trajectory.samples()) {
+      // Distance to the true geometry, from the ground-truth voxels around the sample.
+      const scx::core::VoxelIndex c = scx::core::voxelIndex(s.position, 0.08);
+      for (int dz = -8; dz <= 8; ++dz)
+        for (int dy = -8; dy <= 8; ++dy)
+          for (int dx = -8; dx <= 8; ++dx) {
+            const scx::core::VoxelIndex g = c + scx::core::VoxelIndex(dx, dy, dz);
+            if (b.truth.occupied(g)) closest = std::min(closest, (scx::core::voxelCenter(g, 0.08) - s.position).norm());
+          }
+    }
+    const auto end = motion->trajectory.samples().back();
+    state = {end.position, end.yaw, end.time};
+  }
+  RecordProperty("explore_motions", explored);
+  RecordProperty("observed_growth", std::to_string(static_cast<double>(observed()) / static_cast<double>(first)));
+  RecordProperty("closest_to_geometry_m", std::to_string(closest));
+  EXPECT_GE(explored, 6);
+  EXPECT_GT(observed(), 2 * first);
+  EXPECT_GT(closest, 0.25);  // the 0.35 m sphere, less the half diagonal of a voxel and TSDF error
 }
