@@ -69,7 +69,8 @@ struct Mission::State {
     if (const auto* octo = dynamic_cast<const maps::OctomapLayer*>(measured.get()))
       occupancy = std::make_unique<OctomapOccupancy>(*octo);
     map = std::make_unique<maps::HierarchicalMap>(sc.map.view, measured.get(), &sc_layer, occupancy.get());
-    if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(measured.get())) esdf = &tsdf->esdf();
+    tsdf = dynamic_cast<maps::TsdfLayer*>(measured.get());
+    if (tsdf) esdf = &tsdf->esdf();
     if (sc.planner_bounds_from_world) {
       const Eigen::AlignedBox3d b = world.bounds();
       scenario.planner.bounds.min = b.min();
@@ -96,6 +97,7 @@ struct Mission::State {
   std::unique_ptr<maps::FusionStrategy> fusion;
   std::unique_ptr<OctomapOccupancy> occupancy;
   std::unique_ptr<maps::HierarchicalMap> map;
+  maps::TsdfLayer* tsdf = nullptr;  // the measured layer when it is a TSDF
   const maps::Esdf* esdf = nullptr;
   std::unique_ptr<planners::ExplorationPlanner> planner;
   std::unique_ptr<dynamics::MavSimulator> mav;
@@ -115,7 +117,11 @@ struct Mission::State {
     }
     {
       StageTimer t(result, Stage::Integrate);
-      measured->integrate(frame);
+      // The TSDF's ESDF is read by the planner only: it catches up when the planner's view does.
+      if (tsdf)
+        tsdf->integrateTsdf(frame);
+      else
+        measured->integrate(frame);
     }
     ++result.frames;
     ++revision;
@@ -177,7 +183,9 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
 
   const double dt = 1.0 / o.render_rate;
   const double predict_period = o.predict_rate > 0 ? 1.0 / o.predict_rate : INFINITY;
-  double next_predict = 0.0, next_eval = 0.0;
+  const double map_update_period = 1.0 / o.map_update_rate;
+  double next_predict = 0.0, next_eval = 0.0, next_map_update = 0.0;
+  uint64_t planner_revision = 0;  // what the planner sees: s.revision, sampled at map_update_rate
   auto sense = [&](double t) {
     const bool predict = t >= next_predict - kTimeEpsilon;
     if (predict) next_predict += predict_period;
@@ -195,10 +203,18 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
   for (long step = 0; step < steps; ++step) {
     const double t = step * dt;
     const dynamics::MavState now = s.mav->state();
+    if (t >= next_map_update - kTimeEpsilon) {
+      if (s.tsdf && planner_revision != s.revision) {
+        StageTimer timer(result, Stage::Integrate);
+        s.tsdf->updateEsdf();
+      }
+      planner_revision = s.revision;
+      next_map_update += map_update_period;
+    }
     {
       StageTimer timer(result, Stage::Plan);
       const planners::MapView view{s.map.get(), s.esdf, s.scenario.planner.kind == "oracle" ? &s.truth : nullptr,
-                                   s.revision};
+                                   planner_revision};
       const int attempts = s.planner->samplingAttempts(dt);
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, attempts)) {
         current = motion->trajectory;

@@ -10,6 +10,7 @@ void MissionOptions::read(core::ConfigNode node) {
   node.get("budget_s", budget_s);
   node.get("render_rate", render_rate);
   node.get("predict_rate", predict_rate);
+  node.get("map_update_rate", map_update_rate);
   node.get("eval_period", eval_period);
   node.get("body_radius", body_radius);
   node.get("start_yaw_deg", start_yaw_deg);
@@ -22,6 +23,8 @@ void MissionOptions::validate(const std::string& path) const {
   require(render_rate >= 0.5 && render_rate <= 60, path + ".render_rate", "must be in [0.5, 60] Hz");
   require(predict_rate >= 0 && predict_rate <= render_rate, path + ".predict_rate",
           "must be in [0, render_rate] Hz (0: no scene completion)");
+  require(map_update_rate > 0 && map_update_rate <= render_rate, path + ".map_update_rate",
+          "must be in (0, render_rate] Hz");
   require(eval_period > 0 && std::isfinite(eval_period), path + ".eval_period", "must be positive");
   require(body_radius > 0 && body_radius < 2, path + ".body_radius", "must be in (0, 2) m");
   require(std::isfinite(start_yaw_deg), path + ".start_yaw_deg", "must be finite");

@@ -36,9 +36,13 @@ std::unique_ptr<TsdfLayer> TsdfLayer::load(const std::string& path, double voxel
 }
 
 void TsdfLayer::integrate(const core::DepthFrame& frame) {
-  integrator_->integrate(frame, tsdf_);
-  esdf_.update(tsdf_);
+  integrateTsdf(frame);
+  updateEsdf();
 }
+
+void TsdfLayer::integrateTsdf(const core::DepthFrame& frame) { integrator_->integrate(frame, tsdf_); }
+
+void TsdfLayer::updateEsdf() { esdf_.update(tsdf_); }
 
 core::VoxelState TsdfLayer::state(const core::VoxelIndex& v) const {
   const TsdfVoxel* voxel = tsdf_.voxel(v);

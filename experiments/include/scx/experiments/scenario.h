@@ -34,6 +34,9 @@ struct MissionOptions {
   double budget_s = 900.0;        // [s] simulated (the paper's 15 minutes)
   double render_rate = 5.0;       // [Hz] depth frames integrated into the measured layer
   double predict_rate = 1.0;      // [Hz] scene completions (the paper's network rate)
+  // [Hz] at which the planner's snapshot of the map is refreshed (the paper replans at about the
+  // network's rate); the map itself integrates every frame.
+  double map_update_rate = 1.0;
   double eval_period = 30.0;      // [s] metrics against the ground truth
   double body_radius = 0.25;      // [m] the airframe, checked against the world with FCL
   double start_yaw_deg = 0.0;     // [deg]

@@ -36,6 +36,11 @@ class TsdfLayer final : public MeasuredLayer {
   double voxelSize() const override { return tsdf_.voxelSize(); }
   // Integrates into the TSDF, then updates the ESDF where the TSDF changed.
   void integrate(const core::DepthFrame& frame) override;
+  // The two halves of integrate, for callers that read the ESDF less often than they integrate (a
+  // mission refreshing its planner at 1 Hz from 5 Hz frames): the ESDF stays as it was until
+  // updateEsdf(), which catches up with every frame integrated since.
+  void integrateTsdf(const core::DepthFrame& frame);
+  void updateEsdf();
   core::VoxelState state(const core::VoxelIndex& v) const override;
   bool isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const override {
     return esdf_.isSphereFree(center, radius, unknown_blocks);
