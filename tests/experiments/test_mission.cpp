@@ -4,6 +4,7 @@
 #include "scx/core/files.h"
 #include "scx/experiments/mission.h"
 #include "scx/experiments/mission_outputs.h"
+#include "scx/learning/recording.h"
 #include "test_util.h"
 
 using namespace scx;
@@ -103,4 +104,23 @@ TEST(Mission, BadScenariosAreRefusedByPath) {
             std::string::npos);
   EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
   EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind: octomap"), std::string::npos);
+}
+
+TEST(Mission, RecordedRunReplaysToIdenticalMetrics) {
+  // The room with scene completion by the oracle, recorded, then flown again from the recording.
+  const std::vector<std::string> with_sc = {"mission.budget_s=10", "mission.predict_rate=1", "map.view.kind=hierarchical",
+                                            "planner.gain.kind=sc"};
+  const std::string record = test::tempPath("room.rec");
+  Mission recorded(scenario(kRoomScenario, with_sc), record);
+  const auto r = recorded.run();
+  const auto recording = learning::Recording::load(record);
+  EXPECT_EQ(recording.frameCount(), r.frames);
+  EXPECT_EQ(recording.predictionCount(), r.predictions);
+  EXPECT_EQ(recording.header().predictor, "oracle");
+
+  auto replay = with_sc;
+  replay.push_back("predictor.kind=replay");
+  replay.push_back("predictor.replay.file=" + record);
+  Mission replayed(scenario(kRoomScenario, replay));
+  EXPECT_EQ(metricsCsv(replayed.run(), "replayed.csv"), metricsCsv(r, "recorded.csv"));
 }
