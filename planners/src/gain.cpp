@@ -11,8 +11,6 @@ namespace scx::planners {
 using core::Source;
 using core::VoxelState;
 
-VoxelValues gainValues(const std::string& kind) { return gainEntry(kind, "planner.gain.kind").values; }
-
 float voxelValue(const VoxelValues& values, VoxelCode code) {
   const Source source = codeSource(code);
   const VoxelState state = codeState(code);

@@ -178,7 +178,6 @@ bool NbvPlanner::expand() {
     }
   const int id = tree_.insert(parent, p, view.yaw, view.gain, parent_cost);
   nn_.add(id);
-  ++expansions_;
 
   // Rewiring through the new node where it raises a neighbour's utility.
   for (int c : candidates) {

@@ -82,13 +82,7 @@ RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, i
   stamp_.assign(map.size(), 0);
 }
 
-int RayCaster::sectionOf(double dx, double dy) const {
-  double az = std::atan2(dy, dx);
-  if (az < 0.0) az += 2.0 * M_PI;
-  return sectionNear(dx, dy, std::min(sections_ - 1, static_cast<int>(az / (2.0 * M_PI) * sections_)));
-}
-
-int RayCaster::sectionNear(double dx, double dy, int j) const {
+int RayCaster::sectionOf(double dx, double dy, int j) const {
   if (sections_ <= 2) {
     double az = std::atan2(dy, dx);
     if (az < 0.0) az += 2.0 * M_PI;
@@ -187,7 +181,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
         const Eigen::Vector3d c(corner.x() + l[0] * v, corner.y() + l[1] * v, corner.z() + l[2] * v);
         if (inView(c)) {
           const double weight = dense ? 1.0 : area * (t_next - t) / v3;
-          section = sectionNear(c.x(), c.y(), section);
+          section = sectionOf(c.x(), c.y(), section);
           double contribution = weight * value[code];
           if (confidence) contribution *= std::abs(0.5 - static_cast<double>(probabilities[idx]));
           section_sums[section] += contribution;

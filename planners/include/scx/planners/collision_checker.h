@@ -36,7 +36,6 @@ class CollisionChecker {
   CollisionChecker(const PlanningMap& map, const CollisionOptions& options);
 
   const CollisionOptions& options() const { return options_; }
-  Traversal traversal(VoxelCode code) const { return table_[code]; }
   // Whether the voxel may lie in the robot's sphere while the robot is at `robot`.
   bool traversable(const core::VoxelIndex& v, const Eigen::Vector3d& robot) const;
 

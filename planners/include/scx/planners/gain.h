@@ -27,8 +27,6 @@
 
 namespace scx::planners {
 
-// The voxel values of the gain named `kind`.
-VoxelValues gainValues(const std::string& kind);
 // The class of a voxel code in a VoxelValues, e.g. for brute-force checks.
 float voxelValue(const VoxelValues& values, VoxelCode code);
 

@@ -80,7 +80,6 @@ class NbvPlanner : public ompl::base::Planner {
     return dynamics::segmentTime(from, to, limits_);
   }
   size_t attempts() const { return attempts_; }
-  size_t expansions() const { return expansions_; }
 
  private:
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
@@ -103,7 +102,7 @@ class NbvPlanner : public ompl::base::Planner {
   ompl::base::State* from_ = nullptr;
   ompl::base::State* to_ = nullptr;
   mutable std::vector<ompl::base::State*> data_states_;
-  size_t attempts_ = 0, expansions_ = 0;
+  size_t attempts_ = 0;
 };
 
 }  // namespace scx::planners

@@ -56,11 +56,9 @@ class RayCaster {
 
   const RayCastingOptions& options() const { return options_; }
   int sections() const { return sections_; }
-  bool blocks(VoxelCode code) const { return blocks_[code]; }
-  // Section of the azimuth of (dx, dy): floor(atan2(dy, dx) / (2 pi / sections)) mod sections.
-  int sectionOf(double dx, double dy) const;
-  // The same, searching from the guess `j` (cheap when the guess is close).
-  int sectionNear(double dx, double dy, int j) const;
+  // Section of the azimuth of (dx, dy), floor(atan2(dy, dx) / (2 pi / sections)) mod sections,
+  // searched from the guess `j` (cheap when the guess is close).
+  int sectionOf(double dx, double dy, int j) const;
   // Whether a voxel centre at offset d from the sensor is in view (range and vertical FoV).
   bool inView(const Eigen::Vector3d& d) const;
 
