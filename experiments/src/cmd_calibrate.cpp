@@ -1,6 +1,7 @@
 // scx calibrate --model MODEL --data DIR [--threads T]
-// Computes the class-wise confidences p(c) of eq:fusion_occupancy on a (validation) dataset and
-// stores them in the model file (learning/calibration.h).
+// Chooses the network's empty-logit bias, then computes the class-wise confidences p(c) of
+// eq:fusion_occupancy under it, on a (validation) dataset, and stores both in the model file
+// (learning/calibration.h).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -17,7 +18,7 @@ void addCalibrateCommand(CLI::App& app) {
     int threads = 2;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "store class-wise confidences p(c) in a model");
+  CLI::App* cmd = app.add_subcommand("calibrate", "choose the empty-logit bias and store class-wise confidences p(c) in a model");
   cmd->add_option("--model", args->model, "model file (rewritten with its calibration)")->required();
   cmd->add_option("--data", args->data, "validation dataset directory")->required();
   cmd->add_option("--threads", args->threads, "LibTorch threads");
@@ -25,6 +26,14 @@ void addCalibrateCommand(CLI::App& app) {
     const learning::ScDataset data = learning::loadDataset(args->data);
     auto network = std::make_shared<learning::ScNetwork>(learning::ScNetwork::load(args->model));
     learning::setTorchThreads(args->threads);
+    network->setEmptyLogitBias(0.0);
+    learning::BiasSearch search;
+    for (const auto& sample : data.samples) learning::accumulateBiasSearch(search, network->classPlanes(sample.frame), sample);
+    for (size_t k = 0; k < search.biases.size(); ++k)
+      std::printf("empty-logit bias %.2f: P_o %.3f R_o %.3f IoU %.3f\n", search.biases[k], search.counts[k].precision(),
+                  search.counts[k].recall(), search.counts[k].iou());
+    network->setEmptyLogitBias(search.best());
+    std::printf("chosen empty-logit bias %.2f\n", search.best());
     learning::NetworkPredictor predictor(network);
     const learning::Calibration calibration = learning::calibrate(predictor, data);
     const auto confidence = calibration.confidence();

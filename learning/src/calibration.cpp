@@ -1,5 +1,8 @@
 #include "scx/learning/calibration.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "scx/core/error.h"
 
 namespace scx::learning {
@@ -9,6 +12,43 @@ std::array<double, core::kNumClasses> Calibration::confidence() const {
   for (int c = 0; c < core::kNumClasses; ++c)
     p[c] = predicted[c] ? static_cast<double>(occupied[c]) / static_cast<double>(predicted[c]) : 0.0;
   return p;
+}
+
+std::vector<double> biasGrid() {
+  std::vector<double> grid;
+  for (int k = 0; k <= 16; ++k) grid.push_back(0.25 * k);
+  return grid;
+}
+
+double BiasSearch::best() const {
+  size_t best = 0;
+  for (size_t k = 1; k < biases.size(); ++k)
+    if (counts[k].iou() > counts[best].iou()) best = k;
+  return biases[best];
+}
+
+void accumulateBiasSearch(BiasSearch& search, const std::vector<float>& planes, const ScSample& sample) {
+  const size_t n = sample.target.size();
+  if (planes.size() != n * core::kNumClasses) throw Error("calibration: the class planes do not match the sample");
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t truth = sample.target[i];
+    const ViewClass view = sample.view(i);
+    if (truth == core::kIgnoreLabel || !sample.observable(i) ||
+        (view != ViewClass::Occluded && view != ViewClass::OutsideFrustum))
+      continue;
+    float best_occupied = 0.0f;
+    for (int c = 1; c < core::kNumClasses; ++c) best_occupied = std::max(best_occupied, planes[c * n + i]);
+    // Predicted occupied under bias b iff p(empty) e^b < max_c p(c).
+    const double margin = std::log(std::max(planes[i], 1e-30f)) - std::log(std::max(best_occupied, 1e-30f));
+    for (size_t k = 0; k < search.biases.size(); ++k) {
+      const bool occupied = margin + search.biases[k] < 0.0;
+      BinaryCounts& b = search.counts[k];
+      b.tp += occupied && truth != 0;
+      b.fp += occupied && truth == 0;
+      b.fn += !occupied && truth != 0;
+      b.tn += !occupied && truth == 0;
+    }
+  }
 }
 
 void accumulateCalibration(Calibration& calibration, const core::ScPrediction& prediction, const ScSample& sample) {

@@ -1,3 +1,5 @@
+#include <malloc.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -155,6 +157,11 @@ void ScNetwork::setClassConfidence(const std::array<double, core::kNumClasses>& 
   impl_->class_confidence = confidence;
   impl_->calibrated = true;
 }
+double ScNetwork::emptyLogitBias() const { return impl_->empty_logit_bias; }
+void ScNetwork::setEmptyLogitBias(double bias) {
+  core::require(std::isfinite(bias), "network.empty_logit_bias", "must be finite");
+  impl_->empty_logit_bias = bias;
+}
 const std::string& ScNetwork::trainingNote() const { return impl_->training_note; }
 void ScNetwork::setTrainingNote(const std::string& note) { impl_->training_note = note; }
 
@@ -181,6 +188,7 @@ void ScNetwork::save(const std::string& path) const {
   for (double v : {vol.voxel_size, vol.ahead, vol.z_min, impl_->conventions.depth_scale}) out.write(v);
   out.write<uint8_t>(impl_->calibrated);
   for (double p : impl_->class_confidence) out.write(p);
+  out.write(impl_->empty_logit_bias);
   out.writeString(impl_->training_note);
   std::ostringstream archive;
   torch::serialize::OutputArchive torch_archive;
@@ -210,6 +218,8 @@ ScNetwork ScNetwork::load(const std::string& path) {
   const bool calibrated = in.read<uint8_t>() != 0;
   std::array<double, core::kNumClasses> confidence{};
   for (double& p : confidence) p = in.read<double>();
+  const double bias = in.read<double>();
+  if (!std::isfinite(bias)) in.fail("empty-logit bias is not finite");
   const std::string note = in.readString();
   const auto bytes = in.readVector<uint8_t>();
   in.expectEnd();
@@ -218,6 +228,7 @@ ScNetwork ScNetwork::load(const std::string& path) {
     net.impl_->calibrated = calibrated;
     net.impl_->class_confidence = confidence;
     net.impl_->training_note = note;
+    net.impl_->empty_logit_bias = bias;
     torch::serialize::InputArchive torch_archive;
     torch_archive.load_from(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     net.impl_->module->load(torch_archive);
@@ -234,7 +245,9 @@ std::vector<float> ScNetwork::classPlanes(const core::DepthFrame& frame) {
   const NetworkInput input = networkInputFor(frame, *impl_);
   torch::InferenceMode guard;
   impl_->module->eval();
-  const torch::Tensor probs = torch::softmax(impl_->module->forward(makeInputBatch({&input}, *impl_)), 1).contiguous();
+  torch::Tensor logits = impl_->module->forward(makeInputBatch({&input}, *impl_));
+  if (impl_->empty_logit_bias != 0.0) logits.select(1, 0).add_(impl_->empty_logit_bias);
+  const torch::Tensor probs = torch::softmax(logits, 1).contiguous();
   const float* p = probs.data_ptr<float>();
   return std::vector<float>(p, p + probs.numel());
 }
@@ -246,6 +259,9 @@ core::ScPrediction ScNetwork::predict(const core::DepthFrame& frame) {
 void setTorchThreads(int threads) {
   core::require(threads >= 1, "threads", "must be at least 1");
   torch::set_num_threads(threads);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
 }
 
 }  // namespace scx::learning

@@ -46,6 +46,7 @@ struct ScNetwork::Impl {
   InputConventions conventions;
   std::array<double, core::kNumClasses> class_confidence{};
   bool calibrated = false;
+  double empty_logit_bias = 0.0;
   std::string training_note;
   ScNetModule module{nullptr};
 };

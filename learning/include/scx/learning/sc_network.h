@@ -16,7 +16,7 @@
 //
 // Model file (core/binary_io.h framing, magic "SCXSCNET", version 1): the NetworkConfig, the input
 // conventions (camera intrinsics, volume, depth scale), the class confidences p(c) with a flag saying
-// whether they were calibrated, a free-form training note, then the module's parameters
+// whether they were calibrated, the empty-logit bias, a free-form training note, then the module's parameters
 // (torch::save archive as a byte vector). Truncated, corrupted, foreign or incompatible files are
 // refused with an scx::Error naming the file and the problem.
 #include <array>
@@ -73,6 +73,11 @@ class ScNetwork {
   const std::array<double, core::kNumClasses>& classConfidence() const;
   bool calibrated() const;
   void setClassConfidence(const std::array<double, core::kNumClasses>& confidence);
+  // Added to the empty class's logit before the softmax: the decision threshold between empty and
+  // occupied, chosen by `scx calibrate` (0 = as trained; the class weights of the loss shift the
+  // network's raw decision towards occupied).
+  double emptyLogitBias() const;
+  void setEmptyLogitBias(double bias);
   const std::string& trainingNote() const;
   void setTrainingNote(const std::string& note);
 
@@ -90,7 +95,10 @@ class ScNetwork {
   std::unique_ptr<Impl> impl_;
 };
 
-// Sets LibTorch's intra-op thread count (it defaults to one on this VM).
+// Sets LibTorch's intra-op thread count (it defaults to one on this VM) and keeps freed blocks of up
+// to 32 MB in the process heap instead of returning them to the kernel: otherwise every frame's
+// volume-sized tensors are mapped afresh and page-fault in, which costs more than the network itself
+// on this machine (process-wide malloc settings; harmless to the rest of scx).
 void setTorchThreads(int threads);
 
 }  // namespace scx::learning
