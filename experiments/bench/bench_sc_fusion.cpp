@@ -3,9 +3,10 @@
 // (random class probabilities, two thirds of the voxels predicted empty) and its blocks exist already
 // (steady state of a mission); every voxel is reset before each fusion, untimed, so that `scfusion`
 // marks (and asks the measured layer about) every occupied voxel each time, as on first contact.
-// The measured layer has observed half of the volume and answers through a block hash, as real
-// layers do. BM_ScWriteAtClampBounds: the oracle's bypass. Counters: bytes per voxel of the SC layer
-// and of a TSDF layer with the same blocks (voxel arrays, block objects and hash map).
+// The measured layer has observed half of the volume and answers through a block hash, a row at a
+// time, as the TSDF layer does. BM_ScWriteAtClampBounds: the oracle's bypass. Counters: bytes per
+// voxel of the SC layer and of a TSDF layer with the same blocks (voxel arrays, block objects and
+// hash map).
 #include <algorithm>
 
 #include <benchmark/benchmark.h>
@@ -31,6 +32,18 @@ class HalfObservedLayer : public scx::maps::MeasuredLayer {
   scx::core::VoxelState state(const scx::core::VoxelIndex& v) const override {
     const uint8_t* voxel = observed_.voxel(v);
     return voxel && *voxel ? scx::core::VoxelState::Free : scx::core::VoxelState::Unknown;
+  }
+  // As the TSDF layer answers a row: one block look-up per run inside a block.
+  void observedRow(const scx::core::VoxelIndex& first, int count, uint8_t* out) const override {
+    scx::core::VoxelIndex v = first;
+    for (int k = 0; k < count;) {
+      const scx::core::BlockIndex b = scx::core::blockIndex(v, scx::maps::kBlockSize);
+      const auto* block = observed_.block(b);
+      const int run = std::min(count - k, (b.x() + 1) * scx::maps::kBlockSize - v.x());
+      for (int i = 0; i < run; ++i) out[k + i] = block ? (&block->voxelAt(v))[i] : 0;
+      k += run;
+      v.x() += run;
+    }
   }
   void save(const std::string&) const override {}
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -87,6 +88,7 @@ struct FusionStrategy::VoxelRow {
   ScVoxel* voxels[kBlockSize];  // nullptr where the prediction holds none
   int labels[kBlockSize];
   float values[kBlockSize];     // occupancy probabilities, then per strategy
+  uint8_t observed[kBlockSize];  // observed by the sensor (filled for, and read by, scfusion only)
 
   // Gives the lanes past `count` in the last group of four a harmless value.
   void pad() {
@@ -188,8 +190,8 @@ FusionStrategy::FusionStrategy(const FusionOptions& options) {
 
 const std::string& FusionStrategy::name() const { return kFusionNames[static_cast<size_t>(kind_)]; }
 
-template <FusionKind kKind, class Observed>
-void FusionStrategy::updateRow(VoxelRow& row, Observed&& observed) const {
+template <FusionKind kKind>
+void FusionStrategy::updateRow(VoxelRow& row) const {
   if constexpr (kKind == FusionKind::Occupancy) {
     for (int k = 0; k < row.count; ++k)
       if (ScVoxel* v = row.voxels[k]) {
@@ -197,12 +199,16 @@ void FusionStrategy::updateRow(VoxelRow& row, Observed&& observed) const {
         countPrediction(*v, row.labels[k] != 0);
       }
   } else if constexpr (kKind == FusionKind::ScFusion) {
-    for (int k = 0; k < row.count; ++k) {
-      ScVoxel* v = row.voxels[k];
-      if (!v || row.labels[k] == 0 || v->predicted() || observed(k)) continue;
-      v->log_odds = clampLogOdds(v->log_odds + scfusion_increment_);
-      countPrediction(*v, true);
-    }
+    // Without branches on the (random) labels: a voxel not marked adds 0, which leaves it as it
+    // was (fused log-odds always lie within the clamp bounds), and a marked one was never predicted,
+    // so its counts cannot saturate.
+    for (int k = 0; k < row.count; ++k)
+      if (ScVoxel* v = row.voxels[k]) {
+        const bool mark = (row.labels[k] != 0) & !v->predicted() & (row.observed[k] == 0);
+        v->log_odds = clampLogOdds(v->log_odds + static_cast<float>(mark) * scfusion_increment_);
+        v->predictions = static_cast<uint16_t>(v->predictions + mark);
+        v->occupied = static_cast<uint16_t>(v->occupied + mark);
+      }
   } else {  // one logarithm per voxel: of the occupancy, or of the occupied fraction (counting)
     if constexpr (kKind == FusionKind::Counting)
       for (int k = 0; k < row.count; ++k)
@@ -229,18 +235,23 @@ void FusionStrategy::update(ScVoxel& voxel, int label, float occupancy, bool obs
   row.voxels[0] = &voxel;
   row.labels[0] = label;
   row.values[0] = occupancy;
+  row.observed[0] = observed;
   row.pad();
-  withKind(kind_, [&](auto kind) { updateRow<decltype(kind)::value>(row, [&](int) { return observed; }); });
+  withKind(kind_, [&](auto kind) { updateRow<decltype(kind)::value>(row); });
 }
 
 void FusionStrategy::fuse(const core::ScPrediction& prediction, ScLayer& layer,
                           const MeasuredLayer* measured) const {
   withKind(kind_, [&](auto kind) {
+    constexpr FusionKind kKind = decltype(kind)::value;
     forEachPredictedRow<VoxelRow>(prediction, layer, [&](VoxelRow& row, const core::VoxelIndex& start) {
-      // Only scfusion asks the sensor, and only where its answer can matter (a costly look-up).
-      updateRow<decltype(kind)::value>(row, [&](int k) {
-        return measured && measured->observed(start + core::VoxelIndex(k, 0, 0));
-      });
+      // Only scfusion asks the sensor, a row at a time: the row lies inside one block of the
+      // measured layer, so that is one virtual call and one block look-up instead of one per voxel.
+      if constexpr (kKind == FusionKind::ScFusion) {
+        if (measured) measured->observedRow(start, row.count, row.observed);
+        else std::fill(row.observed, row.observed + row.count, uint8_t{0});
+      }
+      updateRow<kKind>(row);
     });
   });
 }

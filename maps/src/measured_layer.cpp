@@ -2,6 +2,11 @@
 
 namespace scx::maps {
 
+void MeasuredLayer::observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const {
+  core::VoxelIndex v = first;
+  for (int k = 0; k < count; ++k, ++v.x()) out[k] = observed(v);
+}
+
 bool MeasuredLayer::isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const {
   const double v = voxelSize();
   const core::VoxelIndex lo = core::voxelIndex(center - Eigen::Vector3d::Constant(radius), v);

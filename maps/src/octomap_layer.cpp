@@ -111,6 +111,11 @@ core::VoxelState OctomapLayer::state(const core::VoxelIndex& v) const {
   return tree_->isNodeOccupied(node) ? core::VoxelState::Occupied : core::VoxelState::Free;
 }
 
+void OctomapLayer::observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const {
+  core::VoxelIndex v = first;
+  for (int k = 0; k < count; ++k, ++v.x()) out[k] = find(v) != nullptr;
+}
+
 void OctomapLayer::save(const std::string& path) const {
   std::ostringstream out;
   tree_->write(out);

@@ -1,5 +1,7 @@
 #include "scx/maps/tsdf_layer.h"
 
+#include <algorithm>
+
 #include "scx/maps/layer_file.h"
 
 namespace scx::maps {
@@ -47,6 +49,23 @@ void TsdfLayer::updateEsdf() { esdf_.update(tsdf_); }
 core::VoxelState TsdfLayer::state(const core::VoxelIndex& v) const {
   const TsdfVoxel* voxel = tsdf_.voxel(v);
   return voxel ? classifyTsdf(*voxel, tsdf_.voxelSize()) : core::VoxelState::Unknown;
+}
+
+void TsdfLayer::observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const {
+  core::VoxelIndex v = first;
+  for (int k = 0; k < count;) {
+    const core::BlockIndex b = core::blockIndex(v, kBlockSize);
+    const Block<TsdfVoxel>* block = tsdf_.block(b);
+    const int run = std::min(count - k, (b.x() + 1) * kBlockSize - v.x());
+    if (!block) {
+      std::fill(out + k, out + k + run, uint8_t{0});
+    } else {
+      const TsdfVoxel* voxel = &block->voxelAt(v);
+      for (int i = 0; i < run; ++i) out[k + i] = voxel[i].weight > 0.0f;
+    }
+    k += run;
+    v.x() += run;
+  }
 }
 
 bool TsdfLayer::distanceAt(const core::VoxelIndex& v, double& d) const {

@@ -66,3 +66,24 @@ TEST(OctomapLayer, SphereQueriesInBothModes) {
   EXPECT_FALSE(layer.isSphereFree(Eigen::Vector3d(2.1, 2.5, 1.5), r, true));
   EXPECT_TRUE(layer.isSphereFree(Eigen::Vector3d(2.1, 2.5, 1.5), r, false));
 }
+
+// The row query that fusion uses answers as observed() does, voxel by voxel.
+TEST(OctomapLayer, ObservedRowEqualsObservedPerVoxel) {
+  OctomapLayer layer(kVoxel, OctomapLayerOptions());
+  layer.integrate(wallFrame(2.0));
+  const core::VoxelIndex first = at(-1.5);
+  uint8_t row[40];
+  size_t seen = 0, unseen = 0;
+  for (int start = 0; start < 110; start += 7)
+    for (int count : {1, 16, 40}) {
+      const core::VoxelIndex from = first + core::VoxelIndex(start, 0, 0);
+      layer.observedRow(from, count, row);
+      for (int k = 0; k < count; ++k) {
+        const bool observed = layer.observed(from + core::VoxelIndex(k, 0, 0));
+        ASSERT_EQ(row[k] != 0, observed) << "start " << start << " voxel " << k;
+        (observed ? seen : unseen) += 1;
+      }
+    }
+  EXPECT_GT(seen, 100u);
+  EXPECT_GT(unseen, 100u);
+}

@@ -152,3 +152,25 @@ TEST(Registry, OptionsFromYaml) {
   EXPECT_EQ(parse("octomap: {prob_miss: 0.6}"), "measured.octomap.prob_miss: must be in (0, 0.5)");
   EXPECT_EQ(parse("voxel_size: 0"), "measured.voxel_size: must be positive");
 }
+
+// The row query that fusion uses answers as observed() does, voxel by voxel, across block borders,
+// unallocated blocks and negative indices.
+TEST(TsdfLayer, ObservedRowEqualsObservedPerVoxel) {
+  TsdfLayer layer(kVoxel, TsdfLayerOptions());
+  layer.integrate(wallFrame(2.0));
+  const core::VoxelIndex first = at(-1.5);
+  uint8_t row[40];
+  size_t seen = 0, unseen = 0;
+  for (int start = 0; start < 110; start += 7)
+    for (int count : {1, 16, 40}) {
+      const core::VoxelIndex from = first + core::VoxelIndex(start, 0, 0);
+      layer.observedRow(from, count, row);
+      for (int k = 0; k < count; ++k) {
+        const bool observed = layer.observed(from + core::VoxelIndex(k, 0, 0));
+        ASSERT_EQ(row[k] != 0, observed) << "start " << start << " voxel " << k;
+        (observed ? seen : unseen) += 1;
+      }
+    }
+  EXPECT_GT(seen, 100u);
+  EXPECT_GT(unseen, 100u);
+}

@@ -74,9 +74,8 @@ class FusionStrategy {
  private:
   struct VoxelRow;
   // The strategy resolved at compile time, so that the per-voxel loop has no dispatch in it.
-  // observed(k): the sensor observed the row's k-th voxel (asked by scfusion only).
-  template <FusionKind kKind, class Observed>
-  void updateRow(VoxelRow& row, Observed&& observed) const;
+  template <FusionKind kKind>
+  void updateRow(VoxelRow& row) const;
   float clampLogOdds(float l) const { return std::min(std::max(l, min_log_odds_), max_log_odds_); }
 
   FusionKind kind_;

@@ -2,6 +2,7 @@
 // The measured map layer (Sec. IV-C): sensor measurements only. Implemented by the TSDF layer
 // (voxblox-style, with its ESDF) and by the OctoMap layer (SCFusion baseline), so that every planner
 // and metric runs on either. Kinds are chosen by name in measured_layer_registry.h.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,10 @@ class MeasuredLayer {
   }
   // Observed by the sensor at least once (state is not Unknown).
   bool observed(const core::VoxelIndex& v) const { return state(v) != core::VoxelState::Unknown; }
+  // observed() of the `count` voxels first, first + x, ..., first + (count - 1) x into out[0..count):
+  // one call for a row, so that a layer can look its storage up once per run (the per-voxel virtual
+  // call and look-up dominated the fusion of a prediction). The default asks state() per voxel.
+  virtual void observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const;
 
   // Whether a sphere is clear of measured obstacles; with unknown_blocks, unobserved space blocks too.
   // The default scans the voxels whose centres lie in the sphere: none may be Occupied (nor Unknown,

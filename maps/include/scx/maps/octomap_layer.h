@@ -41,6 +41,8 @@ class OctomapLayer final : public MeasuredLayer {
   void integrate(const core::DepthFrame& frame) override;
   // Unknown where the tree has no node; Occupied at or above the occupancy threshold; else Free.
   core::VoxelState state(const core::VoxelIndex& v) const override;
+  // The tree searched directly per voxel, without a virtual call or a state per voxel.
+  void observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const override;
   void save(const std::string& path) const override;
 
   // Occupancy probability at voxel v; false where unknown.

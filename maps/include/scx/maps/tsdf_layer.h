@@ -42,6 +42,8 @@ class TsdfLayer final : public MeasuredLayer {
   void integrateTsdf(const core::DepthFrame& frame);
   void updateEsdf();
   core::VoxelState state(const core::VoxelIndex& v) const override;
+  // One block look-up per run of the row inside a block.
+  void observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const override;
   bool isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const override {
     return esdf_.isSphereFree(center, radius, unknown_blocks);
   }
