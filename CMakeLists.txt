@@ -66,7 +66,11 @@ function(scx_add_tests folder)
     target_compile_options(${target} PRIVATE ${SCX_WARNINGS})
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${target} PRIVATE SCX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_definitions(${target} PRIVATE SCX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                 SCX_BINARY="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/scx")
+    if(TARGET scx)
+      add_dependencies(${target} scx)  # tests that run the CLI as a process
+    endif()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
   endforeach()
 endfunction()

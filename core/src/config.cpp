@@ -155,6 +155,12 @@ void convert(const YAML::Node& n, const std::string& path, std::vector<double>& 
   for (size_t i = 0; i < n.size(); ++i)
     out.push_back(scalarAs<double>(n[i], path + "[" + std::to_string(i) + "]", "a number"));
 }
+void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out) {
+  if (!n.IsSequence()) throw Error(path + ": expected a list of strings, got " + describe(n));
+  out.clear();
+  for (size_t i = 0; i < n.size(); ++i)
+    out.push_back(scalarAs<std::string>(n[i], path + "[" + std::to_string(i) + "]", "a string"));
+}
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out) {
   std::vector<double> v;
   convert(n, path, v);

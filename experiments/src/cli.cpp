@@ -22,6 +22,7 @@ int runCli(int argc, char** argv) {
   addWorldCommand(app);
   addRenderCommand(app);
   addExploreCommand(app);
+  addSweepCommand(app);
   addDatasetCommand(app);
   addTrainCommand(app);
   addEvalScCommand(app);

@@ -12,6 +12,7 @@ namespace scx::experiments {
 void addWorldCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addExploreCommand(CLI::App& app);
+void addSweepCommand(CLI::App& app);
 void addDatasetCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);
 void addEvalScCommand(CLI::App& app);

@@ -58,6 +58,7 @@ void convert(const YAML::Node& n, const std::string& path, std::string& out);
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out);
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<double>& out);
+void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out);
 
 template <class T>
 void ConfigNode::get(const std::string& key, T& value) {

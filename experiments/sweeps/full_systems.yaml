@@ -1,0 +1,17 @@
+# The full-system study (Sec. VI-H, Table VI, fig:full): SC-Explorer, Active3D + TSDF, Active3D +
+# SCFusion and the Oracle, on generated worlds that no training data came from (the network's data
+# uses world seeds >= 1000), 5 seeds each. The paper's budget is 15 minutes.
+#   full:  build/bin/scx sweep --config experiments/sweeps/full_systems.yaml --jobs 2 --out out/full_systems
+#   smoke: ... --set mission.budget_s=30 --set world.generator.size=6,5 (one seed: tests/experiments)
+name: full_systems
+scenarios:
+  - ../configs/sc_explorer.yaml
+  - ../configs/active3d_tsdf.yaml
+  - ../configs/active3d_scfusion.yaml
+  - ../configs/oracle.yaml
+worlds:
+  w0: ["world.seed=0"]
+  w1: ["world.seed=1"]
+  w2: ["world.seed=2"]
+seed_count: 5
+common: ["mission.budget_s=900"]
