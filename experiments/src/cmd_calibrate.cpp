@@ -15,7 +15,7 @@ namespace scx::experiments {
 void addCalibrateCommand(CLI::App& app) {
   struct Args {
     std::string model, data;
-    int threads = 2;
+    int threads = 1;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("calibrate", "choose the empty-logit bias and store class-wise confidences p(c) in a model");

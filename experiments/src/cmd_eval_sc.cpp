@@ -24,7 +24,7 @@ void addEvalScCommand(CLI::App& app) {
   struct Args {
     std::string model, data;
     bool json = false;
-    int threads = 2;
+    int threads = 1;
     size_t max_samples = 0;
   };
   auto args = std::make_shared<Args>();

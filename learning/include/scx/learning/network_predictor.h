@@ -17,7 +17,7 @@ namespace scx::learning {
 // The `predictor.network` section of a scenario file.
 struct NetworkOptions {
   std::string model = "learning/models/scx_sc_net.scxnet";  // the shipped default (relative to the run's directory)
-  int threads = 2;                                           // LibTorch intra-op threads
+  int threads = 1;                                           // LibTorch intra-op threads (2 is slower on a shared 2-core machine)
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;

@@ -48,7 +48,7 @@ struct TrainOptions {
   bool resume = false;
   int epochs = 10;
   int batch = 4;
-  int threads = 2;
+  int threads = 1;
   uint64_t seed = 0;             // initial weights and the shuffling of every epoch
   size_t max_train_samples = 0;  // 0 = all
   size_t val_samples = 200;      // validation samples evaluated every epoch (0 = all)
