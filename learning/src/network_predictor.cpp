@@ -37,7 +37,12 @@ core::ScPrediction NetworkPredictor::predict(const core::DepthFrame& frame) { re
 
 void applyCalibration(const ScNetwork& network, maps::FusionOptions& options) {
   if (!network.calibrated()) throw Error("network: the model carries no calibration (run scx calibrate)");
-  for (int c = 1; c < core::kNumClasses; ++c) options.class_confidence[c] = network.classConfidence()[c];
+  // A class whose every validation prediction was occupied has p(c) = 1, an infinite update in
+  // eq:fusion_occupancy; an update spanning the whole clamp range saturates the voxel the same way.
+  const double range = maps::logOdds(options.clamp.y()) - maps::logOdds(options.clamp.x());
+  const double saturating = std::tanh(0.5 * range);  // log((1 + p) / (1 - p)) = 2 atanh(p)
+  for (int c = 1; c < core::kNumClasses; ++c)
+    options.class_confidence[c] = std::min(network.classConfidence()[c], saturating);
 }
 
 }  // namespace scx::learning

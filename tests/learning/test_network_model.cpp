@@ -1,3 +1,4 @@
+#include <cmath>
 // The network on a tiny dataset: a few training steps lower its loss; a saved and loaded model predicts
 // identically; missing, truncated, foreign and incompatible model files fail with a named error.
 #include <cstdio>
@@ -103,6 +104,14 @@ TEST_F(TinyData, CalibrationReachesOccupancyFusion) {
   scx::learning::applyCalibration(net, fusion);
   EXPECT_EQ(fusion.class_confidence[7], 0.61);
   EXPECT_EQ(fusion.class_confidence[3], 0.0);
+  // A class calibrated to 1 (every prediction occupied) saturates the clamp range in one update
+  // instead of being infinite: from the lower clamp bound, one detection reaches the upper one.
+  confidence[4] = 1.0;
+  net.setClassConfidence(confidence);
+  scx::learning::applyCalibration(net, fusion);
+  EXPECT_NO_THROW(fusion.validate("fusion"));
+  const double increment = std::log((1 + fusion.class_confidence[4]) / (1 - fusion.class_confidence[4]));
+  EXPECT_NEAR(increment, scx::maps::logOdds(fusion.clamp.y()) - scx::maps::logOdds(fusion.clamp.x()), 1e-9);
 }
 
 void expectErrorContaining(const std::string& path, const std::string& what) {
