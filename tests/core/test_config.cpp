@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include "scx/core/config.h"
 #include "scx/core/error.h"
 
 using scx::core::ConfigNode;
+
+using scx::test::errorOf;
 
 namespace {
 
@@ -16,15 +20,6 @@ struct Options {
     n.finish();
   }
 };
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const scx::Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

@@ -7,16 +7,9 @@
 
 using scx::learning::PredictorOptions;
 
-namespace {
+using scx::test::errorOf;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const scx::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace {
 
 PredictorOptions read(const std::string& yaml) {
   PredictorOptions o;

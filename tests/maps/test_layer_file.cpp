@@ -15,6 +15,8 @@
 using namespace scx;
 using namespace scx::maps;
 
+using scx::test::errorOf;
+
 namespace {
 
 constexpr double kVoxel = 0.08;
@@ -34,16 +36,6 @@ std::unique_ptr<MeasuredLayer> integrated(const std::string& kind) {
 }
 
 // The message of the scx::Error thrown by f, or "" when none is thrown.
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const scx::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
   core::writeFileAtomic(path, bytes.data(), bytes.size());
 }

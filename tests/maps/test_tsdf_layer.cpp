@@ -1,5 +1,7 @@
 // The TSDF layer's classification, queries and options, and the registration tables.
 #include <gtest/gtest.h>
+
+#include "test_util.h"
 #include <yaml-cpp/yaml.h>
 
 #include "analytic_scene.h"
@@ -8,6 +10,8 @@
 
 using namespace scx;
 using namespace scx::maps;
+
+using scx::test::errorOf;
 
 namespace {
 
@@ -23,16 +27,6 @@ core::DepthFrame wallFrame(double x) {
 }
 
 core::VoxelIndex at(double x) { return core::voxelIndex(Eigen::Vector3d(x, 2.5, 1.5), kVoxel); }
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const scx::Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

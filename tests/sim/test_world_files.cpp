@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
@@ -11,16 +13,9 @@
 
 using namespace scx;
 
-namespace {
+using scx::test::errorOf;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+namespace {
 
 std::string loadError(const std::string& name, const std::string& text) {
   const std::string path = test::writeWorldFile(name, text);
