@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -55,6 +57,30 @@ Named readNamedOverrides(core::ConfigNode& node, const std::string& key, const s
 struct Running {
   pid_t pid;
   std::string id;
+};
+
+// SIGINT / SIGTERM during a sweep: its runs are stopped too, so nothing keeps running unseen.
+volatile std::sig_atomic_t g_interrupted = 0;
+void onInterrupt(int signal) { g_interrupted = signal; }
+
+// Installs onInterrupt (without SA_RESTART, so wait() returns) and restores the old handlers.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted = 0;
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
 };
 
 }  // namespace
@@ -149,6 +175,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
 
   std::vector<Running> running;
   size_t next = 0, done = 0;
+  const InterruptGuard guard;
   const bool terminal = ::isatty(STDERR_FILENO);
   auto report = [&] {
     if (!terminal) return;
@@ -156,6 +183,12 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
                  done + outcome.skipped, outcome.total, running.size(), outcome.failed.size());
   };
   while (next < todo.size() || !running.empty()) {
+    if (g_interrupted) {
+      for (const Running& r : running) ::kill(r.pid, SIGTERM);
+      for (const Running& r : running) ::waitpid(r.pid, nullptr, 0);
+      throw Error("sweep interrupted: " + std::to_string(running.size()) +
+                  " run(s) stopped; the same command resumes it");
+    }
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
       const SweepRun& run = *todo[next++];
       const std::string dir = out_dir + "/runs/" + run.id;
@@ -181,7 +214,10 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     }
     int status = 0;
     const pid_t pid = ::wait(&status);
-    if (pid < 0) break;
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
     for (size_t k = 0; k < running.size(); ++k) {
       if (running[k].pid != pid) continue;
       ++done;
