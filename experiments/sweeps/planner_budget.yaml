@@ -1,0 +1,15 @@
+# Fixes the planner's default budget (the planner and missions issues): the lowest number of
+# sampling attempts per simulated second at which doubling it changes T_C80 on the default world by
+# under 5 %. T_C80 is reached within 5 minutes there, so the runs stop at 300 s and evaluate every
+# 10 s for resolution.
+#   build/bin/scx sweep --config experiments/sweeps/planner_budget.yaml --jobs 1 --out out/planner_budget
+name: planner_budget
+scenarios: [../configs/sc_explorer.yaml]
+variants:
+  r25: ["planner.tree.sampling_attempts_per_second=25"]
+  r50: ["planner.tree.sampling_attempts_per_second=50"]
+  r100: ["planner.tree.sampling_attempts_per_second=100"]
+  r200: ["planner.tree.sampling_attempts_per_second=200"]
+  r400: ["planner.tree.sampling_attempts_per_second=400"]
+seeds: [0, 1]
+common: ["mission.budget_s=300", "mission.eval_period=10"]
