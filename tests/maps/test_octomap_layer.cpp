@@ -2,26 +2,16 @@
 // MeasuredLayer queries on it.
 #include <gtest/gtest.h>
 
-#include "analytic_scene.h"
+#include "wall_room.h"
 #include "scx/maps/octomap_layer.h"
 
 using namespace scx;
 using namespace scx::maps;
+using scx::test::wallFrame;
 
 namespace {
-
-constexpr double kVoxel = 0.08;
-
-// A room whose wall x = 5.98 lies inside a voxel ([5.92, 6.00)), seen head-on from `x` m.
-core::DepthFrame wallFrame(double x) {
-  test::AnalyticScene room;
-  room.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5.98, 5, 2.98));
-  const auto k = core::CameraIntrinsics::fromHorizontalFov(160, 120, M_PI / 2, 5.0);
-  return room.render(core::cameraPose(Eigen::Vector3d(x, 2.5, 1.5), 0.0), k);
-}
-
-core::VoxelIndex at(double x) { return core::voxelIndex(Eigen::Vector3d(x, 2.5, 1.5), kVoxel); }
-
+constexpr double kVoxel = scx::test::kWallRoomVoxel;
+core::VoxelIndex at(double x) { return scx::test::wallRoomVoxel(x); }
 }  // namespace
 
 TEST(OctomapLayer, HitsAndMissesWithClamping) {
@@ -71,19 +61,5 @@ TEST(OctomapLayer, SphereQueriesInBothModes) {
 TEST(OctomapLayer, ObservedRowEqualsObservedPerVoxel) {
   OctomapLayer layer(kVoxel, OctomapLayerOptions());
   layer.integrate(wallFrame(2.0));
-  const core::VoxelIndex first = at(-1.5);
-  uint8_t row[40];
-  size_t seen = 0, unseen = 0;
-  for (int start = 0; start < 110; start += 7)
-    for (int count : {1, 16, 40}) {
-      const core::VoxelIndex from = first + core::VoxelIndex(start, 0, 0);
-      layer.observedRow(from, count, row);
-      for (int k = 0; k < count; ++k) {
-        const bool observed = layer.observed(from + core::VoxelIndex(k, 0, 0));
-        ASSERT_EQ(row[k] != 0, observed) << "start " << start << " voxel " << k;
-        (observed ? seen : unseen) += 1;
-      }
-    }
-  EXPECT_GT(seen, 100u);
-  EXPECT_GT(unseen, 100u);
+  scx::test::expectObservedRowEqualsObserved(layer);
 }
