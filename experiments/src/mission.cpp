@@ -9,6 +9,7 @@
 #include "scx/experiments/world_collision.h"
 #include "scx/learning/network_predictor.h"
 #include "scx/learning/recording.h"
+#include "scx/learning/replay_predictor.h"
 #include "scx/maps/octomap_layer.h"
 #include "scx/maps/tsdf_layer.h"
 #include "scx/sim/ground_truth.h"
@@ -61,6 +62,7 @@ struct Mission::State {
     learning::PredictorInputs inputs;
     inputs.ground_truth = &truth;
     predictor = learning::makePredictor(sc.predictor, inputs);
+    if (!sc.mission.replay.empty()) openReplay();
     maps::FusionOptions fusion_options = sc.map.fusion;
     // The class confidences p(c) of eq:fusion_occupancy belong to the network that was calibrated.
     if (const auto* network = dynamic_cast<const learning::NetworkPredictor*>(predictor.get()))
@@ -102,19 +104,32 @@ struct Mission::State {
   std::unique_ptr<planners::ExplorationPlanner> planner;
   std::unique_ptr<dynamics::MavSimulator> mav;
   std::unique_ptr<learning::Recording> recording;
+  std::shared_ptr<const learning::Recording> replay;  // mission.replay: the run this one follows
+  std::unique_ptr<learning::ScPredictor> replay_predictor;
   core::Rng noise_seeds;
   uint64_t revision = 0;
 
-  // Renders the flown pose, integrates it, and predicts and fuses when `predict` is set.
-  void sense(double time, bool predict, MissionResult& result) {
-    const dynamics::MavState& st = mav->state();
-    const Eigen::Isometry3d T_W_C = core::cameraPose(st.position, st.yaw);
-    const uint64_t noise_seed = noise_seeds.next();
-    core::DepthFrame frame;
-    {
-      StageTimer t(result, Stage::Render);
-      frame = learning::renderFrame(camera, T_W_C, time, noise_seed);
-    }
+  // Checks that the recording of mission.replay was made in this world with this camera and predictor,
+  // and makes its predictions the ones fused (the scenario's predictor keeps the calibration).
+  void openReplay() {
+    const std::string& file = scenario.mission.replay;
+    replay = std::make_shared<const learning::Recording>(learning::Recording::load(file));
+    const YAML::Node recorded = YAML::Load(replay->header().scenario);
+    for (const char* key : {"world", "camera"})
+      if (YAML::Dump(recorded[key]) != YAML::Dump(scenario.resolved[key]))
+        throw Error("mission.replay: " + file + " was recorded with another `" + key + "` section than this scenario's");
+    if (replay->header().predictor != predictor->kind())
+      throw Error("mission.replay: " + file + " holds predictions of '" + replay->header().predictor +
+                  "', the scenario's predictor is '" + predictor->kind() + "'");
+    if (replay->predictionCount() > 0 &&
+        std::abs(replay->prediction(0).voxel_size - scenario.map.measured.voxel_size) > 1e-12)
+      throw Error("mission.replay: " + file + " holds predictions at " + std::to_string(replay->prediction(0).voxel_size) +
+                  " m voxels, map.measured.voxel_size is " + std::to_string(scenario.map.measured.voxel_size) + " m");
+    replay_predictor = std::make_unique<learning::ReplayPredictor>(replay);
+  }
+
+  // Integrates a frame, and predicts from it and fuses when `predict` is set.
+  void sense(const core::DepthFrame& frame, uint64_t noise_seed, bool predict, MissionResult& result) {
     {
       StageTimer t(result, Stage::Integrate);
       // The TSDF's ESDF is read by the planner only: it catches up when the planner's view does.
@@ -127,14 +142,15 @@ struct Mission::State {
     ++revision;
     if (recording) recording->addFrame(frame, noise_seed);
     if (!predict) return;
+    learning::ScPredictor& source = replay_predictor ? *replay_predictor : *predictor;
     core::ScPrediction prediction;
     {
       StageTimer t(result, Stage::Predict);
-      prediction = predictor->predict(frame);
+      prediction = source.predict(frame);
     }
     {
       StageTimer t(result, Stage::Fuse);
-      if (predictor->bypassesFusion())
+      if (source.bypassesFusion())
         fusion->writeAtClampBounds(prediction, sc_layer);
       else
         fusion->fuse(prediction, sc_layer, measured.get());
@@ -142,6 +158,18 @@ struct Mission::State {
     }
     ++result.predictions;
     if (recording) recording->addPrediction(prediction);
+  }
+
+  // Renders the flown pose and senses it.
+  void senseFlown(double time, bool predict, MissionResult& result) {
+    const dynamics::MavState& st = mav->state();
+    const uint64_t noise_seed = noise_seeds.next();
+    core::DepthFrame frame;
+    {
+      StageTimer t(result, Stage::Render);
+      frame = learning::renderFrame(camera, core::cameraPose(st.position, st.yaw), time, noise_seed);
+    }
+    sense(frame, noise_seed, predict, result);
   }
 
   void rememberLabels(const core::ScPrediction& p) {
@@ -160,6 +188,7 @@ struct Mission::State {
 
 Mission::Mission(const Scenario& scenario, std::string record_path) : s_(std::make_unique<State>(scenario)) {
   if (record_path.empty()) return;
+  if (s_->replay) throw Error("--record: a replayed mission (mission.replay) records nothing new");
   learning::RecordingHeader header;
   header.predictor = s_->predictor->kind();
   header.bypass_fusion = s_->predictor->bypassesFusion();
@@ -180,21 +209,56 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
   MissionResult result;
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
-
-  const double dt = 1.0 / o.render_rate;
-  const double predict_period = o.predict_rate > 0 ? 1.0 / o.predict_rate : INFINITY;
-  const double map_update_period = 1.0 / o.map_update_rate;
-  double next_predict = 0.0, next_eval = 0.0, next_map_update = 0.0;
-  uint64_t planner_revision = 0;  // what the planner sees: s.revision, sampled at map_update_rate
-  auto sense = [&](double t) {
-    const bool predict = t >= next_predict - kTimeEpsilon;
-    if (predict) next_predict += predict_period;
-    s.sense(t, predict, result);
+  double next_eval = 0.0;
+  // Called after every sensed frame: evaluates on the eval_period grid, keeps the flown state.
+  auto sensed = [&](double t, const dynamics::MavState& state) {
     if (t >= next_eval - kTimeEpsilon) {
       result.metrics.push_back(s.evaluate(t, result));
       next_eval += o.eval_period;
     }
-    result.flown.push_back(s.mav->state());
+    result.flown.push_back(state);
+    if (progress) {
+      const double c = result.metrics.back().all.C;
+      progress({t, o.budget_s, std::isnan(c) ? 0.0 : c, wall()});
+    }
+  };
+  if (s.replay)
+    replayRecording(result, sensed);
+  else
+    flyPlanner(result, sensed);
+
+  // The mission ended early (a collision, or the end of a replayed recording): the metrics stay
+  // frozen for the rest of the budget. The last sample lands on the budget either way.
+  const bool ended_early = result.sim_time_s < o.budget_s - kTimeEpsilon;
+  const MetricsSample last = ended_early ? s.evaluate(result.sim_time_s, result) : result.metrics.back();
+  for (; ended_early && next_eval <= o.budget_s + kTimeEpsilon; next_eval += o.eval_period) {
+    MetricsSample frozen = last;
+    frozen.time = next_eval;
+    result.metrics.push_back(frozen);
+  }
+  if (result.metrics.back().time < o.budget_s - kTimeEpsilon) {
+    MetricsSample end = ended_early ? last : s.evaluate(result.sim_time_s, result);
+    end.time = o.budget_s;
+    result.metrics.push_back(end);
+  }
+  if (s.recording) s.recording->save(recording_path_);
+  result.wall_time_s = wall();
+  return result;
+}
+
+void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
+  State& s = *s_;
+  const MissionOptions& o = s.scenario.mission;
+  const double dt = 1.0 / o.render_rate;
+  const double predict_period = o.predict_rate > 0 ? 1.0 / o.predict_rate : INFINITY;
+  const double map_update_period = 1.0 / o.map_update_rate;
+  double next_predict = 0.0, next_map_update = 0.0;
+  uint64_t planner_revision = 0;  // what the planner sees: s.revision, sampled at map_update_rate
+  auto sense = [&](double t) {
+    const bool predict = t >= next_predict - kTimeEpsilon;
+    if (predict) next_predict += predict_period;
+    s.senseFlown(t, predict, result);
+    sensed(t, s.mav->state());
   };
 
   sense(0.0);
@@ -233,28 +297,29 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
       }
     if (result.collision_time) break;
     sense((step + 1) * dt);
-    if (progress) {
-      const double c = result.metrics.back().all.C;
-      progress({(step + 1) * dt, o.budget_s, std::isnan(c) ? 0.0 : c, wall()});
-    }
   }
   result.sim_time_s = result.collision_time ? *result.collision_time : steps * dt;
-  // A collision freezes the metrics for the rest of the budget; the last sample lands on the budget.
-  const MetricsSample last = result.collision_time ? s.evaluate(*result.collision_time, result) : result.metrics.back();
-  for (; next_eval <= o.budget_s + kTimeEpsilon; next_eval += o.eval_period) {
-    if (!result.collision_time) break;
-    MetricsSample frozen = last;
-    frozen.time = next_eval;
-    result.metrics.push_back(frozen);
+}
+
+void Mission::replayRecording(MissionResult& result, const Sensed& sensed) {
+  State& s = *s_;
+  const learning::Recording& rec = *s.replay;
+  const double budget = s.scenario.mission.budget_s;
+  for (size_t i = 0; i < rec.frameCount() && rec.frame(i).time <= budget + kTimeEpsilon; ++i) {
+    const learning::RecordedFrame& recorded = rec.frame(i);
+    core::DepthFrame frame;
+    {
+      StageTimer t(result, Stage::Render);
+      frame = rec.depthFrame(i, &s.camera);
+    }
+    s.sense(frame, recorded.noise_seed, rec.predictionAt(recorded.time).has_value(), result);
+    dynamics::MavState state;
+    state.time = recorded.time;
+    state.position = recorded.T_W_C.translation();
+    state.yaw = core::cameraHeading(recorded.T_W_C);
+    sensed(recorded.time, state);
+    result.sim_time_s = recorded.time;
   }
-  if (result.metrics.back().time < o.budget_s - kTimeEpsilon) {
-    MetricsSample end = result.collision_time ? last : s.evaluate(result.sim_time_s, result);
-    end.time = o.budget_s;
-    result.metrics.push_back(end);
-  }
-  if (s.recording) s.recording->save(recording_path_);
-  result.wall_time_s = wall();
-  return result;
 }
 
 const maps::MeasuredLayer& Mission::measured() const { return *s_->measured; }

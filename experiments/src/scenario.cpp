@@ -14,6 +14,7 @@ void MissionOptions::read(core::ConfigNode node) {
   node.get("eval_period", eval_period);
   node.get("body_radius", body_radius);
   node.get("start_yaw_deg", start_yaw_deg);
+  node.get("replay", replay);
   node.finish();
 }
 

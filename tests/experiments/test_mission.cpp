@@ -124,3 +124,51 @@ TEST(Mission, RecordedRunReplaysToIdenticalMetrics) {
   Mission replayed(scenario(kRoomScenario, replay));
   EXPECT_EQ(metricsCsv(replayed.run(), "replayed.csv"), metricsCsv(r, "recorded.csv"));
 }
+
+TEST(Mission, ReplayFollowsTheRecordedFramesAndReproducesTheRun) {
+  // mission.replay takes the recorded poses instead of the planner's: the same map setup then gives
+  // the recorded metrics bit for bit, whatever the planner section says.
+  const std::vector<std::string> with_sc = {"mission.budget_s=10", "mission.predict_rate=1", "map.view.kind=hierarchical",
+                                            "planner.gain.kind=sc"};
+  const std::string record = test::tempPath("followed.rec");
+  const auto r = Mission(scenario(kRoomScenario, with_sc), record).run();
+
+  auto follow = with_sc;
+  follow.push_back("mission.replay=" + record);
+  follow.push_back("planner.gain.kind=exp");
+  const auto f = Mission(scenario(kRoomScenario, follow)).run();
+  EXPECT_EQ(metricsCsv(f, "followed.csv"), metricsCsv(r, "recorded_run.csv"));
+  EXPECT_EQ(f.frames, r.frames);
+  EXPECT_EQ(f.predictions, r.predictions);
+  ASSERT_EQ(f.flown.size(), r.flown.size());
+  for (size_t i = 0; i < f.flown.size(); ++i) EXPECT_LT((f.flown[i].position - r.flown[i].position).norm(), 1e-12);
+  EXPECT_TRUE(f.nbvs.empty());
+
+  // A longer budget than the recording: the metrics stay frozen after its last frame.
+  follow.push_back("mission.budget_s=30");
+  const auto longer = Mission(scenario(kRoomScenario, follow)).run();
+  EXPECT_DOUBLE_EQ(longer.sim_time_s, 10.0);
+  EXPECT_DOUBLE_EQ(longer.metrics.back().time, 30.0);
+  EXPECT_DOUBLE_EQ(longer.metrics.back().all.C, r.metrics.back().all.C);
+}
+
+TEST(Mission, ReplayRefusesARecordingOfAnotherSetup) {
+  const std::string record = test::tempPath("setup.rec");
+  Mission(scenario(kRoomScenario, {"mission.budget_s=2", "mission.predict_rate=1"}), record).run();
+  auto error = [&](std::vector<std::string> overrides) {
+    overrides.push_back("mission.replay=" + record);
+    return test::errorOf([&] { Mission m(scenario(kRoomScenario, overrides)); });
+  };
+  EXPECT_NE(error({"world.seed=6"}).find("another `world` section"), std::string::npos);
+  EXPECT_NE(error({"camera.width=80"}).find("another `camera` section"), std::string::npos);
+  EXPECT_NE(error({"predictor.kind=replay", "predictor.replay.file=" + record}).find("holds predictions of 'oracle'"),
+            std::string::npos);
+  EXPECT_NE(test::errorOf([&] {
+              Mission m(scenario(kRoomScenario, {"mission.replay=" + record}), test::tempPath("again.rec"));
+            }).find("records nothing new"),
+            std::string::npos);
+  EXPECT_EQ(error({}), "");  // the recorded setup itself is accepted
+  EXPECT_NE(test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=/nonexistent.rec"})); })
+                .find("/nonexistent.rec"),
+            std::string::npos);
+}

@@ -67,6 +67,12 @@ class Mission {
 
  private:
   struct State;
+  // Called after each sensed frame with its time and the flown state.
+  using Sensed = std::function<void(double, const dynamics::MavState&)>;
+  // The two ways a mission moves: flying the planner's motions, or following mission.replay.
+  void flyPlanner(MissionResult& result, const Sensed& sensed);
+  void replayRecording(MissionResult& result, const Sensed& sensed);
+
   std::unique_ptr<State> s_;
   std::string recording_path_;
 };

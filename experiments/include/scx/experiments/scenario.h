@@ -40,6 +40,12 @@ struct MissionOptions {
   double eval_period = 30.0;      // [s] metrics against the ground truth
   double body_radius = 0.25;      // [m] the airframe, checked against the world with FCL
   double start_yaw_deg = 0.0;     // [deg]
+  // A recording of an earlier run (`scx explore --record`, learning/recording.h): instead of flying the
+  // planner, the mission follows the recorded frames and fuses the recorded predictions, so that map
+  // and fusion variants get identical input (Sec. VI-B to VI-D). World and camera must be the
+  // recorded ones and `predictor` the recorded kind (its calibration feeds occupancy fusion); the
+  // rates above are the recording's then, and a recording shorter than the budget freezes the metrics.
+  std::string replay;
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
