@@ -14,10 +14,12 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "scx/core/config.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
+#include "scx/experiments/mission_outputs.h"
 
 extern char** environ;
 
@@ -103,14 +105,32 @@ SweepSpec readSweep(const std::string& path) {
   SweepSpec spec;
   spec.name = std::filesystem::path(path).stem().string();
   node.get("name", spec.name);
+  spec.file = path;
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  // Scenario files are named relative to the sweep file.
+  auto scenarioFile = [&](const std::string& f, const std::string& key) {
+    const std::filesystem::path p = dir / f;
+    if (!std::filesystem::exists(p)) throw Error(key + ": " + p.string() + " does not exist");
+    return p.lexically_normal().string();
+  };
   std::vector<std::string> scenarios, files;
   node.get("scenarios", files);
   if (files.empty()) throw Error(node.pathOf("scenarios") + ": a sweep needs a non-empty list of scenario files");
-  for (const auto& f : files) {
-    const std::filesystem::path p = dir / f;
-    if (!std::filesystem::exists(p)) throw Error(node.pathOf("scenarios") + ": " + p.string() + " does not exist");
-    scenarios.push_back(p.lexically_normal().string());
+  for (const auto& f : files) scenarios.push_back(scenarioFile(f, node.pathOf("scenarios")));
+  std::string record_scenario;
+  std::vector<std::string> record_overrides;
+  if (node.has("record")) {
+    core::ConfigNode record = node.child("record");
+    record.get("scenario", record_scenario);
+    if (record_scenario.empty()) throw Error(record.pathOf("scenario") + ": the scenario flown with --record is required");
+    record_scenario = scenarioFile(record_scenario, record.pathOf("scenario"));
+    record.get("overrides", record_overrides);
+    record_overrides = readAssignments(record.yaml()["overrides"], record.pathOf("overrides"));
+    record.finish();
+  }
+  if (node.has("report")) {
+    spec.report = YAML::Clone(node.yaml()["report"]);
+    node.child("report");  // its keys are checked by `scx report`
   }
   const Named variants = readNamedOverrides(node, "variants", "base");
   const Named worlds = readNamedOverrides(node, "worlds", "default");
@@ -126,24 +146,52 @@ SweepSpec readSweep(const std::string& path) {
   node.get("common", common);
   node.finish();
 
+  for (const double seed : seeds)
+    if (seed < 0 || seed != std::floor(seed)) throw Error(node.pathOf("seeds") + ": seeds are non-negative integers");
+  auto makeRun = [&](const std::string& scenario, const std::string& variant, const std::vector<std::string>& variant_sets,
+                     const std::string& world, const std::vector<std::string>& world_sets, double seed) {
+    SweepRun run;
+    run.scenario = scenario;
+    run.scenario_name = std::filesystem::path(scenario).stem().string();
+    run.variant = variant;
+    run.world = world;
+    run.seed = static_cast<unsigned long long>(seed);
+    run.id = fmt::format("{}__{}__{}__seed{}", run.scenario_name, variant, world, run.seed);
+    run.overrides = common;
+    run.overrides.insert(run.overrides.end(), variant_sets.begin(), variant_sets.end());
+    run.overrides.insert(run.overrides.end(), world_sets.begin(), world_sets.end());
+    run.overrides.push_back("seed=" + std::to_string(run.seed));
+    return run;
+  };
+  if (!record_scenario.empty())
+    for (const auto& v : variants)
+      if (v.first == "record") throw Error(node.pathOf("variants") + ".record: the name is taken by the recording runs");
+  // With a recording stage, one recording per world and seed; its followers share its shard.
+  std::map<std::pair<std::string, double>, const SweepRun*> recordings;
+  if (!record_scenario.empty()) {
+    for (const auto& [world, world_sets] : worlds)
+      for (const double seed : seeds) {
+        SweepRun run = makeRun(record_scenario, "record", record_overrides, world, world_sets, seed);
+        run.records = true;
+        run.shard_key = spec.runs.size();
+        spec.runs.push_back(run);
+      }
+    for (const auto& r : spec.runs) recordings[{r.world, static_cast<double>(r.seed)}] = &r;
+  }
+  std::vector<SweepRun> followers;
   for (const auto& scenario : scenarios)
     for (const auto& [variant, variant_sets] : variants)
       for (const auto& [world, world_sets] : worlds)
         for (const double seed : seeds) {
-          if (seed < 0 || seed != std::floor(seed)) throw Error(node.pathOf("seeds") + ": seeds are non-negative integers");
-          SweepRun run;
-          run.scenario = scenario;
-          run.scenario_name = std::filesystem::path(scenario).stem().string();
-          run.variant = variant;
-          run.world = world;
-          run.seed = static_cast<unsigned long long>(seed);
-          run.id = fmt::format("{}__{}__{}__seed{}", run.scenario_name, variant, world, run.seed);
-          run.overrides = common;
-          run.overrides.insert(run.overrides.end(), variant_sets.begin(), variant_sets.end());
-          run.overrides.insert(run.overrides.end(), world_sets.begin(), world_sets.end());
-          run.overrides.push_back("seed=" + std::to_string(run.seed));
-          spec.runs.push_back(run);
+          SweepRun run = makeRun(scenario, variant, variant_sets, world, world_sets, seed);
+          run.shard_key = spec.runs.size() + followers.size();
+          if (const auto it = recordings.find({world, seed}); it != recordings.end()) {
+            run.follows = it->second->id;
+            run.shard_key = it->second->shard_key;
+          }
+          followers.push_back(run);
         }
+  spec.runs.insert(spec.runs.end(), followers.begin(), followers.end());
   return spec;
 }
 
@@ -158,19 +206,69 @@ SweepSpec loadSweep(const std::string& path) {
   }
 }
 
+std::string recordingPath(const std::string& out_dir, const std::string& run_id) {
+  return out_dir + "/runs/" + run_id + "/recording.screc";
+}
+
+namespace {
+
+// Starts one `scx explore` for a run; its output goes to its own log, where a crash shows.
+pid_t spawnRun(const SweepRun& run, const SweepOptions& options, const std::string& out_dir) {
+  const std::string dir = out_dir + "/runs/" + run.id;
+  core::makeDirectories(dir);
+  std::vector<std::string> args = {options.scx_binary, "explore", "--config", run.scenario, "--out", dir};
+  for (const auto& o : run.overrides) args.insert(args.end(), {"--set", o});
+  for (const auto& o : options.extra_overrides) args.insert(args.end(), {"--set", o});
+  if (run.records) args.insert(args.end(), {"--record", recordingPath(out_dir, run.id)});
+  if (!run.follows.empty()) args.insert(args.end(), {"--set", "mission.replay=" + recordingPath(out_dir, run.follows)});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  const std::string log = dir + "/explore.log";
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, options.scx_binary.c_str(), &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (rc != 0) throw Error("sweep: cannot start " + options.scx_binary + ": " + std::strerror(rc));
+  return pid;
+}
+
+bool finished(const std::string& out_dir, const std::string& run_id) {
+  return std::filesystem::exists(out_dir + "/runs/" + run_id + "/summary.json");
+}
+
+// What `scx report` reads besides the runs.
+void writeManifest(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : spec.runs)
+    runs.push_back({{"id", r.id}, {"scenario", r.scenario_name}, {"variant", r.variant}, {"world", r.world},
+                    {"seed", r.seed}, {"overrides", r.overrides}, {"records", r.records}, {"follows", r.follows}});
+  std::string command = "scx sweep --config " + spec.file + " --out " + out_dir;
+  for (const auto& o : options.extra_overrides) command += " --set " + o;
+  const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", command},
+                                   {"report", yamlToJson(spec.report)}, {"runs", runs}};
+  core::writeTextAtomic(out_dir + "/sweep.json", manifest.dump(2) + "\n");
+}
+
+}  // namespace
+
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
   if (options.jobs < 1) throw Error("--jobs must be at least 1");
   core::makeDirectories(out_dir + "/runs");
+  writeManifest(spec, options, out_dir);
   std::vector<const SweepRun*> todo;
   SweepOutcome outcome;
-  for (size_t i = 0; i < spec.runs.size(); ++i) {
-    if (static_cast<int>(i % options.shard_count) != options.shard_index) continue;
+  for (const SweepRun& run : spec.runs) {
+    if (static_cast<int>(run.shard_key % options.shard_count) != options.shard_index) continue;
     ++outcome.total;
-    if (std::filesystem::exists(out_dir + "/runs/" + spec.runs[i].id + "/summary.json")) {
+    if (finished(out_dir, run.id)) {
       ++outcome.skipped;
       continue;
     }
-    todo.push_back(&spec.runs[i]);
+    todo.push_back(&run);
   }
 
   std::vector<Running> running;
@@ -182,6 +280,12 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     std::fprintf(stderr, "\rsweep %s: %zu / %zu runs done, %zu running, %zu failed", spec.name.c_str(),
                  done + outcome.skipped, outcome.total, running.size(), outcome.failed.size());
   };
+  // A follower waits for its recording (recordings come first in `todo`); a failed recording fails it.
+  auto recordingRunning = [&](const SweepRun& run) {
+    for (const Running& r : running)
+      if (r.id == run.follows) return true;
+    return false;
+  };
   while (next < todo.size() || !running.empty()) {
     if (g_interrupted) {
       for (const Running& r : running) ::kill(r.pid, SIGTERM);
@@ -190,28 +294,19 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
                   " run(s) stopped; the same command resumes it");
     }
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
-      const SweepRun& run = *todo[next++];
-      const std::string dir = out_dir + "/runs/" + run.id;
-      core::makeDirectories(dir);
-      std::vector<std::string> args = {options.scx_binary, "explore", "--config", run.scenario, "--out", dir};
-      for (const auto& o : run.overrides) args.insert(args.end(), {"--set", o});
-      for (const auto& o : options.extra_overrides) args.insert(args.end(), {"--set", o});
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      // Each run's output goes to its own log; a crash shows there and in the sweep's outcome.
-      posix_spawn_file_actions_t files;
-      posix_spawn_file_actions_init(&files);
-      const std::string log = dir + "/explore.log";
-      posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-      pid_t pid = 0;
-      const int rc = posix_spawn(&pid, options.scx_binary.c_str(), &files, nullptr, argv.data(), environ);
-      posix_spawn_file_actions_destroy(&files);
-      if (rc != 0) throw Error("sweep: cannot start " + options.scx_binary + ": " + std::strerror(rc));
-      running.push_back({pid, run.id});
+      const SweepRun& run = *todo[next];
+      if (!run.follows.empty() && !finished(out_dir, run.follows)) {
+        if (recordingRunning(run)) break;
+        ++next;
+        ++done;
+        outcome.failed.push_back(run.id + " (its recording " + run.follows + " failed)");
+        continue;
+      }
+      ++next;
+      running.push_back({spawnRun(run, options, out_dir), run.id});
       report();
     }
+    if (running.empty()) continue;
     int status = 0;
     const pid_t pid = ::wait(&status);
     if (pid < 0) {

@@ -1,6 +1,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
@@ -85,4 +86,45 @@ TEST(Sweep, BadSweepFilesAreNamed) {
   }
   core::writeTextAtomic(dir + "/b.yaml", "scenarios: [a.yaml]\nseedz: [1]\n");
   EXPECT_THROW(experiments::loadSweep(dir + "/b.yaml"), Error);
+}
+
+TEST(Sweep, RecordingStageFeedsEveryVariantTheSameFrames) {
+  // One recording per world and seed, flown first; every variant of that world and seed follows it.
+  const std::string dir = test::tempPath("sweep_record");
+  writeSweep(dir);
+  core::writeTextAtomic(dir + "/record.yaml", R"(
+name: refuse
+scenarios: [room.yaml]
+variants:
+  measured: []
+  hierarchical: ["map.view.kind=hierarchical"]
+seeds: [3]
+record: {scenario: room.yaml, overrides: ["mission.predict_rate=1"]}
+common: ["mission.predict_rate=1"]
+report: {title: tiny}
+)");
+  const auto spec = experiments::loadSweep(dir + "/record.yaml");
+  ASSERT_EQ(spec.runs.size(), 3u);
+  EXPECT_EQ(spec.runs[0].id, "room__record__default__seed3");
+  EXPECT_TRUE(spec.runs[0].records);
+  EXPECT_EQ(spec.runs[2].id, "room__hierarchical__default__seed3");
+  EXPECT_EQ(spec.runs[2].follows, spec.runs[0].id);
+  EXPECT_EQ(spec.runs[2].shard_key, spec.runs[0].shard_key);
+
+  SweepOptions options;
+  options.jobs = 2;
+  options.scx_binary = SCX_BINARY;
+  const auto outcome = experiments::runSweep(spec, options, dir + "/out");
+  EXPECT_EQ(outcome.succeeded, 3u);
+  EXPECT_TRUE(outcome.failed.empty());
+  const std::string runs = dir + "/out/runs/";
+  EXPECT_TRUE(std::filesystem::exists(experiments::recordingPath(dir + "/out", spec.runs[0].id)));
+  // The measured variant is the recorded run's own setup: identical metrics; both fly its trajectory.
+  EXPECT_EQ(core::readText(runs + spec.runs[1].id + "/metrics.csv"), core::readText(runs + spec.runs[0].id + "/metrics.csv"));
+  EXPECT_NE(core::readText(runs + spec.runs[2].id + "/metrics.csv"), core::readText(runs + spec.runs[0].id + "/metrics.csv"));
+  const auto manifest = nlohmann::json::parse(core::readText(dir + "/out/sweep.json"));
+  EXPECT_EQ(manifest["name"], "refuse");
+  EXPECT_EQ(manifest["report"]["title"], "tiny");
+  EXPECT_EQ(manifest["runs"][2]["follows"], spec.runs[0].id);
+  EXPECT_EQ(manifest["runs"][2]["variant"], "hierarchical");
 }

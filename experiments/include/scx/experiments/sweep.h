@@ -15,9 +15,19 @@
 //     office: ["world.generator.style=office", "world.seed=1001"]
 //   seeds: [0, 1, 2, 3, 4]          # or `seed_count: 5` for 0..4
 //   common: ["mission.budget_s=600"]  # applied to every run, before the variant's and the world's
+//   record:                         # optional: a recorded-prediction study (Sec. VI-B to VI-D)
+//     scenario: ../configs/active3d_tsdf.yaml
+//     overrides: ["predictor.kind=network", "mission.predict_rate=1"]
+//   report: {...}                   # optional: the layout of `scx report` (experiments/report_spec.h)
 // Runs land in OUT/runs/<scenario>__<variant>__<world>__seed<k>/ with the process's log beside them.
+// With `record`, that scenario is first flown once per world and seed with --record (run
+// <scenario>__record__<world>__seed<k>, file recording.screc in its folder), and every other run of
+// that world and seed follows it (mission.replay): all of them fuse identical frames and completions.
+// OUT/sweep.json lists the runs, the report section and the command, for `scx report`.
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 namespace scx::experiments {
 
@@ -27,11 +37,16 @@ struct SweepRun {
   std::vector<std::string> overrides;   // --set assignments, in order
   std::string scenario_name, variant, world;
   unsigned long long seed = 0;
+  bool records = false;                 // flown with --record, for the runs that follow it
+  std::string follows;                  // id of the recording run this one replays (empty: none)
+  size_t shard_key = 0;                 // runs of one key land in one shard (a recording and its followers)
 };
 
 struct SweepSpec {
   std::string name;
-  std::vector<SweepRun> runs;           // the cross product, in a fixed order
+  std::string file;                     // the sweep file
+  std::vector<SweepRun> runs;           // recording runs first, then the cross product, in a fixed order
+  YAML::Node report;                    // the `report:` section (null when absent)
 };
 
 // Reads a sweep file (scx::Error naming the file and the key on a problem).
@@ -52,6 +67,9 @@ struct SweepOutcome {
 
 // Parses "i/N" (scx::Error otherwise).
 void parseShard(const std::string& text, int& index, int& count);
+
+// The recording a run of `follows` replays, inside out_dir.
+std::string recordingPath(const std::string& out_dir, const std::string& run_id);
 
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir);
 
