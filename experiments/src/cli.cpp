@@ -23,6 +23,7 @@ int runCli(int argc, char** argv) {
   addRenderCommand(app);
   addExploreCommand(app);
   addSweepCommand(app);
+  addReportCommand(app);
   addDatasetCommand(app);
   addTrainCommand(app);
   addEvalScCommand(app);

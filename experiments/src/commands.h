@@ -13,6 +13,7 @@ void addWorldCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addExploreCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 void addDatasetCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);
 void addEvalScCommand(CLI::App& app);

@@ -1,5 +1,6 @@
 #include "scx/experiments/plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -18,6 +19,24 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+std::string value(double v) { return std::isnan(v) ? "NaN" : fmt::format("{}", v); }
+
+// The gnuplot plot clauses of series i (its data block is `index i`).
+std::string clauses(const PlotSeries& s, size_t i, const std::string& file) {
+  const int color = s.color > 0 ? s.color : static_cast<int>(i) + 1;
+  const int dash = s.dash == Dash::Dashed ? 2 : s.dash == Dash::Dotted ? 3 : 1;
+  const std::string axes = s.right_axis ? " axes x1y2" : "";
+  const std::string data = fmt::format("{} index {}", file, i);
+  const std::string title = " title " + quoted(s.title) + " noenhanced";  // names, not markup
+  if (s.points)
+    return fmt::format("{} using 1:2:3 with yerrorbars pt 7 lc {}{}{}, {} using 1:2 with lines dt {} lc {}{} notitle",
+                       data, color, axes, title, data, dash, color, axes);
+  std::string out;
+  if (!s.y_std.empty())
+    out = fmt::format("{} using 1:($2-$3):($2+$3) with filledcurves lc {}{} notitle, ", data, color, axes);
+  return out + fmt::format("{} using 1:2 with lines lw 2 dt {} lc {}{}{}", data, dash, color, axes, title);
+}
+
 }  // namespace
 
 void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, const PlotOptions& options) {
@@ -29,7 +48,7 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
     data << "# " << s.title << "\n";
     for (size_t i = 0; i < s.x.size(); ++i) {
       const double sd = s.y_std.empty() ? 0.0 : s.y_std[i];
-      data << fmt::format("{} {} {}\n", s.x[i], std::isnan(s.y[i]) ? 0.0 : s.y[i], std::isnan(sd) ? 0.0 : sd);
+      data << value(s.x[i]) << " " << value(s.y[i]) << " " << value(sd) << "\n";
     }
     data << "\n\n";
   }
@@ -40,15 +59,14 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
      << "set output " << quoted(stem + ".png") << "\n"
      << "set title " << quoted(options.title) << "\n"
      << "set xlabel " << quoted(options.x_label) << "\nset ylabel " << quoted(options.y_label) << "\n"
-     << fmt::format("set yrange [{}:{}]\n", options.y_min, options.y_max)
-     << "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\nplot ";
-  for (size_t i = 0; i < series.size(); ++i) {
-    const std::string file = quoted(stem + ".dat");
-    if (i) gp << ", ";
-    if (!series[i].y_std.empty())
-      gp << file << " index " << i << " using 1:($2-$3):($2+$3) with filledcurves lc " << i + 1 << " notitle, ";
-    gp << file << " index " << i << " using 1:2 with lines lw 2 lc " << i + 1 << " title " << quoted(series[i].title);
-  }
+     << fmt::format("set yrange [{}:{}]\n", options.y_min, options.y_max);
+  if (!options.y2_label.empty())
+    gp << "set y2label " << quoted(options.y2_label) << "\n"
+       << fmt::format("set y2range [{}:{}]\nset ytics nomirror\nset y2tics\n", options.y2_min, options.y2_max);
+  if (std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.points; }))
+    gp << "set offsets graph 0.05, graph 0.05, 0, 0\n";  // error bars clear of the frame
+  gp << "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\nplot ";
+  for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, quoted(stem + ".dat"));
   gp << "\n";
   core::writeTextAtomic(stem + ".gp", gp.str());
   const std::string command = "gnuplot " + quoted(stem + ".gp") + " 2>/dev/null";

@@ -1,0 +1,23 @@
+#pragma once
+// Markdown tables in the layouts of the paper's (Sec. VI): each cell the mean +- sample standard
+// deviation over a group's runs (worlds x seeds), times in minutes, the rest in percent, the best
+// number of a column in bold, and the paper's `*` where not every run reached a target.
+#include <string>
+#include <vector>
+
+#include "scx/experiments/report_spec.h"
+#include "scx/experiments/run_results.h"
+
+namespace scx::experiments {
+
+// Every group of the sweep, those of `order` first: what a table or figure shows when it lists none.
+std::vector<std::string> orderedGroups(const SweepResults& results, const ReportSpec& spec);
+
+// The table of `table` with its footnote (speed-ups against a planning table's baseline included).
+std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table);
+
+// Per group: runs, worlds, seeds, collision rate (runs with a collision / runs) and how many runs
+// reached C and M = 50 / 80 %.
+std::string runsMarkdown(const SweepResults& results, const ReportSpec& spec);
+
+}  // namespace scx::experiments

@@ -1,0 +1,55 @@
+#pragma once
+// A finished sweep read back for `scx report`: DIR/sweep.json (written by scx sweep) and, per run,
+// DIR/runs/<id>/summary.json and metrics.csv (experiments/mission_outputs.h).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scx/experiments/metrics.h"
+
+namespace scx::experiments {
+
+// The metrics of MapMetrics by their names in metrics.csv and summary.json.
+struct MetricInfo {
+  std::string name;         // "C"
+  std::string description;  // "coverage"
+  double MapMetrics::*field;
+};
+const std::vector<MetricInfo>& metricInfos();
+// The metric named `name`; scx::Error "<path>: unknown metric ..." otherwise.
+const MetricInfo& metricInfo(const std::string& name, const std::string& path);
+
+struct RunResult {
+  std::string id;       // <scenario>__<variant>__<world>__seed<k>
+  std::string group;    // <scenario>/<variant>
+  std::string world;
+  unsigned long long seed = 0;
+  double budget_s = 0;
+  bool collided = false;
+  std::vector<MetricsSample> metrics;  // NaN where a ratio's denominator is empty
+};
+
+struct SweepResults {
+  std::string dir;
+  std::string name;
+  std::string command;             // the command that ran the sweep, when sweep.json has it
+  nlohmann::json report;           // its report section, or null
+  std::vector<RunResult> runs;     // in the sweep's order
+  std::vector<std::string> groups; // in order of first appearance
+  std::vector<std::string> notes;  // runs left out, and why
+
+  std::vector<const RunResult*> runsOf(const std::string& group) const;
+};
+
+// metrics.csv as writeMetricsCsv writes it (scx::Error "<path>[:line]: problem").
+std::vector<MetricsSample> readMetricsCsv(const std::string& path);
+RunResult loadRun(const std::string& run_dir, const std::string& id);
+
+// Every run of DIR/sweep.json. A run without summary.json is an error, or with skip_missing a note
+// (an unfinished shard, a crashed mission). A run whose metrics stop short of its budget is left
+// out with a note: a mission writes its last sample at the budget, also after a collision, so its
+// final and expected figures would not be comparable.
+SweepResults loadSweepResults(const std::string& dir, bool skip_missing);
+
+}  // namespace scx::experiments

@@ -1,0 +1,90 @@
+#include "scx/experiments/report.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "scx/core/error.h"
+#include "scx/core/files.h"
+#include "scx/experiments/group_stats.h"
+#include "scx/experiments/report_figures.h"
+#include "scx/experiments/report_tables.h"
+#include "scx/experiments/run_results.h"
+
+namespace scx::experiments {
+namespace {
+
+std::string defaultTitle(TableSpec::Kind kind) {
+  switch (kind) {
+    case TableSpec::Kind::Planning: return "Planning performance";
+    case TableSpec::Kind::MapTypes: return "Mapping performance";
+    case TableSpec::Kind::Gains: return "Information gains";
+    case TableSpec::Kind::Ablation: return "Ablation";
+  }
+  return "";
+}
+
+// The sweep's report section, checked against the groups that have runs; errors name sweep.json.
+ReportSpec reportSpec(const SweepResults& results) {
+  const std::string where = results.dir + "/sweep.json: ";
+  try {
+    ReportSpec spec = results.report.is_null() ? defaultReportSpec() : readReportSpec(results.report, "report");
+    checkReportGroups(spec, results.groups);
+    return spec;
+  } catch (const Error& e) {
+    throw Error(where + e.what());
+  }
+}
+
+std::string overview(const SweepResults& results, const ReportOptions& options) {
+  Runs runs;
+  for (const auto& r : results.runs) runs.push_back(&r);
+  std::string out = fmt::format("Sweep `{}` (`{}`): {} runs in {} groups; a group is a scenario and variant, "
+                                "pooled over its worlds and seeds.\n\n",
+                                results.name, results.dir, results.runs.size(), results.groups.size());
+  out += "- sweep: " + (results.command.empty() ? std::string("command not recorded in sweep.json")
+                                                  : "`" + results.command + "`") + "\n";
+  if (!options.command.empty()) out += "- report: `" + options.command + "`\n";
+  out += "- worlds: " + fmt::format("{}", fmt::join(worldsOf(runs), ", ")) + "\n";
+  out += "- seeds: " + fmt::format("{}", fmt::join(seedsOf(runs), ", ")) + "\n\n";
+  return out;
+}
+
+}  // namespace
+
+ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir, const ReportOptions& options) {
+  const SweepResults results = loadSweepResults(in_dir, options.skip_missing);
+  const ReportSpec spec = reportSpec(results);
+  ReportOutcome outcome;
+  outcome.notes = results.notes;
+  for (const auto& group : results.groups) {
+    const std::string note = commonTimesNote(group, results.runsOf(group));
+    if (!note.empty()) outcome.notes.push_back(note);
+  }
+
+  std::string md = "# " + (spec.title.empty() ? results.name : spec.title) + "\n\n" + overview(results, options);
+  md += "## Runs\n\n" + runsMarkdown(results, spec) + "\n";
+  for (const auto& table : spec.tables) {
+    md += "## " + (table.title.empty() ? defaultTitle(table.kind) : table.title) + "\n\n";
+    if (!table.caption.empty()) md += table.caption + "\n\n";
+    md += tableMarkdown(results, spec, table) + "\n";
+  }
+  core::makeDirectories(out_dir);
+  for (const auto& figure : spec.figures) {
+    md += "## Figure " + figure.name + "\n\n";
+    if (!figure.caption.empty()) md += figure.caption + "\n\n";
+    for (const auto& png : writeFigure(results, spec, figure, out_dir)) {
+      md += "![" + png + "](" + png + ")\n";
+      outcome.figures.push_back(out_dir + "/" + png);
+    }
+    md += "\n";
+  }
+  if (!outcome.notes.empty()) {
+    md += "## Notes\n\n";
+    for (const auto& note : outcome.notes) md += "- " + note + "\n";
+  }
+  outcome.markdown = out_dir + "/report.md";
+  core::writeTextAtomic(outcome.markdown, md);
+  return outcome;
+}
+
+}  // namespace scx::experiments

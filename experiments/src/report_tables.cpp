@@ -1,0 +1,297 @@
+#include "scx/experiments/report_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "scx/experiments/group_stats.h"
+
+namespace scx::experiments {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+enum class Better { None, Lower, Higher };
+
+struct Column {
+  std::string title;
+  Better better = Better::None;
+};
+
+struct Cell {
+  double value = kNaN;  // shown with one decimal unless `text` is set
+  double std = kNaN;    // " ± std" where finite
+  bool marked = false;  // the paper's *: not every run reached the target
+  std::string text;     // instead of a number ("-": no run reached it, or the reference row)
+};
+
+struct Table {
+  std::vector<Column> columns;
+  std::vector<std::string> labels;  // one per row
+  std::vector<std::vector<Cell>> rows;
+  std::vector<bool> bound;          // rows in italics and out of the ranking (an upper bound)
+  std::string footnote;
+};
+
+Cell textCell(std::string text) {
+  Cell cell;
+  cell.text = std::move(text);
+  return cell;
+}
+
+std::string round1(double v) { return fmt::format("{:.1f}", v); }
+
+// The best shown value of column c (compared as printed, so ties are bold alike), or "".
+std::string best(const Table& t, size_t c) {
+  if (t.columns[c].better == Better::None) return "";
+  std::string out;
+  double best_value = 0;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const Cell& cell = t.rows[r][c];
+    if (t.bound[r] || !cell.text.empty() || !std::isfinite(cell.value)) continue;
+    const double v = std::stod(round1(cell.value));
+    if (out.empty() || (t.columns[c].better == Better::Lower ? v < best_value : v > best_value)) {
+      best_value = v;
+      out = round1(v);
+    }
+  }
+  return out;
+}
+
+std::string markdown(const Table& t) {
+  std::string out = "| |";
+  for (const auto& c : t.columns) out += " " + c.title + " |";
+  out += "\n|---|";
+  for (size_t c = 0; c < t.columns.size(); ++c) out += "---|";
+  out += "\n";
+  std::vector<std::string> bests;
+  for (size_t c = 0; c < t.columns.size(); ++c) bests.push_back(best(t, c));
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    out += "| " + t.labels[r] + " |";
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const Cell& cell = t.rows[r][c];
+      std::string text = cell.text;
+      if (text.empty()) {
+        text = std::isfinite(cell.value) ? round1(cell.value) : "n/a";
+        if (t.bound[r]) text = "_" + text + "_";
+        else if (!bests[c].empty() && text == bests[c]) text = "**" + text + "**";
+      }
+      if (cell.marked) text += "\\*";
+      if (cell.text.empty() && std::isfinite(cell.std)) text += " ± " + round1(cell.std);
+      out += " " + text + " |";
+    }
+    out += "\n";
+  }
+  return out + "\n" + t.footnote + "\n";
+}
+
+// T till `target` of `metric` in minutes: "-*" when no run reached it, marked when some did not.
+Cell timeCell(const TargetTime& t) {
+  Cell cell;
+  cell.marked = !t.allReached();
+  if (t.reached == 0) {
+    cell.text = "-";
+    return cell;
+  }
+  cell.value = t.seconds.mean / 60.0;
+  cell.std = t.seconds.std / 60.0;
+  return cell;
+}
+
+Cell percentCell(const MeanStd& m) {
+  Cell cell;
+  cell.value = 100.0 * m.mean;
+  cell.std = 100.0 * m.std;
+  return cell;
+}
+
+// dT = T_reference / T - 1 [%], marked when either group has runs that count at the budget.
+Cell speedUpCell(const TargetTime& reference, const TargetTime& method) {
+  Cell cell;
+  cell.value = 100.0 * speedUp(reference.seconds.mean, method.seconds.mean);
+  cell.marked = !reference.allReached() || !method.allReached();
+  return cell;
+}
+
+struct Target {
+  const char* name;  // "C80"
+  MetricField field;
+  double value;
+};
+constexpr Target kC80{"C80", &MapMetrics::C, 0.8}, kC50{"C50", &MapMetrics::C, 0.5}, kM80{"M80", &MapMetrics::M, 0.8},
+    kM50{"M50", &MapMetrics::M, 0.5};
+
+TargetTime timeTo(const SweepResults& results, const std::string& group, VoxelSet set, const Target& target) {
+  return targetTime(results.runsOf(group), set, target.field, target.value);
+}
+
+std::string setWords(VoxelSet set) {
+  return set == VoxelSet::All ? "over all observable voxels" : "over the observable voxels the sensor did not observe";
+}
+
+const std::string kMeanStdNote = "Mean ± sample standard deviation over each group's runs (worlds × seeds)";
+const std::string kStarNote =
+    "\\* not every run reached the target: those count at the budget, so the mean is a lower bound (- : no run did)";
+
+// Rows of a one-group-per-row table: its own, or every group.
+std::vector<std::string> rowGroups(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  if (table.rows.empty()) return orderedGroups(results, spec);
+  std::vector<std::string> out;
+  for (const auto& row : table.rows) out.push_back(row.groups.front());
+  return out;
+}
+
+void addRow(Table& t, const std::string& label, std::vector<Cell> cells, bool bound = false) {
+  t.labels.push_back(label);
+  t.rows.push_back(std::move(cells));
+  t.bound.push_back(bound);
+}
+
+std::string boundNote(const ReportSpec& spec, const std::string& bound) {
+  return bound.empty() ? "" : "; _italic_: " + spec.label(bound) + ", an upper bound, not ranked";
+}
+
+std::string planning(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  const std::vector<Target> targets = {kC80, kC50, kM80, kM50};
+  Table t;
+  for (const Target& target : targets) t.columns.push_back({fmt::format("T_{} [min]", target.name), Better::Lower});
+  t.columns.push_back({"E_C [%]", Better::Higher});
+  t.columns.push_back({"E_M [%]", Better::Higher});
+  for (const auto& group : rowGroups(results, spec, table)) {
+    std::vector<Cell> cells;
+    for (const Target& target : targets) cells.push_back(timeCell(timeTo(results, group, table.set, target)));
+    cells.push_back(percentCell(expectedValue(results.runsOf(group), table.set, &MapMetrics::C)));
+    cells.push_back(percentCell(expectedValue(results.runsOf(group), table.set, &MapMetrics::M)));
+    addRow(t, spec.label(group), cells, group == table.bound);
+  }
+  t.footnote = kMeanStdNote + ", " + setWords(table.set) +
+               ". T_X80: minutes till X reaches 80 %; E_X: expected X (eq:metric_expected). " + kStarNote +
+               ". Best in bold" + boundNote(spec, table.bound);
+  std::string out = markdown(t);
+  if (table.baseline.empty()) return out;
+
+  Table s;
+  for (const Target& target : targets) s.columns.push_back({fmt::format("T_{} [%]", target.name), Better::Higher});
+  for (const auto& group : rowGroups(results, spec, table)) {
+    if (group == table.baseline) continue;
+    std::vector<Cell> cells;
+    for (const Target& target : targets)
+      cells.push_back(speedUpCell(timeTo(results, table.baseline, table.set, target),
+                                  timeTo(results, group, table.set, target)));
+    addRow(s, spec.label(group), cells, group == table.bound);
+  }
+  s.footnote = "Speed-up over " + spec.label(table.baseline) +
+               ": T_baseline / T − 1 of the mean times above (runs that never reach a target count at the budget; "
+               "\\* where such runs are in either group). Best in bold" +
+               boundNote(spec, table.bound);
+  return out + "\n" + markdown(s);
+}
+
+std::string mapTypes(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  Table t;
+  const std::vector<std::pair<std::string, MetricField>> metrics = {
+      {"E", &MapMetrics::E}, {"P", &MapMetrics::P}, {"C", &MapMetrics::C}};
+  for (const auto& [name, field] : metrics) {
+    t.columns.push_back({"F_" + name + " [%]", Better::Higher});
+    t.columns.push_back({"E_" + name + " [%]", Better::Higher});
+  }
+  for (const auto& group : rowGroups(results, spec, table)) {
+    std::vector<Cell> cells;
+    for (const auto& [name, field] : metrics) {
+      cells.push_back(percentCell(finalValue(results.runsOf(group), table.set, field)));
+      cells.push_back(percentCell(expectedValue(results.runsOf(group), table.set, field)));
+    }
+    addRow(t, spec.label(group), cells);
+  }
+  t.footnote = kMeanStdNote + ", " + setWords(table.set) +
+               ". F: final (at the budget), E: expected (eq:metric_expected) exploration E, precision P and "
+               "coverage C. Best in bold";
+  return markdown(t);
+}
+
+std::string gains(const SweepResults& results, const TableSpec& table) {
+  Table t;
+  for (const auto& column : table.columns) {
+    t.columns.push_back({column + " T_M80 [min]", Better::Lower});
+    t.columns.push_back({column + " T_M50 [min]", Better::Lower});
+    t.columns.push_back({column + " E_M [%]", Better::Higher});
+  }
+  for (const auto& row : table.rows) {
+    std::vector<Cell> cells;
+    for (const auto& group : row.groups) {
+      cells.push_back(timeCell(timeTo(results, group, table.set, kM80)));
+      cells.push_back(timeCell(timeTo(results, group, table.set, kM50)));
+      cells.push_back(percentCell(expectedValue(results.runsOf(group), table.set, &MapMetrics::M)));
+    }
+    addRow(t, row.label, cells);
+  }
+  t.footnote = kMeanStdNote + ", " + setWords(table.set) + ". T_M80: minutes till M reaches 80 %; E_M: expected M. " +
+               kStarNote + ". Best in bold";
+  return markdown(t);
+}
+
+std::string ablation(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  Table t;
+  t.columns = {{"T_C80 [min]"}, {"ΔT_C80 [%]"}, {"T_M80 [min]"}, {"ΔT_M80 [%]"}};
+  for (const auto& group : rowGroups(results, spec, table)) {
+    std::vector<Cell> cells;
+    for (const Target& target : {kC80, kM80}) {
+      const TargetTime time = timeTo(results, group, table.set, target);
+      cells.push_back(timeCell(time));
+      cells.push_back(group == table.reference ? textCell("-")
+                                               : speedUpCell(timeTo(results, table.reference, table.set, target), time));
+    }
+    addRow(t, spec.label(group), cells);
+  }
+  t.footnote = kMeanStdNote + ", " + setWords(table.set) + ". ΔT: improvement over " + spec.label(table.reference) +
+               ", T_reference / T − 1 of the mean times. " + kStarNote;
+  return markdown(t);
+}
+
+}  // namespace
+
+std::vector<std::string> orderedGroups(const SweepResults& results, const ReportSpec& spec) {
+  std::vector<std::string> out = spec.order;
+  for (const auto& g : results.groups)
+    if (std::find(out.begin(), out.end(), g) == out.end()) out.push_back(g);
+  return out;
+}
+
+std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  switch (table.kind) {
+    case TableSpec::Kind::Planning: return planning(results, spec, table);
+    case TableSpec::Kind::MapTypes: return mapTypes(results, spec, table);
+    case TableSpec::Kind::Gains: return gains(results, table);
+    case TableSpec::Kind::Ablation: return ablation(results, spec, table);
+  }
+  return "";
+}
+
+std::string runsMarkdown(const SweepResults& results, const ReportSpec& spec) {
+  Table t;
+  t.columns = {{"group"}, {"runs"}, {"worlds"}, {"seeds"}, {"collisions"}};
+  for (const Target& target : {kC50, kC80, kM50, kM80}) t.columns.push_back({fmt::format("reached {}", target.name)});
+  for (const auto& group : orderedGroups(results, spec)) {
+    const Runs runs = results.runsOf(group);
+    size_t collided = 0;
+    for (const RunResult* r : runs) collided += r->collided ? 1 : 0;
+    std::vector<Cell> cells = {textCell("`" + group + "`"), textCell(std::to_string(runs.size())),
+                               textCell(fmt::format("{}", fmt::join(worldsOf(runs), ", "))),
+                               textCell(fmt::format("{}", fmt::join(seedsOf(runs), ", "))),
+                               textCell(fmt::format("{}/{} ({:.0f} %)", collided, runs.size(),
+                                                    100.0 * static_cast<double>(collided) / static_cast<double>(runs.size())))};
+    for (const Target& target : {kC50, kC80, kM50, kM80}) {
+      const TargetTime time = timeTo(results, group, VoxelSet::All, target);
+      cells.push_back(textCell(fmt::format("{}/{}", time.reached, time.runs)));
+    }
+    addRow(t, spec.label(group), cells);
+  }
+  t.footnote = "Collisions: runs that collided / runs (a collided run's metrics stay frozen until its budget). "
+               "Reached: runs whose C or M reached 50 / 80 % over all observable voxels.";
+  return markdown(t);
+}
+
+}  // namespace scx::experiments

@@ -1,0 +1,179 @@
+#include "scx/experiments/run_results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "scx/core/error.h"
+#include "scx/core/files.h"
+
+namespace scx::experiments {
+namespace {
+
+// A mission's last sample lands on its budget, up to the 3 decimals of metrics.csv.
+constexpr double kTimeTolerance = 1e-3;
+
+nlohmann::json readJson(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": missing");
+  try {
+    return nlohmann::json::parse(core::readText(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(path + ": malformed JSON (" + e.what() + ")");
+  }
+}
+
+double number(const nlohmann::json& j, const std::string& key, const std::string& path) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number())
+    throw Error(path + ": '" + key + "' missing or not a number");
+  return j[key].get<double>();
+}
+
+std::vector<std::string> split(const std::string& s, const std::string& separator) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  for (size_t at; (at = s.find(separator, start)) != std::string::npos; start = at + separator.size())
+    out.push_back(s.substr(start, at - start));
+  out.push_back(s.substr(start));
+  return out;
+}
+
+// "nan" is a ratio with an empty denominator (mission_outputs.cpp); anything else must be a number.
+double parseValue(const std::string& text, const std::string& where) {
+  if (text == "nan") return std::nan("");
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(where + ": '" + text + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+const std::vector<MetricInfo>& metricInfos() {
+  static const std::vector<MetricInfo> infos = {
+      {"E", "exploration", &MapMetrics::E},           {"C", "coverage", &MapMetrics::C},
+      {"M", "measured volume", &MapMetrics::M},       {"P", "precision", &MapMetrics::P},
+      {"P_f", "free precision", &MapMetrics::P_f},    {"P_o", "occupied precision", &MapMetrics::P_o},
+      {"R_f", "free recall", &MapMetrics::R_f},       {"R_o", "occupied recall", &MapMetrics::R_o}};
+  return infos;
+}
+
+const MetricInfo& metricInfo(const std::string& name, const std::string& path) {
+  std::string names;
+  for (const auto& m : metricInfos()) {
+    if (m.name == name) return m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  throw Error(path + ": unknown metric '" + name + "'; expected one of " + names);
+}
+
+std::vector<const RunResult*> SweepResults::runsOf(const std::string& group) const {
+  std::vector<const RunResult*> out;
+  for (const auto& r : runs)
+    if (r.group == group) out.push_back(&r);
+  return out;
+}
+
+std::vector<MetricsSample> readMetricsCsv(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": missing");
+  std::istringstream in(core::readText(path));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line, ",");
+  std::map<std::string, size_t> column;
+  for (size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+  auto columnOf = [&](const std::string& name) {
+    if (!column.count(name)) throw Error(path + ": no column '" + name + "' in the header");
+    return column[name];
+  };
+  const size_t time_column = columnOf("time_s");
+  std::vector<std::pair<double MapMetrics::*, size_t>> all, unobserved;
+  for (const auto& m : metricInfos()) {
+    all.push_back({m.field, columnOf(m.name)});
+    unobserved.push_back({m.field, columnOf("unobserved_" + m.name)});
+  }
+  std::vector<MetricsSample> out;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    const std::vector<std::string> cells = split(line, ",");
+    if (cells.size() != header.size())
+      throw Error(where + ": " + std::to_string(cells.size()) + " values, the header has " +
+                  std::to_string(header.size()));
+    MetricsSample s;
+    s.time = parseValue(cells[time_column], where);
+    if (!out.empty() && s.time <= out.back().time)
+      throw Error(where + ": time " + cells[time_column] + " does not follow the previous row's");
+    for (const auto& [field, c] : all) s.all.*field = parseValue(cells[c], where);
+    for (const auto& [field, c] : unobserved) s.unobserved.*field = parseValue(cells[c], where);
+    out.push_back(s);
+  }
+  if (out.empty()) throw Error(path + ": no evaluation rows");
+  return out;
+}
+
+RunResult loadRun(const std::string& run_dir, const std::string& id) {
+  const std::vector<std::string> parts = split(id, "__");
+  if (parts.size() != 4 || parts[3].rfind("seed", 0) != 0 || parts[3].size() == 4 ||
+      parts[3].find_first_not_of("0123456789", 4) != std::string::npos)
+    throw Error("run id '" + id + "': expected <scenario>__<variant>__<world>__seed<k>");
+  RunResult run;
+  run.id = id;
+  run.group = parts[0] + "/" + parts[1];
+  run.world = parts[2];
+  run.seed = std::stoull(parts[3].substr(4));
+  const std::string summary_path = run_dir + "/summary.json";
+  const nlohmann::json summary = readJson(summary_path);
+  run.budget_s = number(summary, "budget_s", summary_path);
+  run.collided = number(summary, "collisions", summary_path) > 0;
+  run.metrics = readMetricsCsv(run_dir + "/metrics.csv");
+  return run;
+}
+
+SweepResults loadSweepResults(const std::string& dir, bool skip_missing) {
+  const std::string path = dir + "/sweep.json";
+  if (!std::filesystem::exists(path))
+    throw Error(path + ": missing (scx sweep writes it; rerunning the sweep's command writes it without "
+                       "rerunning finished runs)");
+  const nlohmann::json sweep = readJson(path);
+  if (!sweep.is_object() || !sweep.contains("name") || !sweep["name"].is_string() || !sweep.contains("runs") ||
+      !sweep["runs"].is_array())
+    throw Error(path + ": expected an object with 'name' (a string) and 'runs' (a list)");
+  SweepResults out;
+  out.dir = dir;
+  out.name = sweep["name"];
+  if (sweep.contains("command") && sweep["command"].is_string()) out.command = sweep["command"];
+  out.report = sweep.value("report", nlohmann::json());
+  for (size_t i = 0; i < sweep["runs"].size(); ++i) {
+    const nlohmann::json& entry = sweep["runs"][i];
+    if (!entry.is_object() || !entry.contains("id") || !entry["id"].is_string())
+      throw Error(path + ": runs[" + std::to_string(i) + "] has no 'id' string");
+    const std::string id = entry["id"];
+    const std::string run_dir = dir + "/runs/" + id;
+    if (!std::filesystem::exists(run_dir + "/summary.json")) {
+      if (!skip_missing)
+        throw Error(run_dir + "/summary.json: missing (the run has not finished, or failed: see its explore.log; "
+                              "--skip-missing reports without it)");
+      out.notes.push_back("run " + id + " left out: it has no summary.json (not run yet, or failed)");
+      continue;
+    }
+    RunResult run = loadRun(run_dir, id);
+    const double end = run.metrics.back().time;
+    if (end < run.budget_s - kTimeTolerance) {
+      out.notes.push_back(fmt::format("run {} left out: its metrics.csv ends at {:g} s, before its budget of {:g} s",
+                                      id, end, run.budget_s));
+      continue;
+    }
+    out.runs.push_back(std::move(run));
+  }
+  if (out.runs.empty()) throw Error(path + ": no finished runs to report");
+  for (const auto& r : out.runs)
+    if (std::find(out.groups.begin(), out.groups.end(), r.group) == out.groups.end()) out.groups.push_back(r.group);
+  return out;
+}
+
+}  // namespace scx::experiments

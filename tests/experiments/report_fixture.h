@@ -1,0 +1,65 @@
+#pragma once
+// Hand-made sweep outputs for the report tests: sweep.json plus, per run, summary.json and
+// metrics.csv as scx explore writes them, with coverage curves chosen so that every figure of the
+// report is known exactly.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "scx/core/files.h"
+#include "scx/experiments/mission_outputs.h"
+
+namespace scx::test {
+
+struct FixtureRun {
+  std::string id;
+  std::vector<double> times;  // [s]
+  std::vector<double> C;      // also M; E = min(1, C + 0.1), P = 0.9, unobserved_C = C / 2, others 0.5
+  double budget_s = 180;
+  int collisions = 0;
+};
+
+inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
+  std::vector<experiments::MetricsSample> samples;
+  for (size_t i = 0; i < run.times.size(); ++i) {
+    experiments::MetricsSample s;
+    s.time = run.times[i];
+    s.all = {std::min(1.0, run.C[i] + 0.1), run.C[i], run.C[i], 0.9, 0.5, 0.5, 0.5, 0.5};
+    s.unobserved = {0.5, run.C[i] / 2, 0.0, 0.5, 0.5, 0.5, 0.5, 0.5};
+    samples.push_back(s);
+  }
+  const std::string run_dir = dir + "/runs/" + run.id;
+  core::makeDirectories(run_dir);
+  experiments::writeMetricsCsv(samples, run_dir + "/metrics.csv");
+  const nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions}};
+  core::writeTextAtomic(run_dir + "/summary.json", summary.dump());
+}
+
+// Writes DIR/sweep.json (with `report`, which may be null) and the runs.
+inline void writeFixtureSweep(const std::string& dir, const std::vector<FixtureRun>& runs,
+                              const nlohmann::json& report = nullptr, const std::string& command = "") {
+  nlohmann::json sweep = {{"name", "fixture"}, {"report", report}, {"runs", nlohmann::json::array()}};
+  if (!command.empty()) sweep["command"] = command;
+  for (const auto& r : runs) {
+    sweep["runs"].push_back({{"id", r.id}});
+    writeFixtureRun(dir, r);
+  }
+  core::makeDirectories(dir);
+  core::writeTextAtomic(dir + "/sweep.json", sweep.dump(2));
+}
+
+// sc/base reaches C = 50 % at 60 and 120 s, 80 % at 120 and 180 s; a3d/base reaches 50 % in one of
+// its runs (120 s) and 80 % in none, and one of its runs collided; oracle/base is a single run.
+inline std::vector<FixtureRun> fixtureRuns() {
+  const std::vector<double> t = {0, 60, 120, 180};
+  return {{"sc__base__w0__seed0", t, {0, 0.5, 0.8, 0.9}},
+          {"sc__base__w0__seed1", t, {0, 0.4, 0.7, 0.8}},
+          {"a3d__base__w0__seed0", t, {0, 0.3, 0.5, 0.7}},
+          {"a3d__base__w1__seed1", t, {0, 0.2, 0.3, 0.4}, 180, 1},
+          {"oracle__base__w0__seed0", t, {0, 0.9, 1.0, 1.0}}};
+}
+
+}  // namespace scx::test

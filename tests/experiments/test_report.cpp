@@ -1,0 +1,262 @@
+// scx report's numbers on hand-made sweeps: loading, statistics, the tables' layouts and marks, the
+// report section's schema, and bad inputs refused with named errors.
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "report_fixture.h"
+#include "scx/core/error.h"
+#include "scx/experiments/group_stats.h"
+#include "scx/experiments/report.h"
+#include "scx/experiments/report_spec.h"
+#include "scx/experiments/report_tables.h"
+#include "scx/experiments/run_results.h"
+#include "test_util.h"
+
+using namespace scx;
+using namespace scx::experiments;
+
+namespace {
+
+ReportSpec specOf(const std::string& yaml) { return readReportSpec(YAML::Load(yaml), "report"); }
+
+// The Markdown row of `label` in `table` ("" when absent).
+std::string row(const std::string& table, const std::string& label) {
+  std::istringstream in(table);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("| " + label + " |", 0) == 0) return line;
+  return "";
+}
+
+// The second Markdown table of `text` (a planning table's speed-ups).
+std::string secondTable(const std::string& text) { return text.substr(text.find("\n\n| |") + 2); }
+
+SweepResults fixture(const std::string& name, const nlohmann::json& report = nullptr) {
+  const std::string dir = test::tempPath(name);
+  test::writeFixtureSweep(dir, test::fixtureRuns(), report);
+  return loadSweepResults(dir, false);
+}
+
+const char* kLabels = "labels: {sc/base: SC-Explorer, a3d/base: Active3D, oracle/base: Oracle}\n";
+
+}  // namespace
+
+TEST(ReportStats, MeanSampleStdTargetTimesAndSpeedUps) {
+  const MeanStd m = meanStd({1, 2, std::nan(""), 3});
+  EXPECT_EQ(m.n, 3u);
+  EXPECT_DOUBLE_EQ(m.mean, 2.0);
+  EXPECT_DOUBLE_EQ(m.std, 1.0);
+  EXPECT_TRUE(std::isnan(meanStd({4}).std));
+
+  const SweepResults r = fixture("report_stats");
+  ASSERT_EQ(r.groups, (std::vector<std::string>{"sc/base", "a3d/base", "oracle/base"}));
+  const TargetTime sc = targetTime(r.runsOf("sc/base"), VoxelSet::All, &MapMetrics::C, 0.8);
+  EXPECT_DOUBLE_EQ(sc.seconds.mean, 150.0);
+  EXPECT_TRUE(sc.allReached());
+  // a3d/base never reaches 80 %: both runs count at the 180 s budget.
+  const TargetTime a3d = targetTime(r.runsOf("a3d/base"), VoxelSet::All, &MapMetrics::C, 0.8);
+  EXPECT_EQ(a3d.reached, 0u);
+  EXPECT_DOUBLE_EQ(a3d.seconds.mean, 180.0);
+  EXPECT_DOUBLE_EQ(speedUp(a3d.seconds.mean, sc.seconds.mean), 0.2);
+  // eq:metric_expected by trapezoids over [0, 180] s: 105 / 180 and 90 / 180.
+  EXPECT_DOUBLE_EQ(expectedValue(r.runsOf("sc/base"), VoxelSet::All, &MapMetrics::C).mean, (105.0 + 90.0) / 360.0);
+  EXPECT_DOUBLE_EQ(finalValue(r.runsOf("sc/base"), VoxelSet::Unobserved, &MapMetrics::C).mean, 0.425);
+}
+
+TEST(ReportStats, RunsAtOtherTimesAreInterpolatedAndNoted) {
+  const std::string dir = test::tempPath("report_grid");
+  test::writeFixtureSweep(dir, {{"sc__base__w0__seed0", {0, 60, 120, 180}, {0, 0.5, 0.8, 0.9}},
+                                {"sc__base__w0__seed1", {0, 90, 180}, {0, 0.6, 0.9}},
+                                {"sc__short__w0__seed0", {0, 60, 120, 180}, {0, 0.5, 0.8, 0.9}},
+                                {"sc__short__w0__seed1", {0, 60, 120}, {0, 0.2, 0.4}, 120}});
+  const SweepResults r = loadSweepResults(dir, false);
+  const Curve c = meanCurve(r.runsOf("sc/base"), VoxelSet::All, &MapMetrics::C);
+  EXPECT_EQ(c.time, (std::vector<double>{0, 60, 90, 120, 180}));
+  // The second run at 60 s is 0.4 (two thirds of the way to 0.6), at 120 s 0.7.
+  EXPECT_NEAR(c.mean[1], 0.45, 1e-12);
+  EXPECT_NEAR(c.mean[2], (0.65 + 0.6) / 2, 1e-12);
+  EXPECT_NEAR(c.mean[3], 0.75, 1e-12);
+  EXPECT_NEAR(c.std[4], 0.0, 1e-12);
+  EXPECT_NE(commonTimesNote("sc/base", r.runsOf("sc/base")).find("interpolated linearly onto 5 common times"),
+            std::string::npos);
+  // A run with a shorter budget cuts the group's curves at its end.
+  EXPECT_EQ(meanCurve(r.runsOf("sc/short"), VoxelSet::All, &MapMetrics::C).time, (std::vector<double>{0, 60, 120}));
+  EXPECT_NE(commonTimesNote("sc/short", r.runsOf("sc/short")).find("its curves end at 120 s, where run sc__short__w0__seed1 ends"),
+            std::string::npos);
+  EXPECT_EQ(commonTimesNote("sc/base", {r.runsOf("sc/base")[0]}), "");
+  EXPECT_NE(test::errorOf([&] { valueAt(*r.runsOf("sc/short")[1], VoxelSet::All, &MapMetrics::C, 150); })
+                .find("run sc__short__w0__seed1: t = 150 s is outside its evaluations (0 to 120 s)"),
+            std::string::npos);
+}
+
+TEST(ReportStats, ARunThatStopsShortOfItsBudgetIsLeftOutAndNoted) {
+  const std::string dir = test::tempPath("report_short");
+  test::writeFixtureSweep(dir, {{"sc__base__w0__seed0", {0, 60, 120, 180}, {0, 0.5, 0.8, 0.9}},
+                                {"sc__base__w0__seed1", {0, 60}, {0, 0.5}}});
+  const SweepResults r = loadSweepResults(dir, false);
+  ASSERT_EQ(r.runs.size(), 1u);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_EQ(r.notes[0], "run sc__base__w0__seed1 left out: its metrics.csv ends at 60 s, before its budget of 180 s");
+}
+
+TEST(ReportTables, PlanningWithStarsBoldBoundAndSpeedUps) {
+  const SweepResults r = fixture("report_planning");
+  const ReportSpec spec = specOf(std::string(kLabels) +
+                                 "tables: [{kind: planning, baseline: a3d/base, bound: oracle/base}]");
+  const std::string md = tableMarkdown(r, spec, spec.tables[0]);
+  EXPECT_EQ(row(md, "SC-Explorer"),
+            "| SC-Explorer | **2.5** ± 0.7 | **1.5** ± 0.7 | **2.5** ± 0.7 | **1.5** ± 0.7 | **54.2** ± 5.9 | **54.2** ± 5.9 |");
+  EXPECT_EQ(row(md, "Active3D"), "| Active3D | -\\* | 2.5\\* ± 0.7 | -\\* | 2.5\\* ± 0.7 | 30.8 ± 10.6 | 30.8 ± 10.6 |");
+  EXPECT_EQ(row(md, "Oracle"), "| Oracle | _1.0_ | _1.0_ | _1.0_ | _1.0_ | _80.0_ | _80.0_ |");
+  // Speed-ups T_a3d / T - 1 with a3d's unreached runs at the budget: 180 / 150 - 1, 150 / 90 - 1.
+  const std::string speed_ups = secondTable(md);
+  EXPECT_EQ(row(speed_ups, "SC-Explorer"), "| SC-Explorer | **20.0**\\* | **66.7**\\* | **20.0**\\* | **66.7**\\* |");
+  EXPECT_EQ(row(speed_ups, "Oracle"), "| Oracle | _200.0_\\* | _150.0_\\* | _200.0_\\* | _150.0_\\* |");
+  EXPECT_EQ(row(speed_ups, "Active3D"), "");
+}
+
+TEST(ReportTables, MapTypesOnUnobservedVoxels) {
+  const SweepResults r = fixture("report_map_types");
+  const ReportSpec spec = specOf(std::string(kLabels) + "tables: [{kind: map_types, set: unobserved, rows: [sc/base]}]");
+  const std::string md = tableMarkdown(r, spec, spec.tables[0]);
+  EXPECT_NE(md.find("| | F_E [%] | E_E [%] | F_P [%] | E_P [%] | F_C [%] | E_C [%] |"), std::string::npos);
+  EXPECT_EQ(row(md, "SC-Explorer"),
+            "| SC-Explorer | **50.0** ± 0.0 | **50.0** ± 0.0 | **50.0** ± 0.0 | **50.0** ± 0.0 | **42.5** ± 3.5 | "
+            "**27.1** ± 2.9 |");
+  EXPECT_EQ(row(md, "Active3D"), "");
+}
+
+TEST(ReportTables, GainsColumnGroupsAndAblationDeltas) {
+  const SweepResults r = fixture("report_gains");
+  const ReportSpec spec = specOf(std::string(kLabels) +
+                                 "tables:\n"
+                                 "  - {kind: gains, columns: [Network, Oracle], rows: [{label: SC, groups: [sc/base, "
+                                 "oracle/base]}, {label: Exp, groups: [a3d/base, a3d/base]}]}\n"
+                                 "  - {kind: ablation, reference: sc/base, rows: [sc/base, a3d/base]}\n");
+  const std::string gains = tableMarkdown(r, spec, spec.tables[0]);
+  EXPECT_NE(gains.find("| | Network T_M80 [min] | Network T_M50 [min] | Network E_M [%] | Oracle T_M80 [min] |"),
+            std::string::npos);
+  EXPECT_EQ(row(gains, "SC"), "| SC | **2.5** ± 0.7 | **1.5** ± 0.7 | **54.2** ± 5.9 | **1.0** | **1.0** | **80.0** |");
+  EXPECT_EQ(row(gains, "Exp"), "| Exp | -\\* | 2.5\\* ± 0.7 | 30.8 ± 10.6 | -\\* | 2.5\\* ± 0.7 | 30.8 ± 10.6 |");
+  // dT = T_sc / T - 1 = 150 / 180 - 1; no bold, as the paper's tab:ablation.
+  const std::string ablation = tableMarkdown(r, spec, spec.tables[1]);
+  EXPECT_EQ(row(ablation, "SC-Explorer"), "| SC-Explorer | 2.5 ± 0.7 | - | 2.5 ± 0.7 | - |");
+  EXPECT_EQ(row(ablation, "Active3D"), "| Active3D | -\\* | -16.7\\* | -\\* | -16.7\\* |");
+}
+
+TEST(ReportTables, RunsPerGroupWorldsSeedsCollisionsAndTargetsReached) {
+  const SweepResults r = fixture("report_runs");
+  const std::string md = runsMarkdown(r, specOf(kLabels));
+  EXPECT_EQ(row(md, "Active3D"), "| Active3D | `a3d/base` | 2 | w0, w1 | 0, 1 | 1/2 (50 %) | 1/2 | 0/2 | 1/2 | 0/2 |");
+  EXPECT_EQ(row(md, "SC-Explorer"), "| SC-Explorer | `sc/base` | 2 | w0 | 0, 1 | 0/2 (0 %) | 2/2 | 2/2 | 2/2 | 2/2 |");
+}
+
+TEST(ReportSpec, OrderLabelsAndTheRoundTripThroughSweepJson) {
+  const char* yaml = R"(
+title: Full systems
+labels: {sc/base: SC-Explorer, sc/tau10: "10"}
+order: [oracle/base]
+tables: [{kind: ablation, reference: sc/base, rows: [sc/base, sc/tau10]}]
+figures:
+  - {kind: at_times, name: confidence, metrics: [R_o, P], times: [60, 600], x: {sc/base: 0, sc/tau10: 0.1}}
+  - {kind: curves, name: ig, metrics: [M], groups: [sc/base], dashed: [oracle/base], secondary: E, set: unobserved}
+)";
+  const ReportSpec direct = specOf(yaml);
+  const ReportSpec spec = readReportSpec(yamlToJson(YAML::Load(yaml)), "report");
+  for (const ReportSpec* s : {&direct, &spec}) {
+    EXPECT_EQ(s->title, "Full systems");
+    EXPECT_EQ(s->label("sc/tau10"), "10");
+    EXPECT_EQ(s->label("a3d/base"), "a3d/base");
+    ASSERT_EQ(s->figures.size(), 2u);
+    EXPECT_EQ(s->figures[0].x.at("sc/tau10"), 0.1);
+    EXPECT_EQ(s->figures[0].times, (std::vector<double>{60, 600}));
+    EXPECT_EQ(s->figures[1].dashed, (std::vector<std::string>{"oracle/base"}));
+    EXPECT_EQ(s->figures[1].set, VoxelSet::Unobserved);
+  }
+  const SweepResults r = fixture("report_order");
+  EXPECT_EQ(orderedGroups(r, spec), (std::vector<std::string>{"oracle/base", "sc/base", "a3d/base"}));
+  EXPECT_EQ(test::errorOf([&] { checkReportGroups(spec, r.groups); }),
+            "report.tables[0].rows: no runs of group 'sc/tau10' (groups: sc/base, a3d/base, oracle/base)");
+}
+
+TEST(ReportSpec, MistakesAreNamedByTheirPath) {
+  auto error = [](const std::string& yaml) { return test::errorOf([&] { specOf(yaml); }); };
+  EXPECT_EQ(error("tables: [{kind: planing}]"),
+            "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation");
+  EXPECT_EQ(error("tables: [{kind: planning, rows: [sc_base]}]"),
+            "report.tables[0].rows[0]: 'sc_base' is not a group; expected <scenario>/<variant>");
+  EXPECT_EQ(error("tables: [{kind: ablation}]"), "report.tables[0].reference: required (a group <scenario>/<variant>)");
+  EXPECT_EQ(error("tables: [{kind: map_types, reference: a/b}]"), "report.tables[0].reference: unknown key");
+  EXPECT_EQ(error("tables: [{kind: gains, columns: [N, O], rows: [{label: x, groups: [a/b]}]}]"),
+            "report.tables[0].rows[0].groups: 1 groups for 2 columns");
+  EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [Q]}]"),
+            "report.figures[0].metrics[0]: unknown metric 'Q'; expected one of E, C, M, P, P_f, P_o, R_f, R_o");
+  EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C], times: [60]}]"), "report.figures[0].times: unknown key");
+  EXPECT_EQ(error("figures: [{kind: curves, name: 'a b', metrics: [C]}]"),
+            "report.figures[0].name: required, letters, digits, '_' and '-' only (it names the PNG files)");
+  EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C], groups: [a/b], dashed: [a/c, a/d]}]"),
+            "report.figures[0].dashed: 2 dashed groups for 1 groups (they pair position by position)");
+  EXPECT_EQ(error("figures: [{kind: at_times, name: c, metrics: [C], times: [60]}]"),
+            "report.figures[0].x: a mapping of group: parameter value is required");
+  EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C]}, {kind: curves, name: c, metrics: [M]}]"),
+            "report.figures[1].name: 'c' names another figure too");
+  EXPECT_EQ(error("tabels: []"), "report.tabels: unknown key");
+}
+
+TEST(ReportInputs, MissingAndMalformedFilesAreNamed) {
+  const std::string empty = test::tempPath("report_empty");
+  core::makeDirectories(empty);
+  EXPECT_NE(test::errorOf([&] { loadSweepResults(empty, false); }).find(empty + "/sweep.json: missing"),
+            std::string::npos);
+
+  const std::string dir = test::tempPath("report_bad");
+  test::writeFixtureSweep(dir, test::fixtureRuns());
+  const std::string run = dir + "/runs/sc__base__w0__seed1";
+  std::filesystem::remove(run + "/summary.json");
+  EXPECT_NE(test::errorOf([&] { loadSweepResults(dir, false); }).find(run + "/summary.json: missing"), std::string::npos);
+  const SweepResults skipped = loadSweepResults(dir, true);
+  EXPECT_EQ(skipped.runs.size(), 4u);
+  EXPECT_EQ(skipped.notes,
+            (std::vector<std::string>{"run sc__base__w0__seed1 left out: it has no summary.json (not run yet, or failed)"}));
+
+  core::writeTextAtomic(run + "/summary.json", "{\"budget_s\": 180,");
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }).rfind(run + "/summary.json: malformed JSON", 0), 0u);
+  core::writeTextAtomic(run + "/summary.json", "{\"collisions\": 0}");
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }),
+            run + "/summary.json: 'budget_s' missing or not a number");
+  core::writeTextAtomic(run + "/summary.json", "{\"collisions\": 0, \"budget_s\": 180}");
+
+  const std::string csv = run + "/metrics.csv";
+  const std::string good = core::readText(csv);
+  core::writeTextAtomic(csv, good.substr(0, good.find('\n')) + "\n0.000,abc\n");
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }), csv + ":2: 2 values, the header has 17");
+  std::string bad = good;
+  bad.replace(bad.find("60.000,"), 6, "nope!");
+  core::writeTextAtomic(csv, bad);
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }), csv + ":3: 'nope!' is not a number");
+  bad = good;
+  bad.replace(bad.find("120.000,"), 7, "030.000");
+  core::writeTextAtomic(csv, bad);
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }),
+            csv + ":4: time 030.000 does not follow the previous row's");
+  core::writeTextAtomic(csv, "time_s,E,C\n0,1,1\n");
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }), csv + ": no column 'unobserved_E' in the header");
+
+  const std::string ids = test::tempPath("report_ids");
+  test::writeFixtureSweep(ids, {{"sc__base__seed0", {0}, {0}, 0}});
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(ids, false); }),
+            "run id 'sc__base__seed0': expected <scenario>__<variant>__<world>__seed<k>");
+  const std::string none = test::tempPath("report_none");
+  test::writeFixtureSweep(none, {});
+  EXPECT_EQ(test::errorOf([&] { loadSweepResults(none, false); }), none + "/sweep.json: no finished runs to report");
+}
+
+TEST(ReportInputs, AReportSectionThatNamesAbsentGroupsNamesSweepJson) {
+  const std::string dir = test::tempPath("report_absent");
+  test::writeFixtureSweep(dir, test::fixtureRuns(),
+                          nlohmann::json::parse(R"({"tables": [{"kind": "planning", "baseline": "x/y"}]})"));
+  EXPECT_EQ(test::errorOf([&] { writeReport(dir, dir + "/report", {}); }),
+            dir + "/sweep.json: report.tables[0].baseline: no runs of group 'x/y' (groups: sc/base, a3d/base, oracle/base)");
+}
