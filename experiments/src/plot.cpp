@@ -29,7 +29,8 @@ std::string clauses(const PlotSeries& s, size_t i, const std::string& file) {
   const std::string data = fmt::format("{} index {}", file, i);
   const std::string title = " title " + quoted(s.title) + " noenhanced";  // names, not markup
   if (s.points)
-    return fmt::format("{} using 1:2:3 with yerrorbars pt 7 lc {}{}{}, {} using 1:2 with lines dt {} lc {}{} notitle",
+    return fmt::format("{} using 1:2:(valid(3) ? $3 : 0) with yerrorbars pt 7 lc {}{}{}, "  // one run: no bar
+                       "{} using 1:2 with lines dt {} lc {}{} notitle",
                        data, color, axes, title, data, dash, color, axes);
   std::string out;
   if (!s.y_std.empty())
