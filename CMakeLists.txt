@@ -79,7 +79,7 @@ include(GoogleTest)
 enable_testing()
 
 scx_add_library(core DEPS Eigen3::Eigen yaml-cpp PRIVATE_DEPS PkgConfig::STB ZLIB::ZLIB)
-scx_add_library(sim DEPS scx_core PRIVATE_DEPS embree assimp::assimp)
+scx_add_library(sim DEPS scx_core PRIVATE_DEPS embree assimp::assimp fmt::fmt)
 scx_add_library(maps DEPS scx_core ${OCTOMAP_LIBRARIES})
 target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 

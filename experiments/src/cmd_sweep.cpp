@@ -1,8 +1,10 @@
-// scx sweep --config SWEEP.yaml [--jobs N] [--shard i/N] [--set key=value]... --out DIR
+// scx sweep --config SWEEP.yaml [--jobs N] [--shard i/N] [--worlds A,B] [--seeds 0,1] [--set key=value]... --out DIR
 // Runs the cross product of a sweep file (experiments/sweep.h), one `scx explore` process per run.
 #include <filesystem>
 #include <iostream>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "commands.h"
 #include "scx/core/error.h"
@@ -16,16 +18,28 @@ struct SweepArgs {
   int jobs = 1;
   std::string shard = "0/1";
   std::vector<std::string> overrides;
+  std::vector<std::string> worlds;
+  std::vector<unsigned long long> seeds;
   std::string out;
 };
 
 void runSweepCommand(const SweepArgs& args) {
-  const SweepSpec spec = loadSweep(args.config);
+  const SweepSpec spec = selectRuns(loadSweep(args.config), args.worlds, args.seeds);
   SweepOptions options;
   options.jobs = args.jobs;
   parseShard(args.shard, options.shard_index, options.shard_count);
   options.scx_binary = std::filesystem::read_symlink("/proc/self/exe").string();
   options.extra_overrides = args.overrides;
+  options.command = "scx sweep --config " + args.config + " --jobs " + std::to_string(args.jobs) + " --shard " + args.shard;
+  auto joined = [](const auto& list) {
+    std::string out;
+    for (const auto& x : list) out += (out.empty() ? "" : ",") + fmt::format("{}", x);
+    return out;
+  };
+  if (!args.worlds.empty()) options.command += " --worlds " + joined(args.worlds);
+  if (!args.seeds.empty()) options.command += " --seeds " + joined(args.seeds);
+  for (const auto& o : args.overrides) options.command += " --set " + o;
+  options.command += " --out " + args.out;
   const SweepOutcome o = runSweep(spec, options, args.out);
   std::cout << "sweep " << spec.name << ": " << o.total << " runs in shard " << args.shard << ", " << o.skipped
             << " already done, " << o.succeeded << " succeeded, " << o.failed.size() << " failed; results in "
@@ -45,6 +59,8 @@ void addSweepCommand(CLI::App& app) {
   cmd->add_option("--config", args->config, "sweep YAML (experiments/sweeps/*.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--jobs", args->jobs, "missions at once")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", args->shard, "run only shard i of N: i/N (job arrays)");
+  cmd->add_option("--worlds", args->worlds, "run only these of the sweep's worlds (comma-separated names)")->delimiter(',');
+  cmd->add_option("--seeds", args->seeds, "run only these of the sweep's seeds (comma-separated)")->delimiter(',');
   cmd->add_option("--set", args->overrides, "override applied to every run: key.path=value (repeatable)");
   cmd->add_option("--out", args->out, "output directory")->required();
   cmd->callback([args] { runSweepCommand(*args); });

@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -206,6 +207,22 @@ SweepSpec loadSweep(const std::string& path) {
   }
 }
 
+SweepSpec selectRuns(const SweepSpec& spec, const std::vector<std::string>& worlds,
+                     const std::vector<unsigned long long>& seeds) {
+  auto has = [](const auto& list, const auto& value) { return std::find(list.begin(), list.end(), value) != list.end(); };
+  for (const auto& w : worlds)
+    if (std::none_of(spec.runs.begin(), spec.runs.end(), [&](const SweepRun& r) { return r.world == w; }))
+      throw Error("--worlds: the sweep has no world '" + w + "'");
+  for (const auto k : seeds)
+    if (std::none_of(spec.runs.begin(), spec.runs.end(), [&](const SweepRun& r) { return r.seed == k; }))
+      throw Error("--seeds: the sweep has no seed " + std::to_string(k));
+  SweepSpec out = spec;
+  out.runs.clear();
+  for (const auto& r : spec.runs)
+    if ((worlds.empty() || has(worlds, r.world)) && (seeds.empty() || has(seeds, r.seed))) out.runs.push_back(r);
+  return out;
+}
+
 std::string recordingPath(const std::string& out_dir, const std::string& run_id) {
   return out_dir + "/runs/" + run_id + "/recording.screc";
 }
@@ -246,9 +263,7 @@ void writeManifest(const SweepSpec& spec, const SweepOptions& options, const std
   for (const auto& r : spec.runs)
     runs.push_back({{"id", r.id}, {"scenario", r.scenario_name}, {"variant", r.variant}, {"world", r.world},
                     {"seed", r.seed}, {"overrides", r.overrides}, {"records", r.records}, {"follows", r.follows}});
-  std::string command = "scx sweep --config " + spec.file + " --out " + out_dir;
-  for (const auto& o : options.extra_overrides) command += " --set " + o;
-  const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", command},
+  const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", options.command},
                                    {"report", yamlToJson(spec.report)}, {"runs", runs}};
   core::writeTextAtomic(out_dir + "/sweep.json", manifest.dump(2) + "\n");
 }

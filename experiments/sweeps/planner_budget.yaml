@@ -6,10 +6,10 @@
 name: planner_budget
 scenarios: [../configs/sc_explorer.yaml]
 variants:
+  r12: ["planner.tree.sampling_attempts_per_second=12"]
   r25: ["planner.tree.sampling_attempts_per_second=25"]
   r50: ["planner.tree.sampling_attempts_per_second=50"]
   r100: ["planner.tree.sampling_attempts_per_second=100"]
   r200: ["planner.tree.sampling_attempts_per_second=200"]
-  r400: ["planner.tree.sampling_attempts_per_second=400"]
-seeds: [0, 1]
+seed_count: 10
 common: ["mission.budget_s=300", "mission.eval_period=10"]

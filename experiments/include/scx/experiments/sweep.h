@@ -58,12 +58,18 @@ struct SweepOptions {
   int shard_count = 1;
   std::string scx_binary;  // the `scx` executable that runs each mission
   std::vector<std::string> extra_overrides;  // appended to every run (e.g. for smoke versions)
+  std::string command;     // the command line, recorded in sweep.json
 };
 
 struct SweepOutcome {
   size_t total = 0, skipped = 0, succeeded = 0;
   std::vector<std::string> failed;  // ids of runs whose process failed
 };
+
+// The runs of the given worlds and seeds only (all when a list is empty), e.g. for a one-seed smoke
+// version; scx::Error when a name or seed is not in the sweep.
+SweepSpec selectRuns(const SweepSpec& spec, const std::vector<std::string>& worlds,
+                     const std::vector<unsigned long long>& seeds);
 
 // Parses "i/N" (scx::Error otherwise).
 void parseShard(const std::string& text, int& index, int& count);

@@ -1,0 +1,26 @@
+# Impact of the information gains (Sec. VI-F, tab:ig, fig:ig): one planner on the hierarchical map
+# (conservative, non-blocking, tau_c = 0), only the gain varied, each once with the network's
+# completions and once with the oracle's (perfect completions: the gains' potential).
+#   full:  build/bin/scx sweep --config experiments/sweeps/information_gains.yaml --jobs 2 --out out/information_gains
+#   smoke: ... --seeds 0 --worlds w0 --set mission.budget_s=20 --set world.generator.size=6,5
+name: information_gains
+scenarios: [../configs/sc_explorer.yaml]
+variants:
+  sc-network: ["planner.gain.kind=sc"]
+  hybrid-network: ["planner.gain.kind=hybrid"]
+  occ-network: ["planner.gain.kind=occ"]
+  conf-network: ["planner.gain.kind=conf"]
+  exp-network: ["planner.gain.kind=exp"]
+  sc-oracle: ["planner.gain.kind=sc", "predictor.kind=oracle"]
+  hybrid-oracle: ["planner.gain.kind=hybrid", "predictor.kind=oracle"]
+  occ-oracle: ["planner.gain.kind=occ", "predictor.kind=oracle"]
+  conf-oracle: ["planner.gain.kind=conf", "predictor.kind=oracle"]
+  exp-oracle: ["planner.gain.kind=exp", "predictor.kind=oracle"]
+worlds:
+  w0: ["world.seed=0"]
+  w1: ["world.seed=1"]
+  w2: ["world.seed=2"]
+  officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
+seed_count: 5
+common: ["mission.budget_s=900", "map.view.kind=hierarchical", "planner.collision.mode=conservative",
+         "planner.gain.ray_casting.mode=non_blocking"]
