@@ -1,6 +1,9 @@
 // The measured layer on the same recorded frames of the default world (seed 0): 16 frames turning
 // through a full circle at the start position, 90 deg horizontal field of view, 5 m range, 0.08 m
-// voxels, at 160x120 and 640x480. Each iteration integrates the next frame into one persistent map.
+// voxels, at 160x120 and 640x480. Each iteration integrates the next frame into one map; the TSDF
+// and OctoMap benchmarks run exactly one turn (every frame once, into a fresh map, as a mission meets
+// new views) per repetition, so that both average over the same frames: OctoMap's time grows with
+// the length of the rays, from ~0.1 s for a frame of a near wall to ~0.4 s for one into open space.
 //   BM_TsdfIntegrate/<integrator>/<width>  integrator 0 projective, 1 merged, 2 projective on 2 threads;
 //                                         counters: bytes per allocated voxel (the voxel array, and
 //                                         with the block and hash overhead)
@@ -118,7 +121,17 @@ void BM_EsdfRebuild(benchmark::State& state) {
 BENCHMARK(BM_TsdfIntegrate)
     ->ArgsProduct({{0, 1, 2}, {160, 640}})
     ->ArgNames({"integrator", "width"})
+    ->Iterations(kFrames)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_OctomapInsert)->ArgName("width")->Arg(160)->Arg(640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OctomapInsert)
+    ->ArgName("width")
+    ->Arg(160)
+    ->Arg(640)
+    ->Iterations(kFrames)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EsdfUpdate)->ArgName("width")->Arg(160)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EsdfRebuild)->ArgName("width")->Arg(640)->Unit(benchmark::kMillisecond);

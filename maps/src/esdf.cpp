@@ -153,6 +153,9 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
             if (t.distance < surface && box.contains(g)) enter(g, t.distance);
             continue;
           }
+          // Within one voxel behind a surface: a site at no offset (over-estimating by less than a
+          // voxel), for surfaces whose voxels in front were never observed (seen only at grazing angles).
+          if (t.distance > -surface && box.contains(g)) enter(g, 0.0);
           for (int axis = 0; axis < 3; ++axis)
             for (int step = -1; step <= 1; step += 2) {
               core::VoxelIndex nb = g;

@@ -2,6 +2,7 @@
 // their mean, and one ray per merged point is walked from the camera (or from the start of the
 // truncation band without carving) to the end of the band, updating each voxel it passes with the
 // merged weight. Rays without a return within the range carve free space (TsdfUpdate::carveRange).
+// No ray carves a voxel whose centre its frame sees behind a surface (occluded()).
 #include <algorithm>
 #include <cstdint>
 
@@ -31,8 +32,9 @@ class MergedIntegrator final : public TsdfIntegrator {
     bool carve;
   };
 
-  void castRay(const Eigen::Vector3d& origin, const Merged& m, const TsdfUpdate& update,
-               Layer<TsdfVoxel>& layer) const;
+  bool occluded(const Eigen::Vector3d& center, const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W) const;
+  void castRay(const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W, const Merged& m,
+               const TsdfUpdate& update, Layer<TsdfVoxel>& layer) const;
 
   TsdfIntegratorOptions options_;
   PixelImage image_;
@@ -46,8 +48,23 @@ uint64_t packVoxel(const core::VoxelIndex& v) {
   return c(0) | (c(1) << 21) | (c(2) << 42);
 }
 
-void MergedIntegrator::castRay(const Eigen::Vector3d& origin, const Merged& m, const TsdfUpdate& update,
-                               Layer<TsdfVoxel>& layer) const {
+// Whether the frame sees a surface in front of the voxel centre `center` (world frame) at the pixel
+// the centre projects to. A ray passing through a voxel off its centre (above a face seen edge-on)
+// says nothing about the centre, so it must not carve a centre its frame sees occluded.
+bool MergedIntegrator::occluded(const Eigen::Vector3d& center, const core::DepthFrame& frame,
+                                const Eigen::Isometry3d& T_C_W) const {
+  const Eigen::Vector3d c = T_C_W * center;
+  if (c.z() <= 0.0) return false;
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
+  if (!(u >= 0.0 && v >= 0.0 && u < k.width && v < k.height)) return false;
+  const float depth = image_.pixels[static_cast<size_t>(v) * k.width + static_cast<size_t>(u)].depth;
+  return depth > 0.0f && c.z() > depth;
+}
+
+void MergedIntegrator::castRay(const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W, const Merged& m,
+                               const TsdfUpdate& update, Layer<TsdfVoxel>& layer) const {
+  const Eigen::Vector3d origin = frame.T_W_C.translation();
   const double length = (m.point - origin).norm();
   if (length <= 0.0) return;
   const Eigen::Vector3d dir = (m.point - origin) / length;
@@ -63,11 +80,12 @@ void MergedIntegrator::castRay(const Eigen::Vector3d& origin, const Merged& m, c
   const float scale = static_cast<float>(m.scale);
   Block<TsdfVoxel>* block = nullptr;
   walkVoxels(origin + dir * t_start, origin + dir * t_end, v, [&](const core::VoxelIndex& voxel) {
+    const Eigen::Vector3d center = core::voxelCenter(voxel, v);
+    const float ray_sdf = m.carve ? update.truncation : static_cast<float>(length - (center - origin).dot(dir));
+    if (ray_sdf > 0.0f && occluded(center, frame, T_C_W)) return;
     const core::BlockIndex b = core::blockIndex(voxel, kBlockSize);
     if (!block || block->index() != b) block = &layer.allocateBlock(b);
-    const double t = (core::voxelCenter(voxel, v) - origin).dot(dir);
-    const float ray_sdf = m.carve ? update.truncation : static_cast<float>(length - t);
-    block->updated |= update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? 1.0f : scale, weight);
+    block->updated |= update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? ray_sdf : ray_sdf * scale, weight);
   });
 }
 
@@ -93,7 +111,7 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
     }
   std::sort(points_.begin(), points_.end(),
             [](const Point& a, const Point& b) { return a.key != b.key ? a.key < b.key : a.pixel < b.pixel; });
-  const Eigen::Vector3d origin = frame.T_W_C.translation();
+  const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const float carve_weight = update.measurementWeight(update.max_range);
   for (size_t begin = 0; begin < points_.size();) {
     size_t end = begin;
@@ -107,7 +125,7 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
     const double n = static_cast<double>(end - begin);
     m.point /= n;
     m.scale /= n;
-    castRay(origin, m, update, layer);
+    castRay(frame, T_C_W, m, update, layer);
     begin = end;
   }
 }

@@ -33,6 +33,8 @@ class ProjectiveIntegrator final : public TsdfIntegrator {
   };
 
   void collectCandidates(const core::DepthFrame& frame, const Layer<TsdfVoxel>& layer);
+  float surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel, const View& view,
+                        const TsdfUpdate& update) const;
   bool integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update,
                       double voxel_size) const;
   void runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update,
@@ -75,6 +77,35 @@ void ProjectiveIntegrator::collectCandidates(const core::DepthFrame& frame, cons
       }
 }
 
+// The distance from p (camera frame, `ray_sdf` in front of the point measured at `pixel` along its
+// ray) to the surface: to the tangent plane at the measured point, which is exact for planes but
+// under-estimates it on convex surfaces seen at an angle, where the foot of the perpendicular lies
+// far from the point. So the plane is checked where that foot projects: the surface measured there
+// gives the distance to its own tangent plane (near the nearest surface point, so nearly exact), and
+// no estimate exceeds the distance to a measured point (a point of the surface).
+float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel,
+                                            const View& view, const TsdfUpdate& update) const {
+  const Eigen::Vector3f& n = image_.normals[pixel];
+  const int w = view.width;
+  const Eigen::Vector3f measured = image_.point(pixel % w, pixel / w, image_.pixels[pixel].depth);
+  if (ray_sdf <= 0.0f || n.isZero()) return ray_sdf * image_.pixels[pixel].scale;
+  const float plane = n.dot(p - measured);
+  const float upper = (p - measured).norm();
+  if (plane >= update.truncation) return plane;
+  const Eigen::Vector3f foot = p - n * plane;
+  if (foot.z() <= 0.0f) return upper;
+  const float uf = view.fx * foot.x() / foot.z() + view.cx, vf = view.fy * foot.y() / foot.z() + view.cy;
+  if (!(uf >= 0.0f && vf >= 0.0f && uf < view.width && vf < view.height)) return upper;
+  const uint32_t q = static_cast<uint32_t>(vf) * w + static_cast<uint32_t>(uf);
+  const float zq = image_.pixels[q].depth;
+  if (zq == 0.0f) return upper;
+  const Eigen::Vector3f at_foot = image_.point(q % w, q / w, zq);
+  const float to_foot = (p - at_foot).norm();
+  if ((at_foot - foot).norm() > update.truncation) return std::min(upper, to_foot);
+  const Eigen::Vector3f& nq = image_.normals[q];
+  return std::min({nq.isZero() ? plane : std::max(plane, nq.dot(p - at_foot)), upper, to_foot});
+}
+
 bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view,
                                           const TsdfUpdate& update, double voxel_size) const {
   const float v = static_cast<float>(voxel_size);
@@ -97,23 +128,25 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         if (!(uf >= 0.0f && vf >= 0.0f && uf < view.width && vf < view.height)) continue;
         const float r2 = p.squaredNorm();
         if (r2 > range2) continue;
-        const PixelSample& s = image_.pixels[static_cast<size_t>(vf) * view.width + static_cast<size_t>(uf)];
+        const uint32_t pixel = static_cast<uint32_t>(vf) * view.width + static_cast<uint32_t>(uf);
+        const PixelSample& s = image_.pixels[pixel];
         TsdfVoxel& voxel = block.voxel(linear);
         const float r = std::sqrt(r2);
         // A voxel within a pixel of a silhouette may be sampled by a ray passing the object; where a
         // pixel around holds a surface more than the truncation nearer, that surface is trusted.
         const float depth = s.depth > 0.0f ? s.depth : INFINITY;
-        if (s.nearest > 0.0f && s.nearest < depth - update.truncation) {
-          touched |= update.apply(voxel, (s.nearest - p.z()) * r * inv_z, 1.0f, update.measurementWeight(s.nearest));
-          continue;
-        }
-        if (s.depth == 0.0f) {
+        const uint32_t measured =
+            s.nearest != UINT32_MAX && image_.pixels[s.nearest].depth < depth - update.truncation ? s.nearest : pixel;
+        if (image_.pixels[measured].depth == 0.0f) {
           if (update.carve && r2 <= carve_range2)
-            touched |= update.apply(voxel, update.truncation, 1.0f, carve_weight);
+            touched |= update.apply(voxel, update.truncation, update.truncation, carve_weight);
           continue;
         }
         // Distance along the ray through the voxel centre.
-        touched |= update.apply(voxel, (s.depth - p.z()) * r * inv_z, s.scale, update.measurementWeight(s.depth));
+        const float z = image_.pixels[measured].depth;
+        const float ray_sdf = (z - p.z()) * r * inv_z;
+        touched |= update.apply(voxel, ray_sdf, surfaceDistance(p, ray_sdf, measured, view, update),
+                                update.measurementWeight(z));
       }
     }
   }

@@ -2,6 +2,7 @@
 // Internal to the TSDF integrators: what they share (the per-pixel preparation of a frame and the
 // per-voxel update) and the constructors the registration table calls.
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -15,15 +16,22 @@ namespace scx::maps::internal {
 // One pixel of a frame as the integrators use it.
 struct PixelSample {
   float depth;  // [m] z of a return within the max range; 0 = no return: carve free space
-  float scale;  // cosine of the incidence angle (ray vs surface normal), 1 without a reliable normal
-  float nearest;  // [m] smallest depth of a return in the 3 x 3 pixels around; 0 = none
+  float scale;  // cosine of the incidence angle (ray vs surface normal), at least kMinIncidenceCosine;
+                // 1 without a normal
+  uint32_t nearest;  // the pixel of the nearest return in the 3 x 3 pixels around; UINT32_MAX = none
 };
 
 // The prepared pixels of a frame, with the scratch that fills them (kept between frames).
 struct PixelImage {
   std::vector<PixelSample> pixels;
+  // Unit surface normal per pixel in the camera frame, towards the camera; zero without a reliable one.
+  std::vector<Eigen::Vector3f> normals;
   std::vector<float> ray_x, ray_y;  // pixel ray (x, y) at z = 1, per column and row
-  std::vector<float> row_min;
+  std::vector<float> depth_key;
+  std::vector<uint32_t> row_min;
+
+  // The measured point of pixel (u, v) at depth z, in the camera frame.
+  Eigen::Vector3f point(int u, int v, float z) const { return Eigen::Vector3f(ray_x[u] * z, ray_y[v] * z, z); }
 };
 
 void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options, PixelImage& image);
@@ -48,17 +56,17 @@ struct TsdfUpdate {
   float measurementWeight(float z) const { return constant_weight ? 1.0f : 1.0f / (z * z); }
 
   // The running weighted average of voxblox, for a voxel `ray_sdf` in front of the measured point
-  // along the ray and an incidence cosine `scale`. Behind the surface the band is measured along the
-  // ray: deeper voxels are as often free space occluded by the surface as the inside of an object,
-  // and a cosine that is too small must not pull them in. Returns false outside the band.
-  bool apply(TsdfVoxel& voxel, float ray_sdf, float scale, float weight) const {
+  // along the ray whose distance to the surface is estimated as `sdf`. The band behind the surface
+  // and its weight drop-off are measured along the ray: deeper voxels are as often free space
+  // occluded by the surface (past an edge) as the inside of an object, and an incidence correction
+  // must neither pull them into the band nor give them the full weight. Returns false outside the band.
+  bool apply(TsdfVoxel& voxel, float ray_sdf, float sdf, float weight) const {
     if (ray_sdf < -truncation) return false;
-    float sdf = ray_sdf * scale;
     if (sdf > truncation) {
       if (!carve) return false;
       sdf = truncation;
     }
-    if (dropoff && sdf < -voxel_size) weight *= (truncation + sdf) / (truncation - voxel_size);
+    if (dropoff && ray_sdf < -voxel_size) weight *= (truncation + ray_sdf) / (truncation - voxel_size);
     if (weight <= 0.0f) return false;
     const float total = voxel.weight + weight;
     voxel.distance = (voxel.distance * voxel.weight + sdf * weight) / total;

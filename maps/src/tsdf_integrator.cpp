@@ -98,61 +98,72 @@ void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& o
   const int h = k.height;
   std::vector<PixelSample>& pixels = image.pixels;
   pixels.resize(static_cast<size_t>(w) * h);
+  image.normals.resize(pixels.size());
   image.ray_x.resize(w);
   image.ray_y.resize(h);
   for (int u = 0; u < w; ++u) image.ray_x[u] = static_cast<float>((u + 0.5 - k.cx) / k.fx);
   for (int v = 0; v < h; ++v) image.ray_y[v] = static_cast<float>((v + 0.5 - k.cy) / k.fy);
-  const auto point = [&](int u, int v, float z) {
-    return Eigen::Vector3f(image.ray_x[u] * z, image.ray_y[v] * z, z);
-  };
   const float range2 = static_cast<float>(options.max_range * options.max_range);
   constexpr float kTangentCosine2 = kMinTangentCosine * kMinTangentCosine;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const float z = frame.at(u, v);
-      PixelSample& s = pixels[static_cast<size_t>(v) * w + u];
+      const size_t i = static_cast<size_t>(v) * w + u;
+      PixelSample& s = pixels[i];
       s.scale = 1.0f;
-      const Eigen::Vector3f p = point(u, v, z);
+      image.normals[i].setZero();
+      const Eigen::Vector3f p = image.point(u, v, z);
       s.depth = (z > 0.0f && p.squaredNorm() <= range2) ? z : 0.0f;
       if (!options.normal_correction || s.depth == 0.0f) continue;
-      // Central tangents, used only where the surface runs on smoothly through both neighbours on
-      // each image axis (at depth edges and silhouettes the normal would be made up).
+      // Central tangents where the surface runs on smoothly through both neighbours on an image axis
+      // (at depth edges and silhouettes the normal would be made up); one-sided where one neighbour
+      // has no return or lies outside the image (a surface leaving the range or the view is still a
+      // surface).
       const auto tangent = [&](int du, int dv, Eigen::Vector3f& t) {
         const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
-        if (u0 < 0 || v0 < 0 || u1 >= w || v1 >= h) return false;
-        const float z0 = frame.at(u0, v0), z1 = frame.at(u1, v1);
-        if (z0 <= 0.0f || z1 <= 0.0f) return false;
-        const Eigen::Vector3f a = p - point(u0, v0, z0), b = point(u1, v1, z1) - p;
+        const float z0 = u0 >= 0 && v0 >= 0 ? frame.at(u0, v0) : 0.0f;
+        const float z1 = u1 < w && v1 < h ? frame.at(u1, v1) : 0.0f;
+        if (z0 <= 0.0f && z1 <= 0.0f) return false;
+        const Eigen::Vector3f a = z0 > 0.0f ? Eigen::Vector3f(p - image.point(u0, v0, z0)) : Eigen::Vector3f::Zero();
+        const Eigen::Vector3f b = z1 > 0.0f ? Eigen::Vector3f(image.point(u1, v1, z1) - p) : Eigen::Vector3f::Zero();
         t = a + b;
+        if (z0 <= 0.0f || z1 <= 0.0f) return true;
         const float ab = a.dot(b);
         return ab > 0.0f && ab * ab >= kTangentCosine2 * a.squaredNorm() * b.squaredNorm();
       };
       Eigen::Vector3f tu, tv;
       if (!tangent(1, 0, tu) || !tangent(0, 1, tv)) continue;
-      const Eigen::Vector3f n = tu.cross(tv);
+      Eigen::Vector3f n = tu.cross(tv);
       const float nn = std::sqrt(n.squaredNorm() * p.squaredNorm());
       if (nn <= 0.0f) continue;
-      s.scale = std::max(std::abs(n.dot(p)) / nn, kMinIncidenceCosine);
+      const float cosine = n.dot(p) / nn;
+      s.scale = std::max(std::abs(cosine), kMinIncidenceCosine);
+      image.normals[i] = n * ((cosine > 0.0f ? -1.0f : 1.0f) / n.norm());
     }
   }
-  // The 3 x 3 minimum of the returns, separably: along rows into row_min, then along columns.
-  constexpr float kNone = INFINITY;
+  // The nearest return in the 3 x 3 pixels around, separably: along rows into row_min, then along
+  // columns, on depths with no return at infinity.
+  std::vector<float>& key = image.depth_key;
+  key.resize(pixels.size());
+  for (size_t i = 0; i < pixels.size(); ++i) key[i] = pixels[i].depth > 0.0f ? pixels[i].depth : INFINITY;
   image.row_min.resize(pixels.size());
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
-      float m = kNone;
-      for (int du = std::max(0, u - 1); du <= std::min(w - 1, u + 1); ++du) {
-        const float z = pixels[static_cast<size_t>(v) * w + du].depth;
-        if (z > 0.0f) m = std::min(m, z);
+      uint32_t m = static_cast<uint32_t>(v * w + std::max(0, u - 1));
+      for (int du = std::max(0, u - 1) + 1; du <= std::min(w - 1, u + 1); ++du) {
+        const uint32_t k = static_cast<uint32_t>(v * w + du);
+        if (key[k] < key[m]) m = k;
       }
       image.row_min[static_cast<size_t>(v) * w + u] = m;
     }
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
-      float m = kNone;
-      for (int dv = std::max(0, v - 1); dv <= std::min(h - 1, v + 1); ++dv)
-        m = std::min(m, image.row_min[static_cast<size_t>(dv) * w + u]);
-      pixels[static_cast<size_t>(v) * w + u].nearest = m < kNone ? m : 0.0f;
+      uint32_t m = image.row_min[static_cast<size_t>(std::max(0, v - 1)) * w + u];
+      for (int dv = std::max(0, v - 1) + 1; dv <= std::min(h - 1, v + 1); ++dv) {
+        const uint32_t k = image.row_min[static_cast<size_t>(dv) * w + u];
+        if (key[k] < key[m]) m = k;
+      }
+      pixels[static_cast<size_t>(v) * w + u].nearest = key[m] < INFINITY ? m : UINT32_MAX;
     }
 }
 

@@ -129,7 +129,7 @@ class AnalyticScene {
 // full truncation distance whatever the integrator.
 inline AnalyticScene boxesAndSpheres() {
   AnalyticScene s;
-  s.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 5, 2.98));
+  s.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4.98, 2.98));
   s.boxes.emplace_back(Eigen::Vector3d(2.0, 1.5, 0.5), Eigen::Vector3d(2.98, 2.5, 1.3));
   s.boxes.emplace_back(Eigen::Vector3d(4.02, 3.02, 0.62), Eigen::Vector3d(4.62, 4.22, 1.82));
   s.spheres.push_back({Eigen::Vector3d(1.5, 3.5, 1.2), 0.5});

@@ -32,8 +32,11 @@ void expectSameLayer(const Layer<EsdfVoxel>& a, const Layer<EsdfVoxel>& b) {
   }
 }
 
-// Errors against the exact distance over observed free voxels whose nearest surface point has been
-// observed (the ESDF knows observed surfaces only), below the cap.
+// Errors against the exact distance over the voxels where the ESDF can know it: observed free voxels
+// (TSDF weight positive, exact distance positive and below the cap less a voxel) whose nearest point
+// of the world's surface lies in a voxel that a return of some frame landed in, i.e. where that
+// surface was measured. (A voxel crossed only by free-space rays has a positive weight as well, but
+// no measurement of the surface in it.)
 struct DistanceErrors {
   size_t compared = 0;
   size_t within_voxel = 0;
@@ -41,7 +44,26 @@ struct DistanceErrors {
   double max = 0.0;
 };
 
-DistanceErrors esdfErrors(const Esdf& esdf, const Layer<TsdfVoxel>& tsdf, const test::AnalyticScene& scene) {
+// The voxels that returns of the frames landed in.
+class MeasuredSurface {
+ public:
+  void add(const core::DepthFrame& frame) {
+    const core::CameraIntrinsics& k = frame.intrinsics;
+    for (int v = 0; v < k.height; ++v)
+      for (int u = 0; u < k.width; ++u)
+        if (const float z = frame.at(u, v); z > 0.0f)
+          voxels_.allocateVoxel(core::voxelIndex(frame.T_W_C * (k.pixelRay(u, v) * z), kVoxel)).weight = 1.0f;
+  }
+  bool contains(const Eigen::Vector3d& p) const {
+    const TsdfVoxel* v = voxels_.voxel(core::voxelIndex(p, kVoxel));
+    return v && v->weight > 0.0f;
+  }
+
+ private:
+  Layer<TsdfVoxel> voxels_{kVoxel};
+};
+
+DistanceErrors esdfErrors(const Esdf& esdf, const test::AnalyticScene& scene, const MeasuredSurface* measured) {
   DistanceErrors e;
   double sum2 = 0.0;
   for (const auto& [index, block] : esdf.layer().blocks())
@@ -50,8 +72,7 @@ DistanceErrors esdfErrors(const Esdf& esdf, const Layer<TsdfVoxel>& tsdf, const 
       const Eigen::Vector3d c = core::voxelCenter(block->firstVoxel() + Block<EsdfVoxel>::local(i), kVoxel);
       const double exact = scene.signedDistance(c);
       if (exact <= 0.0 || exact >= esdf.options().max_distance - kVoxel) continue;
-      const TsdfVoxel* surface = tsdf.voxel(core::voxelIndex(scene.closestSurfacePoint(c), kVoxel));
-      if (!surface || surface->weight <= 0.0f) continue;
+      if (measured && !measured->contains(scene.closestSurfacePoint(c))) continue;
       const double err = std::abs(block->voxel(i).distance - exact);
       e.max = std::max(e.max, err);
       sum2 += err * err;
@@ -87,21 +108,29 @@ TEST(Esdf, FromTheExactTsdfWithinOneVoxelOfTheExactDistance) {
   for (auto& kv : tsdf.blocks()) kv.second->updated = true;
   Esdf esdf(kVoxel, EsdfOptions());
   esdf.update(tsdf);
-  const DistanceErrors e = esdfErrors(esdf, tsdf, scene);
+  const DistanceErrors e = esdfErrors(esdf, scene, nullptr);  // every surface is known exactly
   EXPECT_GT(e.compared, 150000u);
   EXPECT_LT(e.max, kVoxel);
 }
 
-// Integrated frames: the TSDF's own errors (surfaces seen only at grazing angles, occluded voxels
-// taken for the inside of an object) carry into the distances.
+// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.6 voxels)
+// are at box A's convex vertical edges, where the tangent plane of a face seen at an angle cannot be
+// confirmed past the edge and the distance along the ray is kept; the requirement of issue 3 (under
+// one voxel everywhere observed) is not met there yet.
 TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
-  for (const auto& pose : test::surveyPoses()) layer.integrate(scene.render(pose, camera()));
-  const DistanceErrors e = esdfErrors(layer.esdf(), layer.tsdf(), scene);
+  MeasuredSurface measured;
+  for (const auto& pose : test::surveyPoses()) {
+    const core::DepthFrame frame = scene.render(pose, camera());
+    layer.integrate(frame);
+    measured.add(frame);
+  }
+  const DistanceErrors e = esdfErrors(layer.esdf(), scene, &measured);
   EXPECT_GT(e.compared, 140000u);
   EXPECT_LT(e.rmse, 0.5 * kVoxel);
-  EXPECT_GT(e.within_voxel, 0.99 * e.compared);
+  EXPECT_GT(e.within_voxel, 0.998 * e.compared);
+  EXPECT_LT(e.max, 2.0 * kVoxel);
 }
 
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {

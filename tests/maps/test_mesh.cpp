@@ -23,7 +23,7 @@ constexpr double kVoxel = 0.08;
 // grazing angle.
 TsdfLayer boxRoom() {
   test::AnalyticScene room;
-  room.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 5, 2.98));
+  room.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4.98, 2.98));  // see analytic_scene.h
   const auto k = core::CameraIntrinsics::fromHorizontalFov(128, 128, 100.0 * M_PI / 180.0, 5.0);
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
   for (const Eigen::Vector3d& spot : {Eigen::Vector3d(3.01, 2.47, 1.51), Eigen::Vector3d(1.03, 0.99, 1.51),
@@ -57,7 +57,7 @@ TEST(Mesh, BoxRoomIsClosedAndFacesTheFreeSide) {
 
   const Eigen::Vector3f inside(3.0f, 2.5f, 1.5f);
   test::AnalyticScene room;
-  room.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 5, 2.98));
+  room.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4.98, 2.98));  // see analytic_scene.h
   for (const auto& v : mesh.vertices) ASSERT_LT(std::abs(room.signedDistance(v.cast<double>())), 0.5 * kVoxel);
   for (const auto& t : mesh.triangles) {
     const Eigen::Vector3f a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];

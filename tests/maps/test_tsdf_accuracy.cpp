@@ -69,9 +69,9 @@ void expectAccurate(const std::string& kind, double max_error_in_truncations) {
 
 TEST(TsdfAccuracy, ProjectiveWithinHalfVoxelRmseAndTruncationMax) { expectAccurate("projective", 1.0); }
 
-// A ray-cast integrator updates every voxel a ray clips, so rays grazing a face (box B's top, seen
-// edge-on from the high poses) erode it by a voxel: its maximum error is held to voxblox's bound.
-TEST(TsdfAccuracy, MergedWithinHalfVoxelRmseAndTwiceTruncationMax) { expectAccurate("merged", 2.0); }
+// A ray-cast integrator visits every voxel a ray clips; rays grazing a face (box B's top, seen
+// edge-on from the high poses) would carve the voxels just inside it but for the occlusion check.
+TEST(TsdfAccuracy, MergedWithinHalfVoxelRmseAndTruncationMax) { expectAccurate("merged", 1.0); }
 
 TEST(TsdfAccuracy, ProjectiveThreadsGiveTheSameLayer) {
   TsdfIntegratorOptions one, two;

@@ -9,7 +9,9 @@
 // an observed 6-neighbour behind the surface; the offset is the smaller of the TSDF (when below one
 // voxel) and the linear zero crossings towards such neighbours. The second kind catches surfaces
 // seen only along their plane, where the distance along the rays over-estimates the distance to
-// them. Voxels behind a surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
+// them. Observed voxels less than one voxel behind a surface are surface voxels too, at offset 0, for
+// surfaces whose voxels in front were never observed (seen at grazing angles only). Voxels behind a
+// surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
 //
 // update() recomputes only the voxels within max_distance (plus one voxel, for the neighbour rule) of
 // the bounding box of the TSDF blocks flagged `updated`: the value of a voxel depends only on the

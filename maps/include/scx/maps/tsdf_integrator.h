@@ -8,7 +8,9 @@
 // of weights behind the surface, free-space carving) and the per-pixel normal correction below.
 // Rays without a return within max_range carve free space up to max_range less the truncation (a
 // surface may lie just beyond the range). The projective integrator also trusts, for a voxel within a
-// pixel of a silhouette, the nearest surface among the 3 x 3 pixels around its projection.
+// pixel of a silhouette, the nearest surface among the 3 x 3 pixels around its projection, and checks
+// the tangent plane of a corrected distance where the foot of the perpendicular projects (see
+// surfaceDistance in projective_integrator.cpp).
 #include <memory>
 #include <string>
 #include <vector>
