@@ -7,7 +7,6 @@
 #include "scx/core/error.h"
 #include "scx/experiments/group_stats.h"
 #include "scx/experiments/plot.h"
-#include "scx/experiments/report_tables.h"
 
 namespace scx::experiments {
 namespace {
@@ -29,7 +28,7 @@ PlotSeries curveSeries(const SweepResults& results, const std::string& group, co
 
 std::vector<std::string> curves(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f,
                                 const std::string& out_dir) {
-  const std::vector<std::string> groups = f.groups.empty() ? orderedGroups(results, spec) : f.groups;
+  const std::vector<std::string> groups = f.groups.empty() ? spec.ordered(results.groups) : f.groups;
   std::vector<std::string> pngs;
   for (const auto& name : f.metrics) {
     const MetricInfo& metric = metricInfo(name, f.path);

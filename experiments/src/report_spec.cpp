@@ -188,6 +188,13 @@ const std::string& ReportSpec::label(const std::string& group) const {
   return it == labels.end() ? group : it->second;
 }
 
+std::vector<std::string> ReportSpec::ordered(const std::vector<std::string>& groups) const {
+  std::vector<std::string> out = order;
+  for (const auto& g : groups)
+    if (std::find(out.begin(), out.end(), g) == out.end()) out.push_back(g);
+  return out;
+}
+
 ReportSpec readReportSpec(const YAML::Node& node, const std::string& path) {
   if (!node || node.IsNull()) throw Error(path + ": an empty report section");
   return readSpec(core::ConfigNode(node, path));

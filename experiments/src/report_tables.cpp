@@ -70,7 +70,9 @@ std::string markdown(const Table& t) {
   std::vector<std::string> bests;
   for (size_t c = 0; c < t.columns.size(); ++c) bests.push_back(best(t, c));
   for (size_t r = 0; r < t.rows.size(); ++r) {
-    out += "| " + t.labels[r] + " |";
+    std::string label = t.labels[r];  // a '|' would end the cell
+    for (size_t at = 0; (at = label.find('|', at)) != std::string::npos; at += 2) label.replace(at, 1, "\\|");
+    out += "| " + label + " |";
     for (size_t c = 0; c < t.columns.size(); ++c) {
       const Cell& cell = t.rows[r][c];
       std::string text = cell.text;
@@ -88,7 +90,7 @@ std::string markdown(const Table& t) {
   return out + "\n" + t.footnote + "\n";
 }
 
-// T till `target` of `metric` in minutes: "-*" when no run reached it, marked when some did not.
+// A time to a target in minutes: "-*" when no run reached it, marked when some did not.
 Cell timeCell(const TargetTime& t) {
   Cell cell;
   cell.marked = !t.allReached();
@@ -138,7 +140,7 @@ const std::string kStarNote =
 
 // Rows of a one-group-per-row table: its own, or every group.
 std::vector<std::string> rowGroups(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
-  if (table.rows.empty()) return orderedGroups(results, spec);
+  if (table.rows.empty()) return spec.ordered(results.groups);
   std::vector<std::string> out;
   for (const auto& row : table.rows) out.push_back(row.groups.front());
   return out;
@@ -253,13 +255,6 @@ std::string ablation(const SweepResults& results, const ReportSpec& spec, const 
 
 }  // namespace
 
-std::vector<std::string> orderedGroups(const SweepResults& results, const ReportSpec& spec) {
-  std::vector<std::string> out = spec.order;
-  for (const auto& g : results.groups)
-    if (std::find(out.begin(), out.end(), g) == out.end()) out.push_back(g);
-  return out;
-}
-
 std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   switch (table.kind) {
     case TableSpec::Kind::Planning: return planning(results, spec, table);
@@ -274,7 +269,7 @@ std::string runsMarkdown(const SweepResults& results, const ReportSpec& spec) {
   Table t;
   t.columns = {{"group"}, {"runs"}, {"worlds"}, {"seeds"}, {"collisions"}};
   for (const Target& target : {kC50, kC80, kM50, kM80}) t.columns.push_back({fmt::format("reached {}", target.name)});
-  for (const auto& group : orderedGroups(results, spec)) {
+  for (const auto& group : spec.ordered(results.groups)) {
     const Runs runs = results.runsOf(group);
     size_t collided = 0;
     for (const RunResult* r : runs) collided += r->collided ? 1 : 0;

@@ -151,6 +151,7 @@ TEST(ReportTables, RunsPerGroupWorldsSeedsCollisionsAndTargetsReached) {
   const std::string md = runsMarkdown(r, specOf(kLabels));
   EXPECT_EQ(row(md, "Active3D"), "| Active3D | `a3d/base` | 2 | w0, w1 | 0, 1 | 1/2 (50 %) | 1/2 | 0/2 | 1/2 | 0/2 |");
   EXPECT_EQ(row(md, "SC-Explorer"), "| SC-Explorer | `sc/base` | 2 | w0 | 0, 1 | 0/2 (0 %) | 2/2 | 2/2 | 2/2 | 2/2 |");
+  EXPECT_NE(runsMarkdown(r, specOf("labels: {sc/base: 'a|b'}")).find("| a\\|b | `sc/base` |"), std::string::npos);
 }
 
 TEST(ReportSpec, OrderLabelsAndTheRoundTripThroughSweepJson) {
@@ -176,7 +177,7 @@ figures:
     EXPECT_EQ(s->figures[1].set, VoxelSet::Unobserved);
   }
   const SweepResults r = fixture("report_order");
-  EXPECT_EQ(orderedGroups(r, spec), (std::vector<std::string>{"oracle/base", "sc/base", "a3d/base"}));
+  EXPECT_EQ(spec.ordered(r.groups), (std::vector<std::string>{"oracle/base", "sc/base", "a3d/base"}));
   EXPECT_EQ(test::errorOf([&] { checkReportGroups(spec, r.groups); }),
             "report.tables[0].rows: no runs of group 'sc/tau10' (groups: sc/base, a3d/base, oracle/base)");
 }

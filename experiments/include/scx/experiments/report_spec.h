@@ -85,6 +85,9 @@ struct ReportSpec {
   std::vector<FigureSpec> figures;
 
   const std::string& label(const std::string& group) const;
+  // Every one of the sweep's `groups`, those of `order` first: what a table or figure shows when
+  // it lists none.
+  std::vector<std::string> ordered(const std::vector<std::string>& groups) const;
 };
 
 // Reads and validates a report section (scx::Error "<path>.<key>: problem"). For sweep files at

@@ -10,9 +10,6 @@
 
 namespace scx::experiments {
 
-// Every group of the sweep, those of `order` first: what a table or figure shows when it lists none.
-std::vector<std::string> orderedGroups(const SweepResults& results, const ReportSpec& spec);
-
 // The table of `table` with its footnote (speed-ups against a planning table's baseline included).
 std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table);
 
