@@ -21,6 +21,7 @@
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/experiments/mission_outputs.h"
+#include "scx/experiments/report_spec.h"
 
 extern char** environ;
 
@@ -131,7 +132,7 @@ SweepSpec readSweep(const std::string& path) {
   }
   if (node.has("report")) {
     spec.report = YAML::Clone(node.yaml()["report"]);
-    node.child("report");  // its keys are checked by `scx report`
+    node.child("report");  // checked below, once the groups are known
   }
   const Named variants = readNamedOverrides(node, "variants", "base");
   const Named worlds = readNamedOverrides(node, "worlds", "default");
@@ -193,6 +194,12 @@ SweepSpec readSweep(const std::string& path) {
           followers.push_back(run);
         }
   spec.runs.insert(spec.runs.end(), followers.begin(), followers.end());
+  // A typo in the report section stops the sweep before its missions run.
+  if (spec.report) {
+    std::vector<std::string> groups;
+    for (const auto& r : spec.runs) groups.push_back(r.scenario_name + "/" + r.variant);
+    checkReportGroups(readReportSpec(spec.report, "report"), groups);
+  }
   return spec;
 }
 

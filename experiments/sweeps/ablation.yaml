@@ -17,3 +17,11 @@ worlds:
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
 common: ["mission.budget_s=900"]
+report:
+  title: Ablation of SC-Explorer (Sec. VI-I, tab:ablation)
+  labels: {sc_explorer/full: SC-Explorer, sc_explorer/nogain: w/o Information Gain, sc_explorer/nooptimistic: w/o Optimistic Planning,
+           sc_explorer/noconfidence: w/o Confidence, sc_explorer/scblocking: w/ SC-blocking, sc_explorer/perfectnetwork: w/ Perfect Network}
+  tables:
+    - {kind: ablation, reference: sc_explorer/full}
+  figures:
+    - {kind: curves, name: ablation, metrics: [C, M]}

@@ -15,3 +15,11 @@ worlds:
   w2: ["world.seed=2"]
 seed_count: 5
 common: ["mission.budget_s=900"]
+report:
+  title: Complete SC-aware mapping and planning systems (Sec. VI-H, tab:full)
+  labels: {sc_explorer/base: SC-Explorer (Ours), active3d_tsdf/base: Active3D + TSDF, active3d_scfusion/base: Active3D + SCFusion,
+           oracle/base: Oracle}
+  tables:
+    - {kind: planning, baseline: active3d_tsdf/base, bound: oracle/base}
+  figures:
+    - {kind: curves, name: full, metrics: [C, M]}

@@ -24,3 +24,18 @@ worlds:
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
 common: ["mission.budget_s=900"]
+report:
+  title: Incremental fusion of scene completions (Sec. VI-B)
+  labels: {sc_explorer/occupancy: Occupancy (Ours), sc_explorer/probabilistic: Probabilistic,
+           sc_explorer/counting: Counting, sc_explorer/scfusion: SCFusion, sc_explorer/none: No Fusion,
+           active3d_tsdf/record: Recorded planner (Active3D + TSDF)}
+  order: [sc_explorer/occupancy, sc_explorer/probabilistic, sc_explorer/counting, sc_explorer/scfusion, sc_explorer/none]
+  tables:
+    - {kind: map_types, set: unobserved, title: Fusion on the voxels the sensor did not observe,
+       rows: [sc_explorer/occupancy, sc_explorer/probabilistic, sc_explorer/counting,
+              sc_explorer/scfusion, sc_explorer/none]}
+  figures:
+    - {kind: curves, name: fusion_quality, metrics: [R_o, P, P_o], set: unobserved,
+       groups: [sc_explorer/occupancy, sc_explorer/probabilistic, sc_explorer/counting, sc_explorer/scfusion, sc_explorer/none]}
+    - {kind: curves, name: fusion_coverage, metrics: [C], secondary: E, set: unobserved,
+       groups: [sc_explorer/occupancy, sc_explorer/probabilistic, sc_explorer/counting, sc_explorer/scfusion, sc_explorer/none]}

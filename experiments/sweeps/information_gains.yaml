@@ -24,3 +24,20 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=900", "map.view.kind=hierarchical", "planner.collision.mode=conservative",
          "planner.gain.ray_casting.mode=non_blocking"]
+report:
+  title: Impact of information gains (Sec. VI-F, tab:ig)
+  tables:
+    - kind: gains
+      columns: [Network, Oracle]
+      rows:
+        - {label: SC-Gain, groups: [sc_explorer/sc-network, sc_explorer/sc-oracle]}
+        - {label: Hybrid, groups: [sc_explorer/hybrid-network, sc_explorer/hybrid-oracle]}
+        - {label: Occupied, groups: [sc_explorer/occ-network, sc_explorer/occ-oracle]}
+        - {label: Confidence, groups: [sc_explorer/conf-network, sc_explorer/conf-oracle]}
+        - {label: Exp. Gain, groups: [sc_explorer/exp-network, sc_explorer/exp-oracle]}
+  figures:
+    - kind: curves
+      name: ig
+      metrics: [M]
+      groups: [sc_explorer/sc-network, sc_explorer/hybrid-network, sc_explorer/occ-network, sc_explorer/conf-network, sc_explorer/exp-network]
+      dashed: [sc_explorer/sc-oracle, sc_explorer/hybrid-oracle, sc_explorer/occ-oracle, sc_explorer/conf-oracle, sc_explorer/exp-oracle]

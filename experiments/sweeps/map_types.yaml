@@ -22,3 +22,13 @@ worlds:
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
 common: ["mission.budget_s=900", "map.fusion.kind=occupancy"]
+report:
+  title: Scene-completed mapping performance (Sec. VI-D, tab:map_type)
+  labels: {sc_explorer/hierarchical: Hierarchical (Ours), sc_explorer/confidence: Confidence (Ours), sc_explorer/sclayer: SC Layer,
+           sc_explorer/measured: Measured, sc_explorer/scfusion: SCFusion}
+  tables:
+    - {kind: map_types, rows: [sc_explorer/hierarchical, sc_explorer/confidence, sc_explorer/sclayer,
+                               sc_explorer/measured, sc_explorer/scfusion]}
+  figures:
+    - {kind: curves, name: map_type, metrics: [E, P, C],
+       groups: [sc_explorer/hierarchical, sc_explorer/confidence, sc_explorer/sclayer, sc_explorer/measured, sc_explorer/scfusion]}

@@ -23,3 +23,11 @@ worlds:
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
 common: ["mission.budget_s=900", "planner.gain.kind=exp"]
+report:
+  title: Exploration on scene-completed maps (Sec. VI-E, tab:map_exp)
+  labels: {sc_explorer/optimistic: Optimistic (Ours), sc_explorer/confidence: Confidence (Ours), sc_explorer/scblocking: SC-Blocking (Ours),
+           sc_explorer/sclayer: SC Layer, sc_explorer/scfusion: SCFusion, sc_explorer/exploration: Exploration}
+  tables:
+    - {kind: planning, baseline: sc_explorer/exploration}
+  figures:
+    - {kind: curves, name: map_exp, metrics: [C, M]}

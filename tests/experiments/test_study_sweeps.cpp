@@ -1,9 +1,10 @@
 // The one-seed smoke version of every study in experiments/sweeps/ (issue 8): its first world and
-// seed with 10-second missions in a small world, each run a real `scx explore` process.
+// seed with 10-second missions in a small world, each run a real `scx explore` process, and its report.
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
+#include "scx/experiments/report.h"
 #include "scx/experiments/sweep.h"
 #include "test_util.h"
 
@@ -30,6 +31,11 @@ TEST_P(StudySweep, SmokeVersionRuns) {
   EXPECT_TRUE(outcome.failed.empty()) << outcome.failed.front() << ": see " << out << "/runs/<id>/explore.log";
   EXPECT_EQ(outcome.succeeded, spec.runs.size());
   for (const auto& run : spec.runs) EXPECT_TRUE(std::filesystem::exists(out + "/runs/" + run.id + "/summary.json")) << run.id;
+  // Its report: the tables and figures of the sweep's report section.
+  const auto report = experiments::writeReport(out, out + "/report", {});
+  EXPECT_TRUE(std::filesystem::exists(report.markdown));
+  EXPECT_FALSE(report.figures.empty());
+  for (const auto& png : report.figures) EXPECT_GT(std::filesystem::file_size(png), 0u) << png;
 }
 
 INSTANTIATE_TEST_SUITE_P(Sec6, StudySweep,
