@@ -41,6 +41,7 @@ std::string overview(const SweepResults& results, const ReportOptions& options) 
   std::string out = fmt::format("Sweep `{}` (`{}`): {} runs in {} groups; a group is a scenario and variant, "
                                 "pooled over its worlds and seeds.\n\n",
                                 results.name, results.dir, results.runs.size(), results.groups.size());
+  if (!results.file.empty()) out += "- sweep file: `" + results.file + "`\n";
   out += "- sweep: " + (results.command.empty() ? std::string("command not recorded in sweep.json")
                                                   : "`" + results.command + "`") + "\n";
   if (!options.command.empty()) out += "- report: `" + options.command + "`\n";

@@ -5,6 +5,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "scx/core/config.h"
 #include "scx/core/error.h"
@@ -219,8 +220,10 @@ ReportSpec defaultReportSpec() {
 }
 
 void checkReportGroups(const ReportSpec& spec, const std::vector<std::string>& groups) {
-  std::string known;
-  for (const auto& g : groups) known += (known.empty() ? "" : ", ") + g;
+  std::vector<std::string> unique;  // the message names each group once
+  for (const auto& g : groups)
+    if (std::find(unique.begin(), unique.end(), g) == unique.end()) unique.push_back(g);
+  const std::string known = fmt::format("{}", fmt::join(unique, ", "));
   auto check = [&](const std::string& group, const std::string& path) {
     if (!group.empty() && std::find(groups.begin(), groups.end(), group) == groups.end())
       throw Error(path + ": no runs of group '" + group + "' (groups: " + known + ")");

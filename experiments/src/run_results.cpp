@@ -146,6 +146,7 @@ SweepResults loadSweepResults(const std::string& dir, bool skip_missing) {
   SweepResults out;
   out.dir = dir;
   out.name = sweep["name"];
+  if (sweep.contains("file") && sweep["file"].is_string()) out.file = sweep["file"];
   if (sweep.contains("command") && sweep["command"].is_string()) out.command = sweep["command"];
   out.report = sweep.value("report", nlohmann::json());
   for (size_t i = 0; i < sweep["runs"].size(); ++i) {

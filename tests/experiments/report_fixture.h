@@ -42,7 +42,7 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
 inline void writeFixtureSweep(const std::string& dir, const std::vector<FixtureRun>& runs,
                               const nlohmann::json& report = nullptr, const std::string& command = "") {
   nlohmann::json sweep = {{"name", "fixture"}, {"report", report}, {"runs", nlohmann::json::array()}};
-  if (!command.empty()) sweep["command"] = command;
+  if (!command.empty()) sweep.update({{"command", command}, {"file", "fixture.yaml"}});
   for (const auto& r : runs) {
     sweep["runs"].push_back({{"id", r.id}});
     writeFixtureRun(dir, r);

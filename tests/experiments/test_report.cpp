@@ -178,7 +178,7 @@ figures:
   }
   const SweepResults r = fixture("report_order");
   EXPECT_EQ(spec.ordered(r.groups), (std::vector<std::string>{"oracle/base", "sc/base", "a3d/base"}));
-  EXPECT_EQ(test::errorOf([&] { checkReportGroups(spec, r.groups); }),
+  EXPECT_EQ(test::errorOf([&] { checkReportGroups(spec, {"sc/base", "sc/base", "a3d/base", "oracle/base"}); }),
             "report.tables[0].rows: no runs of group 'sc/tau10' (groups: sc/base, a3d/base, oracle/base)");
 }
 

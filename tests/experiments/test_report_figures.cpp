@@ -54,7 +54,7 @@ TEST(ReportFigures, EveryKindIsDrawnAndLinkedFromReportMd) {
     EXPECT_GT(std::filesystem::file_size(out + "/" + pngs[i]), 1000u) << pngs[i];
     EXPECT_NE(md.find("![" + pngs[i] + "](" + pngs[i] + ")"), std::string::npos) << pngs[i];
   }
-  for (const char* text : {"# Fixture study", "- sweep: `scx sweep --config fixture.yaml", "- report: `scx report --in in",
+  for (const char* text : {"# Fixture study", "- sweep file: `fixture.yaml`", "- sweep: `scx sweep --config fixture.yaml", "- report: `scx report --in in",
                            "- worlds: w0, w1", "- seeds: 0, 1", "As tab:full.", "As fig:full.", "| SC-Explorer | **2.5**"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   // The oracle pairs with SC-Explorer: same colour, dashed; E of the coverage figure dotted on y2.

@@ -98,7 +98,8 @@ ReportSpec readReportSpec(const nlohmann::json& section, const std::string& path
 // Without a report section: a planning table and C, M curves of every group.
 ReportSpec defaultReportSpec();
 
-// Throws scx::Error naming the table or figure that refers to a group not among `groups`.
+// Throws scx::Error naming the table or figure that refers to a group not among `groups` (which
+// may repeat: one entry per run will do).
 void checkReportGroups(const ReportSpec& spec, const std::vector<std::string>& groups);
 
 }  // namespace scx::experiments

@@ -33,6 +33,7 @@ struct RunResult {
 struct SweepResults {
   std::string dir;
   std::string name;
+  std::string file;                // the sweep file, when sweep.json names it
   std::string command;             // the command that ran the sweep, when sweep.json has it
   nlohmann::json report;           // its report section, or null
   std::vector<RunResult> runs;     // in the sweep's order
