@@ -4,7 +4,7 @@
 // variant's name); it pools its runs over worlds and seeds.
 //
 //   report:
-//     title: Complete SC-aware systems (Sec. VI-H)
+//     title: Complete SC-aware systems (Sec. VI-G)
 //     labels: {sc_explorer/base: SC-Explorer (Ours), active3d_tsdf/base: Active3D + Voxblox}
 //     order: [sc_explorer/base, active3d_tsdf/base]   # these first, then the rest in sweep order
 //     tables:                                         # each: optional title, caption, rows, set
@@ -20,7 +20,8 @@
 //       - {kind: at_times, name: confidence, metrics: [R_o, P, P_o, P_f], times: [60, 600],
 //          set: unobserved, x_label: tau_c, x: {sc/tau0: 0, sc/tau10: 0.1}}
 //
-// Tables: `rows` lists groups (default: every group, in `order`); `set` is all (default) or unobserved voxels.
+// Tables: `rows` lists groups (default: every group, in `order`); `set` is `all` (default) or
+// `unobserved` voxels. Mean +- sample std; a run that never reaches a target counts at its budget.
 //   planning   T_C80, T_C50, T_M80, T_M50 [min], E_C, E_M [%]; `baseline` adds the speed-ups
 //              T_baseline / T - 1; `bound` (an upper bound such as the Oracle) is italic, not bold.
 //   map_types  F and E of E, P, C [%].
@@ -30,7 +31,8 @@
 //   curves     mean and +-std band over time, one colour per group; `dashed` pairs a second list of
 //              groups with `groups` position by position (same colours); `secondary` adds that
 //              metric dotted on the right axis.
-//   at_times   the metrics at fixed times [s] against a per-group parameter `x` (points, error bars).
+//   at_times   the metrics at fixed times [s] (linear between evaluations) against a per-group
+//              parameter `x` (points with error bars), one PNG per time.
 // Only sequences give order: a sweep's report section reaches `scx report` through sweep.json,
 // whose objects are sorted by key.
 #include <map>
