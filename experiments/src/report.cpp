@@ -27,7 +27,7 @@ std::string defaultTitle(TableSpec::Kind kind) {
 ReportSpec reportSpec(const SweepResults& results) {
   const std::string where = results.dir + "/sweep.json: ";
   try {
-    ReportSpec spec = results.report.is_null() ? defaultReportSpec() : readReportSpec(results.report, "report");
+    ReportSpec spec = readReportSpec(results.report, "report");
     checkReportGroups(spec, results.groups);
     return spec;
   } catch (const Error& e) {

@@ -197,7 +197,7 @@ std::vector<std::string> ReportSpec::ordered(const std::vector<std::string>& gro
 }
 
 ReportSpec readReportSpec(const YAML::Node& node, const std::string& path) {
-  if (!node || node.IsNull()) throw Error(path + ": an empty report section");
+  if (!node || node.IsNull()) return defaultReportSpec();
   return readSpec(core::ConfigNode(node, path));
 }
 

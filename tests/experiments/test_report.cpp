@@ -204,6 +204,9 @@ TEST(ReportSpec, MistakesAreNamedByTheirPath) {
   EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C]}, {kind: curves, name: c, metrics: [M]}]"),
             "report.figures[1].name: 'c' names another figure too");
   EXPECT_EQ(error("tabels: []"), "report.tabels: unknown key");
+  // No section (or `report: ~`) is the default report.
+  EXPECT_EQ(readReportSpec(YAML::Node(), "report").tables.size(), 1u);
+  EXPECT_EQ(readReportSpec(nlohmann::json(), "report").figures.at(0).metrics, (std::vector<std::string>{"C", "M"}));
 }
 
 TEST(ReportInputs, MissingAndMalformedFilesAreNamed) {

@@ -92,8 +92,9 @@ struct ReportSpec {
   std::vector<std::string> ordered(const std::vector<std::string>& groups) const;
 };
 
-// Reads and validates a report section (scx::Error "<path>.<key>: problem"). For sweep files at
-// load time, with path "report", so that a typo stops the sweep before its missions run.
+// Reads and validates a report section (scx::Error "<path>.<key>: problem"); an absent or null one
+// is defaultReportSpec(). For sweep files at load time, with path "report", so that a typo stops
+// the sweep before its missions run.
 ReportSpec readReportSpec(const YAML::Node& node, const std::string& path);
 // The same, from the section as sweep.json stores it (yamlToJson's conversion).
 ReportSpec readReportSpec(const nlohmann::json& section, const std::string& path);
