@@ -120,7 +120,7 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
       const PixelSample& s = pixels[points_[end].pixel];
       m.point += world_points_[points_[end].pixel];
       m.weight += m.carve ? carve_weight : update.measurementWeight(s.depth);
-      m.scale += s.scale;
+      m.scale += image_.incidenceScale(points_[end].pixel);
     }
     const double n = static_cast<double>(end - begin);
     m.point /= n;

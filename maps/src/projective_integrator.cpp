@@ -85,25 +85,27 @@ void ProjectiveIntegrator::collectCandidates(const core::DepthFrame& frame, cons
 // no estimate exceeds the distance to a measured point (a point of the surface).
 float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel,
                                             const View& view, const TsdfUpdate& update) const {
-  const Eigen::Vector3f& n = image_.normals[pixel];
-  const int w = view.width;
-  const Eigen::Vector3f measured = image_.point(pixel % w, pixel / w, image_.pixels[pixel].depth);
-  if (ray_sdf <= 0.0f || n.isZero()) return ray_sdf * image_.pixels[pixel].scale;
-  const float plane = n.dot(p - measured);
+  if (ray_sdf <= 0.0f) return ray_sdf * image_.incidenceScale(pixel);
+  // Beyond this even the smallest trusted cosine leaves the voxel outside the band.
+  if (ray_sdf * kMinIncidenceCosine >= update.truncation) return ray_sdf;
+  const SurfaceNormal* normal = image_.normal(pixel);
+  if (!normal) return ray_sdf;
+  const Eigen::Vector3f measured = image_.point(pixel);
+  const float plane = normal->n.dot(p - measured);
   const float upper = (p - measured).norm();
   if (plane >= update.truncation) return plane;
-  const Eigen::Vector3f foot = p - n * plane;
+  const Eigen::Vector3f foot = p - normal->n * plane;
   if (foot.z() <= 0.0f) return upper;
   const float uf = view.fx * foot.x() / foot.z() + view.cx, vf = view.fy * foot.y() / foot.z() + view.cy;
   if (!(uf >= 0.0f && vf >= 0.0f && uf < view.width && vf < view.height)) return upper;
-  const uint32_t q = static_cast<uint32_t>(vf) * w + static_cast<uint32_t>(uf);
-  const float zq = image_.pixels[q].depth;
-  if (zq == 0.0f) return upper;
-  const Eigen::Vector3f at_foot = image_.point(q % w, q / w, zq);
+  const uint32_t q = static_cast<uint32_t>(vf) * view.width + static_cast<uint32_t>(uf);
+  if (image_.pixels[q].depth == 0.0f) return upper;
+  const Eigen::Vector3f at_foot = image_.point(q);
   const float to_foot = (p - at_foot).norm();
   if ((at_foot - foot).norm() > update.truncation) return std::min(upper, to_foot);
-  const Eigen::Vector3f& nq = image_.normals[q];
-  return std::min({nq.isZero() ? plane : std::max(plane, nq.dot(p - at_foot)), upper, to_foot});
+  const SurfaceNormal* there = image_.normal(q);
+  const float refined = there ? std::max(plane, there->n.dot(p - at_foot)) : plane;
+  return std::min({refined, upper, to_foot});
 }
 
 bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view,
