@@ -34,9 +34,9 @@ void expectSameLayer(const Layer<EsdfVoxel>& a, const Layer<EsdfVoxel>& b) {
 
 // Errors against the exact distance over the voxels where the ESDF can know it: observed free voxels
 // (TSDF weight positive, exact distance positive and below the cap less a voxel) whose nearest point
-// of the world's surface lies in a voxel that a return of some frame landed in, i.e. where that
-// surface was measured. (A voxel crossed only by free-space rays has a positive weight as well, but
-// no measurement of the surface in it.)
+// of the world's surface lies in an observed voxel (TSDF weight positive) that a return of some frame
+// landed in, i.e. where that surface was measured. (A voxel crossed only by free-space rays has a
+// positive weight as well, but no measurement of the surface in it.)
 struct DistanceErrors {
   size_t compared = 0;
   size_t within_voxel = 0;
@@ -63,7 +63,8 @@ class MeasuredSurface {
   Layer<TsdfVoxel> voxels_{kVoxel};
 };
 
-DistanceErrors esdfErrors(const Esdf& esdf, const test::AnalyticScene& scene, const MeasuredSurface* measured) {
+DistanceErrors esdfErrors(const Esdf& esdf, const Layer<TsdfVoxel>& tsdf, const test::AnalyticScene& scene,
+                          const MeasuredSurface* measured) {
   DistanceErrors e;
   double sum2 = 0.0;
   for (const auto& [index, block] : esdf.layer().blocks())
@@ -72,7 +73,9 @@ DistanceErrors esdfErrors(const Esdf& esdf, const test::AnalyticScene& scene, co
       const Eigen::Vector3d c = core::voxelCenter(block->firstVoxel() + Block<EsdfVoxel>::local(i), kVoxel);
       const double exact = scene.signedDistance(c);
       if (exact <= 0.0 || exact >= esdf.options().max_distance - kVoxel) continue;
-      if (measured && !measured->contains(scene.closestSurfacePoint(c))) continue;
+      const Eigen::Vector3d surface_point = scene.closestSurfacePoint(c);
+      const TsdfVoxel* surface = tsdf.voxel(core::voxelIndex(surface_point, kVoxel));
+      if (!surface || surface->weight <= 0.0f || (measured && !measured->contains(surface_point))) continue;
       const double err = std::abs(block->voxel(i).distance - exact);
       e.max = std::max(e.max, err);
       sum2 += err * err;
@@ -108,15 +111,15 @@ TEST(Esdf, FromTheExactTsdfWithinOneVoxelOfTheExactDistance) {
   for (auto& kv : tsdf.blocks()) kv.second->updated = true;
   Esdf esdf(kVoxel, EsdfOptions());
   esdf.update(tsdf);
-  const DistanceErrors e = esdfErrors(esdf, scene, nullptr);  // every surface is known exactly
+  const DistanceErrors e = esdfErrors(esdf, tsdf, scene, nullptr);  // every surface is known exactly
   EXPECT_GT(e.compared, 150000u);
   EXPECT_LT(e.max, kVoxel);
 }
 
-// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.6 voxels)
-// are at box A's convex vertical edges, where the tangent plane of a face seen at an angle cannot be
-// confirmed past the edge and the distance along the ray is kept; the requirement of issue 3 (under
-// one voxel everywhere observed) is not met there yet.
+// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.4 voxels)
+// are at box A's convex corners, where the distance transform of voxel centres alone already errs by
+// 0.87 voxel (the test above) and rays passing the corner carve its voxels; the requirement of issue 3
+// (under one voxel everywhere observed) is not met there yet.
 TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
@@ -126,11 +129,11 @@ TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
     layer.integrate(frame);
     measured.add(frame);
   }
-  const DistanceErrors e = esdfErrors(layer.esdf(), scene, &measured);
+  const DistanceErrors e = esdfErrors(layer.esdf(), layer.tsdf(), scene, &measured);
   EXPECT_GT(e.compared, 140000u);
   EXPECT_LT(e.rmse, 0.5 * kVoxel);
   EXPECT_GT(e.within_voxel, 0.998 * e.compared);
-  EXPECT_LT(e.max, 2.0 * kVoxel);
+  EXPECT_LT(e.max, 1.5 * kVoxel);
 }
 
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {
