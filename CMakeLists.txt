@@ -115,3 +115,27 @@ if(bench_sources)
 endif()
 
 scx_add_tests(experiments DEPS scx_experiments)
+
+# notebooks_cpp/: one literate study per question of Sec. VI, each an executable notebook_<study>
+# (notebook.h); each has a smoke test that runs its sweep's first world and seed and writes its report.
+add_library(scx_notebook STATIC notebooks_cpp/notebook.cpp)
+target_include_directories(scx_notebook PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp)
+target_compile_options(scx_notebook PRIVATE ${SCX_WARNINGS})
+target_link_libraries(scx_notebook PUBLIC scx_experiments)
+file(GLOB notebook_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp/*.cpp)
+list(FILTER notebook_sources EXCLUDE REGEX "/notebook\\.cpp$")
+foreach(src ${notebook_sources})
+  get_filename_component(study ${src} NAME_WE)
+  add_executable(notebook_${study} ${src})
+  target_compile_options(notebook_${study} PRIVATE ${SCX_WARNINGS})
+  target_link_libraries(notebook_${study} PRIVATE scx_notebook)
+  add_dependencies(notebook_${study} scx)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks/${study})
+  # A fresh sweep every time: a resumed one would skip its runs and test nothing new.
+  add_test(NAME notebook_${study}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${dir})
+  add_test(NAME notebook_${study}_smoke
+           COMMAND notebook_${study} --run --smoke --jobs 2 --in ${dir}/sweep --out ${dir}/report
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(notebook_${study}_clean PROPERTIES FIXTURES_SETUP notebook_${study} LABELS notebooks)
+  set_tests_properties(notebook_${study}_smoke PROPERTIES FIXTURES_REQUIRED notebook_${study} LABELS notebooks)
+endforeach()

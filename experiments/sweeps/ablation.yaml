@@ -1,4 +1,4 @@
-# Ablation of SC-Explorer (Sec. VI-I, tab:ablation): each component removed (or added) alone.
+# Ablation of SC-Explorer (Sec. VI-H, tab:ablation): each component removed (or added) alone.
 #   full:  build/bin/scx sweep --config experiments/sweeps/ablation.yaml --jobs 2 --out out/ablation
 #   smoke: ... --seeds 0 --worlds w0 --set mission.budget_s=20 --set world.generator.size=6,5
 name: ablation
@@ -18,7 +18,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=900"]
 report:
-  title: Ablation of SC-Explorer (Sec. VI-I, tab:ablation)
+  title: Ablation of SC-Explorer (Sec. VI-H, tab:ablation)
   labels: {sc_explorer/full: SC-Explorer, sc_explorer/nogain: w/o Information Gain, sc_explorer/nooptimistic: w/o Optimistic Planning,
            sc_explorer/noconfidence: w/o Confidence, sc_explorer/scblocking: w/ SC-blocking, sc_explorer/perfectnetwork: w/ Perfect Network}
   tables:

@@ -1,4 +1,4 @@
-# The full-system study (Sec. VI-H, Table VI, fig:full): SC-Explorer, Active3D + TSDF, Active3D +
+# The full-system study (Sec. VI-G, Table VI, fig:full): SC-Explorer, Active3D + TSDF, Active3D +
 # SCFusion and the Oracle, on generated worlds that no training data came from (the network's data
 # uses world seeds >= 1000), 5 seeds each. The paper's budget is 15 minutes.
 #   full:  build/bin/scx sweep --config experiments/sweeps/full_systems.yaml --jobs 2 --out out/full_systems
@@ -16,7 +16,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=900"]
 report:
-  title: Complete SC-aware mapping and planning systems (Sec. VI-H, tab:full)
+  title: Complete SC-aware mapping and planning systems (Sec. VI-G, tab:full)
   labels: {sc_explorer/base: SC-Explorer (Ours), active3d_tsdf/base: Active3D + TSDF, active3d_scfusion/base: Active3D + SCFusion,
            oracle/base: Oracle}
   tables:

@@ -1,0 +1,133 @@
+#include "notebook.h"
+
+#include <cmath>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "scx/core/error.h"
+#include "scx/core/files.h"
+#include "scx/experiments/report.h"
+#include "scx/experiments/sweep.h"
+
+namespace scx::notebook {
+namespace {
+
+constexpr const char* kSmokeOverrides[] = {"mission.budget_s=10", "mission.eval_period=5", "world.generator.size=6,5"};
+
+void runSweepOf(const Args& args, const std::string& study) {
+  const std::string file = "experiments/sweeps/" + study + ".yaml";
+  experiments::SweepSpec spec = experiments::loadSweep(file);
+  experiments::SweepOptions options;
+  options.jobs = args.jobs;
+  options.scx_binary = (std::filesystem::path(std::filesystem::read_symlink("/proc/self/exe")).parent_path() / "scx").string();
+  options.command = "notebook_" + study + " --run --jobs " + std::to_string(args.jobs) + (args.smoke ? " --smoke" : "") +
+                    " --in " + args.in + " --out " + args.out;
+  if (args.smoke) {
+    spec = experiments::selectRuns(spec, {spec.runs.front().world}, {spec.runs.front().seed});
+    options.extra_overrides.assign(std::begin(kSmokeOverrides), std::end(kSmokeOverrides));
+  }
+  const auto outcome = experiments::runSweep(spec, options, args.in);
+  if (!outcome.failed.empty())
+    throw Error(std::to_string(outcome.failed.size()) + " run(s) of " + file + " failed, e.g. " + outcome.failed.front() +
+                " (see " + args.in + "/runs/<id>/explore.log)");
+}
+
+}  // namespace
+
+void Notebook::section(const std::string& title) { md_ += "\n## " + title + "\n\n"; }
+
+void Notebook::paragraph(const std::string& text) { md_ += text + "\n\n"; }
+
+void Notebook::table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string out = "|";
+    for (const auto& c : cells) out += " " + c + " |";
+    return out + "\n";
+  };
+  md_ += line(header);
+  md_ += line(std::vector<std::string>(header.size(), "---"));
+  for (const auto& r : rows) md_ += line(r);
+  md_ += "\n";
+}
+
+std::string fixed(double value, int digits) { return std::isnan(value) ? "-" : fmt::format("{:.{}f}", value, digits); }
+
+double meanMinutesTo(const SweepResults& results, const std::string& group, MetricField field, double target) {
+  return experiments::targetTime(results.runsOf(group), VoxelSet::All, field, target).seconds.mean / 60.0;
+}
+
+std::string minutesTo(const SweepResults& results, const std::string& group, MetricField field, double target) {
+  const auto t = experiments::targetTime(results.runsOf(group), VoxelSet::All, field, target);
+  return fixed(t.seconds.mean / 60.0) + (t.allReached() ? "" : "*");
+}
+
+Column timeToColumn(const std::string& title, MetricField field, double target) {
+  return {title, [=](const SweepResults& r, const std::string& g) { return minutesTo(r, g, field, target); }};
+}
+
+Column expectedColumn(const std::string& title, MetricField field, VoxelSet set) {
+  return {title, [=](const SweepResults& r, const std::string& g) {
+            return fixed(100.0 * experiments::expectedValue(r.runsOf(g), set, field).mean);
+          }};
+}
+
+Column finalColumn(const std::string& title, MetricField field, VoxelSet set) {
+  return {title, [=](const SweepResults& r, const std::string& g) {
+            return fixed(100.0 * experiments::finalValue(r.runsOf(g), set, field).mean);
+          }};
+}
+
+void compareWithPaper(Notebook& nb, const SweepResults& results, const std::vector<Column>& columns,
+                      const std::vector<PaperRow>& rows) {
+  std::vector<std::string> header = {"method (scx / paper)"};
+  for (const auto& c : columns) header.push_back(c.title);
+  std::vector<std::vector<std::string>> cells;
+  for (const auto& row : rows) {
+    if (row.paper.size() != columns.size()) throw Error("compareWithPaper: row " + row.label + " has the wrong width");
+    std::vector<std::string> line = {row.label};
+    for (size_t c = 0; c < columns.size(); ++c) {
+      const std::string ours = results.runsOf(row.group).empty() ? "(no runs)" : columns[c].ours(results, row.group);
+      line.push_back(ours + " / " + row.paper[c]);
+    }
+    cells.push_back(line);
+  }
+  nb.table(header, cells);
+}
+
+int runNotebook(int argc, char** argv, const std::string& study, const std::string& title,
+                const std::function<void(const SweepResults&, Notebook&)>& analyse) {
+  Args args;
+  CLI::App app("notebook " + study + ": " + title);
+  app.add_flag("--run", args.run, "run experiments/sweeps/" + study + ".yaml into --in first (resumable)");
+  app.add_option("--jobs", args.jobs, "missions at once with --run")->check(CLI::PositiveNumber);
+  app.add_flag("--smoke", args.smoke, "with --run: first world and seed, 10-second missions in a small world");
+  app.add_flag("--skip-missing", args.skip_missing, "read a sweep still running: leave out its unfinished runs (noted)");
+  app.add_option("--in", args.in, "the sweep's output directory")->required();
+  app.add_option("--out", args.out, "report directory")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (args.run) runSweepOf(args, study);
+    const SweepResults results = experiments::loadSweepResults(args.in, args.skip_missing);
+    Notebook nb;
+    analyse(results, nb);
+    experiments::ReportOptions options;
+    options.skip_missing = args.skip_missing;
+    options.command = "notebook_" + study + " --in " + args.in + " --out " + args.out;
+    const auto report = experiments::writeReport(args.in, args.out, options);
+    const std::string path = args.out + "/notebook.md";
+    core::writeTextAtomic(path, "# " + title + "\n" + nb.markdown() + "\n---\n\n" + core::readText(report.markdown));
+    std::cout << "wrote " << path << " (with " << report.figures.size() << " figures)\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "notebook_" << study << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace scx::notebook

@@ -1,0 +1,73 @@
+#pragma once
+// What every literate study in notebooks_cpp/ shares. A notebook is one question of the paper's
+// Sec. VI: it runs (or reads) its sweep, experiments/sweeps/<study>.yaml, computes the answer from
+// the runs, and writes REPORT_DIR/notebook.md (its text, then the tables and figures of
+// `scx report`, written beside it). Its comments carry the narrative; its code is the analysis.
+//
+//   build/bin/notebook_<study> [--run [--jobs N] [--smoke]] [--skip-missing] --in SWEEP_DIR --out REPORT_DIR
+// --run runs the sweep into SWEEP_DIR first (resumable; --smoke: its first world and seed with
+// 10-second missions in a small world, as the test suite does). Run from the repository root.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scx/experiments/group_stats.h"
+#include "scx/experiments/run_results.h"
+
+namespace scx::notebook {
+
+using experiments::MetricField;
+using experiments::SweepResults;
+using experiments::VoxelSet;
+
+struct Args {
+  std::string in, out;
+  bool run = false, smoke = false, skip_missing = false;
+  int jobs = 1;
+};
+
+// Markdown built up by a notebook.
+class Notebook {
+ public:
+  void section(const std::string& title);
+  void paragraph(const std::string& text);
+  void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+  const std::string& markdown() const { return md_; }
+
+ private:
+  std::string md_;
+};
+
+// "12.3" with `digits` decimals, "-" for NaN.
+std::string fixed(double value, int digits = 1);
+// The group's mean time to `target` of a metric over all voxels, in minutes, with the paper's `*`
+// when not every run reached it (those count at the budget).
+std::string minutesTo(const SweepResults& results, const std::string& group, MetricField field, double target);
+// The mean time itself [min] (unreached runs at the budget).
+double meanMinutesTo(const SweepResults& results, const std::string& group, MetricField field, double target);
+
+// A column of a comparison with the paper: its title and how scx's figure of a group is computed.
+struct Column {
+  std::string title;
+  std::function<std::string(const SweepResults&, const std::string& group)> ours;
+};
+Column timeToColumn(const std::string& title, MetricField field, double target);             // [min], `*`
+Column expectedColumn(const std::string& title, MetricField field, VoxelSet set = VoxelSet::All);  // [%]
+Column finalColumn(const std::string& title, MetricField field, VoxelSet set = VoxelSet::All);     // [%]
+
+// One row: a group of the sweep and the paper's figures for it, as printed there ("-*" included).
+struct PaperRow {
+  std::string label, group;
+  std::vector<std::string> paper;
+};
+// A table with, per column, scx's figure and the paper's side by side ("scx / paper").
+void compareWithPaper(Notebook& nb, const SweepResults& results, const std::vector<Column>& columns,
+                      const std::vector<PaperRow>& rows);
+
+// Parses the arguments, runs the sweep when asked, loads it, lets `analyse` write its sections,
+// and writes REPORT_DIR/notebook.md with scx report's output. Returns the process exit code;
+// errors are one line on stderr.
+int runNotebook(int argc, char** argv, const std::string& study, const std::string& title,
+                const std::function<void(const SweepResults&, Notebook&)>& analyse);
+
+}  // namespace scx::notebook
