@@ -29,9 +29,11 @@ void addCalibrateCommand(CLI::App& app) {
     network->setEmptyLogitBias(0.0);
     learning::BiasSearch search;
     for (const auto& sample : data.samples) learning::accumulateBiasSearch(search, network->classPlanes(sample.frame), sample);
-    for (size_t k = 0; k < search.biases.size(); ++k)
-      std::printf("empty-logit bias %.2f: P_o %.3f R_o %.3f IoU %.3f\n", search.biases[k], search.counts[k].precision(),
-                  search.counts[k].recall(), search.counts[k].iou());
+    for (size_t k = 0; k < search.biases.size(); ++k) {
+      const learning::BinaryCounts &all = search.counts[k], &room = search.counts_in_room[k];
+      std::printf("empty-logit bias %.2f: P_o %.3f R_o %.3f IoU %.3f   in the camera's room: P_o %.3f R_o %.3f IoU %.3f\n",
+                  search.biases[k], all.precision(), all.recall(), all.iou(), room.precision(), room.recall(), room.iou());
+    }
     network->setEmptyLogitBias(search.best());
     std::printf("chosen empty-logit bias %.2f\n", search.best());
     learning::NetworkPredictor predictor(network);

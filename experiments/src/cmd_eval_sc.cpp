@@ -54,6 +54,9 @@ void addEvalScCommand(CLI::App& app) {
     j["threads"] = args->threads;
     j["model"] = args->model;
     j["outside_frustum"] = countsJson(e.outside);
+    // SSCNet's protocol: the same figures on the camera's room only (learning/camera_room.h).
+    j["in_room"] = countsJson(e.occluded_in_room);
+    j["in_room"]["outside_frustum"] = countsJson(e.outside_in_room);
     nlohmann::json classes = nlohmann::json::object();
     for (int c = 1; c < core::kNumClasses; ++c)
       classes[core::className(c)] = std::isnan(e.classIou(c)) ? nlohmann::json(nullptr) : nlohmann::json(e.classIou(c));
@@ -67,6 +70,11 @@ void addEvalScCommand(CLI::App& app) {
     std::printf("%s on %s (%zu frames)\n", args->model.c_str(), args->data.c_str(), e.frames);
     std::printf("occluded in frustum: P_o %.3f  R_o %.3f  IoU %.3f\n", e.occluded.precision(), e.occluded.recall(), e.occluded.iou());
     std::printf("outside frustum:     P_o %.3f  R_o %.3f  IoU %.3f\n", e.outside.precision(), e.outside.recall(), e.outside.iou());
+    std::printf("in the camera's room (SSCNet's protocol):\n");
+    std::printf("occluded in frustum: P_o %.3f  R_o %.3f  IoU %.3f\n", e.occluded_in_room.precision(),
+                e.occluded_in_room.recall(), e.occluded_in_room.iou());
+    std::printf("outside frustum:     P_o %.3f  R_o %.3f  IoU %.3f\n", e.outside_in_room.precision(),
+                e.outside_in_room.recall(), e.outside_in_room.iou());
     std::printf("class IoU (occluded in frustum):");
     for (int c = 1; c < core::kNumClasses; ++c) std::printf(" %s %.3f", core::className(c).c_str(), e.classIou(c));
     std::printf("\nmean class IoU %.3f   fps %.1f (%d threads)\n", e.meanClassIou(), e.fps(), args->threads);

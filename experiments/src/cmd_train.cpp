@@ -32,6 +32,8 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "LibTorch threads");
   cmd->add_option("--seed", o->seed, "seed of the initial weights and the shuffling");
   cmd->add_option("--lr", o->trainer.learning_rate, "Adam learning rate");
+  cmd->add_option("--lr-schedule", o->lr_schedule, "constant, or cosine down to --lr-final x --lr over all epochs");
+  cmd->add_option("--lr-final", o->lr_final_fraction, "the cosine schedule's final learning rate, as a fraction of --lr");
   cmd->add_option("--max-samples", o->max_train_samples, "use at most this many training samples (0 = all)");
   cmd->add_option("--val-samples", o->val_samples, "validation samples per epoch (0 = all)");
   cmd->add_option("--depth-channels", o->network.depth_channels, "channels of the 2D depth branch");

@@ -42,11 +42,8 @@ void accumulateBiasSearch(BiasSearch& search, const std::vector<float>& planes, 
     const double margin = std::log(std::max(planes[i], 1e-30f)) - std::log(std::max(best_occupied, 1e-30f));
     for (size_t k = 0; k < search.biases.size(); ++k) {
       const bool occupied = margin + search.biases[k] < 0.0;
-      BinaryCounts& b = search.counts[k];
-      b.tp += occupied && truth != 0;
-      b.fp += occupied && truth == 0;
-      b.fn += !occupied && truth != 0;
-      b.tn += !occupied && truth == 0;
+      search.counts[k].add(occupied, truth != 0);
+      if (sample.inCameraRoom(i)) search.counts_in_room[k].add(occupied, truth != 0);
     }
   }
 }

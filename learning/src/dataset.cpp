@@ -12,6 +12,7 @@
 #include "scx/core/files.h"
 #include "scx/core/pose.h"
 #include "scx/core/rng.h"
+#include "scx/learning/camera_room.h"
 #include "scx/sim/ground_truth.h"
 #include "zlib_blob.h"
 
@@ -19,7 +20,7 @@ namespace scx::learning {
 namespace {
 
 constexpr char kShardMagic[] = "SCXSHARD";
-constexpr uint32_t kShardVersion = 1;
+constexpr uint32_t kShardVersion = 2;
 
 template <class T>
 std::vector<uint8_t> compressVector(const std::vector<T>& values) {
@@ -131,13 +132,15 @@ std::vector<ScSample> synthesizeWorld(const DatasetOptions& options, uint64_t wo
     const NetworkInput input = makeNetworkInput(sample.frame, options.volume, 1.0);
     const core::VoxelIndex origin = options.volume.origin(T_W_C);
     const Eigen::Vector3i& dims = options.volume.dims;
+    const std::vector<uint8_t> room = cameraRoomMask(gt, options.volume, T_W_C);
     sample.mask.resize(options.volume.voxelCount());
     size_t i = 0;
     for (int z = 0; z < dims.z(); ++z)
       for (int y = 0; y < dims.y(); ++y)
         for (int x = 0; x < dims.x(); ++x, ++i) {
           const bool observable = gt.observable(origin + core::VoxelIndex(x, y, z));
-          sample.mask[i] = static_cast<uint8_t>(static_cast<uint8_t>(input.view[i]) | (observable ? kMaskObservableBit : 0));
+          sample.mask[i] = static_cast<uint8_t>(static_cast<uint8_t>(input.view[i]) | (observable ? kMaskObservableBit : 0) |
+                                                (room[i] ? kMaskCameraRoomBit : 0));
         }
     samples.push_back(std::move(sample));
   }

@@ -29,13 +29,10 @@ void accumulate(ScEvaluation& e, const core::ScPrediction& p, const ScSample& s)
     const ViewClass view = s.view(i);
     if (view != ViewClass::Occluded && view != ViewClass::OutsideFrustum) continue;
     const int predicted = p.valid[i] ? p.argmax(i) : 0;
-    BinaryCounts& b = view == ViewClass::Occluded ? e.occluded : e.outside;
-    const bool pred_occ = predicted != 0, true_occ = truth != 0;
-    b.tp += pred_occ && true_occ;
-    b.fp += pred_occ && !true_occ;
-    b.fn += !pred_occ && true_occ;
-    b.tn += !pred_occ && !true_occ;
-    if (view != ViewClass::Occluded) continue;
+    const bool occluded = view == ViewClass::Occluded;
+    (occluded ? e.occluded : e.outside).add(predicted != 0, truth != 0);
+    if (s.inCameraRoom(i)) (occluded ? e.occluded_in_room : e.outside_in_room).add(predicted != 0, truth != 0);
+    if (!occluded) continue;
     if (predicted == truth) {
       e.class_tp[truth] += 1;
     } else {

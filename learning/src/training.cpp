@@ -1,6 +1,7 @@
 #include "scx/learning/training.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -101,6 +102,11 @@ double Trainer::loss(const std::vector<const ScSample*>& batch) {
   return impl_->batchLoss(batch).item<double>();
 }
 
+void Trainer::setLearningRate(double learning_rate) {
+  for (auto& group : impl_->optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate);
+}
+
 void Trainer::saveState(const std::string& path, int epochs_done) const {
   std::ostringstream archive;
   torch::serialize::OutputArchive torch_archive;
@@ -136,8 +142,19 @@ void TrainOptions::validate(const std::string& path) const {
   core::require(batch >= 1 && batch <= 64, path + ".batch", "must be in 1..64");
   core::require(threads >= 1 && threads <= 256, path + ".threads", "must be in 1..256");
   core::require(depth_scale > 0, path + ".depth_scale", "must be positive");
+  core::require(lr_schedule == "constant" || lr_schedule == "cosine", path + ".lr_schedule",
+                "must be constant or cosine, not '" + lr_schedule + "'");
+  core::require(lr_final_fraction > 0 && lr_final_fraction <= 1, path + ".lr_final_fraction", "must be in (0, 1]");
   network.validate(path + ".network");
   trainer.validate(path + ".trainer");
+}
+
+double TrainOptions::learningRate(int epoch, size_t step, size_t steps) const {
+  const double base = trainer.learning_rate;
+  if (lr_schedule == "constant") return base;
+  const double progress = (static_cast<double>(epoch) * static_cast<double>(steps) + static_cast<double>(step)) /
+                          (static_cast<double>(epochs) * static_cast<double>(steps));
+  return base * (lr_final_fraction + (1.0 - lr_final_fraction) * 0.5 * (1.0 + std::cos(M_PI * progress)));
 }
 
 std::vector<EpochReport> trainNetwork(const TrainOptions& o, const TrainCallbacks& cb) {
@@ -177,6 +194,7 @@ std::vector<EpochReport> trainNetwork(const TrainOptions& o, const TrainCallback
     for (size_t s = 0; s < steps; ++s) {
       std::vector<const ScSample*> batch;
       for (size_t i = s * o.batch; i < std::min(order.size(), (s + 1) * o.batch); ++i) batch.push_back(&train.samples[order[i]]);
+      trainer.setLearningRate(o.learningRate(epoch, s, steps));
       sum += trainer.step(batch);
       if (cb.step) cb.step(epoch + 1, s + 1, steps, sum / static_cast<double>(s + 1));
     }

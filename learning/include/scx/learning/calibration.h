@@ -5,7 +5,8 @@
 // Before that, the network's empty-logit bias (learning/sc_network.h) is chosen on the same data: the
 // bias of `kBiasGrid` that maximises the occupancy IoU over the voxels the network completes
 // (occluded in the frustum and outside it), the decision threshold the class weights of the loss
-// leave open.
+// leave open. The search also counts the camera's room alone (SSCNet's protocol, learning/evaluation.h)
+// for the record; the choice stays on all voxels, since missions fuse the predictions everywhere.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,7 @@ std::vector<double> biasGrid();
 struct BiasSearch {
   std::vector<double> biases = biasGrid();
   std::vector<BinaryCounts> counts = std::vector<BinaryCounts>(biases.size());
+  std::vector<BinaryCounts> counts_in_room = std::vector<BinaryCounts>(biases.size());
   // The bias of the largest IoU (the smallest such bias on ties).
   double best() const;
 };

@@ -4,12 +4,13 @@
 // places it for the pose. Deterministic by seed.
 //
 // One shard per world, DIR/shard_<world seed>.scxds (core/binary_io.h framing, magic "SCXSHARD",
-// version 1, trailing CRC-32):
+// version 2, trailing CRC-32):
 //   volume dims (3 x int32) | voxel_size | ahead | z_min (double) | world seed (uint64) | count (uint64)
 //   per sample: T_W_C (4 x 4 doubles, column-major) | intrinsics width, height (int32), fx, fy, cx, cy,
 //   max_range (double) | blobs (zlib, learning/src/zlib_blob.h) of the depth (float per pixel), the
 //   target (uint8 per voxel, ScPrediction order: the class, 255 outside the world's bounds) and the
-//   mask (uint8 per voxel: bits 0-1 the ViewClass, bit 2 the ground truth's observable flag).
+//   mask (uint8 per voxel: bits 0-1 the ViewClass, bit 2 the ground truth's observable flag, bit 3 in
+//   the camera's room, learning/camera_room.h). Version 1 lacked bit 3 and is refused.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -58,15 +59,17 @@ struct DatasetOptions {
 // Bits of ScSample::mask.
 constexpr uint8_t kMaskViewBits = 0x03;
 constexpr uint8_t kMaskObservableBit = 0x04;
+constexpr uint8_t kMaskCameraRoomBit = 0x08;
 
 struct ScSample {
   uint64_t world_seed = 0;
   core::DepthFrame frame;        // depth, pose and intrinsics (no labels)
   std::vector<uint8_t> target;   // class per voxel, 255 = ignore
-  std::vector<uint8_t> mask;     // ViewClass and observable bit per voxel
+  std::vector<uint8_t> mask;     // ViewClass, observable and camera-room bits per voxel
 
   ViewClass view(size_t i) const { return static_cast<ViewClass>(mask[i] & kMaskViewBits); }
   bool observable(size_t i) const { return (mask[i] & kMaskObservableBit) != 0; }
+  bool inCameraRoom(size_t i) const { return (mask[i] & kMaskCameraRoomBit) != 0; }
 };
 
 // The target of the volume placed for T_W_C: the ground-truth class of every voxel, 255 outside the

@@ -4,7 +4,9 @@
 // extrapolation exploration relies on), and per-class IoU on the occluded in-frustum voxels. Only
 // voxels whose target is not 255 and that the ground truth marks observable count (DESIGN.md: every
 // metric counts observable voxels only). A voxel is predicted occupied when it holds a prediction and
-// its argmax class is not empty.
+// its argmax class is not empty. The *_in_room counts repeat the binary figures on the voxels of the
+// camera's room only (learning/camera_room.h): SSCNet's protocol on NYU, whose labels are 255 outside
+// the room; the unrestricted counts also hold the neighbouring rooms behind the walls.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -22,11 +24,18 @@ struct BinaryCounts {
   double precision() const { return tp + fp ? static_cast<double>(tp) / static_cast<double>(tp + fp) : 0.0; }
   double recall() const { return tp + fn ? static_cast<double>(tp) / static_cast<double>(tp + fn) : 0.0; }
   double iou() const { return tp + fp + fn ? static_cast<double>(tp) / static_cast<double>(tp + fp + fn) : 0.0; }
+  void add(bool predicted_occupied, bool truly_occupied) {
+    tp += predicted_occupied && truly_occupied;
+    fp += predicted_occupied && !truly_occupied;
+    fn += !predicted_occupied && truly_occupied;
+    tn += !predicted_occupied && !truly_occupied;
+  }
 };
 
 struct ScEvaluation {
   BinaryCounts occluded;   // in the frustum, not observed
   BinaryCounts outside;    // outside the frustum
+  BinaryCounts occluded_in_room, outside_in_room;  // the same two, in the camera's room only
   std::array<uint64_t, core::kNumClasses> class_tp{}, class_fp{}, class_fn{};  // occluded in frustum
   size_t frames = 0;
   double seconds = 0.0;    // spent in predict()

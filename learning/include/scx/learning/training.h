@@ -31,6 +31,8 @@ class Trainer {
   double step(const std::vector<const ScSample*>& batch);
   // The loss of the batch without updating (no grad).
   double loss(const std::vector<const ScSample*>& batch);
+  // Overrides the learning rate of the next steps (also the one a loaded state carries).
+  void setLearningRate(double learning_rate);
 
   void saveState(const std::string& path, int epochs_done) const;
   // Restores the optimizer; returns the number of finished epochs (throws scx::Error naming the file).
@@ -52,11 +54,18 @@ struct TrainOptions {
   uint64_t seed = 0;             // initial weights and the shuffling of every epoch
   size_t max_train_samples = 0;  // 0 = all
   size_t val_samples = 200;      // validation samples evaluated every epoch (0 = all)
+  // "constant", or "cosine": from trainer.learning_rate at step 0 of epoch 0 down to
+  // lr_final_fraction x that at the end of the last epoch, a function of (epoch, step) only, so that
+  // a resumed run follows the same curve.
+  std::string lr_schedule = "constant";
+  double lr_final_fraction = 0.05;
   double depth_scale = 5.0;
   NetworkConfig network;
   TrainerOptions trainer;
 
   void validate(const std::string& path) const;
+  // The learning rate of step `step` (0-based) of `epoch` (0-based), with `steps` steps per epoch.
+  double learningRate(int epoch, size_t step, size_t steps) const;
 };
 
 struct EpochReport {
