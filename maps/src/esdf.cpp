@@ -8,9 +8,6 @@ namespace scx::maps {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A surface voxel enters the transform as kTieBreak * tsdf / voxel (< 1): squared distances are
-// integers in voxel units, so the fraction only orders surface voxels at equal distance.
-constexpr double kTieBreak = 0.25;
 
 struct VoxelBox {
   core::VoxelIndex lo, hi;  // inclusive
@@ -33,16 +30,20 @@ VoxelBox blockBounds(const Range& blocks) {
 }
 
 // Felzenszwalb & Huttenlocher's 1D transform, f(p) <- min_q (p - q)^2 + f(q), along a line of n
-// samples `stride` apart, at global coordinates origin + index (so that the arithmetic, and therefore
-// the result, does not depend on where the box of the transform starts). The line is worked on in a
-// contiguous copy: the strided passes would otherwise miss the cache on every read.
-void transformLine(double* f, int n, ptrdiff_t stride, int origin, std::vector<int>& sites,
-                   std::vector<double>& bounds, std::vector<double>& line) {
+// samples `stride` apart, carrying the site of the minimum along, at global coordinates origin +
+// index (so that the arithmetic, and therefore the result, does not depend on where the box of the
+// transform starts). The line is worked on in a contiguous copy: the strided passes would otherwise
+// miss the cache on every read.
+void transformLine(double* f, int32_t* site_of, int n, ptrdiff_t stride, int origin, std::vector<int>& sites,
+                   std::vector<double>& bounds, std::vector<double>& line, std::vector<int32_t>& line_sites) {
   double* in = line.data();
   double* out = line.data() + n;
+  int32_t* in_site = line_sites.data();
+  int32_t* out_site = line_sites.data() + n;
   bool any = false;
   for (int q = 0; q < n; ++q) {
     in[q] = f[q * stride];
+    in_site[q] = site_of[q * stride];
     any |= in[q] != kInf;
   }
   if (!any) return;
@@ -70,8 +71,32 @@ void transformLine(double* f, int n, ptrdiff_t stride, int origin, std::vector<i
     while (bounds[j + 1] < gq) ++j;
     const double d = q - sites[j];
     out[q] = d * d + in[sites[j]];
+    out_site[q] = in_site[sites[j]];
   }
-  for (int q = 0; q < n; ++q) f[q * stride] = out[q];
+  for (int q = 0; q < n; ++q) {
+    f[q * stride] = out[q];
+    site_of[q * stride] = out_site[q];
+  }
+}
+
+// Central differences of the TSDF over observed 6-neighbours (one-sided where only one side is
+// observed), normalized; zero where no neighbour along any axis is observed.
+Eigen::Vector3f tsdfNormal(const Layer<TsdfVoxel>& tsdf, const core::VoxelIndex& g, float distance) {
+  Eigen::Vector3f n;
+  for (int axis = 0; axis < 3; ++axis) {
+    core::VoxelIndex lo = g, hi = g;
+    --lo[axis];
+    ++hi[axis];
+    const TsdfVoxel* l = tsdf.voxel(lo);
+    const TsdfVoxel* h = tsdf.voxel(hi);
+    const bool has_l = l && l->weight > 0.0f, has_h = h && h->weight > 0.0f;
+    if (has_l && has_h) n[axis] = 0.5f * (h->distance - l->distance);
+    else if (has_h) n[axis] = h->distance - distance;
+    else if (has_l) n[axis] = distance - l->distance;
+    else n[axis] = 0.0f;
+  }
+  const float norm = n.norm();
+  return norm > 0.0f ? Eigen::Vector3f(n / norm) : Eigen::Vector3f::Zero();
 }
 
 }  // namespace
@@ -118,24 +143,39 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
   all.reserve(tsdf.blockCount());
   for (const auto& kv : tsdf.blocks()) all.push_back(kv.first);
   const VoxelBox allocated = blockBounds(all);
-  // A change can make surface voxels of the voxels next to it (the zero-crossing rule), and a surface
-  // voxel reaches max_distance: those voxels may change. Their surface voxels lie within reach again.
-  const VoxelBox out = blockBounds(changed).dilated(reach + 1).intersect(allocated);
-  const VoxelBox box = out.dilated(reach).intersect(allocated);
+  // The margins of esdf.h: sites change within one voxel of a changed block, a distance can change
+  // within reach + 5 of a changed site, and a voxel's neighbours find their nearest site within
+  // reach + 3 of them.
+  const VoxelBox out = blockBounds(changed).dilated(reach + 6).intersect(allocated);
+  const VoxelBox box = out.dilated(reach + 4).intersect(allocated);
   const Eigen::Vector3i n = box.size();
   const ptrdiff_t sx = 1, sy = n.x(), sz = static_cast<ptrdiff_t>(n.x()) * n.y();
-  grid_.assign(static_cast<size_t>(sz) * n.z(), kInf);
+  const size_t cells = static_cast<size_t>(sz) * n.z();
+  // Keys are squared centre distances (integers) plus a fraction below one that tells the sites
+  // within 2^bits voxels apart: every minimum is unique, whatever the box, so that an update finds
+  // the sites a rebuild finds. The sums stay exact below 2^52.
+  int bits = 1;
+  while ((1 << bits) < 2 * (reach + 3)) ++bits;
+  const double longest_line = n.maxCoeff();
+  core::require(3.0 * longest_line * longest_line < std::ldexp(1.0, 52 - 3 * bits), "esdf",
+                "region too large for exact distance keys");
+  const int mask = (1 << bits) - 1;
+  const double fraction = std::ldexp(1.0, -3 * bits);
+  grid_.assign(cells, kInf);
+  nearest_.assign(cells, -1);
+  sites_.clear();
   const auto cell = [&](const core::VoxelIndex& g) {
     const Eigen::Vector3i l = g - box.lo;
     return l.x() * sx + l.y() * sy + l.z() * sz;
   };
-  // Surface voxels (see esdf.h) enter the transform with their offset: their own distance below one
-  // voxel, or the zero crossing towards a neighbour behind the surface, whichever is smaller. The
-  // crossings are found from the (few) voxels behind surfaces, also just outside the box.
+  // Surface voxels (see esdf.h) and their distance to the surface: their own below one voxel, or the
+  // zero crossing towards a neighbour behind the surface, whichever is smaller; held in the grid
+  // until the sites are made. The crossings are found from the (few) voxels behind surfaces, also
+  // just outside the box.
   const float surface = static_cast<float>(v);
   const auto enter = [&](const core::VoxelIndex& g, double offset) {
     double& key = grid_[cell(g)];
-    key = std::min(key, kTieBreak * offset / v);
+    key = std::min(key, offset);
   };
   const VoxelBox around = box.dilated(1);
   for (const auto& [index, block] : tsdf.blocks()) {
@@ -153,9 +193,9 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
             if (t.distance < surface && box.contains(g)) enter(g, t.distance);
             continue;
           }
-          // Within one voxel behind a surface: a site at no offset (over-estimating by less than a
-          // voxel), for surfaces whose voxels in front were never observed (seen only at grazing angles).
-          if (t.distance > -surface && box.contains(g)) enter(g, 0.0);
+          // Within one voxel behind a surface: a site whose surface point lies in front of it, for
+          // surfaces whose voxels in front were never observed (seen only at grazing angles).
+          if (t.distance > -surface && box.contains(g)) enter(g, t.distance);
           for (int axis = 0; axis < 3; ++axis)
             for (int step = -1; step <= 1; step += 2) {
               core::VoxelIndex nb = g;
@@ -168,21 +208,37 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
             }
         }
   }
-  const int longest = n.maxCoeff();
-  sites_.resize(longest + 1);
-  bounds_.resize(longest + 2);
-  line_.resize(2 * static_cast<size_t>(longest));
+  // Each site's surface point: its distance to the surface along the TSDF's normal.
   for (int z = 0; z < n.z(); ++z)
     for (int y = 0; y < n.y(); ++y)
-      transformLine(&grid_[y * sy + z * sz], n.x(), sx, box.lo.x(), sites_, bounds_, line_);
-  for (int z = 0; z < n.z(); ++z)
-    for (int x = 0; x < n.x(); ++x)
-      transformLine(&grid_[x * sx + z * sz], n.y(), sy, box.lo.y(), sites_, bounds_, line_);
-  for (int y = 0; y < n.y(); ++y)
-    for (int x = 0; x < n.x(); ++x)
-      transformLine(&grid_[x * sx + y * sy], n.z(), sz, box.lo.z(), sites_, bounds_, line_);
+      for (int x = 0; x < n.x(); ++x) {
+        const ptrdiff_t c = x * sx + y * sy + z * sz;
+        if (grid_[c] == kInf) continue;
+        const core::VoxelIndex g = box.lo + Eigen::Vector3i(x, y, z);
+        const float offset = static_cast<float>(grid_[c]);
+        nearest_[c] = static_cast<int32_t>(sites_.size());
+        sites_.push_back({g, -offset * tsdfNormal(tsdf, g, tsdf.voxel(g)->distance)});
+        grid_[c] = fraction * (((g.x() & mask) << (2 * bits)) | ((g.y() & mask) << bits) | (g.z() & mask));
+      }
+  const int longest = n.maxCoeff();
+  parabolas_.resize(longest + 1);
+  bounds_.resize(longest + 2);
+  line_.resize(2 * static_cast<size_t>(longest));
+  line_sites_.resize(2 * static_cast<size_t>(longest));
+  const auto pass = [&](int n_line, ptrdiff_t stride, int origin, int n_a, ptrdiff_t sa, int n_b, ptrdiff_t sb) {
+    for (int b = 0; b < n_b; ++b)
+      for (int a = 0; a < n_a; ++a)
+        transformLine(&grid_[a * sa + b * sb], &nearest_[a * sa + b * sb], n_line, stride, origin, parabolas_,
+                      bounds_, line_, line_sites_);
+  };
+  pass(n.x(), sx, box.lo.x(), n.y(), sy, n.z(), sz);
+  pass(n.y(), sy, box.lo.y(), n.x(), sx, n.z(), sz);
+  pass(n.z(), sz, box.lo.z(), n.x(), sx, n.y(), sy);
 
+  // The distance of a free voxel: to the nearest surface point among the nearest sites of it and its
+  // 26 neighbours.
   const float max_distance = static_cast<float>(options_.max_distance);
+  const float voxel = static_cast<float>(v);
   for (const auto& [index, block] : tsdf.blocks()) {
     const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
                            .intersect(out);
@@ -197,18 +253,25 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
           e.observed = t.weight > 0.0f;
           if (!e.observed) {
             e.distance = 0.0f;
-          } else if (t.distance < 0.0f) {
-            e.distance = t.distance;
-          } else {
-            const double key = grid_[cell(g)];
-            if (key == kInf) {
-              e.distance = max_distance;
-            } else {
-              const double squared = std::floor(key);  // the integer part, see kTieBreak
-              const double d = std::sqrt(squared) * v + (key - squared) / kTieBreak * v;
-              e.distance = std::min(max_distance, static_cast<float>(d));
-            }
+            continue;
           }
+          if (t.distance < 0.0f) {
+            e.distance = t.distance;
+            continue;
+          }
+          const Eigen::Vector3i l = g - box.lo;
+          const Eigen::Vector3i lo = (l.array() > 0).select(Eigen::Vector3i::Constant(-1), 0);
+          const Eigen::Vector3i hi = (l.array() < n.array() - 1).select(Eigen::Vector3i::Constant(1), 0);
+          float best2 = max_distance * max_distance;
+          for (int dz = lo.z(); dz <= hi.z(); ++dz)
+            for (int dy = lo.y(); dy <= hi.y(); ++dy)
+              for (int dx = lo.x(); dx <= hi.x(); ++dx) {
+                const int32_t id = nearest_[(l.x() + dx) * sx + (l.y() + dy) * sy + (l.z() + dz) * sz];
+                if (id < 0) continue;
+                const Site& s = sites_[id];
+                best2 = std::min(best2, ((g - s.voxel).cast<float>() * voxel - s.to_surface).squaredNorm());
+              }
+          e.distance = std::sqrt(best2);
         }
   }
 }

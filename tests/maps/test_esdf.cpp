@@ -91,8 +91,10 @@ DistanceErrors esdfErrors(const Esdf& esdf, const Layer<TsdfVoxel>& tsdf, const 
 }  // namespace
 
 // The distance transform alone, as voxblox tests its ESDF: from the exact TSDF of the world (every
-// voxel of the room and the truncation band behind its surfaces observed).
-TEST(Esdf, FromTheExactTsdfWithinOneVoxelOfTheExactDistance) {
+// voxel of the room and the truncation band behind its surfaces observed). The sites' sub-voxel
+// surface points keep convex edges and corners within half a voxel (distances between voxel centres
+// alone err by 0.87 voxel there).
+TEST(Esdf, FromTheExactTsdfWithinHalfAVoxelOfTheExactDistance) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   const double truncation = 3 * kVoxel;
   Layer<TsdfVoxel> tsdf(kVoxel);
@@ -113,13 +115,14 @@ TEST(Esdf, FromTheExactTsdfWithinOneVoxelOfTheExactDistance) {
   esdf.update(tsdf);
   const DistanceErrors e = esdfErrors(esdf, tsdf, scene, nullptr);  // every surface is known exactly
   EXPECT_GT(e.compared, 150000u);
-  EXPECT_LT(e.max, kVoxel);
+  EXPECT_LT(e.rmse, 0.05 * kVoxel);
+  EXPECT_LT(e.max, 0.5 * kVoxel);
 }
 
-// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.4 voxels)
-// are at box A's convex corners, where the distance transform of voxel centres alone already errs by
-// 0.87 voxel (the test above) and rays passing the corner carve its voxels; the requirement of issue 3
-// (under one voxel everywhere observed) is not met there yet.
+// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.26 voxels)
+// come from TSDF voxels in front of box B next to its edges (x = 4.02 by z = 0.62, y = 4.22 by
+// x = 4.62) that hold a voxel too little, the tangent plane of the adjacent face; the requirement of
+// issue 3 (under one voxel everywhere observed) is not met there yet.
 TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
@@ -131,9 +134,9 @@ TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   }
   const DistanceErrors e = esdfErrors(layer.esdf(), layer.tsdf(), scene, &measured);
   EXPECT_GT(e.compared, 140000u);
-  EXPECT_LT(e.rmse, 0.5 * kVoxel);
-  EXPECT_GT(e.within_voxel, 0.998 * e.compared);
-  EXPECT_LT(e.max, 1.5 * kVoxel);
+  EXPECT_LT(e.rmse, 0.2 * kVoxel);
+  EXPECT_GT(e.within_voxel, 0.999 * e.compared);
+  EXPECT_LT(e.max, 1.3 * kVoxel);
 }
 
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {

@@ -2,20 +2,27 @@
 // The Euclidean signed distance field of the TSDF layer (voxblox's ESDF layer), for collision
 // checking and clearance costs: the truncation band (3 voxels, 0.24 m) is thinner than the robot.
 //
-// Every observed voxel in front of a surface holds the distance to the nearest surface, up to
-// max_distance: |c_v - c_s| + offset(s) for the surface voxel s of smallest |c_v - c_s| (an exact
-// Euclidean distance transform of the surface voxels, ties broken by the smaller offset). Surface
-// voxels are observed voxels in front of a surface within one voxel of it: TSDF in [0, 1 voxel), or
-// an observed 6-neighbour behind the surface; the offset is the smaller of the TSDF (when below one
-// voxel) and the linear zero crossings towards such neighbours. The second kind catches surfaces
-// seen only along their plane, where the distance along the rays over-estimates the distance to
-// them. Observed voxels less than one voxel behind a surface are surface voxels too, at offset 0, for
-// surfaces whose voxels in front were never observed (seen at grazing angles only). Voxels behind a
-// surface hold their (negative) TSDF distance; unobserved voxels hold nothing.
+// Every observed voxel in front of a surface holds the distance to the nearest surface point, up to
+// max_distance. Sites are the observed voxels in front of a surface within one voxel of it: TSDF in
+// [0, 1 voxel), or an observed 6-neighbour behind the surface; their distance to the surface is the
+// smaller of the TSDF (when below one voxel) and the linear zero crossings towards such neighbours.
+// The second kind catches surfaces seen only along their plane, where the distance along the rays
+// over-estimates the distance to them. Observed voxels less than one voxel behind a surface are sites
+// too (at their negative TSDF), for surfaces whose voxels in front were never observed (seen at
+// grazing angles only). Each site carries a sub-voxel surface point, its centre moved by its distance
+// along the TSDF's normal. A voxel's distance is the smallest |c_v - p_s| over the sites s nearest
+// (by centre, an exact Euclidean distance transform) to it and to its 26 neighbours: distances
+// between centres alone err by almost a voxel at convex edges, where the nearest site by centre is
+// not the one with the nearest surface point. Voxels behind a surface hold their (negative) TSDF
+// distance; unobserved voxels hold nothing.
 //
-// update() recomputes only the voxels within max_distance (plus one voxel, for the neighbour rule) of
-// the bounding box of the TSDF blocks flagged `updated`: the value of a voxel depends only on the
-// surface voxels within max_distance, so an incremental update equals a full rebuild exactly.
+// update() recomputes only the voxels that the TSDF blocks flagged `updated` can change, so that an
+// incremental update equals a full rebuild exactly. With reach = max_distance in voxels: sites change
+// within one voxel of a changed block; a surface point of a site more than reach + 1 from a centre is
+// beyond max_distance (surface points lie within a voxel of their site), and a neighbour's nearest
+// site changes with a changed site more than reach + 5 away from the voxel only between sites both
+// that far: distances change within reach + 6 of the changed blocks. The nearest sites that matter
+// there lie within reach + 4 of them, the region of the transform.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -75,10 +82,20 @@ class Esdf {
 
   EsdfOptions options_;
   Layer<EsdfVoxel> layer_;
-  // Scratch of the distance transform, kept between updates.
+  // A site (see above): its voxel and its surface point, relative to the voxel's centre.
+  struct Site {
+    core::VoxelIndex voxel;
+    Eigen::Vector3f to_surface;
+  };
+
+  // Scratch of the distance transform, kept between updates: per voxel of the region its key and
+  // nearest site, the sites, and the lines of the passes.
   std::vector<double> grid_;
+  std::vector<int32_t> nearest_;
+  std::vector<Site> sites_;
   std::vector<double> line_, bounds_;
-  std::vector<int> sites_;
+  std::vector<int32_t> line_sites_;
+  std::vector<int> parabolas_;
 };
 
 }  // namespace scx::maps
