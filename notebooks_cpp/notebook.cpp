@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
@@ -18,12 +19,14 @@ constexpr const char* kSmokeOverrides[] = {"mission.budget_s=10", "mission.eval_
 
 void runSweepOf(const Args& args, const std::string& study) {
   const std::string file = "experiments/sweeps/" + study + ".yaml";
-  experiments::SweepSpec spec = experiments::loadSweep(file);
+  experiments::SweepSpec spec = experiments::selectRuns(experiments::loadSweep(file), args.worlds, args.seeds);
   experiments::SweepOptions options;
   options.jobs = args.jobs;
   options.scx_binary = (std::filesystem::path(std::filesystem::read_symlink("/proc/self/exe")).parent_path() / "scx").string();
-  options.command = "notebook_" + study + " --run --jobs " + std::to_string(args.jobs) + (args.smoke ? " --smoke" : "") +
-                    " --in " + args.in + " --out " + args.out;
+  options.command = "notebook_" + study + " --run --jobs " + std::to_string(args.jobs);
+  if (!args.worlds.empty()) options.command += " --worlds " + fmt::format("{}", fmt::join(args.worlds, ","));
+  if (!args.seeds.empty()) options.command += " --seeds " + fmt::format("{}", fmt::join(args.seeds, ","));
+  options.command += std::string(args.smoke ? " --smoke" : "") + " --in " + args.in + " --out " + args.out;
   if (args.smoke) {
     spec = experiments::selectRuns(spec, {spec.runs.front().world}, {spec.runs.front().seed});
     options.extra_overrides.assign(std::begin(kSmokeOverrides), std::end(kSmokeOverrides));
@@ -102,6 +105,8 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
   CLI::App app("notebook " + study + ": " + title);
   app.add_flag("--run", args.run, "run experiments/sweeps/" + study + ".yaml into --in first (resumable)");
   app.add_option("--jobs", args.jobs, "missions at once with --run")->check(CLI::PositiveNumber);
+  app.add_option("--worlds", args.worlds, "with --run: only these of the sweep's worlds")->delimiter(',');
+  app.add_option("--seeds", args.seeds, "with --run: only these of the sweep's seeds")->delimiter(',');
   app.add_flag("--smoke", args.smoke, "with --run: first world and seed, 10-second missions in a small world");
   app.add_flag("--skip-missing", args.skip_missing, "read a sweep still running: leave out its unfinished runs (noted)");
   app.add_option("--in", args.in, "the sweep's output directory")->required();

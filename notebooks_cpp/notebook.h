@@ -4,9 +4,11 @@
 // the runs, and writes REPORT_DIR/notebook.md (its text, then the tables and figures of
 // `scx report`, written beside it). Its comments carry the narrative; its code is the analysis.
 //
-//   build/bin/notebook_<study> [--run [--jobs N] [--smoke]] [--skip-missing] --in SWEEP_DIR --out REPORT_DIR
-// --run runs the sweep into SWEEP_DIR first (resumable; --smoke: its first world and seed with
-// 10-second missions in a small world, as the test suite does). Run from the repository root.
+//   build/bin/notebook_<study> [--run [--jobs N] [--worlds A,B] [--seeds 0,1] [--smoke]] [--skip-missing]
+//                              --in SWEEP_DIR --out REPORT_DIR
+// --run runs the sweep into SWEEP_DIR first (resumable; --worlds/--seeds a part of it; --smoke: its
+// first world and seed with 10-second missions in a small world, as the test suite does). Run from
+// the repository root.
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +26,8 @@ struct Args {
   std::string in, out;
   bool run = false, smoke = false, skip_missing = false;
   int jobs = 1;
+  std::vector<std::string> worlds;        // --run: only these of the sweep's worlds
+  std::vector<unsigned long long> seeds;  // --run: only these seeds
 };
 
 // Markdown built up by a notebook.
