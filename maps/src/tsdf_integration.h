@@ -81,14 +81,20 @@ struct TsdfUpdate {
   // along the ray whose distance to the surface is estimated as `sdf`. The band behind the surface
   // and its weight drop-off are measured along the ray: deeper voxels are as often free space
   // occluded by the surface (past an edge) as the inside of an object, and an incidence correction
-  // must neither pull them into the band nor give them the full weight. Returns false outside the band.
+  // must neither pull them into the band nor give them the full weight. The weight falls
+  // quadratically, not linearly as in voxblox: past the edges of boxes seen at grazing angles the
+  // deeper voxels are free space and otherwise outweigh the views that saw them free (1.26 voxels of
+  // ESDF error in front of the analytic world's box B). Returns false outside the band.
   bool apply(TsdfVoxel& voxel, float ray_sdf, float sdf, float weight) const {
     if (ray_sdf < -truncation) return false;
     if (sdf > truncation) {
       if (!carve) return false;
       sdf = truncation;
     }
-    if (dropoff && ray_sdf < -voxel_size) weight *= (truncation + ray_sdf) / (truncation - voxel_size);
+    if (dropoff && ray_sdf < -voxel_size) {
+      const float falloff = (truncation + ray_sdf) / (truncation - voxel_size);
+      weight *= falloff * falloff;
+    }
     if (weight <= 0.0f) return false;
     const float total = voxel.weight + weight;
     voxel.distance = (voxel.distance * voxel.weight + sdf * weight) / total;

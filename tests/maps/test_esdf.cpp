@@ -119,10 +119,10 @@ TEST(Esdf, FromTheExactTsdfWithinHalfAVoxelOfTheExactDistance) {
   EXPECT_LT(e.max, 0.5 * kVoxel);
 }
 
-// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.26 voxels)
-// come from TSDF voxels in front of box B next to its edges (x = 4.02 by z = 0.62, y = 4.22 by
-// x = 4.62) that hold a voxel too little, the tangent plane of the adjacent face; the requirement of
-// issue 3 (under one voxel everywhere observed) is not met there yet.
+// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.08 voxels)
+// is one voxel 0.06 m in front of box B's face y = 4.22 next to its edge x = 4.02, whose TSDF is
+// negative: a view grazing the edge measured the face x = 4.02 behind it. The requirement of issue 3
+// (under one voxel everywhere observed) is not met there yet.
 TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
@@ -135,8 +135,8 @@ TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const DistanceErrors e = esdfErrors(layer.esdf(), layer.tsdf(), scene, &measured);
   EXPECT_GT(e.compared, 140000u);
   EXPECT_LT(e.rmse, 0.2 * kVoxel);
-  EXPECT_GT(e.within_voxel, 0.999 * e.compared);
-  EXPECT_LT(e.max, 1.3 * kVoxel);
+  EXPECT_GT(e.within_voxel, 0.9999 * e.compared);
+  EXPECT_LT(e.max, 1.1 * kVoxel);
 }
 
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {

@@ -26,7 +26,7 @@ struct TsdfIntegratorOptions {
   std::string kind = "projective";   // one of tsdfIntegratorKinds()
   double truncation_voxels = 3.0;    // truncation distance in voxels
   std::string weighting = "depth";   // constant (1 per measurement) | depth (1 / z^2, as voxblox)
-  bool weight_dropoff = true;        // weights fall linearly from -1 voxel to -truncation
+  bool weight_dropoff = true;        // weights fall quadratically from -1 voxel to -truncation
   double max_weight = 10000.0;
   double max_range = 5.0;            // [m] along the ray; longer rays only carve free space up to it
   bool carve_free_space = true;      // update the voxels between the camera and the truncation band
