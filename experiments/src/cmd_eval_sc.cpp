@@ -48,15 +48,17 @@ void addEvalScCommand(CLI::App& app) {
     const learning::ScEvaluation e = learning::evaluate(*predictor, data, [&](size_t done, size_t total) {
       if (!args->json) std::fprintf(stderr, "\r%zu/%zu", done, total);
     });
-    nlohmann::json j = countsJson(e.occluded);
+    // The headline figures are SSCNet's protocol (Table II): occluded voxels in the frustum of the
+    // camera's room (learning/camera_room.h; NYU labels the rest 255). `all_labelled` also counts the
+    // neighbouring rooms behind walls, which exploration extrapolates into.
+    nlohmann::json j = countsJson(e.occluded_in_room);
+    j["outside_frustum"] = countsJson(e.outside_in_room);
+    j["all_labelled"] = countsJson(e.occluded);
+    j["all_labelled"]["outside_frustum"] = countsJson(e.outside);
     j["fps"] = e.fps();
     j["frames"] = e.frames;
     j["threads"] = args->threads;
     j["model"] = args->model;
-    j["outside_frustum"] = countsJson(e.outside);
-    // SSCNet's protocol: the same figures on the camera's room only (learning/camera_room.h).
-    j["in_room"] = countsJson(e.occluded_in_room);
-    j["in_room"]["outside_frustum"] = countsJson(e.outside_in_room);
     nlohmann::json classes = nlohmann::json::object();
     for (int c = 1; c < core::kNumClasses; ++c)
       classes[core::className(c)] = std::isnan(e.classIou(c)) ? nlohmann::json(nullptr) : nlohmann::json(e.classIou(c));
@@ -68,13 +70,15 @@ void addEvalScCommand(CLI::App& app) {
     }
     std::fprintf(stderr, "\n");
     std::printf("%s on %s (%zu frames)\n", args->model.c_str(), args->data.c_str(), e.frames);
-    std::printf("occluded in frustum: P_o %.3f  R_o %.3f  IoU %.3f\n", e.occluded.precision(), e.occluded.recall(), e.occluded.iou());
-    std::printf("outside frustum:     P_o %.3f  R_o %.3f  IoU %.3f\n", e.outside.precision(), e.outside.recall(), e.outside.iou());
+    auto print = [](const char* what, const learning::BinaryCounts& b) {
+      std::printf("%s P_o %.3f  R_o %.3f  IoU %.3f\n", what, b.precision(), b.recall(), b.iou());
+    };
     std::printf("in the camera's room (SSCNet's protocol):\n");
-    std::printf("occluded in frustum: P_o %.3f  R_o %.3f  IoU %.3f\n", e.occluded_in_room.precision(),
-                e.occluded_in_room.recall(), e.occluded_in_room.iou());
-    std::printf("outside frustum:     P_o %.3f  R_o %.3f  IoU %.3f\n", e.outside_in_room.precision(),
-                e.outside_in_room.recall(), e.outside_in_room.iou());
+    print("occluded in frustum:", e.occluded_in_room);
+    print("outside frustum:    ", e.outside_in_room);
+    std::printf("all labelled voxels (also the rooms behind walls):\n");
+    print("occluded in frustum:", e.occluded);
+    print("outside frustum:    ", e.outside);
     std::printf("class IoU (occluded in frustum):");
     for (int c = 1; c < core::kNumClasses; ++c) std::printf(" %s %.3f", core::className(c).c_str(), e.classIou(c));
     std::printf("\nmean class IoU %.3f   fps %.1f (%d threads)\n", e.meanClassIou(), e.fps(), args->threads);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "scx/core/files.h"
 #include "scx/core/ground_truth_grid.h"
@@ -55,4 +56,23 @@ TEST(Cli, UserErrorsExitWithTwo) {
   EXPECT_EQ(run({"world", "--seed", "1", "--set", "world.generator.stlye=office", "--out", out}), 2);
   EXPECT_EQ(run({"world", "--seed", "1", "--set", "world.generator.size=1,1", "--out", out}), 2);
   EXPECT_EQ(run({"nosuchcommand"}), 2);
+}
+
+TEST(Cli, EvalScJsonLeadsWithSscnetsInRoomProtocol) {
+  // The headline figures count the camera's room only, a subset of all labelled voxels.
+  const std::string data = scx::test::tempPath("cli_sc_data");
+  ASSERT_EQ(run({"dataset", "--split", "test", "--worlds", "1", "--views", "2", "--out", data}), 0);
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(run({"eval-sc", "--model", "geometric", "--data", data, "--json"}), 0);
+  const auto j = nlohmann::json::parse(testing::internal::GetCapturedStdout());
+  for (const char* key : {"precision", "recall", "iou"}) {
+    EXPECT_GE(j[key].get<double>(), 0.0) << key;
+    EXPECT_LE(j[key].get<double>(), 1.0) << key;
+  }
+  EXPECT_EQ(j["frames"], 2);
+  for (const char* count : {"tp", "fp", "fn"}) {
+    EXPECT_LE(j[count].get<long>(), j["all_labelled"][count].get<long>()) << count;
+    EXPECT_LE(j["outside_frustum"][count].get<long>(), j["all_labelled"]["outside_frustum"][count].get<long>()) << count;
+  }
+  EXPECT_GT(j["all_labelled"]["tp"].get<long>() + j["all_labelled"]["fn"].get<long>(), 0);
 }
