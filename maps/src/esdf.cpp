@@ -79,16 +79,24 @@ void transformLine(double* f, int32_t* site_of, int n, ptrdiff_t stride, int ori
   }
 }
 
+// The TSDF voxel at g of `block` or, outside it, of the layer (null where unallocated).
+const TsdfVoxel* tsdfVoxel(const Layer<TsdfVoxel>& tsdf, const Block<TsdfVoxel>& block, const core::VoxelIndex& g) {
+  const Eigen::Vector3i local = g - block.firstVoxel();
+  const bool inside = (local.array() >= 0).all() && (local.array() < kBlockSize).all();
+  return inside ? &block.voxelAt(g) : tsdf.voxel(g);
+}
+
 // Central differences of the TSDF over observed 6-neighbours (one-sided where only one side is
 // observed), normalized; zero where no neighbour along any axis is observed.
-Eigen::Vector3f tsdfNormal(const Layer<TsdfVoxel>& tsdf, const core::VoxelIndex& g, float distance) {
+Eigen::Vector3f tsdfNormal(const Layer<TsdfVoxel>& tsdf, const Block<TsdfVoxel>& block, const core::VoxelIndex& g) {
+  const float distance = block.voxelAt(g).distance;
   Eigen::Vector3f n;
   for (int axis = 0; axis < 3; ++axis) {
     core::VoxelIndex lo = g, hi = g;
     --lo[axis];
     ++hi[axis];
-    const TsdfVoxel* l = tsdf.voxel(lo);
-    const TsdfVoxel* h = tsdf.voxel(hi);
+    const TsdfVoxel* l = tsdfVoxel(tsdf, block, lo);
+    const TsdfVoxel* h = tsdfVoxel(tsdf, block, hi);
     const bool has_l = l && l->weight > 0.0f, has_h = h && h->weight > 0.0f;
     if (has_l && has_h) n[axis] = 0.5f * (h->distance - l->distance);
     else if (has_h) n[axis] = h->distance - distance;
@@ -182,7 +190,6 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
     const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
                            .intersect(around);
     if (b.empty()) continue;
-    const core::VoxelIndex first = block->firstVoxel();
     for (int z = b.lo.z(); z <= b.hi.z(); ++z)
       for (int y = b.lo.y(); y <= b.hi.y(); ++y)
         for (int x = b.lo.x(); x <= b.hi.x(); ++x) {
@@ -201,25 +208,29 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
               core::VoxelIndex nb = g;
               nb[axis] += step;
               if (!box.contains(nb)) continue;
-              const int local = nb[axis] - first[axis];
-              const TsdfVoxel* front = (local >= 0 && local < kBlockSize) ? &block->voxelAt(nb) : tsdf.voxel(nb);
+              const TsdfVoxel* front = tsdfVoxel(tsdf, *block, nb);
               if (front && front->weight > 0.0f && front->distance >= 0.0f)
                 enter(nb, v * front->distance / (front->distance - t.distance));
             }
         }
   }
   // Each site's surface point: its distance to the surface along the TSDF's normal.
-  for (int z = 0; z < n.z(); ++z)
-    for (int y = 0; y < n.y(); ++y)
-      for (int x = 0; x < n.x(); ++x) {
-        const ptrdiff_t c = x * sx + y * sy + z * sz;
-        if (grid_[c] == kInf) continue;
-        const core::VoxelIndex g = box.lo + Eigen::Vector3i(x, y, z);
-        const float offset = static_cast<float>(grid_[c]);
-        nearest_[c] = static_cast<int32_t>(sites_.size());
-        sites_.push_back({g, -offset * tsdfNormal(tsdf, g, tsdf.voxel(g)->distance)});
-        grid_[c] = fraction * (((g.x() & mask) << (2 * bits)) | ((g.y() & mask) << bits) | (g.z() & mask));
-      }
+  for (const auto& [index, block] : tsdf.blocks()) {
+    const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
+                           .intersect(box);
+    if (b.empty()) continue;
+    for (int z = b.lo.z(); z <= b.hi.z(); ++z)
+      for (int y = b.lo.y(); y <= b.hi.y(); ++y)
+        for (int x = b.lo.x(); x <= b.hi.x(); ++x) {
+          const core::VoxelIndex g(x, y, z);
+          const ptrdiff_t c = cell(g);
+          if (grid_[c] == kInf) continue;
+          const float offset = static_cast<float>(grid_[c]);
+          nearest_[c] = static_cast<int32_t>(sites_.size());
+          sites_.push_back({g, -offset * tsdfNormal(tsdf, *block, g)});
+          grid_[c] = fraction * (((x & mask) << (2 * bits)) | ((y & mask) << bits) | (z & mask));
+        }
+  }
   const int longest = n.maxCoeff();
   parabolas_.resize(longest + 1);
   bounds_.resize(longest + 2);
