@@ -11,12 +11,15 @@ variants:
   r50: ["planner.tree.sampling_attempts_per_second=50"]
   r100: ["planner.tree.sampling_attempts_per_second=100"]
   r200: ["planner.tree.sampling_attempts_per_second=200"]
+  r400: ["planner.tree.sampling_attempts_per_second=400"]
+  r800: ["planner.tree.sampling_attempts_per_second=800"]
 seed_count: 10
 common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
   title: The planner's sampling budget (issue 7's doubling rule)
   labels: {sc_explorer/r12: 12 attempts/s, sc_explorer/r25: 25 attempts/s, sc_explorer/r50: 50 attempts/s,
-           sc_explorer/r100: 100 attempts/s, sc_explorer/r200: 200 attempts/s}
+           sc_explorer/r100: 100 attempts/s, sc_explorer/r200: 200 attempts/s, sc_explorer/r400: 400 attempts/s,
+           sc_explorer/r800: 800 attempts/s}
   tables:
     - {kind: planning}
   figures:

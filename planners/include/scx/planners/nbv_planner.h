@@ -38,9 +38,10 @@ struct NbvPlannerOptions {
   double min_node_distance = 0.8;  // [m] Active3D's density range
   int neighbours = 30;             // candidates for the best parent and for rewiring
   double neighbour_radius = 2.6;   // [m]
-  // The planning budget: sampling attempts per simulated second (provisional; the missions issue
-  // fixes it from the convergence of T_C80 on the default world).
-  double sampling_attempts_per_second = 100.0;
+  // The planning budget: sampling attempts per simulated second. 200 is where SC-Explorer's T_C80
+  // on the default world stops improving with more sampling (experiments/results/planner_budget/:
+  // 73 s at 200, 77 s at 400, 70 s at 800, against 81 s at 100 and 91-113 s below).
+  double sampling_attempts_per_second = 200.0;
   double update_range = 5.0;       // [m] around the robot, gains are refreshed at each root move
 
   void read(core::ConfigNode node);
