@@ -1,6 +1,7 @@
 // scx sweep --config SWEEP.yaml [--jobs N] [--shard i/N] [--worlds A,B] [--seeds 0,1] [--set key=value]... --out DIR
 // Runs the cross product of a sweep file (experiments/sweep.h), one `scx explore` process per run.
-#include <filesystem>
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 
@@ -28,7 +29,9 @@ void runSweepCommand(const SweepArgs& args) {
   SweepOptions options;
   options.jobs = args.jobs;
   parseShard(args.shard, options.shard_index, options.shard_count);
-  options.scx_binary = std::filesystem::read_symlink("/proc/self/exe").string();
+  // Every run executes the very binary this sweep started as, even if build/bin/scx is relinked
+  // meanwhile (the linker replaces the file; the running image stays reachable through /proc).
+  options.scx_binary = "/proc/" + std::to_string(::getpid()) + "/exe";
   options.extra_overrides = args.overrides;
   options.command = "scx sweep --config " + args.config + " --jobs " + std::to_string(args.jobs) + " --shard " + args.shard;
   auto joined = [](const auto& list) {
