@@ -73,7 +73,7 @@ ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir,
   for (const auto& figure : spec.figures) {
     md += "## Figure " + figure.name + "\n\n";
     if (!figure.caption.empty()) md += figure.caption + "\n\n";
-    for (const auto& png : writeFigure(results, spec, figure, out_dir)) {
+    for (const auto& png : writeFigure(results, spec, figure, out_dir, outcome.notes)) {
       md += "![" + png + "](" + png + ")\n";
       outcome.figures.push_back(out_dir + "/" + png);
     }

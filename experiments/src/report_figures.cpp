@@ -62,12 +62,23 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
   return pngs;
 }
 
-std::vector<std::string> atTimes(const SweepResults& results, const FigureSpec& f, const std::string& out_dir) {
+std::vector<std::string> atTimes(const SweepResults& results, const FigureSpec& f, const std::string& out_dir,
+                                 std::vector<std::string>& notes) {
   std::vector<std::pair<double, std::string>> by_x;  // the groups along the parameter axis
   for (const auto& [group, x] : f.x) by_x.push_back({x, group});
   std::sort(by_x.begin(), by_x.end());
   std::vector<std::string> pngs;
   for (const double time : f.times) {
+    // A time beyond a run's evaluations (a short version of the study) gives no figure, and a note.
+    std::string short_run;
+    for (const auto& [x, group] : by_x)
+      for (const RunResult* r : results.runsOf(group))
+        if (short_run.empty() && !r->metrics.empty() && r->metrics.back().time < time - 1e-9)
+          short_run = fmt::format("{} (evaluated to {:g} s)", r->id, r->metrics.back().time);
+    if (!short_run.empty()) {
+      notes.push_back(fmt::format("{}.times: no figure at t = {:g} s, beyond run {}", f.path, time, short_run));
+      continue;
+    }
     std::vector<PlotSeries> series;
     for (const auto& name : f.metrics) {
       const MetricInfo& metric = metricInfo(name, f.path);
@@ -105,9 +116,9 @@ std::vector<std::string> atTimes(const SweepResults& results, const FigureSpec& 
 }  // namespace
 
 std::vector<std::string> writeFigure(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure,
-                                     const std::string& out_dir) {
+                                     const std::string& out_dir, std::vector<std::string>& notes) {
   return figure.kind == FigureSpec::Kind::Curves ? curves(results, spec, figure, out_dir)
-                                                 : atTimes(results, figure, out_dir);
+                                                 : atTimes(results, figure, out_dir, notes);
 }
 
 }  // namespace scx::experiments

@@ -1,4 +1,5 @@
 // scx report end to end: every figure kind drawn by gnuplot, report.md linking them, and the CLI.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -79,13 +80,18 @@ TEST(ReportFigures, EveryKindIsDrawnAndLinkedFromReportMd) {
   }
 }
 
-TEST(ReportFigures, ATimeOutsideTheRunsIsNamed) {
+TEST(ReportFigures, ATimeBeyondTheRunsGivesNoFigureAndANote) {
   const std::string dir = test::tempPath("report_late");
   test::writeFixtureSweep(dir, test::fixtureRuns(), experiments::yamlToJson(YAML::Load(R"(
-figures: [{kind: at_times, name: late, metrics: [C], times: [600], x: {sc/base: 0}}]
+figures: [{kind: at_times, name: late, metrics: [C], times: [60, 600], x: {sc/base: 0}}]
 )")));
-  EXPECT_EQ(test::errorOf([&] { experiments::writeReport(dir, dir + "/report", {}); }),
-            "report.figures[0].times: run sc__base__w0__seed0: t = 600 s is outside its evaluations (0 to 180 s)");
+  const auto outcome = experiments::writeReport(dir, dir + "/report", {});
+  ASSERT_EQ(outcome.figures.size(), 1u);
+  EXPECT_NE(outcome.figures[0].find("late_t60s.png"), std::string::npos);
+  EXPECT_NE(std::find(outcome.notes.begin(), outcome.notes.end(),
+                      "report.figures[0].times: no figure at t = 600 s, beyond run sc__base__w0__seed0 (evaluated to 180 s)"),
+            outcome.notes.end());
+  EXPECT_NE(core::readText(outcome.markdown).find("no figure at t = 600 s"), std::string::npos);
 }
 
 TEST(ReportFigures, TheCliWritesTheDefaultReportAndRefusesAnEmptyDirectory) {

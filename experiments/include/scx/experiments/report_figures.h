@@ -11,8 +11,9 @@
 namespace scx::experiments {
 
 // Writes the PNGs of `figure` (one per metric; for at_times one per time) with their data and
-// gnuplot scripts under out_dir; returns the PNG names relative to out_dir.
+// gnuplot scripts under out_dir; returns the PNG names relative to out_dir. An at_times time beyond
+// some run's evaluations is skipped with a line in `notes`.
 std::vector<std::string> writeFigure(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure,
-                                     const std::string& out_dir);
+                                     const std::string& out_dir, std::vector<std::string>& notes);
 
 }  // namespace scx::experiments
