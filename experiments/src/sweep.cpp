@@ -294,7 +294,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   }
 
   std::vector<Running> running;
-  size_t next = 0, done = 0;
+  size_t done = 0;
   const InterruptGuard guard;
   const bool terminal = ::isatty(STDERR_FILENO);
   auto report = [&] {
@@ -302,30 +302,36 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     std::fprintf(stderr, "\rsweep %s: %zu / %zu runs done, %zu running, %zu failed", spec.name.c_str(),
                  done + outcome.skipped, outcome.total, running.size(), outcome.failed.size());
   };
-  // A follower waits for its recording (recordings come first in `todo`); a failed recording fails it.
-  auto recordingRunning = [&](const SweepRun& run) {
+  // A follower waits while its recording is pending or running (other runs start meanwhile); a
+  // failed recording fails it.
+  auto recordingUnderWay = [&](const SweepRun& run) {
     for (const Running& r : running)
       if (r.id == run.follows) return true;
+    for (const SweepRun* t : todo)
+      if (t->id == run.follows) return true;
     return false;
   };
-  while (next < todo.size() || !running.empty()) {
+  while (!todo.empty() || !running.empty()) {
     if (g_interrupted) {
       for (const Running& r : running) ::kill(r.pid, SIGTERM);
       for (const Running& r : running) ::waitpid(r.pid, nullptr, 0);
       throw Error("sweep interrupted: " + std::to_string(running.size()) +
                   " run(s) stopped; the same command resumes it");
     }
-    while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
-      const SweepRun& run = *todo[next];
+    for (auto it = todo.begin(); it != todo.end() && static_cast<int>(running.size()) < options.jobs;) {
+      const SweepRun& run = **it;
       if (!run.follows.empty() && !finished(out_dir, run.follows)) {
-        if (recordingRunning(run)) break;
-        ++next;
+        if (recordingUnderWay(run)) {
+          ++it;
+          continue;
+        }
         ++done;
         outcome.failed.push_back(run.id + " (its recording " + run.follows + " failed)");
+        it = todo.erase(it);
         continue;
       }
-      ++next;
       running.push_back({spawnRun(run, options, out_dir), run.id});
+      it = todo.erase(it);
       report();
     }
     if (running.empty()) continue;
