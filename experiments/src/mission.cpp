@@ -114,6 +114,8 @@ struct Mission::State {
   void openReplay() {
     const std::string& file = scenario.mission.replay;
     replay = std::make_shared<const learning::Recording>(learning::Recording::load(file));
+    if (replay->frameCount() == 0)
+      throw Error("mission.replay: " + file + " holds no frames (its run was stopped before the end?)");
     const YAML::Node recorded = YAML::Load(replay->header().scenario);
     for (const char* key : {"world", "camera"})
       if (YAML::Dump(recorded[key]) != YAML::Dump(scenario.resolved[key]))

@@ -168,6 +168,11 @@ TEST(Mission, ReplayRefusesARecordingOfAnotherSetup) {
             }).find("records nothing new"),
             std::string::npos);
   EXPECT_EQ(error({}), "");  // the recorded setup itself is accepted
+  // A recording whose run never ran (only its header was written) is refused, not replayed.
+  const std::string empty = test::tempPath("empty.rec");
+  { Mission never_run(scenario(kRoomScenario), empty); }
+  EXPECT_NE(test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=" + empty})); }).find("holds no frames"),
+            std::string::npos);
   EXPECT_NE(test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=/nonexistent.rec"})); })
                 .find("/nonexistent.rec"),
             std::string::npos);
