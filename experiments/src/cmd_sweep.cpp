@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "commands.h"
 #include "scx/core/error.h"
@@ -34,13 +35,8 @@ void runSweepCommand(const SweepArgs& args) {
   options.scx_binary = "/proc/" + std::to_string(::getpid()) + "/exe";
   options.extra_overrides = args.overrides;
   options.command = "scx sweep --config " + args.config + " --jobs " + std::to_string(args.jobs) + " --shard " + args.shard;
-  auto joined = [](const auto& list) {
-    std::string out;
-    for (const auto& x : list) out += (out.empty() ? "" : ",") + fmt::format("{}", x);
-    return out;
-  };
-  if (!args.worlds.empty()) options.command += " --worlds " + joined(args.worlds);
-  if (!args.seeds.empty()) options.command += " --seeds " + joined(args.seeds);
+  if (!args.worlds.empty()) options.command += fmt::format(" --worlds {}", fmt::join(args.worlds, ","));
+  if (!args.seeds.empty()) options.command += fmt::format(" --seeds {}", fmt::join(args.seeds, ","));
   for (const auto& o : args.overrides) options.command += " --set " + o;
   options.command += " --out " + args.out;
   const SweepOutcome o = runSweep(spec, options, args.out);

@@ -30,13 +30,18 @@ namespace {
 
 using Named = std::vector<std::pair<std::string, std::vector<std::string>>>;
 
+// Every entry of a list of --set assignments is key=value.
+void requireAssignments(const std::vector<std::string>& list, const std::string& path) {
+  for (size_t i = 0; i < list.size(); ++i)
+    if (list[i].find('=') == std::string::npos) throw Error(path + "[" + std::to_string(i) + "]: expected key=value");
+}
+
 // A list of --set assignments.
 std::vector<std::string> readAssignments(const YAML::Node& list, const std::string& path) {
   std::vector<std::string> out;
   if (!list || list.IsNull()) return out;
   core::convert(list, path, out);
-  for (size_t i = 0; i < out.size(); ++i)
-    if (out[i].find('=') == std::string::npos) throw Error(path + "[" + std::to_string(i) + "]: expected key=value");
+  requireAssignments(out, path);
   return out;
 }
 
@@ -127,7 +132,7 @@ SweepSpec readSweep(const std::string& path) {
     if (record_scenario.empty()) throw Error(record.pathOf("scenario") + ": the scenario flown with --record is required");
     record_scenario = scenarioFile(record_scenario, record.pathOf("scenario"));
     record.get("overrides", record_overrides);
-    record_overrides = readAssignments(record.yaml()["overrides"], record.pathOf("overrides"));
+    requireAssignments(record_overrides, record.pathOf("overrides"));
     record.finish();
   }
   if (node.has("report")) {
@@ -146,6 +151,7 @@ SweepSpec readSweep(const std::string& path) {
   }
   std::vector<std::string> common;
   node.get("common", common);
+  requireAssignments(common, node.pathOf("common"));
   node.finish();
 
   for (const double seed : seeds)
