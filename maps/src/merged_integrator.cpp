@@ -58,7 +58,7 @@ bool MergedIntegrator::occluded(const Eigen::Vector3d& center, const core::Depth
   const core::CameraIntrinsics& k = frame.intrinsics;
   const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
   if (!(u >= 0.0 && v >= 0.0 && u < k.width && v < k.height)) return false;
-  const float depth = image_.pixels[static_cast<size_t>(v) * k.width + static_cast<size_t>(u)].depth;
+  const float depth = image_.depth(static_cast<uint32_t>(v) * k.width + static_cast<uint32_t>(u));
   return depth > 0.0f && c.z() > depth;
 }
 
@@ -90,22 +90,21 @@ void MergedIntegrator::castRay(const core::DepthFrame& frame, const Eigen::Isome
 }
 
 void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
-  preparePixels(frame, options_, image_);
-  const std::vector<PixelSample>& pixels = image_.pixels;
+  image_.prepare(frame, options_.max_range, options_.normal_correction);
   const core::CameraIntrinsics& k = frame.intrinsics;
   const double v = layer.voxelSize();
   const TsdfUpdate update(options_, v);
   points_.clear();
-  world_points_.resize(pixels.size());
+  world_points_.resize(frame.depth.size());
   for (int row = 0; row < k.height; ++row)
     for (int u = 0; u < k.width; ++u) {
       const uint32_t i = static_cast<uint32_t>(row * k.width + u);
-      const PixelSample& s = pixels[i];
+      const float depth = image_.depth(i);
       const Eigen::Vector3d ray = k.pixelRay(u, row);
-      const bool carve = s.depth == 0.0f;
+      const bool carve = depth == 0.0f;
       if (carve && !update.carve) continue;
       const Eigen::Vector3d p_C = carve ? Eigen::Vector3d(ray.normalized() * update.carveRange())
-                                        : Eigen::Vector3d(ray * s.depth);
+                                        : Eigen::Vector3d(ray * depth);
       world_points_[i] = frame.T_W_C * p_C;
       points_.push_back({packVoxel(core::voxelIndex(world_points_[i], v)) | (uint64_t(carve) << 63), i});
     }
@@ -117,10 +116,10 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
     size_t end = begin;
     Merged m{Eigen::Vector3d::Zero(), 0.0, 0.0, (points_[begin].key >> 63) != 0};
     for (; end < points_.size() && points_[end].key == points_[begin].key; ++end) {
-      const PixelSample& s = pixels[points_[end].pixel];
-      m.point += world_points_[points_[end].pixel];
-      m.weight += m.carve ? carve_weight : update.measurementWeight(s.depth);
-      m.scale += image_.incidenceScale(points_[end].pixel);
+      const uint32_t pixel = points_[end].pixel;
+      m.point += world_points_[pixel];
+      m.weight += m.carve ? carve_weight : update.measurementWeight(image_.depth(pixel));
+      m.scale += image_.incidenceScale(pixel);
     }
     const double n = static_cast<double>(end - begin);
     m.point /= n;

@@ -33,12 +33,13 @@ class ProjectiveIntegrator final : public TsdfIntegrator {
   };
 
   void collectCandidates(const core::DepthFrame& frame, const Layer<TsdfVoxel>& layer);
+  // Not const: they estimate normals of image_ on first use (all are estimated before several
+  // threads run them).
   float surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel, const View& view,
-                        const TsdfUpdate& update) const;
-  bool integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update,
-                      double voxel_size) const;
+                        const TsdfUpdate& update);
+  bool integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update, double voxel_size);
   void runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update,
-                 Layer<TsdfVoxel>& layer, Worker& worker) const;
+                 Layer<TsdfVoxel>& layer, Worker& worker);
 
   TsdfIntegratorOptions options_;
   PixelImage image_;
@@ -84,7 +85,7 @@ void ProjectiveIntegrator::collectCandidates(const core::DepthFrame& frame, cons
 // gives the distance to its own tangent plane (near the nearest surface point, so nearly exact), and
 // no estimate exceeds the distance to a measured point (a point of the surface).
 float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel,
-                                            const View& view, const TsdfUpdate& update) const {
+                                            const View& view, const TsdfUpdate& update) {
   if (ray_sdf <= 0.0f) return ray_sdf * image_.incidenceScale(pixel);
   // Beyond this even the smallest trusted cosine leaves the voxel outside the band.
   if (ray_sdf * kMinIncidenceCosine >= update.truncation) return ray_sdf;
@@ -99,7 +100,7 @@ float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_
   const float uf = view.fx * foot.x() / foot.z() + view.cx, vf = view.fy * foot.y() / foot.z() + view.cy;
   if (!(uf >= 0.0f && vf >= 0.0f && uf < view.width && vf < view.height)) return upper;
   const uint32_t q = static_cast<uint32_t>(vf) * view.width + static_cast<uint32_t>(uf);
-  if (image_.pixels[q].depth == 0.0f) return upper;
+  if (image_.depth(q) == 0.0f) return upper;
   const Eigen::Vector3f at_foot = image_.point(q);
   const float to_foot = (p - at_foot).norm();
   if ((at_foot - foot).norm() > update.truncation) return std::min(upper, to_foot);
@@ -109,7 +110,7 @@ float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_
 }
 
 bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view,
-                                          const TsdfUpdate& update, double voxel_size) const {
+                                          const TsdfUpdate& update, double voxel_size) {
   const float v = static_cast<float>(voxel_size);
   const Eigen::Vector3f first = core::voxelCenter(block.firstVoxel(), voxel_size).cast<float>();
   const Eigen::Vector3f p0 = view.R_C_W * first + view.t_C_W;
@@ -131,22 +132,22 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         const float r2 = p.squaredNorm();
         if (r2 > range2) continue;
         const uint32_t pixel = static_cast<uint32_t>(vf) * view.width + static_cast<uint32_t>(uf);
-        const PixelSample& s = image_.pixels[pixel];
         TsdfVoxel& voxel = block.voxel(linear);
         const float r = std::sqrt(r2);
         // A voxel within a pixel of a silhouette may be sampled by a ray passing the object; where a
         // pixel around holds a surface more than the truncation nearer, that surface is trusted.
-        const float depth = s.depth > 0.0f ? s.depth : INFINITY;
+        const float depth = image_.depth(pixel) > 0.0f ? image_.depth(pixel) : INFINITY;
         const uint32_t measured =
-            s.nearest != UINT32_MAX && image_.pixels[s.nearest].depth < depth - update.truncation ? s.nearest : pixel;
-        if (image_.pixels[measured].depth == 0.0f) {
+            image_.nearestDepthAround(pixel) < depth - update.truncation ? image_.nearestAround(pixel) : pixel;
+        if (image_.depth(measured) == 0.0f) {
           if (update.carve && r2 <= carve_range2)
             touched |= update.apply(voxel, update.truncation, update.truncation, carve_weight);
           continue;
         }
         // Distance along the ray through the voxel centre.
-        const float z = image_.pixels[measured].depth;
+        const float z = image_.depth(measured);
         const float ray_sdf = (z - p.z()) * r * inv_z;
+        if (ray_sdf < -update.truncation) continue;  // occluded beyond the band: no surface distance needed
         touched |= update.apply(voxel, ray_sdf, surfaceDistance(p, ray_sdf, measured, view, update),
                                 update.measurementWeight(z));
       }
@@ -157,7 +158,7 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
 
 void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& view,
                                      const TsdfUpdate& update, Layer<TsdfVoxel>& layer,
-                                     Worker& worker) const {
+                                     Worker& worker) {
   for (size_t i = first; i < candidates_.size(); i += stride) {
     const core::BlockIndex& index = candidates_[i];
     if (Block<TsdfVoxel>* block = layer.block(index)) {
@@ -175,7 +176,7 @@ void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& vi
 }
 
 void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
-  preparePixels(frame, options_, image_);
+  image_.prepare(frame, options_.max_range, options_.normal_correction);
   collectCandidates(frame, layer);
   const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const core::CameraIntrinsics& k = frame.intrinsics;
@@ -188,7 +189,9 @@ void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVo
   if (threads == 1) {
     runWorker(0, 1, view, update, layer, workers_[0]);
   } else {
-    // The map is only read while the workers run (existing blocks are disjoint between them).
+    // The map and the image are only read while the workers run (existing blocks are disjoint
+    // between them).
+    image_.estimateAllNormals(options_.threads);
     std::vector<std::thread> pool;
     for (size_t t = 0; t < threads; ++t)
       pool.emplace_back([&, t] { runWorker(t, threads, view, update, layer, workers_[t]); });

@@ -1,62 +1,13 @@
 #pragma once
-// Internal to the TSDF integrators: what they share (the per-pixel preparation of a frame and the
-// per-voxel update) and the constructors the registration table calls.
+// Internal to the TSDF integrators: what they share (the prepared pixels of a frame, the per-voxel
+// update) and the constructors the registration table calls.
 #include <algorithm>
-#include <cstdint>
 #include <memory>
-#include <vector>
 
-#include <Eigen/Core>
-
-#include "scx/core/depth_frame.h"
+#include "pixel_image.h"
 #include "scx/maps/tsdf_integrator.h"
 
 namespace scx::maps::internal {
-
-// Below this cosine (incidence beyond ~84 deg) a normal estimated from neighbouring pixels, unchecked,
-// is too unreliable to shrink the distance along the ray further.
-constexpr float kMinIncidenceCosine = 0.1f;
-
-// A surface normal estimated from the returns around a pixel.
-struct SurfaceNormal {
-  Eigen::Vector3f n;  // unit normal in the camera frame, towards the camera
-  float cosine;       // |cos| of the incidence angle (ray vs normal); negative: no normal
-};
-
-// One pixel of a frame as the integrators use it.
-struct PixelSample {
-  float depth;  // [m] z of a return within the max range; 0 = no return: carve free space
-  uint32_t nearest;  // the pixel of the nearest return in the 3 x 3 pixels around; UINT32_MAX = none
-  SurfaceNormal normal;
-};
-
-// The prepared pixels of a frame, with the scratch that fills them (kept between frames).
-struct PixelImage {
-  std::vector<PixelSample> pixels;
-  std::vector<float> ray_x, ray_y;  // pixel ray (x, y) at z = 1, per column and row
-  std::vector<float> depth_key;
-  std::vector<uint32_t> row_min;
-
-  int width() const { return static_cast<int>(ray_x.size()); }
-  // The measured point of pixel (u, v) at depth z, in the camera frame.
-  Eigen::Vector3f point(int u, int v, float z) const { return Eigen::Vector3f(ray_x[u] * z, ray_y[v] * z, z); }
-  Eigen::Vector3f point(uint32_t pixel) const {
-    return point(static_cast<int>(pixel % width()), static_cast<int>(pixel / width()), pixels[pixel].depth);
-  }
-  // The normal at a pixel; null where its neighbours give none.
-  const SurfaceNormal* normal(uint32_t pixel) const {
-    const SurfaceNormal& s = pixels[pixel].normal;
-    return s.cosine >= 0.0f ? &s : nullptr;
-  }
-  // The factor from the distance along the ray to the distance to the surface: the incidence cosine,
-  // at least kMinIncidenceCosine; 1 without a normal.
-  float incidenceScale(uint32_t pixel) const {
-    const SurfaceNormal* s = normal(pixel);
-    return s ? std::max(s->cosine, kMinIncidenceCosine) : 1.0f;
-  }
-};
-
-void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options, PixelImage& image);
 
 // The numbers of the per-voxel update for one frame.
 struct TsdfUpdate {

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "frame_size.h"
 #include "tsdf_integration.h"
 
 namespace scx::maps {
@@ -18,10 +17,6 @@ constexpr IntegratorEntry kIntegrators[] = {
     {"projective", internal::makeProjectiveIntegrator},
     {"merged", internal::makeMergedIntegrator},
 };
-
-// The two halves of a central tangent may bend by at most ~18 deg (a smooth surface; a row of pixels
-// on a plane gives a straight line).
-constexpr float kMinTangentCosine = 0.95f;
 
 }  // namespace
 
@@ -78,40 +73,6 @@ void TsdfIntegratorOptions::validate(const std::string& path) const {
 }
 
 namespace internal {
-namespace {
-
-// The normal at pixel (u, v), a return, from the returns of its neighbours: central tangents where
-// the surface runs on smoothly through both neighbours on an image axis (at depth edges and
-// silhouettes the normal would be made up); one-sided where one neighbour has no return or lies
-// outside the image (a surface leaving the range or the view is still a surface). Leaves `out` as it
-// is where the neighbours give none.
-void estimateNormal(const core::DepthFrame& frame, const PixelImage& image, int u, int v, SurfaceNormal& out) {
-  const int w = frame.intrinsics.width, h = frame.intrinsics.height;
-  const Eigen::Vector3f p = image.point(u, v, frame.at(u, v));
-  constexpr float kTangentCosine2 = kMinTangentCosine * kMinTangentCosine;
-  const auto tangent = [&](int du, int dv, Eigen::Vector3f& t) {
-    const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
-    const float z0 = u0 >= 0 && v0 >= 0 ? frame.at(u0, v0) : 0.0f;
-    const float z1 = u1 < w && v1 < h ? frame.at(u1, v1) : 0.0f;
-    const Eigen::Vector3f a = z0 > 0.0f ? Eigen::Vector3f(p - image.point(u0, v0, z0)) : Eigen::Vector3f::Zero();
-    const Eigen::Vector3f b = z1 > 0.0f ? Eigen::Vector3f(image.point(u1, v1, z1) - p) : Eigen::Vector3f::Zero();
-    t = a + b;
-    if (z0 <= 0.0f || z1 <= 0.0f) return z0 > 0.0f || z1 > 0.0f;
-    const float ab = a.dot(b);
-    return ab > 0.0f && ab * ab >= kTangentCosine2 * a.squaredNorm() * b.squaredNorm();
-  };
-  Eigen::Vector3f tu, tv;
-  if (!tangent(1, 0, tu) || !tangent(0, 1, tv)) return;
-  const Eigen::Vector3f n = tu.cross(tv);
-  const float n2 = n.squaredNorm();
-  if (n2 <= 0.0f) return;
-  const float inv = 1.0f / std::sqrt(n2);
-  const float cosine = n.dot(p) * inv / p.norm();
-  out.n = n * (cosine > 0.0f ? -inv : inv);
-  out.cosine = std::abs(cosine);
-}
-
-}  // namespace
 
 TsdfUpdate::TsdfUpdate(const TsdfIntegratorOptions& options, double voxel)
     : truncation(static_cast<float>(options.truncation_voxels * voxel)),
@@ -121,48 +82,6 @@ TsdfUpdate::TsdfUpdate(const TsdfIntegratorOptions& options, double voxel)
       constant_weight(options.weighting == "constant"),
       dropoff(options.weight_dropoff),
       carve(options.carve_free_space) {}
-
-void preparePixels(const core::DepthFrame& frame, const TsdfIntegratorOptions& options, PixelImage& image) {
-  requireFrameSize(frame, "TSDF integrator");
-  const core::CameraIntrinsics& k = frame.intrinsics;
-  const int w = k.width;
-  const int h = k.height;
-  std::vector<PixelSample>& pixels = image.pixels;
-  pixels.resize(static_cast<size_t>(w) * h);
-  image.ray_x.resize(w);
-  image.ray_y.resize(h);
-  for (int u = 0; u < w; ++u) image.ray_x[u] = static_cast<float>((u + 0.5 - k.cx) / k.fx);
-  for (int v = 0; v < h; ++v) image.ray_y[v] = static_cast<float>((v + 0.5 - k.cy) / k.fy);
-  const float range2 = static_cast<float>(options.max_range * options.max_range);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const float z = frame.at(u, v);
-      PixelSample& s = pixels[static_cast<size_t>(v) * w + u];
-      s.depth = (z > 0.0f && image.point(u, v, z).squaredNorm() <= range2) ? z : 0.0f;
-      s.normal.cosine = -1.0f;
-      if (options.normal_correction && s.depth > 0.0f) estimateNormal(frame, image, u, v, s.normal);
-    }
-  // The nearest return in the 3 x 3 pixels around, separably (along rows into row_min, then along
-  // columns), on depths with no return at infinity.
-  std::vector<float>& key = image.depth_key;
-  key.resize(pixels.size());
-  for (size_t i = 0; i < pixels.size(); ++i) key[i] = pixels[i].depth > 0.0f ? pixels[i].depth : INFINITY;
-  const auto nearer = [&](uint32_t a, uint32_t b) { return key[b] < key[a] ? b : a; };
-  std::vector<uint32_t>& row_min = image.row_min;
-  row_min.resize(pixels.size());
-  for (int v = 0; v < h; ++v) {
-    const uint32_t first = static_cast<uint32_t>(v * w), last = first + static_cast<uint32_t>(w - 1);
-    row_min[first] = nearer(first, std::min(first + 1, last));
-    for (uint32_t i = first + 1; i < last; ++i) row_min[i] = nearer(nearer(i - 1, i), i + 1);
-    row_min[last] = nearer(last, std::max(last, first + 1) - 1);
-  }
-  const uint32_t stride = static_cast<uint32_t>(w), end = static_cast<uint32_t>(pixels.size());
-  for (uint32_t i = 0; i < end; ++i) {
-    const uint32_t up = row_min[i >= stride ? i - stride : i], down = row_min[i + stride < end ? i + stride : i];
-    const uint32_t m = nearer(nearer(up, row_min[i]), down);
-    pixels[i].nearest = key[m] < INFINITY ? m : UINT32_MAX;
-  }
-}
 
 }  // namespace internal
 }  // namespace scx::maps

@@ -1,0 +1,115 @@
+#include "pixel_image.h"
+
+#include <cmath>
+#include <thread>
+
+#include "frame_size.h"
+
+namespace scx::maps::internal {
+namespace {
+
+// The two halves of a central tangent may bend by at most ~18 deg (a smooth surface; a row of pixels
+// on a plane gives a straight line).
+constexpr float kMinTangentCosine = 0.95f;
+
+}  // namespace
+
+void PixelImage::prepare(const core::DepthFrame& frame, double max_range, bool normal_correction) {
+  requireFrameSize(frame, "TSDF integrator");
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  frame_ = &frame;
+  width_ = k.width;
+  height_ = k.height;
+  ray_x_.resize(width_);
+  ray_y_.resize(height_);
+  for (int u = 0; u < width_; ++u) ray_x_[u] = static_cast<float>((u + 0.5 - k.cx) / k.fx);
+  for (int v = 0; v < height_; ++v) ray_y_[v] = static_cast<float>((v + 0.5 - k.cy) / k.fy);
+  const size_t count = frame.depth.size();
+  depth_.resize(count);
+  normals_.resize(count);
+  const float range2 = static_cast<float>(max_range * max_range);
+  for (int v = 0; v < height_; ++v)
+    for (int u = 0; u < width_; ++u) {
+      const size_t i = static_cast<size_t>(v) * width_ + u;
+      const float z = frame.depth[i];
+      depth_[i] = (z > 0.0f && point(u, v, z).squaredNorm() <= range2) ? z : 0.0f;
+    }
+  // The 3 x 3 minimum separably, along rows and then along columns, with no return at infinity.
+  const auto key = [&](size_t i) { return depth_[i] > 0.0f ? depth_[i] : INFINITY; };
+  row_nearest_.resize(count);
+  nearest_depth_.resize(count);
+  for (int v = 0; v < height_; ++v) {
+    const size_t first = static_cast<size_t>(v) * width_, last = first + width_ - 1;
+    for (size_t i = first; i <= last; ++i)
+      row_nearest_[i] = std::min({key(i > first ? i - 1 : i), key(i), key(i < last ? i + 1 : i)});
+  }
+  const size_t w = static_cast<size_t>(width_);
+  for (size_t i = 0; i < count; ++i)
+    nearest_depth_[i] = std::min({row_nearest_[i >= w ? i - w : i], row_nearest_[i], row_nearest_[i + w < count ? i + w : i]});
+  // Pixels without a return never have a normal.
+  state_.resize(count);
+  for (size_t i = 0; i < count; ++i)
+    state_[i] = normal_correction && depth_[i] > 0.0f ? NormalState::kUnknown : NormalState::kNone;
+}
+
+void PixelImage::estimateAllNormals(int threads) {
+  const auto rows = [&](int first, int stride) {
+    for (int v = first; v < height_; v += stride)
+      for (uint32_t i = static_cast<uint32_t>(v * width_), end = i + width_; i < end; ++i) normal(i);
+  };
+  if (threads <= 1) return rows(0, 1);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(rows, t, threads);
+  for (auto& th : pool) th.join();
+}
+
+uint32_t PixelImage::nearestAround(uint32_t pixel) const {
+  const int u = static_cast<int>(pixel % width_), v = static_cast<int>(pixel / width_);
+  const int u0 = std::max(u - 1, 0), u1 = std::min(u + 1, width_ - 1);
+  const int v0 = std::max(v - 1, 0), v1 = std::min(v + 1, height_ - 1);
+  uint32_t nearest = kNoPixel;
+  float nearest_depth = INFINITY;
+  for (int y = v0; y <= v1; ++y)
+    for (int x = u0; x <= u1; ++x) {
+      const uint32_t i = static_cast<uint32_t>(y * width_ + x);
+      if (depth_[i] > 0.0f && depth_[i] < nearest_depth) {
+        nearest = i;
+        nearest_depth = depth_[i];
+      }
+    }
+  return nearest;
+}
+
+// The normal at a pixel from the frame's returns around it (any depth, also beyond the max range: a
+// surface leaving the range is still a surface): central tangents where the surface runs on
+// smoothly through both neighbours on an image axis (at depth edges and silhouettes the normal would
+// be made up); one-sided where one neighbour has no return or lies outside the image.
+void PixelImage::estimateNormal(uint32_t pixel) {
+  const core::DepthFrame& frame = *frame_;
+  const int u = static_cast<int>(pixel % width_), v = static_cast<int>(pixel / width_);
+  const Eigen::Vector3f p = point(u, v, frame.at(u, v));
+  constexpr float kTangentCosine2 = kMinTangentCosine * kMinTangentCosine;
+  const auto tangent = [&](int du, int dv, Eigen::Vector3f& t) {
+    const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
+    const float z0 = u0 >= 0 && v0 >= 0 ? frame.at(u0, v0) : 0.0f;
+    const float z1 = u1 < width_ && v1 < height_ ? frame.at(u1, v1) : 0.0f;
+    const Eigen::Vector3f a = z0 > 0.0f ? Eigen::Vector3f(p - point(u0, v0, z0)) : Eigen::Vector3f::Zero();
+    const Eigen::Vector3f b = z1 > 0.0f ? Eigen::Vector3f(point(u1, v1, z1) - p) : Eigen::Vector3f::Zero();
+    t = a + b;
+    if (z0 <= 0.0f || z1 <= 0.0f) return z0 > 0.0f || z1 > 0.0f;
+    const float ab = a.dot(b);
+    return ab > 0.0f && ab * ab >= kTangentCosine2 * a.squaredNorm() * b.squaredNorm();
+  };
+  state_[pixel] = NormalState::kNone;
+  Eigen::Vector3f tu, tv;
+  if (!tangent(1, 0, tu) || !tangent(0, 1, tv)) return;
+  const Eigen::Vector3f n = tu.cross(tv);
+  const float n2 = n.squaredNorm();
+  if (n2 <= 0.0f) return;
+  const float inv = 1.0f / std::sqrt(n2);
+  const float cosine = n.dot(p) * inv / p.norm();
+  normals_[pixel] = {n * (cosine > 0.0f ? -inv : inv), std::abs(cosine)};
+  state_[pixel] = NormalState::kEstimated;
+}
+
+}  // namespace scx::maps::internal
