@@ -135,7 +135,10 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         TsdfVoxel& voxel = block.voxel(linear);
         const float r = std::sqrt(r2);
         // A voxel within a pixel of a silhouette may be sampled by a ray passing the object; where a
-        // pixel around holds a surface more than the truncation nearer, that surface is trusted.
+        // pixel around holds a surface more than the truncation nearer, that surface is trusted in
+        // front of it (the voxel is not carved), but behind it the voxel is inside the object or free
+        // space past its edge, which this view cannot tell (taken as inside, free voxels beside box
+        // B's edges fell below zero: 1.08 voxels of ESDF error).
         const float depth = image_.depth(pixel) > 0.0f ? image_.depth(pixel) : INFINITY;
         const uint32_t measured =
             image_.nearestDepthAround(pixel) < depth - update.truncation ? image_.nearestAround(pixel) : pixel;
@@ -147,7 +150,7 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         // Distance along the ray through the voxel centre.
         const float z = image_.depth(measured);
         const float ray_sdf = (z - p.z()) * r * inv_z;
-        if (ray_sdf < -update.truncation) continue;  // occluded beyond the band: no surface distance needed
+        if (ray_sdf < -update.truncation || (ray_sdf < 0.0f && measured != pixel)) continue;
         touched |= update.apply(voxel, ray_sdf, surfaceDistance(p, ray_sdf, measured, view, update),
                                 update.measurementWeight(z));
       }

@@ -119,10 +119,11 @@ TEST(Esdf, FromTheExactTsdfWithinHalfAVoxelOfTheExactDistance) {
   EXPECT_LT(e.max, 0.5 * kVoxel);
 }
 
-// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.08 voxels)
-// is one voxel 0.06 m in front of box B's face y = 4.22 next to its edge x = 4.02, whose TSDF is
-// negative: a view grazing the edge measured the face x = 4.02 behind it. The requirement of issue 3
-// (under one voxel everywhere observed) is not met there yet.
+// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.02 voxels,
+// at (3.40, 1.24, 1.48)) lies 0.53 m from box A's corner (2.98, 1.5, 1.3), whose voxels outside the
+// box hold 0.13-0.18 m where the exact distance is 0.03: every view that sees them sees past the
+// corner, more than a pixel from its silhouette, and carves them. The requirement of issue 3 (under
+// one voxel everywhere observed) is not met there yet.
 TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
@@ -136,7 +137,7 @@ TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   EXPECT_GT(e.compared, 140000u);
   EXPECT_LT(e.rmse, 0.2 * kVoxel);
   EXPECT_GT(e.within_voxel, 0.9999 * e.compared);
-  EXPECT_LT(e.max, 1.1 * kVoxel);
+  EXPECT_LT(e.max, 1.05 * kVoxel);
 }
 
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {
