@@ -47,6 +47,12 @@ class PixelImage {
   float nearestDepthAround(uint32_t pixel) const { return nearest_depth_[pixel]; }
   // The pixel of that return (the first in row order among equals); kNoPixel where none has one.
   uint32_t nearestAround(uint32_t pixel) const;
+  // [m] The distance from p (camera frame) to the nearest return in depth of each cell of 2^L x 2^L
+  // pixels around the square of half-width `radius` [px] about (u, v), for the cells whose nearest
+  // return lies before `max_depth`; infinite where none does. Any return is a surface point, so this
+  // bounds the distance from p to the surface (for the voxel's footprint: how near a corner the rays
+  // passing by it came).
+  float distanceToNearestReturns(const Eigen::Vector3f& p, float u, float v, float radius, float max_depth) const;
   // The normal at a pixel with a return; null where its neighbours give none.
   const SurfaceNormal* normal(uint32_t pixel) {
     if (state_[pixel] == NormalState::kUnknown) estimateNormal(pixel);
@@ -62,12 +68,20 @@ class PixelImage {
  private:
   enum class NormalState : uint8_t { kUnknown, kNone, kEstimated };
 
+  void buildNearestLevels();
   void estimateNormal(uint32_t pixel);
 
   const core::DepthFrame* frame_ = nullptr;
   int width_ = 0, height_ = 0;
   std::vector<float> depth_;
   std::vector<float> nearest_depth_, row_nearest_;  // the 3 x 3 minimum; its first pass along rows
+  // The nearest return of each cell of 2^(i+1) pixels: a minimum pyramid (depth infinite: none).
+  struct NearestLevel {
+    int width, height;
+    std::vector<float> depth;
+    std::vector<uint32_t> pixel;
+  };
+  std::vector<NearestLevel> levels_;
   std::vector<float> ray_x_, ray_y_;  // pixel ray (x, y) at z = 1, per column and row
   std::vector<SurfaceNormal> normals_;
   std::vector<NormalState> state_;

@@ -12,6 +12,8 @@
 namespace scx::maps::internal {
 namespace {
 
+constexpr float kHalfDiagonal = 0.866f;  // of a voxel, in voxels: its footprint's radius
+
 class ProjectiveIntegrator final : public TsdfIntegrator {
  public:
   explicit ProjectiveIntegrator(const TsdfIntegratorOptions& options) : options_(options) {}
@@ -142,16 +144,26 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         const float depth = image_.depth(pixel) > 0.0f ? image_.depth(pixel) : INFINITY;
         const uint32_t measured =
             image_.nearestDepthAround(pixel) < depth - update.truncation ? image_.nearestAround(pixel) : pixel;
+        // A ray passing an object more than a pixel from its silhouette carves the voxel at the
+        // truncation distance though the object may come within a fraction of a voxel (beside convex
+        // corners, which every view sees past). Any return is a point of the surface, so a positive
+        // distance is bounded by the distance to the nearest returns in the voxel's footprint (in
+        // the analytic test world: TSDF band RMSE 0.36 -> 0.29 voxel, ESDF max error 1.02 -> 0.95).
+        const auto bounded = [&](float sdf) {
+          if (sdf <= 0.5f * v) return sdf;
+          const float radius = kHalfDiagonal * v * view.fx * inv_z;
+          return std::min(sdf, image_.distanceToNearestReturns(p, uf, vf, radius, p.z() + v));
+        };
         if (image_.depth(measured) == 0.0f) {
           if (update.carve && r2 <= carve_range2)
-            touched |= update.apply(voxel, update.truncation, update.truncation, carve_weight);
+            touched |= update.apply(voxel, update.truncation, bounded(update.truncation), carve_weight);
           continue;
         }
         // Distance along the ray through the voxel centre.
         const float z = image_.depth(measured);
         const float ray_sdf = (z - p.z()) * r * inv_z;
         if (ray_sdf < -update.truncation || (ray_sdf < 0.0f && measured != pixel)) continue;
-        touched |= update.apply(voxel, ray_sdf, surfaceDistance(p, ray_sdf, measured, view, update),
+        touched |= update.apply(voxel, ray_sdf, bounded(surfaceDistance(p, ray_sdf, measured, view, update)),
                                 update.measurementWeight(z));
       }
     }

@@ -119,12 +119,10 @@ TEST(Esdf, FromTheExactTsdfWithinHalfAVoxelOfTheExactDistance) {
   EXPECT_LT(e.max, 0.5 * kVoxel);
 }
 
-// Integrated frames: the TSDF's own errors carry into the distances. The largest left (1.02 voxels,
-// at (3.40, 1.24, 1.48)) lies 0.53 m from box A's corner (2.98, 1.5, 1.3), whose voxels outside the
-// box hold 0.13-0.18 m where the exact distance is 0.03: every view that sees them sees past the
-// corner, more than a pixel from its silhouette, and carves them. The requirement of issue 3 (under
-// one voxel everywhere observed) is not met there yet.
-TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
+// Integrated frames: the TSDF's own errors carry into the distances, the largest near box A's
+// corners, where every view sees past the corner and carves the voxels beside it (0.95 voxels with
+// the bound on the returns in their footprints, 1.02 without; see projective_integrator.cpp).
+TEST(Esdf, FromIntegratedFramesWithinOneVoxelWhereObserved) {
   const test::AnalyticScene scene = test::boxesAndSpheres();
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
   MeasuredSurface measured;
@@ -136,8 +134,8 @@ TEST(Esdf, FromIntegratedFramesWithinOneVoxelAlmostEverywhere) {
   const DistanceErrors e = esdfErrors(layer.esdf(), layer.tsdf(), scene, &measured);
   EXPECT_GT(e.compared, 140000u);
   EXPECT_LT(e.rmse, 0.2 * kVoxel);
-  EXPECT_GT(e.within_voxel, 0.9999 * e.compared);
-  EXPECT_LT(e.max, 1.05 * kVoxel);
+  EXPECT_EQ(e.within_voxel, e.compared);
+  EXPECT_LT(e.max, kVoxel);
 }
 
 TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {
