@@ -1,9 +1,9 @@
 #pragma once
 // Internal to the TSDF integrators: one depth frame's pixels as they read them — the returns within
-// the max range, the nearest return around a pixel, and surface normals. Normals are estimated on
-// first use: a projective integration of a 640 x 480 frame at 0.08 m samples about a third of the
-// pixels and needs normals at only a few percent of them, and estimating all 307,200 cost more than
-// the whole voxel loop.
+// the max range, the nearest return around a pixel and in the cells of a minimum pyramid (for a
+// voxel's footprint), and surface normals. Normals are estimated on first use: a projective
+// integration of a 640 x 480 frame at 0.08 m samples about a third of the pixels and needs normals
+// at only a few percent of them, and estimating all 307,200 cost more than the whole voxel loop.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
