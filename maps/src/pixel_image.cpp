@@ -46,66 +46,83 @@ void PixelImage::prepare(const core::DepthFrame& frame, double max_range, bool n
   const size_t w = static_cast<size_t>(width_);
   for (size_t i = 0; i < count; ++i)
     nearest_depth_[i] = std::min({row_nearest_[i >= w ? i - w : i], row_nearest_[i], row_nearest_[i + w < count ? i + w : i]});
-  buildNearestLevels();
+  buildDepthLevels();
   // Pixels without a return never have a normal.
   state_.resize(count);
   for (size_t i = 0; i < count; ++i)
     state_[i] = normal_correction && depth_[i] > 0.0f ? NormalState::kUnknown : NormalState::kNone;
 }
 
-void PixelImage::buildNearestLevels() {
+void PixelImage::buildDepthLevels() {
   int levels = 0;
   while ((std::max(width_, height_) >> levels) > 1) ++levels;
   levels_.resize(levels);
   for (int l = 0; l < levels; ++l) {
-    // Each cell from the (up to) 2 x 2 pixels or cells below it.
+    // Each cell from the (up to) 2 x 2 pixels or cells below it; no return is infinitely far.
     const bool pixels = l == 0;
-    const int below_w = pixels ? width_ : levels_[l - 1].width, below_h = pixels ? height_ : levels_[l - 1].height;
-    const auto below = [&](int x, int y, float& d, uint32_t& pixel) {
-      const size_t i = static_cast<size_t>(y) * below_w + x;
-      const float di = pixels ? (depth_[i] > 0.0f ? depth_[i] : INFINITY) : levels_[l - 1].depth[i];
-      if (di < d) {
-        d = di;
-        pixel = pixels ? static_cast<uint32_t>(i) : levels_[l - 1].pixel[i];
-      }
-    };
-    NearestLevel& level = levels_[l];
+    const DepthLevel* under = pixels ? nullptr : &levels_[l - 1];
+    const int below_w = pixels ? width_ : under->width, below_h = pixels ? height_ : under->height;
+    DepthLevel& level = levels_[l];
     level.width = (below_w + 1) / 2;
     level.height = (below_h + 1) / 2;
-    level.depth.resize(static_cast<size_t>(level.width) * level.height);
-    level.pixel.resize(level.depth.size());
+    const size_t cells = static_cast<size_t>(level.width) * level.height;
+    level.nearest.resize(cells);
+    level.pixel.resize(cells);
+    level.farthest.resize(cells);
     for (int y = 0; y < level.height; ++y)
       for (int x = 0; x < level.width; ++x) {
-        float d = INFINITY;
+        float nearest = INFINITY, farthest = 0.0f;
         uint32_t pixel = kNoPixel;
         for (int by = 2 * y; by < std::min(2 * y + 2, below_h); ++by)
-          for (int bx = 2 * x; bx < std::min(2 * x + 2, below_w); ++bx) below(bx, by, d, pixel);
+          for (int bx = 2 * x; bx < std::min(2 * x + 2, below_w); ++bx) {
+            const size_t i = static_cast<size_t>(by) * below_w + bx;
+            const float d = pixels ? (depth_[i] > 0.0f ? depth_[i] : INFINITY) : under->nearest[i];
+            if (d < nearest) {
+              nearest = d;
+              pixel = pixels ? static_cast<uint32_t>(i) : under->pixel[i];
+            }
+            farthest = std::max(farthest, pixels ? d : under->farthest[i]);
+          }
         const size_t c = static_cast<size_t>(y) * level.width + x;
-        level.depth[c] = d;
+        level.nearest[c] = nearest;
         level.pixel[c] = pixel;
+        level.farthest[c] = farthest;
       }
   }
+}
+
+PixelImage::CellWindow PixelImage::window(float u, float v, float radius) const {
+  // The level whose cells are at least the radius: at most 3 x 3 of them cover the square.
+  const int l = std::clamp(std::ilogb(std::max(radius, 1.0f)), 0, static_cast<int>(levels_.size()) - 1);
+  const DepthLevel& level = levels_[l];
+  const float inv_cell = 1.0f / static_cast<float>(2 << l);
+  // Truncation is floor here: the bounds are clamped to the image first.
+  return {&level, static_cast<int>(std::max(0.0f, u - radius) * inv_cell),
+          std::min(level.width - 1, static_cast<int>(std::max(0.0f, u + radius) * inv_cell)),
+          static_cast<int>(std::max(0.0f, v - radius) * inv_cell),
+          std::min(level.height - 1, static_cast<int>(std::max(0.0f, v + radius) * inv_cell))};
 }
 
 float PixelImage::distanceToNearestReturns(const Eigen::Vector3f& p, float u, float v, float radius,
                                            float max_depth) const {
   if (levels_.empty()) return INFINITY;
-  // The level whose cells are at least the radius: at most 3 x 3 of them cover the square.
-  const int l = std::clamp(std::ilogb(std::max(radius, 1.0f)), 0, static_cast<int>(levels_.size()) - 1);
-  const NearestLevel& level = levels_[l];
-  const float inv_cell = 1.0f / static_cast<float>(2 << l);
-  // Truncation is floor here: the bounds are clamped to the image first.
-  const int x0 = static_cast<int>(std::max(0.0f, u - radius) * inv_cell);
-  const int x1 = std::min(level.width - 1, static_cast<int>(std::max(0.0f, u + radius) * inv_cell));
-  const int y0 = static_cast<int>(std::max(0.0f, v - radius) * inv_cell);
-  const int y1 = std::min(level.height - 1, static_cast<int>(std::max(0.0f, v + radius) * inv_cell));
+  const CellWindow w = window(u, v, radius);
   float best2 = INFINITY;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const size_t c = static_cast<size_t>(y) * level.width + x;
-      if (level.depth[c] < max_depth) best2 = std::min(best2, (point(level.pixel[c]) - p).squaredNorm());
+  for (int y = w.y0; y <= w.y1; ++y)
+    for (int x = w.x0; x <= w.x1; ++x) {
+      const size_t c = static_cast<size_t>(y) * w.level->width + x;
+      if (w.level->nearest[c] < max_depth) best2 = std::min(best2, (point(w.level->pixel[c]) - p).squaredNorm());
     }
   return std::sqrt(best2);
+}
+
+float PixelImage::farthestDepthIn(float u, float v, float radius) const {
+  if (levels_.empty()) return INFINITY;
+  const CellWindow w = window(u, v, radius);
+  float farthest = 0.0f;
+  for (int y = w.y0; y <= w.y1; ++y)
+    for (int x = w.x0; x <= w.x1; ++x) farthest = std::max(farthest, w.level->farthest[static_cast<size_t>(y) * w.level->width + x]);
+  return farthest;
 }
 
 void PixelImage::estimateAllNormals(int threads) {

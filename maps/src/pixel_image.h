@@ -53,6 +53,9 @@ class PixelImage {
   // bounds the distance from p to the surface (for the voxel's footprint: how near a corner the rays
   // passing by it came).
   float distanceToNearestReturns(const Eigen::Vector3f& p, float u, float v, float radius, float max_depth) const;
+  // [m] The farthest depth over the same cells, infinite where a pixel has no return: everything of
+  // the square beyond it (by the truncation) is occluded.
+  float farthestDepthIn(float u, float v, float radius) const;
   // The normal at a pixel with a return; null where its neighbours give none.
   const SurfaceNormal* normal(uint32_t pixel) {
     if (state_[pixel] == NormalState::kUnknown) estimateNormal(pixel);
@@ -68,20 +71,27 @@ class PixelImage {
  private:
   enum class NormalState : uint8_t { kUnknown, kNone, kEstimated };
 
-  void buildNearestLevels();
+  void buildDepthLevels();
   void estimateNormal(uint32_t pixel);
 
   const core::DepthFrame* frame_ = nullptr;
   int width_ = 0, height_ = 0;
   std::vector<float> depth_;
   std::vector<float> nearest_depth_, row_nearest_;  // the 3 x 3 minimum; its first pass along rows
-  // The nearest return of each cell of 2^(i+1) pixels: a minimum pyramid (depth infinite: none).
-  struct NearestLevel {
+  // The nearest return (depth, pixel) and the farthest depth of each cell of 2^(i+1) pixels: a
+  // pyramid (depth infinite: no return).
+  struct DepthLevel {
     int width, height;
-    std::vector<float> depth;
+    std::vector<float> nearest, farthest;
     std::vector<uint32_t> pixel;
   };
-  std::vector<NearestLevel> levels_;
+  std::vector<DepthLevel> levels_;
+  // The cells of one level that cover a square around a pixel position.
+  struct CellWindow {
+    const DepthLevel* level;
+    int x0, x1, y0, y1;
+  };
+  CellWindow window(float u, float v, float radius) const;
   std::vector<float> ray_x_, ray_y_;  // pixel ray (x, y) at z = 1, per column and row
   std::vector<SurfaceNormal> normals_;
   std::vector<NormalState> state_;

@@ -39,6 +39,7 @@ class ProjectiveIntegrator final : public TsdfIntegrator {
   // threads run them).
   float surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel, const View& view,
                         const TsdfUpdate& update);
+  bool occluded(const core::BlockIndex& index, const View& view, const TsdfUpdate& update, double block_size) const;
   bool integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update, double voxel_size);
   void runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update,
                  Layer<TsdfVoxel>& layer, Worker& worker);
@@ -111,6 +112,23 @@ float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_
   return std::min({refined, upper, to_foot});
 }
 
+// Whether the whole block lies more than the truncation behind every return in its footprint, so
+// that the voxel loop would skip each of its voxels: the candidates beyond the walls, often half of
+// them, cost neither a pass over their voxels nor the clearing of a new block.
+bool ProjectiveIntegrator::occluded(const core::BlockIndex& index, const View& view, const TsdfUpdate& update,
+                                    double block_size) const {
+  const Eigen::Vector3f c =
+      view.R_C_W * ((index.cast<float>() + Eigen::Vector3f::Constant(0.5f)) * static_cast<float>(block_size)) +
+      view.t_C_W;
+  const float radius = kHalfDiagonal * static_cast<float>(block_size);
+  const float near = c.z() - radius;
+  if (near <= 0.0f) return false;
+  // A point of the sphere projects at most f R |c| / (c_z (c_z - R)) from the centre's projection.
+  const float spread = radius * c.norm() / (c.z() * near);
+  const float u = view.fx * c.x() / c.z() + view.cx, v = view.fy * c.y() / c.z() + view.cy;
+  return near > image_.farthestDepthIn(u, v, std::max(view.fx, view.fy) * spread) + update.truncation;
+}
+
 bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view,
                                           const TsdfUpdate& update, double voxel_size) {
   const float v = static_cast<float>(voxel_size);
@@ -176,6 +194,7 @@ void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& vi
                                      Worker& worker) {
   for (size_t i = first; i < candidates_.size(); i += stride) {
     const core::BlockIndex& index = candidates_[i];
+    if (occluded(index, view, update, layer.blockSize())) continue;
     if (Block<TsdfVoxel>* block = layer.block(index)) {
       block->updated |= integrateBlock(*block, view, update, layer.voxelSize());
       continue;
