@@ -7,8 +7,7 @@
 // The paper (Table VI) reports C = 80 % after 8.5 min for SC-Explorer and 14.6 min (not in every
 // run) for Active3D + SCFusion, a 73 % speed-up by its T_baseline / T - 1; M = 80 % after 8.0 min
 // against 10.8 for Active3D + voxblox (35 %) and 8.2 for the Oracle ("on par"). scx runs the same
-// four systems on generated worlds no training data came from (and on an imported mesh world with
-// sensor noise), 5 seeds each.
+// four systems on generated worlds no training data came from, 5 seeds each.
 #include <string>
 #include <tuple>
 #include <vector>
@@ -20,6 +19,80 @@
 using namespace scx;
 using namespace scx::notebook;
 using experiments::MapMetrics;
+
+namespace {
+
+const std::string kOurs = "sc_explorer/base", kTsdf = "active3d_tsdf/base", kScFusion = "active3d_scfusion/base";
+
+// The group's mean of a metric over all voxels at `time` [s], in percent.
+std::string percentAt(const SweepResults& r, const std::string& group, MetricField field, double time) {
+  double sum = 0.0;
+  for (const auto* run : r.runsOf(group)) sum += experiments::valueAt(*run, experiments::VoxelSet::All, field, time);
+  return fixed(100.0 * sum / static_cast<double>(r.runsOf(group).size()), 1) + " %";
+}
+
+std::string finalPercent(const SweepResults& r, const std::string& group, MetricField field) {
+  return fixed(100.0 * experiments::finalValue(r.runsOf(group), experiments::VoxelSet::All, field).mean, 1) + " %";
+}
+
+// Where scx's answer differs from the paper's, and why: the figures are computed from the runs; the
+// reasons are what the runs show, and the tests that would decide what they do not.
+void explainDifferences(const SweepResults& r, Notebook& nb) {
+  if (r.runsOf(kOurs).empty() || r.runsOf(kTsdf).empty() || r.runsOf(kScFusion).empty()) return;
+  // The figures below read the curves at up to 3 minutes (the smoke version's runs are shorter).
+  const auto& first = r.runsOf(kOurs).front()->metrics;
+  for (const auto& run : r.runs)
+    if (run.metrics.size() < 2 || run.metrics.back().time < 180.0) return;
+  const double grid = first[1].time - first[0].time;
+  const double t_ours = meanMinutesTo(r, kOurs, &MapMetrics::C, 0.8);
+  nb.section("Where scx differs from the paper, and why");
+  nb.paragraph(
+      "**Scale.** The generated apartments (12 x 10 m, 4 to 6 rooms: `sim::GeneratorOptions`) are much smaller "
+      "than the paper's environment (three scenes combined, fig:simulation). SC-Explorer reaches C = 80 % after " +
+      fixed(t_ours, 1) + " min here against 8.5 min there, and after 3 of the 15 minutes SC-Explorer has explored E = " +
+      percentAt(r, kOurs, &MapMetrics::E, 180.0) + " of the world, Active3D + TSDF " +
+      percentAt(r, kTsdf, &MapMetrics::E, 180.0) + ". All times are therefore short (and E_C, E_M high), and the evaluation "
+      "grid (" + fixed(grid, 0) + " s, the scenarios' `mission.eval_period`) is " + fixed(100.0 * grid / 60.0 / t_ours, 0) +
+      " % of SC-Explorer's T_C80: differences under one grid step are not resolved.");
+  const double vs_tsdf = experiments::speedUp(meanMinutesTo(r, kTsdf, &MapMetrics::C, 0.8), t_ours);
+  const double vs_tsdf_m = experiments::speedUp(meanMinutesTo(r, kTsdf, &MapMetrics::M, 0.8),
+                                                meanMinutesTo(r, kOurs, &MapMetrics::M, 0.8));
+  nb.paragraph(
+      std::string("**SC-Explorer against Active3D + TSDF.** ") +
+      (vs_tsdf >= 0.0 ? "SC-Explorer is faster here as in the paper" : "Unlike in the paper, SC-Explorer is slower here") +
+      ": speed-up " + fixed(100.0 * vs_tsdf, 0) + " % to C = 80 % and " + fixed(100.0 * vs_tsdf_m, 0) +
+      " % to M = 80 % (paper: Active3D + voxblox did not reach C = 80 % in every run; +35 % to M = 80 %). The "
+      "measured volume M after 30 and 60 s is " + percentAt(r, kOurs, &MapMetrics::M, 30.0) + " and " +
+      percentAt(r, kOurs, &MapMetrics::M, 60.0) + " for SC-Explorer against " + percentAt(r, kTsdf, &MapMetrics::M, 30.0) +
+      " and " + percentAt(r, kTsdf, &MapMetrics::M, 60.0) +
+      " for Active3D + TSDF, so the difference lies in where the planners fly, not in how the maps are scored. "
+      "The likely cause is the scale: in a few small rooms the classical gain already leads to the next unknown "
+      "room, and what scene completion adds (predicted space to look at, optimistic paths through it) has little "
+      "to gain. That is a hypothesis this study does not test: `experiments/sweeps/planning_on_maps.yaml` and "
+      "`information_gains.yaml` separate the map from the gain, and the same sweep on larger worlds "
+      "(`--set world.generator.size=20,15`) tests the scale.");
+  nb.paragraph(
+      "**Final coverage.** C levels off at " + finalPercent(r, kOurs, &MapMetrics::C) + " (SC-Explorer) and " +
+      finalPercent(r, kTsdf, &MapMetrics::C) + " (Active3D + TSDF) but at " + finalPercent(r, kScFusion, &MapMetrics::C) +
+      " on SCFusion's map. The TSDF maps classify an observed voxel with a distance below one voxel as occupied "
+      "(as the paper's release does), so free voxels up to a voxel in front of every surface count as occupied: "
+      "final P_o " + finalPercent(r, kTsdf, &MapMetrics::P_o) + " and R_f " + finalPercent(r, kTsdf, &MapMetrics::R_f) +
+      " on Active3D + TSDF against P_o " + finalPercent(r, kScFusion, &MapMetrics::P_o) + " on SCFusion's occupancy octree. That explains a part of the lead in C of Active3D + SCFusion, "
+      "here the fastest system after the Oracle where the paper found it the slowest; it also measures faster (M = " +
+      percentAt(r, kScFusion, &MapMetrics::M, 30.0) + " after 30 s, T_M80 " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) +
+      " min against " + minutesTo(r, kTsdf, &MapMetrics::M, 0.8) + " for Active3D + TSDF).");
+  nb.paragraph(
+      "**No domain shift.** The shipped network was trained on worlds of the same generator (world seeds from 1000 "
+      "on), so on these worlds its completions are as good as on its test split (`scx eval-sc`: IoU 0.741 in the "
+      "camera's room); the paper's network was trained on NYU and deployed in a simulator, and its wrong "
+      "predictions are what slowed SCFusion (they block views) and what SC-Explorer's confidence threshold and "
+      "optimistic planning guard against. Here the predictions SCFusion takes as occupied are mostly right, and the "
+      "guards cost SC-Explorer time without saving it any: a hypothesis, like the one on scale. The imported office "
+      "world with sensor noise (`experiments/worlds/office_mesh`, a world of the other sweeps) is the domain-shift "
+      "case; this study did not run it.");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "full_systems", "Complete SC-aware mapping and planning systems (Sec. VI-G)",
@@ -51,5 +124,6 @@ int main(int argc, char** argv) {
       rows.push_back({label, speedUp(&MapMetrics::C), paper_c80, speedUp(&MapMetrics::M), paper_m80});
     }
     nb.table({"against", "C = 80 % (scx)", "C = 80 % (paper)", "M = 80 % (scx)", "M = 80 % (paper)"}, rows);
+    explainDifferences(r, nb);
   });
 }
