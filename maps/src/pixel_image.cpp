@@ -34,6 +34,14 @@ void PixelImage::prepare(const core::DepthFrame& frame, double max_range, bool n
       const float z = frame.depth[i];
       depth_[i] = (z > 0.0f && point(u, v, z).squaredNorm() <= range2) ? z : 0.0f;
     }
+  // Pixels without a return never have a normal.
+  state_.resize(count);
+  for (size_t i = 0; i < count; ++i)
+    state_[i] = normal_correction && depth_[i] > 0.0f ? NormalState::kUnknown : NormalState::kNone;
+}
+
+void PixelImage::prepareNeighbourhoods() {
+  const size_t count = depth_.size();
   // The 3 x 3 minimum separably, along rows and then along columns, with no return at infinity.
   const auto key = [&](size_t i) { return depth_[i] > 0.0f ? depth_[i] : INFINITY; };
   row_nearest_.resize(count);
@@ -47,10 +55,6 @@ void PixelImage::prepare(const core::DepthFrame& frame, double max_range, bool n
   for (size_t i = 0; i < count; ++i)
     nearest_depth_[i] = std::min({row_nearest_[i >= w ? i - w : i], row_nearest_[i], row_nearest_[i + w < count ? i + w : i]});
   buildDepthLevels();
-  // Pixels without a return never have a normal.
-  state_.resize(count);
-  for (size_t i = 0; i < count; ++i)
-    state_[i] = normal_correction && depth_[i] > 0.0f ? NormalState::kUnknown : NormalState::kNone;
 }
 
 void PixelImage::buildDepthLevels() {

@@ -31,6 +31,9 @@ class PixelImage {
   // Reads `frame` (which must outlive every later call until the next prepare): its returns within
   // `max_range`, and, with `normal_correction`, its normals on demand (without, no pixel has one).
   void prepare(const core::DepthFrame& frame, double max_range, bool normal_correction);
+  // After prepare, for the neighbourhood queries below (nearestDepthAround to farthestDepthIn),
+  // which the projective integrator needs and the merged one does not.
+  void prepareNeighbourhoods();
   // Estimates every normal now. Needed before several threads read the image: then no read writes.
   void estimateAllNormals(int threads);
 

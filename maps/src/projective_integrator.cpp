@@ -211,6 +211,7 @@ void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& vi
 
 void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) {
   image_.prepare(frame, options_.max_range, options_.normal_correction);
+  image_.prepareNeighbourhoods();
   collectCandidates(frame, layer);
   const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const core::CameraIntrinsics& k = frame.intrinsics;
