@@ -66,11 +66,10 @@ void explainDifferences(const SweepResults& r, Notebook& nb) {
       percentAt(r, kOurs, &MapMetrics::M, 60.0) + " for SC-Explorer against " + percentAt(r, kTsdf, &MapMetrics::M, 30.0) +
       " and " + percentAt(r, kTsdf, &MapMetrics::M, 60.0) +
       " for Active3D + TSDF, so the difference lies in where the planners fly, not in how the maps are scored. "
-      "The likely cause is the scale: in a few small rooms the classical gain already leads to the next unknown "
-      "room, and what scene completion adds (predicted space to look at, optimistic paths through it) has little "
-      "to gain. That is a hypothesis this study does not test: `experiments/sweeps/planning_on_maps.yaml` and "
-      "`information_gains.yaml` separate the map from the gain, and the same sweep on larger worlds "
-      "(`--set world.generator.size=20,15`) tests the scale.");
+      "Scale alone does not explain it: in the scale check on 20 x 15 m worlds (`experiments/results/"
+      "full_systems_large/`: 2 worlds x 2 seeds, evaluated every 10 s, run at a later commit) SC-Explorer is "
+      "still slower, T_C80 5.9 against 5.0 min (-15 %), in 3 of the 4 paired runs. What is left to test is the "
+      "map and the gain, which `experiments/sweeps/planning_on_maps.yaml` and `information_gains.yaml` separate.");
   nb.paragraph(
       "**Final coverage.** C levels off at " + finalPercent(r, kOurs, &MapMetrics::C) + " (SC-Explorer) and " +
       finalPercent(r, kTsdf, &MapMetrics::C) + " (Active3D + TSDF) but at " + finalPercent(r, kScFusion, &MapMetrics::C) +
@@ -87,7 +86,7 @@ void explainDifferences(const SweepResults& r, Notebook& nb) {
       "camera's room); the paper's network was trained on NYU and deployed in a simulator, and its wrong "
       "predictions are what slowed SCFusion (they block views) and what SC-Explorer's confidence threshold and "
       "optimistic planning guard against. Here the predictions SCFusion takes as occupied are mostly right, and the "
-      "guards cost SC-Explorer time without saving it any: a hypothesis, like the one on scale. The imported office "
+      "guards cost SC-Explorer time without saving it any: a hypothesis. The imported office "
       "world with sensor noise (`experiments/worlds/office_mesh`, a world of the other sweeps) is the domain-shift "
       "case; this study did not run it.");
 }
