@@ -43,13 +43,13 @@ void PixelImage::prepare(const core::DepthFrame& frame, double max_range, bool n
 void PixelImage::prepareNeighbourhoods() {
   const size_t count = depth_.size();
   // The 3 x 3 minimum separably, along rows and then along columns, with no return at infinity.
-  const auto key = [&](size_t i) { return depth_[i] > 0.0f ? depth_[i] : INFINITY; };
   row_nearest_.resize(count);
   nearest_depth_.resize(count);
   for (int v = 0; v < height_; ++v) {
     const size_t first = static_cast<size_t>(v) * width_, last = first + width_ - 1;
     for (size_t i = first; i <= last; ++i)
-      row_nearest_[i] = std::min({key(i > first ? i - 1 : i), key(i), key(i < last ? i + 1 : i)});
+      row_nearest_[i] =
+          std::min({returnDepth(i > first ? i - 1 : i), returnDepth(i), returnDepth(i < last ? i + 1 : i)});
   }
   const size_t w = static_cast<size_t>(width_);
   for (size_t i = 0; i < count; ++i)
@@ -80,7 +80,7 @@ void PixelImage::buildDepthLevels() {
         for (int by = 2 * y; by < std::min(2 * y + 2, below_h); ++by)
           for (int bx = 2 * x; bx < std::min(2 * x + 2, below_w); ++bx) {
             const size_t i = static_cast<size_t>(by) * below_w + bx;
-            const float d = pixels ? (depth_[i] > 0.0f ? depth_[i] : INFINITY) : under->nearest[i];
+            const float d = pixels ? returnDepth(static_cast<uint32_t>(i)) : under->nearest[i];
             if (d < nearest) {
               nearest = d;
               pixel = pixels ? static_cast<uint32_t>(i) : under->pixel[i];
@@ -149,9 +149,9 @@ uint32_t PixelImage::nearestAround(uint32_t pixel) const {
   for (int y = v0; y <= v1; ++y)
     for (int x = u0; x <= u1; ++x) {
       const uint32_t i = static_cast<uint32_t>(y * width_ + x);
-      if (depth_[i] > 0.0f && depth_[i] < nearest_depth) {
+      if (returnDepth(i) < nearest_depth) {
         nearest = i;
-        nearest_depth = depth_[i];
+        nearest_depth = returnDepth(i);
       }
     }
   return nearest;

@@ -5,6 +5,7 @@
 // integration of a 640 x 480 frame at 0.08 m samples about a third of the pixels and needs normals
 // at only a few percent of them, and estimating all 307,200 cost more than the whole voxel loop.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -37,10 +38,10 @@ class PixelImage {
   // Estimates every normal now. Needed before several threads read the image: then no read writes.
   void estimateAllNormals(int threads);
 
-  int width() const { return width_; }
-  int height() const { return height_; }
   // [m] z of the return at a pixel within the max range; 0 = none (free space up to the range).
   float depth(uint32_t pixel) const { return depth_[pixel]; }
+  // [m] The same with no return infinitely far: the key of the nearest-return queries.
+  float returnDepth(uint32_t pixel) const { return depth_[pixel] > 0.0f ? depth_[pixel] : INFINITY; }
   // The measured point of pixel (u, v) at depth z, in the camera frame.
   Eigen::Vector3f point(int u, int v, float z) const { return Eigen::Vector3f(ray_x_[u] * z, ray_y_[v] * z, z); }
   Eigen::Vector3f point(uint32_t pixel) const {

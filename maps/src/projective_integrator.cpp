@@ -159,9 +159,9 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
         // front of it (the voxel is not carved), but behind it the voxel is inside the object or free
         // space past its edge, which this view cannot tell (taken as inside, free voxels beside box
         // B's edges fell below zero: 1.08 voxels of ESDF error).
-        const float depth = image_.depth(pixel) > 0.0f ? image_.depth(pixel) : INFINITY;
-        const uint32_t measured =
-            image_.nearestDepthAround(pixel) < depth - update.truncation ? image_.nearestAround(pixel) : pixel;
+        const uint32_t measured = image_.nearestDepthAround(pixel) < image_.returnDepth(pixel) - update.truncation
+                                      ? image_.nearestAround(pixel)
+                                      : pixel;
         // A ray passing an object more than a pixel from its silhouette carves the voxel at the
         // truncation distance though the object may come within a fraction of a voxel (beside convex
         // corners, which every view sees past). Any return is a point of the surface, so a positive
