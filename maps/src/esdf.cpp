@@ -181,8 +181,13 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
   // until the sites are made. The crossings are found from the (few) voxels behind surfaces, also
   // just outside the box.
   const float surface = static_cast<float>(v);
+  // Each cell is listed once, when it is first entered, so that the sites are made from the list
+  // rather than from a scan of the region.
+  candidates_.clear();
   const auto enter = [&](const core::VoxelIndex& g, double offset) {
-    double& key = grid_[cell(g)];
+    const ptrdiff_t c = cell(g);
+    double& key = grid_[c];
+    if (key == kInf) candidates_.push_back({g, c});
     key = std::min(key, offset);
   };
   const VoxelBox around = box.dilated(1);
@@ -214,22 +219,18 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
             }
         }
   }
-  // Each site's surface point: its distance to the surface along the TSDF's normal.
-  for (const auto& [index, block] : tsdf.blocks()) {
-    const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
-                           .intersect(box);
-    if (b.empty()) continue;
-    for (int z = b.lo.z(); z <= b.hi.z(); ++z)
-      for (int y = b.lo.y(); y <= b.hi.y(); ++y)
-        for (int x = b.lo.x(); x <= b.hi.x(); ++x) {
-          const core::VoxelIndex g(x, y, z);
-          const ptrdiff_t c = cell(g);
-          if (grid_[c] == kInf) continue;
-          const float offset = static_cast<float>(grid_[c]);
-          nearest_[c] = static_cast<int32_t>(sites_.size());
-          sites_.push_back({g, -offset * tsdfNormal(tsdf, *block, g)});
-          grid_[c] = fraction * (((x & mask) << (2 * bits)) | ((y & mask) << bits) | (z & mask));
-        }
+  // Each site's surface point: its distance to the surface along the TSDF's normal. (Site ids follow
+  // the candidates' order; no result depends on them.)
+  const Block<TsdfVoxel>* site_block = nullptr;
+  for (const Candidate& candidate : candidates_) {
+    const core::VoxelIndex& g = candidate.voxel;
+    const core::BlockIndex b = core::blockIndex(g, kBlockSize);
+    if (!site_block || site_block->index() != b) site_block = tsdf.block(b);
+    const ptrdiff_t c = candidate.cell;
+    const float offset = static_cast<float>(grid_[c]);
+    nearest_[c] = static_cast<int32_t>(sites_.size());
+    sites_.push_back({g, -offset * tsdfNormal(tsdf, *site_block, g)});
+    grid_[c] = fraction * (((g.x() & mask) << (2 * bits)) | ((g.y() & mask) << bits) | (g.z() & mask));
   }
   const int longest = n.maxCoeff();
   parabolas_.resize(longest + 1);
@@ -273,12 +274,16 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
           const Eigen::Vector3i l = g - box.lo;
           const Eigen::Vector3i lo = (l.array() > 0).select(Eigen::Vector3i::Constant(-1), 0);
           const Eigen::Vector3i hi = (l.array() < n.array() - 1).select(Eigen::Vector3i::Constant(1), 0);
+          // Neighbours mostly share their nearest sites: each distinct one is measured once.
+          int32_t seen[27];
+          int distinct = 0;
           float best2 = max_distance * max_distance;
           for (int dz = lo.z(); dz <= hi.z(); ++dz)
             for (int dy = lo.y(); dy <= hi.y(); ++dy)
               for (int dx = lo.x(); dx <= hi.x(); ++dx) {
                 const int32_t id = nearest_[(l.x() + dx) * sx + (l.y() + dy) * sy + (l.z() + dz) * sz];
-                if (id < 0) continue;
+                if (id < 0 || std::find(seen, seen + distinct, id) != seen + distinct) continue;
+                seen[distinct++] = id;
                 const Site& s = sites_[id];
                 best2 = std::min(best2, ((g - s.voxel).cast<float>() * voxel - s.to_surface).squaredNorm());
               }

@@ -93,6 +93,11 @@ class Esdf {
   std::vector<double> grid_;
   std::vector<int32_t> nearest_;
   std::vector<Site> sites_;
+  struct Candidate {  // a cell entered as a site: its voxel and its cell of the region
+    core::VoxelIndex voxel;
+    ptrdiff_t cell;
+  };
+  std::vector<Candidate> candidates_;
   std::vector<double> line_, bounds_;
   std::vector<int32_t> line_sites_;
   std::vector<int> parabolas_;
