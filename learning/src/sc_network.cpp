@@ -22,6 +22,25 @@ torch::nn::Conv2dOptions conv2(int in, int out, int kernel) {
   return torch::nn::Conv2dOptions(in, out, kernel).padding(kernel / 2);
 }
 
+// A convolution's parameters as ForwardConv lays them out: [kz][ky][kx][in][out] (2D: [ky][kx][in][out]).
+template <class Conv>
+ForwardConv forwardConv(const Conv& conv) {
+  const auto& o = conv->options;
+  const torch::Tensor w = conv->weight.detach();
+  ForwardConv f;
+  f.out = static_cast<int>(w.size(0));
+  f.in = static_cast<int>(w.size(1));
+  const int dims = static_cast<int>(w.dim()) - 2;
+  for (int i = 0; i < dims; ++i) f.kernel[i] = static_cast<int>(w.size(w.dim() - 1 - i));  // torch: (z,) y, x
+  f.stride = static_cast<int>(o.stride()->front());
+  f.dilation = static_cast<int>(o.dilation()->front());
+  const torch::Tensor laid = (dims == 3 ? w.permute({2, 3, 4, 1, 0}) : w.permute({2, 3, 1, 0})).contiguous();
+  f.weight.assign(laid.data_ptr<float>(), laid.data_ptr<float>() + laid.numel());
+  const torch::Tensor b = conv->bias.detach().contiguous();
+  f.bias.assign(b.data_ptr<float>(), b.data_ptr<float>() + b.numel());
+  return f;
+}
+
 bool sameIntrinsics(const core::CameraIntrinsics& a, const core::CameraIntrinsics& b) {
   return a.width == b.width && a.height == b.height && std::abs(a.fx - b.fx) < 1e-9 && std::abs(a.fy - b.fy) < 1e-9 &&
          std::abs(a.cx - b.cx) < 1e-9 && std::abs(a.cy - b.cy) < 1e-9 && std::abs(a.max_range - b.max_range) < 1e-9;
@@ -59,6 +78,10 @@ torch::Tensor BottleneckBlockImpl::forward(const torch::Tensor& x) {
   torch::Tensor y = torch::relu(reduce_->forward(x));
   y = torch::relu(conv_->forward(y));
   return torch::relu(x + expand_->forward(y));
+}
+
+ForwardWeights::Block BottleneckBlockImpl::forwardWeights() const {
+  return {forwardConv(reduce_), forwardConv(conv_), forwardConv(expand_)};
 }
 
 ScNetModuleImpl::ScNetModuleImpl(const NetworkConfig& config, const core::ScVolumeOptions& volume)
@@ -101,6 +124,31 @@ torch::Tensor ScNetModuleImpl::forward(const InputBatch& input) {
   // (12 x in) @ (B, in, V): the skip as one matrix product, several times faster than a 1x1x1 Conv3d here.
   const torch::Tensor skip = torch::matmul(skip_->weight, volume.flatten(2)).view_as(x);
   return x + skip;
+}
+
+ForwardWeights ScNetModuleImpl::forwardWeights() const {
+  ForwardWeights w;
+  w.depth_channels = config_.depth_channels;
+  w.trunk_channels = config_.trunk_channels;
+  w.view_channels = config_.view_channels;
+  w.depth_in = forwardConv(depth_in_);
+  w.depth_a = forwardConv(depth_a_);
+  w.depth_b = forwardConv(depth_b_);
+  w.reduce = forwardConv(reduce_);
+  for (const auto& block : blocks_) w.blocks.push_back(block->forwardWeights());
+  w.fuse = forwardConv(fuse_);
+  // The transposed convolution's weight is (in, out, kz, ky, kx): [in][kz][ky][kx][out].
+  const torch::Tensor up = up_->weight.detach().permute({0, 2, 3, 4, 1}).contiguous();
+  w.up.in = static_cast<int>(up_->weight.size(0));
+  w.up.out = static_cast<int>(up_->weight.size(1));
+  w.up.kernel = Eigen::Vector3i::Constant(2);
+  w.up.stride = 2;
+  w.up.weight.assign(up.data_ptr<float>(), up.data_ptr<float>() + up.numel());
+  const torch::Tensor up_bias = up_->bias.detach().contiguous();
+  w.up.bias.assign(up_bias.data_ptr<float>(), up_bias.data_ptr<float>() + up_bias.numel());
+  const torch::Tensor skip = skip_->weight.detach().t().contiguous();
+  w.skip.assign(skip.data_ptr<float>(), skip.data_ptr<float>() + skip.numel());
+  return w;
 }
 
 NetworkInput networkInputFor(const core::DepthFrame& frame, const ScNetwork::Impl& net) {
@@ -241,15 +289,28 @@ ScNetwork ScNetwork::load(const std::string& path) {
   }
 }
 
-std::vector<float> ScNetwork::classPlanes(const core::DepthFrame& frame) {
+std::vector<float> ScNetwork::runForward(const core::DepthFrame& frame, bool probabilities) {
+  const NetworkInput input = networkInputFor(frame, *impl_);
+  const auto& k = impl_->conventions.intrinsics;
+  std::vector<float> planes;
+  torch::NoGradGuard no_grad;
+  impl_->forward.run(impl_->module->forwardWeights(), input, k.width, k.height, impl_->conventions.volume.dims,
+                     probabilities ? ScNetworkForward::Output::Probabilities : ScNetworkForward::Output::Logits,
+                     static_cast<float>(impl_->empty_logit_bias), planes);
+  return planes;
+}
+
+std::vector<float> ScNetwork::classPlanes(const core::DepthFrame& frame) { return runForward(frame, true); }
+
+std::vector<float> ScNetwork::logits(const core::DepthFrame& frame) { return runForward(frame, false); }
+
+std::vector<float> ScNetwork::torchLogits(const core::DepthFrame& frame) {
   const NetworkInput input = networkInputFor(frame, *impl_);
   torch::InferenceMode guard;
   impl_->module->eval();
-  torch::Tensor logits = impl_->module->forward(makeInputBatch({&input}, *impl_));
-  if (impl_->empty_logit_bias != 0.0) logits.select(1, 0).add_(impl_->empty_logit_bias);
-  const torch::Tensor probs = torch::softmax(logits, 1).contiguous();
-  const float* p = probs.data_ptr<float>();
-  return std::vector<float>(p, p + probs.numel());
+  const torch::Tensor logits = impl_->module->forward(makeInputBatch({&input}, *impl_)).contiguous();
+  const float* p = logits.data_ptr<float>();
+  return std::vector<float>(p, p + logits.numel());
 }
 
 core::ScPrediction ScNetwork::predict(const core::DepthFrame& frame) {

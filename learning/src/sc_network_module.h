@@ -2,6 +2,7 @@
 // LibTorch side of learning/sc_network.h, shared by sc_network.cpp and training.cpp only.
 #include <torch/torch.h>
 
+#include "sc_network_forward.h"
 #include "scx/learning/sc_network.h"
 
 namespace scx::learning {
@@ -18,6 +19,7 @@ class BottleneckBlockImpl : public torch::nn::Module {
  public:
   BottleneckBlockImpl(int channels, int dilation);
   torch::Tensor forward(const torch::Tensor& x);
+  ForwardWeights::Block forwardWeights() const;
 
  private:
   torch::nn::Conv3d reduce_{nullptr}, conv_{nullptr}, expand_{nullptr};
@@ -29,6 +31,8 @@ class ScNetModuleImpl : public torch::nn::Module {
   ScNetModuleImpl(const NetworkConfig& config, const core::ScVolumeOptions& volume);
   // Logits (B, 12, Z, Y, X).
   torch::Tensor forward(const InputBatch& input);
+  // The parameters in the layout of the inference forward pass (sc_network_forward.h).
+  ForwardWeights forwardWeights() const;
 
  private:
   NetworkConfig config_;
@@ -49,6 +53,7 @@ struct ScNetwork::Impl {
   double empty_logit_bias = 0.0;
   std::string training_note;
   ScNetModule module{nullptr};
+  ScNetworkForward forward;  // the inference forward pass and its scratch
 };
 
 // Stacks the inputs of several frames (their intrinsics must equal the conventions').

@@ -82,8 +82,13 @@ class ScNetwork {
   void setTrainingNote(const std::string& note);
 
   // Class probabilities, plane after plane (kNumClasses x voxelCount()), for one frame whose
-  // intrinsics must equal the conventions' (throws scx::Error otherwise). Inference mode, no grad.
+  // intrinsics must equal the conventions' (throws scx::Error otherwise), from the inference forward
+  // pass outside LibTorch (one thread).
   std::vector<float> classPlanes(const core::DepthFrame& frame);
+  // The raw logits (before the empty-logit bias), in the same layout: from the inference forward
+  // pass, and from LibTorch's forward (the graph training runs), which the first is checked against.
+  std::vector<float> logits(const core::DepthFrame& frame);
+  std::vector<float> torchLogits(const core::DepthFrame& frame);
   // The same as an ScPrediction (every voxel valid).
   core::ScPrediction predict(const core::DepthFrame& frame);
 
@@ -92,6 +97,7 @@ class ScNetwork {
 
  private:
   explicit ScNetwork(std::unique_ptr<Impl> impl);
+  std::vector<float> runForward(const core::DepthFrame& frame, bool probabilities);
   std::unique_ptr<Impl> impl_;
 };
 
