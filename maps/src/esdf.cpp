@@ -274,16 +274,14 @@ void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::Block
           const Eigen::Vector3i l = g - box.lo;
           const Eigen::Vector3i lo = (l.array() > 0).select(Eigen::Vector3i::Constant(-1), 0);
           const Eigen::Vector3i hi = (l.array() < n.array() - 1).select(Eigen::Vector3i::Constant(1), 0);
-          // Neighbours mostly share their nearest sites: each distinct one is measured once.
-          int32_t seen[27];
-          int distinct = 0;
+          // Neighbours along x mostly share their nearest site: a repeated one is measured once.
           float best2 = max_distance * max_distance;
           for (int dz = lo.z(); dz <= hi.z(); ++dz)
             for (int dy = lo.y(); dy <= hi.y(); ++dy)
-              for (int dx = lo.x(); dx <= hi.x(); ++dx) {
+              for (int dx = lo.x(), last = -1; dx <= hi.x(); ++dx) {
                 const int32_t id = nearest_[(l.x() + dx) * sx + (l.y() + dy) * sy + (l.z() + dz) * sz];
-                if (id < 0 || std::find(seen, seen + distinct, id) != seen + distinct) continue;
-                seen[distinct++] = id;
+                if (id < 0 || id == last) continue;
+                last = id;
                 const Site& s = sites_[id];
                 best2 = std::min(best2, ((g - s.voxel).cast<float>() * voxel - s.to_surface).squaredNorm());
               }
