@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <ceres/ceres.h>
 
 namespace scx::planners {
 namespace {
+
+constexpr double kAtRest = 1e-6;      // [m/s] below which the robot counts as at rest
+constexpr double kLimitSlack = 1e-9;  // rounding allowed on the limits of the samples
+constexpr int kTimingAttempts = 32;   // retimings (lower speeds where a turn or a limit needs it)
 
 // w (a - 2 b + c): the acceleration of the uniform B-spline at b, up to the knot interval.
 struct SecondDifference {
@@ -31,6 +36,18 @@ struct PathDistance {
   Eigen::Vector3d p0;
 };
 
+// w ((a + 4 b + c) / 6 - q): the curve's knot at control point b passes near the viewpoint q.
+struct KnotDistance {
+  KnotDistance(double w, const Eigen::Vector3d& q) : w(w), q(q) {}
+  template <class T>
+  bool operator()(const T* a, const T* b, const T* c, T* r) const {
+    for (int i = 0; i < 3; ++i) r[i] = T(w) * ((a[i] + T(4) * b[i] + c[i]) / T(6) - T(q[i]));
+    return true;
+  }
+  double w;
+  Eigen::Vector3d q;
+};
+
 // w max(0, clearance - d(p)) with the ESDF distance d and its gradient; zero where unobserved.
 class Clearance final : public ceres::SizedCostFunction<1, 3> {
  public:
@@ -51,13 +68,16 @@ class Clearance final : public ceres::SizedCostFunction<1, 3> {
   double w_, clearance_;
 };
 
-// Points along the polyline every `spacing` metres at most, ends included.
-std::vector<Eigen::Vector3d> resample(const std::vector<dynamics::Waypoint>& path, double spacing) {
-  std::vector<Eigen::Vector3d> out{path.front().position};
-  for (size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector3d a = path[i - 1].position, b = path[i].position;
+// The polyline start -> path, every `spacing` metres at most, ends included; `views` receives the
+// index of each of the path's viewpoints among the points.
+std::vector<Eigen::Vector3d> resample(const Eigen::Vector3d& start, const std::vector<dynamics::Waypoint>& path,
+                                      double spacing, std::vector<size_t>& views) {
+  std::vector<Eigen::Vector3d> out{start};
+  for (const dynamics::Waypoint& w : path) {
+    const Eigen::Vector3d a = out.back(), b = w.position;
     const int n = static_cast<int>(std::ceil((b - a).norm() / spacing));
     for (int k = 1; k <= n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+    if (w.view) views.push_back(out.size() - 1);
   }
   return out;
 }
@@ -71,23 +91,89 @@ Eigen::Vector3d bspline(const std::vector<Eigen::Vector3d>& c, size_t segment, d
   return b0 * c[segment] + b1 * c[segment + 1] + b2 * c[segment + 2] + b3 * c[segment + 3];
 }
 
+// The curve of control points c at arc-length spacing (its first point is c's start knot).
+std::vector<Eigen::Vector3d> sampleCurve(const std::vector<Eigen::Vector3d>& c, double control_spacing,
+                                         double spacing) {
+  std::vector<Eigen::Vector3d> curve;
+  const size_t segments = c.size() - 3;
+  const int per_segment = std::max(4, static_cast<int>(std::ceil(4.0 * control_spacing / spacing)));
+  for (size_t s = 0; s < segments; ++s)
+    for (int k = 0; k < per_segment; ++k) curve.push_back(bspline(c, s, static_cast<double>(k) / per_segment));
+  curve.push_back(bspline(c, segments - 1, 1.0));
+  std::vector<Eigen::Vector3d> p{curve.front()};
+  double since = 0.0;
+  for (size_t i = 1; i < curve.size(); ++i) {
+    since += (curve[i] - curve[i - 1]).norm();
+    if (since >= spacing || i + 1 == curve.size()) {
+      if (i + 1 == curve.size() && since < 0.5 * spacing && p.size() > 1) p.pop_back();
+      p.push_back(curve[i]);
+      since = 0.0;
+    }
+  }
+  return p;
+}
+
+// Speeds at the samples: the largest within `cap`, from v0 with tangential acceleration a_t, to
+// rest at the end (a forward and a backward pass). v[0] < v0 when the curve is too short to stop.
+std::vector<double> speeds(const std::vector<double>& ds, std::vector<double> v, double v0, double a_t) {
+  const size_t n = v.size();
+  v[0] = v0;
+  v[n - 1] = 0.0;
+  for (size_t i = 1; i < n; ++i) v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + 2.0 * a_t * ds[i]));
+  for (size_t i = n - 1; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * a_t * ds[i + 1]));
+  return v;
+}
+
+// Whether the samples keep the limits, from their own values and finite differences.
+bool withinLimits(const std::vector<dynamics::TrajectoryPoint>& s, const dynamics::RampLimits& limits) {
+  for (size_t i = 1; i < s.size(); ++i) {
+    const double dt = s[i].time - s[i - 1].time;
+    if (!(dt > 0.0)) return false;
+    if (s[i].velocity.norm() > limits.v_max + kLimitSlack) return false;
+    if ((s[i].velocity - s[i - 1].velocity).norm() > limits.a_max * dt + kLimitSlack) return false;
+    if (std::abs(s[i].yaw_rate) > limits.yaw_rate_max + kLimitSlack) return false;
+    if (std::abs(s[i].yaw_rate - s[i - 1].yaw_rate) > limits.yaw_accel_max * dt + kLimitSlack) return false;
+  }
+  return true;
+}
+
+// Whether the robot's sphere is free at the samples and between them, at most half a voxel apart.
+bool collisionFree(const std::vector<dynamics::TrajectoryPoint>& s, const CollisionChecker& checker) {
+  const double step = 0.5 * checker.voxelSize();
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (!checker.isValid(s[i].position)) return false;
+    if (i == 0) continue;
+    const Eigen::Vector3d a = s[i - 1].position, b = s[i].position;
+    const int n = static_cast<int>(std::ceil((b - a).norm() / step));
+    for (int k = 1; k < n; ++k)
+      if (!checker.isValid(a + (b - a) * (static_cast<double>(k) / n))) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 CeresBackend::CeresBackend(const CeresBackendOptions& options, const dynamics::RampLimits& limits)
-    : options_(options), limits_(limits), fallback_(limits) {
+    : options_(options), limits_(limits), ramp_(limits) {
   options.validate("planner.trajectory.ceres");
   limits.validate("planner.limits");
 }
 
-std::vector<Eigen::Vector3d> CeresBackend::refine(const std::vector<dynamics::Waypoint>& path,
+std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoint& start,
+                                                  const std::vector<dynamics::Waypoint>& path,
                                                   const maps::Esdf* esdf) const {
-  const std::vector<Eigen::Vector3d> points = resample(path, options_.control_spacing);
-  // Tripled ends: the curve starts and ends there, at rest.
-  std::vector<Eigen::Vector3d> c{points.front(), points.front()};
+  std::vector<size_t> views;
+  const std::vector<Eigen::Vector3d> points = resample(start.position, path, options_.control_spacing, views);
+  // The start knot is the current position; its neighbours lie along the current velocity (a
+  // slower robot commits to its direction over a shorter stretch), or on it at rest.
+  const double speed = start.velocity.norm();
+  const Eigen::Vector3d lead = start.velocity * (options_.control_spacing / std::max(speed, limits_.v_max));
+  std::vector<Eigen::Vector3d> c{points.front() - lead, points.front()};
   c.insert(c.end(), points.begin(), points.end());
+  c[2] += lead;
+  c.push_back(points.back());  // tripled end: at rest at the target
   c.push_back(points.back());
-  c.push_back(points.back());
-  if (points.size() < 3) return c;
+  if (c.size() < 7) return c;  // no free control point
 
   ceres::Problem problem;
   for (auto& p : c) problem.AddParameterBlock(p.data(), 3);
@@ -103,6 +189,14 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const std::vector<dynamics::Wa
       problem.AddResidualBlock(new Clearance(*esdf, options_.clearance_weight, options_.clearance), nullptr,
                                c[i].data());
   }
+  if (options_.viewpoint_weight > 0.0)
+    for (size_t r : views) {
+      const size_t j = r + 2;  // points[r] is control point r + 2
+      if (j <= 2 || j + 3 >= c.size()) continue;  // the fixed start, or the exact end
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KnotDistance, 3, 3, 3, 3>(
+                                   new KnotDistance(options_.viewpoint_weight, points[r])),
+                               nullptr, c[j - 1].data(), c[j].data(), c[j + 1].data());
+    }
   for (size_t i = 0; i < 3; ++i) {
     problem.SetParameterBlockConstant(c[i].data());
     problem.SetParameterBlockConstant(c[c.size() - 1 - i].data());
@@ -119,37 +213,29 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const std::vector<dynamics::Wa
   return c;
 }
 
-TimedPath CeresBackend::plan(const std::vector<dynamics::Waypoint>& path, double start_time,
-                             const TrajectoryContext& context) const {
-  double length = 0.0;
-  for (size_t i = 1; i < path.size(); ++i) length += (path[i].position - path[i - 1].position).norm();
-  if (length < options_.sample_spacing) return fallback_.plan(path, start_time, context);  // a turn in place
-  const std::vector<Eigen::Vector3d> c = refine(path, context.esdf);
-  if (c.empty()) return fallback_.plan(path, start_time, context);
+TimedPath CeresBackend::fallback(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
+                                 const TrajectoryContext& context, Fallback reason) const {
+  TimedPath timed = ramp_.plan(start, path, context);
+  timed.fallback = reason;
+  return timed;
+}
 
-  // The curve, sampled densely enough for the spacing, then re-spaced by arc length.
-  std::vector<Eigen::Vector3d> curve;
-  const size_t segments = c.size() - 3;
-  const int per_segment = std::max(
-      4, static_cast<int>(std::ceil(4.0 * options_.control_spacing / options_.sample_spacing)));
-  for (size_t s = 0; s < segments; ++s)
-    for (int k = 0; k < per_segment; ++k) curve.push_back(bspline(c, s, static_cast<double>(k) / per_segment));
-  curve.push_back(bspline(c, segments - 1, 1.0));
-  std::vector<Eigen::Vector3d> p{curve.front()};
-  double since = 0.0;
-  for (size_t i = 1; i < curve.size(); ++i) {
-    since += (curve[i] - curve[i - 1]).norm();
-    if (since >= options_.sample_spacing || i + 1 == curve.size()) {
-      if (i + 1 == curve.size() && since < 0.5 * options_.sample_spacing && p.size() > 1) p.pop_back();
-      p.push_back(curve[i]);
-      since = 0.0;
-    }
-  }
+TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
+                             const TrajectoryContext& context) const {
+  core::require(!path.empty(), "planner.trajectory", "a path needs at least one waypoint");
+  double length = (path.front().position - start.position).norm();
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i].position - path[i - 1].position).norm();
+  const double v0 = start.velocity.norm();
+  if (length < options_.sample_spacing && v0 < kAtRest) return ramp_.plan(start, path, context);  // a turn in place
+  const std::vector<Eigen::Vector3d> c = refine(start, path, context.esdf);
+  if (c.empty()) return fallback(start, path, context, Fallback::Solver);
+  std::vector<Eigen::Vector3d> p = sampleCurve(c, options_.control_spacing, options_.sample_spacing);
   const size_t n = p.size();
-  if (n < 3) return fallback_.plan(path, start_time, context);
+  if (n < 3) return fallback(start, path, context, Fallback::Limits);
+  p.front() = start.position;
 
   // Curvature (Menger, from neighbours), tangents and normals at the samples.
-  std::vector<double> ds(n, 0.0), kappa(n, 0.0), v(n, 0.0);
+  std::vector<double> ds(n, 0.0), kappa(n, 0.0);
   std::vector<Eigen::Vector3d> tangent(n), normal(n, Eigen::Vector3d::Zero());
   for (size_t i = 1; i < n; ++i) ds[i] = (p[i] - p[i - 1]).norm();
   for (size_t i = 0; i < n; ++i) {
@@ -157,54 +243,94 @@ TimedPath CeresBackend::plan(const std::vector<dynamics::Waypoint>& path, double
     tangent[i] = (d - a).normalized();
     if (i == 0 || i + 1 == n) continue;
     const Eigen::Vector3d ab = b - a, bd = d - b, ad = d - a;
-    const double area2 = ab.cross(bd).norm();
-    kappa[i] = 2.0 * area2 / (ab.norm() * bd.norm() * ad.norm());
+    kappa[i] = 2.0 * ab.cross(bd).norm() / (ab.norm() * bd.norm() * ad.norm());
     // Towards the centre of curvature, orthogonal to the tangent (so |a|^2 = a_t^2 + a_n^2).
     const Eigen::Vector3d toward = (a + d) * 0.5 - b;
     const Eigen::Vector3d across = toward - toward.dot(tangent[i]) * tangent[i];
     if (across.norm() > 0.0) normal[i] = across.normalized();
   }
-  const double a_max = limits_.a_max;
-  const double a_normal = options_.curvature_share * a_max;
-  const double a_tangential = std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * a_max;
-  for (size_t i = 1; i + 1 < n; ++i)
-    v[i] = kappa[i] > 0.0 ? std::min(limits_.v_max, std::sqrt(a_normal / kappa[i])) : limits_.v_max;
-  for (size_t i = 1; i < n; ++i) v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + 2.0 * a_tangential * ds[i]));
-  v[n - 1] = 0.0;
-  for (size_t i = n - 1; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * a_tangential * ds[i + 1]));
+  if (v0 >= kAtRest) tangent[0] = start.velocity / v0;  // the curve starts along the velocity
 
-  std::vector<double> t(n, 0.0);
-  for (size_t i = 1; i < n; ++i) t[i] = t[i - 1] + 2.0 * ds[i] / (v[i - 1] + v[i]);
-  // The yaw's own ramp; stretching time by k divides speeds by k and accelerations by k^2.
-  const double yaw0 = path.front().yaw;
-  const double turn = dynamics::angleDifference(path.back().yaw, yaw0);
-  const double yaw_time = dynamics::rampTime(std::abs(turn), limits_.yaw_rate_max, limits_.yaw_accel_max);
-  const double stretch = std::max(1.0, yaw_time / t.back());
-
-  std::vector<dynamics::TrajectoryPoint> samples(n);
-  for (size_t i = 0; i < n; ++i) {
-    dynamics::TrajectoryPoint& s = samples[i];
-    s.time = start_time + t[i] * stretch;
-    s.position = p[i];
-    const double speed = v[i] / stretch;
-    s.velocity = tangent[i] * speed;
-    // Tangential acceleration of the stretch ahead (behind at the end), plus centripetal.
-    const size_t j = i + 1 < n ? i + 1 : i;
-    const size_t k = i + 1 < n ? i : i - 1;
-    const double dv2 = v[j] * v[j] - v[k] * v[k];
-    const double tangential = ds[j] > 0.0 ? dv2 / (2.0 * ds[j]) : 0.0;
-    s.acceleration = (tangent[i] * tangential + normal[i] * v[i] * v[i] * kappa[i]) / (stretch * stretch);
-    double yaw_s, yaw_v, yaw_a;
-    const double tau = std::min(t[i] * stretch, yaw_time);
-    dynamics::rampState(tau, std::abs(turn), limits_.yaw_rate_max, limits_.yaw_accel_max, yaw_s, yaw_v, yaw_a);
-    const double sign = turn < 0.0 ? -1.0 : 1.0;
-    s.yaw = dynamics::angleDifference(yaw0 + sign * yaw_s, 0.0);
-    s.yaw_rate = t[i] * stretch < yaw_time ? sign * yaw_v : 0.0;
+  // Yaw keys: the current yaw at the start, then each viewpoint's yaw at the sample nearest to it
+  // (in path order), the target's at the end.
+  struct Key {
+    size_t sample;
+    double yaw;
+  };
+  std::vector<Key> keys{{0, start.yaw}};
+  for (size_t w = 0; w < path.size(); ++w) {
+    if (!path[w].view && w + 1 < path.size()) continue;
+    size_t best = keys.back().sample;
+    if (w + 1 == path.size()) {
+      best = n - 1;
+    } else {
+      for (size_t i = best; i < n; ++i)
+        if ((p[i] - path[w].position).squaredNorm() < (p[best] - path[w].position).squaredNorm()) best = i;
+    }
+    if (best == 0) continue;  // passed at the start: the current yaw stands
+    if (best == keys.back().sample && keys.size() > 1) keys.pop_back();  // the later view wins
+    keys.push_back({best, path[w].yaw});
   }
-  if (context.checker)
-    for (const auto& s : samples)
-      if (!context.checker->isValid(s.position)) return fallback_.plan(path, start_time, context);
-  return {dynamics::Trajectory(std::move(samples)), name()};
+
+  std::vector<double> yaw_cap(n, std::numeric_limits<double>::infinity());
+  double budget = 1.0;  // share of a_max the timing uses; lowered when the samples exceed a limit
+  for (int attempt = 0; attempt < kTimingAttempts; ++attempt) {
+    const double a_normal = options_.curvature_share * limits_.a_max * budget;
+    const double a_tangential =
+        std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * limits_.a_max * budget;
+    std::vector<double> cap(n);
+    for (size_t i = 0; i < n; ++i)
+      cap[i] = std::min({limits_.v_max, yaw_cap[i],
+                         kappa[i] > 0.0 ? std::sqrt(a_normal / kappa[i]) : std::numeric_limits<double>::infinity()});
+    const std::vector<double> v = speeds(ds, cap, v0, a_tangential);
+    if (v[0] < v0 - kLimitSlack) return fallback(start, path, context, Fallback::Limits);  // cannot stop in time
+    std::vector<double> t(n, 0.0);
+    for (size_t i = 1; i < n; ++i) t[i] = t[i - 1] + 2.0 * ds[i] / (v[i - 1] + v[i]);
+
+    // Each turn between keys on its own ramp (from the current yaw rate for the first); a turn that
+    // needs longer than the curve takes there lowers the speeds of that stretch.
+    std::vector<dynamics::RampProfile> turns;
+    bool slowed = false;
+    for (size_t k = 1; k < keys.size(); ++k) {
+      turns.emplace_back(dynamics::angleDifference(keys[k].yaw, keys[k - 1].yaw), k == 1 ? start.yaw_rate : 0.0,
+                         limits_.yaw_rate_max, limits_.yaw_accel_max);
+      const double available = t[keys[k].sample] - t[keys[k - 1].sample], needed = turns.back().duration();
+      if (needed <= available) continue;
+      slowed = true;
+      for (size_t i = keys[k - 1].sample + 1; i <= keys[k].sample; ++i)
+        yaw_cap[i] = std::min(yaw_cap[i], 0.9 * v[i] * available / needed);
+    }
+    if (slowed) continue;
+
+    std::vector<dynamics::TrajectoryPoint> samples(n);
+    for (size_t i = 0; i < n; ++i) {
+      dynamics::TrajectoryPoint& s = samples[i];
+      s.time = start.time + t[i];
+      s.position = p[i];
+      s.velocity = tangent[i] * v[i];
+      // Tangential acceleration of the stretch ahead (behind at the end), plus centripetal.
+      const size_t j = i + 1 < n ? i + 1 : i;
+      const size_t k = i + 1 < n ? i : i - 1;
+      const double tangential = ds[j] > 0.0 ? (v[j] * v[j] - v[k] * v[k]) / (2.0 * ds[j]) : 0.0;
+      s.acceleration = tangent[i] * tangential + normal[i] * v[i] * v[i] * kappa[i];
+    }
+    samples[0].velocity = start.velocity;
+    for (size_t k = 1; k < keys.size(); ++k)
+      for (size_t i = keys[k - 1].sample; i <= keys[k].sample; ++i) {
+        double turned, rate, yaw_acc;
+        turns[k - 1].state(t[i] - t[keys[k - 1].sample], turned, rate, yaw_acc);
+        samples[i].yaw = dynamics::angleDifference(keys[k - 1].yaw + turned, 0.0);
+        samples[i].yaw_rate = rate;
+      }
+    if (!withinLimits(samples, limits_)) {
+      budget *= 0.9;
+      continue;
+    }
+    if (context.checker && !collisionFree(samples, *context.checker))
+      return fallback(start, path, context, Fallback::Collision);
+    return {dynamics::Trajectory(std::move(samples)), name()};
+  }
+  return fallback(start, path, context, Fallback::Limits);
 }
 
 }  // namespace scx::planners

@@ -91,6 +91,9 @@ void ExplorationPlanner::refreshMap(const MapView& view, const Eigen::Vector3d& 
 
 void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
   core::require(view.map != nullptr, "planner", "the map view holds no hierarchical map");
+  core::require(view.esdf != nullptr || !backend_->needsEsdf(), "planner.trajectory.backend",
+                "'" + backend_->name() + "' needs an ESDF for its clearance term and the measured layer (map.measured.kind) "
+                "has none; set planner.trajectory.ceres.clearance_weight: 0 or use a tsdf layer");
   map_ = std::make_unique<PlanningMap>(options_.bounds, view.map->voxelSize());
   refreshMap(view, state.position, std::numeric_limits<double>::infinity());
   checker_ = std::make_unique<CollisionChecker>(*map_, options_.collision);
@@ -114,9 +117,14 @@ PlannedMotion ExplorationPlanner::motion(MotionKind kind, const RobotState& stat
   PlannedMotion m;
   m.kind = kind;
   m.path = {{state.position, state.yaw}, target};
-  TimedPath timed = backend_->plan(m.path, state.time, {checker_.get(), view.esdf});
+  dynamics::TrajectoryPoint from;  // on arrival, the robot is at rest
+  from.time = state.time;
+  from.position = state.position;
+  from.yaw = state.yaw;
+  TimedPath timed = backend_->plan(from, {target}, {checker_.get(), view.esdf});
   m.trajectory = std::move(timed.trajectory);
   m.backend = std::move(timed.backend);
+  m.fallback = timed.fallback;
   has_target_ = true;
   target_ = target;
   target_end_time_ = m.trajectory.endTime();

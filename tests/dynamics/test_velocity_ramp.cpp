@@ -30,6 +30,55 @@ TEST(VelocityRamp, ProfileStateIntegratesToTheDistance) {
   EXPECT_DOUBLE_EQ(a, 1.0);
 }
 
+TEST(RampProfile, FromRestIsTheClosedFormRamp) {
+  for (double d : {0.3, 1.0, 2.0, -1.7}) {
+    const RampProfile profile(d, 0.0, 1.0, 1.0);
+    EXPECT_NEAR(profile.duration(), rampTime(std::abs(d), 1.0, 1.0), 1e-12);
+    for (double t = 0.0; t <= profile.duration(); t += 0.1) {
+      double s, v, a, s0, v0, a0;
+      profile.state(t, s, v, a);
+      rampState(t, std::abs(d), 1.0, 1.0, s0, v0, a0);
+      EXPECT_NEAR(s, std::copysign(s0, d), 1e-12);
+      EXPECT_NEAR(v, std::copysign(v0, d), 1e-12);
+    }
+  }
+}
+
+// Hand-computed profiles from a moving start, v_max = a_max = 1.
+TEST(RampProfile, FromAMovingStart) {
+  struct Case {
+    double distance, v0, duration;
+  };
+  const Case cases[] = {
+      {2.0, 1.0, 1.5 + 1.0},                      // cruise 1.5 m at v_max, brake 0.5 m in 1 s
+      {2.0, 0.5, 0.5 + 1.125 + 1.0},              // speed up 0.375 m in 0.5 s, cruise 1.125 m, brake 0.5 m
+      {0.5, 0.5, (std::sqrt(0.625) - 0.5) + std::sqrt(0.625)},  // triangle: peak sqrt(a d + v0^2 / 2)
+      {1.0, -1.0, 1.0 + 0.5 + 2.0},               // brake 1 s (0.5 m away), then 1.5 m from rest
+      {0.2, 1.0, 1.0 + 2.0 * std::sqrt(0.3)},     // cannot stop: brake (0.5 m), come back 0.3 m
+      {1.0, 2.0, 2.0 + 2.0 * 1.0},                // above v_max: brake from 2 m/s (2 m), back 1 m
+  };
+  for (const Case& c : cases) {
+    const RampProfile profile(c.distance, c.v0, 1.0, 1.0);
+    EXPECT_NEAR(profile.duration(), c.duration, 1e-12) << c.distance << " " << c.v0;
+    double s, v, a;
+    profile.state(0.0, s, v, a);
+    EXPECT_DOUBLE_EQ(s, 0.0);
+    EXPECT_DOUBLE_EQ(v, c.v0);
+    profile.state(profile.duration() + 1.0, s, v, a);
+    EXPECT_NEAR(s, c.distance, 1e-12);
+    EXPECT_EQ(v, 0.0);
+    // Velocity is the integral of acceleration: finite differences stay within a_max.
+    double prev_v = c.v0;
+    for (double t = 0.01; t <= profile.duration(); t += 0.01) {
+      profile.state(t, s, v, a);
+      EXPECT_LE(std::abs(v - prev_v), 0.01 + 1e-12);
+      EXPECT_LE(std::abs(a), 1.0);
+      EXPECT_LE(std::abs(v), std::max(1.0, std::abs(c.v0)) + 1e-12);
+      prev_v = v;
+    }
+  }
+}
+
 TEST(VelocityRamp, SegmentTimeIsTheSlowerOfTranslationAndYaw) {
   RampLimits limits;  // 1 m/s, 1 m/s^2, 90 deg/s, 90 deg/s^2
   const Waypoint a{{0, 0, 1}, 0.0};

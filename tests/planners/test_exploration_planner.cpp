@@ -114,6 +114,21 @@ TEST(ExplorationPlanner, SamplingBudgetIsACountPerSimulatedSecond) {
   EXPECT_EQ(total, 175);  // 25 / s over 7 s, fractions carried over
 }
 
+TEST(ExplorationPlanner, ACeresBackEndWithClearanceRefusesAMapWithoutEsdf) {
+  ExplorationPlannerOptions o = benchOptions();
+  o.trajectory.backend = "ceres";
+  MapView no_esdf = view();
+  no_esdf.esdf = nullptr;
+  try {
+    ExplorationPlanner(o, 1).step(no_esdf, {bench().world.start, 0.0, 0.0}, 10);
+    FAIL() << "expected an error";
+  } catch (const scx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.trajectory.backend"), std::string::npos) << e.what();
+  }
+  o.trajectory.ceres.clearance_weight = 0.0;  // no clearance term: nothing is dropped
+  EXPECT_NO_THROW(ExplorationPlanner(o, 1).step(no_esdf, {bench().world.start, 0.0, 0.0}, 10));
+}
+
 TEST(ExplorationPlanner, StepsExploreAndArePureFunctionsOfTheSeed) {
   const Eigen::Vector3d start = bench().world.start;
   std::vector<std::vector<scx::dynamics::Waypoint>> paths[2];

@@ -1,6 +1,8 @@
 // Segment costs and the trajectory back-ends: the tree's costs are the closed-form trapezoid times
-// of position and yaw; `ramp` times segments by them; `ceres` keeps within v_max and a_max, starts
-// and ends at rest on the path's ends, and falls back to `ramp` when its curve is not free.
+// of position and yaw; `ramp` brakes a moving robot and times segments by them; `ceres` starts at
+// the robot's state (at rest or moving), keeps within the limits (checked from the samples' own
+// finite differences), faces each viewpoint when it passes it, ends at rest on the target, and
+// falls back to `ramp` with the reason when its curve is not free or cannot keep the limits.
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +16,7 @@
 #include "scx/planners/ramp_backend.h"
 
 using scx::core::Source;
+using scx::dynamics::TrajectoryPoint;
 using scx::core::VoxelState;
 using scx::dynamics::Waypoint;
 using scx::planners::PlanningMap;
@@ -28,6 +31,30 @@ double trapezoid(double d, double v, double a) { return d >= v * v / a ? d / v +
 double closedForm(const Waypoint& from, const Waypoint& to, const scx::dynamics::RampLimits& l) {
   return std::max(trapezoid((to.position - from.position).norm(), l.v_max, l.a_max),
                   trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), l.yaw_rate_max, l.yaw_accel_max));
+}
+
+TrajectoryPoint atRest(const Waypoint& w, double time) {
+  TrajectoryPoint p;
+  p.time = time;
+  p.position = w.position;
+  p.yaw = w.yaw;
+  return p;
+}
+
+// The path after its first waypoint (the start).
+std::vector<Waypoint> after(const std::vector<Waypoint>& path) { return {path.begin() + 1, path.end()}; }
+
+// The limits from the samples alone: speeds, and accelerations as finite differences.
+void expectWithinLimits(const std::vector<TrajectoryPoint>& s, const scx::dynamics::RampLimits& l) {
+  for (size_t i = 1; i < s.size(); ++i) {
+    const double dt = s[i].time - s[i - 1].time;
+    ASSERT_GT(dt, 0.0);
+    EXPECT_LE(s[i].velocity.norm(), l.v_max + 1e-9);
+    EXPECT_LE((s[i].velocity - s[i - 1].velocity).norm(), l.a_max * dt + 1e-6) << i;
+    EXPECT_LE((s[i].position - s[i - 1].position).norm() / dt, l.v_max + 1e-9);
+    EXPECT_LE(std::abs(s[i].yaw_rate), l.yaw_rate_max + 1e-9);
+    EXPECT_LE(std::abs(s[i].yaw_rate - s[i - 1].yaw_rate), l.yaw_accel_max * dt + 1e-6) << i;
+  }
 }
 
 PlanningMap openMap(VoxelState state = VoxelState::Free, Source source = Source::Measured) {
@@ -78,7 +105,7 @@ TEST(RampBackend, TimesEachSegmentByItsTrapezoid) {
   const scx::dynamics::RampLimits limits;
   const scx::planners::RampBackend ramp(limits);
   const std::vector<Waypoint> path{{{1, 1, 1}, 0.0}, {{3, 1.5, 1}, 1.0}, {{3.2, 1.6, 1}, -2.5}};
-  const auto timed = ramp.plan(path, 10.0, {});
+  const auto timed = ramp.plan(atRest(path[0], 10.0), after(path), {});
   EXPECT_EQ(timed.backend, "ramp");
   EXPECT_DOUBLE_EQ(timed.trajectory.startTime(), 10.0);
   EXPECT_NEAR(timed.trajectory.duration(), closedForm(path[0], path[1], limits) + closedForm(path[1], path[2], limits), 1e-9);
@@ -97,8 +124,8 @@ TEST(CeresBackend, StaysWithinTheDynamicLimits) {
     const int n = rng.uniformInt(3, 5);
     for (int i = 0; i < n; ++i)
       path.push_back({{rng.uniform(1, 5), rng.uniform(1, 5), rng.uniform(0.8, 1.6)}, rng.uniform(-M_PI, M_PI)});
-    const auto timed = ceres.plan(path, 2.0, {&checker, nullptr});
-    ASSERT_EQ(timed.backend, "ceres");
+    const auto timed = ceres.plan(atRest(path[0], 2.0), after(path), {&checker, nullptr});
+    ASSERT_EQ(timed.backend, "ceres") << toString(timed.fallback) << " trial " << trial;
     const auto& s = timed.trajectory.samples();
     EXPECT_DOUBLE_EQ(s.front().time, 2.0);
     EXPECT_TRUE(s.front().position.isApprox(path.front().position, 1e-9));
@@ -106,16 +133,84 @@ TEST(CeresBackend, StaysWithinTheDynamicLimits) {
     EXPECT_EQ(s.front().velocity.norm(), 0.0);
     EXPECT_EQ(s.back().velocity.norm(), 0.0);
     EXPECT_NEAR(scx::dynamics::angleDifference(s.back().yaw, path.back().yaw), 0.0, 1e-9);
-    for (size_t i = 0; i < s.size(); ++i) {
-      EXPECT_LE(s[i].velocity.norm(), limits.v_max + 1e-9);
-      EXPECT_LE(s[i].acceleration.norm(), limits.a_max + 1e-9);
-      EXPECT_LE(std::abs(s[i].yaw_rate), limits.yaw_rate_max + 1e-9);
-      if (i == 0) continue;
-      const double dt = s[i].time - s[i - 1].time;
-      ASSERT_GT(dt, 0.0);
-      EXPECT_LE((s[i].position - s[i - 1].position).norm() / dt, limits.v_max + 1e-9);
-    }
+    for (const auto& sample : s) EXPECT_LE(sample.acceleration.norm(), limits.a_max + 1e-9);
+    expectWithinLimits(s, limits);
   }
+}
+
+TEST(CeresBackend, FliesFromAMovingStateThroughItsViewpointsWithoutStopping) {
+  const PlanningMap map = openMap();
+  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
+  const scx::dynamics::RampLimits limits;
+  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  const scx::planners::RampBackend ramp(limits);
+  TrajectoryPoint start;
+  start.time = 7.0;
+  start.position = {1.0, 1.0, 1.2};
+  start.velocity = {0.8, 0.3, 0.0};
+  start.yaw = 0.3;
+  start.yaw_rate = 0.5;
+  const std::vector<Waypoint> views{{{2.4, 1.6, 1.2}, 0.8}, {{3.6, 2.8, 1.3}, 1.6}, {{4.4, 4.4, 1.2}, 1.2}};
+  const auto timed = ceres.plan(start, views, {&checker, nullptr});
+  ASSERT_EQ(timed.backend, "ceres");
+  ASSERT_EQ(timed.fallback, scx::planners::Fallback::None);
+  const auto& s = timed.trajectory.samples();
+  // Continuous with the state it starts from.
+  EXPECT_EQ(s.front().time, start.time);
+  EXPECT_EQ(s.front().position, start.position);
+  EXPECT_EQ(s.front().velocity, start.velocity);
+  EXPECT_EQ(s.front().yaw, start.yaw);
+  EXPECT_EQ(s.front().yaw_rate, start.yaw_rate);
+  expectWithinLimits(s, limits);
+  EXPECT_TRUE(s.back().position.isApprox(views.back().position, 1e-9));
+  EXPECT_EQ(s.back().velocity.norm(), 0.0);
+  // Near each viewpoint the camera faces it, and the robot does not stop there.
+  for (size_t v = 0; v + 1 < views.size(); ++v) {
+    size_t nearest = 0;
+    for (size_t i = 0; i < s.size(); ++i)
+      if ((s[i].position - views[v].position).norm() < (s[nearest].position - views[v].position).norm()) nearest = i;
+    EXPECT_LT((s[nearest].position - views[v].position).norm(), 0.15) << v;
+    EXPECT_NEAR(scx::dynamics::angleDifference(s[nearest].yaw, views[v].yaw), 0.0, 1e-9) << v;
+    EXPECT_GT(s[nearest].velocity.norm(), 0.3) << v;
+  }
+  EXPECT_NEAR(scx::dynamics::angleDifference(s.back().yaw, views.back().yaw), 0.0, 1e-9);
+  // Faster than braking and stopping at every viewpoint.
+  EXPECT_LT(timed.trajectory.duration(), ramp.plan(start, views, {}).trajectory.duration() - 1.0);
+}
+
+TEST(RampBackend, BrakesAMovingRobotBeforeItsSegments) {
+  const scx::dynamics::RampLimits limits;
+  const scx::planners::RampBackend ramp(limits);
+  TrajectoryPoint start;
+  start.position = {1, 1, 1};
+  start.velocity = {0.6, -0.8, 0.0};  // 1 m/s: 1 s and 0.5 m to stop
+  start.yaw_rate = -0.4;
+  const std::vector<Waypoint> target{{{3, 1, 1}, 1.0}};
+  const auto timed = ramp.plan(start, target, {});
+  const auto& s = timed.trajectory.samples();
+  EXPECT_EQ(s.front().velocity, start.velocity);
+  expectWithinLimits(s, limits);
+  const TrajectoryPoint stop = timed.trajectory.sample(1.0);
+  EXPECT_TRUE(stop.position.isApprox(start.position + 0.5 * start.velocity, 1e-9));
+  EXPECT_NEAR(stop.velocity.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(timed.trajectory.duration(),
+              1.0 + closedForm({stop.position, stop.yaw}, target.front(), limits), 1e-9);
+  EXPECT_TRUE(s.back().position.isApprox(target.front().position));
+}
+
+TEST(CeresBackend, AMovingRobotThatCannotStopBeforeTheTargetFallsBackForItsLimits) {
+  const PlanningMap map = openMap();
+  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
+  const scx::dynamics::RampLimits limits;
+  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  TrajectoryPoint start;
+  start.position = {2, 2, 1.2};
+  start.velocity = {1.0, 0.0, 0.0};  // needs 0.5 m to stop; the target is 0.1 m ahead
+  const auto timed = ceres.plan(start, {{{2.1, 2, 1.2}, 0.0}}, {&checker, nullptr});
+  EXPECT_EQ(timed.backend, "ramp");
+  EXPECT_EQ(timed.fallback, scx::planners::Fallback::Limits);
+  EXPECT_EQ(timed.trajectory.samples().front().velocity, start.velocity);
+  expectWithinLimits(timed.trajectory.samples(), limits);
 }
 
 TEST(CeresBackend, FallsBackToRampWhenTheCurveIsBlocked) {
@@ -130,17 +225,20 @@ TEST(CeresBackend, FallsBackToRampWhenTheCurveIsBlocked) {
   scx::planners::CeresBackendOptions options;
   options.control_spacing = 0.5;
   const scx::planners::CeresBackend ceres(options, scx::dynamics::RampLimits{});
-  const std::vector<Waypoint> corner{{{1.0, 2.0, 1.2}, 0.0}, {{3.04, 2.0, 1.2}, 0.0}, {{3.04, 4.5, 1.2}, 0.0}};
+  // The corner is a pass-through point (not a viewpoint the curve is pulled to).
+  const std::vector<Waypoint> corner{{{1.0, 2.0, 1.2}, 0.0}, {{3.04, 2.0, 1.2}, 0.0, false}, {{3.04, 4.5, 1.2}, 0.0}};
   ASSERT_TRUE(checker.isMotionValid(corner[0].position, corner[1].position));
   ASSERT_TRUE(checker.isMotionValid(corner[1].position, corner[2].position));
-  const auto unchecked = ceres.plan(corner, 0.0, {nullptr, nullptr});
+  const auto unchecked = ceres.plan(atRest(corner[0], 0.0), after(corner), {nullptr, nullptr});
   ASSERT_EQ(unchecked.backend, "ceres");
   double closest = INFINITY;
   for (const auto& s : unchecked.trajectory.samples()) closest = std::min(closest, (s.position.head<2>() - post).norm());
   ASSERT_LT(closest, 0.3);  // the curve cuts the corner into the post's reach
-  const auto checked = ceres.plan(corner, 0.0, {&checker, nullptr});
+  const auto checked = ceres.plan(atRest(corner[0], 0.0), after(corner), {&checker, nullptr});
   EXPECT_EQ(checked.backend, "ramp");
-  EXPECT_NEAR(checked.trajectory.duration(), scx::planners::RampBackend({}).plan(corner, 0.0, {}).trajectory.duration(), 1e-12);
+  EXPECT_EQ(checked.fallback, scx::planners::Fallback::Collision);
+  EXPECT_NEAR(checked.trajectory.duration(),
+              scx::planners::RampBackend({}).plan(atRest(corner[0], 0.0), after(corner), {}).trajectory.duration(), 1e-12);
 }
 
 TEST(CeresBackend, ClearanceFromTheEsdfPushesCurvesAwayFromSurfaces) {
@@ -165,13 +263,13 @@ TEST(CeresBackend, ClearanceFromTheEsdfPushesCurvesAwayFromSurfaces) {
     const Eigen::Vector3d b = a + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0);
     if (!checker.isMotionValid(a, b)) continue;
     const std::vector<Waypoint> path{{a, 0.0}, {b, 1.0}};
-    const auto plain = ceres.refine(path, nullptr);
+    const auto plain = ceres.refine(atRest(path[0], 0.0), after(path), nullptr);
     const double before = min_distance(plain);
     if (!(before < 0.6)) continue;  // only segments that pass close to a surface
     ++segments;
-    const auto refined = ceres.refine(path, &esdf);
+    const auto refined = ceres.refine(atRest(path[0], 0.0), after(path), &esdf);
     improved += min_distance(refined) > before + 0.01;
-    const auto t = ceres.plan(path, 0.0, {&checker, &esdf});
+    const auto t = ceres.plan(atRest(path[0], 0.0), after(path), {&checker, &esdf});
     timed += t.backend == "ceres";
     for (const auto& s : t.trajectory.samples()) EXPECT_TRUE(checker.isValid(s.position));
   }

@@ -29,13 +29,38 @@ double rampTime(double distance, double v_max, double a_max);
 // Distance and speed after time t along that profile (0 <= t <= rampTime).
 void rampState(double t, double distance, double v_max, double a_max, double& s, double& v, double& a);
 
+// A 1-D motion from position 0 with velocity v0 to rest at `distance` (either sign) within
+// |v| <= v_max and |a| <= a_max. When v0 points away from the target, exceeds v_max or cannot stop
+// before the target, it first brakes to rest and then ramps from rest; otherwise it accelerates (or
+// keeps its speed), cruises and decelerates. With v0 = 0 it is the rest-to-rest ramp of rampTime.
+class RampProfile {
+ public:
+  RampProfile(double distance, double v0, double v_max, double a_max);
+  double duration() const;
+  // Position, velocity and acceleration at time t (held at rest after the end).
+  void state(double t, double& s, double& v, double& a) const;
+
+ private:
+  struct Phase {
+    double duration, acceleration;
+  };
+  void rampFrom(double distance, double v0, double v_max, double a_max);
+  double v0_;
+  std::vector<Phase> phases_;
+};
+
 struct Waypoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double yaw = 0.0;
+  bool view = true;  // a viewpoint (the camera should face `yaw` there); false for a pass-through point
 };
 
 // Execution time of the straight segment from -> to (position and yaw concurrently).
 double segmentTime(const Waypoint& from, const Waypoint& to, const RampLimits& limits);
+
+// From `start` (possibly moving) to rest: the position brakes along its velocity at a_max and the yaw
+// at yaw_accel_max, concurrently, sampled at limits.sample_rate; only `start` when it is at rest.
+Trajectory brakingTrajectory(const TrajectoryPoint& start, const RampLimits& limits);
 
 // The path through the waypoints, each segment timed by its ramps and sampled at limits.sample_rate
 // (plus the exact segment ends), starting at time `start_time`.

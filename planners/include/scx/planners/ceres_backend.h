@@ -1,15 +1,21 @@
 #pragma once
 // The `ceres` trajectory back-end (see trajectory_backend.h).
 //
-// Geometry: the path is resampled every control_spacing metres; those points are the control
-// points of a uniform cubic B-spline whose ends are tripled (so it starts and ends at the path's ends
-// at rest). Ceres moves the inner control points to minimise smoothness (second differences),
-// clearance (ESDF distance below `clearance`, with the ESDF gradient as Jacobian) and distance from
-// the path. Timing: along the curve sampled every sample_spacing metres, the speed is the largest
-// with v <= v_max, v^2 kappa <= curvature_share a_max and |dv/dt| <= sqrt(1 - curvature_share^2) a_max,
-// found by a forward and a backward pass; the yaw follows its own velocity ramp, and the whole
-// trajectory is stretched in time if the yaw needs longer. Every sample is checked against the
-// planning map; any failure falls back to `ramp`.
+// Geometry: the path from the current position is resampled every control_spacing metres; those
+// points are the control points of a uniform cubic B-spline. Its end is tripled (it ends at the
+// target, at rest); its start is the current position with its two neighbours placed along the
+// current velocity (so the curve starts there, tangent to that velocity, without curvature), or
+// tripled when the robot is at rest. Ceres moves the inner control points to minimise smoothness
+// (second differences), clearance (ESDF distance below `clearance`, with the ESDF gradient as
+// Jacobian), the distance of the curve's knots from the path's viewpoints and of the control points
+// from the path. Timing: along the curve sampled every sample_spacing metres, the speed is the
+// largest with v <= v_max, v^2 kappa <= curvature_share a_max and |dv/dt| <= sqrt(1 - share^2) a_max,
+// found by a forward pass from the current speed and a backward pass to rest. The yaw goes from the
+// current yaw (and yaw rate) to each viewpoint's yaw by the time the curve passes it, on its own
+// ramp; where a turn needs longer than the curve takes, the speed there is lowered. The samples'
+// speeds and finite-difference accelerations are checked against the limits and every sample (and
+// points between them at most half a voxel apart) against the planning map; a failure falls back to
+// `ramp` from the current state, with the reason in TimedPath::fallback.
 #include "scx/planners/ramp_backend.h"
 #include "scx/planners/trajectory_backend.h"
 
@@ -19,16 +25,21 @@ class CeresBackend final : public TrajectoryBackend {
  public:
   CeresBackend(const CeresBackendOptions& options, const dynamics::RampLimits& limits);
   std::string name() const override { return "ceres"; }
-  TimedPath plan(const std::vector<dynamics::Waypoint>& path, double start_time,
+  TimedPath plan(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
                  const TrajectoryContext& context) const override;
+  bool needsEsdf() const override { return options_.clearance_weight > 0.0; }
 
-  // The refined B-spline's control points (the geometry alone), for tests.
-  std::vector<Eigen::Vector3d> refine(const std::vector<dynamics::Waypoint>& path, const maps::Esdf* esdf) const;
+  // The refined B-spline's control points (the geometry alone; empty when the solver fails), for tests.
+  std::vector<Eigen::Vector3d> refine(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
+                                      const maps::Esdf* esdf) const;
 
  private:
+  TimedPath fallback(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
+                     const TrajectoryContext& context, Fallback reason) const;
+
   CeresBackendOptions options_;
   dynamics::RampLimits limits_;
-  RampBackend fallback_;
+  RampBackend ramp_;
 };
 
 }  // namespace scx::planners

@@ -36,6 +36,7 @@ class CollisionChecker {
   CollisionChecker(const PlanningMap& map, const CollisionOptions& options);
 
   const CollisionOptions& options() const { return options_; }
+  double voxelSize() const { return map_.voxelSize(); }
   // Whether the voxel may lie in the robot's sphere while the robot is at `robot`.
   bool traversable(const core::VoxelIndex& v, const Eigen::Vector3d& robot) const;
 

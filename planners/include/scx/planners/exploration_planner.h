@@ -86,6 +86,7 @@ struct PlannedMotion {
   std::vector<dynamics::Waypoint> path;  // from the robot's pose to the target
   dynamics::Trajectory trajectory;       // starts at the robot's state's time
   std::string backend;                   // the back-end that timed it
+  Fallback fallback = Fallback::None;    // why the configured back-end's trajectory was replaced
   double utility = 0.0;                  // u of the executed node (Explore)
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// The `ramp` trajectory back-end: the executed straight segments timed with velocity ramps.
+// The `ramp` trajectory back-end: braking to rest when moving, then the straight segments timed
+// with velocity ramps.
 #include "scx/planners/trajectory_backend.h"
 
 namespace scx::planners {
@@ -8,10 +9,8 @@ class RampBackend final : public TrajectoryBackend {
  public:
   explicit RampBackend(const dynamics::RampLimits& limits) : limits_(limits) {}
   std::string name() const override { return "ramp"; }
-  TimedPath plan(const std::vector<dynamics::Waypoint>& path, double start_time,
-                 const TrajectoryContext&) const override {
-    return {dynamics::rampTrajectory(path, limits_, start_time), name()};
-  }
+  TimedPath plan(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
+                 const TrajectoryContext& context) const override;
 
  private:
   dynamics::RampLimits limits_;

@@ -1,10 +1,14 @@
 #pragma once
-// Trajectory back-ends (Sec. IV-D), chosen by name: they turn the executed path (waypoints with
-// yaw) into a time-parametrised dynamics::Trajectory.
-//   ramp   the straight segments, each timed by velocity ramps (dynamics::rampTrajectory; the paper's)
-//   ceres  a uniform cubic B-spline through the path, refined with Ceres for smoothness, ESDF
-//          clearance and closeness to the path, timed within v_max and a_max, and checked against
-//          the planning map; falls back to `ramp` when the check (or the solver) fails
+// Trajectory back-ends (Sec. IV-D), chosen by name: they turn the path to the chosen target
+// (waypoints with yaw) into a time-parametrised dynamics::Trajectory that starts at the robot's
+// current state (possibly moving) and ends at rest at the target.
+//   ramp   brakes to rest if moving, then flies the straight segments, each timed by velocity ramps
+//          (dynamics::rampTrajectory; the paper's execution)
+//   ceres  a uniform cubic B-spline from the current state through the path, refined with Ceres for
+//          smoothness, ESDF clearance and closeness to the path and its viewpoints, timed within the
+//          dynamic limits with the yaw facing each viewpoint when the curve passes it, and checked
+//          against the planning map; falls back to `ramp` when the solver, the limits or the check
+//          fail (TimedPath::fallback says which)
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +28,7 @@ struct CeresBackendOptions {
   double clearance_weight = 4.0;   // on (clearance - ESDF distance) where the distance is smaller
   double clearance = 0.7;          // [m] desired ESDF distance of the control points
   double path_weight = 0.5;        // on the distance of a control point from its start on the path
+  double viewpoint_weight = 4.0;   // on the distance of the curve from the path's viewpoints
   int max_iterations = 50;
   // Share of a_max the curvature may take (centripetal v^2 kappa); the rest, sqrt(1 - share^2) a_max,
   // goes to speeding up and slowing down, so that |a| <= a_max.
@@ -49,18 +54,26 @@ struct TrajectoryContext {
   const maps::Esdf* esdf = nullptr;
 };
 
+// Why a back-end's own trajectory was replaced by the `ramp` fallback.
+enum class Fallback : uint8_t { None, Solver, Collision, Limits };
+const char* toString(Fallback fallback);  // none, solver, collision, limits
+
 struct TimedPath {
   dynamics::Trajectory trajectory;
-  std::string backend;  // the back-end that produced it (`ramp` after a fallback)
+  std::string backend;                 // the back-end that produced it (`ramp` after a fallback)
+  Fallback fallback = Fallback::None;  // a turn in place timed by `ramp` is not a fallback
 };
 
 class TrajectoryBackend {
  public:
   virtual ~TrajectoryBackend() = default;
   virtual std::string name() const = 0;
-  // The path must hold at least one waypoint; the trajectory starts at rest at start_time.
-  virtual TimedPath plan(const std::vector<dynamics::Waypoint>& path, double start_time,
+  // From `start` (its time, position, velocity, yaw and yaw rate) through `path` (at least one
+  // waypoint; the last is the target) to rest at the target.
+  virtual TimedPath plan(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
                          const TrajectoryContext& context) const = 0;
+  // Whether plan() needs TrajectoryContext::esdf; a map stack without one refuses the back-end.
+  virtual bool needsEsdf() const { return false; }
 };
 
 std::unique_ptr<TrajectoryBackend> makeTrajectoryBackend(const TrajectoryOptions& options,
