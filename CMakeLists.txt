@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(scx LANGUAGES CXX C)
+project(scx VERSION 0.4.0 LANGUAGES CXX C)
 
 # One library target per folder (see ../shared/DESIGN.md); the `scx` CLI; one GoogleTest executable
 # per test file (run by ctest); one Google Benchmark executable `scx_bench` (built, not run by ctest).
@@ -79,6 +79,9 @@ include(GoogleTest)
 enable_testing()
 
 scx_add_library(core DEPS Eigen3::Eigen yaml-cpp PRIVATE_DEPS PkgConfig::STB ZLIB::ZLIB)
+# findDataFile (core/data_files.h): a program of this build tree also reads the source tree.
+set_source_files_properties(core/src/data_files.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SCX_BUILD_RUNTIME_DIR=\"${CMAKE_RUNTIME_OUTPUT_DIRECTORY}\";SCX_BUILD_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 scx_add_library(sim DEPS scx_core PRIVATE_DEPS embree assimp::assimp fmt::fmt)
 scx_add_library(maps DEPS scx_core ${OCTOMAP_LIBRARIES})
 target_include_directories(scx_maps SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
@@ -103,7 +106,15 @@ target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
 target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning scx_dynamics scx_planners fcl
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
 
-add_executable(scx experiments/app/main.cpp)
+# The version and git commit `scx --version` and summary.json report (build_info.h): regenerated at
+# every build, rewritten only when the commit changes, and linked into `scx` alone.
+set(build_info_source ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(scx_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${build_info_source} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${build_info_source})
+add_executable(scx experiments/app/main.cpp ${build_info_source})
+add_dependencies(scx scx_build_info)
 target_compile_options(scx PRIVATE ${SCX_WARNINGS})
 target_link_libraries(scx PRIVATE scx_experiments)
 
@@ -139,3 +150,18 @@ foreach(src ${notebook_sources})
   set_tests_properties(notebook_${study}_clean PROPERTIES FIXTURES_SETUP notebook_${study} LABELS notebooks)
   set_tests_properties(notebook_${study}_smoke PROPERTIES FIXTURES_REQUIRED notebook_${study} LABELS notebooks)
 endforeach()
+
+# Installation: the programs in <prefix>/bin, the files scx ships under <prefix>/share/scx at their
+# repository paths (core/data_files.h finds them there from any working directory).
+install(TARGETS scx RUNTIME DESTINATION bin)
+foreach(study ${notebook_sources})
+  get_filename_component(study ${study} NAME_WE)
+  install(TARGETS notebook_${study} RUNTIME DESTINATION bin)
+endforeach()
+install(FILES learning/models/scx_sc_net.scxnet DESTINATION share/scx/learning/models)
+install(DIRECTORY experiments/configs experiments/sweeps experiments/worlds DESTINATION share/scx/experiments)
+# An installation into a temporary prefix runs a short default mission from another directory.
+add_test(NAME install_runs_anywhere
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_runs_anywhere.cmake)
+set_tests_properties(install_runs_anywhere PROPERTIES LABELS experiments)

@@ -1,12 +1,24 @@
 #include "scx/experiments/cli.h"
 
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "scx/core/config.h"
+#include "scx/core/data_files.h"
 #include "scx/core/error.h"
+#include "scx/experiments/build_info.h"
 
 namespace scx::experiments {
+
+CLI::Validator existingDataFile() {
+  return CLI::Validator(
+      [](std::string& path) {
+        path = core::findDataFile(path);
+        return std::filesystem::is_regular_file(path) ? std::string() : "File does not exist: " + path;
+      },
+      "FILE");
+}
 
 YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides) {
   YAML::Node root = config_file.empty() ? YAML::Node(YAML::NodeType::Map) : core::loadYamlFile(config_file);
@@ -19,6 +31,8 @@ YAML::Node loadScenario(const std::string& config_file, const std::vector<std::s
 int runCli(int argc, char** argv) {
   CLI::App app{"scx: scene-completion-aware exploration mapping and planning sandbox"};
   app.require_subcommand(1);
+  const BuildInfo build = buildInfo();
+  app.set_version_flag("--version", std::string("scx ") + build.version + " (commit " + build.commit + ")");
   addWorldCommand(app);
   addRenderCommand(app);
   addExploreCommand(app);

@@ -57,7 +57,7 @@ void runExplore(const ExploreArgs& args) {
 void addExploreCommand(CLI::App& app) {
   auto args = std::make_shared<ExploreArgs>();
   CLI::App* cmd = app.add_subcommand("explore", "run one exploration mission from a scenario file");
-  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->transform(existingDataFile());
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--record", args->record, "record frames, poses and predictions for replay studies");
   cmd->add_option("--out", args->out, "output directory")->required();

@@ -55,7 +55,7 @@ void runSweepCommand(const SweepArgs& args) {
 void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand("sweep", "run every mission of a sweep file, resumably, in parallel or sharded");
-  cmd->add_option("--config", args->config, "sweep YAML (experiments/sweeps/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--config", args->config, "sweep YAML (experiments/sweeps/*.yaml)")->required()->transform(existingDataFile());
   cmd->add_option("--jobs", args->jobs, "missions at once")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", args->shard, "run only shard i of N: i/N (job arrays)");
   cmd->add_option("--worlds", args->worlds, "run only these of the sweep's worlds (comma-separated names)")->delimiter(',');

@@ -57,7 +57,7 @@ void addWorldCommand(CLI::App& app) {
   auto args = std::make_shared<WorldArgs>();
   CLI::App* cmd = app.add_subcommand("world", "generate or load a world; write its mesh, ground truth and floor plan");
   auto* config = cmd->add_option("--config", args->config, "scenario YAML whose 'world' section is used")
-                     ->check(CLI::ExistingFile);
+                     ->transform(existingDataFile());
   cmd->add_option("--seed", args->seed, "generate the default world with this seed")->excludes(config);
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--voxel-size", args->voxel_size, "ground-truth voxel size [m]")->check(CLI::PositiveNumber);

@@ -19,6 +19,10 @@ void addTrainCommand(CLI::App& app);
 void addEvalScCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 
+// A file option that must exist, found from any working directory as core::findDataFile finds the
+// files scx ships (the option's value becomes the path found).
+CLI::Validator existingDataFile();
+
 // The scenario YAML of --config FILE (an empty mapping without one) with every --set applied.
 YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides);
 

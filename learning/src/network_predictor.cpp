@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scx/core/data_files.h"
 #include "scx/core/error.h"
 
 namespace scx::learning {
@@ -24,7 +25,7 @@ NetworkPredictor::NetworkPredictor(std::shared_ptr<ScNetwork> network) : network
 std::unique_ptr<NetworkPredictor> NetworkPredictor::fromOptions(const NetworkOptions& options,
                                                                 const core::ScVolumeOptions& volume) {
   options.validate("predictor.network");
-  auto network = std::make_shared<ScNetwork>(ScNetwork::load(options.model));
+  auto network = std::make_shared<ScNetwork>(ScNetwork::load(core::findDataFile(options.model)));
   const core::ScVolumeOptions& trained = network->conventions().volume;
   if (trained.dims != volume.dims || std::abs(trained.voxel_size - volume.voxel_size) > 1e-9 ||
       std::abs(trained.ahead - volume.ahead) > 1e-9 || std::abs(trained.z_min - volume.z_min) > 1e-9)

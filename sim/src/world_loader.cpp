@@ -8,6 +8,7 @@
 #include <assimp/scene.h>
 
 #include "point_cloud_file.h"
+#include "scx/core/data_files.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
@@ -271,7 +272,7 @@ void WorldOptions::validate(const std::string& path) const {
 
 World loadWorld(const WorldOptions& options) {
   options.validate("world");
-  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(options.file);
+  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(core::findDataFile(options.file));
   if (options.start) world.start = *options.start;
   return world;
 }

@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -23,6 +24,23 @@ int run(std::initializer_list<std::string> args) {
 }
 
 }  // namespace
+
+// `scx --version` names the version and the commit of this checkout (the binary is built from it).
+TEST(Cli, VersionNamesTheCommitItWasBuiltFrom) {
+  const auto output = [](const std::string& command) {
+    std::string text;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[256];
+    while (pipe && std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+    if (pipe) ::pclose(pipe);
+    return text;
+  };
+  const std::string commit = output("git -C '" SCX_SOURCE_DIR "' rev-parse HEAD");
+  ASSERT_EQ(commit.size(), 41u);  // 40 hex digits and a newline
+  const std::string version = output("'" SCX_BINARY "' --version");
+  EXPECT_EQ(version.rfind("scx ", 0), 0u) << version;
+  EXPECT_NE(version.find("(commit " + commit.substr(0, 40)), std::string::npos) << version;
+}
 
 TEST(Cli, WorldWritesMeshGroundTruthAndFloorPlan) {
   const std::string out = scx::test::tempPath("cli_world");
