@@ -101,7 +101,7 @@ add_library(scx_experiments STATIC ${experiments_sources})
 target_include_directories(scx_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
 target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
 target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning scx_dynamics scx_planners fcl
-  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
+  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads ZLIB::ZLIB)
 
 add_executable(scx experiments/app/main.cpp)
 target_compile_options(scx PRIVATE ${SCX_WARNINGS})
@@ -139,3 +139,34 @@ foreach(src ${notebook_sources})
   set_tests_properties(notebook_${study}_clean PROPERTIES FIXTURES_SETUP notebook_${study} LABELS notebooks)
   set_tests_properties(notebook_${study}_smoke PROPERTIES FIXTURES_REQUIRED notebook_${study} LABELS notebooks)
 endforeach()
+
+# viewer/: the browser viewer of runs (three.js), bundled by vite from the committed package-lock.json
+# (`npm ci`; no internet at run time) into share/scx/viewer, beside bin/ in the build tree and in an
+# installed tree alike, where `scx view` finds it. Tests: the page's unit tests (node's test runner)
+# and a browser test of `scx view` on short missions in headless Chromium (viewer/browser_test/).
+find_program(NODE_PROGRAM node REQUIRED)
+find_program(NPM_PROGRAM npm REQUIRED)
+execute_process(COMMAND ${NODE_PROGRAM} -p "process.versions.node" OUTPUT_VARIABLE node_version
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(node_version VERSION_LESS 20.19)
+  message(FATAL_ERROR "viewer/: ${NODE_PROGRAM} is node ${node_version}; its bundler (vite 8) needs >= 20.19")
+endif()
+set(viewer_dir ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+set(viewer_bundle ${CMAKE_BINARY_DIR}/share/scx/viewer)
+file(GLOB viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/* ${viewer_dir}/index.html ${viewer_dir}/vite.config.js)
+add_custom_command(OUTPUT ${viewer_dir}/node_modules/.package-lock.json
+  COMMAND ${NPM_PROGRAM} ci --no-audit --no-fund --loglevel=error
+  DEPENDS ${viewer_dir}/package.json ${viewer_dir}/package-lock.json
+  WORKING_DIRECTORY ${viewer_dir} COMMENT "viewer: npm ci")
+add_custom_command(OUTPUT ${viewer_bundle}/index.html
+  COMMAND ${NPM_PROGRAM} exec --offline -- vite build --logLevel warn --outDir ${viewer_bundle} --emptyOutDir
+  DEPENDS ${viewer_dir}/node_modules/.package-lock.json ${viewer_sources}
+  WORKING_DIRECTORY ${viewer_dir} COMMENT "viewer: vite build")
+add_custom_target(scx_viewer ALL DEPENDS ${viewer_bundle}/index.html)
+install(TARGETS scx RUNTIME DESTINATION bin)
+install(DIRECTORY ${viewer_bundle}/ DESTINATION share/scx/viewer)
+add_test(NAME viewer_unit COMMAND ${NODE_PROGRAM} --test test/ WORKING_DIRECTORY ${viewer_dir})
+add_test(NAME viewer_browser
+  COMMAND ${NODE_PROGRAM} ${viewer_dir}/browser_test/view_missions.mjs $<TARGET_FILE:scx> ${CMAKE_BINARY_DIR}/viewer_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(viewer_unit viewer_browser PROPERTIES LABELS viewer)

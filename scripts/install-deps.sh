@@ -14,7 +14,12 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # tests, benchmarks, plots
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  # the viewer's browser test (viewer/browser_test/) drives Debian's Chromium headless
+  chromium
 )
+# The viewer (viewer/) is bundled with node >= 20 and npm: the machine's own where present (Debian's
+# npm package conflicts with a node installed outside Debian's packages), Debian's only where none is.
+command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
 
@@ -22,6 +27,12 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if command -v node >/dev/null 2>&1 && [ "$node_major" -lt 20 ]; then
+  echo "install-deps: node $(node --version) is older than 20, which the viewer's bundler (vite 8) needs" >&2
+  exit 1
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

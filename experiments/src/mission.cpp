@@ -6,6 +6,7 @@
 #include "scx/core/error.h"
 #include "scx/core/pose.h"
 #include "scx/core/rng.h"
+#include "scx/experiments/viewer_record.h"
 #include "scx/experiments/world_collision.h"
 #include "scx/learning/network_predictor.h"
 #include "scx/learning/recording.h"
@@ -58,7 +59,8 @@ struct Mission::State {
         measured(maps::makeMeasuredLayer(sc.map.measured)),
         sc_layer(sc.map.measured.voxel_size),
         labels(sc.map.measured.voxel_size),
-        noise_seeds(sc.seed ^ 0x5eedf00dULL) {
+        noise_seeds(sc.seed ^ 0x5eedf00dULL),
+        viewer(sc.map.measured.voxel_size, 1.0 / sc.mission.map_update_rate, sc.camera.max_range) {
     learning::PredictorInputs inputs;
     inputs.ground_truth = &truth;
     predictor = learning::makePredictor(sc.predictor, inputs);
@@ -107,6 +109,7 @@ struct Mission::State {
   std::shared_ptr<const learning::Recording> replay;  // mission.replay: the run this one follows
   std::unique_ptr<learning::ScPredictor> replay_predictor;
   core::Rng noise_seeds;
+  ViewerRecorder viewer;
   uint64_t revision = 0;
 
   // Checks that the recording of mission.replay was made in this world with this camera and predictor,
@@ -219,6 +222,7 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
       next_eval += o.eval_period;
     }
     result.flown.push_back(state);
+    s.viewer.sensed(t, state.position, *s.measured, s.sc_layer, s.labels);
     if (progress) {
       const double c = result.metrics.back().all.C;
       progress({t, o.budget_s, std::isnan(c) ? 0.0 : c, wall()});
@@ -228,6 +232,7 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
     replayRecording(result, sensed);
   else
     flyPlanner(result, sensed);
+  s.viewer.finish(*s.measured, s.sc_layer, s.labels);
 
   // The mission ended early (a collision, or the end of a replayed recording): the metrics stay
   // frozen for the rest of the budget. The last sample lands on the budget either way.
@@ -328,5 +333,6 @@ const maps::MeasuredLayer& Mission::measured() const { return *s_->measured; }
 const maps::ScLayer& Mission::scLayer() const { return s_->sc_layer; }
 const maps::Layer<uint8_t>& Mission::scLabels() const { return s_->labels; }
 const Scenario& Mission::scenario() const { return s_->scenario; }
+const ViewerRecord& Mission::viewerRecord() const { return s_->viewer.record(); }
 
 }  // namespace scx::experiments

@@ -10,6 +10,7 @@
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
 #include "scx/experiments/plot.h"
+#include "scx/experiments/viewer_outputs.h"
 #include "scx/maps/layer_file.h"
 #include "scx/maps/mesh.h"
 #include "scx/maps/tsdf_layer.h"
@@ -158,6 +159,7 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(&mission.measured()))
     maps::writeMeshPly(maps::extractMesh(tsdf->tsdf()), dir + "/measured_mesh.ply");
   writeScVoxelsPly(mission, dir + "/sc_voxels.ply");
+  writeViewerOutputs(mission, dir);
 
   std::vector<double> minutes;
   for (const auto& s : result.metrics) minutes.push_back(s.time / 60.0);

@@ -15,6 +15,7 @@
 #include "scx/dynamics/mav_model.h"
 #include "scx/experiments/metrics.h"
 #include "scx/experiments/scenario.h"
+#include "scx/experiments/viewer_record.h"
 #include "scx/maps/layer.h"
 #include "scx/maps/measured_layer.h"
 #include "scx/maps/sc_layer.h"
@@ -64,6 +65,8 @@ class Mission {
   // The class of the latest occupied prediction per SC voxel (0 where none), for colouring.
   const maps::Layer<uint8_t>& scLabels() const;
   const Scenario& scenario() const;
+  // The maps over time, for the viewer's files (viewer_outputs.h).
+  const ViewerRecord& viewerRecord() const;
 
  private:
   struct State;

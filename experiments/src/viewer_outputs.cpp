@@ -1,0 +1,116 @@
+#include "scx/experiments/viewer_outputs.h"
+
+#include <cstring>
+
+#include <zlib.h>
+
+#include "scx/core/error.h"
+#include "scx/core/files.h"
+#include "scx/maps/mesh.h"
+#include "scx/maps/tsdf_layer.h"
+#include "scx/sim/world_loader.h"
+
+namespace scx::experiments {
+namespace {
+
+// Little-endian fields appended to a byte buffer.
+class Bytes {
+ public:
+  template <class T>
+  void put(const T& value) {
+    append(&value, sizeof(T));
+  }
+  template <class T>
+  void putAll(const std::vector<T>& values) {
+    append(values.data(), values.size() * sizeof(T));
+  }
+  void append(const void* data, size_t n) {
+    const size_t at = raw.size();
+    raw.resize(at + n);
+    if (n) std::memcpy(raw.data() + at, data, n);
+  }
+  std::vector<uint8_t> raw;
+};
+
+void putMesh(Bytes& out, const std::vector<Eigen::Vector3f>& vertices, const std::vector<Eigen::Vector3i>& triangles,
+             const std::vector<float>& attribute) {
+  out.append("SCXVMSH1", 8);
+  out.put(static_cast<uint32_t>(vertices.size()));
+  for (const auto& v : vertices) out.append(v.data(), 12);
+  out.put(static_cast<uint32_t>(triangles.size()));
+  for (const auto& t : triangles) {
+    const Eigen::Matrix<uint32_t, 3, 1> u = t.cast<uint32_t>();
+    out.append(u.data(), 12);
+  }
+  out.putAll(attribute);
+}
+
+void writeScTimeline(const ViewerRecord& r, double voxel_size, const std::string& path) {
+  Bytes out;
+  out.append("SCXVSC01", 8);
+  out.put(voxel_size);
+  out.put(static_cast<uint32_t>(kScConfidenceLevels));
+  out.put(static_cast<uint32_t>(r.sample_times.size()));
+  out.putAll(r.sample_times);
+  out.putAll(r.events_per_sample);
+  out.put(static_cast<uint32_t>(r.sc_voxels.size()));
+  for (const auto& v : r.sc_voxels) out.append(v.data(), 12);
+  for (const auto& v : r.sc_voxels) out.put(r.firstObservedSample(v));
+  out.put(static_cast<uint32_t>(r.events.size()));
+  for (const auto& e : r.events) out.put(e.voxel);
+  for (const auto& e : r.events) out.put(e.state);
+  for (const auto& e : r.events) out.put(e.label);
+  writeGzipFile(path, out.raw);
+}
+
+void writeWorldMesh(const sim::World& world, const std::string& path) {
+  const sim::TriangleSoup soup = world.triangulate();
+  Bytes out;
+  putMesh(out, soup.vertices, soup.triangles, std::vector<float>(soup.labels.begin(), soup.labels.end()));
+  writeGzipFile(path, out.raw);
+}
+
+// Each triangle appears when the voxel holding its centroid was first measured.
+void writeMeasuredMesh(const maps::TsdfLayer& tsdf, const ViewerRecord& r, const std::string& path) {
+  const maps::Mesh mesh = maps::extractMesh(tsdf.tsdf());
+  std::vector<float> times;
+  times.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3f centroid = (mesh.vertices[t.x()] + mesh.vertices[t.y()] + mesh.vertices[t.z()]) / 3.0f;
+    const uint32_t s = r.firstObservedSample(core::voxelIndex(centroid.cast<double>(), tsdf.voxelSize()));
+    times.push_back(s == ViewerRecord::kNever ? static_cast<float>(r.sample_times.back())
+                                              : static_cast<float>(r.sample_times[s]));
+  }
+  Bytes out;
+  putMesh(out, mesh.vertices, mesh.triangles, times);
+  writeGzipFile(path, out.raw);
+}
+
+}  // namespace
+
+void writeGzipFile(const std::string& path, const std::vector<uint8_t>& raw) {
+  z_stream z{};
+  if (deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw Error(path + ": cannot start gzip compression");
+  std::vector<uint8_t> out(deflateBound(&z, raw.size()) + 64);
+  z.next_in = const_cast<Bytef*>(raw.data());
+  z.avail_in = static_cast<uInt>(raw.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(out.size());
+  const int rc = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (rc != Z_STREAM_END) throw Error(path + ": gzip compression failed");
+  core::writeFileAtomic(path, out.data(), out.size());
+}
+
+void writeViewerOutputs(const Mission& mission, const std::string& dir) {
+  const ViewerRecord& record = mission.viewerRecord();
+  if (record.sample_times.empty()) throw Error(dir + ": the mission sampled nothing for the viewer");
+  writeScTimeline(record, mission.scLayer().voxelSize(), dir + "/viewer_sc.bin.gz");
+  writeWorldMesh(sim::loadWorld(mission.scenario().world), dir + "/viewer_world.bin.gz");
+  if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(&mission.measured()))
+    writeMeasuredMesh(*tsdf, record, dir + "/viewer_mesh.bin.gz");
+}
+
+}  // namespace scx::experiments

@@ -1,0 +1,106 @@
+#include "scx/experiments/viewer_record.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scx::experiments {
+namespace {
+constexpr double kTimeEpsilon = 1e-9;
+}  // namespace
+
+uint8_t encodeScState(const maps::ScVoxel& voxel) {
+  if (!voxel.predicted()) return 0;
+  const double confidence = std::abs(2.0 * maps::probabilityOf(voxel.log_odds) - 1.0);
+  const int level = std::min(kScConfidenceLevels, static_cast<int>(std::floor(confidence * kScConfidenceLevels)));
+  return static_cast<uint8_t>((voxel.log_odds >= 0.0f ? 0x80 : 0) | (level + 1));
+}
+
+uint32_t ViewerRecord::firstObservedSample(const core::VoxelIndex& v) const {
+  const uint32_t* s = first_observed.voxel(v);
+  return s && *s ? *s - 1 : kNever;
+}
+
+ViewerRecorder::ViewerRecorder(double voxel_size, double sample_period, double camera_range)
+    : sample_period_(sample_period), observe_radius_(camera_range + kObserveMargin), record_(voxel_size), sc_tracks_(voxel_size) {}
+
+void ViewerRecorder::sensed(double time, const Eigen::Vector3d& camera_position, const maps::MeasuredLayer& measured,
+                            maps::ScLayer& sc, const maps::Layer<uint8_t>& labels) {
+  last_time_ = time;
+  box_min_ = box_empty_ ? camera_position : box_min_.cwiseMin(camera_position);
+  box_max_ = box_empty_ ? camera_position : box_max_.cwiseMax(camera_position);
+  box_empty_ = false;
+  sampled_last_ = time >= next_sample_ - kTimeEpsilon;
+  if (!sampled_last_) return;
+  while (next_sample_ <= time + kTimeEpsilon) next_sample_ += sample_period_;
+  sample(measured, sc, labels);
+}
+
+void ViewerRecorder::finish(const maps::MeasuredLayer& measured, maps::ScLayer& sc,
+                            const maps::Layer<uint8_t>& labels) {
+  if (last_time_ >= 0.0 && !sampled_last_) sample(measured, sc, labels);
+  sampled_last_ = true;
+}
+
+void ViewerRecorder::sample(const maps::MeasuredLayer& measured, maps::ScLayer& sc,
+                            const maps::Layer<uint8_t>& labels) {
+  record_.sample_times.push_back(last_time_);
+  scanMeasured(measured, static_cast<uint32_t>(record_.sample_times.size()));
+  const size_t before = record_.events.size();
+  scanSc(sc, labels);
+  record_.events_per_sample.push_back(static_cast<uint32_t>(record_.events.size() - before));
+  box_empty_ = true;
+}
+
+void ViewerRecorder::scanMeasured(const maps::MeasuredLayer& measured, uint32_t sample_plus_one) {
+  if (box_empty_) return;
+  const double v = measured.voxelSize();
+  const core::VoxelIndex lo = core::voxelIndex(box_min_ - Eigen::Vector3d::Constant(observe_radius_), v);
+  const core::VoxelIndex hi = core::voxelIndex(box_max_ + Eigen::Vector3d::Constant(observe_radius_), v);
+  const core::BlockIndex blo = core::blockIndex(lo, maps::kBlockSize), bhi = core::blockIndex(hi, maps::kBlockSize);
+  uint8_t row[maps::kBlockSize];
+  for (int bz = blo.z(); bz <= bhi.z(); ++bz)
+    for (int by = blo.y(); by <= bhi.y(); ++by)
+      for (int bx = blo.x(); bx <= bhi.x(); ++bx) {
+        const core::BlockIndex b(bx, by, bz);
+        maps::Block<uint32_t>* block = record_.first_observed.block(b);
+        const core::VoxelIndex first = b * maps::kBlockSize;
+        for (int z = 0; z < maps::kBlockSize; ++z)
+          for (int y = 0; y < maps::kBlockSize; ++y) {
+            measured.observedRow(first + core::VoxelIndex(0, y, z), maps::kBlockSize, row);
+            const int at = maps::Block<uint32_t>::linear({0, y, z});
+            for (int x = 0; x < maps::kBlockSize; ++x) {
+              if (!row[x]) continue;
+              if (!block) block = &record_.first_observed.allocateBlock(b);
+              uint32_t& s = block->voxel(at + x);
+              if (!s) s = sample_plus_one;
+            }
+          }
+      }
+}
+
+void ViewerRecorder::scanSc(maps::ScLayer& sc, const maps::Layer<uint8_t>& labels) {
+  // Sorted, so that the voxel table and the events are the same for the same mission.
+  for (const core::BlockIndex& b : sc.sortedBlockIndices()) {
+    maps::Block<maps::ScVoxel>& block = *sc.block(b);
+    if (!block.updated) continue;
+    block.updated = false;
+    const maps::Block<uint8_t>* label_block = labels.block(b);
+    maps::Block<ScTrack>& tracks = sc_tracks_.allocateBlock(b);
+    for (int i = 0; i < maps::kBlockVoxels; ++i) {
+      const uint8_t state = encodeScState(block.voxel(i));
+      if (state == 0) continue;
+      const uint8_t label = label_block ? label_block->voxel(i) : 0;
+      ScTrack& track = tracks.voxel(i);
+      const uint16_t key = static_cast<uint16_t>(state << 8 | label);
+      if (track.last == key) continue;
+      if (!track.id) {
+        record_.sc_voxels.push_back(block.firstVoxel() + maps::Block<ScTrack>::local(i));
+        track.id = static_cast<uint32_t>(record_.sc_voxels.size());
+      }
+      track.last = key;
+      record_.events.push_back({track.id - 1, state, label});
+    }
+  }
+}
+
+}  // namespace scx::experiments

@@ -1,0 +1,84 @@
+// The browser test of `scx view` (ctest viewer_browser): runs a short mission to T and the same
+// mission to T / 2, serves them, drives headless Chromium and checks that
+//   - the page logs no console error and renders through WebGL;
+//   - with the SC filter set to what sc_voxels.ply holds, the scene holds as many SC voxels as the
+//     mission's sc_voxels.ply at T, and as the T / 2 mission's sc_voxels.ply at t = T / 2;
+//   - it holds as many trajectory points as trajectory.csv;
+//   - its screenshot is not blank (luminance deviation above a threshold): saved in OUT_DIR, with
+//     one of both runs side by side.
+// usage: node view_missions.mjs SCX_BINARY OUT_DIR
+import { execFile } from 'node:child_process';
+import { mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { promisify } from 'node:util';
+import assert from 'node:assert/strict';
+import { plyVertexCount, parseCsv } from '../src/formats.js';
+import { launchChromium, openViewer, pngLuminanceStd, setControl, startView } from './browser.mjs';
+
+const [scx, out] = process.argv.slice(2);
+if (!scx || !out) throw new Error('usage: node view_missions.mjs SCX_BINARY OUT_DIR');
+const T = 6, MIDDLE = 3;
+const MIN_LUMINANCE_STD = 8;  // a blank or single-colour page is 0
+const started = Date.now();
+const config = fileURLToPath(new URL('../../experiments/configs/sc_explorer.yaml', import.meta.url));
+
+// A few seconds of SC-Explorer with the oracle predictor (the network is slower and adds nothing here).
+async function explore(dir, budget) {
+  await promisify(execFile)(scx, ['explore', '--config', config, '--set', 'predictor.kind=oracle',
+    '--set', `mission.budget_s=${budget}`, '--set', 'mission.eval_period=3', '--out', dir]);
+}
+
+rmSync(out, { recursive: true, force: true });
+mkdirSync(out, { recursive: true });
+const full = join(out, 'mission'), middle = join(out, 'mission_middle');
+await Promise.all([explore(full, T), explore(middle, MIDDLE)]);
+const expected = {
+  scFull: plyVertexCount(readFileSync(join(full, 'sc_voxels.ply'))),
+  scMiddle: plyVertexCount(readFileSync(join(middle, 'sc_voxels.ply'))),
+  trajectory: parseCsv(readFileSync(join(full, 'trajectory.csv'), 'utf8')).rows,
+};
+console.log(`missions done in ${((Date.now() - started) / 1000).toFixed(1)} s: ${JSON.stringify(expected)}`);
+assert.ok(expected.scFull > 0 && expected.scMiddle > 0, 'the missions predicted no SC voxels: nothing to check');
+
+const chromium = await launchChromium();
+const servers = [];
+try {
+  const one = await startView(scx, [full]);
+  servers.push(one);
+  const { page, errors } = await openViewer(chromium.context, one.url);
+  const stats = () => page.evaluate(() => window.scxViewer.stats());
+  await setControl(page, '#sc-filter', 'sc_voxels');
+  await setControl(page, '#confidence', 0);
+  await setControl(page, '#time', T);
+  const atEnd = await stats();
+  console.log(`at t = ${T}: ${JSON.stringify(atEnd)}`);
+  assert.match(atEnd.webgl, /\w/, 'no WebGL renderer');
+  assert.ok(atEnd.drawCalls > 0, 'WebGL drew nothing');
+  assert.equal(atEnd.runs[0].scVoxels, expected.scFull, `SC voxels at t = ${T} vs sc_voxels.ply`);
+  assert.equal(atEnd.runs[0].trajectoryPoints, expected.trajectory, 'trajectory points vs trajectory.csv');
+  assert.equal(atEnd.runs[0].trajectoryPointsShown, expected.trajectory, 'trajectory points shown at the end');
+  const screenshot = await page.screenshot({ path: join(out, 'viewer_one_run.png') });
+  const std = await pngLuminanceStd(page, screenshot);
+  console.log(`screenshot luminance std ${std.toFixed(1)}`);
+  assert.ok(std > MIN_LUMINANCE_STD, `blank screenshot (luminance std ${std})`);
+
+  await setControl(page, '#time', MIDDLE);
+  const atMiddle = await stats();
+  console.log(`at t = ${MIDDLE}: ${JSON.stringify(atMiddle.runs[0])}`);
+  assert.equal(atMiddle.runs[0].scVoxels, expected.scMiddle, `SC voxels at t = ${MIDDLE} vs sc_voxels.ply of budget ${MIDDLE}`);
+  assert.deepEqual(errors, [], 'console errors');
+
+  const two = await startView(scx, [full, middle]);
+  servers.push(two);
+  const side = await openViewer(chromium.context, two.url);
+  const both = await side.page.evaluate(() => window.scxViewer.stats());
+  assert.equal(both.runs.length, 2);
+  assert.equal(both.runs[1].scVoxels, expected.scMiddle, 'the second run at its end');
+  await side.page.screenshot({ path: join(out, 'viewer_two_runs.png') });
+  assert.deepEqual(side.errors, [], 'console errors (two runs)');
+} finally {
+  for (const s of servers) s.stop();
+  await chromium.close();
+}
+console.log(`viewer_browser passed in ${((Date.now() - started) / 1000).toFixed(1)} s; screenshots in ${out}`);

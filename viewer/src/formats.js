@@ -1,0 +1,95 @@
+// Readers of the files a run writes (experiments/mission_outputs.h, experiments/viewer_outputs.h).
+// Pure functions of bytes and text, so that node's test runner checks them without a browser.
+
+// The bytes of a gzip stream, inflated by the platform's DecompressionStream (browsers, node >= 18).
+export async function gunzip(bytes) {
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+// Little-endian fields read in order; typed arrays are copied out, so no alignment is needed.
+class Fields {
+  constructor(bytes, name) {
+    this.bytes = bytes;
+    this.view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+    this.at = 0;
+    this.name = name;
+  }
+  need(n) {
+    if (this.at + n > this.bytes.byteLength) throw new Error(`${this.name}: truncated at byte ${this.at}`);
+  }
+  magic(expected) {
+    this.need(8);
+    const got = new TextDecoder().decode(this.bytes.subarray(this.at, this.at + 8));
+    if (got !== expected) throw new Error(`${this.name}: not a ${expected} file`);
+    this.at += 8;
+  }
+  u32() { this.need(4); const v = this.view.getUint32(this.at, true); this.at += 4; return v; }
+  f64() { this.need(8); const v = this.view.getFloat64(this.at, true); this.at += 8; return v; }
+  array(Type, count) {
+    const n = count * Type.BYTES_PER_ELEMENT;
+    this.need(n);
+    const out = new Type(this.bytes.slice(this.at, this.at + n).buffer);
+    this.at += n;
+    return out;
+  }
+  end() {
+    if (this.at !== this.bytes.byteLength) throw new Error(`${this.name}: ${this.bytes.byteLength - this.at} bytes left over`);
+  }
+}
+
+// viewer_sc.bin.gz, inflated.
+export function parseScTimeline(bytes, name = 'viewer_sc.bin.gz') {
+  const f = new Fields(bytes, name);
+  f.magic('SCXVSC01');
+  const voxelSize = f.f64();
+  const levels = f.u32();
+  const samples = f.u32();
+  const sampleTimes = f.array(Float64Array, samples);
+  const eventsPerSample = f.array(Uint32Array, samples);
+  const voxels = f.u32();
+  const indices = f.array(Int32Array, 3 * voxels);
+  const firstMeasured = f.array(Uint32Array, voxels);
+  const events = f.u32();
+  const eventVoxel = f.array(Uint32Array, events);
+  const eventState = f.array(Uint8Array, events);
+  const eventLabel = f.array(Uint8Array, events);
+  f.end();
+  return { voxelSize, levels, sampleTimes, eventsPerSample, indices, firstMeasured, eventVoxel, eventState, eventLabel };
+}
+
+// viewer_world.bin.gz and viewer_mesh.bin.gz, inflated: vertices, triangles, one value per triangle.
+export function parseMesh(bytes, name = 'mesh') {
+  const f = new Fields(bytes, name);
+  f.magic('SCXVMSH1');
+  const vertices = f.array(Float32Array, 3 * f.u32());
+  const triangleCount = f.u32();
+  const triangles = f.array(Uint32Array, 3 * triangleCount);
+  const attribute = f.array(Float32Array, triangleCount);
+  f.end();
+  return { vertices, triangles, attribute };
+}
+
+// A CSV with a header line, as columns of numbers (non-numeric cells stay strings).
+export function parseCsv(text) {
+  const lines = text.split('\n').filter((l) => l.length > 0);
+  if (lines.length === 0) return { columns: {}, rows: 0 };
+  const names = lines[0].split(',');
+  const columns = Object.fromEntries(names.map((n) => [n, []]));
+  for (const line of lines.slice(1)) {
+    const cells = line.split(',');
+    names.forEach((n, i) => {
+      const v = Number(cells[i]);
+      columns[n].push(cells[i] === 'nan' ? NaN : Number.isNaN(v) ? cells[i] : v);
+    });
+  }
+  return { columns, rows: lines.length - 1 };
+}
+
+// The vertex count in the header of a PLY file (sc_voxels.ply).
+export function plyVertexCount(bytes) {
+  const head = new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.byteLength, 4096)));
+  const m = head.match(/element vertex (\d+)/);
+  if (!m) throw new Error('not a PLY file with vertices');
+  return Number(m[1]);
+}

@@ -1,0 +1,102 @@
+// The page of `scx view`: every run of /runs.json side by side in one canvas (one viewport each),
+// one camera and one time slider for all, the metric curves underneath.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { loadRun, RunView } from './run.js';
+import { SC_FILTERS } from './timeline.js';
+import { drawMetrics } from './plot.js';
+
+THREE.Object3D.DEFAULT_UP.set(0, 0, 1);  // the world frame is z-up
+
+const $ = (id) => document.getElementById(id);
+
+// The GPU (or software renderer) behind the WebGL context, where the browser tells it.
+function webglRenderer(gl) {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER);
+}
+
+async function main() {
+  const { runs: entries } = await (await fetch('runs.json')).json();
+  const runs = (await Promise.all(entries.map(loadRun))).map((d) => new RunView(d));
+  const canvas = $('scene');
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio);
+  renderer.setScissorTest(true);
+  const camera = new THREE.PerspectiveCamera(50, 1, 0.05, 500);
+  const bounds = runs[0].bounds();
+  const center = bounds.getCenter(new THREE.Vector3()), size = bounds.getSize(new THREE.Vector3());
+  camera.position.set(center.x, center.y - 0.9 * size.y, center.z + 1.1 * Math.max(size.x, size.y));
+  const controls = new OrbitControls(camera, canvas);
+  controls.target.copy(center);
+  controls.update();
+
+  const endTime = Math.max(...runs.map((r) => r.endTime));
+  const time = $('time');
+  time.max = String(endTime);
+  time.value = String(endTime);
+  for (const [value, text] of Object.entries(SC_FILTERS)) $('sc-filter').add(new Option(text, value));
+  $('labels').replaceChildren(...runs.map((r) => Object.assign(document.createElement('div'), { textContent: r.name })));
+
+  const settings = () => ({
+    filter: $('sc-filter').value,
+    confidence: Number($('confidence').value),
+    colorBy: $('color-by').value,
+    world: $('show-world').checked,
+    measured: $('show-measured').checked,
+    sc: $('show-sc').checked,
+    nbvs: $('show-nbvs').checked,
+  });
+
+  function render() {
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.floor(w * renderer.getPixelRatio()) || canvas.height !== Math.floor(h * renderer.getPixelRatio()))
+      renderer.setSize(w, h, false);
+    const vw = w / runs.length;
+    camera.aspect = vw / h;
+    camera.updateProjectionMatrix();
+    runs.forEach((run, i) => {
+      renderer.setViewport(i * vw, 0, vw, h);
+      renderer.setScissor(i * vw, 0, vw, h);
+      renderer.render(run.scene, camera);
+    });
+  }
+
+  function update() {
+    const t = Number(time.value);
+    const s = settings();
+    for (const run of runs) run.update(t, s);
+    $('time-value').textContent = t.toFixed(1);
+    $('confidence-value').textContent = s.confidence.toFixed(2);
+    $('info').textContent = runs.map((r) => {
+      const st = r.stats();
+      const nbv = st.latestNbv ? `latest NBV at ${st.latestNbv.time.toFixed(1)} s (${st.latestNbv.kind}), utility ${st.latestNbv.utility}` : 'no NBV yet';
+      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.nbvsShown} NBVs; ${nbv}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s`;
+    }).join('\n');
+    const plot = $('metrics');
+    plot.width = plot.clientWidth;
+    drawMetrics(plot, runs, t, endTime);
+    render();
+  }
+
+  for (const id of ['time', 'sc-filter', 'confidence', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-nbvs'])
+    $(id).addEventListener('input', update);
+  controls.addEventListener('change', render);
+  window.addEventListener('resize', update);
+  update();
+
+  // For the browser test and the console: what the scene holds now.
+  window.scxViewer = {
+    ready: true,
+    stats: () => ({
+      runs: runs.map((r) => r.stats()),
+      webgl: webglRenderer(renderer.getContext()),
+      drawCalls: renderer.info.render.calls,
+    }),
+  };
+}
+
+main().catch((e) => {
+  console.error(e);
+  document.body.prepend(Object.assign(document.createElement('pre'), { textContent: `scx view: ${e.message}` }));
+});

@@ -1,0 +1,243 @@
+// One run's files (fetched from `scx view`) and its three.js scene at a time t.
+import * as THREE from 'three';
+import { gunzip, parseCsv, parseMesh, parseScTimeline } from './formats.js';
+import { ScTimeline, OCCUPIED_BIT, confidenceLevel } from './timeline.js';
+import { Trajectory } from './trajectory.js';
+import { classColor, colorMap } from './colors.js';
+
+async function fetchBytes(url, optional = false) {
+  const r = await fetch(url);
+  if (!r.ok) {
+    if (optional && r.status === 404) return null;
+    throw new Error(`${url}: HTTP ${r.status}`);
+  }
+  return new Uint8Array(await r.arrayBuffer());
+}
+async function fetchText(url) {
+  const r = await fetch(url);
+  if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
+  return r.text();
+}
+
+export async function loadRun(entry) {
+  const base = entry.url;
+  const [summary, trajectory, nbv, metrics, sc, world, mesh] = await Promise.all([
+    fetchText(base + 'summary.json').then(JSON.parse),
+    fetchText(base + 'trajectory.csv').then(parseCsv),
+    fetchText(base + 'nbv.csv').then(parseCsv),
+    fetchText(base + 'metrics.csv').then(parseCsv),
+    fetchBytes(base + 'viewer_sc.bin.gz').then(gunzip).then((b) => parseScTimeline(b)),
+    fetchBytes(base + 'viewer_world.bin.gz').then(gunzip).then((b) => parseMesh(b, 'viewer_world.bin.gz')),
+    fetchBytes(base + 'viewer_mesh.bin.gz', true).then((b) => b && gunzip(b).then((m) => parseMesh(m, 'viewer_mesh.bin.gz'))),
+  ]);
+  return { name: entry.name, summary, trajectory, nbv, metrics, sc, world, mesh };
+}
+
+// A triangle mesh whose triangles are ordered by their attribute, so that a draw range shows those up to a value.
+function meshGeometry(mesh, colorOf, sortByAttribute) {
+  const n = mesh.attribute.length;
+  const order = Array.from({ length: n }, (_, i) => i);
+  if (sortByAttribute) order.sort((a, b) => mesh.attribute[a] - mesh.attribute[b]);
+  const positions = new Float32Array(9 * n), colors = new Float32Array(9 * n), sorted = new Float32Array(n);
+  order.forEach((t, k) => {
+    sorted[k] = mesh.attribute[t];
+    const c = colorOf(mesh.attribute[t]);
+    for (let j = 0; j < 3; ++j) {
+      const v = mesh.triangles[3 * t + j];
+      positions.set(mesh.vertices.subarray(3 * v, 3 * v + 3), 9 * k + 3 * j);
+      colors.set(c, 9 * k + 3 * j);
+    }
+  });
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  g.computeVertexNormals();
+  return { geometry: g, sorted };
+}
+
+// The camera's frustum as line segments, in the camera's optical frame (x right, y down, z forward).
+function frustumGeometry(hfovDeg, aspect, range) {
+  const hx = range * Math.tan((hfovDeg * Math.PI) / 360), hy = hx / aspect;
+  const c = [[-hx, -hy, range], [hx, -hy, range], [hx, hy, range], [-hx, hy, range]];
+  const p = [];
+  for (let i = 0; i < 4; ++i) p.push(0, 0, 0, ...c[i], ...c[i], ...c[(i + 1) % 4]);
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(p, 3));
+  return g;
+}
+
+export class RunView {
+  constructor(data) {
+    this.data = data;
+    this.name = data.name;
+    this.metrics = data.metrics;
+    this.sc = new ScTimeline(data.sc);
+    this.trajectory = new Trajectory(data.trajectory.columns);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xf4f4f4);
+    this.scene.add(new THREE.AmbientLight(0xffffff, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+    sun.position.set(0.4, -0.6, 1);
+    this.scene.add(sun);
+    this.shown = { sample: null, filter: null, level: null, colorBy: null };
+    this.buildWorld();
+    this.buildMeasured();
+    this.buildSc();
+    this.buildTrajectory();
+    this.buildNbvs();
+    this.buildPose();
+  }
+
+  get endTime() {
+    const budget = this.data.summary.budget_s ?? 0;
+    return Math.max(budget, this.sc.endTime);
+  }
+
+  bounds() {
+    const box = new THREE.Box3();
+    box.setFromBufferAttribute(this.world.geometry.getAttribute('position'));
+    return box;
+  }
+
+  buildWorld() {
+    const { geometry } = meshGeometry(this.data.world, (label) => classColor(label), false);
+    this.world = new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({
+      vertexColors: true, transparent: true, opacity: 0.18, side: THREE.DoubleSide, depthWrite: false }));
+    this.scene.add(this.world);
+  }
+
+  buildMeasured() {
+    this.measured = null;
+    if (!this.data.mesh) return;
+    const { geometry, sorted } = meshGeometry(this.data.mesh, () => [0.72, 0.72, 0.72], true);
+    this.measuredTimes = sorted;
+    this.measured = new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }));
+    this.scene.add(this.measured);
+  }
+
+  buildSc() {
+    const size = this.sc.voxelSize * 0.92;
+    this.scVoxels = new THREE.InstancedMesh(new THREE.BoxGeometry(size, size, size), new THREE.MeshLambertMaterial(),
+      Math.max(1, this.sc.voxelCount));
+    this.scVoxels.count = 0;
+    this.scVoxels.frustumCulled = false;
+    this.scene.add(this.scVoxels);
+  }
+
+  buildTrajectory() {
+    const tr = this.trajectory;
+    const positions = new Float32Array(3 * tr.length), colors = new Float32Array(3 * tr.length);
+    const vmax = Math.max(1e-6, ...tr.speed);
+    for (let i = 0; i < tr.length; ++i) {
+      positions.set([tr.x[i], tr.y[i], tr.z[i]], 3 * i);
+      colors.set(colorMap(tr.speed[i] / vmax), 3 * i);
+    }
+    this.maxSpeed = vmax;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+    this.trajectoryLine = new THREE.Line(g, new THREE.LineBasicMaterial({ vertexColors: true }));
+    this.scene.add(this.trajectoryLine);
+  }
+
+  buildNbvs() {
+    const c = this.data.nbv.columns;
+    this.nbvTimes = c.time_s ?? [];
+    const n = this.nbvTimes.length;
+    const utilities = c.utility ?? [];
+    const umax = Math.max(1e-12, ...utilities.filter(Number.isFinite));
+    this.nbvs = new THREE.InstancedMesh(new THREE.ConeGeometry(0.12, 0.35, 12), new THREE.MeshLambertMaterial(),
+      Math.max(1, n));
+    const m = new THREE.Matrix4(), q = new THREE.Quaternion();
+    for (let i = 0; i < n; ++i) {
+      // The cone points along the view's heading (three's cone points along +y).
+      q.setFromAxisAngle(new THREE.Vector3(0, 0, 1), c.yaw[i] - Math.PI / 2);
+      m.compose(new THREE.Vector3(c.x[i], c.y[i], c.z[i]), q, new THREE.Vector3(1, 1, 1));
+      this.nbvs.setMatrixAt(i, m);
+      this.nbvs.setColorAt(i, new THREE.Color(...colorMap(utilities[i] / umax)));
+    }
+    this.nbvs.count = 0;
+    this.nbvs.frustumCulled = false;
+    this.scene.add(this.nbvs);
+  }
+
+  buildPose() {
+    const cam = this.data.summary.config?.camera ?? {};
+    const aspect = (cam.width ?? 160) / (cam.height ?? 120);
+    this.pose = new THREE.Group();
+    this.pose.add(new THREE.Mesh(new THREE.SphereGeometry(0.15, 16, 12), new THREE.MeshLambertMaterial({ color: 0xd62728 })));
+    const frustum = new THREE.LineSegments(frustumGeometry(cam.hfov_deg ?? 90, aspect, Math.min(cam.max_range ?? 5, 1.5)),
+      new THREE.LineBasicMaterial({ color: 0xd62728 }));
+    // Optical frame -> body frame (x forward, y left, z up).
+    frustum.quaternion.setFromRotationMatrix(new THREE.Matrix4().set(0, 0, 1, 0, -1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 1));
+    this.pose.add(frustum);
+    this.scene.add(this.pose);
+  }
+
+  // Shows the run at time t with the given settings.
+  update(t, settings) {
+    const s = this.sc.sampleAt(t);
+    this.world.visible = settings.world;
+    if (this.measured) {
+      this.measured.visible = settings.measured;
+      let k = 0;
+      while (k < this.measuredTimes.length && this.measuredTimes[k] <= t + 1e-9) ++k;
+      this.measured.geometry.setDrawRange(0, 3 * k);
+    }
+    this.trajectoryLine.geometry.setDrawRange(0, this.trajectory.countUpTo(t));
+    let nbvCount = 0;
+    while (nbvCount < this.nbvTimes.length && this.nbvTimes[nbvCount] <= t + 1e-9) ++nbvCount;
+    this.nbvs.count = nbvCount;
+    this.nbvs.visible = settings.nbvs;
+    this.latestNbv = nbvCount > 0 ? nbvCount - 1 : null;
+    const pose = this.trajectory.poseAt(t);
+    if (pose) {
+      this.pose.position.set(pose.x, pose.y, pose.z);
+      this.pose.rotation.set(0, 0, pose.yaw);
+    }
+    const level = Math.round(settings.confidence * this.sc.levels);
+    const key = { sample: s, filter: settings.filter, level, colorBy: settings.colorBy };
+    if (Object.keys(key).some((k) => key[k] !== this.shown[k])) {
+      this.fillSc(s, settings.filter, level, settings.colorBy);
+      this.shown = key;
+    }
+    this.scVoxels.visible = settings.sc;
+    this.sample = s;
+  }
+
+  fillSc(s, filter, level, colorBy) {
+    const { ids, measured } = s < 0 ? { ids: [], measured: [] } : this.sc.visible(s, filter, level);
+    const m = new THREE.Matrix4(), p = [0, 0, 0], color = new THREE.Color();
+    ids.forEach((v, k) => {
+      this.sc.center(v, p);
+      m.makeTranslation(p[0], p[1], p[2]);
+      this.scVoxels.setMatrixAt(k, m);
+      const st = this.sc.state[v];
+      const rgb = colorBy === 'confidence' ? colorMap(confidenceLevel(st) / this.sc.levels)
+        : (st & OCCUPIED_BIT) ? classColor(this.sc.label[v]) : [0.85, 0.85, 0.95];
+      const dim = measured[k] ? 0.35 : 1;
+      color.setRGB(rgb[0] * dim, rgb[1] * dim, rgb[2] * dim);
+      this.scVoxels.setColorAt(k, color);
+    });
+    this.scVoxels.count = ids.length;
+    this.scVoxels.instanceMatrix.needsUpdate = true;
+    if (this.scVoxels.instanceColor) this.scVoxels.instanceColor.needsUpdate = true;
+  }
+
+  // What the scene holds, for the info line and the browser test.
+  stats() {
+    const nbv = this.latestNbv;
+    const c = this.data.nbv.columns;
+    return {
+      name: this.name,
+      sample: this.sample,
+      sampleTime: this.sample >= 0 ? this.sc.sampleTimes[this.sample] : null,
+      scVoxels: this.scVoxels.visible ? this.scVoxels.count : 0,
+      trajectoryPoints: this.trajectoryLine.geometry.getAttribute('position').count,
+      trajectoryPointsShown: this.trajectoryLine.geometry.drawRange.count,
+      nbvsShown: this.nbvs.count,
+      latestNbv: nbv === null ? null : { time: c.time_s[nbv], kind: c.kind[nbv], utility: c.utility[nbv] },
+      measuredTriangles: this.measured ? this.measured.geometry.drawRange.count / 3 : 0,
+    };
+  }
+}
