@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -68,13 +69,7 @@ bool plainName(const std::string& name) {
 
 class Server {
  public:
-  Server(std::string bundle, std::vector<std::string> runs) : bundle_(std::move(bundle)), runs_(std::move(runs)) {
-    nlohmann::json list = nlohmann::json::array();
-    for (size_t i = 0; i < runs_.size(); ++i)
-      list.push_back({{"name", runName(runs_[i])}, {"path", runs_[i]},
-                      {"url", "runs/" + std::to_string(i) + "/"}});
-    runs_json_ = nlohmann::json{{"runs", list}}.dump();
-  }
+  Server(std::string bundle, std::vector<std::string> runs) : bundle_(std::move(bundle)), runs_(std::move(runs)) {}
 
   void serve(int client) const {
     std::string request;
@@ -92,7 +87,7 @@ class Server {
     std::string target = line.substr(sp1 + 1, sp2 - sp1 - 1);
     if (method != "GET" && method != "HEAD") return respond(client, 405, "text/plain", "GET only\n");
     target = target.substr(0, target.find_first_of("?#"));
-    if (target == "/runs.json") return respond(client, 200, "application/json", runs_json_, method == "HEAD");
+    if (target == "/runs.json") return respond(client, 200, "application/json", runsJson(), method == "HEAD");
     const std::string file = resolve(target);
     std::string body;
     try {
@@ -105,6 +100,21 @@ class Server {
   }
 
  private:
+  // Each run's name, URL and files (read now: the page asks only for files that exist).
+  std::string runsJson() const {
+    nlohmann::json list = nlohmann::json::array();
+    for (size_t i = 0; i < runs_.size(); ++i) {
+      std::vector<std::string> files;
+      std::error_code ec;
+      for (const auto& entry : fs::directory_iterator(runs_[i], ec))
+        if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
+      std::sort(files.begin(), files.end());
+      list.push_back({{"name", runName(runs_[i])}, {"path", runs_[i]}, {"url", "runs/" + std::to_string(i) + "/"},
+                      {"files", files}});
+    }
+    return nlohmann::json{{"runs", list}}.dump();
+  }
+
   // "/" and "/<bundle file or folder/file>" from the bundle; "/runs/<i>/<name>" from run i.
   std::string resolve(const std::string& target) const {
     if (target.empty() || target[0] != '/' || target.find("..") != std::string::npos) return "";
@@ -137,7 +147,6 @@ class Server {
 
   std::string bundle_;
   std::vector<std::string> runs_;
-  std::string runs_json_;
 };
 
 void runView(const ViewArgs& args) {

@@ -60,7 +60,7 @@ struct Mission::State {
         sc_layer(sc.map.measured.voxel_size),
         labels(sc.map.measured.voxel_size),
         noise_seeds(sc.seed ^ 0x5eedf00dULL),
-        viewer(sc.map.measured.voxel_size, 1.0 / sc.mission.map_update_rate, sc.camera.max_range) {
+        viewer(sc.map.measured.voxel_size, 1.0 / sc.mission.map_update_rate, sc.camera.max_range, world.bounds()) {
     learning::PredictorInputs inputs;
     inputs.ground_truth = &truth;
     predictor = learning::makePredictor(sc.predictor, inputs);

@@ -13,6 +13,10 @@
 namespace scx::experiments {
 namespace {
 
+// zlib's level 1: on the 15-min default mission's SC timeline (delta-coded) within a few per cent of
+// level 9's size at a tenth of its time.
+constexpr int kGzipLevel = 1;
+
 // Little-endian fields appended to a byte buffer.
 class Bytes {
  public:
@@ -53,11 +57,22 @@ void writeScTimeline(const ViewerRecord& r, double voxel_size, const std::string
   out.put(static_cast<uint32_t>(r.sample_times.size()));
   out.putAll(r.sample_times);
   out.putAll(r.events_per_sample);
+  // Differences to the previous entry (which gzip compresses to a fraction of the values).
   out.put(static_cast<uint32_t>(r.sc_voxels.size()));
-  for (const auto& v : r.sc_voxels) out.append(v.data(), 12);
+  core::VoxelIndex previous = core::VoxelIndex::Zero();
+  for (const auto& v : r.sc_voxels) {
+    const core::VoxelIndex d = v - previous;
+    out.append(d.data(), 12);
+    previous = v;
+  }
   for (const auto& v : r.sc_voxels) out.put(r.firstObservedSample(v));
   out.put(static_cast<uint32_t>(r.events.size()));
-  for (const auto& e : r.events) out.put(e.voxel);
+  size_t e = 0;
+  for (const uint32_t count : r.events_per_sample)
+    for (uint32_t k = 0, last = 0; k < count; ++k, ++e) {
+      out.put(r.events[e].voxel - last);  // modulo 2^32
+      last = r.events[e].voxel;
+    }
   for (const auto& e : r.events) out.put(e.state);
   for (const auto& e : r.events) out.put(e.label);
   writeGzipFile(path, out.raw);
@@ -90,7 +105,7 @@ void writeMeasuredMesh(const maps::TsdfLayer& tsdf, const ViewerRecord& r, const
 
 void writeGzipFile(const std::string& path, const std::vector<uint8_t>& raw) {
   z_stream z{};
-  if (deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY) != Z_OK)
+  if (deflateInit2(&z, kGzipLevel, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY) != Z_OK)
     throw Error(path + ": cannot start gzip compression");
   std::vector<uint8_t> out(deflateBound(&z, raw.size()) + 64);
   z.next_in = const_cast<Bytef*>(raw.data());

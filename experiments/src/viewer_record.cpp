@@ -20,8 +20,11 @@ uint32_t ViewerRecord::firstObservedSample(const core::VoxelIndex& v) const {
   return s && *s ? *s - 1 : kNever;
 }
 
-ViewerRecorder::ViewerRecorder(double voxel_size, double sample_period, double camera_range)
-    : sample_period_(sample_period), observe_radius_(camera_range + kObserveMargin), record_(voxel_size), sc_tracks_(voxel_size) {}
+ViewerRecorder::ViewerRecorder(double voxel_size, double sample_period, double camera_range,
+                               const Eigen::AlignedBox3d& world)
+    : sample_period_(sample_period),
+      observe_radius_(camera_range + kObserveMargin),
+      region_(world.min() - Eigen::Vector3d::Constant(kObserveMargin), world.max() + Eigen::Vector3d::Constant(kObserveMargin)), record_(voxel_size), sc_tracks_(voxel_size) {}
 
 void ViewerRecorder::sensed(double time, const Eigen::Vector3d& camera_position, const maps::MeasuredLayer& measured,
                             maps::ScLayer& sc, const maps::Layer<uint8_t>& labels) {
@@ -54,8 +57,9 @@ void ViewerRecorder::sample(const maps::MeasuredLayer& measured, maps::ScLayer& 
 void ViewerRecorder::scanMeasured(const maps::MeasuredLayer& measured, uint32_t sample_plus_one) {
   if (box_empty_) return;
   const double v = measured.voxelSize();
-  const core::VoxelIndex lo = core::voxelIndex(box_min_ - Eigen::Vector3d::Constant(observe_radius_), v);
-  const core::VoxelIndex hi = core::voxelIndex(box_max_ + Eigen::Vector3d::Constant(observe_radius_), v);
+  const Eigen::Vector3d r = Eigen::Vector3d::Constant(observe_radius_);
+  const core::VoxelIndex lo = core::voxelIndex((box_min_ - r).cwiseMax(region_.min()), v);
+  const core::VoxelIndex hi = core::voxelIndex((box_max_ + r).cwiseMin(region_.max()), v);
   const core::BlockIndex blo = core::blockIndex(lo, maps::kBlockSize), bhi = core::blockIndex(hi, maps::kBlockSize);
   uint8_t row[maps::kBlockSize];
   for (int bz = blo.z(); bz <= bhi.z(); ++bz)

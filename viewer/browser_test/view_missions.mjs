@@ -50,6 +50,7 @@ try {
   const stats = () => page.evaluate(() => window.scxViewer.stats());
   await setControl(page, '#sc-filter', 'sc_voxels');
   await setControl(page, '#confidence', 0);
+  await setControl(page, '#z-cut', 1000);  // no cut: every voxel drawn (a range input clamps to its max)
   await setControl(page, '#time', T);
   const atEnd = await stats();
   console.log(`at t = ${T}: ${JSON.stringify(atEnd)}`);

@@ -25,6 +25,7 @@ class Fields {
     this.at += 8;
   }
   u32() { this.need(4); const v = this.view.getUint32(this.at, true); this.at += 4; return v; }
+  i32() { this.need(4); const v = this.view.getInt32(this.at, true); this.at += 4; return v; }
   f64() { this.need(8); const v = this.view.getFloat64(this.at, true); this.at += 8; return v; }
   array(Type, count) {
     const n = count * Type.BYTES_PER_ELEMENT;
@@ -55,6 +56,11 @@ export function parseScTimeline(bytes, name = 'viewer_sc.bin.gz') {
   const eventState = f.array(Uint8Array, events);
   const eventLabel = f.array(Uint8Array, events);
   f.end();
+  // Both are stored as differences to the previous entry (event voxels: within their sample).
+  for (let i = 3; i < indices.length; ++i) indices[i] += indices[i - 3];
+  for (let s = 0, e = 0; s < samples; ++s)
+    for (let k = 0; k < eventsPerSample[s]; ++k, ++e) if (k > 0) eventVoxel[e] += eventVoxel[e - 1];
+  if (eventVoxel.some((v) => v >= voxels)) throw new Error(`${name}: an event names a voxel beyond the ${voxels} voxels`);
   return { voxelSize, levels, sampleTimes, eventsPerSample, indices, firstMeasured, eventVoxel, eventState, eventLabel };
 }
 
@@ -92,4 +98,28 @@ export function plyVertexCount(bytes) {
   const m = head.match(/element vertex (\d+)/);
   if (!m) throw new Error('not a PLY file with vertices');
   return Number(m[1]);
+}
+
+// viewer_planner.bin.gz, inflated: what the planner weighed at each replanning step, in time order.
+export function parsePlanner(bytes, name = 'viewer_planner.bin.gz') {
+  const f = new Fields(bytes, name);
+  f.magic('SCXVPLN1');
+  const steps = [];
+  for (let k = f.u32(); k > 0; --k) {
+    const time = f.f64();
+    const chosen = f.i32();
+    const count = f.u32();
+    const ints = f.array(Int32Array, 3 * count);      // id, parent, cluster
+    const floats = f.array(Float32Array, 7 * count);  // x, y, z, yaw, gain, cost, utility
+    const clusters = [];
+    for (let c = f.u32(); c > 0; --c) {
+      const id = f.i32();
+      const centroid = f.array(Float32Array, 3);
+      clusters.push({ id, centroid, voxels: f.array(Float32Array, 3 * f.u32()) });
+    }
+    const tour = f.array(Int32Array, f.u32());
+    steps.push({ time, chosen, count, ints, floats, clusters, tour });
+  }
+  f.end();
+  return steps;
 }

@@ -26,7 +26,11 @@ async function main() {
   const camera = new THREE.PerspectiveCamera(50, 1, 0.05, 500);
   const bounds = runs[0].bounds();
   const center = bounds.getCenter(new THREE.Vector3()), size = bounds.getSize(new THREE.Vector3());
-  camera.position.set(center.x, center.y - 0.9 * size.y, center.z + 1.1 * Math.max(size.x, size.y));
+  camera.position.set(center.x, center.y - 0.7 * size.y, center.z + 0.9 * Math.max(size.x, size.y));
+  // Everything above the cut is clipped, so that ceilings do not hide the rooms (default: 0.5 m below the top).
+  const cut = new THREE.Plane(new THREE.Vector3(0, 0, -1), bounds.max.z);
+  renderer.clippingPlanes = [cut];
+  Object.assign($('z-cut'), { min: String(bounds.min.z), max: String(bounds.max.z), value: String(bounds.max.z - 0.5) });
   const controls = new OrbitControls(camera, canvas);
   controls.target.copy(center);
   controls.update();
@@ -46,6 +50,7 @@ async function main() {
     measured: $('show-measured').checked,
     sc: $('show-sc').checked,
     nbvs: $('show-nbvs').checked,
+    planner: $('show-planner').checked,
   });
 
   function render() {
@@ -68,10 +73,13 @@ async function main() {
     for (const run of runs) run.update(t, s);
     $('time-value').textContent = t.toFixed(1);
     $('confidence-value').textContent = s.confidence.toFixed(2);
+    cut.constant = Number($('z-cut').value);
+    $('z-cut-value').textContent = cut.constant.toFixed(2);
     $('info').textContent = runs.map((r) => {
       const st = r.stats();
       const nbv = st.latestNbv ? `latest NBV at ${st.latestNbv.time.toFixed(1)} s (${st.latestNbv.kind}), utility ${st.latestNbv.utility}` : 'no NBV yet';
-      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.nbvsShown} NBVs; ${nbv}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s`;
+      const plan = st.plannerStep ? `planner step at ${st.plannerStep.time.toFixed(1)} s: ${st.plannerStep.candidates} candidates` : 'no planner step';
+      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.nbvsShown} NBVs; ${nbv}; ${plan}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s`;
     }).join('\n');
     const plot = $('metrics');
     plot.width = plot.clientWidth;
@@ -79,7 +87,7 @@ async function main() {
     render();
   }
 
-  for (const id of ['time', 'sc-filter', 'confidence', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-nbvs'])
+  for (const id of ['time', 'sc-filter', 'confidence', 'z-cut', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-nbvs', 'show-planner'])
     $(id).addEventListener('input', update);
   controls.addEventListener('change', render);
   window.addEventListener('resize', update);

@@ -1,16 +1,13 @@
 // One run's files (fetched from `scx view`) and its three.js scene at a time t.
 import * as THREE from 'three';
-import { gunzip, parseCsv, parseMesh, parseScTimeline } from './formats.js';
+import { gunzip, parseCsv, parseMesh, parsePlanner, parseScTimeline } from './formats.js';
 import { ScTimeline, OCCUPIED_BIT, confidenceLevel } from './timeline.js';
 import { Trajectory } from './trajectory.js';
 import { classColor, colorMap } from './colors.js';
 
-async function fetchBytes(url, optional = false) {
+async function fetchBytes(url) {
   const r = await fetch(url);
-  if (!r.ok) {
-    if (optional && r.status === 404) return null;
-    throw new Error(`${url}: HTTP ${r.status}`);
-  }
+  if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
   return new Uint8Array(await r.arrayBuffer());
 }
 async function fetchText(url) {
@@ -21,16 +18,20 @@ async function fetchText(url) {
 
 export async function loadRun(entry) {
   const base = entry.url;
-  const [summary, trajectory, nbv, metrics, sc, world, mesh] = await Promise.all([
+  // Files that not every run writes (no measured mesh without a TSDF; no planner file without
+  // mission.record_planner): asked for only when the run's listing has them.
+  const optional = (name, parse) => (entry.files.includes(name) ? fetchBytes(base + name).then(gunzip).then(parse) : null);
+  const [summary, trajectory, nbv, metrics, sc, world, mesh, planner] = await Promise.all([
     fetchText(base + 'summary.json').then(JSON.parse),
     fetchText(base + 'trajectory.csv').then(parseCsv),
     fetchText(base + 'nbv.csv').then(parseCsv),
     fetchText(base + 'metrics.csv').then(parseCsv),
     fetchBytes(base + 'viewer_sc.bin.gz').then(gunzip).then((b) => parseScTimeline(b)),
     fetchBytes(base + 'viewer_world.bin.gz').then(gunzip).then((b) => parseMesh(b, 'viewer_world.bin.gz')),
-    fetchBytes(base + 'viewer_mesh.bin.gz', true).then((b) => b && gunzip(b).then((m) => parseMesh(m, 'viewer_mesh.bin.gz'))),
+    optional('viewer_mesh.bin.gz', (b) => parseMesh(b, 'viewer_mesh.bin.gz')),
+    optional('viewer_planner.bin.gz', (b) => parsePlanner(b)),
   ]);
-  return { name: entry.name, summary, trajectory, nbv, metrics, sc, world, mesh };
+  return { name: entry.name, summary, trajectory, nbv, metrics, sc, world, mesh, planner };
 }
 
 // A triangle mesh whose triangles are ordered by their attribute, so that a draw range shows those up to a value.
@@ -86,6 +87,7 @@ export class RunView {
     this.buildTrajectory();
     this.buildNbvs();
     this.buildPose();
+    this.buildPlanner();
   }
 
   get endTime() {
@@ -174,6 +176,64 @@ export class RunView {
     this.scene.add(this.pose);
   }
 
+  // The planner's tree (edges from each candidate to its parent) or frontier clusters and tour, and its
+  // candidates coloured by utility, at one replanning step; rebuilt when the step changes.
+  buildPlanner() {
+    this.planner = new THREE.Group();
+    this.plannerStep = null;
+    this.scene.add(this.planner);
+  }
+
+  showPlannerStep(index) {
+    if (index === this.plannerStep) return;
+    this.plannerStep = index;
+    for (const child of [...this.planner.children]) {
+      child.geometry.dispose();
+      this.planner.remove(child);
+    }
+    const step = index === null ? null : this.data.planner[index];
+    if (!step) return;
+    const pos = (i) => [step.floats[7 * i], step.floats[7 * i + 1], step.floats[7 * i + 2]];
+    const byId = new Map();
+    for (let i = 0; i < step.count; ++i) byId.set(step.ints[3 * i], i);
+    const edges = [], points = [], colors = [];
+    let umax = 1e-12;
+    for (let i = 0; i < step.count; ++i) umax = Math.max(umax, step.floats[7 * i + 6]);
+    for (let i = 0; i < step.count; ++i) {
+      points.push(...pos(i));
+      colors.push(...colorMap(step.floats[7 * i + 6] / umax));
+      const parent = byId.get(step.ints[3 * i + 1]);
+      if (parent !== undefined) edges.push(...pos(parent), ...pos(i));
+    }
+    const add = (object) => this.planner.add(object);
+    const geometry = (values, colorValues) => {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(values, 3));
+      if (colorValues) g.setAttribute('color', new THREE.Float32BufferAttribute(colorValues, 3));
+      return g;
+    };
+    if (edges.length) add(new THREE.LineSegments(geometry(edges), new THREE.LineBasicMaterial({ color: 0x555555 })));
+    if (points.length) add(new THREE.Points(geometry(points, colors), new THREE.PointsMaterial({ size: 0.12, vertexColors: true })));
+    const tour = [...step.tour].map((id) => byId.get(id)).filter((i) => i !== undefined).flatMap(pos);
+    if (tour.length > 3) add(new THREE.Line(geometry(tour), new THREE.LineBasicMaterial({ color: 0x9467bd })));
+    const frontier = step.clusters.flatMap((c) => [...c.voxels]);
+    if (frontier.length) add(new THREE.Points(geometry(frontier), new THREE.PointsMaterial({ size: 0.06, color: 0xff7f0e })));
+    const chosen = byId.get(step.chosen);
+    if (chosen !== undefined) {
+      const marker = new THREE.Mesh(new THREE.SphereGeometry(0.12, 12, 8), new THREE.MeshLambertMaterial({ color: 0x000000 }));
+      marker.position.set(...pos(chosen));
+      add(marker);
+    }
+  }
+
+  // The last replanning step at or before t (null before the first or without a planner file).
+  plannerStepAt(t) {
+    const steps = this.data.planner ?? [];
+    let k = -1;
+    while (k + 1 < steps.length && steps[k + 1].time <= t + 1e-9) ++k;
+    return k < 0 ? null : k;
+  }
+
   // Shows the run at time t with the given settings.
   update(t, settings) {
     const s = this.sc.sampleAt(t);
@@ -202,6 +262,8 @@ export class RunView {
       this.shown = key;
     }
     this.scVoxels.visible = settings.sc;
+    this.showPlannerStep(this.plannerStepAt(t));
+    this.planner.visible = settings.planner;
     this.sample = s;
   }
 
@@ -238,6 +300,8 @@ export class RunView {
       nbvsShown: this.nbvs.count,
       latestNbv: nbv === null ? null : { time: c.time_s[nbv], kind: c.kind[nbv], utility: c.utility[nbv] },
       measuredTriangles: this.measured ? this.measured.geometry.drawRange.count / 3 : 0,
+      plannerStep: this.plannerStep === null ? null : {
+        time: this.data.planner[this.plannerStep].time, candidates: this.data.planner[this.plannerStep].count },
     };
   }
 }

@@ -1,8 +1,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { gzipSync } from 'node:zlib';
-import { gunzip, parseCsv, parseMesh, parseScTimeline, plyVertexCount } from '../src/formats.js';
-import { scTimelineBytes } from './sc_file.js';
+import { gunzip, parseCsv, parseMesh, parsePlanner, parseScTimeline, plyVertexCount } from '../src/formats.js';
+import { plannerBytes, scTimelineBytes } from './sc_file.js';
 
 test('gunzip inflates what gzip wrote', async () => {
   const raw = new TextEncoder().encode('scx '.repeat(1000));
@@ -12,7 +12,7 @@ test('gunzip inflates what gzip wrote', async () => {
 test('parseScTimeline reads every field of viewer_sc.bin.gz', () => {
   const bytes = scTimelineBytes({
     voxelSize: 0.08, times: [0, 1], eventsPerSample: [2, 1], voxels: [[1, 2, 3], [-4, 5, -6]],
-    firstMeasured: [1, 0xffffffff], events: [[0, 0x85, 3], [1, 0x02, 0], [0, 0x03, 3]],
+    firstMeasured: [1, 0xffffffff], events: [[1, 0x02, 0], [0, 0x85, 3], [0, 0x03, 3]],
   });
   const sc = parseScTimeline(bytes);
   assert.equal(sc.voxelSize, 0.08);
@@ -21,9 +21,15 @@ test('parseScTimeline reads every field of viewer_sc.bin.gz', () => {
   assert.deepEqual([...sc.eventsPerSample], [2, 1]);
   assert.deepEqual([...sc.indices], [1, 2, 3, -4, 5, -6]);
   assert.deepEqual([...sc.firstMeasured], [1, 0xffffffff]);
-  assert.deepEqual([...sc.eventVoxel], [0, 1, 0]);
-  assert.deepEqual([...sc.eventState], [0x85, 0x02, 0x03]);
-  assert.deepEqual([...sc.eventLabel], [3, 0, 3]);
+  assert.deepEqual([...sc.eventVoxel], [1, 0, 0]);  // 1 then 0 in one sample: a difference of -1 modulo 2^32
+  assert.deepEqual([...sc.eventState], [0x02, 0x85, 0x03]);
+  assert.deepEqual([...sc.eventLabel], [0, 3, 3]);
+});
+
+test('parseScTimeline refuses an event beyond the voxel table', () => {
+  const bytes = scTimelineBytes({ voxelSize: 1, times: [0], eventsPerSample: [1], voxels: [[0, 0, 0]], firstMeasured: [0],
+    events: [[1, 0x81, 1]] });
+  assert.throws(() => parseScTimeline(bytes), /beyond the 1 voxels/);
 });
 
 test('parseScTimeline refuses a foreign, truncated or overlong file', () => {
@@ -62,4 +68,22 @@ test('plyVertexCount reads the header', () => {
   const ply = new TextEncoder().encode('ply\nformat binary_little_endian 1.0\nelement vertex 42\nend_header\n');
   assert.equal(plyVertexCount(ply), 42);
   assert.throws(() => plyVertexCount(new TextEncoder().encode('hello')), /not a PLY/);
+});
+
+test('parsePlanner reads each step: candidates, clusters and tour', () => {
+  const steps = parsePlanner(plannerBytes([
+    { time: 0.4, chosen: 7, candidates: [[0, -1, -1, 1, 2, 3, 0.5, 10, 0, 0], [7, 0, -1, 2, 2, 3, 1, 4, 1.5, 2.5]],
+      clusters: [], tour: [] },
+    { time: 2, chosen: -1, candidates: [], clusters: [{ id: 3, centroid: [1, 1, 1], voxels: [[1, 1, 1], [1, 2, 1]] }], tour: [3] },
+  ]));
+  assert.equal(steps.length, 2);
+  assert.equal(steps[0].time, 0.4);
+  assert.equal(steps[0].chosen, 7);
+  assert.equal(steps[0].count, 2);
+  assert.deepEqual([...steps[0].ints], [0, -1, -1, 7, 0, -1]);
+  assert.deepEqual([...steps[0].floats], [1, 2, 3, 0.5, 10, 0, 0, 2, 2, 3, 1, 4, 1.5, 2.5]);
+  assert.deepEqual([...steps[1].clusters[0].voxels], [1, 1, 1, 1, 2, 1]);
+  assert.equal(steps[1].clusters[0].id, 3);
+  assert.deepEqual([...steps[1].tour], [3]);
+  assert.throws(() => parsePlanner(plannerBytes([]).subarray(0, 10)), /truncated/);
 });

@@ -7,7 +7,7 @@
 // rate at which the planner's snapshot of the map is refreshed) and after the last frame. At each
 // sample it
 //   - scans the measured layer within camera.max_range (+ margin) of the camera positions since the
-//     previous sample and notes each newly observed voxel's sample;
+//     previous sample (within the world's bounds) and notes each newly observed voxel's sample;
 //   - scans the SC blocks that fusion marked `updated` (the recorder is the consumer of the SC
 //     layer's flags and clears them) and logs every voxel whose encoded state or class changed.
 // The state at sample s is then: the last event of each voxel at or before s, and "measured" where
@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "scx/maps/layer.h"
 #include "scx/maps/measured_layer.h"
@@ -53,8 +53,10 @@ struct ViewerRecord {
 class ViewerRecorder {
  public:
   // sample_period [s]; camera_range [m]: camera.max_range, beyond which (plus the TSDF's truncation
-  // band and the camera's offset from the body, well within kObserveMargin) no frame observes a voxel.
-  ViewerRecorder(double voxel_size, double sample_period, double camera_range);
+  // band and the camera's offset from the body, well within kObserveMargin) no frame observes a voxel;
+  // world: the world's bounds, outside which (but for the margin) neither the measured mesh nor a
+  // prediction lies, so that the scan stays within them.
+  ViewerRecorder(double voxel_size, double sample_period, double camera_range, const Eigen::AlignedBox3d& world);
   static constexpr double kObserveMargin = 1.0;  // [m]
 
   // After each sensed frame: samples when the frame is on the sample grid.
@@ -72,6 +74,7 @@ class ViewerRecorder {
 
   double sample_period_;
   double observe_radius_;
+  Eigen::AlignedBox3d region_;         // the world's bounds and the margin
   double next_sample_ = 0.0;
   double last_time_ = -1.0;
   bool sampled_last_ = false;
