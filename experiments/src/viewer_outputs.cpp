@@ -13,9 +13,9 @@
 namespace scx::experiments {
 namespace {
 
-// zlib's level 1: on the 15-min default mission's SC timeline (delta-coded) within a few per cent of
-// level 9's size at a tenth of its time.
-constexpr int kGzipLevel = 1;
+// zlib's default level: on the 15-min default mission's SC timeline (140 MB raw) 12.8 MB in 4.7 s,
+// where level 9 takes 38 s for 12.5 MB and level 1 1.9 s for 15.4 MB.
+constexpr int kGzipLevel = 6;
 
 // Little-endian fields appended to a byte buffer.
 class Bytes {

@@ -1,7 +1,9 @@
 #include "scx/experiments/viewer_record.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace scx::experiments {
 namespace {
@@ -10,8 +12,19 @@ constexpr double kTimeEpsilon = 1e-9;
 
 uint8_t encodeScState(const maps::ScVoxel& voxel) {
   if (!voxel.predicted()) return 0;
-  const double confidence = std::abs(2.0 * maps::probabilityOf(voxel.log_odds) - 1.0);
-  const int level = std::min(kScConfidenceLevels, static_cast<int>(std::floor(confidence * kScConfidenceLevels)));
+  // The cut-offs of eq:confidence at tau_c = k / levels, computed as the hierarchical map does, so
+  // that "level >= k" is its rule at that tau_c exactly (tau_c = 1 admits nothing).
+  static const std::array<float, kScConfidenceLevels + 1> cutoffs = [] {
+    std::array<float, kScConfidenceLevels + 1> c{};
+    for (int k = 0; k < kScConfidenceLevels; ++k) {
+      const double tau = static_cast<double>(k) / kScConfidenceLevels;
+      c[k] = static_cast<float>(std::log((1.0 + tau) / (1.0 - tau)));
+    }
+    c[kScConfidenceLevels] = std::numeric_limits<float>::infinity();
+    return c;
+  }();
+  const float magnitude = std::abs(voxel.log_odds);
+  const int level = static_cast<int>(std::upper_bound(cutoffs.begin(), cutoffs.end(), magnitude) - cutoffs.begin()) - 1;
   return static_cast<uint8_t>((voxel.log_odds >= 0.0f ? 0x80 : 0) | (level + 1));
 }
 

@@ -25,7 +25,8 @@ namespace scx::experiments {
 
 // An SC voxel's state as the viewer filters it: 0 never predicted; else bit 7 set when occupied
 // (log-odds >= 0, the p = 0.5 split of sc_voxels.ply), and in bits 0-6 one plus its confidence
-// level floor(kScConfidenceLevels |2p - 1|) (eq:confidence's tau_c as a fraction of levels).
+// level: the largest k for which eq:confidence at tau_c = k / kScConfidenceLevels decides the voxel
+// (|l| >= log((1 + tau_c) / (1 - tau_c)); the level of tau_c = 1, kScConfidenceLevels, is never reached).
 constexpr int kScConfidenceLevels = 20;
 uint8_t encodeScState(const maps::ScVoxel& voxel);
 
