@@ -18,6 +18,7 @@ void addDatasetCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);
 void addEvalScCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 // A file option that must exist, found from any working directory as core::findDataFile finds the
 // files scx ships (the option's value becomes the path found).
