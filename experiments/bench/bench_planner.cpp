@@ -32,7 +32,7 @@ const scx::planners::PlanningMap& planningMap() {
 
 void BM_GainEvaluation(benchmark::State& state) {
   const auto& map = planningMap();
-  scx::planners::GainEvaluator gain(map, scx::planners::GainOptions{});
+  scx::planners::GainEvaluator gain(map, scx::test::fittedGain());
   // Measured free voxels within 3 m of the start, in a fixed order.
   std::vector<Eigen::Vector3d> positions;
   scx::core::Rng rng(3);
@@ -57,7 +57,8 @@ void BM_GainEvaluation(benchmark::State& state) {
 void BM_PlannerIteration(benchmark::State& state) {
   const auto& map = planningMap();
   const Eigen::Vector3d start = benchmarkMap().world.start;
-  const scx::planners::ExplorationPlannerOptions options;
+  scx::planners::ExplorationPlannerOptions options;
+  options.gain = scx::test::fittedGain();
   scx::planners::CollisionChecker checker(map, options.collision);
   checker.setRobotPosition(start);
   scx::planners::GainEvaluator gain(map, options.gain);

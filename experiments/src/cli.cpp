@@ -28,6 +28,7 @@ int runCli(int argc, char** argv) {
   addTrainCommand(app);
   addEvalScCommand(app);
   addCalibrateCommand(app);
+  addPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,7 @@ void addDatasetCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);
 void addEvalScCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 
 // The scenario YAML of --config FILE (an empty mapping without one) with every --set applied.
 YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides);

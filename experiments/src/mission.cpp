@@ -7,11 +7,9 @@
 #include "scx/core/pose.h"
 #include "scx/core/rng.h"
 #include "scx/experiments/world_collision.h"
-#include "scx/learning/network_predictor.h"
 #include "scx/learning/recording.h"
 #include "scx/learning/replay_predictor.h"
-#include "scx/maps/octomap_layer.h"
-#include "scx/maps/tsdf_layer.h"
+#include "scx/maps/layer_file.h"
 #include "scx/sim/ground_truth.h"
 
 namespace scx::experiments {
@@ -20,16 +18,6 @@ namespace {
 constexpr double kTimeEpsilon = 1e-9;
 
 const char* const kStageNames[] = {"render", "integrate", "predict", "fuse", "plan", "dynamics", "metrics"};
-
-// The OctoMap layer's probabilities, for the `scfusion` map variant.
-class OctomapOccupancy final : public maps::MeasuredOccupancy {
- public:
-  explicit OctomapOccupancy(const maps::OctomapLayer& layer) : layer_(layer) {}
-  bool probability(const core::VoxelIndex& v, double& p) const override { return layer_.probability(v, p); }
-
- private:
-  const maps::OctomapLayer& layer_;
-};
 
 // Adds the wall time of a scope to one stage.
 class StageTimer {
@@ -65,14 +53,9 @@ struct Mission::State {
     if (!sc.mission.replay.empty()) openReplay();
     maps::FusionOptions fusion_options = sc.map.fusion;
     // The class confidences p(c) of eq:fusion_occupancy belong to the network that was calibrated.
-    if (const auto* network = dynamic_cast<const learning::NetworkPredictor*>(predictor.get()))
-      learning::applyCalibration(network->network(), fusion_options);
+    predictor->calibrateFusion(fusion_options);
     fusion = std::make_unique<maps::FusionStrategy>(fusion_options);
-    if (const auto* octo = dynamic_cast<const maps::OctomapLayer*>(measured.get()))
-      occupancy = std::make_unique<OctomapOccupancy>(*octo);
-    map = std::make_unique<maps::HierarchicalMap>(sc.map.view, measured.get(), &sc_layer, occupancy.get());
-    tsdf = dynamic_cast<maps::TsdfLayer*>(measured.get());
-    if (tsdf) esdf = &tsdf->esdf();
+    map = std::make_unique<maps::HierarchicalMap>(sc.map.view, measured.get(), &sc_layer, measured->occupancy());
     if (sc.planner_bounds_from_world) {
       const Eigen::AlignedBox3d b = world.bounds();
       scenario.planner.bounds.min = b.min();
@@ -97,10 +80,7 @@ struct Mission::State {
   maps::Layer<uint8_t> labels;
   std::unique_ptr<learning::ScPredictor> predictor;
   std::unique_ptr<maps::FusionStrategy> fusion;
-  std::unique_ptr<OctomapOccupancy> occupancy;
   std::unique_ptr<maps::HierarchicalMap> map;
-  maps::TsdfLayer* tsdf = nullptr;  // the measured layer when it is a TSDF
-  const maps::Esdf* esdf = nullptr;
   std::unique_ptr<planners::ExplorationPlanner> planner;
   std::unique_ptr<dynamics::MavSimulator> mav;
   std::unique_ptr<learning::Recording> recording;
@@ -134,11 +114,9 @@ struct Mission::State {
   void sense(const core::DepthFrame& frame, uint64_t noise_seed, bool predict, MissionResult& result) {
     {
       StageTimer t(result, Stage::Integrate);
-      // The TSDF's ESDF is read by the planner only: it catches up when the planner's view does.
-      if (tsdf)
-        tsdf->integrateTsdf(frame);
-      else
-        measured->integrate(frame);
+      // Derived structures (the TSDF's ESDF) are read by the planner only: they catch up when the
+      // planner's view does.
+      measured->integrateDeferred(frame);
     }
     ++result.frames;
     ++revision;
@@ -270,19 +248,18 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
     const double t = step * dt;
     const dynamics::MavState now = s.mav->state();
     if (t >= next_map_update - kTimeEpsilon) {
-      if (s.tsdf && planner_revision != s.revision) {
+      if (planner_revision != s.revision) {
         StageTimer timer(result, Stage::Integrate);
-        s.tsdf->updateEsdf();
+        s.measured->flush();
       }
       planner_revision = s.revision;
       next_map_update += map_update_period;
     }
     {
       StageTimer timer(result, Stage::Plan);
-      const planners::MapView view{s.map.get(), s.esdf, s.scenario.planner.kind == "oracle" ? &s.truth : nullptr,
-                                   planner_revision};
-      const int attempts = s.planner->samplingAttempts(dt);
-      if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, attempts)) {
+      const planners::MapView view{s.map.get(), s.measured->distanceField(),
+                                   s.planner->entry().ground_truth ? &s.truth : nullptr, planner_revision};
+      if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
         result.nbvs.push_back({t, motion->kind, motion->path.back(), motion->utility, motion->backend});
       }
@@ -328,5 +305,23 @@ const maps::MeasuredLayer& Mission::measured() const { return *s_->measured; }
 const maps::ScLayer& Mission::scLayer() const { return s_->sc_layer; }
 const maps::Layer<uint8_t>& Mission::scLabels() const { return s_->labels; }
 const Scenario& Mission::scenario() const { return s_->scenario; }
+const core::GroundTruthGrid& Mission::groundTruth() const { return s_->truth; }
+
+void Mission::loadMaps(const std::string& run_dir) {
+  State& s = *s_;
+  const maps::MeasuredLayerOptions& options = s.scenario.map.measured;
+  s.measured = maps::loadMeasuredLayer(run_dir + "/measured.map", options);
+  s.sc_layer = maps::readLayerFile<maps::ScVoxel>(run_dir + "/sc_layer.map", "sc", options.voxel_size);
+  s.map = std::make_unique<maps::HierarchicalMap>(s.scenario.map.view, s.measured.get(), &s.sc_layer,
+                                                  s.measured->occupancy());
+  ++s.revision;
+}
+
+planners::MapView Mission::plannerView() {
+  State& s = *s_;
+  s.measured->flush();
+  return {s.map.get(), s.measured->distanceField(), s.planner->entry().ground_truth ? &s.truth : nullptr,
+          s.revision};
+}
 
 }  // namespace scx::experiments

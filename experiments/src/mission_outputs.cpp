@@ -12,7 +12,6 @@
 #include "scx/experiments/plot.h"
 #include "scx/maps/layer_file.h"
 #include "scx/maps/mesh.h"
-#include "scx/maps/tsdf_layer.h"
 
 namespace scx::experiments {
 namespace {
@@ -145,18 +144,17 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
     traj << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", s.time, s.position.x(),
                         s.position.y(), s.position.z(), s.yaw, s.velocity.x(), s.velocity.y(), s.velocity.z());
   core::writeTextAtomic(dir + "/trajectory.csv", traj.str());
-  std::ostringstream nbv;
-  nbv << "time_s,kind,x,y,z,yaw,utility,backend\n";
+  std::ostringstream motions;
+  motions << "time_s,kind,x,y,z,yaw,utility,backend\n";
   for (const auto& n : result.nbvs)
-    nbv << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{}\n", n.time, planners::toString(n.kind),
+    motions << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{}\n", n.time, planners::toString(n.kind),
                        n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw, n.utility,
                        n.backend);
-  core::writeTextAtomic(dir + "/nbv.csv", nbv.str());
+  core::writeTextAtomic(dir + "/nbv.csv", motions.str());
 
   mission.measured().save(dir + "/measured.map");
   maps::writeLayerFile(mission.scLayer(), dir + "/sc_layer.map", "sc");
-  if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(&mission.measured()))
-    maps::writeMeshPly(maps::extractMesh(tsdf->tsdf()), dir + "/measured_mesh.ply");
+  if (maps::Mesh mesh; mission.measured().surfaceMesh(mesh)) maps::writeMeshPly(mesh, dir + "/measured_mesh.ply");
   writeScVoxelsPly(mission, dir + "/sc_voxels.ply");
 
   std::vector<double> minutes;

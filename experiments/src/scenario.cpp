@@ -62,6 +62,11 @@ Scenario Scenario::fromYaml(const YAML::Node& root) {
   s.dynamics.read(node.child("dynamics"));
   s.mission.read(node.child("mission"));
   node.finish();
+  s.camera.validate("camera");
+  // The planner sees what the camera sees (planners::GainOptions::fitToCamera).
+  const core::CameraIntrinsics k = s.camera.intrinsics();
+  s.planner.gain.fitToCamera({k.max_range, k.verticalFov() * 180.0 / M_PI, k.horizontalFov() * 180.0 / M_PI},
+                             "planner.gain");
   s.validate();
   return s;
 }

@@ -1,5 +1,5 @@
 # The full-system study (Sec. VI-G, Table VI, fig:full): SC-Explorer, Active3D + TSDF, Active3D +
-# SCFusion and the Oracle, on generated worlds that no training data came from (the network's data
+# SCFusion and the Oracle, with the frontier baseline on the TSDF and on the SC map stack, on generated worlds that no training data came from (the network's data
 # uses world seeds >= 1000), 5 seeds each. The paper's budget is 15 minutes.
 #   full:  build/bin/scx sweep --config experiments/sweeps/full_systems.yaml --jobs 2 --out out/full_systems
 #   smoke: ... --set mission.budget_s=30 --set world.generator.size=6,5 (one seed: tests/experiments)
@@ -9,6 +9,8 @@ scenarios:
   - ../configs/active3d_tsdf.yaml
   - ../configs/active3d_scfusion.yaml
   - ../configs/oracle.yaml
+  - ../configs/frontier_tsdf.yaml
+  - ../configs/frontier_sc.yaml
 worlds:
   w0: ["world.seed=0"]
   w1: ["world.seed=1"]
@@ -18,7 +20,7 @@ common: ["mission.budget_s=900"]
 report:
   title: Complete SC-aware mapping and planning systems (Sec. VI-G, tab:full)
   labels: {sc_explorer/base: SC-Explorer (Ours), active3d_tsdf/base: Active3D + TSDF, active3d_scfusion/base: Active3D + SCFusion,
-           oracle/base: Oracle}
+           oracle/base: Oracle, frontier_tsdf/base: Frontier + TSDF, frontier_sc/base: Frontier + SC map}
   tables:
     - {kind: planning, baseline: active3d_tsdf/base, bound: oracle/base}
   figures:

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include <ompl/base/PlannerTerminationCondition.h>
-
 #include "scx/core/error.h"
 #include "scx/planners/ompl_space.h"
 
@@ -43,6 +41,7 @@ void ExplorationPlannerOptions::read(core::ConfigNode node) {
   node.getChoice("kind", kind, plannerKinds());
   bounds.read(node.child("bounds"));
   tree.read(node.child("tree"));
+  frontier.read(node.child("frontier"));
   gain.read(node.child("gain"));
   collision.read(node.child("collision"));
   limits.read(node.child("limits"));
@@ -52,41 +51,43 @@ void ExplorationPlannerOptions::read(core::ConfigNode node) {
 }
 
 void ExplorationPlannerOptions::validate(const std::string& path) const {
-  plannerEntry(kind, path + ".kind");
+  const PlannerEntry& entry = plannerEntry(kind, path + ".kind");
   bounds.validate(path + ".bounds");
   tree.validate(path + ".tree");
+  frontier.validate(path + ".frontier");
   gain.validate(path + ".gain");
   collision.validate(path + ".collision");
   limits.validate(path + ".limits");
   trajectory.validate(path + ".trajectory");
   execution.validate(path + ".execution");
+  if (entry.check) entry.check(*this, path);
 }
 
 ExplorationPlanner::ExplorationPlanner(const ExplorationPlannerOptions& options, uint64_t seed)
-    : options_(options), rng_(seed) {
+    : options_(options), entry_(plannerEntry(options.kind, "planner.kind")), rng_(seed) {
   options_.validate("planner");
-  plannerEntry(options_.kind, "planner.kind").configure(options_);
-  backend_ = makeTrajectoryBackend(options_.trajectory, options_.limits);
+  trajectory_ = makeTrajectoryBackend(options_.trajectory, options_.limits);
 }
 
 ExplorationPlanner::~ExplorationPlanner() = default;
 
-int ExplorationPlanner::samplingAttempts(double dt) {
-  attempt_credit_ += options_.tree.sampling_attempts_per_second * dt;
-  const double whole = std::floor(attempt_credit_);
-  attempt_credit_ -= whole;
+int ExplorationPlanner::budget(double dt) {
+  budget_credit_ += entry_.budget_rate(options_) * dt;
+  const double whole = std::floor(budget_credit_);
+  budget_credit_ -= whole;
   return static_cast<int>(whole);
 }
 
 void ExplorationPlanner::refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius) {
   core::require(view.map != nullptr, "planner", "the map view holds no hierarchical map");
-  if (plannerEntry(options_.kind, "planner.kind").ground_truth) {
-    core::require(view.ground_truth != nullptr, "planner 'oracle'", "needs the ground truth in the map view");
+  if (entry_.ground_truth) {
+    core::require(view.ground_truth != nullptr, "planner.kind", "'" + options_.kind + "' needs the ground truth in the map view");
     map_->updateFromGroundTruth(*view.ground_truth, *view.map, robot, radius);
   } else {
     map_->updateFromMap(*view.map, view.esdf, robot, radius);
   }
   revision_ = view.revision;
+  if (backend_) backend_->mapChanged(robot, radius);
 }
 
 void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
@@ -97,9 +98,9 @@ void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
   checker_->setRobotPosition(state.position);
   gain_ = std::make_unique<GainEvaluator>(*map_, options_.gain);
   si_ = makeSpaceInformation(options_.bounds, rng_, *checker_);
-  planner_ = std::make_shared<NbvPlanner>(si_, options_.tree, *gain_, options_.limits, rng_);
-  planner_->setup();
-  planner_->reset({state.position, state.yaw});
+  backend_ = entry_.make({options_, *map_, *checker_, *gain_, rng_, si_});
+  backend_->mapChanged(state.position, std::numeric_limits<double>::infinity());
+  backend_->start({state.position, state.yaw});
 }
 
 bool ExplorationPlanner::reached(const RobotState& state) const {
@@ -109,41 +110,38 @@ bool ExplorationPlanner::reached(const RobotState& state) const {
          std::abs(dynamics::angleDifference(state.yaw, target_.yaw)) <= options_.execution.reach_yaw;
 }
 
-PlannedMotion ExplorationPlanner::motion(MotionKind kind, const RobotState& state, const dynamics::Waypoint& target,
-                                         const MapView& view) {
+PlannedMotion ExplorationPlanner::motion(MotionKind kind, const RobotState& state,
+                                         std::vector<dynamics::Waypoint> path, const MapView& view) {
   PlannedMotion m;
   m.kind = kind;
-  m.path = {{state.position, state.yaw}, target};
-  TimedPath timed = backend_->plan(m.path, state.time, {checker_.get(), view.esdf});
+  m.path = std::move(path);
+  TimedPath timed = trajectory_->plan(m.path, state.time, {checker_.get(), view.esdf});
   m.trajectory = std::move(timed.trajectory);
   m.backend = std::move(timed.backend);
   has_target_ = true;
-  target_ = target;
+  target_ = m.path.back();
   target_end_time_ = m.trajectory.endTime();
   return m;
 }
 
-std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const RobotState& state,
-                                                      int sampling_attempts) {
-  if (!planner_)
+std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const RobotState& state, int budget) {
+  if (!backend_)
     start(view, state);
   else if (view.revision != revision_)
     refreshMap(view, state.position, options_.execution.map_update_radius);
   checker_->setRobotPosition(state.position);
 
-  const size_t until = planner_->attempts() + static_cast<size_t>(std::max(0, sampling_attempts));
-  planner_->solve(ompl::base::PlannerTerminationCondition([&] { return planner_->attempts() >= until; }));
+  backend_->spend(std::max(0, budget));
   if (!reached(state)) return std::nullopt;
 
-  planner_->refresh(state.position);
   const dynamics::Waypoint from{state.position, state.yaw};
-  const int next = planner_->advanceRoot();
-  if (next != -1) {
+  if (auto next = backend_->next(from)) {
     turns_ = 0;
     executed_.push_back(from);
-    const TreeNode& n = planner_->tree().node(next);
-    PlannedMotion m = motion(MotionKind::Explore, state, {n.position, n.yaw}, view);
-    m.utility = n.utility;
+    PlannedMotion m = motion(MotionKind::Explore, state, std::move(next->path), view);
+    m.utility = next->utility;
+    m.gain = next->gain;
+    m.cost = next->cost;
     return m;
   }
   // Recovery: turn in place, then back-track along the executed path.
@@ -158,8 +156,8 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     kind = MotionKind::Backtrack;
     turns_ = 0;
   }
-  planner_->reset(target);
-  return motion(kind, state, target, view);
+  backend_->start(target);
+  return motion(kind, state, {from, target}, view);
 }
 
 }  // namespace scx::planners

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "scx/core/error.h"
 #include "scx/dynamics/trajectory.h"
@@ -31,9 +32,39 @@ void GainOptions::read(core::ConfigNode node) {
 void GainOptions::validate(const std::string& path) const {
   gainEntry(kind, path + ".kind");
   core::require(yaw_sections >= 1, path + ".yaw_sections", "must be at least 1");
+  core::require(yaw_window != 0, path + ".yaw_window", "is not set (a scenario takes it from camera.hfov_deg)");
   core::require(yaw_window >= 1 && yaw_window <= yaw_sections, path + ".yaw_window",
                 "must be in [1, yaw_sections]");
   ray_casting.validate(path + ".ray_casting");
+}
+
+void GainOptions::fitToCamera(const CameraLimits& camera, const std::string& path) {
+  const auto fit = [](double& value, double limit, const std::string& key, const char* camera_key) {
+    if (std::isnan(value)) {
+      value = limit;
+      return;
+    }
+    if (value > limit * (1.0 + 1e-9)) {
+      std::ostringstream out;
+      out << key << ": " << value << " exceeds " << camera_key << " " << limit
+          << "; the planner cannot see farther or wider than the camera";
+      throw Error(out.str());
+    }
+  };
+  fit(ray_casting.range, camera.range, path + ".ray_casting.range", "camera.max_range");
+  fit(ray_casting.vertical_fov_deg, camera.vertical_fov_deg, path + ".ray_casting.vertical_fov_deg",
+      "the camera's vertical FoV (camera.width, camera.height, camera.hfov_deg)");
+  core::require(yaw_sections >= 1, path + ".yaw_sections", "must be at least 1");
+  const double section_deg = 360.0 / yaw_sections;
+  const int camera_window = std::max(1, static_cast<int>(std::floor(camera.horizontal_fov_deg / section_deg + 1e-9)));
+  if (yaw_window == 0) {
+    yaw_window = camera_window;
+  } else if (yaw_window > camera_window) {
+    std::ostringstream out;
+    out << path << ".yaw_window: " << yaw_window << " sections of " << section_deg << " deg exceed camera.hfov_deg "
+        << camera.horizontal_fov_deg << " (at most " << camera_window << ")";
+    throw Error(out.str());
+  }
 }
 
 GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
@@ -45,33 +76,37 @@ GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
   for (int c = 0; c < kVoxelCodes; ++c) table_[c] = voxelValue(values_, static_cast<VoxelCode>(c));
 }
 
+double windowYaw(int first_section, int window, int sections) {
+  const double width = 2.0 * M_PI / sections;
+  return dynamics::angleDifference((first_section + 0.5 * window) * width, 0.0);
+}
+
 double GainEvaluator::windowYaw(int first_section) const {
-  const double width = 2.0 * M_PI / options_.yaw_sections;
-  return dynamics::angleDifference((first_section + 0.5 * options_.yaw_window) * width, 0.0);
+  return planners::windowYaw(first_section, options_.yaw_window, options_.yaw_sections);
 }
 
 ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_yaw) {
   std::fill(sums_.begin(), sums_.end(), 0.0);
   caster_.cast(position, table_, values_.confidence, sums_.data(), nullptr);
-  return choose(travel_yaw);
+  return bestWindow(sums_, options_.yaw_window, travel_yaw);
 }
 
 ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_yaw,
                                  std::vector<VisibleVoxel>& visible) {
   std::fill(sums_.begin(), sums_.end(), 0.0);
   caster_.cast(position, table_, values_.confidence, sums_.data(), &visible);
-  return choose(travel_yaw);
+  return bestWindow(sums_, options_.yaw_window, travel_yaw);
 }
 
-ViewGain GainEvaluator::choose(double travel_yaw) const {
-  const int n = options_.yaw_sections;
+ViewGain bestWindow(const std::vector<double>& sums, int window, double travel_yaw) {
+  const int n = static_cast<int>(sums.size());
   ViewGain best;
   best.gain = -1.0;
   double best_turn = 0.0;
   for (int first = 0; first < n; ++first) {
     double sum = 0.0;
-    for (int k = 0; k < options_.yaw_window; ++k) sum += sums_[static_cast<size_t>((first + k) % n)];
-    const double yaw = windowYaw(first);
+    for (int k = 0; k < window; ++k) sum += sums[static_cast<size_t>((first + k) % n)];
+    const double yaw = windowYaw(first, window, n);
     const double turn = std::abs(dynamics::angleDifference(yaw, travel_yaw));
     // Sums of equal windows may differ by rounding only.
     const double tolerance = 1e-9 * std::max(1.0, std::abs(best.gain));

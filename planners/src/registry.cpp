@@ -4,6 +4,8 @@
 #include "scx/planners/ceres_backend.h"
 #include "scx/planners/exploration_planner.h"
 #include "scx/planners/ramp_backend.h"
+#include "frontier_planner.h"
+#include "nbv_backend.h"
 
 namespace scx::planners {
 namespace {
@@ -38,14 +40,27 @@ const TrajectoryBackendEntry kTrajectoryBackends[] = {
      }},
 };
 
+double treeBudget(const ExplorationPlannerOptions& o) { return o.tree.sampling_attempts_per_second; }
+double frontierBudget(const ExplorationPlannerOptions& o) { return o.frontier.evaluations_per_second; }
+
+// The oracle plans with full knowledge (Sec. VI-G): on the ground truth, `sc` counts the observable
+// voxels not measured yet (PlanningMap::updateFromGroundTruth), rays stop at true occupancy and the
+// whole free space is known to be free.
+void checkOracle(const ExplorationPlannerOptions& o, const std::string& path) {
+  const auto require = [&](const std::string& value, const char* wanted, const std::string& key, const char* why) {
+    if (value != wanted)
+      throw Error(path + ".kind: 'oracle' needs " + path + "." + key + ": " + wanted + " (" + why + "), not '" +
+                  value + "'");
+  };
+  require(o.gain.kind, "sc", "gain.kind", "the observable voxels not yet measured");
+  require(o.gain.ray_casting.mode, "blocking", "gain.ray_casting.mode", "rays stop at the true surfaces");
+  require(o.collision.mode, "optimistic", "collision.mode", "the true free space is known");
+}
+
 const PlannerEntry kPlanners[] = {
-    {"nbv", false, [](ExplorationPlannerOptions&) {}},
-    {"oracle", true,
-     [](ExplorationPlannerOptions& o) {
-       o.gain.kind = "sc";  // P = the observable voxels not measured yet (PlanningMap::updateFromGroundTruth)
-       o.gain.ray_casting.mode = "blocking";
-       o.collision.mode = "optimistic";
-     }},
+    {"nbv", "tree", "sampling attempts", false, true, treeBudget, makeNbvBackend, nullptr},
+    {"oracle", "tree", "sampling attempts", true, true, treeBudget, makeNbvBackend, checkOracle},
+    {"frontier", "frontier", "viewpoint evaluations", false, false, frontierBudget, makeFrontierBackend, nullptr},
 };
 
 template <class Entry, size_t N>

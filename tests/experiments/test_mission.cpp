@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "scx/core/error.h"
@@ -104,6 +106,84 @@ TEST(Mission, BadScenariosAreRefusedByPath) {
             std::string::npos);
   EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
   EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind: octomap"), std::string::npos);
+}
+
+TEST(Mission, ThePlannersSensorModelIsTheCamerasUnlessSmaller) {
+  // Defaults: range, vertical FoV and the window of the horizontal FoV from `camera`.
+  const Scenario wide = scenario("camera: {width: 160, height: 120, hfov_deg: 120, max_range: 4}");
+  EXPECT_DOUBLE_EQ(wide.planner.gain.ray_casting.range, 4.0);
+  EXPECT_NEAR(wide.planner.gain.ray_casting.vertical_fov_deg, 2.0 * std::atan(std::tan(M_PI / 3.0) * 0.75) * 180.0 / M_PI,
+              1e-9);
+  EXPECT_EQ(wide.planner.gain.yaw_window, 4);  // 120 deg of 30-deg sections
+  EXPECT_EQ(scenario("{}").planner.gain.yaw_window, 3);
+  // Smaller is allowed; larger is refused naming both keys.
+  EXPECT_DOUBLE_EQ(scenario("planner: {gain: {ray_casting: {range: 3}}}").planner.gain.ray_casting.range, 3.0);
+  const auto error = [](const std::string& yaml) {
+    try {
+      Scenario::fromYaml(YAML::Load(yaml));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error("planner: {gain: {ray_casting: {range: 6}}}"),
+            "planner.gain.ray_casting.range: 6 exceeds camera.max_range 5; the planner cannot see farther or wider "
+            "than the camera");
+  EXPECT_NE(error("planner: {gain: {ray_casting: {vertical_fov_deg: 90}}}").find("camera.hfov_deg"), std::string::npos);
+  EXPECT_EQ(error("planner: {gain: {yaw_window: 4}}"),
+            "planner.gain.yaw_window: 4 sections of 30 deg exceed camera.hfov_deg 90 (at most 3)");
+  // Regressions of issue 21: a non-finite range and rays denser than a quarter voxel.
+  EXPECT_NE(error("planner: {gain: {ray_casting: {range: .inf}}}").find("planner.gain.ray_casting.range"),
+            std::string::npos);
+  EXPECT_EQ(error("planner: {gain: {ray_casting: {ray_spacing: 1e-9}}}"),
+            "planner.gain.ray_casting.ray_spacing: must be at least 0.25 voxels");
+}
+
+TEST(Mission, NoKindChangesAnotherPartsSettings) {
+  const auto error = [](const std::string& yaml) {
+    try {
+      Scenario::fromYaml(YAML::Load(yaml));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error("planner: {kind: oracle, gain: {kind: sc}, collision: {mode: conservative}}"),
+            "planner.kind: 'oracle' needs planner.collision.mode: optimistic (the true free space is known), not "
+            "'conservative'");
+  const Scenario oracle = scenario("planner: {kind: oracle, gain: {kind: sc}, collision: {mode: optimistic}}");
+  EXPECT_EQ(oracle.planner.gain.kind, "sc");
+}
+
+TEST(Mission, TheFrontierPlannerCoversAClosedRoom) {
+  Mission mission(scenario(kRoomScenario, {"planner.kind=frontier"}));
+  const auto r = mission.run();
+  EXPECT_FALSE(r.collision_time.has_value());
+  EXPECT_GT(r.metrics.back().all.C, 0.8);
+  EXPECT_GT(r.nbvs.size(), 2u);
+}
+
+TEST(Mission, PlannerViewOfSavedMapsIsTheRunsView) {
+  // A run's saved maps, loaded into a fresh mission, give the planner the map the run ended with.
+  const auto overrides = std::vector<std::string>{"mission.budget_s=10"};
+  Mission run(scenario(kRoomScenario, overrides));
+  const auto result = run.run();
+  const std::string dir = test::tempPath("saved_run");
+  experiments::writeMissionOutputs(run, result, dir);
+  Mission loaded(scenario(kRoomScenario, overrides));
+  loaded.loadMaps(dir);
+  const planners::MapView a = run.plannerView(), b = loaded.plannerView();
+  ASSERT_NE(b.esdf, nullptr);
+  EXPECT_EQ(b.ground_truth, nullptr);  // the nbv kind plans on the hierarchical map
+  size_t compared = 0;
+  for (size_t i = 0; i < run.groundTruth().size(); i += 13) {
+    const core::VoxelIndex v = run.groundTruth().voxelAt(i);
+    EXPECT_EQ(a.map->query(v).state, b.map->query(v).state);
+    EXPECT_EQ(a.map->query(v).source, b.map->query(v).source);
+    ++compared;
+  }
+  EXPECT_GT(compared, 1000u);
+  EXPECT_THROW(loaded.loadMaps(dir + "/missing"), Error);
 }
 
 TEST(Mission, RecordedRunReplaysToIdenticalMetrics) {

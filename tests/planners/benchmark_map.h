@@ -11,6 +11,7 @@
 #include "scx/core/pose.h"
 #include "scx/maps/hierarchical_map.h"
 #include "scx/maps/tsdf_layer.h"
+#include "scx/planners/gain.h"
 #include "scx/planners/planning_map.h"
 #include "scx/sim/depth_camera.h"
 #include "scx/sim/ground_truth.h"
@@ -27,6 +28,16 @@ struct BenchmarkMap {
   planners::PlanningBounds bounds;
   std::vector<Eigen::Vector3d> viewpoints;  // where the camera looked from
 };
+
+// The default camera (sim::DepthCameraOptions) as the planner's sensor limits, as a scenario fits them.
+inline planners::CameraLimits defaultCamera() {
+  const core::CameraIntrinsics k = sim::DepthCameraOptions{}.intrinsics();
+  return {k.max_range, k.verticalFov() * 180.0 / M_PI, k.horizontalFov() * 180.0 / M_PI};
+}
+inline planners::GainOptions fittedGain(planners::GainOptions o = {}) {
+  o.fitToCamera(defaultCamera(), "planner.gain");
+  return o;
+}
 
 inline BenchmarkMap makeBenchmarkMap() {
   constexpr double kVoxel = 0.08;

@@ -26,6 +26,7 @@ const scx::test::BenchmarkMap& bench() {
 ExplorationPlannerOptions benchOptions() {
   ExplorationPlannerOptions o;
   o.bounds = bench().bounds;
+  o.gain = scx::test::fittedGain(o.gain);
   return o;
 }
 
@@ -43,8 +44,9 @@ MapView view(uint64_t revision = 1) {
 TEST(ExplorationPlanner, ReadsEveryPartFromYaml) {
   ExplorationPlannerOptions o;
   o.read(scx::core::ConfigNode(YAML::Load(R"(
-kind: oracle
+kind: frontier
 bounds: {min: [0, 0, 0], max: [5, 6, 3]}
+frontier: {ordering: tour, horizon: 2.0}
 tree: {extension_range: 2.0, neighbours: 20, sampling_attempts_per_second: 250}
 gain: {kind: conf, yaw_sections: 8, yaw_window: 2, ray_casting: {mode: non_blocking, ray_spacing: 2}}
 collision: {mode: optimistic, radius: 0.4}
@@ -52,7 +54,9 @@ trajectory: {backend: ceres, ceres: {clearance: 0.5}}
 execution: {recovery_turns: 1}
 )"),
                                  "planner"));
-  EXPECT_EQ(o.kind, "oracle");
+  EXPECT_EQ(o.kind, "frontier");
+  EXPECT_EQ(o.frontier.ordering, "tour");
+  EXPECT_EQ(o.frontier.horizon, 2.0);
   EXPECT_EQ(o.bounds.max, Eigen::Vector3d(5, 6, 3));
   EXPECT_EQ(o.tree.neighbours, 20);
   EXPECT_EQ(o.tree.sampling_attempts_per_second, 250.0);
@@ -62,6 +66,7 @@ execution: {recovery_turns: 1}
   EXPECT_EQ(o.trajectory.backend, "ceres");
   EXPECT_EQ(o.trajectory.ceres.clearance, 0.5);
   EXPECT_EQ(o.execution.recovery_turns, 1);
+  o.gain.fitToCamera(scx::test::defaultCamera(), "planner.gain");
   o.validate("planner");
   try {
     ExplorationPlannerOptions bad;
@@ -74,35 +79,32 @@ execution: {recovery_turns: 1}
                scx::Error);
 }
 
-TEST(ExplorationPlanner, TheTreeIsConfigurableThroughOmplParameters) {
+TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
   ExplorationPlanner planner(benchOptions(), 1);
   planner.step(view(), {bench().world.start, 0.0, 0.0}, 0);
-  auto& params = planner.nbv()->params();
+  scx::planners::PlannerBackend& tree = *planner.backend();
   for (const char* name : {"extension_range", "min_node_distance", "neighbours", "neighbour_radius",
                            "sampling_attempts_per_second", "update_range"})
-    EXPECT_TRUE(params.hasParam(name)) << name;
-  EXPECT_TRUE(params.setParam("neighbours", "12"));
-  EXPECT_TRUE(params.setParam("extension_range", "1.5"));
-  EXPECT_EQ(planner.nbv()->options().neighbours, 12);
-  EXPECT_EQ(planner.nbv()->options().extension_range, 1.5);
-  std::string value;
-  EXPECT_TRUE(params.getParam("neighbours", value));
-  EXPECT_EQ(value, "12");
+    EXPECT_TRUE(tree.parameters().count(name)) << name;
+  tree.setParameter("neighbours", "12");
+  tree.setParameter("extension_range", "1.5");
+  EXPECT_EQ(tree.parameters().at("neighbours"), "12");
+  EXPECT_EQ(std::stod(tree.parameters().at("extension_range")), 1.5);
   // The sampling box: every new node lies in it.
-  EXPECT_TRUE(params.setParam("sampling_bounds_min", "10 3 0.5"));
-  EXPECT_TRUE(params.setParam("sampling_bounds_max", "12 5 1.5"));
-  EXPECT_TRUE(params.getParam("sampling_bounds_max", value));
-  EXPECT_EQ(value, "12 5 1.5");
-  planner.nbv()->expand(300);
-  const auto& tree = planner.nbv()->tree();
-  ASSERT_GT(tree.size(), 1u);
-  for (int id : tree.ids()) {
-    if (id == tree.root()) continue;
+  tree.setParameter("sampling_bounds_min", "10 3 0.5");
+  tree.setParameter("sampling_bounds_max", "12 5 1.5");
+  EXPECT_EQ(tree.parameters().at("sampling_bounds_max"), "12 5 1.5");
+  tree.spend(300);
+  const auto nodes = tree.data().candidates;
+  ASSERT_GT(nodes.size(), 1u);
+  for (const auto& node : nodes) {
+    if (node.parent == -1) continue;
     // Extension stops at most extension_range short of its sample.
     const Eigen::AlignedBox3d box(Eigen::Vector3d(10, 3, 0.5), Eigen::Vector3d(12, 5, 1.5));
-    EXPECT_LE(box.exteriorDistance(tree.node(id).position), 1.5 + 1e-9);
+    EXPECT_LE(box.exteriorDistance(node.position), 1.5 + 1e-9);
   }
-  EXPECT_THROW(params.setParam("sampling_bounds_max", "1 2"), scx::Error);
+  EXPECT_THROW(tree.setParameter("sampling_bounds_max", "1 2"), scx::Error);
+  EXPECT_THROW(tree.setParameter("neighbors", "3"), scx::Error);
 }
 
 TEST(ExplorationPlanner, SamplingBudgetIsACountPerSimulatedSecond) {
@@ -110,7 +112,7 @@ TEST(ExplorationPlanner, SamplingBudgetIsACountPerSimulatedSecond) {
   o.tree.sampling_attempts_per_second = 25.0;
   ExplorationPlanner planner(o, 1);
   int total = 0;
-  for (int i = 0; i < 100; ++i) total += planner.samplingAttempts(0.07);
+  for (int i = 0; i < 100; ++i) total += planner.budget(0.07);
   EXPECT_EQ(total, 175);  // 25 / s over 7 s, fractions carried over
 }
 
@@ -127,9 +129,13 @@ TEST(ExplorationPlanner, StepsExploreAndArePureFunctionsOfTheSeed) {
       EXPECT_GT(motion->utility, 0.0);
       EXPECT_DOUBLE_EQ(motion->trajectory.startTime(), state.time);
       EXPECT_TRUE(motion->path.front().position.isApprox(state.position));
-      // The executed node is the new root, and a valid place for the robot.
-      const auto& tree = planner.nbv()->tree();
-      EXPECT_TRUE(tree.node(tree.root()).position.isApprox(motion->path.back().position));
+      // The executed node is the chosen candidate, and a valid place for the robot.
+      const auto data = planner.backend()->data();
+      ASSERT_NE(data.chosen, -1);
+      for (const auto& c : data.candidates)
+        if (c.id == data.chosen) {
+          EXPECT_TRUE(c.position.isApprox(motion->path.back().position));
+        }
       EXPECT_TRUE(planner.collisionChecker()->isValid(motion->path.back().position));
       paths[run].push_back(motion->path);
       // Halfway along, the target is not reached: no new motion.
@@ -184,10 +190,19 @@ TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
 TEST(ExplorationPlanner, OraclePlansOnTheGroundTruth) {
   ExplorationPlannerOptions o = benchOptions();
   o.kind = "oracle";
+  // The kind changes no other setting: it refuses those it cannot plan with, naming both keys.
+  try {
+    ExplorationPlanner refused(o, 5);
+    FAIL();
+  } catch (const scx::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "planner.kind: 'oracle' needs planner.gain.kind: sc (the observable voxels not yet "
+                                     "measured), not 'hybrid'");
+  }
+  o.gain.kind = "sc";
+  o.collision.mode = "conservative";
+  EXPECT_THROW(ExplorationPlanner(o, 5), scx::Error);
+  o.collision.mode = "optimistic";
   ExplorationPlanner planner(o, 5);
-  EXPECT_EQ(planner.options().gain.kind, "sc");
-  EXPECT_EQ(planner.options().collision.mode, "optimistic");
-  EXPECT_EQ(planner.options().gain.ray_casting.mode, "blocking");
   auto motion = planner.step(view(), {bench().world.start, 0.0, 0.0}, 300);
   ASSERT_TRUE(motion.has_value());
   EXPECT_EQ(motion->kind, MotionKind::Explore);

@@ -51,7 +51,7 @@ TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
   checker.setRobotPosition({3, 3, 1.2});
   scx::planners::GainOptions gain_options;
   gain_options.ray_casting.range = 2.0;
-  scx::planners::GainEvaluator gain(map, gain_options);
+  scx::planners::GainEvaluator gain(map, scx::test::fittedGain(gain_options));
   scx::core::Rng rng(5);
   auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
   const scx::dynamics::RampLimits limits;

@@ -42,7 +42,7 @@ GainOptions denseOptions(const std::string& kind, const std::string& mode) {
   o.ray_casting.mode = mode;
   o.ray_casting.range = kRange;
   o.ray_casting.ray_spacing = 0.5;  // rays denser than voxels: every voxel in view is reached
-  return o;
+  return scx::test::fittedGain(o);
 }
 
 bool blocks(const PlanningMap& map, size_t i, bool predicted_blocks) {
@@ -244,8 +244,9 @@ TEST(Visibility, IterativeCastingEstimatesTheVisibleCountOnTheBenchmarkMap) {
   const scx::test::BenchmarkMap bench = scx::test::makeBenchmarkMap();
   PlanningMap map(bench.bounds, kVoxel);
   map.updateFromMap(*bench.map, &bench.measured->esdf(), bench.world.start);
-  GainOptions options;  // the defaults: 5 m range, rays at most 4 voxels apart
+  GainOptions options;  // the defaults fitted to the default camera: 5 m range, rays at most 5 voxels apart
   options.kind = "exp";
+  options = scx::test::fittedGain(options);
   GainEvaluator gain(map, options);
   for (const Eigen::Vector3d& o : bench.viewpoints) {
     std::vector<VisibleVoxel> visible;

@@ -64,6 +64,15 @@ class Mission {
   // The class of the latest occupied prediction per SC voxel (0 where none), for colouring.
   const maps::Layer<uint8_t>& scLabels() const;
   const Scenario& scenario() const;
+  const core::GroundTruthGrid& groundTruth() const;
+
+  // Replaces the maps with the ones a run saved in run_dir (measured.map, sc_layer.map), as `scx plan`
+  // plans on them; throws scx::Error naming a missing or incompatible file.
+  void loadMaps(const std::string& run_dir);
+  // What a planner of this scenario sees of the maps now (the measured layer's derived structures
+  // brought up to date first): the hierarchical map, its ESDF and the ground truth for kinds that
+  // plan on it.
+  planners::MapView plannerView();
 
  private:
   struct State;

@@ -34,6 +34,7 @@ class NetworkPredictor : public ScPredictor {
   core::ScPrediction predict(const core::DepthFrame& frame) override;
 
   const ScNetwork& network() const { return *network_; }
+  void calibrateFusion(maps::FusionOptions& options) const override;
 
  private:
   std::shared_ptr<ScNetwork> network_;
@@ -42,5 +43,7 @@ class NetworkPredictor : public ScPredictor {
 // Sets options.class_confidence to the model's calibrated p(c) (classes 1..11; index 0 is unused by
 // fusion). Throws scx::Error when the model was never calibrated.
 void applyCalibration(const ScNetwork& network, maps::FusionOptions& options);
+
+inline void NetworkPredictor::calibrateFusion(maps::FusionOptions& options) const { applyCalibration(*network_, options); }
 
 }  // namespace scx::learning

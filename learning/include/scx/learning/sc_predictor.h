@@ -6,6 +6,10 @@
 #include "scx/core/depth_frame.h"
 #include "scx/core/sc_prediction.h"
 
+namespace scx::maps {
+struct FusionOptions;
+}
+
 namespace scx::learning {
 
 class ScPredictor {
@@ -19,6 +23,9 @@ class ScPredictor {
   // (maps::FusionStrategy::writeAtClampBounds) instead of fused: the paper's "ground truth as the SC
   // layer" (Sec. VI-F), since strategies like `occupancy` ignore the input probability.
   virtual bool bypassesFusion() const { return false; }
+  // Sets what fusing its completions takes from the predictor's calibration (a trained network's
+  // class confidences p(c) of eq:fusion_occupancy); nothing for predictors without one.
+  virtual void calibrateFusion(maps::FusionOptions&) const {}
 };
 
 }  // namespace scx::learning

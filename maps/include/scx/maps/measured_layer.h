@@ -14,6 +14,10 @@
 
 namespace scx::maps {
 
+class Esdf;
+class MeasuredOccupancy;
+struct Mesh;
+
 class MeasuredLayer {
  public:
   virtual ~MeasuredLayer() = default;
@@ -40,6 +44,17 @@ class MeasuredLayer {
 
   // A map file (layer_file.h) that loadMeasuredLayer() reads back.
   virtual void save(const std::string& path) const = 0;
+
+  // For callers that read derived structures (the TSDF's ESDF) less often than they integrate:
+  // integrateDeferred() may leave them as they were until flush() catches up with every frame since.
+  virtual void integrateDeferred(const core::DepthFrame& frame) { integrate(frame); }
+  virtual void flush() {}
+  // The ESDF of the measured surfaces (planner collision, clearance); null for a layer without one.
+  virtual const Esdf* distanceField() const { return nullptr; }
+  // The occupancy probabilities (the `scfusion` view merges them); null for a layer without them.
+  virtual const MeasuredOccupancy* occupancy() const { return nullptr; }
+  // The measured surface as a triangle mesh; false for a layer that has none to give.
+  virtual bool surfaceMesh(Mesh&) const { return false; }
 };
 
 }  // namespace scx::maps

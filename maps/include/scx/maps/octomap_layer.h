@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scx/core/config.h"
+#include "scx/maps/hierarchical_map.h"
 #include "scx/maps/measured_layer.h"
 
 namespace octomap {
@@ -27,7 +28,7 @@ struct OctomapLayerOptions {
   void validate(const std::string& path) const;
 };
 
-class OctomapLayer final : public MeasuredLayer {
+class OctomapLayer final : public MeasuredLayer, public MeasuredOccupancy {
  public:
   static constexpr const char* kVoxelType = "octomap";
 
@@ -46,7 +47,8 @@ class OctomapLayer final : public MeasuredLayer {
   void save(const std::string& path) const override;
 
   // Occupancy probability at voxel v; false where unknown.
-  bool probability(const core::VoxelIndex& v, double& p) const;
+  bool probability(const core::VoxelIndex& v, double& p) const override;
+  const MeasuredOccupancy* occupancy() const override { return this; }
   const octomap::OcTree& tree() const { return *tree_; }
 
  private:

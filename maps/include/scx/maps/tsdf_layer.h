@@ -9,6 +9,7 @@
 #include "scx/maps/esdf.h"
 #include "scx/maps/layer.h"
 #include "scx/maps/measured_layer.h"
+#include "scx/maps/mesh.h"
 #include "scx/maps/tsdf_integrator.h"
 #include "scx/maps/tsdf_voxel.h"
 
@@ -48,6 +49,13 @@ class TsdfLayer final : public MeasuredLayer {
     return esdf_.isSphereFree(center, radius, unknown_blocks);
   }
   void save(const std::string& path) const override;
+  void integrateDeferred(const core::DepthFrame& frame) override { integrateTsdf(frame); }
+  void flush() override { updateEsdf(); }
+  const Esdf* distanceField() const override { return &esdf_; }
+  bool surfaceMesh(Mesh& mesh) const override {
+    mesh = extractMesh(tsdf_);
+    return true;
+  }
 
   // TSDF distance at the voxel holding p; false where unobserved.
   bool distance(const Eigen::Vector3d& p, double& d) const;

@@ -1,31 +1,33 @@
 #pragma once
-// The planner the mission flies with: the NBV tree (nbv_planner.h) on a planning map snapshot
-// (planning_map.h), with its gain, collision checker and trajectory back-end, chosen by name.
+// The planner the mission flies with: a planner kind's back-end (planner_backend.h, chosen by
+// planner.kind from registry.h) on a planning map snapshot (planning_map.h), with the collision
+// checker, gain evaluator and trajectory back-end all kinds share.
 //
 // Planner kinds (registry.h):
-//   nbv     the paper's planner, on the hierarchical map (gain, ray casting and collision modes as
-//           configured)
-//   oracle  plans with full knowledge (Sec. VI-G): the map is the GroundTruthGrid (MapView::
-//           ground_truth), the gain counts the observable voxels not measured yet, ray casting is
-//           blocking on true occupancy and collision checking optimistic on the full map
+//   nbv       the paper's NBV tree (nbv_planner.h) on the hierarchical map; options planner.tree
+//   oracle    the same tree with full knowledge (Sec. VI-G): its map view is the GroundTruthGrid
+//             (MapView::ground_truth); it needs gain.kind sc, ray_casting.mode blocking and
+//             collision.mode optimistic and refuses others
+//   frontier  frontier-based exploration (frontier_options.h); options planner.frontier
 //
 // Mission loop, once per simulated step of dt seconds:
-//   const int attempts = planner.samplingAttempts(dt);           // the budget, a count (no clocks)
-//   if (auto motion = planner.step(view, {position, yaw, time}, attempts))
+//   const int budget = planner.budget(dt);                      // in the kind's unit (no clocks)
+//   if (auto motion = planner.step(view, {position, yaw, time}, budget))
 //     fly(motion->trajectory);                                   // starts at time, at rest
-// step() refreshes the snapshot when view.revision changed, expands the tree by `attempts`
-// sampling attempts, and, when the robot has reached the current target (within reach_distance and
-// reach_yaw, or once the last trajectory is over by reach_timeout), returns the next motion: the
-// first segment of the best branch, or a recovery motion (turn in place by recovery_yaw, up to
-// recovery_turns times, then back-track one waypoint along the executed path). Between targets it
-// returns nothing: the current trajectory is still being flown.
+// step() refreshes the snapshot when view.revision changed, spends the budget, and, when the robot
+// has reached the current target (within reach_distance and reach_yaw, or once the last trajectory
+// is over by reach_timeout), returns the next motion: the back-end's next target, or a recovery
+// motion (turn in place by recovery_yaw, up to recovery_turns times, then back-track one waypoint
+// along the executed path). Between targets it returns nothing: the current trajectory is still
+// being flown.
 //
 // The view: `map` (the hierarchical map) always, `esdf` when the measured layer has one (collision
-// and the `ceres` clearance use it), `ground_truth` for the oracle. Bump `revision` after each map
-// update: the planner then refreshes its snapshot within map_update_radius of the robot (about 9 ms
-// for the default 7 m); the first step builds it whole. A first step with no attempts finds the tree
-// empty and turns in place (recovery), which is a sensible first move too. Every draw comes from the
-// seed: a mission is a pure function of (options, seed, the views and states it is given).
+// and the `ceres` clearance use it), `ground_truth` for kinds whose entry says so. Bump `revision`
+// after each map update: the planner then refreshes its snapshot within map_update_radius of the
+// robot (about 9 ms for the default 7 m); the first step builds it whole. A first step with no
+// budget may find nothing to do and turn in place (recovery), which is a sensible first move too.
+// Every draw comes from the seed: a mission is a pure function of (options, seed, the views and
+// states it is given).
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,8 +40,10 @@
 #include "scx/dynamics/trajectory.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/collision_checker.h"
+#include "scx/planners/frontier_options.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/nbv_planner.h"
+#include "scx/planners/planner_backend.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"
 #include "scx/planners/trajectory_backend.h"
@@ -61,7 +65,8 @@ struct ExecutionOptions {
 struct ExplorationPlannerOptions {
   std::string kind = "nbv";  // one of plannerKinds()
   PlanningBounds bounds;
-  NbvPlannerOptions tree;
+  NbvPlannerOptions tree;          // kinds nbv and oracle
+  FrontierOptions frontier;        // kind frontier
   GainOptions gain;
   CollisionOptions collision;
   dynamics::RampLimits limits;   // segment costs and trajectory timing
@@ -86,7 +91,9 @@ struct PlannedMotion {
   std::vector<dynamics::Waypoint> path;  // from the robot's pose to the target
   dynamics::Trajectory trajectory;       // starts at the robot's state's time
   std::string backend;                   // the back-end that timed it
-  double utility = 0.0;                  // u of the executed node (Explore)
+  double utility = 0.0;                  // the back-end's utility of the target (Explore)
+  double gain = 0.0;                     // its score of the target's view (Explore)
+  double cost = 0.0;                     // [s] its estimate of the time to the target (Explore)
 };
 
 class ExplorationPlanner {
@@ -95,33 +102,36 @@ class ExplorationPlanner {
   ExplorationPlanner(const ExplorationPlannerOptions& options, uint64_t seed);
   ~ExplorationPlanner();
 
-  // The sampling attempts the budget grants for dt simulated seconds (fractions carry over).
-  int samplingAttempts(double dt);
-  std::optional<PlannedMotion> step(const MapView& view, const RobotState& state, int sampling_attempts);
+  // The budget units the kind grants for dt simulated seconds (fractions carry over).
+  int budget(double dt);
+  std::optional<PlannedMotion> step(const MapView& view, const RobotState& state, int budget);
 
   const ExplorationPlannerOptions& options() const { return options_; }
+  const PlannerEntry& entry() const { return entry_; }
   // Available after the first step.
   const PlanningMap* planningMap() const { return map_.get(); }
-  NbvPlanner* nbv() { return planner_.get(); }
+  PlannerBackend* backend() { return backend_.get(); }
   const CollisionChecker* collisionChecker() const { return checker_.get(); }
   GainEvaluator* gain() { return gain_.get(); }
+  const TrajectoryBackend& trajectoryBackend() const { return *trajectory_; }
 
  private:
   void start(const MapView& view, const RobotState& state);
   void refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius);
   bool reached(const RobotState& state) const;
-  PlannedMotion motion(MotionKind kind, const RobotState& state, const dynamics::Waypoint& target,
+  PlannedMotion motion(MotionKind kind, const RobotState& state, std::vector<dynamics::Waypoint> path,
                        const MapView& view);
 
   ExplorationPlannerOptions options_;
+  const PlannerEntry& entry_;
   core::Rng rng_;
-  double attempt_credit_ = 0.0;
+  double budget_credit_ = 0.0;
   std::unique_ptr<PlanningMap> map_;
   std::unique_ptr<CollisionChecker> checker_;
   std::unique_ptr<GainEvaluator> gain_;
-  std::unique_ptr<TrajectoryBackend> backend_;
+  std::unique_ptr<TrajectoryBackend> trajectory_;
   ompl::base::SpaceInformationPtr si_;
-  std::shared_ptr<NbvPlanner> planner_;
+  std::unique_ptr<PlannerBackend> backend_;
   uint64_t revision_ = 0;
   bool has_target_ = false;
   dynamics::Waypoint target_;

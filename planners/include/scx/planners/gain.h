@@ -12,9 +12,12 @@
 // measured.
 //
 // Yaw optimisation (eq:yaw_optimization): the visible voxels of the whole circle are summed per
-// azimuth section (12 of 30 deg); the yaw is the centre of the window of consecutive sections (3:
-// the camera's 90 deg) with the largest sum; among equal windows the one facing the direction of
-// travel wins. The gain is that window's sum.
+// azimuth section (12 of 30 deg); the yaw is the centre of the window of consecutive sections (by
+// default as many as the camera's horizontal FoV spans: 3 for 90 deg) with the largest sum; among
+// equal windows the one facing the direction of travel wins. The gain is that window's sum.
+//
+// The sensor model (range, vertical FoV, window) follows the scenario's camera: fitToCamera() fills
+// what is unset and refuses an explicit value that sees farther or wider than the camera.
 #include <string>
 #include <vector>
 
@@ -30,21 +33,38 @@ namespace scx::planners {
 // The class of a voxel code in a VoxelValues, e.g. for brute-force checks.
 float voxelValue(const VoxelValues& values, VoxelCode code);
 
-struct GainOptions {
-  std::string kind = "hybrid";  // one of gainKinds()
-  int yaw_sections = 12;
-  int yaw_window = 3;           // sections the camera's horizontal FoV spans
-  RayCastingOptions ray_casting;
-
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
-};
-
 struct ViewGain {
   double gain = 0.0;
   double yaw = 0.0;
   int first_section = 0;  // the chosen window: sections first_section .. first_section + window - 1
 };
+
+// The camera the planner's sensor model is fitted to (the scenario's `camera`).
+struct CameraLimits {
+  double range = 0.0;               // [m] camera.max_range
+  double vertical_fov_deg = 0.0;    // from camera.width, camera.height and camera.hfov_deg
+  double horizontal_fov_deg = 0.0;  // camera.hfov_deg
+};
+
+struct GainOptions {
+  std::string kind = "hybrid";  // one of gainKinds()
+  int yaw_sections = 12;
+  int yaw_window = 0;           // sections of the horizontal FoV; 0 until fitted to the camera
+  RayCastingOptions ray_casting;
+
+  void read(core::ConfigNode node);
+  void validate(const std::string& path) const;
+  // Sets the unset range, vertical FoV and window from the camera (the window: the whole sections
+  // its horizontal FoV spans, at least 1); an explicit one beyond the camera's is an scx::Error
+  // naming both keys. `path` names this section.
+  void fitToCamera(const CameraLimits& camera, const std::string& path);
+};
+
+// The window of `window` consecutive sections of `sums` with the largest sum (yaw optimisation,
+// eq:yaw_optimization), ties facing travel_yaw; the sections start at azimuth 0 counter-clockwise.
+ViewGain bestWindow(const std::vector<double>& sums, int window, double travel_yaw);
+// The centre yaw of the window of `window` sections of `sections` starting at `first_section`.
+double windowYaw(int first_section, int window, int sections);
 
 class GainEvaluator {
  public:
@@ -62,8 +82,6 @@ class GainEvaluator {
   RayCaster& rayCaster() { return caster_; }
 
  private:
-  ViewGain choose(double travel_yaw) const;
-
   GainOptions options_;
   VoxelValues values_;
   float table_[kVoxelCodes];

@@ -20,6 +20,7 @@
 // ray's cone inside it, weight = (solid angle of the ray) r^2 (length in the voxel) / v^3, so that
 // summed weights estimate voxel counts (a voxel crossed by two sparse rays is two samples).
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,13 @@
 namespace scx::planners {
 
 struct RayCastingOptions {
+  // Below this many voxels apart, rays would only multiply the work (a voxel is counted once anyway).
+  static constexpr double kMinRaySpacing = 0.25;
+
   std::string mode = "blocking";  // one of rayCastingModes()
-  double range = 5.0;             // [m] sensing range of the paper
-  double vertical_fov_deg = 73.7; // the paper's 90 x 73.7 deg camera
+  // The sensor model; unset (NaN) until fitted to the camera (GainOptions::fitToCamera).
+  double range = std::numeric_limits<double>::quiet_NaN();             // [m]
+  double vertical_fov_deg = std::numeric_limits<double>::quiet_NaN();  // [deg]
   // [voxels] largest distance between neighbouring rays (Active3D's downsampling of 5 at the range)
   double ray_spacing = 5.0;
 

@@ -16,6 +16,8 @@ namespace scx::planners {
 struct TrajectoryOptions;
 class TrajectoryBackend;
 struct ExplorationPlannerOptions;
+struct PlannerContext;
+class PlannerBackend;
 
 // The value of a voxel for a gain, by its class (gain.h); confidence-weighted gains multiply it by
 // |0.5 - p(v)|.
@@ -43,10 +45,19 @@ struct TrajectoryBackendEntry {
   const char* name;
   std::unique_ptr<TrajectoryBackend> (*make)(const TrajectoryOptions&, const dynamics::RampLimits&);
 };
+// A planner kind (planner_backend.h). Nothing here changes other settings: a kind that needs some
+// refuses the others (check), naming both keys.
 struct PlannerEntry {
   const char* name;
-  bool ground_truth;                              // plans on MapView::ground_truth
-  void (*configure)(ExplorationPlannerOptions&);  // the settings the kind implies
+  const char* options;      // its options section under `planner` (ExplorationPlannerOptions)
+  const char* budget_unit;  // what PlannerBackend::spend counts
+  bool ground_truth;        // plans on MapView::ground_truth instead of the hierarchical map
+  bool scores_with_gain;    // its views are scored by planner.gain.kind
+  // Units of budget per simulated second.
+  double (*budget_rate)(const ExplorationPlannerOptions&);
+  std::unique_ptr<PlannerBackend> (*make)(const PlannerContext&);
+  // Throws scx::Error naming both keys of a combination the kind cannot plan with; may be null.
+  void (*check)(const ExplorationPlannerOptions&, const std::string& path);
 };
 
 // Look-ups by name; `path` names the config field in errors.

@@ -1,0 +1,69 @@
+#pragma once
+// What a planner kind implements (registry.h picks it by planner.kind): the smallest interface a
+// receding-horizon exploration planner needs. ExplorationPlanner keeps what all kinds share (the
+// planning-map snapshot, the collision checker, the gain evaluator, reaching a target, recovery and
+// back-tracking, the trajectory back-end) and drives a back-end so:
+//   start(root)            plant at the robot's state, forgetting earlier plans (also after recovery)
+//   spend(budget)          do `budget` units of work in the kind's own unit (PlannerEntry::budget_unit:
+//                          sampling attempts, candidate evaluations); never wall-clock time
+//   mapChanged(center, r)  the snapshot was refreshed within r of center (infinite r: everywhere)
+//   next(from)             once the robot reached its target: the next one, a path from `from` whose
+//                          every segment is valid for the collision checker, or none (the caller
+//                          recovers)
+//   data()                 the planning data (planning_data.h): the tree as it is, or the frontier
+//                          viewpoints of the last next(); `chosen` the last target
+//   parameters()           name -> value of the kind's parameters (its options section; for an OMPL
+//                          planner, its declared ParamSet)
+//   setParameter(n, v)     sets one of them (scx::Error naming an unknown one or a bad value)
+// Every draw comes from the context's rng: same (map, state, seed, budget), same result.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "scx/core/rng.h"
+#include "scx/dynamics/trajectory.h"
+#include "scx/dynamics/velocity_ramp.h"
+#include "scx/planners/collision_checker.h"
+#include "scx/planners/gain.h"
+#include "scx/planners/planning_data.h"
+#include "scx/planners/planning_map.h"
+
+namespace scx::planners {
+
+struct ExplorationPlannerOptions;
+
+// What the planner shares with its back-end; everything outlives the back-end.
+struct PlannerContext {
+  const ExplorationPlannerOptions& options;
+  const PlanningMap& map;
+  const CollisionChecker& checker;
+  GainEvaluator& gain;
+  core::Rng& rng;
+  ompl::base::SpaceInformationPtr si;  // R^3 x SO(2) on the checker (ompl_space.h)
+};
+
+struct PlannerTarget {
+  std::vector<dynamics::Waypoint> path;  // from the robot's pose to the target, at least two waypoints
+  double utility = 0.0;                  // what the planner ranked it by
+  double gain = 0.0;                     // the planner's score of the target's view
+  double cost = 0.0;                     // [s] the planner's estimate of the time to get there
+};
+
+class PlannerBackend {
+ public:
+  virtual ~PlannerBackend() = default;
+  virtual void start(const dynamics::Waypoint& root) = 0;
+  virtual void spend(int budget) = 0;
+  virtual size_t spent() const = 0;  // budget units spent since construction
+  virtual void mapChanged(const Eigen::Vector3d& center, double radius) = 0;
+  virtual std::optional<PlannerTarget> next(const dynamics::Waypoint& from) = 0;
+  virtual PlanningData data() const = 0;
+  virtual std::map<std::string, std::string> parameters() const = 0;
+  virtual void setParameter(const std::string& name, const std::string& value) = 0;
+};
+
+}  // namespace scx::planners

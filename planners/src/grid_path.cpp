@@ -1,0 +1,127 @@
+#include "grid_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+
+#include "scx/core/error.h"
+
+namespace scx::planners {
+
+GridPathFinder::GridPathFinder(const PlanningMap& map, const CollisionChecker& checker, double resolution,
+                               int max_expansions)
+    : map_(map), checker_(checker) {
+  configure(resolution, max_expansions);
+}
+
+void GridPathFinder::configure(double resolution, int max_expansions) {
+  core::require(resolution > 0.0, "planner.frontier.path_resolution", "must be positive");
+  resolution_ = resolution;
+  max_expansions_ = max_expansions;
+  const Eigen::Vector3d size = map_.bounds().max - map_.bounds().min;
+  for (int k = 0; k < 3; ++k) dims_[k] = std::max(1, static_cast<int>(std::ceil(size[k] / resolution)));
+  clear();
+}
+
+void GridPathFinder::clear() {
+  open_.assign(static_cast<size_t>(dims_.x()) * static_cast<size_t>(dims_.y()) * static_cast<size_t>(dims_.z()), -1);
+}
+
+Eigen::Vector3d GridPathFinder::centre(int cell) const {
+  const int x = cell % dims_.x(), y = cell / dims_.x() % dims_.y(), z = cell / (dims_.x() * dims_.y());
+  return map_.bounds().min + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+}
+
+int GridPathFinder::cellOf(const Eigen::Vector3d& p) const {
+  Eigen::Vector3i c;
+  for (int k = 0; k < 3; ++k)
+    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - map_.bounds().min[k]) / resolution_)), 0, dims_[k] - 1);
+  return c.x() + dims_.x() * (c.y() + dims_.y() * c.z());
+}
+
+bool GridPathFinder::open(int cell) {
+  int8_t& o = open_[static_cast<size_t>(cell)];
+  if (o < 0) o = checker_.isValid(centre(cell)) ? 1 : 0;
+  return o == 1;
+}
+
+std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Vector3d& from,
+                                                                 const Eigen::Vector3d& to) {
+  if (checker_.isMotionValid(from, to)) return std::vector<Eigen::Vector3d>{from, to};
+  const int start = cellOf(from), goal = cellOf(to);
+  struct Entry {
+    double f;
+    int cell;
+    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && cell > o.cell); }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::unordered_map<int, double> g;
+  std::unordered_map<int, int> parent;
+  // The start is the robot's position, joined to the cells around it by valid motions.
+  const Eigen::Vector3i d = dims_;
+  const auto neighbours = [&](int cell, auto&& visit) {
+    const int x = cell % d.x(), y = cell / d.x() % d.y(), z = cell / (d.x() * d.y());
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy, nz = z + dz;
+          if ((dx == 0 && dy == 0 && dz == 0) || nx < 0 || ny < 0 || nz < 0 || nx >= d.x() || ny >= d.y() || nz >= d.z())
+            continue;
+          visit(nx + d.x() * (ny + d.y() * nz), std::sqrt(double(dx * dx + dy * dy + dz * dz)) * resolution_);
+        }
+  };
+  const auto push = [&](int cell, double cost, int from_cell) {
+    const auto it = g.find(cell);
+    if (it != g.end() && it->second <= cost) return;
+    g[cell] = cost;
+    parent[cell] = from_cell;
+    queue.push({cost + (centre(cell) - to).norm(), cell});
+  };
+  const auto seed = [&](int cell) {
+    if (open(cell) && checker_.isMotionValid(from, centre(cell))) push(cell, (centre(cell) - from).norm(), -1);
+  };
+  seed(start);
+  neighbours(start, [&](int cell, double) { seed(cell); });
+  int reached = -1;
+  int expanded = 0;
+  while (!queue.empty() && expanded < max_expansions_) {
+    const Entry e = queue.top();
+    queue.pop();
+    if (e.f - (centre(e.cell) - to).norm() > g[e.cell] + 1e-9) continue;  // stale entry
+    ++expanded;
+    if ((e.cell == goal || (centre(e.cell) - to).norm() <= 1.5 * resolution_) &&
+        checker_.isMotionValid(centre(e.cell), to)) {
+      reached = e.cell;
+      break;
+    }
+    const double base = g[e.cell];
+    neighbours(e.cell, [&](int cell, double step) {
+      if (open(cell)) push(cell, base + step, e.cell);
+    });
+  }
+  expansions_ += static_cast<size_t>(expanded);
+  if (reached == -1) return std::nullopt;
+  std::vector<Eigen::Vector3d> reversed{to};
+  for (int c = reached; c != -1; c = parent[c]) reversed.push_back(centre(c));
+  reversed.push_back(from);
+  const std::vector<Eigen::Vector3d> cells(reversed.rbegin(), reversed.rend());
+  std::vector<Eigen::Vector3d> path = shorten(cells);
+  for (size_t k = 1; k < path.size(); ++k)
+    if (!checker_.isMotionValid(path[k - 1], path[k])) return std::nullopt;
+  return path;
+}
+
+std::vector<Eigen::Vector3d> GridPathFinder::shorten(const std::vector<Eigen::Vector3d>& path) const {
+  std::vector<Eigen::Vector3d> out{path.front()};
+  size_t i = 0;
+  while (i + 1 < path.size()) {
+    size_t j = i + 1;
+    while (j + 1 < path.size() && checker_.isMotionValid(path[i], path[j + 1])) ++j;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace scx::planners

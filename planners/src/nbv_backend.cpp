@@ -1,0 +1,86 @@
+#include "nbv_backend.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include "scx/core/error.h"
+#include "scx/planners/exploration_planner.h"
+#include "scx/planners/nbv_planner.h"
+
+namespace scx::planners {
+namespace {
+
+class NbvBackend final : public PlannerBackend {
+ public:
+  explicit NbvBackend(const PlannerContext& c)
+      : kind_(c.options.kind),
+        planner_(std::make_shared<NbvPlanner>(c.si, c.options.tree, c.gain, c.options.limits, c.rng)) {
+    planner_->setup();
+  }
+
+  void start(const dynamics::Waypoint& root) override { planner_->reset(root); }
+
+  void spend(int budget) override {
+    const size_t until = planner_->attempts() + static_cast<size_t>(budget);
+    planner_->solve(ompl::base::PlannerTerminationCondition([&] { return planner_->attempts() >= until; }));
+  }
+
+  size_t spent() const override { return planner_->attempts(); }
+
+  // The tree re-evaluates the nodes near the robot when it chooses (next): nothing to do here.
+  void mapChanged(const Eigen::Vector3d&, double) override {}
+
+  std::optional<PlannerTarget> next(const dynamics::Waypoint& from) override {
+    planner_->refresh(from.position);
+    const int best = planner_->advanceRoot();
+    chosen_ = best;
+    if (best == -1) return std::nullopt;
+    const TreeNode& n = planner_->tree().node(best);
+    const dynamics::Waypoint target{n.position, n.yaw};
+    return PlannerTarget{{from, target}, n.utility, n.gain, planner_->segmentCost(from, target)};
+  }
+
+  // The tree as it is, rooted at the last chosen node.
+  PlanningData data() const override {
+    PlanningData d = treeData();
+    d.chosen = chosen_;
+    return d;
+  }
+
+  std::map<std::string, std::string> parameters() const override {
+    std::map<std::string, std::string> out;
+    planner_->params().getParams(out);
+    return out;
+  }
+
+  void setParameter(const std::string& name, const std::string& value) override {
+    if (!planner_->params().hasParam(name)) throw Error("planner.tree: no parameter '" + name + "'");
+    if (!planner_->params().setParam(name, value))
+      throw Error("planner.tree." + name + ": cannot take the value '" + value + "'");
+    planner_->options().validate("planner.tree");
+  }
+
+ private:
+  PlanningData treeData() const {
+    PlanningData d;
+    d.kind = kind_;
+    const NbvTree& tree = planner_->tree();
+    for (int id : tree.ids()) {
+      const TreeNode& n = tree.node(id);
+      d.candidates.push_back({id, id == tree.root() ? -1 : n.parent, -1, n.position, n.yaw, n.gain, n.path_cost,
+                              n.utility});
+    }
+    return d;
+  }
+
+  std::string kind_;
+  std::shared_ptr<NbvPlanner> planner_;
+  int chosen_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<PlannerBackend> makeNbvBackend(const PlannerContext& context) {
+  return std::make_unique<NbvBackend>(context);
+}
+
+}  // namespace scx::planners

@@ -1,0 +1,239 @@
+// The frontier planner's parts against exact answers: the open ATSP solver against brute force, A*
+// paths around a wall, frontier voxels and clusters against their definition (both definitions),
+// incremental clustering against a rebuild, and greedy and tour ordering.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "../../planners/src/atsp.h"
+#include "../../planners/src/frontier_planner.h"
+#include "../../planners/src/grid_path.h"
+#include "benchmark_map.h"
+#include "scx/planners/exploration_planner.h"
+#include "scx/planners/ompl_space.h"
+
+using scx::core::Source;
+using scx::core::VoxelState;
+using scx::planners::FrontierPlanner;
+using scx::planners::PlanningMap;
+
+namespace {
+
+constexpr double kVoxel = 0.1;
+
+PlanningMap box(VoxelState state, Source source) {
+  scx::planners::PlanningBounds b;
+  b.min = {0.0, 0.0, 0.0};
+  b.max = {6.0, 4.0, 2.4};
+  PlanningMap map(b, kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) map.set(map.voxelAt(i), state, source, 0.5f);
+  return map;
+}
+
+std::vector<std::vector<double>> randomMatrix(int n, scx::core::Rng& rng) {
+  std::vector<std::vector<double>> c(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
+  for (auto& row : c)
+    for (double& v : row) v = rng.uniform(1.0, 10.0);
+  return c;
+}
+
+// Everything a FrontierPlanner needs, on one map.
+struct Rig {
+  explicit Rig(const PlanningMap& m, const std::string& definition = "measured", const std::string& ordering = "greedy")
+      : map(m), checker(map, collision()), rng(7) {
+    options.bounds = map.bounds();
+    options.kind = "frontier";
+    options.frontier.definition = definition;
+    options.frontier.ordering = ordering;
+    options.gain = scx::test::fittedGain(options.gain);
+    options.gain.ray_casting.ray_spacing = 1.0;
+    gain = std::make_unique<scx::planners::GainEvaluator>(map, options.gain);
+    si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
+    planner = std::make_unique<FrontierPlanner>(scx::planners::PlannerContext{options, map, checker, *gain, rng, si});
+  }
+  static scx::planners::CollisionOptions collision() { return {"conservative", 0.3, 0.5, 0.1}; }
+
+  const PlanningMap& map;
+  scx::planners::ExplorationPlannerOptions options;
+  scx::planners::CollisionChecker checker;
+  scx::core::Rng rng;
+  std::unique_ptr<scx::planners::GainEvaluator> gain;
+  ompl::base::SpaceInformationPtr si;
+  std::unique_ptr<FrontierPlanner> planner;
+};
+
+}  // namespace
+
+TEST(OpenAtsp, HeldKarpMatchesBruteForce) {
+  scx::core::Rng rng(1);
+  for (int n = 1; n <= 8; ++n)
+    for (int trial = 0; trial < 5; ++trial) {
+      const auto c = randomMatrix(n, rng);
+      std::vector<int> perm(static_cast<size_t>(n));
+      std::iota(perm.begin(), perm.end(), 0);
+      double best = INFINITY;
+      do best = std::min(best, scx::planners::tourCost(c, perm));
+      while (std::next_permutation(perm.begin() + 1, perm.end()));
+      const std::vector<int> order = scx::planners::solveOpenAtsp(c);
+      ASSERT_EQ(order.size(), static_cast<size_t>(n));
+      EXPECT_EQ(order.front(), 0);
+      EXPECT_EQ(std::set<int>(order.begin(), order.end()).size(), static_cast<size_t>(n));
+      EXPECT_NEAR(scx::planners::tourCost(c, order), best, 1e-9) << n;
+    }
+}
+
+TEST(OpenAtsp, TheHeuristicVisitsEveryNodeNoWorseThanNearestNeighbour) {
+  scx::core::Rng rng(2);
+  const int n = scx::planners::kExactNodes + 7;
+  const auto c = randomMatrix(n, rng);
+  const std::vector<int> order = scx::planners::solveOpenAtsp(c);
+  ASSERT_EQ(std::set<int>(order.begin(), order.end()).size(), static_cast<size_t>(n));
+  EXPECT_EQ(order.front(), 0);
+  // Nearest neighbour alone.
+  std::vector<int> nn{0};
+  std::vector<bool> used(static_cast<size_t>(n), false);
+  used[0] = true;
+  for (int k = 1; k < n; ++k) {
+    int best = -1;
+    for (int j = 0; j < n; ++j)
+      if (!used[static_cast<size_t>(j)] &&
+          (best == -1 || c[static_cast<size_t>(nn.back())][static_cast<size_t>(j)] < c[static_cast<size_t>(nn.back())][static_cast<size_t>(best)]))
+        best = j;
+    used[static_cast<size_t>(best)] = true;
+    nn.push_back(best);
+  }
+  EXPECT_LE(scx::planners::tourCost(c, order), scx::planners::tourCost(c, nn) + 1e-9);
+}
+
+TEST(GridPath, GoesAroundAWallThroughItsGapOnly) {
+  PlanningMap map = box(VoxelState::Free, Source::Measured);
+  // A wall at x = 3 m with a gap at y in [3, 3.8) m.
+  for (size_t i = 0; i < map.size(); ++i) {
+    const auto v = map.voxelAt(i);
+    if (v.x() >= 29 && v.x() <= 31 && v.y() < 30) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+  }
+  scx::planners::CollisionChecker checker(map, Rig::collision());
+  const Eigen::Vector3d from(1.0, 1.0, 1.2), to(5.0, 1.0, 1.2);
+  checker.setRobotPosition(from);
+  scx::planners::GridPathFinder finder(map, checker, 0.2, 100000);
+  const auto path = finder.find(from, to);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->front(), from);
+  EXPECT_EQ(path->back(), to);
+  double length = 0.0;
+  bool through_gap = false;
+  for (size_t k = 1; k < path->size(); ++k) {
+    EXPECT_TRUE(checker.isMotionValid((*path)[k - 1], (*path)[k]));
+    length += ((*path)[k] - (*path)[k - 1]).norm();
+    through_gap |= (*path)[k].y() > 3.0;
+  }
+  EXPECT_TRUE(through_gap);
+  EXPECT_GT(length, 2.0 * std::hypot(2.0, 2.3) - 0.1);  // at least to the gap and back down
+  // Closed: no path.
+  for (size_t i = 0; i < map.size(); ++i) {
+    const auto v = map.voxelAt(i);
+    if (v.x() >= 29 && v.x() <= 31) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+  }
+  scx::planners::GridPathFinder closed(map, checker, 0.2, 100000);
+  EXPECT_FALSE(closed.find(from, to).has_value());
+}
+
+TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
+  // Measured free for x < 3 m, predicted free for 3 <= x < 3.5 m, unknown beyond.
+  PlanningMap map = box(VoxelState::Unknown, Source::None);
+  for (size_t i = 0; i < map.size(); ++i) {
+    const auto v = map.voxelAt(i);
+    if (v.x() < 30) map.set(v, VoxelState::Free, Source::Measured, 0.0f);
+    else if (v.x() < 35) map.set(v, VoxelState::Free, Source::Predicted, 0.1f);
+  }
+  for (const std::string definition : {"measured", "predicted"}) {
+    Rig rig(map, definition);
+    rig.planner->mapChanged({0, 0, 0}, INFINITY);
+    size_t frontier = 0;
+    for (size_t i = 0; i < map.size(); ++i) {
+      const bool expected = definition == "measured" && map.voxelAt(i).x() == 29;
+      EXPECT_EQ(rig.planner->frontier(i), expected) << definition << " at " << map.voxelAt(i).transpose();
+      frontier += expected;
+    }
+    size_t clustered = 0;
+    for (const auto& [id, c] : rig.planner->clusters()) {
+      clustered += c.voxels.size();
+      const Eigen::Vector3i side = c.box.sizes() + Eigen::Vector3i::Ones();
+      EXPECT_LE(side.maxCoeff() * kVoxel, rig.options.frontier.max_cluster_extent + 1e-9);
+    }
+    EXPECT_EQ(clustered, frontier) << definition;  // every cluster is larger than min_cluster_size here
+  }
+}
+
+TEST(Frontier, IncrementalClustersCoverTheSameVoxelsAsARebuild) {
+  const auto& bench = [] {
+    static const scx::test::BenchmarkMap b = scx::test::makeBenchmarkMap();
+    return std::cref(b);
+  }().get();
+  PlanningMap map(bench.bounds, 0.08);
+  map.updateFromMap(*bench.map, &bench.measured->esdf(), bench.world.start);
+  Rig incremental(map);
+  incremental.planner->mapChanged(bench.world.start, INFINITY);
+  // Nothing changed: rebuilding a region must give back the same frontier voxels in clusters.
+  incremental.planner->mapChanged(bench.world.start + Eigen::Vector3d(0.5, 0.3, 0.0), 2.0);
+  Rig whole(map);
+  whole.planner->mapChanged(bench.world.start, INFINITY);
+  const auto voxels = [](const FrontierPlanner& p) {
+    std::set<uint32_t> out;
+    for (const auto& [id, c] : p.clusters()) out.insert(c.voxels.begin(), c.voxels.end());
+    return out;
+  };
+  const auto a = voxels(*incremental.planner), b = voxels(*whole.planner);
+  EXPECT_GT(b.size(), 100u);
+  // A region's rebuild may split a cluster at the region's edge differently, never lose voxels.
+  EXPECT_EQ(a, b);
+}
+
+TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
+  // Measured free for x < 3 m; two unknown pockets in the free space, near and far.
+  PlanningMap map = box(VoxelState::Unknown, Source::None);
+  for (size_t i = 0; i < map.size(); ++i)
+    if (map.voxelAt(i).x() < 60) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
+  const auto pocket = [&](int x0, int y0) {
+    for (int z = 10; z < 14; ++z)
+      for (int y = y0; y < y0 + 4; ++y)
+        for (int x = x0; x < x0 + 4; ++x) map.set({x, y, z}, VoxelState::Unknown, Source::None, 0.5f);
+  };
+  pocket(14, 18);  // 1.6 m from the robot
+  pocket(48, 18);  // 5 m from the robot
+  // The walls of the box are measured occupied: no frontier at the bounds.
+  for (size_t i = 0; i < map.size(); ++i) {
+    const auto v = map.voxelAt(i);
+    if (v.x() == 0 || v.y() == 0 || v.z() == 0 || v.x() == 59 || v.y() == 39 || v.z() == 23)
+      map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+  }
+  for (const std::string ordering : {"greedy", "tour"}) {
+    Rig rig(map, "measured", ordering);
+    const Eigen::Vector3d robot(0.5, 2.0, 1.2);
+    rig.checker.setRobotPosition(robot);
+    rig.planner->mapChanged(robot, INFINITY);
+    ASSERT_GE(rig.planner->clusters().size(), 2u);
+    rig.planner->spend(100000);
+    const auto target = rig.planner->next({robot, 0.0});
+    ASSERT_TRUE(target.has_value()) << ordering;
+    const auto data = rig.planner->data();
+    ASSERT_NE(data.chosen, -1);
+    const auto& chosen = rig.planner->clusters().at(data.chosen);
+    EXPECT_LT(chosen.centroid.x(), 2.5) << ordering << ": the near pocket first";
+    double cheapest = INFINITY;
+    for (const auto& c : data.candidates)
+      if (c.cost > 0) cheapest = std::min(cheapest, c.cost);
+    if (ordering == "greedy") {
+      EXPECT_NEAR(target->cost, cheapest, 1e-9);
+    } else {
+      ASSERT_FALSE(data.tour.empty());
+      EXPECT_EQ(data.tour.front(), data.chosen);
+      EXPECT_EQ(std::set<int>(data.tour.begin(), data.tour.end()).size(), data.tour.size());
+    }
+    for (size_t k = 1; k < target->path.size(); ++k)
+      EXPECT_TRUE(rig.checker.isMotionValid(target->path[k - 1].position, target->path[k].position));
+  }
+}
