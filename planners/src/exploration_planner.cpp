@@ -137,7 +137,8 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   const dynamics::Waypoint from{state.position, state.yaw};
   if (auto next = backend_->next(from)) {
     turns_ = 0;
-    executed_.push_back(from);
+    // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
+    executed_.insert(executed_.end(), next->path.begin(), next->path.end() - 1);
     PlannedMotion m = motion(MotionKind::Explore, state, std::move(next->path), view);
     m.utility = next->utility;
     m.gain = next->gain;
