@@ -43,6 +43,7 @@ int runCli(int argc, char** argv) {
   addEvalScCommand(app);
   addCalibrateCommand(app);
   addViewCommand(app);
+  addPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

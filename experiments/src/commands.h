@@ -19,6 +19,7 @@ void addTrainCommand(CLI::App& app);
 void addEvalScCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 
 // A file option that must exist, found from any working directory as core::findDataFile finds the
 // files scx ships (the option's value becomes the path found).
