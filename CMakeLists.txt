@@ -115,6 +115,9 @@ if(bench_sources)
 endif()
 
 scx_add_tests(experiments DEPS scx_experiments)
+# `scx sweep --slurm` end to end on a single-node Slurm that the test starts and stops itself.
+add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/experiments/slurm_sweep.sh $<TARGET_FILE:scx>)
+set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 180 LABELS experiments)
 
 # notebooks_cpp/: one literate study per question of Sec. VI, each an executable notebook_<study>
 # (notebook.h); each has a smoke test that runs its sweep's first world and seed and writes its report.

@@ -14,6 +14,9 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # tests, benchmarks, plots
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  # sweeps on a cluster: a single-node Slurm for the tests (scripts/slurm-local.sh, auth/none, so
+  # no munge); jq and procps for scripts/kill-resume-check.sh
+  slurm-wlm jq procps
 )
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi

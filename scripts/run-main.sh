@@ -9,5 +9,5 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 out="${1:-out/main}"
 ./build/bin/scx world --seed 0 --out "$out/world"
-./build/bin/scx explore --config experiments/configs/sc_explorer.yaml --out "$out/mission"
+./build/bin/scx explore --config experiments/configs/sc_explorer.yaml --force --out "$out/mission"
 echo "main job: world in $out/world, mission results in $out/mission (summary.json, metrics.csv, coverage.png)"

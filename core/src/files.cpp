@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "scx/core/error.h"
@@ -18,24 +19,62 @@ void writeFileAtomic(const std::string& path, const void* data, size_t bytes) {
   writeFileAtomic(path, {FilePiece{data, bytes}});
 }
 
-void writeFileAtomic(const std::string& path, std::initializer_list<FilePiece> pieces) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot open for writing: " + std::strerror(errno));
-    for (const auto& piece : pieces)
-      out.write(static_cast<const char*>(piece.data), static_cast<std::streamsize>(piece.bytes));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": write failed: " + std::strerror(errno));
-    }
+namespace {
+
+// The temporary name is unique per host and process: shards on several nodes may write into one
+// shared folder.
+std::string temporaryName(const std::string& path) {
+  char host[256] = {};
+  ::gethostname(host, sizeof(host) - 1);
+  return path + ".tmp." + host + "." + std::to_string(::getpid());
+}
+
+// 0, or the errno of the failed write.
+int writeAll(int fd, const void* data, size_t bytes) {
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0) {
+    const ssize_t n = ::write(fd, p, bytes);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return n < 0 ? errno : EIO;
+    p += n;
+    bytes -= static_cast<size_t>(n);
   }
+  return 0;
+}
+
+// After a rename, the directory entry reaches the disk only once the directory is synced.
+void syncDirectoryOf(const std::string& path) {
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // the file is in place; only its durability after a power cut is at stake
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void writeFileAtomic(const std::string& path, std::initializer_list<FilePiece> pieces) {
+  const std::string tmp = temporaryName(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(path + ": cannot open for writing: " + std::strerror(errno));
+  // The data reaches the disk before the name: a crash never leaves a renamed, empty file.
+  int error = 0;
+  for (const auto& piece : pieces)
+    if (!error) error = writeAll(fd, piece.data, piece.bytes);
+  if (!error && ::fsync(fd) != 0) error = errno;
+  if (error) {
+    ::close(fd);
+    std::remove(tmp.c_str());
+    throw Error(path + ": write failed: " + std::strerror(error));
+  }
+  ::close(fd);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     throw Error(path + ": cannot rename temporary file into place: " + why);
   }
+  syncDirectoryOf(path);
 }
 
 void writeTextAtomic(const std::string& path, const std::string& text) {

@@ -1,6 +1,6 @@
-// scx explore --config FILE [--set key=value]... [--record FILE] --out DIR
+// scx explore --config FILE [--set key=value]... [--record FILE] [--force] --out DIR
 // Runs one mission and writes its metrics, summary, trajectory, maps and plots
-// (experiments/mission_outputs.h).
+// (experiments/mission_outputs.h), then the completion marker (experiments/run_folder.h).
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "scx/experiments/mission.h"
 #include "scx/experiments/mission_outputs.h"
+#include "scx/experiments/run_folder.h"
 
 namespace scx::experiments {
 namespace {
@@ -21,6 +22,7 @@ struct ExploreArgs {
   std::vector<std::string> overrides;
   std::string record;
   std::string out;
+  bool force = false;
 };
 
 // A one-line progress bar on a terminal: simulated time, coverage and speed-up.
@@ -39,11 +41,13 @@ void showProgress(const MissionProgress& p) {
 
 void runExplore(const ExploreArgs& args) {
   const Scenario scenario = Scenario::fromYaml(loadScenario(args.config, args.overrides));
+  prepareRunFolder(args.out, args.force);
   Mission mission(scenario, args.record);
   const bool terminal = ::isatty(STDERR_FILENO);
   const MissionResult result = mission.run(terminal ? showProgress : std::function<void(const MissionProgress&)>{});
   if (terminal) std::fprintf(stderr, "\n");
   writeMissionOutputs(mission, result, args.out);
+  markRunFinished(args.out, {args.config, args.overrides, args.record});
   const MapMetrics& f = result.metrics.back().all;
   std::cout << fmt::format("mission: {:.0f} s simulated in {:.1f} s wall ({:.1f}x), {} collision(s); final C {:.3f}, "
                            "M {:.3f}, P {:.3f}\nwrote {}/{{metrics.csv, summary.json, trajectory.csv, nbv.csv, "
@@ -60,7 +64,8 @@ void addExploreCommand(CLI::App& app) {
   cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--record", args->record, "record frames, poses and predictions for replay studies");
-  cmd->add_option("--out", args->out, "output directory")->required();
+  cmd->add_option("--out", args->out, "output directory (new or empty)")->required();
+  cmd->add_flag("--force", args->force, "write into a non-empty --out, replacing scx's own files there (others stay)");
   cmd->callback([args] { runExplore(*args); });
 }
 

@@ -33,7 +33,7 @@ void addReportCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("report", "tables and figures of a finished sweep, as Markdown and PNG");
   cmd->add_option("--in", args->in, "the sweep's output directory (scx sweep --out)")->required();
   cmd->add_option("--out", args->out, "report directory")->required();
-  cmd->add_flag("--skip-missing", args->skip_missing, "report without runs that have no summary.json (noted)");
+  cmd->add_flag("--skip-missing", args->skip_missing, "report without the runs that are not finished (noted)");
   cmd->callback([args] { runReportCommand(*args); });
 }
 

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
+#include "scx/experiments/child_process.h"
 
 namespace scx::experiments {
 namespace {
@@ -70,9 +70,12 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
   for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, quoted(stem + ".dat"));
   gp << "\n";
   core::writeTextAtomic(stem + ".gp", gp.str());
-  const std::string command = "gnuplot " + quoted(stem + ".gp") + " 2>/dev/null";
-  if (std::system(command.c_str()) != 0)
-    throw Error("plot " + stem + ".png: gnuplot failed (is gnuplot-nox installed? scripts/install-deps.sh installs it)");
+  // No shell between us and gnuplot: a path may hold any character.
+  const CommandOutput gnuplot = runCommand({"gnuplot", stem + ".gp"});
+  if (gnuplot.exit_code < 0)
+    throw Error("plot " + stem + ".png: cannot run gnuplot (is gnuplot-nox installed? scripts/install-deps.sh installs it)");
+  if (gnuplot.exit_code != 0)
+    throw Error("plot " + stem + ".png: gnuplot failed: " + gnuplot.output.substr(0, gnuplot.output.find('\n')));
 }
 
 }  // namespace scx::experiments

@@ -11,6 +11,7 @@
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
+#include "scx/experiments/run_folder.h"
 
 namespace scx::experiments {
 namespace {
@@ -155,11 +156,13 @@ SweepResults loadSweepResults(const std::string& dir, bool skip_missing) {
       throw Error(path + ": runs[" + std::to_string(i) + "] has no 'id' string");
     const std::string id = entry["id"];
     const std::string run_dir = dir + "/runs/" + id;
-    if (!std::filesystem::exists(run_dir + "/summary.json")) {
+    // Only the completion marker, written after every other output, says a run is whole.
+    if (!runFinished(run_dir)) {
       if (!skip_missing)
-        throw Error(run_dir + "/summary.json: missing (the run has not finished, or failed: see its explore.log; "
-                              "--skip-missing reports without it)");
-      out.notes.push_back("run " + id + " left out: it has no summary.json (not run yet, or failed)");
+        throw Error(run_dir + "/" + kCompletionMarker +
+                    ": missing (the run has not finished, was stopped or failed: see its explore.log; "
+                    "--skip-missing reports without it)");
+      out.notes.push_back("run " + id + " left out: it is not finished (not run yet, stopped or failed)");
       continue;
     }
     RunResult run = loadRun(run_dir, id);

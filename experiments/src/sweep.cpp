@@ -1,7 +1,6 @@
 #include "scx/experiments/sweep.h"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,8 +21,9 @@
 #include "scx/core/files.h"
 #include "scx/experiments/mission_outputs.h"
 #include "scx/experiments/report_spec.h"
-
-extern char** environ;
+#include "scx/experiments/run_folder.h"
+#include "scx/experiments/shard_lock.h"
+#include "scx/experiments/child_process.h"
 
 namespace scx::experiments {
 namespace {
@@ -200,6 +200,11 @@ SweepSpec readSweep(const std::string& path) {
           followers.push_back(run);
         }
   spec.runs.insert(spec.runs.end(), followers.begin(), followers.end());
+  // Two runs of one id would share a folder and count twice in the report.
+  std::map<std::string, size_t> ids;
+  for (const auto& r : spec.runs)
+    if (++ids[r.id] == 2)
+      throw Error(path + ": run " + r.id + " appears twice (a seed, world, variant or scenario name listed twice?)");
   // A typo in the report section stops the sweep before its missions run.
   if (spec.report) {
     std::vector<std::string> groups;
@@ -242,55 +247,108 @@ std::string recordingPath(const std::string& out_dir, const std::string& run_id)
 
 namespace {
 
-// Starts one `scx explore` for a run; its output goes to its own log, where a crash shows.
+std::string runDir(const std::string& out_dir, const std::string& run_id) { return out_dir + "/runs/" + run_id; }
+std::string logPath(const std::string& out_dir, const std::string& run_id) {
+  return runDir(out_dir, run_id) + "/" + kSweepLog;
+}
+
+// The --set list a run is made with, apart from where its recording lies (not a setting of it).
+std::vector<std::string> plannedOverrides(const SweepRun& run, const SweepOptions& options) {
+  std::vector<std::string> out = run.overrides;
+  out.insert(out.end(), options.extra_overrides.begin(), options.extra_overrides.end());
+  return out;
+}
+
+// Starts one `scx explore` for a run; its output goes to its own log, where a crash shows. The
+// child dies with the sweep, so a killed sweep leaves no mission running unseen.
 pid_t spawnRun(const SweepRun& run, const SweepOptions& options, const std::string& out_dir) {
-  const std::string dir = out_dir + "/runs/" + run.id;
+  const std::string dir = runDir(out_dir, run.id);
   core::makeDirectories(dir);
-  std::vector<std::string> args = {options.scx_binary, "explore", "--config", run.scenario, "--out", dir};
-  for (const auto& o : run.overrides) args.insert(args.end(), {"--set", o});
-  for (const auto& o : options.extra_overrides) args.insert(args.end(), {"--set", o});
+  std::vector<std::string> args = {options.scx_binary, "explore", "--force", "--config", run.scenario, "--out", dir};
+  for (const auto& o : plannedOverrides(run, options)) args.insert(args.end(), {"--set", o});
   if (run.records) args.insert(args.end(), {"--record", recordingPath(out_dir, run.id)});
-  if (!run.follows.empty()) args.insert(args.end(), {"--set", "mission.replay=" + recordingPath(out_dir, run.follows)});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  const std::string log = dir + "/explore.log";
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, options.scx_binary.c_str(), &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  if (rc != 0) throw Error("sweep: cannot start " + options.scx_binary + ": " + std::strerror(rc));
-  return pid;
+  if (!run.follows.empty()) args.insert(args.end(), {"--set", std::string(kReplayKey) + "=" + recordingPath(out_dir, run.follows)});
+  core::writeTextAtomic(logPath(out_dir, run.id), "");
+  return startChild(args, {logPath(out_dir, run.id), true});
 }
 
-bool finished(const std::string& out_dir, const std::string& run_id) {
-  return std::filesystem::exists(out_dir + "/runs/" + run_id + "/summary.json");
+// The last line of a run's log says how its process ended (`scx sweep --status` reads it).
+void appendExitLine(const std::string& out_dir, const std::string& run_id, int status) {
+  const std::string line = WIFEXITED(status) ? fmt::format("{}exit status {}\n", kExitLinePrefix, WEXITSTATUS(status))
+                                             : fmt::format("{}killed by signal {}\n", kExitLinePrefix, WTERMSIG(status));
+  if (FILE* f = std::fopen(logPath(out_dir, run_id).c_str(), "a")) {
+    std::fputs(line.c_str(), f);
+    std::fclose(f);
+  }
 }
 
-// What `scx report` reads besides the runs.
-void writeManifest(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& r : spec.runs)
-    runs.push_back({{"id", r.id}, {"scenario", r.scenario_name}, {"variant", r.variant}, {"world", r.world},
-                    {"seed", r.seed}, {"overrides", r.overrides}, {"records", r.records}, {"follows", r.follows}});
-  const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", options.command},
-                                   {"report", yamlToJson(spec.report)}, {"runs", runs}};
-  core::writeTextAtomic(out_dir + "/sweep.json", manifest.dump(2) + "\n");
+bool finished(const std::string& out_dir, const std::string& run_id) { return runFinished(runDir(out_dir, run_id)); }
+
+// key -> value of a list of assignments; a later one wins, as in loadScenario.
+std::map<std::string, std::string> assignmentsByKey(const std::vector<std::string>& list) {
+  std::map<std::string, std::string> out;
+  for (const auto& a : list) {
+    const size_t eq = a.find('=');
+    if (a.substr(0, eq) != kReplayKey) out[a.substr(0, eq)] = eq == std::string::npos ? "" : a.substr(eq + 1);
+  }
+  return out;
+}
+
+// "key=now (was before)" for every key whose value differs.
+std::vector<std::string> differences(const std::vector<std::string>& planned, const std::vector<std::string>& made) {
+  const auto now = assignmentsByKey(planned), before = assignmentsByKey(made);
+  std::vector<std::string> out;
+  for (const auto& [key, value] : now) {
+    const auto it = before.find(key);
+    if (it == before.end()) out.push_back(key + "=" + value + " (was not set)");
+    else if (it->second != value) out.push_back(key + "=" + value + " (was " + it->second + ")");
+  }
+  for (const auto& [key, value] : before)
+    if (!now.count(key)) out.push_back(key + " not set (was " + value + ")");
+  return out;
 }
 
 }  // namespace
 
+void writeSweepManifest(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : spec.runs)
+    runs.push_back({{"id", r.id}, {"scenario", r.scenario_name}, {"variant", r.variant}, {"world", r.world},
+                    {"seed", r.seed}, {"overrides", r.overrides}, {"records", r.records}, {"follows", r.follows},
+                    {"shard_key", r.shard_key}});
+  const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", options.command},
+                                   {"set", options.extra_overrides}, {"report", yamlToJson(spec.report)},
+                                   {"runs", runs}};
+  core::writeTextAtomic(out_dir + "/sweep.json", manifest.dump(2) + "\n");
+}
+
+void checkSettingsUnchanged(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
+  std::map<std::string, std::vector<std::string>> runs_by_change;
+  for (const SweepRun& run : spec.runs) {
+    if (!finished(out_dir, run.id)) continue;
+    for (const auto& d : differences(plannedOverrides(run, options), finishedRunSettings(runDir(out_dir, run.id)).overrides))
+      runs_by_change[d].push_back(run.id);
+  }
+  if (runs_by_change.empty()) return;
+  std::string what;
+  for (const auto& [change, ids] : runs_by_change)
+    what += fmt::format("{}{} ({} run(s), e.g. {})", what.empty() ? "" : "; ", change, ids.size(), ids.front());
+  throw Error(out_dir + ": its finished runs were made with other settings: " + what +
+              ". A sweep's settings are part of its identity: rerun with the same --set, or use another --out");
+}
+
+size_t shardOf(const SweepRun& run, int shard_count) { return run.shard_key % static_cast<size_t>(shard_count); }
+
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
   if (options.jobs < 1) throw Error("--jobs must be at least 1");
+  checkSettingsUnchanged(spec, options, out_dir);
   core::makeDirectories(out_dir + "/runs");
-  writeManifest(spec, options, out_dir);
+  const ShardLock lock(out_dir, options.shard_index, options.shard_count);
+  writeSweepManifest(spec, options, out_dir);
   std::vector<const SweepRun*> todo;
   SweepOutcome outcome;
   for (const SweepRun& run : spec.runs) {
-    if (static_cast<int>(run.shard_key % options.shard_count) != options.shard_index) continue;
+    if (shardOf(run, options.shard_count) != static_cast<size_t>(options.shard_index)) continue;
     ++outcome.total;
     if (finished(out_dir, run.id)) {
       ++outcome.skipped;
@@ -350,7 +408,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     for (size_t k = 0; k < running.size(); ++k) {
       if (running[k].pid != pid) continue;
       ++done;
-      if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      if (!g_interrupted) appendExitLine(out_dir, running[k].id, status);  // a stopped run is not a failed one
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(out_dir, running[k].id))
         ++outcome.succeeded;
       else
         outcome.failed.push_back(running[k].id);

@@ -1,6 +1,6 @@
 #pragma once
-// Hand-made sweep outputs for the report tests: sweep.json plus, per run, summary.json and
-// metrics.csv as scx explore writes them, with coverage curves chosen so that every figure of the
+// Hand-made sweep outputs for the report tests: sweep.json plus, per run, summary.json,
+// metrics.csv and the completion marker as scx explore writes them, with coverage curves chosen so that every figure of the
 // report is known exactly.
 #include <algorithm>
 #include <string>
@@ -11,6 +11,7 @@
 
 #include "scx/core/files.h"
 #include "scx/experiments/mission_outputs.h"
+#include "scx/experiments/run_folder.h"
 
 namespace scx::test {
 
@@ -36,6 +37,7 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
   experiments::writeMetricsCsv(samples, run_dir + "/metrics.csv");
   const nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions}};
   core::writeTextAtomic(run_dir + "/summary.json", summary.dump());
+  experiments::markRunFinished(run_dir, {});
 }
 
 // Writes DIR/sweep.json (with `report`, which may be null) and the runs.

@@ -218,12 +218,14 @@ TEST(ReportInputs, MissingAndMalformedFilesAreNamed) {
   const std::string dir = test::tempPath("report_bad");
   test::writeFixtureSweep(dir, test::fixtureRuns());
   const std::string run = dir + "/runs/sc__base__w0__seed1";
-  std::filesystem::remove(run + "/summary.json");
-  EXPECT_NE(test::errorOf([&] { loadSweepResults(dir, false); }).find(run + "/summary.json: missing"), std::string::npos);
+  // A run without its completion marker is not finished, whatever else its folder holds.
+  std::filesystem::remove(run + "/complete.json");
+  EXPECT_NE(test::errorOf([&] { loadSweepResults(dir, false); }).find(run + "/complete.json: missing"), std::string::npos);
   const SweepResults skipped = loadSweepResults(dir, true);
   EXPECT_EQ(skipped.runs.size(), 4u);
   EXPECT_EQ(skipped.notes,
-            (std::vector<std::string>{"run sc__base__w0__seed1 left out: it has no summary.json (not run yet, or failed)"}));
+            (std::vector<std::string>{"run sc__base__w0__seed1 left out: it is not finished (not run yet, stopped or failed)"}));
+  experiments::markRunFinished(run, {});
 
   core::writeTextAtomic(run + "/summary.json", "{\"budget_s\": 180,");
   EXPECT_EQ(test::errorOf([&] { loadSweepResults(dir, false); }).rfind(run + "/summary.json: malformed JSON", 0), 0u);

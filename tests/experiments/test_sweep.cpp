@@ -1,11 +1,22 @@
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
+#include "scx/experiments/child_process.h"
+#include "scx/experiments/run_folder.h"
+#include "scx/experiments/slurm.h"
 #include "scx/experiments/sweep.h"
+#include "scx/experiments/sweep_status.h"
 #include "test_util.h"
 
 using namespace scx;
@@ -127,4 +138,159 @@ report: {title: tiny}
   EXPECT_EQ(manifest["report"]["title"], "tiny");
   EXPECT_EQ(manifest["runs"][2]["follows"], spec.runs[0].id);
   EXPECT_EQ(manifest["runs"][2]["variant"], "hierarchical");
+}
+
+TEST(Sweep, DuplicateRunIdsAreRefused) {
+  const std::string dir = test::tempPath("sweep_duplicate");
+  writeSweep(dir);
+  core::writeTextAtomic(dir + "/dup.yaml", "scenarios: [room.yaml]\nseeds: [0, 1, 0]\n");
+  EXPECT_NE(test::errorOf([&] { experiments::loadSweep(dir + "/dup.yaml"); })
+                .find("run room__base__default__seed0 appears twice"),
+            std::string::npos);
+}
+
+TEST(Sweep, OnlyTheCompletionMarkerCountsAsFinished) {
+  const std::string dir = test::tempPath("sweep_marker");
+  const auto spec = experiments::selectRuns(experiments::loadSweep(writeSweep(dir)), {}, {0});
+  SweepOptions options;
+  options.scx_binary = SCX_BINARY;
+  const auto first = experiments::runSweep(spec, options, dir + "/out");
+  ASSERT_EQ(first.succeeded, 1u);
+  // A run killed after most of its outputs: every file but the marker is there.
+  const std::string run = dir + "/out/runs/room__base__default__seed0";
+  const std::string metrics = core::readText(run + "/metrics.csv");
+  std::filesystem::remove(run + "/complete.json");
+  core::writeTextAtomic(run + "/metrics.csv", "half");
+  const auto again = experiments::runSweep(spec, options, dir + "/out");
+  EXPECT_EQ(again.skipped, 0u);
+  EXPECT_EQ(again.succeeded, 1u);
+  EXPECT_EQ(core::readText(run + "/metrics.csv"), metrics);
+}
+
+TEST(Sweep, ChangedSettingsAreRefusedSubsetsAreNot) {
+  const std::string dir = test::tempPath("sweep_settings");
+  auto spec = experiments::selectRuns(experiments::loadSweep(writeSweep(dir)), {}, {0});
+  spec.runs.resize(1);  // room__base__default__seed0
+  SweepOptions options;
+  options.scx_binary = SCX_BINARY;
+  options.extra_overrides = {"mission.budget_s=3"};
+  ASSERT_EQ(experiments::runSweep(spec, options, dir + "/out").succeeded, 1u);
+  const std::string manifest = core::readText(dir + "/out/sweep.json");
+  options.extra_overrides = {"mission.budget_s=2", "mission.eval_period=1"};
+  const std::string error = test::errorOf([&] { experiments::runSweep(spec, options, dir + "/out"); });
+  EXPECT_NE(error.find(dir + "/out: its finished runs were made with other settings: "), std::string::npos) << error;
+  EXPECT_NE(error.find("mission.budget_s=2 (was 3) (1 run(s), e.g. room__base__default__seed0)"), std::string::npos) << error;
+  EXPECT_NE(error.find("mission.eval_period=1 (was not set)"), std::string::npos) << error;
+  EXPECT_EQ(core::readText(dir + "/out/sweep.json"), manifest);  // refused before anything is written
+  options.extra_overrides = {};
+  EXPECT_NE(test::errorOf([&] { experiments::runSweep(spec, options, dir + "/out"); }).find("mission.budget_s not set (was 3)"),
+            std::string::npos);
+  // The same settings over another selection, or one shard of it, resume.
+  options.extra_overrides = {"mission.budget_s=3"};
+  const auto whole = experiments::loadSweep(dir + "/sweep.yaml");
+  options.shard_count = 4;  // shard 0 of 4: the one run above
+  const auto subset = experiments::runSweep(experiments::selectRuns(whole, {}, {0}), options, dir + "/out");
+  EXPECT_EQ(subset.total, 1u);
+  EXPECT_EQ(subset.skipped, 1u);
+}
+
+TEST(Sweep, StatusCountsFinishedFailedRunningAndMissing) {
+  const std::string dir = test::tempPath("sweep_status");
+  const auto spec = experiments::loadSweep(writeSweep(dir));
+  SweepOptions options;
+  options.scx_binary = SCX_BINARY;
+  options.jobs = 2;
+  options.shard_count = 2;  // shard 0: seed 0 of both variants (keys 0, 2); shard 1 is not run
+  experiments::runSweep(spec, options, dir + "/out");
+  auto status = experiments::readSweepStatus(dir + "/out");
+  ASSERT_EQ(status.runs.size(), 4u);
+  EXPECT_EQ(status.runs[0].state, experiments::RunState::Finished);
+  EXPECT_EQ(status.runs[1].state, experiments::RunState::Missing);
+  EXPECT_EQ(status.runs[2].state, experiments::RunState::Failed);
+  EXPECT_EQ(status.runs[2].error, "scx: error: mission.budget_s: must be in (0, 86400] s");
+  // A run whose log has no ending line, in a shard whose holder runs, is running.
+  core::makeDirectories(dir + "/out/runs/room__base__default__seed1");
+  core::writeTextAtomic(dir + "/out/runs/room__base__default__seed1/explore.log", "");
+  {
+    const experiments::ShardLock lock(dir + "/out", 1, 2);
+    status = experiments::readSweepStatus(dir + "/out");
+    EXPECT_EQ(status.runs[1].state, experiments::RunState::Running);
+    EXPECT_EQ(experiments::formatSweepStatus(status).substr(0, 62),
+              "sweep tiny: 4 runs: 1 finished, 1 failed, 1 running, 1 missing");
+  }
+  // Its holder gone, it is missing: a killed run is rerun, never counted.
+  EXPECT_EQ(experiments::readSweepStatus(dir + "/out").runs[1].state, experiments::RunState::Missing);
+  EXPECT_NE(test::errorOf([&] { experiments::readSweepStatus(dir); }).find(dir + "/sweep.json: missing"), std::string::npos);
+}
+
+TEST(Sweep, MissionsDieWithTheSweep) {
+  // SIGKILL of the sweep process alone (no signal handler runs) must not leave its missions going.
+  const std::string dir = test::tempPath("sweep_orphans");
+  writeSweep(dir);
+  core::writeTextAtomic(dir + "/long.yaml", "scenarios: [room.yaml]\nseeds: [0]\ncommon: [\"mission.budget_s=600\"]\n");
+  const pid_t sweep = experiments::startChild(
+      {SCX_BINARY, "sweep", "--config", dir + "/long.yaml", "--out", dir + "/out"}, {dir + "/sweep.log", false});
+  const std::string log = dir + "/out/runs/room__base__default__seed0/explore.log";
+  for (int i = 0; i < 300 && !std::filesystem::exists(log); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(std::filesystem::exists(log));
+  // The mission's pid: the sweep's child.
+  auto statOf = [](const std::string& pid) {
+    std::ifstream in("/proc/" + pid + "/stat");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  pid_t mission = 0;
+  for (int i = 0; i < 300 && mission == 0; ++i) {
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+      const std::string pid = e.path().filename().string();
+      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      const std::string stat = statOf(pid);
+      const size_t close = stat.rfind(')');
+      if (close != std::string::npos && std::atol(stat.c_str() + close + 4) == sweep) mission = std::stoi(pid);
+    }
+    if (!mission) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GT(mission, 0);
+  ::kill(sweep, SIGKILL);
+  ::waitpid(sweep, nullptr, 0);
+  bool gone = false;
+  for (int i = 0; i < 100 && !gone; ++i) {
+    gone = ::kill(mission, 0) != 0 || statOf(std::to_string(mission)).find(") Z") != std::string::npos;
+    if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(gone) << "mission " << mission << " outlived its sweep";
+  EXPECT_FALSE(experiments::runFinished(dir + "/out/runs/room__base__default__seed0"));
+}
+
+TEST(Sweep, SlurmScriptRunsEachShardWithAbsolutePathsAndSubmitsOnlyWhatIsLeft) {
+  const std::string dir = test::tempPath("sweep_slurm");
+  const auto spec = experiments::selectRuns(experiments::loadSweep(writeSweep(dir)), {}, {0});
+  SweepOptions options;
+  options.scx_binary = SCX_BINARY;
+  experiments::SlurmOptions slurm;
+  slurm.dry_run = true;
+  slurm.cpus_per_task = 3;
+  slurm.time = "00:10:00";
+  slurm.sbatch_args = {"--account=lab"};
+  const auto dry = experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", "/opt/scx's/scx",
+                                                 {"--config", dir + "/sweep.yaml", "--out", dir + "/out"});
+  // Seed 0 holds shard keys 0 and 2 of the whole sweep: index 1 has no run and is not submitted.
+  EXPECT_EQ(dry.shard_count, 3);
+  EXPECT_EQ(dry.tasks, (std::vector<int>{0, 2}));
+  EXPECT_TRUE(dry.job_id.empty());
+  const std::string script = core::readText(dir + "/out/slurm/sweep.sbatch");
+  EXPECT_NE(script.find("#SBATCH --cpus-per-task=3\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --time='00:10:00'\n#SBATCH --account=lab\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --chdir='" + std::filesystem::current_path().string() + "'"), std::string::npos);
+  EXPECT_NE(script.find("exec '/opt/scx'\\''s/scx' sweep '--config' '" + dir + "/sweep.yaml' '--out' '" + dir +
+                        "/out' --shard \"${SLURM_ARRAY_TASK_ID}/3\" --jobs \"${SLURM_CPUS_PER_TASK:-1}\"\n"),
+            std::string::npos)
+      << script;
+  // With shard 0's run finished, only shard 2 is left.
+  options.shard_count = 3;
+  ASSERT_EQ(experiments::runSweep(spec, options, dir + "/out").succeeded, 1u);
+  EXPECT_EQ(experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {}).tasks, (std::vector<int>{2}));
+  slurm.time = "ten minutes";
+  EXPECT_NE(test::errorOf([&] { experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {}); })
+                .find("--time ten minutes: expected HH:MM:SS"),
+            std::string::npos);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // File helpers: nothing written is lost, because every file goes to a temporary name first and is
-// renamed into place (a crash leaves either the old file or the new one).
+// renamed into place (a crash leaves either the old file or the new one); the data is fsynced
+// before the rename and the directory after it, so a renamed file is complete on disk.
 #include <cstdint>
 #include <initializer_list>
 #include <string>

@@ -9,7 +9,7 @@
 namespace scx::experiments {
 
 struct ReportOptions {
-  bool skip_missing = false;  // report without runs that have no summary.json (noted)
+  bool skip_missing = false;  // report without the runs that are not finished (noted)
   std::string command;        // the command line that makes the report, recorded in it
 };
 

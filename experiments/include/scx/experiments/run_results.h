@@ -1,6 +1,7 @@
 #pragma once
-// A finished sweep read back for `scx report`: DIR/sweep.json (written by scx sweep) and, per run,
-// DIR/runs/<id>/summary.json and metrics.csv (experiments/mission_outputs.h).
+// A finished sweep read back for `scx report`: DIR/sweep.json (written by scx sweep) and, per
+// finished run (its completion marker, experiments/run_folder.h), DIR/runs/<id>/summary.json and
+// metrics.csv (experiments/mission_outputs.h).
 #include <string>
 #include <vector>
 
@@ -47,8 +48,8 @@ struct SweepResults {
 std::vector<MetricsSample> readMetricsCsv(const std::string& path);
 RunResult loadRun(const std::string& run_dir, const std::string& id);
 
-// Every run of DIR/sweep.json. A run without summary.json is an error, or with skip_missing a note
-// (an unfinished shard, a crashed mission). A run whose metrics stop short of its budget is left
+// Every run of DIR/sweep.json. A run without its completion marker (experiments/run_folder.h) is an
+// error, or with skip_missing a note (an unfinished shard, a crashed or killed mission). A run whose metrics stop short of its budget is left
 // out with a note: a mission writes its last sample at the budget, also after a collision, so its
 // final and expected figures would not be comparable.
 SweepResults loadSweepResults(const std::string& dir, bool skip_missing);

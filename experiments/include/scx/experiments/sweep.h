@@ -1,8 +1,11 @@
 #pragma once
 // Sweeps: the cross product of scenario files, named override sets, worlds and seeds, each run a
-// separate `scx explore` process (a crash loses one run, not the sweep, and is reported), resumable
-// (a run whose summary.json exists is skipped) and shardable (--shard i/N takes every N-th run, so
-// one sweep spreads over machines as a job array).
+// separate `scx explore` process (a crash loses one run, not the sweep, and is reported; it dies
+// with the sweep), resumable (a run with its completion marker, experiments/run_folder.h, is
+// skipped; any other is rerun) and shardable (--shard i/N takes every N-th run, so one sweep spreads
+// over machines as a job array, experiments/slurm.h; each shard holds a lock,
+// experiments/shard_lock.h). A sweep's settings are part of its identity: a resume whose --set
+// differs from what its finished runs were made with is refused, naming the differences.
 //
 // SWEEP.yaml:
 //   name: full_systems
@@ -19,7 +22,8 @@
 //     scenario: ../configs/active3d_tsdf.yaml
 //     overrides: ["predictor.kind=network", "mission.predict_rate=1"]
 //   report: {...}                   # optional: the layout of `scx report` (experiments/report_spec.h)
-// Runs land in OUT/runs/<scenario>__<variant>__<world>__seed<k>/ with the process's log beside them.
+// Runs land in OUT/runs/<scenario>__<variant>__<world>__seed<k>/ with the process's log beside them
+// (explore.log, whose last line the sweep appends: how the process ended). Run ids are unique.
 // With `record`, that scenario is first flown once per world and seed with --record (run
 // <scenario>__record__<world>__seed<k>, file recording.screc in its folder), and every other run of
 // that world and seed follows it (mission.replay): all of them fuse identical frames and completions.
@@ -30,6 +34,10 @@
 #include <yaml-cpp/yaml.h>
 
 namespace scx::experiments {
+
+inline constexpr const char* kSweepLog = "explore.log";            // in each run's folder
+inline constexpr const char* kExitLinePrefix = "scx sweep: ";      // the log's last line: how the run ended
+inline constexpr const char* kReplayKey = "mission.replay";        // where a follower's recording lies
 
 struct SweepRun {
   std::string id;
@@ -77,6 +85,17 @@ void parseShard(const std::string& text, int& index, int& count);
 // The recording a run of `follows` replays, inside out_dir.
 std::string recordingPath(const std::string& out_dir, const std::string& run_id);
 
+// The shard of N that owns a run.
+size_t shardOf(const SweepRun& run, int shard_count);
+
+// Refuses (scx::Error) when OUT's finished runs were made with other overrides than these options
+// give them, naming each difference.
+void checkSettingsUnchanged(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir);
+
+// OUT/sweep.json: what `scx report` and `scx sweep --status` read besides the runs.
+void writeSweepManifest(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir);
+
+// Runs this shard's unfinished runs (after checkSettingsUnchanged, holding the shard's lock).
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir);
 
 }  // namespace scx::experiments
