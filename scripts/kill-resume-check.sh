@@ -36,7 +36,7 @@ scenarios: [room.yaml]
 variants:
   measured: []
   hierarchical: ["map.view.kind=hierarchical"]
-seeds: [0, 1, 2, 3, 4]
+seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 report:
   title: kill and resume
   tables: [{kind: planning, baseline: room/measured}]
@@ -48,9 +48,9 @@ now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
 start=$(now_ms)
 sweep "$out/reference" > "$out/reference.txt"
 sweep_ms=$(( $(now_ms) - start ))
-# Delays up to 1.5 times one run's wall time (10 runs, 2 at once): most kills land inside a run,
-# some after one finished, so that the sweep advances over the kills rather than at the first.
-max_ms=$(( sweep_ms * 3 / 10 ))
+# Delays up to 1.2 times one run's wall time (20 runs, 2 at once): most kills land inside the first
+# runs, some after they finished, so that the sweep advances slowly and every kill hits it running.
+max_ms=$(( sweep_ms * 12 / 100 ))
 echo "kill-resume-check: uninterrupted sweep took $sweep_ms ms; killing at delays in [200, $max_ms] ms, RNG seed $seed"
 
 RANDOM=$seed
@@ -73,7 +73,7 @@ for k in $(seq 1 "$kills"); do
     [ "$orphans" -eq 0 ] && break
     sleep 0.1
   done
-  finished=$(ls "$out"/killed/runs/*/complete.json 2>/dev/null | wc -l)
+  finished=$(find "$out/killed/runs" -name complete.json 2>/dev/null | wc -l)
   echo "$k $mode $delay $running $finished $orphans" >> "$out/kills.txt"
   [ "$orphans" -eq 0 ] || { echo "kill-resume-check: kill $k left $orphans process(es) of the sweep running" >&2; exit 1; }
 done
@@ -101,8 +101,9 @@ for dat in "$out"/reference_report/*.dat; do
   cmp -s "$dat" "$out/killed_report/$(basename "$dat")" || differ "$(basename "$dat") differs"
 done
 runs=$(ls -d "$out"/reference/runs/*/ | wc -l)
+hits=$(awk '$4 == "yes"' "$out/kills.txt" | wc -l)
 if [ $failures -eq 0 ]; then
-  echo "kill-resume-check: passed: $kills SIGKILLs (seed $seed), $runs runs identical to the uninterrupted sweep; log in $out/kills.txt"
+  echo "kill-resume-check: passed: $kills SIGKILLs (seed $seed; $hits of them hit the sweep running), $runs runs identical to the uninterrupted sweep; log in $out/kills.txt"
 else
   echo "kill-resume-check: FAILED ($failures difference(s)); files in $out" >&2
   exit 1

@@ -60,7 +60,7 @@ void submitToSlurm(const SweepArgs& args, const SweepSpec& spec, const SweepOpti
               << "\n";
   else if (args.slurm_options.dry_run)
     std::cout << "sweep " << spec.name << ": wrote " << s.script << "; would submit tasks " << tasks << " of "
-              << s.shard_count << " (sbatch --array=... " << s.script << ")\n";
+              << s.shard_count << " (sbatch --array=" << tasks << " " << s.script << ")\n";
   else
     std::cout << "sweep " << spec.name << ": submitted job " << s.job_id << " (tasks " << tasks << " of " << s.shard_count
               << "); watch it with: scx sweep --status " << args.out << "\n";

@@ -42,7 +42,7 @@ world: {seed: 5, generator: {size: [4.5, 4.0], min_rooms: 1, max_rooms: 1}}
 map: {measured: {kind: tsdf}, view: {kind: measured}}
 predictor: {kind: oracle}
 planner: {gain: {kind: exp}}
-mission: {budget_s: 60, predict_rate: 0, eval_period: 10}
+mission: {budget_s: 20, predict_rate: 0, eval_period: 5}
 YAML
 cat > "$tmp/sweep.yaml" <<'YAML'
 name: slurm_smoke
@@ -62,7 +62,9 @@ out=$(submit)
 echo "$out"
 job=$(sed -n 's/.*submitted job \([0-9]*\) (tasks \([0-9,-]*\) of 4).*/\1/p' <<< "$out")
 [ -n "$job" ] || fail "no job id in: $out"
-grep -q "(tasks 0-3 of 4)" <<< "$out" || fail "expected tasks 0-3 of 4: $out"
+grep -q "(tasks 0,1,2,3 of 4)" <<< "$out" || fail "expected tasks 0,1,2,3 of 4: $out"
+status=$("$scx" sweep --status slurm)
+grep -q "squeue: ${job}_" <<< "$status" || fail "--status shows no squeue line of job $job: $status"
 
 # Cancel task 0 while its mission flies.
 run0=slurm/runs/room__base__default__seed0
