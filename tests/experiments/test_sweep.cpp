@@ -223,7 +223,7 @@ TEST(Sweep, StatusCountsFinishedFailedRunningAndMissing) {
   EXPECT_NE(test::errorOf([&] { experiments::readSweepStatus(dir); }).find(dir + "/sweep.json: missing"), std::string::npos);
 }
 
-TEST(Sweep, MissionsDieWithTheSweep) {
+TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
   // SIGKILL of the sweep process alone (no signal handler runs) must not leave its missions going.
   const std::string dir = test::tempPath("sweep_orphans");
   writeSweep(dir);
@@ -250,6 +250,13 @@ TEST(Sweep, MissionsDieWithTheSweep) {
     if (!mission) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_GT(mission, 0);
+  // A second sweep onto the same folder meanwhile is refused: it would run the same runs.
+  SweepOptions options;
+  options.scx_binary = SCX_BINARY;
+  const std::string second = test::errorOf(
+      [&] { experiments::runSweep(experiments::loadSweep(dir + "/long.yaml"), options, dir + "/out"); });
+  EXPECT_NE(second.find("cannot take shard 0/1: shard 0/1 held by"), std::string::npos) << second;
+  EXPECT_NE(second.find("pid " + std::to_string(sweep)), std::string::npos) << second;
   ::kill(sweep, SIGKILL);
   ::waitpid(sweep, nullptr, 0);
   bool gone = false;
