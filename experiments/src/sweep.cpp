@@ -316,10 +316,20 @@ void writeSweepManifest(const SweepSpec& spec, const SweepOptions& options, cons
     runs.push_back({{"id", r.id}, {"scenario", r.scenario_name}, {"variant", r.variant}, {"world", r.world},
                     {"seed", r.seed}, {"overrides", r.overrides}, {"records", r.records}, {"follows", r.follows},
                     {"shard_key", r.shard_key}});
+  // The shards of one sweep (a job array's tasks) keep the manifest, and so the command, that
+  // their sweep's start wrote, rather than each naming itself.
+  const std::string path = out_dir + "/sweep.json";
+  if (options.shard_count > 1 && std::filesystem::exists(path)) {
+    try {
+      if (nlohmann::json::parse(core::readText(path)).value("runs", nlohmann::json()) == runs) return;
+    } catch (const nlohmann::json::exception&) {
+      // rewritten below
+    }
+  }
   const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", options.command},
                                    {"set", options.extra_overrides}, {"report", yamlToJson(spec.report)},
                                    {"runs", runs}};
-  core::writeTextAtomic(out_dir + "/sweep.json", manifest.dump(2) + "\n");
+  core::writeTextAtomic(path, manifest.dump(2) + "\n");
 }
 
 void checkSettingsUnchanged(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
