@@ -105,7 +105,7 @@ void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   SlurmOptions& slurm = args->slurm_options;
   CLI::App* cmd = app.add_subcommand("sweep", "run every mission of a sweep file, resumably, in parallel, sharded or on Slurm");
-  cmd->add_option("--config", args->config, "sweep YAML (experiments/sweeps/*.yaml)")->check(CLI::ExistingFile);
+  cmd->add_option("--config", args->config, "sweep YAML (experiments/sweeps/*.yaml)")->transform(existingDataFile());
   cmd->add_option("--jobs", args->jobs, "missions at once")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", args->shard, "run only shard i of N: i/N (job arrays)");
   cmd->add_option("--worlds", args->worlds, "run only these of the sweep's worlds (comma-separated names)")->delimiter(',');
