@@ -16,6 +16,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   # the viewer's browser test (viewer/browser_test/) drives Debian's Chromium headless
   chromium
+  # sweeps on a cluster: a single-node Slurm for the tests (scripts/slurm-local.sh, auth/none, so
+  # no munge); jq and procps for scripts/kill-resume-check.sh
+  slurm-wlm jq procps
 )
 # The viewer (viewer/) is bundled with node >= 20 and npm: the machine's own where present (Debian's
 # npm package conflicts with a node installed outside Debian's packages), Debian's only where none is.
