@@ -25,21 +25,24 @@ int run(std::initializer_list<std::string> args) {
 
 }  // namespace
 
-// `scx --version` names the version and the commit of this checkout (the binary is built from it).
+// `scx --version` names the version and a commit of this checkout's history (the one it was built
+// from; a commit made after the build is newer, so HEAD itself is not required).
 TEST(Cli, VersionNamesTheCommitItWasBuiltFrom) {
-  const auto output = [](const std::string& command) {
-    std::string text;
+  const auto run = [](const std::string& command, std::string& text) {
+    text.clear();
     FILE* pipe = ::popen(command.c_str(), "r");
     char buffer[256];
     while (pipe && std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
-    if (pipe) ::pclose(pipe);
-    return text;
+    return pipe ? ::pclose(pipe) : -1;
   };
-  const std::string commit = output("git -C '" SCX_SOURCE_DIR "' rev-parse HEAD");
-  ASSERT_EQ(commit.size(), 41u);  // 40 hex digits and a newline
-  const std::string version = output("'" SCX_BINARY "' --version");
+  std::string version, ignored;
+  ASSERT_EQ(run("'" SCX_BINARY "' --version", version), 0);
   EXPECT_EQ(version.rfind("scx ", 0), 0u) << version;
-  EXPECT_NE(version.find("(commit " + commit.substr(0, 40)), std::string::npos) << version;
+  const size_t at = version.find("(commit ");
+  ASSERT_NE(at, std::string::npos) << version;
+  const std::string commit = version.substr(at + 8, 40);
+  ASSERT_EQ(commit.find_first_not_of("0123456789abcdef"), std::string::npos) << version;
+  EXPECT_EQ(run("git -C '" SCX_SOURCE_DIR "' merge-base --is-ancestor " + commit + " HEAD", ignored), 0) << version;
 }
 
 TEST(Cli, WorldWritesMeshGroundTruthAndFloorPlan) {
