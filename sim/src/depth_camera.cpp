@@ -149,8 +149,8 @@ void DepthCameraOptions::read(core::ConfigNode node) {
 }
 
 void DepthCameraOptions::validate(const std::string& path) const {
-  core::require(width > 0 && height > 0 && width <= 8192 && height <= 8192, path + ".width",
-                "image size must be in 1..8192");
+  core::require(width > 0 && width <= 8192, path + ".width", "image size must be in 1..8192");
+  core::require(height > 0 && height <= 8192, path + ".height", "image size must be in 1..8192");
   core::require(hfov_deg > 1 && hfov_deg < 179, path + ".hfov_deg", "must be in (1, 179) degrees");
   core::require(max_range > 0 && std::isfinite(max_range), path + ".max_range", "must be positive");
   noise.validate(path + ".noise");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "scx/core/error.h"
 
 namespace scx::sim {
@@ -70,12 +72,17 @@ core::GroundTruthGrid buildGroundTruth(const World& world, double voxel_size) {
   // Open worlds (meshes, point clouds) may start outside their geometry's box: the grid covers both.
   Eigen::AlignedBox3d bounds = world.bounds();
   bounds.extend(world.start);
+  // The extent is checked in doubles first: a far-away coordinate must not overflow the voxel index.
+  const Eigen::Array3d extent = ((bounds.max() - bounds.min()) / v).array().floor() + 4.0;
+  const double voxels = extent.prod();
+  if (!(voxels <= static_cast<double>(world.limits.max_grid_voxels)) ||
+      !((bounds.min().cwiseAbs().array().max(bounds.max().cwiseAbs().array()) / v) < 1e9).all())
+    throw Error("ground truth of world '" + world.name + "': " + fmt::format("{:.3g}", voxels) + " voxels at " +
+                std::to_string(v) + " m exceed " + limitKey("max_grid_voxels") + " = " +
+                std::to_string(world.limits.max_grid_voxels));
   const core::VoxelIndex lo = cellOf(bounds.min(), v) - core::VoxelIndex::Ones();
   const core::VoxelIndex hi = cellOf(bounds.max(), v) + core::VoxelIndex::Ones();
   const Eigen::Vector3i dims = hi - lo + core::VoxelIndex::Ones();
-  if (static_cast<double>(dims.x()) * dims.y() * dims.z() > 2.0e9)
-    throw Error("ground truth: " + std::to_string(dims.x()) + "x" + std::to_string(dims.y()) + "x" +
-                std::to_string(dims.z()) + " voxels at " + std::to_string(v) + " m is too large");
   core::GroundTruthGrid grid(v, lo, dims);
 
   for (const auto& box : world.boxes)

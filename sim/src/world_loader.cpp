@@ -1,12 +1,15 @@
 #include "scx/sim/world_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "ply_structure.h"
 #include "point_cloud_file.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
@@ -17,24 +20,67 @@ namespace scx::sim {
 namespace {
 
 constexpr double kAutoStartHeight = 1.2;  // [m] above the lowest geometry
+// [m] A start may lie this far outside the box of the geometry: above a floor-only mesh, say. Further
+// out, the ground-truth grid would grow to include it and the mission would fly nowhere.
+constexpr double kStartMargin = 2.0;
 
 uint8_t classOf(core::ConfigNode& node, const std::string& fallback) {
   std::string name = fallback;
   node.get("class", name);
-  return static_cast<uint8_t>(core::classFromName(name, node.pathOf("class")));
+  const auto label = core::classFromName(name, node.pathOf("class"));
+  if (label == core::SemanticClass::Empty)
+    throw Error(node.pathOf("class") + ": 'empty' is free space, not a class of geometry");
+  return static_cast<uint8_t>(label);
 }
 
-TriangleMesh loadMesh(const std::string& path, double scale, const Eigen::Vector3d& offset, uint8_t label) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": mesh file does not exist");
+// The file's bytes, refused beyond limits.max_file_bytes before they are read.
+std::vector<uint8_t> readWorldBytes(const std::string& path, const WorldLimits& limits) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": world file does not exist");
+  requireWithinLimit(std::filesystem::file_size(path, ec), limits.max_file_bytes, "max_file_bytes", path, "bytes");
+  return core::readFileBytes(path);
+}
+
+// The kind of a world file by its first bytes (PLY, PCD), else by its extension (OBJ, YAML).
+WorldFileKind kindOf(const std::string& path, const std::vector<uint8_t>& bytes) {
+  if (bytes.empty()) throw Error(path + ": world file is empty");
+  auto startsWith = [&](const std::string& prefix) {
+    return bytes.size() >= prefix.size() && std::equal(prefix.begin(), prefix.end(), bytes.begin());
+  };
+  if (startsWith("ply\n") || startsWith("ply\r\n")) return WorldFileKind::Ply;
+  // PCL writes "# .PCD v0.7" first; a header may also start right at VERSION or FIELDS.
+  if (startsWith("# .PCD") || startsWith("VERSION") || startsWith("FIELDS")) return WorldFileKind::Pcd;
+  const std::string ext = core::fileExtension(path);
+  if (ext == "obj") return WorldFileKind::Obj;
+  if (ext == "yaml" || ext == "yml") return WorldFileKind::Yaml;
+  if (ext == "ply" || ext == "pcd") throw Error(path + ": not a ." + ext + " file (its content does not start as one)");
+  throw Error(path + ": unknown world file type '." + ext + "'; expected .yaml, .yml, .obj, .ply or .pcd");
+}
+
+TriangleMesh loadMesh(const std::string& path, double scale, const Eigen::Vector3d& offset, uint8_t label,
+                      const WorldLimits& limits) {
+  const std::vector<uint8_t> bytes = readWorldBytes(path, limits);
+  const WorldFileKind kind = kindOf(path, bytes);
+  if (kind != WorldFileKind::Ply && kind != WorldFileKind::Obj) throw Error(path + ": not a mesh file (.obj or .ply)");
+  if (kind == WorldFileKind::Ply) detail::checkPlyStructure(bytes, path, limits);
+  // Assimp reads the checked bytes, not the file again; validating its data structure first turns
+  // out-of-range face indices into an error instead of a crash in the later steps.
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFileFromMemory(
+      bytes.data(), bytes.size(),
+      aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+          aiProcess_PreTransformVertices,
+      kind == WorldFileKind::Ply ? "ply" : "obj");
   if (!scene) throw Error(path + ": cannot read mesh: " + importer.GetErrorString());
   TriangleMesh mesh;
   mesh.label = label;
+  uint64_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  requireWithinLimit(faces, limits.max_faces, "max_faces", path, "faces");
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* in = scene->mMeshes[m];
     const int base = static_cast<int>(mesh.vertices.size());
+    requireWithinLimit(mesh.vertices.size() + in->mNumVertices, limits.max_points, "max_points", path, "vertices");
     for (unsigned v = 0; v < in->mNumVertices; ++v) {
       const aiVector3D& p = in->mVertices[v];
       const Eigen::Vector3d q = Eigen::Vector3d(p.x, p.y, p.z) * scale + offset;
@@ -51,9 +97,10 @@ TriangleMesh loadMesh(const std::string& path, double scale, const Eigen::Vector
   return mesh;
 }
 
-PointCloud loadCloud(const std::string& path, double scale, double inflation, double resolution, uint8_t label) {
+PointCloud loadCloud(const std::string& path, double scale, double inflation, double resolution, uint8_t label,
+                     const WorldLimits& limits) {
   PointCloud cloud;
-  cloud.points = detail::readPcd(path);
+  cloud.points = detail::parsePcd(readWorldBytes(path, limits), path, limits);
   for (auto& p : cloud.points) p *= scale;
   cloud.inflation = inflation;
   cloud.resolution = resolution;
@@ -66,6 +113,19 @@ Eigen::Vector3d automaticStart(const World& world) {
   const Eigen::AlignedBox3d b = world.bounds();
   const Eigen::Vector3d c = b.center();
   return {c.x(), c.y(), std::min(b.min().z() + kAutoStartHeight, c.z())};
+}
+
+void requireStartInside(const World& world, const std::string& key) {
+  Eigen::AlignedBox3d b = world.bounds();
+  b.min().array() -= kStartMargin;
+  b.max().array() += kStartMargin;
+  const Eigen::Vector3d& s = world.start;
+  if (!b.contains(s))
+    throw Error(key + ": (" + std::to_string(s.x()) + ", " + std::to_string(s.y()) + ", " + std::to_string(s.z()) +
+                ") lies outside the world's bounds [" + std::to_string(world.bounds().min().x()) + ", " +
+                std::to_string(world.bounds().min().y()) + ", " + std::to_string(world.bounds().min().z()) + "] .. [" +
+                std::to_string(world.bounds().max().x()) + ", " + std::to_string(world.bounds().max().y()) + ", " +
+                std::to_string(world.bounds().max().z()) + "] m (grown by " + std::to_string(kStartMargin) + " m)");
 }
 
 double unitScale(core::ConfigNode& node, const std::string& path) {
@@ -141,8 +201,9 @@ void readRoom(core::ConfigNode node, double s, World& world) {
   for (int k = 0; k < 4; ++k) addWall(world, walls[k], node.path() + "." + sides[k] + " wall");
 }
 
-World loadYamlWorld(const std::string& path) {
-  const YAML::Node root = core::loadYamlFile(path);
+World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
+  const std::vector<uint8_t> bytes = readWorldBytes(path, limits);
+  const YAML::Node root = core::parseYaml(std::string(bytes.begin(), bytes.end()), path);
   if (!root || root.IsNull()) throw Error(path + ": world file is empty");
   core::ConfigNode node(root, "");
   const double s = unitScale(node, path);
@@ -151,6 +212,7 @@ World loadYamlWorld(const std::string& path) {
     return std::filesystem::path(f).is_absolute() || dir.empty() ? f : dir + "/" + f;
   };
   World world;
+  world.limits = limits;
   world.name = std::filesystem::path(path).stem().string();
   node.get("name", world.name);
   for (core::ConfigNode r : node.children("rooms")) readRoom(r, s, world);
@@ -210,7 +272,7 @@ World loadYamlWorld(const std::string& path) {
     m.get("offset", offset);
     const uint8_t label = classOf(m, "objects");
     m.finish();
-    world.meshes.push_back(loadMesh(resolve(file), s, offset * s, label));
+    world.meshes.push_back(loadMesh(resolve(file), s, offset * s, label, limits));
   }
   for (core::ConfigNode c : node.children("point_clouds")) {
     std::string file;
@@ -221,32 +283,51 @@ World loadYamlWorld(const std::string& path) {
     c.get("resolution", resolution);
     const uint8_t label = classOf(c, "objects");
     c.finish();
-    if (inflation < 0 || !(resolution > 0)) throw Error(c.path() + ": needs inflation >= 0 and resolution > 0");
-    world.clouds.push_back(loadCloud(resolve(file), s, inflation * s, resolution * s, label));
+    if (!(inflation >= 0) || !(resolution > 0) || !std::isfinite(resolution))
+      throw Error(c.path() + ": needs inflation >= 0 and a finite resolution > 0");
+    if (inflation * s > limits.max_inflation)
+      throw Error(c.pathOf("inflation") + ": " + std::to_string(inflation * s) + " m exceeds " +
+                  limitKey("max_inflation") + " = " + std::to_string(limits.max_inflation) + " m");
+    world.clouds.push_back(loadCloud(resolve(file), s, inflation * s, resolution * s, label, limits));
   }
   const bool has_start = node.has("start");
   node.get("start", world.start);
   world.start *= s;
   node.finish();
   if (world.empty()) throw Error(path + ": world has no geometry");
-  if (!has_start) world.start = automaticStart(world);
+  if (has_start) requireStartInside(world, path + ": start");
+  else world.start = automaticStart(world);
   return world;
 }
 
 }  // namespace
 
-World loadWorldFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": world file does not exist");
-  const std::string ext = core::fileExtension(path);
-  World world;
-  if (ext == "yaml" || ext == "yml") return loadYamlWorld(path);
-  if (ext == "obj" || ext == "ply") {
-    world.meshes.push_back(loadMesh(path, 1.0, Eigen::Vector3d::Zero(), static_cast<uint8_t>(core::SemanticClass::Objects)));
-  } else if (ext == "pcd") {
-    world.clouds.push_back(loadCloud(path, 1.0, 0.0, 0.1, static_cast<uint8_t>(core::SemanticClass::Objects)));
-  } else {
-    throw Error(path + ": unknown world file type '." + ext + "'; expected .yaml, .yml, .obj, .ply or .pcd");
+WorldFileKind worldFileKind(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": world file does not exist");
+  std::ifstream in(path, std::ios::binary);
+  std::vector<uint8_t> prefix(16);
+  in.read(reinterpret_cast<char*>(prefix.data()), static_cast<std::streamsize>(prefix.size()));
+  prefix.resize(static_cast<size_t>(in.gcount()));
+  return kindOf(path, prefix);
+}
+
+World loadWorldFile(const std::string& path, const WorldLimits& limits) {
+  const WorldFileKind kind = worldFileKind(path);
+  if (kind == WorldFileKind::Yaml) {
+    // Keys of a world file are named by their path inside it; the refusal names the file too.
+    try {
+      return loadYamlWorld(path, limits);
+    } catch (const Error& e) {
+      if (std::string(e.what()).rfind(path + ":", 0) == 0) throw;
+      throw Error(path + ": " + e.what());
+    }
   }
+  World world;
+  world.limits = limits;
+  const auto objects = static_cast<uint8_t>(core::SemanticClass::Objects);
+  if (kind == WorldFileKind::Pcd) world.clouds.push_back(loadCloud(path, 1.0, 0.0, 0.1, objects, limits));
+  else world.meshes.push_back(loadMesh(path, 1.0, Eigen::Vector3d::Zero(), objects, limits));
   world.name = std::filesystem::path(path).stem().string();
   world.start = automaticStart(world);
   return world;
@@ -254,6 +335,7 @@ World loadWorldFile(const std::string& path) {
 
 void WorldOptions::read(core::ConfigNode node) {
   node.get("file", file);
+  limits.read(node.child("limits"));
   generator.read(node.child("generator"));
   node.get("seed", generator.seed);
   if (node.has("start")) {
@@ -266,27 +348,19 @@ void WorldOptions::read(core::ConfigNode node) {
 
 void WorldOptions::validate(const std::string& path) const {
   if (file.empty()) generator.validate(path + ".generator");
+  limits.validate(path + ".limits");
   if (start) core::require(start->allFinite(), path + ".start", "must be finite");
 }
 
 World loadWorld(const WorldOptions& options) {
   options.validate("world");
-  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(options.file);
-  if (options.start) world.start = *options.start;
-  return world;
-}
-
-World loadWorldSpec(const std::string& spec) {
-  if (spec.rfind("seed:", 0) == 0) {
-    GeneratorOptions g;
-    const std::string n = spec.substr(5);
-    char* end = nullptr;
-    const unsigned long long seed = std::strtoull(n.c_str(), &end, 10);
-    if (n.empty() || *end != '\0') throw Error("world '" + spec + "': expected seed:N with a non-negative integer N");
-    g.seed = seed;
-    return generateWorld(g);
+  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(options.file, options.limits);
+  world.limits = options.limits;
+  if (options.start) {
+    world.start = *options.start;
+    requireStartInside(world, "world.start");
   }
-  return loadWorldFile(spec);
+  return world;
 }
 
 }  // namespace scx::sim

@@ -37,7 +37,7 @@ TEST(WorldExport, AGeneratedWorldReadsBackAsTheSameMeshWorld) {
   const std::string dir = test::tempPath("mesh_world");
   sim::writeMeshWorld(generated, dir);
 
-  const sim::World imported = sim::loadWorldSpec(dir + "/world.yaml");
+  const sim::World imported = sim::loadWorldFile(dir + "/world.yaml");
   EXPECT_TRUE(imported.boxes.empty());
   EXPECT_FALSE(imported.meshes.empty());
   EXPECT_EQ(imported.name, generated.name);

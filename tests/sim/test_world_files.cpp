@@ -124,7 +124,7 @@ TEST(WorldFiles, EveryKindOfBadFileIsRefusedWithItsError) {
   EXPECT_TRUE(has(errorOf([] { sim::loadWorldFile("/nonexistent/world.yaml"); }), "does not exist"));
 
   EXPECT_TRUE(has(loadError("garbage.obj", "x\n"), "garbage.obj: cannot read mesh"));
-  EXPECT_TRUE(has(loadError("text.obj", "this is not a mesh\n"), "text.obj: mesh contains no triangles"));
+  EXPECT_TRUE(has(loadError("text.obj", "this is not a mesh\n"), "text.obj: cannot read mesh"));
   EXPECT_TRUE(has(loadError("nofaces.obj", "v 0 0 0\nv 1 0 0\n"), "nofaces.obj: cannot read mesh"));
   EXPECT_TRUE(has(loadError("points.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                                           "property float y\nproperty float z\nend_header\n0 0 0\n"),
@@ -139,9 +139,7 @@ TEST(WorldFiles, EveryKindOfBadFileIsRefusedWithItsError) {
   EXPECT_TRUE(has(loadError("badkind.pcd", pcdHeader(1, "zip") + "x"), "unknown PCD DATA kind 'zip'"));
 }
 
-TEST(WorldFiles, SeedSpecAndOptions) {
-  EXPECT_EQ(sim::loadWorldSpec("seed:3").name, "apartment-seed-3");
-  EXPECT_TRUE(errorOf([] { sim::loadWorldSpec("seed:x"); }).find("seed:N") != std::string::npos);
+TEST(WorldFiles, WorldOptions) {
   sim::WorldOptions o;
   o.read(core::ConfigNode(YAML::Load("seed: 4\nstart: [1, 2, 1]\ngenerator: {style: office}"), "world"));
   EXPECT_EQ(o.generator.seed, 4u);

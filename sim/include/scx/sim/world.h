@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "scx/sim/world_limits.h"
+
 namespace scx::sim {
 
 // Solid axis-aligned box (walls, slabs, furniture parts).
@@ -57,6 +59,7 @@ struct World {
   std::vector<TriangleMesh> meshes;
   std::vector<PointCloud> clouds;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  WorldLimits limits;  // what it was loaded under; its ground truth is held to max_grid_voxels
 
   Eigen::AlignedBox3d bounds() const;
   bool empty() const { return boxes.empty() && cylinders.empty() && meshes.empty() && clouds.empty(); }

@@ -3,7 +3,9 @@
 //   .yaml/.yml  declarative world (units, rooms, walls with openings, boxes, cylinders, meshes, clouds)
 //   .obj/.ply   triangle mesh through assimp, metres, class "objects"
 //   .pcd        point-cloud occupancy map (ASCII or binary), as the FUEL / ego-planner simulators use
-// An empty, malformed or unit-less file is refused with a one-line scx::Error naming file and problem.
+// The kind is decided by content where the format has a signature (PLY, PCD), else by extension.
+// An empty, malformed or unit-less file, or one beyond the WorldLimits, is refused with a one-line
+// scx::Error naming file and problem.
 #include <optional>
 #include <string>
 
@@ -12,23 +14,28 @@
 #include "scx/core/config.h"
 #include "scx/sim/world.h"
 #include "scx/sim/world_generator.h"
+#include "scx/sim/world_limits.h"
 
 namespace scx::sim {
 
-World loadWorldFile(const std::string& path);
+enum class WorldFileKind { Yaml, Obj, Ply, Pcd };
+// Throws scx::Error for a missing file or one of no known kind.
+WorldFileKind worldFileKind(const std::string& path);
+
+World loadWorldFile(const std::string& path, const WorldLimits& limits = {});
 
 // The `world:` section of a scenario file: a file, or the generator with its options.
 struct WorldOptions {
   std::string file;                        // empty: generate
   GeneratorOptions generator;              // `seed` is world.seed
   std::optional<Eigen::Vector3d> start;    // overrides the world's own start
+  WorldLimits limits;
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
 };
 
+// A start (the file's or the override) more than 2 m outside the world's bounds is refused.
 World loadWorld(const WorldOptions& options);
-// "seed:N" generates with default options and seed N; anything else is a world file.
-World loadWorldSpec(const std::string& spec);
 
 }  // namespace scx::sim
