@@ -22,8 +22,8 @@ double CameraIntrinsics::horizontalFov() const { return 2.0 * std::atan(0.5 * wi
 double CameraIntrinsics::verticalFov() const { return 2.0 * std::atan(0.5 * height / fy); }
 
 void CameraIntrinsics::validate(const std::string& context) const {
-  require(width > 0 && height > 0, context + ".width", "image size must be positive");
-  require(width <= 8192 && height <= 8192, context + ".width", "image size above 8192 pixels");
+  require(width > 0 && width <= 8192, context + ".width", "image size must be in 1..8192");
+  require(height > 0 && height <= 8192, context + ".height", "image size must be in 1..8192");
   require(std::isfinite(fx) && fx > 0 && std::isfinite(fy) && fy > 0, context + ".fx",
           "focal lengths must be positive");
   require(std::isfinite(cx) && std::isfinite(cy), context + ".cx", "principal point must be finite");

@@ -1,6 +1,7 @@
 #include "scx/core/config.h"
 
 #include <fstream>
+#include <set>
 
 #include "scx/core/files.h"
 
@@ -73,14 +74,48 @@ void ConfigNode::finish() const {
   }
 }
 
-YAML::Node loadYamlFile(const std::string& path) {
-  const std::string text = readText(path);
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+namespace {
+
+// yaml-cpp keeps both of two equal keys and every lookup finds the first, while a re-emitted copy of
+// the tree (summary.json) may show the other: a duplicate would make the recorded config lie.
+// Configs are a few levels deep; the bound also stops an alias that refers to its own ancestor.
+constexpr int kMaxYamlDepth = 64;
+
+void refuseDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& path, int depth = 0) {
+  if (depth > kMaxYamlDepth)
+    throw Error(file + ":" + std::to_string(node.Mark().line + 1) + ": nested deeper than " +
+                std::to_string(kMaxYamlDepth) + " levels");
+  if (node.IsSequence())
+    for (size_t i = 0; i < node.size(); ++i)
+      refuseDuplicateKeys(node[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+    const std::string at = path.empty() ? key : path + "." + key;
+    if (!kv.first.IsScalar())
+      throw Error(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + (path.empty() ? "a" : path + ": a") +
+                  " key must be a plain scalar");
+    if (!seen.insert(key).second)
+      throw Error(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + at + ": duplicate key");
+    refuseDuplicateKeys(kv.second, file, at, depth + 1);
   }
 }
+
+}  // namespace
+
+YAML::Node parseYaml(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  refuseDuplicateKeys(root, file, "");
+  return root;
+}
+
+YAML::Node loadYamlFile(const std::string& path) { return parseYaml(readText(path), path); }
 
 namespace {
 

@@ -125,7 +125,7 @@ core::DepthFrame Recording::depthFrame(size_t i, const sim::DepthCamera* camera)
   }
   const size_t pixels = pixelCount(f.intrinsics);
   const std::vector<uint8_t> raw =
-      decompressBlob(f.image, imageBytes(pixels, f.labels_stored), "recording: frame " + std::to_string(i));
+      decompressBlob(f.image, imageBytes(pixels, f.labels_stored), source_ + ": frame " + std::to_string(i));
   core::DepthFrame frame;
   frame.time = f.time;
   frame.T_W_C = f.T_W_C;
@@ -145,7 +145,7 @@ core::ScPrediction Recording::prediction(size_t i) const {
   p.origin = s.origin;
   p.dims = s.dims;
   const size_t n = p.voxelCount();
-  const std::vector<uint8_t> raw = decompressBlob(s.voxels, predictionBytes(n), "recording: prediction " + std::to_string(i));
+  const std::vector<uint8_t> raw = decompressBlob(s.voxels, predictionBytes(n), source_ + ": prediction " + std::to_string(i));
   p.probs.assign(n * core::kNumClasses, 0.0f);
   p.valid.assign(n, 0);
   for (size_t v = 0; v < n; ++v) {
@@ -215,8 +215,12 @@ Recording Recording::load(const std::string& path) {
   header.scenario = r.readString();
   header.depth_stored = r.read<uint8_t>() != 0;
   Recording recording(header);
+  recording.source_ = path;
+  // Counts are checked against the least bytes an entry takes, so that no count allocates beyond the file.
+  constexpr size_t kFrameBytes = 8 + 16 * 8 + 2 * 4 + 5 * 8 + 8;
+  constexpr size_t kPredictionBytes = 8 + 16 * 8 + 8 + 6 * 4 + 8;
   const auto frames = r.read<uint64_t>();
-  if (frames > r.remaining()) r.fail("frame count exceeds the file");
+  if (frames > r.remaining() / kFrameBytes) r.fail("frame count exceeds the file");
   recording.frames_.resize(frames);
   for (RecordedFrame& f : recording.frames_) {
     f.time = r.read<double>();
@@ -229,7 +233,7 @@ Recording Recording::load(const std::string& path) {
     }
   }
   const auto predictions = r.read<uint64_t>();
-  if (predictions > r.remaining()) r.fail("prediction count exceeds the file");
+  if (predictions > r.remaining() / kPredictionBytes) r.fail("prediction count exceeds the file");
   recording.predictions_.resize(predictions);
   for (StoredPrediction& p : recording.predictions_) {
     p.time = r.read<double>();

@@ -3,17 +3,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "model_file.h"
 #include "sc_network_module.h"
-#include "scx/core/binary_io.h"
 #include "scx/core/config.h"
 #include "scx/core/error.h"
 #include "scx/maps/fusion_strategy.h"
 
 namespace scx::learning {
 namespace {
-
-constexpr char kModelMagic[] = "SCXSCNET";
-constexpr uint32_t kModelVersion = 1;
 
 torch::nn::Conv3dOptions conv3(int in, int out, int kernel, int dilation = 1, int stride = 1) {
   return torch::nn::Conv3dOptions(in, out, kernel).stride(stride).padding(dilation * (kernel / 2)).dilation(dilation);
@@ -34,19 +31,6 @@ std::string describe(const core::CameraIntrinsics& k) {
 }
 
 }  // namespace
-
-void NetworkConfig::validate(const std::string& path) const {
-  core::require(depth_channels > 0 && depth_channels <= 256, path + ".depth_channels", "must be in 1..256");
-  core::require(trunk_channels >= 2 && trunk_channels <= 256 && trunk_channels % 2 == 0, path + ".trunk_channels",
-                "must be even and in 2..256");
-  core::require(!dilations.empty() && dilations.size() <= 16, path + ".dilations", "needs 1..16 blocks");
-  for (int d : dilations) core::require(d >= 1 && d <= 8, path + ".dilations", "every dilation must be in 1..8");
-}
-
-bool NetworkConfig::operator==(const NetworkConfig& o) const {
-  return depth_channels == o.depth_channels && trunk_channels == o.trunk_channels && dilations == o.dilations &&
-         view_channels == o.view_channels && seed == o.seed;
-}
 
 BottleneckBlockImpl::BottleneckBlockImpl(int channels, int dilation) {
   const int half = channels / 2;
@@ -172,66 +156,41 @@ size_t ScNetwork::parameterCount() const {
 }
 
 void ScNetwork::save(const std::string& path) const {
-  core::BinaryWriter out(kModelMagic, kModelVersion);
-  const auto& c = impl_->config;
-  out.write<int32_t>(c.depth_channels);
-  out.write<int32_t>(c.trunk_channels);
-  out.writeVector(std::vector<int32_t>(c.dilations.begin(), c.dilations.end()));
-  out.write<uint8_t>(c.view_channels);
-  out.write<uint64_t>(c.seed);
-  const auto& k = impl_->conventions.intrinsics;
-  out.write<int32_t>(k.width);
-  out.write<int32_t>(k.height);
-  for (double v : {k.fx, k.fy, k.cx, k.cy, k.max_range}) out.write(v);
-  const auto& vol = impl_->conventions.volume;
-  for (int i = 0; i < 3; ++i) out.write<int32_t>(vol.dims[i]);
-  for (double v : {vol.voxel_size, vol.ahead, vol.z_min, impl_->conventions.depth_scale}) out.write(v);
-  out.write<uint8_t>(impl_->calibrated);
-  for (double p : impl_->class_confidence) out.write(p);
-  out.write(impl_->empty_logit_bias);
-  out.writeString(impl_->training_note);
+  ModelFile m;
+  m.config = impl_->config;
+  m.conventions = impl_->conventions;
+  m.calibrated = impl_->calibrated;
+  m.class_confidence = impl_->class_confidence;
+  m.empty_logit_bias = impl_->empty_logit_bias;
+  m.training_note = impl_->training_note;
   std::ostringstream archive;
   torch::serialize::OutputArchive torch_archive;
   impl_->module->save(torch_archive);
   torch_archive.save_to(archive);
   const std::string bytes = archive.str();
-  out.writeVector(std::vector<uint8_t>(bytes.begin(), bytes.end()));
-  out.save(path);
+  m.parameters.assign(bytes.begin(), bytes.end());
+  writeModelFile(m, path);
 }
 
 ScNetwork ScNetwork::load(const std::string& path) {
-  core::BinaryReader in(path, kModelMagic, kModelVersion);
-  NetworkConfig c;
-  c.depth_channels = in.read<int32_t>();
-  c.trunk_channels = in.read<int32_t>();
-  const auto dilations = in.readVector<int32_t>(16);
-  c.dilations.assign(dilations.begin(), dilations.end());
-  c.view_channels = in.read<uint8_t>() != 0;
-  c.seed = in.read<uint64_t>();
-  InputConventions conv;
-  auto& k = conv.intrinsics;
-  k.width = in.read<int32_t>();
-  k.height = in.read<int32_t>();
-  for (double* v : {&k.fx, &k.fy, &k.cx, &k.cy, &k.max_range}) *v = in.read<double>();
-  for (int i = 0; i < 3; ++i) conv.volume.dims[i] = in.read<int32_t>();
-  for (double* v : {&conv.volume.voxel_size, &conv.volume.ahead, &conv.volume.z_min, &conv.depth_scale}) *v = in.read<double>();
-  const bool calibrated = in.read<uint8_t>() != 0;
-  std::array<double, core::kNumClasses> confidence{};
-  for (double& p : confidence) p = in.read<double>();
-  const double bias = in.read<double>();
-  if (!std::isfinite(bias)) in.fail("empty-logit bias is not finite");
-  const std::string note = in.readString();
-  const auto bytes = in.readVector<uint8_t>();
-  in.expectEnd();
+  const ModelFile m = readModelFile(path);
   try {
-    ScNetwork net(c, conv);
-    net.impl_->calibrated = calibrated;
-    net.impl_->class_confidence = confidence;
-    net.impl_->training_note = note;
-    net.impl_->empty_logit_bias = bias;
+    ScNetwork net(m.config, m.conventions);
+    net.impl_->calibrated = m.calibrated;
+    net.impl_->class_confidence = m.class_confidence;
+    net.impl_->training_note = m.training_note;
+    net.impl_->empty_logit_bias = m.empty_logit_bias;
+    // Loading replaces each parameter, shape included: the declared architecture must fit them.
+    std::vector<std::pair<std::string, std::vector<int64_t>>> declared;
+    for (const auto& p : net.impl_->module->named_parameters()) declared.emplace_back(p.key(), p.value().sizes().vec());
     torch::serialize::InputArchive torch_archive;
-    torch_archive.load_from(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    torch_archive.load_from(reinterpret_cast<const char*>(m.parameters.data()), m.parameters.size());
     net.impl_->module->load(torch_archive);
+    const auto loaded = net.impl_->module->named_parameters();
+    for (const auto& [name, sizes] : declared)
+      if (loaded[name].sizes().vec() != sizes)
+        throw Error("parameter '" + name + "' has shape " + c10::str(loaded[name].sizes()) +
+                    ", the architecture the file declares needs " + c10::str(c10::IntArrayRef(sizes)));
     return net;
   } catch (const scx::Error& e) {
     throw Error(path + ": incompatible model: " + e.what());

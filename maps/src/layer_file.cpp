@@ -38,6 +38,16 @@ void expectMapFileHeader(const core::BinaryReader& reader, const MapFileHeader& 
                 std::to_string(expected.voxel_size) + " m");
 }
 
+core::BlockIndex readBlockIndex(core::BinaryReader& reader) {
+  core::BlockIndex b;
+  for (int i = 0; i < 3; ++i) {
+    b[i] = reader.read<int32_t>();
+    if (b[i] < -kMaxFileBlockIndex || b[i] > kMaxFileBlockIndex)
+      reader.fail("block index " + std::to_string(b[i]) + " beyond +-" + std::to_string(kMaxFileBlockIndex));
+  }
+  return b;
+}
+
 std::string mapFileVoxelType(const std::string& path) {
   MapFileHeader header;
   openMapFile(path, header);

@@ -56,3 +56,28 @@ TEST(Config, OverrideCreatesNestedKeysAndParsesLists) {
   EXPECT_DOUBLE_EQ(root["world"]["start"][2].as<double>(), 1.5);
   EXPECT_NE(errorOf([&] { scx::core::applyOverride(root, "novalue"); }), "");
 }
+
+TEST(Config, DuplicateKeysAreRefusedWithFileLineAndPath) {
+  // yaml-cpp kept both: the mission used the first seed and summary.json recorded the second.
+  EXPECT_EQ(errorOf([] { scx::core::parseYaml("seed: 0\nworld: {}\nseed: 5\n", "s.yaml"); }),
+            "s.yaml:3: seed: duplicate key");
+  EXPECT_EQ(errorOf([] { scx::core::parseYaml("map:\n  measured:\n    voxel_size: 0.1\n    voxel_size: 0.2\n", "s.yaml"); }),
+            "s.yaml:4: map.measured.voxel_size: duplicate key");
+  EXPECT_EQ(errorOf([] { scx::core::parseYaml("rooms:\n  - {min: 1, min: 2}\n", "w.yaml"); }),
+            "w.yaml:2: rooms[0].min: duplicate key");
+  EXPECT_EQ(errorOf([] { scx::core::parseYaml("{[1]: 2}", "w.yaml"); }), "w.yaml:1: a key must be a plain scalar");
+  EXPECT_EQ(errorOf([] { scx::core::parseYaml("a: 1\nb: {a: 1}\n", "ok.yaml"); }), "");
+}
+
+TEST(Config, NestingIsBounded) {
+  std::string deep;
+  for (int i = 0; i < 70; ++i) deep += "[";
+  for (int i = 0; i < 70; ++i) deep += "]";
+  EXPECT_EQ(errorOf([&] { scx::core::parseYaml(deep, "d.yaml"); }), "d.yaml:1: nested deeper than 64 levels");
+}
+
+TEST(Config, NegativeValuesAreNoUnsignedIntegers) {
+  uint64_t seed = 0;
+  ConfigNode n(YAML::Load("seed: -1"), "");
+  EXPECT_EQ(errorOf([&] { n.get("seed", seed); }), "seed: expected a non-negative integer, got '-1'");
+}

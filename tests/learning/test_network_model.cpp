@@ -2,12 +2,14 @@
 // The network on a tiny dataset: a few training steps lower its loss; a saved and loaded model predicts
 // identically; missing, truncated, foreign and incompatible model files fail with a named error.
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "scx/core/binary_io.h"
+#include "scx/core/files.h"
 #include "scx/core/error.h"
 #include "scx/learning/dataset.h"
 #include "scx/learning/network_predictor.h"
@@ -153,6 +155,20 @@ TEST_F(TinyData, BadModelFilesFailWithANamedError) {
   frame.intrinsics.fx *= 2.0;
   EXPECT_THROW(net.predict(frame), scx::Error);
   for (const auto& p : {truncated, foreign, future, other}) fs::remove(p);
+}
+
+TEST_F(TinyData, AModelWhoseDeclaredArchitectureDiffersFromItsParametersIsRefused) {
+  // trunk_channels 16 -> 256 with the checksum recomputed loaded, and the field was silently ignored.
+  const std::string path = tempPath("wide_trunk.scxnet");
+  tinyNetwork().save(path);
+  auto bytes = scx::core::readFileBytes(path);
+  const int32_t trunk = 256;
+  std::memcpy(&bytes[8 + 4 + 4], &trunk, sizeof(trunk));  // magic, version, depth_channels
+  bytes.resize(bytes.size() - 4);
+  const uint32_t crc = scx::core::crc32(bytes.data(), bytes.size());
+  scx::core::writeFileAtomic(path, {{bytes.data(), bytes.size()}, {&crc, sizeof(crc)}});
+  expectErrorContaining(path, "incompatible model: parameter");
+  fs::remove(path);
 }
 
 }  // namespace

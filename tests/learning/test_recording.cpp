@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scx/core/binary_io.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/core/pose.h"
@@ -215,6 +216,23 @@ TEST(Recording, RefusesCorruptedFiles) {
   EXPECT_THROW(scx::learning::Recording::load(path), scx::Error);
   scx::core::writeFileAtomic(path, bytes.data(), bytes.size() / 3);
   EXPECT_THROW(scx::learning::Recording::load(path), scx::Error);
+}
+
+TEST(Recording, ACorruptedBlockBehindAValidChecksumNamesTheFile) {
+  scx::learning::OraclePredictor oracle(run().gt, scx::core::ScVolumeOptions{});
+  std::vector<scx::core::DepthFrame> frames;
+  std::vector<ScPrediction> predictions;
+  const std::string path = scx::test::tempPath("corrupt_block.screc");
+  record(oracle, false, &frames, &predictions).save(path);
+  auto bytes = scx::core::readFileBytes(path);
+  bytes.resize(bytes.size() - 4);
+  bytes[bytes.size() - 8] ^= 0x40;  // inside the zlib stream of the last prediction
+  const uint32_t crc = scx::core::crc32(bytes.data(), bytes.size());
+  scx::core::writeFileAtomic(path, {{bytes.data(), bytes.size()}, {&crc, sizeof(crc)}});
+  const auto recording = scx::learning::Recording::load(path);
+  const size_t last = recording.predictionCount() - 1;
+  EXPECT_EQ(scx::test::errorOf([&] { recording.prediction(last); }),
+            path + ": prediction " + std::to_string(last) + ": compressed block is corrupted");
 }
 
 TEST(Recording, ReplayRefusesFramesOfAnotherRun) {

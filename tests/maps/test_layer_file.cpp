@@ -171,3 +171,17 @@ TEST(LayerFile, MismatchedFilesAreRefused) {
   EXPECT_NE(errorOf([&] { TsdfLayer::load(block_path, kVoxel, TsdfLayerOptions()); }).find("block size 8, expected 16"),
             std::string::npos);
 }
+
+TEST(LayerFile, ExtremeBlockIndicesAreRefused) {
+  // It loaded, and the ESDF overflowed int32 on its voxel indices (UBSan).
+  const std::string path = test::tempPath("extreme.map");
+  for (int32_t index : {INT32_MAX, INT32_MIN, kMaxFileBlockIndex + 1}) {
+    core::BinaryWriter w = beginMapFile({kVoxel, kBlockSize, TsdfLayer::kVoxelType, sizeof(TsdfVoxel)});
+    w.write<uint64_t>(1);
+    for (int32_t i : {0, index, 0}) w.write(i);
+    w.append(std::vector<uint8_t>(sizeof(TsdfVoxel) * kBlockVoxels).data(), sizeof(TsdfVoxel) * kBlockVoxels);
+    w.save(path);
+    EXPECT_EQ(errorOf([&] { loadMeasuredLayer(path, MeasuredLayerOptions{}); }),
+              path + ": block index " + std::to_string(index) + " beyond +-1048576");
+  }
+}

@@ -43,7 +43,9 @@ class ConfigNode {
   std::set<std::string> read_;
 };
 
-// Parses a YAML file; errors name the file and the line.
+// Parses YAML text read from `file`; errors (malformed YAML, a duplicate or non-scalar key) name the
+// file and the line.
+YAML::Node parseYaml(const std::string& text, const std::string& file);
 YAML::Node loadYamlFile(const std::string& path);
 // Applies "a.b.c=value" (value parsed as YAML) to root, creating mappings as needed.
 void applyOverride(YAML::Node& root, const std::string& assignment);

@@ -100,6 +100,7 @@ class Recording {
   RecordingHeader header_;
   std::vector<RecordedFrame> frames_;
   std::vector<StoredPrediction> predictions_;
+  std::string source_ = "recording";  // the file it was loaded from: named by errors of its blocks
 };
 
 }  // namespace scx::learning

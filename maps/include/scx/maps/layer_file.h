@@ -17,6 +17,9 @@ namespace scx::maps {
 
 inline constexpr const char* kMapFileMagic = "SCXMAPLY";
 inline constexpr uint32_t kMapFileVersion = 1;
+// A block index further from the origin is refused: voxel indices (16 per block) and the ESDF's
+// distances between them must stay far inside int32 (2^20 blocks of 0.08 m are 1342 km).
+inline constexpr int32_t kMaxFileBlockIndex = 1 << 20;
 
 struct MapFileHeader {
   double voxel_size = 0.0;
@@ -31,6 +34,8 @@ core::BinaryReader openMapFile(const std::string& path, MapFileHeader& header);
 // Refuses a header that differs from the expected one, naming the field.
 void expectMapFileHeader(const core::BinaryReader& reader, const MapFileHeader& found,
                          const MapFileHeader& expected);
+// Reads a block index, refusing one beyond kMaxFileBlockIndex.
+core::BlockIndex readBlockIndex(core::BinaryReader& reader);
 // The voxel type named in a map file, e.g. to choose the layer kind that reads it.
 std::string mapFileVoxelType(const std::string& path);
 
@@ -60,10 +65,7 @@ Layer<Voxel> readLayerFile(const std::string& path, const std::string& voxel_typ
   constexpr size_t kBlockBytes = 3 * sizeof(int32_t) + sizeof(Voxel) * kBlockVoxels;
   if (count > r.remaining() / kBlockBytes) r.fail("block count exceeds the file (truncated)");
   for (uint64_t i = 0; i < count; ++i) {
-    core::BlockIndex b;
-    b.x() = r.read<int32_t>();
-    b.y() = r.read<int32_t>();
-    b.z() = r.read<int32_t>();
+    const core::BlockIndex b = readBlockIndex(r);
     if (layer.block(b)) r.fail("block listed twice");
     r.extract(&layer.allocateBlock(b).voxel(0), sizeof(Voxel) * kBlockVoxels);
   }
