@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "scx/core/config.h"
 #include "scx/core/error.h"
+#include "scx/sim/world_loader.h"
 
 namespace scx::experiments {
 
@@ -14,6 +15,16 @@ YAML::Node loadScenario(const std::string& config_file, const std::vector<std::s
   if (!root.IsMap()) throw Error(config_file + ": a scenario file must be a YAML mapping");
   for (const auto& o : overrides) core::applyOverride(root, o);
   return root;
+}
+
+Scenario worldScenario(const std::string& config_file, const std::vector<std::string>& overrides) {
+  const bool world_file = !config_file.empty() && (sim::worldFileKind(config_file) != sim::WorldFileKind::Yaml ||
+                                                   core::loadYamlFile(config_file)["units"]);
+  if (!world_file) return Scenario::fromYaml(loadScenario(config_file, overrides));
+  YAML::Node root(YAML::NodeType::Map);
+  root["world"]["file"] = config_file;
+  for (const auto& o : overrides) core::applyOverride(root, o);
+  return Scenario::fromYaml(root);
 }
 
 int runCli(int argc, char** argv) {
@@ -29,6 +40,16 @@ int runCli(int argc, char** argv) {
   addEvalScCommand(app);
   addCalibrateCommand(app);
   try {
+    // CLI11 would report a mistyped subcommand as "A subcommand is required".
+    if (argc > 1 && argv[1][0] != '-') {
+      std::string known;
+      bool found = false;
+      for (CLI::App* c : app.get_subcommands({})) {
+        known += (known.empty() ? "" : ", ") + c->get_name();
+        found = found || c->check_name(argv[1]);
+      }
+      if (!found) throw Error(std::string("unknown subcommand '") + argv[1] + "'; expected one of " + known);
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;

@@ -1,4 +1,5 @@
-// scx render --world (FILE | seed:N) [--pose x,y,z,yaw] --out DIR
+// scx render --world (FILE | seed:N) [--set key=value]... [--pose x,y,z,yaw] --out DIR
+// --world takes what worldScenario (commands.h) takes, or seed:N for the default world of that seed.
 // Writes depth.png (16-bit, millimetres, 0 = no return), depth.pfm (float metres), labels.png (class
 // colours) and camera.yaml (intrinsics and T_W_C).
 #include <cmath>
@@ -20,6 +21,7 @@ namespace {
 
 struct RenderArgs {
   std::string world;
+  std::vector<std::string> overrides;
   std::vector<double> pose;
   double pitch_deg = 0.0;
   std::string out;
@@ -44,7 +46,10 @@ void writeCameraYaml(const std::string& path, const core::DepthFrame& frame) {
 void runRender(const RenderArgs& args) {
   for (double v : args.pose)
     if (!std::isfinite(v)) throw Error("--pose: values must be finite");
-  const sim::World world = sim::loadWorldSpec(args.world);
+  const bool seed = args.world.rfind("seed:", 0) == 0;
+  std::vector<std::string> overrides = args.overrides;
+  if (seed) overrides.insert(overrides.begin(), "world.seed=" + args.world.substr(5));
+  const sim::World world = sim::loadWorld(worldScenario(seed ? "" : args.world, overrides).world);
   // Without --pose the camera sits at the world's start, looking along +x.
   const std::vector<double> pose =
       args.pose.empty() ? std::vector<double>{world.start.x(), world.start.y(), world.start.z(), 0.0} : args.pose;
@@ -76,7 +81,8 @@ void runRender(const RenderArgs& args) {
 void addRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "render depth and classes of a world from a pose");
-  cmd->add_option("--world", args->world, "world file (.yaml, .obj, .ply, .pcd) or seed:N")->required();
+  cmd->add_option("--world", args->world, "world file (.yaml, .obj, .ply, .pcd), scenario, or seed:N")->required();
+  cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--pose", args->pose, "camera position and yaw: x,y,z,yaw_deg (default: the world's start, yaw 0)")
       ->delimiter(',')
       ->expected(4);
@@ -86,7 +92,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--hfov", args->camera.hfov_deg, "horizontal field of view [deg]");
   cmd->add_option("--range", args->camera.max_range, "maximum range [m]");
   cmd->add_flag("--noise", args->camera.noise.enabled, "apply the depth noise model");
-  cmd->add_option("--noise-seed", args->noise_seed, "seed of the noise");
+  cmd->add_option("--noise-seed", args->noise_seed, "seed of the noise")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "output directory")->required();
   cmd->callback([args] { runRender(*args); });
 }

@@ -30,7 +30,7 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--epochs", o->epochs, "total epochs");
   cmd->add_option("--batch", o->batch, "batch size");
   cmd->add_option("--threads", o->threads, "LibTorch threads");
-  cmd->add_option("--seed", o->seed, "seed of the initial weights and the shuffling");
+  cmd->add_option("--seed", o->seed, "seed of the initial weights and the shuffling")->check(CLI::NonNegativeNumber);
   cmd->add_option("--lr", o->trainer.learning_rate, "Adam learning rate");
   cmd->add_option("--lr-schedule", o->lr_schedule, "constant, or cosine down to --lr-final x --lr over all epochs");
   cmd->add_option("--lr-final", o->lr_final_fraction, "the cosine schedule's final learning rate, as a fraction of --lr");

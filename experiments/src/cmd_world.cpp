@@ -1,4 +1,6 @@
-// scx world (--config FILE | --seed N) [--set key=value]... [--mesh-world] --out DIR
+// scx world (--config FILE | --seed N) [--set key=value]... [--voxel-size V] [--mesh-world] --out DIR
+// --config takes what worldScenario (commands.h) takes: a scenario, of which the `world:` section and
+// map.measured.voxel_size are used, or a world file.
 // Writes the world mesh (world.ply), its ground-truth grid (ground_truth.bin, format in
 // core/ground_truth_grid.h) and a top-down picture of the floor plan (floor_plan.png); with
 // --mesh-world also DIR/mesh_world/, the world as an imported mesh world (sim/world_export.h).
@@ -10,6 +12,7 @@
 
 #include "commands.h"
 #include "scx/core/files.h"
+#include "scx/experiments/scenario.h"
 #include "scx/sim/ground_truth.h"
 #include "scx/sim/top_down_image.h"
 #include "scx/sim/world_export.h"
@@ -23,18 +26,17 @@ struct WorldArgs {
   std::optional<uint64_t> seed;
   std::vector<std::string> overrides;
   std::string out;
-  double voxel_size = 0.08;
+  std::optional<double> voxel_size;  // default: the scenario's map.measured.voxel_size
   bool mesh_world = false;
 };
 
 void runWorld(const WorldArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (args.seed) overrides.insert(overrides.begin(), "world.seed=" + std::to_string(*args.seed));
-  YAML::Node scenario = loadScenario(args.config, overrides);
-  sim::WorldOptions options;
-  options.read(core::ConfigNode(scenario["world"], "world"));
-  const sim::World world = sim::loadWorld(options);
-  const core::GroundTruthGrid grid = sim::buildGroundTruth(world, args.voxel_size);
+  const Scenario scenario = worldScenario(args.config, overrides);
+  const sim::World world = sim::loadWorld(scenario.world);
+  const double voxel_size = args.voxel_size.value_or(scenario.map.measured.voxel_size);
+  const core::GroundTruthGrid grid = sim::buildGroundTruth(world, voxel_size);
 
   core::makeDirectories(args.out);
   sim::writeWorldPly(world.triangulate(), args.out + "/world.ply");
@@ -56,11 +58,16 @@ void runWorld(const WorldArgs& args) {
 void addWorldCommand(CLI::App& app) {
   auto args = std::make_shared<WorldArgs>();
   CLI::App* cmd = app.add_subcommand("world", "generate or load a world; write its mesh, ground truth and floor plan");
-  auto* config = cmd->add_option("--config", args->config, "scenario YAML whose 'world' section is used")
+  auto* config = cmd->add_option("--config", args->config,
+                                 "a scenario (its 'world' section and map.measured.voxel_size) or a world file "
+                                 "(.yaml world, .obj, .ply, .pcd)")
                      ->check(CLI::ExistingFile);
-  cmd->add_option("--seed", args->seed, "generate the default world with this seed")->excludes(config);
+  cmd->add_option("--seed", args->seed, "generate the default world with this seed")
+      ->excludes(config)
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
-  cmd->add_option("--voxel-size", args->voxel_size, "ground-truth voxel size [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--voxel-size", args->voxel_size, "ground-truth voxel size [m] (default: map.measured.voxel_size, 0.08)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--mesh-world", args->mesh_world, "also write the world as an imported mesh world (one PLY per class)");
   cmd->add_option("--out", args->out, "output directory")->required();
   cmd->callback([args] { runWorld(*args); });

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "scx/experiments/scenario.h"
+
 namespace scx::experiments {
 
 void addWorldCommand(CLI::App& app);
@@ -21,5 +23,12 @@ void addCalibrateCommand(CLI::App& app);
 
 // The scenario YAML of --config FILE (an empty mapping without one) with every --set applied.
 YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides);
+
+// The world a command takes (`scx world --config`, `scx render --world`), told apart by content:
+// a world file (YAML with `units` at its root, OBJ, PLY, PCD: sim::loadWorldFile) stands for the
+// scenario `world: {file: F}`; any other YAML is a scenario; none is the default scenario. The
+// overrides apply to that scenario, which is read and validated whole, as `scx explore` reads it:
+// an unknown key anywhere is refused with its path.
+Scenario worldScenario(const std::string& config_file, const std::vector<std::string>& overrides);
 
 }  // namespace scx::experiments

@@ -22,6 +22,29 @@ int run(std::initializer_list<std::string> args) {
   return scx::experiments::runCli(static_cast<int>(argv.size()), argv.data());
 }
 
+// The exit code and what stderr received.
+std::pair<int, std::string> runCaptured(std::initializer_list<std::string> args) {
+  testing::internal::CaptureStderr();
+  const int code = run(args);
+  return {code, testing::internal::GetCapturedStderr()};
+}
+
+// A user error: exit 2 and one line "scx: error: <expected>".
+void expectRefusal(std::initializer_list<std::string> args, const std::string& expected) {
+  const auto [code, err] = runCaptured(args);
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_EQ(err, "scx: error: " + expected + "\n");
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = scx::test::tempPath(name);
+  scx::core::writeTextAtomic(path, text);
+  return path;
+}
+
+const char* kRoomWorld = "units: m\nrooms:\n  - {min: [-0.1, -0.1], max: [4.1, 3.1], height: 2.5, wall_thickness: 0.2}\n"
+                         "start: [2, 1.5, 1.2]\n";
+
 }  // namespace
 
 TEST(Cli, WorldWritesMeshGroundTruthAndFloorPlan) {
@@ -75,4 +98,76 @@ TEST(Cli, EvalScJsonLeadsWithSscnetsInRoomProtocol) {
     EXPECT_LE(j["outside_frustum"][count].get<long>(), j["all_labelled"]["outside_frustum"][count].get<long>()) << count;
   }
   EXPECT_GT(j["all_labelled"]["tp"].get<long>() + j["all_labelled"]["fn"].get<long>(), 0);
+}
+
+TEST(Cli, WorldConfigTakesAScenarioOrAWorldFileByContent) {
+  const std::string out = scx::test::tempPath("cli_world_kinds");
+  const std::string world = writeFile("kinds_room.yaml", kRoomWorld);
+  const std::string cloud = writeFile("kinds_cloud.pcd", "# .PCD v0.7\nFIELDS x y z\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n");
+  const std::string scenario =
+      writeFile("kinds_scenario.yaml", "world: {file: " + world + "}\nmap: {measured: {voxel_size: 0.1}}\n"
+                "predictor: {volume: {voxel_size: 0.1}}\n");
+  for (const std::string& config : {world, cloud, scenario}) {
+    ASSERT_EQ(run({"world", "--config", config, "--out", out}), 0) << config;
+    EXPECT_TRUE(std::filesystem::exists(out + "/ground_truth.bin"));
+  }
+  // The scenario's map.measured.voxel_size is the ground truth's voxel size.
+  EXPECT_EQ(scx::core::GroundTruthGrid::load(out + "/ground_truth.bin").voxelSize(), 0.1);
+  // A world file stands for `world: {file: F}`: --set reaches its section.
+  ASSERT_EQ(run({"world", "--config", world, "--set", "world.start=1,1,1", "--out", out}), 0);
+  // render --world takes the same.
+  EXPECT_EQ(run({"render", "--world", scenario, "--width", "32", "--height", "24", "--out", out}), 0);
+  EXPECT_EQ(run({"render", "--world", cloud, "--width", "32", "--height", "24", "--out", out}), 0);
+}
+
+TEST(Cli, WorldRefusesEveryUnknownKeyWithItsPath) {
+  const std::string out = scx::test::tempPath("cli_world_keys");
+  expectRefusal({"world", "--seed", "1", "--set", "foo=1", "--out", out}, "foo: unknown key");
+  expectRefusal({"world", "--set", "map.measured.voxel_sise=0.1", "--out", out}, "map.measured.voxel_sise: unknown key");
+  const std::string bogus = writeFile("bogus.yaml", "world: {seed: 1}\nbogus_section: {a: 1}\n");
+  expectRefusal({"world", "--config", bogus, "--out", out}, "bogus_section: unknown key");
+  const std::string foo = writeFile("foo.yaml", "foo: 1\n");
+  expectRefusal({"world", "--config", foo, "--out", out}, "foo: unknown key");
+  const std::string world = writeFile("keys_room.yaml", kRoomWorld);
+  expectRefusal({"world", "--config", world, "--set", "world.strat=1,1,1", "--out", out}, "world.strat: unknown key");
+  expectRefusal({"render", "--world", world, "--set", "camera.widht=3", "--out", out}, "camera.widht: unknown key");
+}
+
+TEST(Cli, NegativeSeedsAreRefused) {
+  const std::string out = scx::test::tempPath("cli_seeds");
+  const auto [code, err] = runCaptured({"world", "--seed", "-1", "--out", out});
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_EQ(err.find("18446744073709551615"), std::string::npos) << err;
+  expectRefusal({"render", "--world", "seed:-1", "--out", out}, "world.seed: expected a non-negative integer, got '-1'");
+  EXPECT_EQ(runCaptured({"render", "--world", "seed:1", "--noise-seed", "-1", "--out", out}).first, 2);
+}
+
+TEST(Cli, DuplicateKeysInAConfigAreRefused) {
+  const std::string out = scx::test::tempPath("cli_dup");
+  const std::string dup = writeFile("dup.yaml", "seed: 0\nworld: {seed: 1}\nseed: 5\n");
+  expectRefusal({"world", "--config", dup, "--out", out}, dup + ":3: seed: duplicate key");
+}
+
+TEST(Cli, UnknownSubcommandAndCameraSizeAreNamed) {
+  expectRefusal({"wrold"}, "unknown subcommand 'wrold'; expected one of world, render, explore, sweep, report, "
+                           "dataset, train, eval-sc, calibrate");
+  const std::string out = scx::test::tempPath("cli_camera");
+  expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out}, "camera.height: image size must be in 1..8192");
+}
+
+TEST(Cli, HostileWorldFilesGiveOneLineAndExitTwo) {
+  const std::string out = scx::test::tempPath("cli_hostile");
+  const std::string huge = writeFile("huge.pcd", "FIELDS x y z\nPOINTS 1000000000000000\nDATA ascii\n1 2 3\n");
+  expectRefusal({"world", "--config", huge, "--out", out},
+                huge + ": 1000000000000000 points exceed world.limits.max_points = 50000000");
+  const std::string count = writeFile("count.pcd", "FIELDS x y z\nCOUNT 1 1 2000000000\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  expectRefusal({"render", "--world", count, "--out", out},
+                count + ": invalid COUNT of field z 2000000000 (expected 1..65536)");
+  const std::string noend = writeFile("noend.ply", "ply\nformat ascii 1.0\n");
+  expectRefusal({"world", "--config", noend, "--out", out}, noend + ": PLY header has no end_header line");
+  const std::string room = writeFile("start_room.yaml", kRoomWorld);
+  const auto [code, err] = runCaptured({"world", "--config", room, "--set", "world.start=100,100,1", "--out", out});
+  EXPECT_EQ(code, 2);
+  EXPECT_EQ(err.rfind("scx: error: world.start: (100.000000, 100.000000, 1.000000) lies outside the world's bounds", 0),
+            0u) << err;
 }
