@@ -139,3 +139,47 @@ foreach(src ${notebook_sources})
   set_tests_properties(notebook_${study}_clean PROPERTIES FIXTURES_SETUP notebook_${study} LABELS notebooks)
   set_tests_properties(notebook_${study}_smoke PROPERTIES FIXTURES_REQUIRED notebook_${study} LABELS notebooks)
 endforeach()
+
+# Hardening (issue 21). `cmake --preset asan` (CMakePresets.json) builds everything with clang,
+# AddressSanitizer and UndefinedBehaviorSanitizer, and with SCX_FUZZ the libFuzzer targets.
+# Target `sanitizer_tests`: the test suites that do not link LibTorch (scripts/test.sh runs them).
+# Target `fuzz_targets`: one executable fuzz_<reader> per tests/fuzz/fuzz_<reader>.cpp, run by
+# scripts/fuzz.sh with its seed corpus tests/fuzz/corpus/<reader>/.
+get_property(scx_all_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+set(scx_torch_free_tests ${scx_all_targets})
+list(FILTER scx_torch_free_tests INCLUDE REGEX "^scx_test_(core|sim|maps|dynamics|planners)_")
+add_custom_target(sanitizer_tests DEPENDS ${scx_torch_free_tests})
+
+option(SCX_FUZZ "build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(SCX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SCX_FUZZ needs clang (libFuzzer): configure with `cmake --preset asan`")
+  endif()
+  # The model and recording readers are built from their own sources: scx_learning links LibTorch.
+  set(fuzz_sources_model_file learning/src/model_file.cpp)
+  set(fuzz_deps_model_file scx_core)
+  set(fuzz_sources_recording learning/src/recording.cpp learning/src/zlib_blob.cpp)
+  set(fuzz_deps_recording scx_sim ZLIB::ZLIB)
+  set(fuzz_deps_pcd scx_sim)
+  set(fuzz_deps_mesh scx_sim)
+  set(fuzz_deps_world_yaml scx_sim)
+  set(fuzz_deps_map_file scx_maps)
+  set(fuzz_deps_scenario scx_experiments)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+  add_custom_target(fuzz_targets)
+  foreach(src ${fuzz_sources})
+    get_filename_component(target ${src} NAME_WE)
+    string(REGEX REPLACE "^fuzz_" "" reader ${target})
+    if(NOT DEFINED fuzz_deps_${reader})
+      message(FATAL_ERROR "tests/fuzz/${target}.cpp: name its libraries as fuzz_deps_${reader} in CMakeLists.txt")
+    endif()
+    add_executable(${target} ${src} ${fuzz_sources_${reader}})
+    target_compile_options(${target} PRIVATE ${SCX_WARNINGS})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/learning/include
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/learning/src)
+    target_link_libraries(${target} PRIVATE ${fuzz_deps_${reader}})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzz_targets ${target})
+  endforeach()
+endif()

@@ -14,6 +14,9 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # tests, benchmarks, plots
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  # the sanitizer build and the libFuzzer targets (`cmake --preset asan`, scripts/fuzz.sh): clang,
+  # its ASan/UBSan/libFuzzer runtimes, llvm-symbolizer for readable reports
+  clang libclang-rt-14-dev llvm-14
 )
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
