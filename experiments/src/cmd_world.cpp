@@ -30,6 +30,17 @@ struct WorldArgs {
   bool mesh_world = false;
 };
 
+// One line per point cloud: its estimated spacing and the inflation its ground truth got.
+std::string cloudLines(const sim::World& world) {
+  std::string lines;
+  for (size_t i = 0; i < world.clouds.size(); ++i) {
+    const sim::PointCloud& c = world.clouds[i];
+    lines += fmt::format("point cloud {}: {} points, spacing {:.3f} m, inflation {:.3f} m ({})\n", i, c.points.size(),
+                         c.spacing, c.inflation, c.inflation_from_spacing ? "closing its spacing" : "given");
+  }
+  return lines;
+}
+
 void runWorld(const WorldArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (args.seed) overrides.insert(overrides.begin(), "world.seed=" + std::to_string(*args.seed));
@@ -49,7 +60,7 @@ void runWorld(const WorldArgs& args) {
                            world.name, b.min().x(), b.min().y(), b.min().z(), b.max().x(), b.max().y(),
                            b.max().z(), world.start.x(), world.start.y(), world.start.z(),
                            grid.observableCount(), grid.voxelSize())
-            << "wrote " << args.out << "/{world.ply, ground_truth.bin, floor_plan.png"
+            << cloudLines(world) << "wrote " << args.out << "/{world.ply, ground_truth.bin, floor_plan.png"
             << (args.mesh_world ? ", mesh_world/world.yaml" : "") << "}\n";
 }
 

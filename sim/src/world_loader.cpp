@@ -11,6 +11,7 @@
 
 #include "ply_structure.h"
 #include "point_cloud_file.h"
+#include "point_spacing.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
@@ -97,12 +98,16 @@ TriangleMesh loadMesh(const std::string& path, double scale, const Eigen::Vector
   return mesh;
 }
 
-PointCloud loadCloud(const std::string& path, double scale, double inflation, double resolution, uint8_t label,
-                     const WorldLimits& limits) {
+// Without an inflation, the cloud gets the one that closes the gaps between its own points (FUEL's
+// 0.1-m clouds on 0.08-m voxels left holes in floors and walls), within limits.max_inflation.
+PointCloud loadCloud(const std::string& path, double scale, std::optional<double> inflation, double resolution,
+                     uint8_t label, const WorldLimits& limits) {
   PointCloud cloud;
   cloud.points = detail::parsePcd(readWorldBytes(path, limits), path, limits);
   for (auto& p : cloud.points) p *= scale;
-  cloud.inflation = inflation;
+  cloud.spacing = detail::medianPointSpacing(cloud.points);
+  cloud.inflation_from_spacing = !inflation;
+  cloud.inflation = inflation ? *inflation : std::min(detail::gapClosingInflation(cloud.spacing), limits.max_inflation);
   cloud.resolution = resolution;
   cloud.label = label;
   return cloud;
@@ -279,6 +284,7 @@ World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
     double inflation = 0.0, resolution = 0.1 / s;
     c.get("file", file);
     if (file.empty()) throw Error(c.path() + ": a point cloud needs 'file'");
+    const bool given = c.has("inflation");
     c.get("inflation", inflation);
     c.get("resolution", resolution);
     const uint8_t label = classOf(c, "objects");
@@ -288,7 +294,8 @@ World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
     if (inflation * s > limits.max_inflation)
       throw Error(c.pathOf("inflation") + ": " + std::to_string(inflation * s) + " m exceeds " +
                   limitKey("max_inflation") + " = " + std::to_string(limits.max_inflation) + " m");
-    world.clouds.push_back(loadCloud(resolve(file), s, inflation * s, resolution * s, label, limits));
+    world.clouds.push_back(loadCloud(resolve(file), s, given ? std::optional<double>(inflation * s) : std::nullopt,
+                                     resolution * s, label, limits));
   }
   const bool has_start = node.has("start");
   node.get("start", world.start);
@@ -326,7 +333,7 @@ World loadWorldFile(const std::string& path, const WorldLimits& limits) {
   World world;
   world.limits = limits;
   const auto objects = static_cast<uint8_t>(core::SemanticClass::Objects);
-  if (kind == WorldFileKind::Pcd) world.clouds.push_back(loadCloud(path, 1.0, 0.0, 0.1, objects, limits));
+  if (kind == WorldFileKind::Pcd) world.clouds.push_back(loadCloud(path, 1.0, std::nullopt, 0.1, objects, limits));
   else world.meshes.push_back(loadMesh(path, 1.0, Eigen::Vector3d::Zero(), objects, limits));
   world.name = std::filesystem::path(path).stem().string();
   world.start = automaticStart(world);

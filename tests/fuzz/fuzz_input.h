@@ -1,7 +1,6 @@
 #pragma once
-// What the fuzz targets share: the input as a file (the readers take paths), small world limits (so
-// that an input may not spend seconds or gigabytes within the defaults), and checksum repair for the
-// checksummed binary formats.
+// What the fuzz targets share: the input as a file (the readers take paths) and checksum repair for
+// the checksummed binary formats.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -12,7 +11,6 @@
 
 #include "scx/core/binary_io.h"
 #include "scx/core/files.h"
-#include "scx/sim/world_limits.h"
 
 namespace scx::fuzz {
 
@@ -38,15 +36,6 @@ inline std::string checksummedInputFile(const std::string& name, const uint8_t* 
     bytes.insert(bytes.end(), c, c + sizeof(crc));
   }
   return inputFile(name, bytes.data(), bytes.size());
-}
-
-inline sim::WorldLimits fuzzLimits() {
-  sim::WorldLimits limits;
-  limits.max_file_bytes = 1 << 20;
-  limits.max_points = 100'000;
-  limits.max_faces = 100'000;
-  limits.max_grid_voxels = 2'000'000;
-  return limits;
 }
 
 }  // namespace scx::fuzz

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "fuzz_input.h"
+#include "fuzz_world_limits.h"
 #include "scx/core/error.h"
 #include "scx/sim/ground_truth.h"
 #include "scx/sim/world_loader.h"

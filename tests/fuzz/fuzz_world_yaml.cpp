@@ -1,5 +1,6 @@
 // libFuzzer target: YAML world files through the world loader, then their ground truth.
 #include "fuzz_input.h"
+#include "fuzz_world_limits.h"
 #include "scx/core/error.h"
 #include "scx/sim/ground_truth.h"
 #include "scx/sim/world_loader.h"

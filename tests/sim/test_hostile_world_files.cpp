@@ -219,3 +219,31 @@ TEST(HostileWorldFiles, LimitsAreOptionsOfTheWorldSection) {
   o.limits.max_inflation = -1;
   EXPECT_EQ(test::errorOf([&] { o.validate("world"); }), "world.limits.max_inflation: must be a finite length >= 0 m");
 }
+
+TEST(HostileWorldFiles, ACloudWithoutInflationGetsTheOneClosingItsSpacing) {
+  // A floor (and a ceiling) sampled every 0.1 m, as FUEL's clouds are: on 0.08-m voxels, every fifth row of voxels
+  // holds no point.
+  std::string rows;
+  int points = 0;
+  for (const char* z : {" 0\n", " 2.4\n"})  // floor and ceiling
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; j <= 32; ++j, ++points) rows += std::to_string(0.1 * i) + " " + std::to_string(0.1 * j) + z;
+  const std::string cloud = write("floor.pcd", pcdHeader(kXyz, std::to_string(points), "ascii") + rows);
+  const auto world = sim::loadWorldFile(cloud);
+  ASSERT_EQ(world.clouds.size(), 1u);
+  EXPECT_NEAR(world.clouds[0].spacing, 0.1, 1e-6);
+  EXPECT_TRUE(world.clouds[0].inflation_from_spacing);
+  EXPECT_NEAR(world.clouds[0].inflation, 0.1 / std::sqrt(2.0), 1e-6);
+  auto holes = [](const sim::World& w) {
+    const auto grid = sim::buildGroundTruth(w, 0.08);
+    int n = 0;
+    for (int i = 0; i < 50; ++i)
+      for (int j = 0; j < 40; ++j) n += grid.label(core::VoxelIndex(i, j, 0)) == 0;
+    return n;
+  };
+  EXPECT_EQ(holes(world), 0);
+  write("floor_world.yaml", "units: m\npoint_clouds:\n  - {file: floor.pcd, inflation: 0}\n");
+  const auto bare = sim::loadWorldFile(test::tempPath("floor_world.yaml"));
+  EXPECT_FALSE(bare.clouds[0].inflation_from_spacing);
+  EXPECT_GT(holes(bare), 0);
+}

@@ -2,7 +2,9 @@
 // Worlds from files and from configs.
 //   .yaml/.yml  declarative world (units, rooms, walls with openings, boxes, cylinders, meshes, clouds)
 //   .obj/.ply   triangle mesh through assimp, metres, class "objects"
-//   .pcd        point-cloud occupancy map (ASCII or binary), as the FUEL / ego-planner simulators use
+//   .pcd        point-cloud occupancy map (ASCII or binary), as the FUEL / ego-planner simulators use;
+//               without an explicit inflation (YAML `inflation:`) a cloud is inflated by the distance
+//               that closes the gaps of its own point spacing (PointCloud::spacing, estimated)
 // The kind is decided by content where the format has a signature (PLY, PCD), else by extension.
 // An empty, malformed or unit-less file, or one beyond the WorldLimits, is refused with a one-line
 // scx::Error naming file and problem.
