@@ -1,13 +1,25 @@
 #include "scx/experiments/cli.h"
 
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "scx/core/config.h"
+#include "scx/core/data_files.h"
 #include "scx/core/error.h"
+#include "scx/experiments/build_info.h"
 #include "scx/sim/world_loader.h"
 
 namespace scx::experiments {
+
+CLI::Validator existingDataFile() {
+  return CLI::Validator(
+      [](std::string& path) {
+        path = core::findDataFile(path);
+        return std::filesystem::is_regular_file(path) ? std::string() : "File does not exist: " + path;
+      },
+      "FILE");
+}
 
 YAML::Node loadScenario(const std::string& config_file, const std::vector<std::string>& overrides) {
   YAML::Node root = config_file.empty() ? YAML::Node(YAML::NodeType::Map) : core::loadYamlFile(config_file);
@@ -17,7 +29,8 @@ YAML::Node loadScenario(const std::string& config_file, const std::vector<std::s
   return root;
 }
 
-Scenario worldScenario(const std::string& config_file, const std::vector<std::string>& overrides) {
+Scenario worldScenario(const std::string& config, const std::vector<std::string>& overrides) {
+  const std::string config_file = config.empty() ? config : core::findDataFile(config);
   const bool world_file = !config_file.empty() && (sim::worldFileKind(config_file) != sim::WorldFileKind::Yaml ||
                                                    core::loadYamlFile(config_file)["units"]);
   if (!world_file) return Scenario::fromYaml(loadScenario(config_file, overrides));
@@ -30,6 +43,8 @@ Scenario worldScenario(const std::string& config_file, const std::vector<std::st
 int runCli(int argc, char** argv) {
   CLI::App app{"scx: scene-completion-aware exploration mapping and planning sandbox"};
   app.require_subcommand(1);
+  const BuildInfo build = buildInfo();
+  app.set_version_flag("--version", std::string("scx ") + build.version + " (commit " + build.commit + ")");
   addWorldCommand(app);
   addRenderCommand(app);
   addExploreCommand(app);

@@ -72,7 +72,7 @@ void addWorldCommand(CLI::App& app) {
   auto* config = cmd->add_option("--config", args->config,
                                  "a scenario (its 'world' section and map.measured.voxel_size) or a world file "
                                  "(.yaml world, .obj, .ply, .pcd)")
-                     ->check(CLI::ExistingFile);
+                     ->transform(existingDataFile());
   cmd->add_option("--seed", args->seed, "generate the default world with this seed")
       ->excludes(config)
       ->check(CLI::NonNegativeNumber);

@@ -12,6 +12,7 @@
 #include "ply_structure.h"
 #include "point_cloud_file.h"
 #include "point_spacing.h"
+#include "scx/core/data_files.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
@@ -361,7 +362,7 @@ void WorldOptions::validate(const std::string& path) const {
 
 World loadWorld(const WorldOptions& options) {
   options.validate("world");
-  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(options.file, options.limits);
+  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(core::findDataFile(options.file), options.limits);
   world.limits = options.limits;
   if (options.start) {
     world.start = *options.start;
