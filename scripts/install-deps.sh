@@ -19,6 +19,9 @@ packages=(
   # sweeps on a cluster: a single-node Slurm for the tests (scripts/slurm-local.sh, auth/none, so
   # no munge); jq and procps for scripts/kill-resume-check.sh
   slurm-wlm jq procps
+  # the sanitizer build and the libFuzzer targets (`cmake --preset asan`, scripts/fuzz.sh): clang,
+  # its ASan/UBSan/libFuzzer runtimes, llvm-symbolizer for readable reports
+  clang libclang-rt-14-dev llvm-14
 )
 # The viewer (viewer/) is bundled with node >= 20 and npm: the machine's own where present (Debian's
 # npm package conflicts with a node installed outside Debian's packages), Debian's only where none is.

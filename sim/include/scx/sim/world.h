@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "scx/sim/world_limits.h"
+
 namespace scx::sim {
 
 // Solid axis-aligned box (walls, slabs, furniture parts).
@@ -38,6 +40,8 @@ struct TriangleMesh {
 struct PointCloud {
   std::vector<Eigen::Vector3d> points;
   double inflation = 0.0;
+  double spacing = 0.0;              // [m] median nearest-neighbour distance of the points, at import
+  bool inflation_from_spacing = false;  // no inflation was given: it closes the gaps of `spacing`
   double resolution = 0.1;
   uint8_t label = 0;
 };
@@ -57,6 +61,7 @@ struct World {
   std::vector<TriangleMesh> meshes;
   std::vector<PointCloud> clouds;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  WorldLimits limits;  // what it was loaded under; its ground truth is held to max_grid_voxels
 
   Eigen::AlignedBox3d bounds() const;
   bool empty() const { return boxes.empty() && cylinders.empty() && meshes.empty() && clouds.empty(); }
