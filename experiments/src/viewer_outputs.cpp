@@ -7,7 +7,6 @@
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/maps/mesh.h"
-#include "scx/maps/tsdf_layer.h"
 #include "scx/sim/world_loader.h"
 
 namespace scx::experiments {
@@ -86,13 +85,12 @@ void writeWorldMesh(const sim::World& world, const std::string& path) {
 }
 
 // Each triangle appears when the voxel holding its centroid was first measured.
-void writeMeasuredMesh(const maps::TsdfLayer& tsdf, const ViewerRecord& r, const std::string& path) {
-  const maps::Mesh mesh = maps::extractMesh(tsdf.tsdf());
+void writeMeasuredMesh(const maps::Mesh& mesh, double voxel_size, const ViewerRecord& r, const std::string& path) {
   std::vector<float> times;
   times.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     const Eigen::Vector3f centroid = (mesh.vertices[t.x()] + mesh.vertices[t.y()] + mesh.vertices[t.z()]) / 3.0f;
-    const uint32_t s = r.firstObservedSample(core::voxelIndex(centroid.cast<double>(), tsdf.voxelSize()));
+    const uint32_t s = r.firstObservedSample(core::voxelIndex(centroid.cast<double>(), voxel_size));
     times.push_back(s == ViewerRecord::kNever ? static_cast<float>(r.sample_times.back())
                                               : static_cast<float>(r.sample_times[s]));
   }
@@ -124,8 +122,9 @@ void writeViewerOutputs(const Mission& mission, const std::string& dir) {
   if (record.sample_times.empty()) throw Error(dir + ": the mission sampled nothing for the viewer");
   writeScTimeline(record, mission.scLayer().voxelSize(), dir + "/viewer_sc.bin.gz");
   writeWorldMesh(sim::loadWorld(mission.scenario().world), dir + "/viewer_world.bin.gz");
-  if (const auto* tsdf = dynamic_cast<const maps::TsdfLayer*>(&mission.measured()))
-    writeMeasuredMesh(*tsdf, record, dir + "/viewer_mesh.bin.gz");
+  maps::Mesh mesh;
+  if (mission.measured().surfaceMesh(mesh))  // layers without a surface (OctoMap) write none
+    writeMeasuredMesh(mesh, mission.measured().voxelSize(), record, dir + "/viewer_mesh.bin.gz");
 }
 
 }  // namespace scx::experiments

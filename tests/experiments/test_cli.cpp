@@ -171,7 +171,7 @@ TEST(Cli, DuplicateKeysInAConfigAreRefused) {
 
 TEST(Cli, UnknownSubcommandAndCameraSizeAreNamed) {
   expectRefusal({"wrold"}, "unknown subcommand 'wrold'; expected one of world, render, explore, sweep, report, "
-                           "dataset, train, eval-sc, calibrate");
+                           "dataset, train, eval-sc, calibrate, view, plan");
   const std::string out = scx::test::tempPath("cli_camera");
   expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out}, "camera.height: image size must be in 1..8192");
 }
