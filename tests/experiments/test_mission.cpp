@@ -37,6 +37,11 @@ Scenario scenario(const std::string& yaml, const std::vector<std::string>& overr
   return Scenario::fromYaml(root);
 }
 
+// The one-line error a scenario is refused with ("" when it is accepted).
+std::string error(const std::string& yaml) {
+  return scx::test::errorOf([&] { Scenario::fromYaml(YAML::Load(yaml)); });
+}
+
 std::string metricsCsv(const experiments::MissionResult& r, const std::string& name) {
   const std::string path = test::tempPath(name);
   experiments::writeMetricsCsv(r.metrics, path);
@@ -92,14 +97,6 @@ mission: {budget_s: 30, predict_rate: 0}
 }
 
 TEST(Mission, BadScenariosAreRefusedByPath) {
-  auto error = [](const std::string& yaml) {
-    try {
-      Scenario::fromYaml(YAML::Load(yaml));
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   EXPECT_EQ(error("missio: {budget_s: 10}"), "missio: unknown key");
   EXPECT_EQ(error("planner: {gain: {kind: sc_gian}}").find("planner.gain.kind: unknown value 'sc_gian'"), 0u);
   EXPECT_NE(error("map: {measured: {voxel_size: 0.1}}").find("differs from map.measured.voxel_size"),
@@ -118,14 +115,6 @@ TEST(Mission, ThePlannersSensorModelIsTheCamerasUnlessSmaller) {
   EXPECT_EQ(scenario("{}").planner.gain.yaw_window, 3);
   // Smaller is allowed; larger is refused naming both keys.
   EXPECT_DOUBLE_EQ(scenario("planner: {gain: {ray_casting: {range: 3}}}").planner.gain.ray_casting.range, 3.0);
-  const auto error = [](const std::string& yaml) {
-    try {
-      Scenario::fromYaml(YAML::Load(yaml));
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   EXPECT_EQ(error("planner: {gain: {ray_casting: {range: 6}}}"),
             "planner.gain.ray_casting.range: 6 exceeds camera.max_range 5; the planner cannot see farther or wider "
             "than the camera");
@@ -140,14 +129,6 @@ TEST(Mission, ThePlannersSensorModelIsTheCamerasUnlessSmaller) {
 }
 
 TEST(Mission, NoKindChangesAnotherPartsSettings) {
-  const auto error = [](const std::string& yaml) {
-    try {
-      Scenario::fromYaml(YAML::Load(yaml));
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   EXPECT_EQ(error("planner: {kind: oracle, gain: {kind: sc}, collision: {mode: conservative}}"),
             "planner.kind: 'oracle' needs planner.collision.mode: optimistic (the true free space is known), not "
             "'conservative'");
