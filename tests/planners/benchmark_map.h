@@ -75,4 +75,10 @@ inline BenchmarkMap makeBenchmarkMap() {
   return b;
 }
 
+// One benchmark map per test process, for suites whose tests only read it.
+inline const BenchmarkMap& sharedBenchmarkMap() {
+  static const BenchmarkMap map = makeBenchmarkMap();
+  return map;
+}
+
 }  // namespace scx::test

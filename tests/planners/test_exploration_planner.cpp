@@ -18,10 +18,7 @@ using scx::planners::MotionKind;
 
 namespace {
 
-const scx::test::BenchmarkMap& bench() {
-  static const scx::test::BenchmarkMap map = scx::test::makeBenchmarkMap();
-  return map;
-}
+const scx::test::BenchmarkMap& bench() { return scx::test::sharedBenchmarkMap(); }
 
 ExplorationPlannerOptions benchOptions() {
   ExplorationPlannerOptions o;

@@ -169,10 +169,7 @@ TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
 }
 
 TEST(Frontier, IncrementalClustersCoverTheSameVoxelsAsARebuild) {
-  const auto& bench = [] {
-    static const scx::test::BenchmarkMap b = scx::test::makeBenchmarkMap();
-    return std::cref(b);
-  }().get();
+  const scx::test::BenchmarkMap& bench = scx::test::sharedBenchmarkMap();
   PlanningMap map(bench.bounds, 0.08);
   map.updateFromMap(*bench.map, &bench.measured->esdf(), bench.world.start);
   Rig incremental(map);

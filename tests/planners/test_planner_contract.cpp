@@ -22,10 +22,7 @@ using scx::planners::MotionKind;
 
 namespace {
 
-const scx::test::BenchmarkMap& bench() {
-  static const scx::test::BenchmarkMap map = scx::test::makeBenchmarkMap();
-  return map;
-}
+const scx::test::BenchmarkMap& bench() { return scx::test::sharedBenchmarkMap(); }
 
 MapView benchView(uint64_t revision = 1) {
   MapView v;
