@@ -11,6 +11,7 @@
 
 #include "../../tests/planners/benchmark_map.h"
 #include "scx/planners/exploration_planner.h"
+#include "../../planners/src/nbv_planner.h"
 #include "scx/planners/ompl_space.h"
 
 namespace {

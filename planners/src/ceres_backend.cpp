@@ -1,4 +1,4 @@
-#include "scx/planners/ceres_backend.h"
+#include "ceres_backend.h"
 
 #include <algorithm>
 #include <cmath>

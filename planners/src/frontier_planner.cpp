@@ -29,6 +29,7 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       checker_(c.checker),
       rng_(c.rng),
       predicted_is_known_(o_.definition == "predicted"),
+      look_before_flying_(collisionModeEntry(c.options.collision.mode, "planner.collision.mode").predicted_free_traversable),
       caster_(c.map, c.options.gain.ray_casting, c.options.gain.yaw_sections),
       window_(c.options.gain.yaw_window),
       paths_(c.map, c.checker, o_.path_resolution, o_.max_path_cells),
@@ -184,12 +185,30 @@ double FrontierPlanner::pathCost(const std::vector<dynamics::Waypoint>& path) co
 
 std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eigen::Vector3d>& points,
                                                            double start_yaw, double end_yaw) const {
-  // Between the ends the camera looks where the robot goes.
+  // Between the ends the camera looks where the robot goes. Where the collision mode lets the robot
+  // fly through space no sensor has seen (predicted free), it also turns to face each way before it
+  // flies and only turns to the view on arrival: it then stays in the measured part of the map as
+  // long as it faces the direction of travel (the paper's discussion of optimistic planning), where
+  // turning while flying would take it sideways into unseen space.
   std::vector<dynamics::Waypoint> out{{points.front(), start_yaw}};
+  const auto turn_to = [&out](double yaw, bool view) {
+    if (std::abs(dynamics::angleDifference(yaw, out.back().yaw)) > 1e-6) out.push_back({out.back().position, yaw, view});
+  };
   for (size_t k = 1; k < points.size(); ++k) {
     const Eigen::Vector3d d = points[k] - points[k - 1];
-    // Only the viewpoint at the end is a view; the A* points before it are passed through.
-    out.push_back({points[k], k + 1 == points.size() ? end_yaw : std::atan2(d.y(), d.x()), k + 1 == points.size()});
+    const double heading = d.head<2>().norm() > 1e-9 ? std::atan2(d.y(), d.x()) : out.back().yaw;
+    const bool last = k + 1 == points.size();
+    if (look_before_flying_) {
+      turn_to(heading, false);
+      out.push_back({points[k], heading, false});
+    } else {
+      // Only the viewpoint at the end is a view; the A* points before it are passed through.
+      out.push_back({points[k], last ? end_yaw : heading, last});
+    }
+  }
+  if (look_before_flying_) {
+    turn_to(end_yaw, true);
+    out.back().view = true;
   }
   return out;
 }
@@ -312,30 +331,18 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::Waypoint& fro
 }
 
 std::map<std::string, std::string> FrontierPlanner::parameters() const {
-  std::map<std::string, std::string> out;
-  const auto put = [&](const char* name, auto value) {
-    std::ostringstream s;
-    s << value;
-    out[name] = s.str();
-  };
-  put("definition", o_.definition);
-  put("ordering", o_.ordering);
-  FrontierOptions::forEachNumber(o_, put);
+  std::map<std::string, std::string> out = core::parameterValues(FrontierOptions::parameters(), o_);
+  out["definition"] = o_.definition;
+  out["ordering"] = o_.ordering;
   return out;
 }
 
 void FrontierPlanner::setParameter(const std::string& name, const std::string& value) {
   FrontierOptions changed = o_;
-  bool known = false;
-  FrontierOptions::forEachNumber(changed, [&](const char* n, auto& field) {
-    if (name != n) return;
-    known = true;
-    std::istringstream in(value);
-    std::remove_reference_t<decltype(field)> v;
-    if (!(in >> v) || !in.eof()) throw Error("planner.frontier." + name + ": cannot take the value '" + value + "'");
-    field = v;
-  });
-  if (!known) throw Error("planner.frontier: no numeric parameter '" + name + "'");
+  if (name == "definition" || name == "ordering")
+    (name == "definition" ? changed.definition : changed.ordering) = value;
+  else if (!core::setParameter(FrontierOptions::parameters(), changed, name, value, "planner.frontier"))
+    throw Error("planner.frontier: no parameter '" + name + "'");
   changed.validate("planner.frontier");
   o_ = changed;
   paths_.configure(o_.path_resolution, o_.max_path_cells);

@@ -64,6 +64,7 @@ class FrontierPlanner final : public PlannerBackend {
   const CollisionChecker& checker_;
   core::Rng& rng_;
   bool predicted_is_known_;
+  bool look_before_flying_;  // the collision mode flies through unmeasured (predicted free) space
   RayCaster caster_;
   int window_;
   GridPathFinder paths_;

@@ -4,7 +4,7 @@
 
 #include "scx/core/error.h"
 #include "scx/planners/exploration_planner.h"
-#include "scx/planners/nbv_planner.h"
+#include "nbv_planner.h"
 
 namespace scx::planners {
 namespace {
@@ -54,9 +54,23 @@ class NbvBackend final : public PlannerBackend {
 
   void setParameter(const std::string& name, const std::string& value) override {
     if (!planner_->params().hasParam(name)) throw Error("planner.tree: no parameter '" + name + "'");
-    if (!planner_->params().setParam(name, value))
-      throw Error("planner.tree." + name + ": cannot take the value '" + value + "'");
-    planner_->options().validate("planner.tree");
+    const NbvPlannerOptions before = planner_->options();
+    const std::string bad_value = "planner.tree." + name + ": cannot take the value '" + value + "'";
+    std::string problem;
+    try {
+      if (!planner_->params().setParam(name, value))
+        problem = bad_value;
+      else
+        planner_->options().validate("planner.tree");
+    } catch (const Error& e) {
+      problem = e.what();
+    } catch (const std::exception&) {  // OMPL's conversion of the text
+      problem = bad_value;
+    }
+    if (!problem.empty()) {
+      planner_->options() = before;  // a refused value changes nothing
+      throw Error(problem);
+    }
   }
 
  private:

@@ -1,4 +1,4 @@
-#include "scx/planners/nbv_planner.h"
+#include "nbv_planner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,24 +11,28 @@
 namespace scx::planners {
 namespace ob = ompl::base;
 
+const core::ParameterTable<NbvPlannerOptions>& NbvPlannerOptions::parameters() {
+  using O = NbvPlannerOptions;
+  static const core::ParameterTable<O> table{
+      {"extension_range", &O::extension_range, 0.1, 10.0, 0.1},
+      {"min_node_distance", &O::min_node_distance, 0.0, 5.0, 0.1},
+      {"neighbours", &O::neighbours, 1, 200, 1},
+      {"neighbour_radius", &O::neighbour_radius, 0.1, 20.0, 0.1},
+      {"sampling_attempts_per_second", &O::sampling_attempts_per_second, 1.0, 1e4, 1.0},
+      {"update_range", &O::update_range, 0.0, 100.0, 0.5},
+  };
+  return table;
+}
+
 void NbvPlannerOptions::read(core::ConfigNode node) {
-  node.get("extension_range", extension_range);
-  node.get("min_node_distance", min_node_distance);
-  node.get("neighbours", neighbours);
-  node.get("neighbour_radius", neighbour_radius);
-  node.get("sampling_attempts_per_second", sampling_attempts_per_second);
-  node.get("update_range", update_range);
+  core::readParameters(parameters(), node, *this);
   node.finish();
 }
 
 void NbvPlannerOptions::validate(const std::string& path) const {
-  core::require(extension_range > 0.0, path + ".extension_range", "must be positive");
-  core::require(min_node_distance >= 0.0, path + ".min_node_distance", "must not be negative");
-  core::require(neighbours >= 1, path + ".neighbours", "must be at least 1");
+  core::validateParameters(parameters(), *this, path);
   core::require(neighbour_radius >= extension_range, path + ".neighbour_radius",
                 "must be at least extension_range (the nearest node is always a candidate parent)");
-  core::require(sampling_attempts_per_second > 0.0, path + ".sampling_attempts_per_second", "must be positive");
-  core::require(update_range >= 0.0, path + ".update_range", "must not be negative");
 }
 
 NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const NbvPlannerOptions& options, GainEvaluator& gain,
@@ -42,19 +46,16 @@ NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const NbvPlannerOption
     const Eigen::Vector3d& pb = b < 0 ? query_ : tree_.node(b).position;
     return (pa - pb).norm();
   });
-  const auto declare = [this](const char* name, double NbvPlannerOptions::*field, const char* range) {
-    params_.declareParam<double>(
-        name, [this, field](double x) { options_.*field = x; }, [this, field] { return options_.*field; });
-    params_[name].setRangeSuggestion(range);
-  };
-  declare("extension_range", &NbvPlannerOptions::extension_range, "0.1:0.1:10.0");
-  declare("min_node_distance", &NbvPlannerOptions::min_node_distance, "0.0:0.1:5.0");
-  declare("neighbour_radius", &NbvPlannerOptions::neighbour_radius, "0.1:0.1:10.0");
-  declare("sampling_attempts_per_second", &NbvPlannerOptions::sampling_attempts_per_second, "1:1:10000");
-  declare("update_range", &NbvPlannerOptions::update_range, "0.0:0.5:20.0");
-  params_.declareParam<int>(
-      "neighbours", [this](int k) { options_.neighbours = k; }, [this] { return options_.neighbours; });
-  params_["neighbours"].setRangeSuggestion("1:1:100");
+  for (const auto& p : NbvPlannerOptions::parameters()) {
+    std::visit(
+        [&](auto field) {
+          using T = std::remove_reference_t<decltype(options_.*field)>;
+          params_.declareParam<T>(
+              p.name, [this, field](T x) { options_.*field = x; }, [this, field] { return options_.*field; });
+        },
+        p.field);
+    params_[p.name].setRangeSuggestion(core::rangeSuggestion(p));
+  }
   sampler_ = si_->allocStateSampler();
   rng_sampler_ = dynamic_cast<RngStateSampler*>(sampler_.get());
   if (rng_sampler_) {

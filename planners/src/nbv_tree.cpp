@@ -1,4 +1,4 @@
-#include "scx/planners/nbv_tree.h"
+#include "nbv_tree.h"
 
 #include <algorithm>
 

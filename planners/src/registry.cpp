@@ -1,9 +1,9 @@
 #include "scx/planners/registry.h"
 
 #include "scx/core/error.h"
-#include "scx/planners/ceres_backend.h"
+#include "ceres_backend.h"
 #include "scx/planners/exploration_planner.h"
-#include "scx/planners/ramp_backend.h"
+#include "ramp_backend.h"
 #include "frontier_planner.h"
 #include "nbv_backend.h"
 

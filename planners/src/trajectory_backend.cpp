@@ -1,7 +1,7 @@
 #include "scx/planners/trajectory_backend.h"
 
 #include "scx/core/error.h"
-#include "scx/planners/ramp_backend.h"
+#include "ramp_backend.h"
 
 namespace scx::planners {
 

@@ -42,9 +42,11 @@ std::vector<std::vector<double>> randomMatrix(int n, scx::core::Rng& rng) {
 
 // Everything a FrontierPlanner needs, on one map.
 struct Rig {
-  explicit Rig(const PlanningMap& m, const std::string& definition = "measured", const std::string& ordering = "greedy")
-      : map(m), checker(map, collision()), rng(7) {
+  explicit Rig(const PlanningMap& m, const std::string& definition = "measured", const std::string& ordering = "greedy",
+               const std::string& collision_mode = "conservative")
+      : map(m), checker(map, collision(collision_mode)), rng(7) {
     options.bounds = map.bounds();
+    options.collision = collision(collision_mode);
     options.kind = "frontier";
     options.frontier.definition = definition;
     options.frontier.ordering = ordering;
@@ -54,7 +56,7 @@ struct Rig {
     si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
     planner = std::make_unique<FrontierPlanner>(scx::planners::PlannerContext{options, map, checker, *gain, rng, si});
   }
-  static scx::planners::CollisionOptions collision() { return {"conservative", 0.3, 0.5, 0.1}; }
+  static scx::planners::CollisionOptions collision(const std::string& mode) { return {mode, 0.3, 0.5, 0.1}; }
 
   const PlanningMap& map;
   scx::planners::ExplorationPlannerOptions options;
@@ -64,6 +66,27 @@ struct Rig {
   ompl::base::SpaceInformationPtr si;
   std::unique_ptr<FrontierPlanner> planner;
 };
+
+// Measured free for x < 3 m; two unknown pockets in the free space, near and far; the walls of the
+// box measured occupied.
+PlanningMap twoPockets() {
+  PlanningMap map = box(VoxelState::Unknown, Source::None);
+  for (size_t i = 0; i < map.size(); ++i)
+    if (map.voxelAt(i).x() < 60) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
+  const auto pocket = [&](int x0, int y0) {
+    for (int z = 10; z < 14; ++z)
+      for (int y = y0; y < y0 + 4; ++y)
+        for (int x = x0; x < x0 + 4; ++x) map.set({x, y, z}, VoxelState::Unknown, Source::None, 0.5f);
+  };
+  pocket(14, 18);  // 1.6 m from the robot
+  pocket(48, 18);  // 5 m from the robot
+  for (size_t i = 0; i < map.size(); ++i) {
+    const auto v = map.voxelAt(i);
+    if (v.x() == 0 || v.y() == 0 || v.z() == 0 || v.x() == 59 || v.y() == 39 || v.z() == 23)
+      map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+  }
+  return map;
+}
 
 }  // namespace
 
@@ -115,7 +138,7 @@ TEST(GridPath, GoesAroundAWallThroughItsGapOnly) {
     const auto v = map.voxelAt(i);
     if (v.x() >= 29 && v.x() <= 31 && v.y() < 30) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
   }
-  scx::planners::CollisionChecker checker(map, Rig::collision());
+  scx::planners::CollisionChecker checker(map, Rig::collision("conservative"));
   const Eigen::Vector3d from(1.0, 1.0, 1.2), to(5.0, 1.0, 1.2);
   checker.setRobotPosition(from);
   scx::planners::GridPathFinder finder(map, checker, 0.2, 100000);
@@ -190,23 +213,7 @@ TEST(Frontier, IncrementalClustersCoverTheSameVoxelsAsARebuild) {
 }
 
 TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
-  // Measured free for x < 3 m; two unknown pockets in the free space, near and far.
-  PlanningMap map = box(VoxelState::Unknown, Source::None);
-  for (size_t i = 0; i < map.size(); ++i)
-    if (map.voxelAt(i).x() < 60) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
-  const auto pocket = [&](int x0, int y0) {
-    for (int z = 10; z < 14; ++z)
-      for (int y = y0; y < y0 + 4; ++y)
-        for (int x = x0; x < x0 + 4; ++x) map.set({x, y, z}, VoxelState::Unknown, Source::None, 0.5f);
-  };
-  pocket(14, 18);  // 1.6 m from the robot
-  pocket(48, 18);  // 5 m from the robot
-  // The walls of the box are measured occupied: no frontier at the bounds.
-  for (size_t i = 0; i < map.size(); ++i) {
-    const auto v = map.voxelAt(i);
-    if (v.x() == 0 || v.y() == 0 || v.z() == 0 || v.x() == 59 || v.y() == 39 || v.z() == 23)
-      map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
-  }
+  const PlanningMap map = twoPockets();
   for (const std::string ordering : {"greedy", "tour"}) {
     Rig rig(map, "measured", ordering);
     const Eigen::Vector3d robot(0.5, 2.0, 1.2);
@@ -233,4 +240,33 @@ TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
     for (size_t k = 1; k < target->path.size(); ++k)
       EXPECT_TRUE(rig.checker.isMotionValid(target->path[k - 1].position, target->path[k].position));
   }
+}
+
+TEST(Frontier, WhereUnseenSpaceIsTraversableItFacesEachWayBeforeFlying) {
+  const PlanningMap map = twoPockets();
+  Rig rig(map, "measured", "greedy", "optimistic");
+  const Eigen::Vector3d robot(0.5, 2.0, 1.2);
+  rig.checker.setRobotPosition(robot);
+  rig.planner->mapChanged(robot, INFINITY);
+  rig.planner->spend(100000);
+  const double start_yaw = 2.5;  // facing away from both pockets
+  const auto target = rig.planner->next({robot, start_yaw});
+  ASSERT_TRUE(target.has_value());
+  const auto& path = target->path;
+  int flown = 0;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Vector3d d = path[k].position - path[k - 1].position;
+    if (d.head<2>().norm() < 1e-9) continue;  // a turn in place
+    ++flown;
+    const double heading = std::atan2(d.y(), d.x());
+    EXPECT_NEAR(scx::dynamics::angleDifference(path[k - 1].yaw, heading), 0.0, 1e-9) << "segment " << k;
+    EXPECT_NEAR(scx::dynamics::angleDifference(path[k].yaw, heading), 0.0, 1e-9) << "segment " << k;
+  }
+  EXPECT_GE(flown, 1);
+  EXPECT_EQ(path.front().yaw, start_yaw);
+  const auto data = rig.planner->data();
+  const auto& chosen = rig.planner->clusters().at(data.chosen);
+  ASSERT_TRUE(chosen.best.has_value());
+  EXPECT_NEAR(scx::dynamics::angleDifference(path.back().yaw, chosen.best->yaw), 0.0, 1e-9);
+  EXPECT_TRUE(path.back().view);
 }

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "scx/core/rng.h"
-#include "scx/planners/nbv_tree.h"
+#include "../../planners/src/nbv_tree.h"
 
 using scx::planners::NbvTree;
 

@@ -5,6 +5,8 @@
 //   - no target once a closed room is fully measured
 //   - the budget is respected (the back-end spends at most what it is given, in its own unit)
 //   - a target is reachable by the trajectory back-end (the trajectory ends there, every sample valid)
+//   - its parameters are listed, each can be set to its own value, and a bad value is refused by
+//     name without changing anything
 // Each kind runs with the first settings of gain, ray casting and collision mode its registry entry
 // accepts, conservative first.
 #include <cmath>
@@ -189,6 +191,25 @@ TEST_P(PlannerContract, ATargetIsReachableByTheTrajectoryBackend) {
     state = {samples.back().position, samples.back().yaw, samples.back().time};
   }
   EXPECT_GE(explored, 1) << GetParam();
+}
+
+TEST_P(PlannerContract, ParametersAreListedSetAndRefusedByName) {
+  ExplorationPlanner planner(options(), 5);
+  planner.step(benchView(), {bench().world.start, 0.0, 0.0}, 0);
+  auto& backend = *planner.backend();
+  const auto listed = backend.parameters();
+  ASSERT_FALSE(listed.empty()) << GetParam();
+  for (const auto& [name, value] : listed) {
+    EXPECT_NO_THROW(backend.setParameter(name, value)) << GetParam() << " " << name << "=" << value;
+    try {
+      backend.setParameter(name, ".nan");
+      ADD_FAILURE() << GetParam() << " accepted " << name << "=.nan";
+    } catch (const scx::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(backend.parameters(), listed) << GetParam() << ": a refused " << name << " changed the parameters";
+  }
+  EXPECT_THROW(backend.setParameter("no_such_parameter", "1"), scx::Error);
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, PlannerContract, testing::ValuesIn(scx::planners::plannerKinds()),

@@ -10,10 +10,10 @@
 
 #include "benchmark_map.h"
 #include "scx/core/rng.h"
-#include "scx/planners/ceres_backend.h"
+#include "../../planners/src/ceres_backend.h"
 #include "scx/planners/ompl_space.h"
-#include "scx/planners/nbv_planner.h"
-#include "scx/planners/ramp_backend.h"
+#include "../../planners/src/nbv_planner.h"
+#include "../../planners/src/ramp_backend.h"
 
 using scx::core::Source;
 using scx::dynamics::TrajectoryPoint;

@@ -4,7 +4,7 @@
 // checker, gain evaluator and trajectory back-end all kinds share.
 //
 // Planner kinds (registry.h):
-//   nbv       the paper's NBV tree (nbv_planner.h) on the hierarchical map; options planner.tree
+//   nbv       the paper's NBV tree (planners/src/nbv_planner.h) on the hierarchical map; options planner.tree (nbv_options.h)
 //   oracle    the same tree with full knowledge (Sec. VI-G): its map view is the GroundTruthGrid
 //             (MapView::ground_truth); it needs gain.kind sc, ray_casting.mode blocking and
 //             collision.mode optimistic and refuses others
@@ -42,7 +42,7 @@
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/frontier_options.h"
 #include "scx/planners/gain.h"
-#include "scx/planners/nbv_planner.h"
+#include "scx/planners/nbv_options.h"
 #include "scx/planners/planner_backend.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "scx/core/config.h"
+#include "scx/core/parameter_table.h"
 
 namespace scx::planners {
 
@@ -46,28 +47,13 @@ struct FrontierOptions {
   int max_targets = 12;                 // nearest viewpoints whose paths next() searches
   double horizon = 3.0;                 // [m] of the path one motion follows; 0: the whole path
 
+  // Each numeric option once: name, field, range (read(), validate() and the planner's parameters).
+  static const core::ParameterTable<FrontierOptions>& parameters();
   static const std::vector<std::string>& definitions();
   static const std::vector<std::string>& orderings();
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
 
-  // Every numeric option once by name (read() and the planner's parameters() go through it).
-  template <class Self, class Visitor>
-  static void forEachNumber(Self& o, Visitor&& visit) {
-    visit("evaluations_per_second", o.evaluations_per_second);
-    visit("min_cluster_size", o.min_cluster_size);
-    visit("max_cluster_extent", o.max_cluster_extent);
-    visit("viewpoint_samples", o.viewpoint_samples);
-    visit("viewpoint_radius_min", o.viewpoint_radius_min);
-    visit("viewpoint_radius_max", o.viewpoint_radius_max);
-    visit("min_coverage", o.min_coverage);
-    visit("max_visits", o.max_visits);
-    visit("tour_size", o.tour_size);
-    visit("path_resolution", o.path_resolution);
-    visit("max_path_cells", o.max_path_cells);
-    visit("max_targets", o.max_targets);
-    visit("horizon", o.horizon);
-  }
 };
 
 }  // namespace scx::planners

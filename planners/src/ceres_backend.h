@@ -16,7 +16,7 @@
 // speeds and finite-difference accelerations are checked against the limits and every sample (and
 // points between them at most half a voxel apart) against the planning map; a failure falls back to
 // `ramp` from the current state, with the reason in TimedPath::fallback.
-#include "scx/planners/ramp_backend.h"
+#include "ramp_backend.h"
 #include "scx/planners/trajectory_backend.h"
 
 namespace scx::planners {

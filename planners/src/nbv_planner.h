@@ -15,38 +15,23 @@
 // rest of the tree hanging from it (root moves of NbvTree); refresh() re-evaluates the gains of the
 // nodes near the robot and prunes the subtrees whose segments the map now blocks.
 //
-// Every parameter is an OMPL parameter (declareParam), e.g. planner.params().setParam("neighbours", "20"),
-// and so is the sampling box ("sampling_bounds_min", "sampling_bounds_max", each "x y z"; the
-// planning bounds by default).
+// Every parameter of NbvPlannerOptions::parameters() is an OMPL parameter (declareParam), e.g.
+// planner.params().setParam("neighbours", "20"), and so is the sampling box ("sampling_bounds_min",
+// "sampling_bounds_max", each "x y z"; the planning bounds by default).
 #include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
-#include "scx/core/config.h"
 #include "scx/core/rng.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/gain.h"
-#include "scx/planners/nbv_tree.h"
+#include "scx/planners/nbv_options.h"
+#include "nbv_tree.h"
 #include "scx/planners/ompl_space.h"
 
 namespace scx::planners {
-
-struct NbvPlannerOptions {
-  double extension_range = 2.5;    // [m] SC-Explorer's configuration of Active3D
-  double min_node_distance = 0.8;  // [m] Active3D's density range
-  int neighbours = 30;             // candidates for the best parent and for rewiring
-  double neighbour_radius = 2.6;   // [m]
-  // The planning budget: sampling attempts per simulated second. 200 is where SC-Explorer's T_C80
-  // on the default world stops improving with more sampling (experiments/results/planner_budget/:
-  // 73 s at 200, 77 s at 400, 70 s at 800, against 81 s at 100 and 91-113 s below).
-  double sampling_attempts_per_second = 200.0;
-  double update_range = 5.0;       // [m] around the robot, gains are refreshed at each root move
-
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
-};
 
 class NbvPlanner : public ompl::base::Planner {
  public:
