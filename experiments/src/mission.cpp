@@ -186,15 +186,18 @@ Mission::Mission(const Scenario& scenario, std::string record_path) : s_(std::ma
 
 Mission::~Mission() = default;
 
-MissionResult Mission::run(const std::function<void(const MissionProgress&)>& progress) {
+MissionResult Mission::run(const std::function<void(const MissionProgress&)>& progress, const MissionPauses& pauses) {
   State& s = *s_;
   const MissionOptions& o = s.scenario.mission;
   MissionResult result;
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   double next_eval = 0.0;
+  size_t next_pause = 0;
   // Called after every sensed frame: evaluates on the eval_period grid, keeps the flown state.
   auto sensed = [&](double t, const dynamics::MavState& state) {
+    for (; next_pause < pauses.times.size() && t >= pauses.times[next_pause] - kTimeEpsilon; ++next_pause)
+      pauses.at(pauses.times[next_pause], state);
     if (t >= next_eval - kTimeEpsilon) {
       result.metrics.push_back(s.evaluate(t, result));
       next_eval += o.eval_period;

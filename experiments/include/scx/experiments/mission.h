@@ -50,6 +50,14 @@ struct MissionProgress {
   double sim_time = 0.0, budget = 0.0, coverage = 0.0, wall_time = 0.0;
 };
 
+// Stops inside run(): after the frame sensed at or first after each time of `times` (ascending,
+// [s]), `at` is called with that time and the state flown then, the maps up to date to that frame;
+// it may plan on plannerView() (the open-loop comparison of planners does, on a replay).
+struct MissionPauses {
+  std::vector<double> times;
+  std::function<void(double time, const dynamics::MavState& state)> at;
+};
+
 class Mission {
  public:
   // Builds the world, ground truth, layers, predictor, planner and MAV (throws scx::Error naming what
@@ -57,7 +65,7 @@ class Mission {
   explicit Mission(const Scenario& scenario, std::string record_path = "");
   ~Mission();
 
-  MissionResult run(const std::function<void(const MissionProgress&)>& progress = {});
+  MissionResult run(const std::function<void(const MissionProgress&)>& progress = {}, const MissionPauses& pauses = {});
 
   // The final maps, for the outputs.
   const maps::MeasuredLayer& measured() const;
