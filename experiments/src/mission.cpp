@@ -267,6 +267,7 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
         result.nbvs.push_back({t, motion->kind, motion->path.back(), motion->utility, motion->backend});
+        if (o.record_planner) result.planner_steps.push_back({t, s.planner->backend()->data()});
       }
     }
     std::vector<dynamics::MavState> flown;

@@ -157,7 +157,7 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   maps::writeLayerFile(mission.scLayer(), dir + "/sc_layer.map", "sc");
   if (maps::Mesh mesh; mission.measured().surfaceMesh(mesh)) maps::writeMeshPly(mesh, dir + "/measured_mesh.ply");
   writeScVoxelsPly(mission, dir + "/sc_voxels.ply");
-  writeViewerOutputs(mission, dir);
+  writeViewerOutputs(mission, result, dir);
 
   std::vector<double> minutes;
   for (const auto& s : result.metrics) minutes.push_back(s.time / 60.0);

@@ -15,6 +15,7 @@ void MissionOptions::read(core::ConfigNode node) {
   node.get("body_radius", body_radius);
   node.get("start_yaw_deg", start_yaw_deg);
   node.get("replay", replay);
+  node.get("record_planner", record_planner);
   node.finish();
 }
 

@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -142,6 +145,54 @@ TEST(Mission, TheFrontierPlannerCoversAClosedRoom) {
   EXPECT_FALSE(r.collision_time.has_value());
   EXPECT_GT(r.metrics.back().all.C, 0.8);
   EXPECT_GT(r.nbvs.size(), 2u);
+}
+
+// The planning data of a step: ids are unique, every parent is a candidate of the step.
+void expectConsistentTree(const planners::PlanningData& d) {
+  std::set<int> ids;
+  for (const auto& c : d.candidates) EXPECT_TRUE(ids.insert(c.id).second) << "candidate id " << c.id << " twice";
+  for (const auto& c : d.candidates)
+    EXPECT_TRUE(c.parent == -1 || ids.count(c.parent)) << "parent " << c.parent << " is not a candidate";
+}
+
+TEST(Mission, RecordsWhatThePlannerChoseAtEachMotion) {
+  for (const std::string kind : {"nbv", "frontier"}) {
+    SCOPED_TRACE(kind);
+    const auto r = Mission(scenario(kRoomScenario, {"mission.budget_s=15", "planner.kind=" + kind})).run();
+    ASSERT_EQ(r.planner_steps.size(), r.nbvs.size());
+    size_t explored = 0;
+    for (size_t i = 0; i < r.nbvs.size(); ++i) {
+      const planners::PlanningData& d = r.planner_steps[i].data;
+      EXPECT_EQ(r.planner_steps[i].time, r.nbvs[i].time);
+      EXPECT_EQ(d.kind, kind);
+      expectConsistentTree(d);
+      if (r.nbvs[i].kind != planners::MotionKind::Explore) continue;
+      ++explored;
+      const auto chosen = std::find_if(d.candidates.begin(), d.candidates.end(),
+                                       [&](const planners::PlanningCandidate& c) { return c.id == d.chosen; });
+      ASSERT_NE(chosen, d.candidates.end()) << "the chosen candidate " << d.chosen << " is not among the step's";
+      if (kind == "nbv") {  // the tree flies to the chosen node itself (the frontier planner a horizon of the way)
+        EXPECT_LT((chosen->position - r.nbvs[i].target.position).norm(), 1e-9);
+        EXPECT_EQ(chosen->parent, -1);  // the tree is re-rooted at its choice
+      } else {
+        EXPECT_FALSE(d.clusters.empty());
+      }
+    }
+    EXPECT_GT(explored, 1u);
+  }
+}
+
+TEST(Mission, RecordPlannerFalseWritesNoPlannerFile) {
+  const std::string on = test::tempPath("planner_on"), off = test::tempPath("planner_off");
+  for (const auto& [dir, value] : {std::pair{on, "true"}, std::pair{off, "false"}}) {
+    Mission m(scenario(kRoomScenario, {"mission.budget_s=3", std::string("mission.record_planner=") + value}));
+    const auto r = m.run();
+    EXPECT_EQ(r.planner_steps.empty(), std::string(value) == "false");
+    experiments::writeMissionOutputs(m, r, dir);
+  }
+  EXPECT_TRUE(std::filesystem::exists(on + "/viewer_planner.bin.gz"));
+  EXPECT_FALSE(std::filesystem::exists(off + "/viewer_planner.bin.gz"));
+  EXPECT_NE(error("mission: {record_planner: maybe}").find("mission.record_planner"), std::string::npos);
 }
 
 TEST(Mission, PlannerViewOfSavedMapsIsTheRunsView) {

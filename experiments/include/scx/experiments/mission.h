@@ -35,10 +35,17 @@ struct NbvRecord {
   std::string backend;
 };
 
+// What the planner weighed when it chose at one replanning step (mission.record_planner).
+struct PlannerStepRecord {
+  double time = 0.0;              // [s] of the step
+  planners::PlanningData data;    // PlannerBackend::data() right after the step's choice
+};
+
 struct MissionResult {
   std::vector<MetricsSample> metrics;       // every eval_period from 0 to the budget
   std::vector<dynamics::MavState> flown;    // at the render rate
   std::vector<NbvRecord> nbvs;
+  std::vector<PlannerStepRecord> planner_steps;  // one per motion, where mission.record_planner
   double sim_time_s = 0.0;                  // simulated time flown (the collision time if any)
   std::optional<double> collision_time;
   std::array<double, static_cast<size_t>(Stage::Count)> stage_wall_s{};

@@ -46,6 +46,9 @@ struct MissionOptions {
   // recorded ones and `predictor` the recorded kind (its calibration feeds occupancy fusion); the
   // rates above are the recording's then, and a recording shorter than the budget freezes the metrics.
   std::string replay;
+  // Write what the planner weighed at each replanning step (its tree, or its frontier clusters,
+  // viewpoints and tour) into viewer_planner.bin.gz for the browser viewer (viewer_outputs.h).
+  bool record_planner = true;
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
