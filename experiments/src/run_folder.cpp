@@ -29,7 +29,8 @@ const std::vector<std::string>& runFileNames() {
       "metrics.csv",   "summary.json",      "trajectory.csv", "nbv.csv",      "measured.map",
       "sc_layer.map",  "measured_mesh.ply", "sc_voxels.ply",  "coverage.dat", "coverage.gp",
       "coverage.png",  "quality.dat",       "quality.gp",     "quality.png",  "recording.screc",
-      "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", kCompletionMarker};
+      "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", "viewer_planner.bin.gz",
+      "viewer_frames.bin.gz", "viewer_completions.bin.gz", kCompletionMarker};
   return names;
 }
 

@@ -1,13 +1,12 @@
 #include "scx/experiments/viewer_outputs.h"
 
-#include <cstring>
-
 #include <zlib.h>
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/maps/mesh.h"
 #include "scx/sim/world_loader.h"
+#include "viewer_bytes.h"
 
 namespace scx::experiments {
 namespace {
@@ -16,26 +15,7 @@ namespace {
 // where level 9 takes 38 s for 12.5 MB and level 1 1.9 s for 15.4 MB.
 constexpr int kGzipLevel = 6;
 
-// Little-endian fields appended to a byte buffer.
-class Bytes {
- public:
-  template <class T>
-  void put(const T& value) {
-    append(&value, sizeof(T));
-  }
-  template <class T>
-  void putAll(const std::vector<T>& values) {
-    append(values.data(), values.size() * sizeof(T));
-  }
-  void append(const void* data, size_t n) {
-    const size_t at = raw.size();
-    raw.resize(at + n);
-    if (n) std::memcpy(raw.data() + at, data, n);
-  }
-  std::vector<uint8_t> raw;
-};
-
-void putMesh(Bytes& out, const std::vector<Eigen::Vector3f>& vertices, const std::vector<Eigen::Vector3i>& triangles,
+void putMesh(ViewerBytes& out, const std::vector<Eigen::Vector3f>& vertices, const std::vector<Eigen::Vector3i>& triangles,
              const std::vector<float>& attribute) {
   out.append("SCXVMSH1", 8);
   out.put(static_cast<uint32_t>(vertices.size()));
@@ -49,7 +29,7 @@ void putMesh(Bytes& out, const std::vector<Eigen::Vector3f>& vertices, const std
 }
 
 void writeScTimeline(const ViewerRecord& r, double voxel_size, const std::string& path) {
-  Bytes out;
+  ViewerBytes out;
   out.append("SCXVSC01", 8);
   out.put(voxel_size);
   out.put(static_cast<uint32_t>(kScConfidenceLevels));
@@ -79,7 +59,7 @@ void writeScTimeline(const ViewerRecord& r, double voxel_size, const std::string
 
 void writeWorldMesh(const sim::World& world, const std::string& path) {
   const sim::TriangleSoup soup = world.triangulate();
-  Bytes out;
+  ViewerBytes out;
   putMesh(out, soup.vertices, soup.triangles, std::vector<float>(soup.labels.begin(), soup.labels.end()));
   writeGzipFile(path, out.raw);
 }
@@ -94,8 +74,40 @@ void writeMeasuredMesh(const maps::Mesh& mesh, double voxel_size, const ViewerRe
     times.push_back(s == ViewerRecord::kNever ? static_cast<float>(r.sample_times.back())
                                               : static_cast<float>(r.sample_times[s]));
   }
-  Bytes out;
+  ViewerBytes out;
   putMesh(out, mesh.vertices, mesh.triangles, times);
+  writeGzipFile(path, out.raw);
+}
+
+void writePlannerSteps(const std::vector<PlannerStepRecord>& steps, const std::string& path) {
+  ViewerBytes out;
+  out.append("SCXVPLN1", 8);
+  out.put(static_cast<uint32_t>(steps.size()));
+  auto putPoint = [&out](const Eigen::Vector3d& p) {
+    const Eigen::Vector3f f = p.cast<float>();
+    out.append(f.data(), 12);
+  };
+  for (const PlannerStepRecord& step : steps) {
+    const planners::PlanningData& d = step.data;
+    out.put(step.time);
+    out.put(static_cast<int32_t>(d.chosen));
+    out.put(static_cast<uint32_t>(d.candidates.size()));
+    for (const auto& c : d.candidates)
+      for (const int v : {c.id, c.parent, c.cluster}) out.put(static_cast<int32_t>(v));
+    for (const auto& c : d.candidates) {
+      putPoint(c.position);
+      for (const double v : {c.yaw, c.gain, c.cost, c.utility}) out.put(static_cast<float>(v));
+    }
+    out.put(static_cast<uint32_t>(d.clusters.size()));
+    for (const auto& c : d.clusters) {
+      out.put(static_cast<int32_t>(c.id));
+      putPoint(c.centroid);
+      out.put(static_cast<uint32_t>(c.voxels.size()));
+      for (const auto& v : c.voxels) putPoint(v);
+    }
+    out.put(static_cast<uint32_t>(d.tour.size()));
+    for (const int id : d.tour) out.put(static_cast<int32_t>(id));
+  }
   writeGzipFile(path, out.raw);
 }
 
@@ -117,7 +129,7 @@ void writeGzipFile(const std::string& path, const std::vector<uint8_t>& raw) {
   core::writeFileAtomic(path, out.data(), out.size());
 }
 
-void writeViewerOutputs(const Mission& mission, const std::string& dir) {
+void writeViewerOutputs(const Mission& mission, const MissionResult& result, const std::string& dir) {
   const ViewerRecord& record = mission.viewerRecord();
   if (record.sample_times.empty()) throw Error(dir + ": the mission sampled nothing for the viewer");
   writeScTimeline(record, mission.scLayer().voxelSize(), dir + "/viewer_sc.bin.gz");
@@ -125,6 +137,9 @@ void writeViewerOutputs(const Mission& mission, const std::string& dir) {
   maps::Mesh mesh;
   if (mission.measured().surfaceMesh(mesh))  // layers without a surface (OctoMap) write none
     writeMeasuredMesh(mesh, mission.measured().voxelSize(), record, dir + "/viewer_mesh.bin.gz");
+  const MissionOptions& o = mission.scenario().mission;
+  if (o.record_planner && o.replay.empty())  // a replayed mission flies no planner
+    writePlannerSteps(result.planner_steps, dir + "/viewer_planner.bin.gz");
 }
 
 }  // namespace scx::experiments
