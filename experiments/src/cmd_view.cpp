@@ -1,7 +1,8 @@
-// scx view RUN_DIR [RUN_DIR ...] [--port P]
+// scx view RUN [RUN ...] [--port P]
 // Serves the browser viewer (viewer/, bundled into share/scx/viewer beside bin/) and the run
 // directories on http://127.0.0.1:P/ until interrupted. Several runs are shown side by side with one
-// time slider and camera. The server answers GET only, from the bundle and from the files directly
+// time slider and camera. A RUN that is a file is a recording (`scx explore --record`): it is shown
+// through the folder recording_view.h makes of it (converted on first view, reused after). The server answers GET only, from the bundle and from the files directly
 // inside each run directory (no path leaves them), one thread per connection, Connection: close.
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -23,6 +24,7 @@
 #include "commands.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
+#include "scx/experiments/recording_view.h"
 
 namespace scx::experiments {
 namespace {
@@ -153,10 +155,19 @@ void runView(const ViewArgs& args) {
   const std::string bundle = args.bundle.empty() ? defaultBundle() : args.bundle;
   if (!fs::is_regular_file(bundle + "/index.html"))
     throw Error("--bundle: " + bundle + "/index.html not found (build the `scx_viewer` target, or install)");
-  for (const auto& run : args.runs)
+  if (args.port < 0 || args.port > 65535) throw Error("--port: must be in [0, 65535]");
+  std::vector<std::string> runs;
+  for (const auto& run : args.runs) {
+    if (fs::is_regular_file(run)) {
+      std::cout << "scx view: " << run << " is a recording: replaying it into " << run << ".view/ unless done"
+                << std::endl;
+      runs.push_back(recordingViewFolder(run));
+      continue;
+    }
     if (!fs::is_regular_file(run + "/summary.json"))
       throw Error(run + ": not a run directory (no summary.json; `scx explore --out DIR` writes one)");
-  if (args.port < 0 || args.port > 65535) throw Error("--port: must be in [0, 65535]");
+    runs.push_back(run);
+  }
 
   const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
   if (listener < 0) throw Error(std::string("cannot open a socket: ") + std::strerror(errno));
@@ -170,10 +181,10 @@ void runView(const ViewArgs& args) {
     throw Error("--port: cannot listen on 127.0.0.1:" + std::to_string(args.port) + ": " + std::strerror(errno));
   socklen_t length = sizeof(address);
   ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
-  std::cout << "scx view: serving " << args.runs.size() << " run(s) on http://127.0.0.1:" << ntohs(address.sin_port)
+  std::cout << "scx view: serving " << runs.size() << " run(s) on http://127.0.0.1:" << ntohs(address.sin_port)
             << "/ (Ctrl-C stops)" << std::endl;
 
-  const auto server = std::make_shared<const Server>(bundle, args.runs);
+  const auto server = std::make_shared<const Server>(bundle, runs);
   for (;;) {
     const int client = ::accept(listener, nullptr, nullptr);
     if (client < 0) {
@@ -194,7 +205,9 @@ void runView(const ViewArgs& args) {
 void addViewCommand(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* cmd = app.add_subcommand("view", "serve the browser viewer of runs on 127.0.0.1 (several: side by side)");
-  cmd->add_option("runs", args->runs, "run directories (`scx explore --out DIR`)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("runs", args->runs, "run directories (`scx explore --out DIR`) or recordings (`--record FILE`)")
+      ->required()
+      ->check(CLI::ExistingPath);
   cmd->add_option("--port", args->port, "TCP port on 127.0.0.1 (0: any free one)")->capture_default_str();
   cmd->add_option("--bundle", args->bundle, "the viewer's bundle (default: share/scx/viewer beside bin/)");
   cmd->callback([args] { runView(*args); });
