@@ -26,11 +26,13 @@ class Fields {
   }
   u32() { this.need(4); const v = this.view.getUint32(this.at, true); this.at += 4; return v; }
   i32() { this.need(4); const v = this.view.getInt32(this.at, true); this.at += 4; return v; }
+  f32() { this.need(4); const v = this.view.getFloat32(this.at, true); this.at += 4; return v; }
   f64() { this.need(8); const v = this.view.getFloat64(this.at, true); this.at += 8; return v; }
   array(Type, count) {
     const n = count * Type.BYTES_PER_ELEMENT;
     this.need(n);
-    const out = new Type(this.bytes.slice(this.at, this.at + n).buffer);
+    // A copy of its own (Uint8Array's slice: node's Buffer.slice would share the whole pool).
+    const out = new Type(Uint8Array.prototype.slice.call(this.bytes, this.at, this.at + n).buffer);
     this.at += n;
     return out;
   }
@@ -122,4 +124,34 @@ export function parsePlanner(bytes, name = 'viewer_planner.bin.gz') {
   }
   f.end();
   return steps;
+}
+
+// viewer_frames.bin.gz, inflated: the depth of a recording's frames, one byte per pixel.
+export function parseFrames(bytes, name = 'viewer_frames.bin.gz') {
+  const f = new Fields(bytes, name);
+  f.magic('SCXVFRM1');
+  const count = f.u32(), width = f.u32(), height = f.u32(), maxRange = f.f32();
+  const times = f.array(Float64Array, count);
+  const depth = f.array(Uint8Array, count * width * height);
+  f.end();
+  return { count, width, height, maxRange, times, depth };
+}
+
+// viewer_completions.bin.gz, inflated: a recording's scene completions, their occupied voxels as bits.
+export function parseCompletions(bytes, name = 'viewer_completions.bin.gz') {
+  const f = new Fields(bytes, name);
+  f.magic('SCXVCMP1');
+  const completions = [];
+  for (let k = f.u32(); k > 0; --k) {
+    const time = f.f64(), voxelSize = f.f64();
+    const origin = f.array(Int32Array, 3), dims = f.array(Int32Array, 3);
+    const occupied = f.array(Uint8Array, Math.ceil((dims[0] * dims[1] * dims[2]) / 8));
+    const classes = f.array(Uint8Array, f.u32());
+    let bits = 0;
+    for (const b of occupied) for (let v = b; v; v &= v - 1) ++bits;
+    if (bits !== classes.length) throw new Error(`${name}: ${bits} occupied voxels but ${classes.length} classes at t = ${time}`);
+    completions.push({ time, voxelSize, origin, dims, occupied, classes });
+  }
+  f.end();
+  return completions;
 }

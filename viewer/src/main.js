@@ -41,6 +41,14 @@ async function main() {
   time.value = String(endTime);
   for (const [value, text] of Object.entries(SC_FILTERS)) $('sc-filter').add(new Option(text, value));
   $('labels').replaceChildren(...runs.map((r) => Object.assign(document.createElement('div'), { textContent: r.name })));
+  // A recording's depth images, one per run that has frames, under the 3-D view.
+  const frameCaptions = new Map();
+  for (const r of runs.filter((r) => r.depthCanvas)) {
+    const figure = document.createElement('figure');
+    frameCaptions.set(r, document.createElement('figcaption'));
+    figure.append(r.depthCanvas, frameCaptions.get(r));
+    $('frames').append(figure);
+  }
 
   const settings = () => ({
     filter: $('sc-filter').value,
@@ -51,6 +59,7 @@ async function main() {
     sc: $('show-sc').checked,
     nbvs: $('show-nbvs').checked,
     planner: $('show-planner').checked,
+    completion: $('show-completion').checked,
   });
 
   function render() {
@@ -72,14 +81,20 @@ async function main() {
     const s = settings();
     for (const run of runs) run.update(t, s);
     $('time-value').textContent = t.toFixed(1);
+    for (const [r, caption] of frameCaptions) {
+      const f = r.stats().frame;
+      caption.textContent = f ? `${r.name}: depth of frame ${f.index} at ${f.time.toFixed(1)} s (near dark, far bright, no return black)` : `${r.name}: no frame yet`;
+    }
     $('confidence-value').textContent = s.confidence.toFixed(2);
     cut.constant = Number($('z-cut').value);
     $('z-cut-value').textContent = cut.constant.toFixed(2);
     $('info').textContent = runs.map((r) => {
       const st = r.stats();
       const nbv = st.latestNbv ? `latest NBV at ${st.latestNbv.time.toFixed(1)} s (${st.latestNbv.kind}), utility ${st.latestNbv.utility}` : 'no NBV yet';
-      const plan = st.plannerStep ? `planner step at ${st.plannerStep.time.toFixed(1)} s: ${st.plannerStep.candidates} candidates` : 'no planner step';
-      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.nbvsShown} NBVs; ${nbv}; ${plan}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s`;
+      const p = st.plannerStep;
+      const rec = st.completion ? `; completion at ${st.completion.time.toFixed(1)} s: ${st.completion.voxels} occupied voxels` : '';
+      const plan = p ? `planner step at ${p.time.toFixed(1)} s: ${p.nodes} candidates, ${p.edges} tree edges, chosen branch of ${p.branch}, utility colour 0..${p.umax.toPrecision(3)}` : 'no planner step';
+      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.nbvsShown} NBVs (utility colour 0..${r.nbvUtilityMax.toPrecision(3)}); ${nbv}; ${plan}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s${rec}`;
     }).join('\n');
     const plot = $('metrics');
     plot.width = plot.clientWidth;
@@ -87,7 +102,7 @@ async function main() {
     render();
   }
 
-  for (const id of ['time', 'sc-filter', 'confidence', 'z-cut', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-nbvs', 'show-planner'])
+  for (const id of ['time', 'sc-filter', 'confidence', 'z-cut', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-nbvs', 'show-planner', 'show-completion'])
     $(id).addEventListener('input', update);
   controls.addEventListener('change', render);
   window.addEventListener('resize', update);

@@ -1,8 +1,11 @@
 // One run's files (fetched from `scx view`) and its three.js scene at a time t.
 import * as THREE from 'three';
-import { gunzip, parseCsv, parseMesh, parsePlanner, parseScTimeline } from './formats.js';
+import { gunzip, parseCompletions, parseCsv, parseFrames, parseMesh, parsePlanner, parseScTimeline } from './formats.js';
 import { ScTimeline, OCCUPIED_BIT, confidenceLevel } from './timeline.js';
 import { Trajectory } from './trajectory.js';
+import { plannerGeometry } from './planner.js';
+import { completionVoxels, depthImage } from './recording.js';
+import { countAtOrBefore } from './times.js';
 import { classColor, colorMap } from './colors.js';
 
 async function fetchBytes(url) {
@@ -19,9 +22,10 @@ async function fetchText(url) {
 export async function loadRun(entry) {
   const base = entry.url;
   // Files that not every run writes (no measured mesh without a TSDF; no planner file without
-  // mission.record_planner): asked for only when the run's listing has them.
+  // mission.record_planner or in a replay; frames and completions only in a recording's folder):
+  // asked for only when the run's listing has them.
   const optional = (name, parse) => (entry.files.includes(name) ? fetchBytes(base + name).then(gunzip).then(parse) : null);
-  const [summary, trajectory, nbv, metrics, sc, world, mesh, planner] = await Promise.all([
+  const [summary, trajectory, nbv, metrics, sc, world, mesh, planner, frames, completions] = await Promise.all([
     fetchText(base + 'summary.json').then(JSON.parse),
     fetchText(base + 'trajectory.csv').then(parseCsv),
     fetchText(base + 'nbv.csv').then(parseCsv),
@@ -30,8 +34,10 @@ export async function loadRun(entry) {
     fetchBytes(base + 'viewer_world.bin.gz').then(gunzip).then((b) => parseMesh(b, 'viewer_world.bin.gz')),
     optional('viewer_mesh.bin.gz', (b) => parseMesh(b, 'viewer_mesh.bin.gz')),
     optional('viewer_planner.bin.gz', (b) => parsePlanner(b)),
+    optional('viewer_frames.bin.gz', (b) => parseFrames(b)),
+    optional('viewer_completions.bin.gz', (b) => parseCompletions(b)),
   ]);
-  return { name: entry.name, summary, trajectory, nbv, metrics, sc, world, mesh, planner };
+  return { name: entry.name, summary, trajectory, nbv, metrics, sc, world, mesh, planner, frames, completions };
 }
 
 // A triangle mesh whose triangles are ordered by their attribute, so that a draw range shows those up to a value.
@@ -88,6 +94,7 @@ export class RunView {
     this.buildNbvs();
     this.buildPose();
     this.buildPlanner();
+    this.buildRecording();
   }
 
   get endTime() {
@@ -148,6 +155,7 @@ export class RunView {
     const n = this.nbvTimes.length;
     const utilities = c.utility ?? [];
     const umax = Math.max(1e-12, ...utilities.filter(Number.isFinite));
+    this.nbvUtilityMax = umax;
     this.nbvs = new THREE.InstancedMesh(new THREE.ConeGeometry(0.12, 0.35, 12), new THREE.MeshLambertMaterial(),
       Math.max(1, n));
     const m = new THREE.Matrix4(), q = new THREE.Quaternion();
@@ -176,11 +184,14 @@ export class RunView {
     this.scene.add(this.pose);
   }
 
-  // The planner's tree (edges from each candidate to its parent) or frontier clusters and tour, and its
-  // candidates coloured by utility, at one replanning step; rebuilt when the step changes.
+  // The planner's tree (edges from each candidate to its parent, the chosen branch in black) or
+  // frontier clusters (orange voxels) and tour (purple), its candidates coloured by utility, at one
+  // replanning step; rebuilt when the step changes.
   buildPlanner() {
     this.planner = new THREE.Group();
     this.plannerStep = null;
+    this.plannerTimes = (this.data.planner ?? []).map((s) => s.time);
+    this.plannerDrawn = { nodes: 0, edges: 0, branch: 0 };
     this.scene.add(this.planner);
   }
 
@@ -191,47 +202,74 @@ export class RunView {
       child.geometry.dispose();
       this.planner.remove(child);
     }
-    const step = index === null ? null : this.data.planner[index];
-    if (!step) return;
-    const pos = (i) => [step.floats[7 * i], step.floats[7 * i + 1], step.floats[7 * i + 2]];
-    const byId = new Map();
-    for (let i = 0; i < step.count; ++i) byId.set(step.ints[3 * i], i);
-    const edges = [], points = [], colors = [];
-    let umax = 1e-12;
-    for (let i = 0; i < step.count; ++i) umax = Math.max(umax, step.floats[7 * i + 6]);
-    for (let i = 0; i < step.count; ++i) {
-      points.push(...pos(i));
-      colors.push(...colorMap(step.floats[7 * i + 6] / umax));
-      const parent = byId.get(step.ints[3 * i + 1]);
-      if (parent !== undefined) edges.push(...pos(parent), ...pos(i));
-    }
-    const add = (object) => this.planner.add(object);
+    this.plannerDrawn = { nodes: 0, edges: 0, branch: 0 };
+    if (index === null) return;
+    const g = plannerGeometry(this.data.planner[index]);
     const geometry = (values, colorValues) => {
-      const g = new THREE.BufferGeometry();
-      g.setAttribute('position', new THREE.Float32BufferAttribute(values, 3));
-      if (colorValues) g.setAttribute('color', new THREE.Float32BufferAttribute(colorValues, 3));
-      return g;
+      const b = new THREE.BufferGeometry();
+      b.setAttribute('position', new THREE.BufferAttribute(values, 3));
+      if (colorValues) b.setAttribute('color', new THREE.BufferAttribute(colorValues, 3));
+      return b;
     };
-    if (edges.length) add(new THREE.LineSegments(geometry(edges), new THREE.LineBasicMaterial({ color: 0x555555 })));
-    if (points.length) add(new THREE.Points(geometry(points, colors), new THREE.PointsMaterial({ size: 0.12, vertexColors: true })));
-    const tour = [...step.tour].map((id) => byId.get(id)).filter((i) => i !== undefined).flatMap(pos);
-    if (tour.length > 3) add(new THREE.Line(geometry(tour), new THREE.LineBasicMaterial({ color: 0x9467bd })));
-    const frontier = step.clusters.flatMap((c) => [...c.voxels]);
-    if (frontier.length) add(new THREE.Points(geometry(frontier), new THREE.PointsMaterial({ size: 0.06, color: 0xff7f0e })));
-    const chosen = byId.get(step.chosen);
-    if (chosen !== undefined) {
+    const add = (name, object) => this.planner.add(Object.assign(object, { name }));
+    const umax = Math.max(1e-12, ...g.utilities);
+    const colors = new Float32Array(g.nodes.length);
+    g.utilities.forEach((u, i) => colors.set(colorMap(u / umax), 3 * i));
+    if (g.edges.length) add('edges', new THREE.LineSegments(geometry(g.edges), new THREE.LineBasicMaterial({ color: 0x555555 })));
+    if (g.nodes.length) add('nodes', new THREE.Points(geometry(g.nodes, colors), new THREE.PointsMaterial({ size: 0.12, vertexColors: true })));
+    if (g.branch.length > 3) add('branch', new THREE.Line(geometry(g.branch), new THREE.LineBasicMaterial({ color: 0x000000 })));
+    if (g.tour.length > 3) add('tour', new THREE.Line(geometry(g.tour), new THREE.LineBasicMaterial({ color: 0x9467bd })));
+    if (g.frontier.length) add('frontier', new THREE.Points(geometry(g.frontier), new THREE.PointsMaterial({ size: 0.06, color: 0xff7f0e })));
+    if (g.branch.length) {
       const marker = new THREE.Mesh(new THREE.SphereGeometry(0.12, 12, 8), new THREE.MeshLambertMaterial({ color: 0x000000 }));
-      marker.position.set(...pos(chosen));
-      add(marker);
+      marker.position.set(g.branch[0], g.branch[1], g.branch[2]);
+      add('chosen', marker);
     }
+    // Counted from what the scene holds, so that the browser test checks the drawing, not the file.
+    const drawn = (name) => this.planner.getObjectByName(name)?.geometry.getAttribute('position').count ?? 0;
+    this.plannerDrawn = { nodes: drawn('nodes'), edges: drawn('edges') / 2, branch: g.branch.length / 3,
+      umax: g.utilities.length ? umax : 0 };
   }
 
-  // The last replanning step at or before t (null before the first or without a planner file).
-  plannerStepAt(t) {
-    const steps = this.data.planner ?? [];
-    let k = -1;
-    while (k + 1 < steps.length && steps[k + 1].time <= t + 1e-9) ++k;
-    return k < 0 ? null : k;
+  // A recording's frames (their depth on a 2-D canvas, `depthCanvas`, which the page places) and its
+  // completions (the occupied voxels of the latest one, coloured by class).
+  buildRecording() {
+    const completions = this.data.completions ?? [];
+    this.completionTimes = completions.map((c) => c.time);
+    this.frameShown = null;
+    this.completionShown = null;
+    const size = (completions[0]?.voxelSize ?? this.sc.voxelSize) * 0.9;
+    this.completion = new THREE.InstancedMesh(new THREE.BoxGeometry(size, size, size),
+      new THREE.MeshLambertMaterial({ transparent: true, opacity: 0.55 }), Math.max(1, ...completions.map((c) => c.classes.length)));
+    this.completion.count = 0;
+    this.completion.frustumCulled = false;
+    this.scene.add(this.completion);
+    const frames = this.data.frames;
+    this.depthCanvas = frames ? Object.assign(document.createElement('canvas'), { width: frames.width, height: frames.height }) : null;
+  }
+
+  showFrame(index) {
+    if (index === this.frameShown || !this.depthCanvas) return;
+    this.frameShown = index;
+    const ctx = this.depthCanvas.getContext('2d');
+    const { width, height } = this.data.frames;
+    if (index === null) ctx.clearRect(0, 0, width, height);
+    else ctx.putImageData(new ImageData(depthImage(this.data.frames, index), width, height), 0, 0);
+  }
+
+  showCompletion(index) {
+    if (index === this.completionShown) return;
+    this.completionShown = index;
+    const { centers, classes } = index === null ? { centers: [], classes: [] } : completionVoxels(this.data.completions[index]);
+    const m = new THREE.Matrix4(), color = new THREE.Color();
+    for (let k = 0; k < classes.length; ++k) {
+      m.makeTranslation(centers[3 * k], centers[3 * k + 1], centers[3 * k + 2]);
+      this.completion.setMatrixAt(k, m);
+      this.completion.setColorAt(k, color.setRGB(...classColor(classes[k])));
+    }
+    this.completion.count = classes.length;
+    this.completion.instanceMatrix.needsUpdate = true;
+    if (this.completion.instanceColor) this.completion.instanceColor.needsUpdate = true;
   }
 
   // Shows the run at time t with the given settings.
@@ -240,13 +278,10 @@ export class RunView {
     this.world.visible = settings.world;
     if (this.measured) {
       this.measured.visible = settings.measured;
-      let k = 0;
-      while (k < this.measuredTimes.length && this.measuredTimes[k] <= t + 1e-9) ++k;
-      this.measured.geometry.setDrawRange(0, 3 * k);
+      this.measured.geometry.setDrawRange(0, 3 * countAtOrBefore(this.measuredTimes, t));
     }
     this.trajectoryLine.geometry.setDrawRange(0, this.trajectory.countUpTo(t));
-    let nbvCount = 0;
-    while (nbvCount < this.nbvTimes.length && this.nbvTimes[nbvCount] <= t + 1e-9) ++nbvCount;
+    const nbvCount = countAtOrBefore(this.nbvTimes, t);
     this.nbvs.count = nbvCount;
     this.nbvs.visible = settings.nbvs;
     this.latestNbv = nbvCount > 0 ? nbvCount - 1 : null;
@@ -262,8 +297,14 @@ export class RunView {
       this.shown = key;
     }
     this.scVoxels.visible = settings.sc;
-    this.showPlannerStep(this.plannerStepAt(t));
+    const step = countAtOrBefore(this.plannerTimes, t) - 1;  // the plan the robot was flying at t
+    this.showPlannerStep(step < 0 ? null : step);
     this.planner.visible = settings.planner;
+    const frame = this.data.frames ? countAtOrBefore(this.data.frames.times, t) - 1 : -1;
+    this.showFrame(frame < 0 ? null : frame);
+    const completion = countAtOrBefore(this.completionTimes, t) - 1;
+    this.showCompletion(completion < 0 ? null : completion);
+    this.completion.visible = settings.completion;
     this.sample = s;
   }
 
@@ -301,7 +342,11 @@ export class RunView {
       latestNbv: nbv === null ? null : { time: c.time_s[nbv], kind: c.kind[nbv], utility: c.utility[nbv] },
       measuredTriangles: this.measured ? this.measured.geometry.drawRange.count / 3 : 0,
       plannerStep: this.plannerStep === null ? null : {
-        time: this.data.planner[this.plannerStep].time, candidates: this.data.planner[this.plannerStep].count },
+        index: this.plannerStep, time: this.data.planner[this.plannerStep].time,
+        candidates: this.data.planner[this.plannerStep].count, ...this.plannerDrawn },
+      frame: this.frameShown === null ? null : { index: this.frameShown, time: this.data.frames.times[this.frameShown] },
+      completion: this.completionShown === null ? null : {
+        index: this.completionShown, time: this.completionTimes[this.completionShown], voxels: this.completion.count },
     };
   }
 }

@@ -2,6 +2,8 @@
 // a voxel's state at sample s is its last event at or before s; it is measured at s when its first
 // measurement is at or before s.
 
+import { countAtOrBefore } from './times.js';
+
 export const OCCUPIED_BIT = 0x80;
 
 // The filters of the SC voxels; `sc_voxels` selects what the run's sc_voxels.ply holds at the end.
@@ -35,13 +37,7 @@ export class ScTimeline {
 
   // The last sample at or before time t (-1 before the first).
   sampleAt(t) {
-    let lo = 0, hi = this.sampleTimes.length;
-    while (lo < hi) {
-      const mid = (lo + hi) >> 1;
-      if (this.sampleTimes[mid] <= t + 1e-9) lo = mid + 1;
-      else hi = mid;
-    }
-    return lo - 1;
+    return countAtOrBefore(this.sampleTimes, t) - 1;
   }
 
   // Brings `state` and `label` to sample s, forward from the current one or replaying from the start.

@@ -1,4 +1,5 @@
 // The flown trajectory (trajectory.csv): its speed and the pose at any time.
+import { countAtOrBefore } from './times.js';
 
 export class Trajectory {
   constructor(columns) {
@@ -16,9 +17,7 @@ export class Trajectory {
 
   // The points flown up to time t.
   countUpTo(t) {
-    let n = 0;
-    while (n < this.time.length && this.time[n] <= t + 1e-9) ++n;
-    return n;
+    return countAtOrBefore(this.time, t);
   }
 
   // Position and yaw at time t, linear between the samples (yaw along the shorter arc).

@@ -2,7 +2,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { gzipSync } from 'node:zlib';
 import { gunzip, parseCsv, parseMesh, parsePlanner, parseScTimeline, plyVertexCount } from '../src/formats.js';
-import { plannerBytes, scTimelineBytes } from './sc_file.js';
+import { plannerBytes, scTimelineBytes } from './file_bytes.js';
 
 test('gunzip inflates what gzip wrote', async () => {
   const raw = new TextEncoder().encode('scx '.repeat(1000));
@@ -86,4 +86,12 @@ test('parsePlanner reads each step: candidates, clusters and tour', () => {
   assert.equal(steps[1].clusters[0].id, 3);
   assert.deepEqual([...steps[1].tour], [3]);
   assert.throws(() => parsePlanner(plannerBytes([]).subarray(0, 10)), /truncated/);
+});
+
+test('the parsers read a node Buffer (a view into a larger pool) as they read a Uint8Array', () => {
+  const bytes = plannerBytes([{ time: 1, chosen: 0, candidates: [[0, -1, -1, 1, 2, 3, 0, 0, 0, 0.5]], clusters: [], tour: [] }]);
+  const pooled = Buffer.from(bytes);  // small Buffers share node's 8-kB pool, at an offset
+  const [step] = parsePlanner(pooled);
+  assert.deepEqual([...step.ints], [0, -1, -1]);
+  assert.deepEqual([...step.floats], [1, 2, 3, 0, 0, 0, 0.5]);
 });

@@ -2,7 +2,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { parseScTimeline } from '../src/formats.js';
 import { ScTimeline, confidenceLevel } from '../src/timeline.js';
-import { scTimelineBytes } from './sc_file.js';
+import { scTimelineBytes } from './file_bytes.js';
 
 const NEVER = 0xffffffff;
 // Three voxels over three samples (t = 0, 1, 2):
