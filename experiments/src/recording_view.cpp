@@ -23,7 +23,12 @@ std::string replayOverride(const std::string& recording_file) { return "mission.
 
 bool upToDate(const std::string& folder, const std::string& recording_file) {
   if (!runFinished(folder)) return false;
-  const RunSettings settings = finishedRunSettings(folder);
+  RunSettings settings;
+  try {
+    settings = finishedRunSettings(folder);
+  } catch (const Error&) {
+    return false;  // a malformed marker: converted again
+  }
   if (settings.overrides != std::vector<std::string>{replayOverride(recording_file)}) return false;
   std::error_code ec;
   const auto marker = fs::last_write_time(folder + "/" + kCompletionMarker, ec);

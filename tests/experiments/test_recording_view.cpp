@@ -161,7 +161,13 @@ TEST(RecordingView, ReusesAFinishedFolderAndRebuildsAStaleOne) {
   // A newer recording (the run recorded again) is converted again.
   std::filesystem::last_write_time(file, first + std::chrono::seconds(5));
   experiments::recordingViewFolder(file);
-  EXPECT_GT(std::filesystem::last_write_time(marker), first);
+  const auto second = std::filesystem::last_write_time(marker);
+  EXPECT_GT(second, first);
+  // A malformed marker (an interrupted or foreign folder) too.
+  std::filesystem::last_write_time(file, first);  // older than the marker: only the marker decides
+  core::writeTextAtomic(marker, "{}\n");
+  experiments::recordingViewFolder(file);
+  EXPECT_NO_THROW(experiments::finishedRunSettings(folder));
 }
 
 TEST(RecordingView, RefusesAFileThatIsNoRecording) {
