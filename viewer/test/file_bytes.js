@@ -1,4 +1,7 @@
-// The bytes of a viewer_sc.bin.gz (inflated) as experiments/viewer_outputs.cpp writes them, for the tests.
+// The bytes of the viewer files (inflated) as experiments/viewer_outputs.cpp and recording_view.cpp write
+// them, for the tests.
+
+// viewer_sc.bin.gz.
 export function scTimelineBytes({ voxelSize, times, eventsPerSample, voxels, firstMeasured, events }) {
   // Voxel indices and event voxels go as differences to the previous entry (event voxels: in their sample).
   const deltas = voxels.map((v, i) => (i === 0 ? v : v.map((c, k) => c - voxels[i - 1][k])));
@@ -11,13 +14,7 @@ export function scTimelineBytes({ voxelSize, times, eventsPerSample, voxels, fir
     new Uint32Array([events.length]), new Uint32Array(eventDeltas), new Uint8Array(events.map((e) => e[1])),
     new Uint8Array(events.map((e) => e[2])),
   ];
-  const out = new Uint8Array(parts.reduce((n, p) => n + p.byteLength, 0));
-  let at = 0;
-  for (const p of parts) {
-    out.set(new Uint8Array(p.buffer, p.byteOffset, p.byteLength), at);
-    at += p.byteLength;
-  }
-  return out;
+  return concat(parts);
 }
 
 // The bytes of a viewer_planner.bin.gz (inflated): steps of { time, chosen, candidates: [[id, parent,
@@ -32,6 +29,33 @@ export function plannerBytes(steps) {
       parts.push(new Int32Array([c.id]), new Float32Array(c.centroid), new Uint32Array([c.voxels.length]), new Float32Array(c.voxels.flat()));
     parts.push(new Uint32Array([s.tour.length]), new Int32Array(s.tour));
   }
+  return concat(parts);
+}
+
+// viewer_frames.bin.gz: { width, height, maxRange, times, depth: one array of bytes per frame }.
+export function framesBytes({ width, height, maxRange, times, depth }) {
+  return concat([new TextEncoder().encode('SCXVFRM1'), new Uint32Array([times.length, width, height]),
+    new Float32Array([maxRange]), new Float64Array(times), new Uint8Array(depth.flat())]);
+}
+
+// viewer_completions.bin.gz: completions of { time, voxelSize, origin, dims, occupied: [[x, y, z, class]] }.
+export function completionsBytes(completions) {
+  const parts = [new TextEncoder().encode('SCXVCMP1'), new Uint32Array([completions.length])];
+  for (const c of completions) {
+    const [dx, dy, dz] = c.dims;
+    const bits = new Uint8Array(Math.ceil((dx * dy * dz) / 8));
+    const sorted = [...c.occupied].sort((a, b) => (a[0] + dx * (a[1] + dy * a[2])) - (b[0] + dx * (b[1] + dy * b[2])));
+    for (const [x, y, z] of sorted) {
+      const v = x + dx * (y + dy * z);
+      bits[v >> 3] |= 1 << (v & 7);
+    }
+    parts.push(new Float64Array([c.time, c.voxelSize]), new Int32Array([...c.origin, ...c.dims]), bits,
+      new Uint32Array([sorted.length]), new Uint8Array(sorted.map((o) => o[3])));
+  }
+  return concat(parts);
+}
+
+function concat(parts) {
   const out = new Uint8Array(parts.reduce((n, p) => n + p.byteLength, 0));
   let at = 0;
   for (const p of parts) {
