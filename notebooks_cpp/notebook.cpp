@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "scx/core/data_files.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/experiments/report.h"
@@ -18,7 +19,7 @@ namespace {
 constexpr const char* kSmokeOverrides[] = {"mission.budget_s=10", "mission.eval_period=5", "world.generator.size=6,5"};
 
 void runSweepOf(const Args& args, const std::string& study) {
-  const std::string file = "experiments/sweeps/" + study + ".yaml";
+  const std::string file = core::findDataFile("experiments/sweeps/" + study + ".yaml");
   experiments::SweepSpec spec = experiments::selectRuns(experiments::loadSweep(file), args.worlds, args.seeds);
   experiments::SweepOptions options;
   options.jobs = args.jobs;

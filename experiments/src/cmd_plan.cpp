@@ -139,7 +139,7 @@ void runPlan(const PlanArgs& args) {
 void addPlanCommand(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "run the scenario's planner once on a saved or replayed map");
-  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->transform(existingDataFile());
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--maps", args->maps, "run directory of `scx explore` (measured.map, sc_layer.map, trajectory.csv)");
   cmd->add_option("--replay", args->replay, "recording of `scx explore --record`");

@@ -9,10 +9,12 @@
 
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
+#include "scx/experiments/build_info.h"
 #include "scx/experiments/plot.h"
 #include "scx/experiments/viewer_outputs.h"
 #include "scx/maps/layer_file.h"
 #include "scx/maps/mesh.h"
+#include "scx/maps/octomap_export.h"
 
 namespace scx::experiments {
 namespace {
@@ -78,6 +80,9 @@ nlohmann::json yamlToJson(const YAML::Node& node) {
   const std::string& s = node.Scalar();
   if (s == "true" || s == "false") return s == "true";
   char* end = nullptr;
+  // Whole numbers stay integers (seeds, counts), so that the config reads back as it was written.
+  const long long i = std::strtoll(s.c_str(), &end, 10);
+  if (!s.empty() && *end == '\0') return i;
   const double v = std::strtod(s.c_str(), &end);
   if (!s.empty() && *end == '\0' && std::isfinite(v)) return v;
   return s;
@@ -108,7 +113,9 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
   nlohmann::json stages = nlohmann::json::object();
   for (size_t i = 0; i < static_cast<size_t>(Stage::Count); ++i)
     stages[toString(static_cast<Stage>(i))] = result.stage_wall_s[i];
-  return {{"config", yamlToJson(sc.resolved)},
+  const BuildInfo build = buildInfo();
+  return {{"scx", {{"version", build.version}, {"commit", build.commit}}},
+          {"config", yamlToJson(sc.resolved)},
           {"seed", sc.seed},
           {"sim_time_s", result.sim_time_s},
           {"budget_s", sc.mission.budget_s},
@@ -134,17 +141,30 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
             {"E_M", expectedPerformance(times, series(result.metrics, &MapMetrics::M))}}}};
 }
 
+void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std::string& path) {
+  std::ostringstream traj;
+  traj << "time_s,x,y,z,yaw,vx,vy,vz\n";
+  for (const auto& s : flown)
+    traj << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", s.time, s.position.x(),
+                        s.position.y(), s.position.z(), s.yaw, s.velocity.x(), s.velocity.y(), s.velocity.z());
+  core::writeTextAtomic(path, traj.str());
+}
+
+void writeTumTrajectory(const std::vector<dynamics::MavState>& flown, const std::string& path) {
+  std::ostringstream tum;
+  for (const auto& s : flown)
+    tum << fmt::format("{:.3f} {:.4f} {:.4f} {:.4f} 0 0 {:.9f} {:.9f}\n", s.time, s.position.x(), s.position.y(),
+                       s.position.z(), std::sin(0.5 * s.yaw), std::cos(0.5 * s.yaw));
+  core::writeTextAtomic(path, tum.str());
+}
+
 void writeMissionOutputs(const Mission& mission, const MissionResult& result, const std::string& dir) {
   core::makeDirectories(dir);
   writeMetricsCsv(result.metrics, dir + "/metrics.csv");
   core::writeTextAtomic(dir + "/summary.json", missionSummary(mission, result).dump(2) + "\n");
 
-  std::ostringstream traj;
-  traj << "time_s,x,y,z,yaw,vx,vy,vz\n";
-  for (const auto& s : result.flown)
-    traj << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", s.time, s.position.x(),
-                        s.position.y(), s.position.z(), s.yaw, s.velocity.x(), s.velocity.y(), s.velocity.z());
-  core::writeTextAtomic(dir + "/trajectory.csv", traj.str());
+  writeTrajectoryCsv(result.flown, dir + "/trajectory.csv");
+  writeTumTrajectory(result.flown, dir + "/trajectory.tum");
   std::ostringstream motions;
   motions << "time_s,kind,x,y,z,yaw,utility,backend\n";
   for (const auto& n : result.nbvs)
@@ -154,6 +174,8 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   core::writeTextAtomic(dir + "/nbv.csv", motions.str());
 
   mission.measured().save(dir + "/measured.map");
+  const core::GroundTruthGrid& truth = mission.groundTruth();
+  maps::writeOctomapBinary(mission.measured(), truth.origin(), truth.dims(), dir + "/measured.bt");
   maps::writeLayerFile(mission.scLayer(), dir + "/sc_layer.map", "sc");
   if (maps::Mesh mesh; mission.measured().surfaceMesh(mesh)) maps::writeMeshPly(mesh, dir + "/measured_mesh.ply");
   writeScVoxelsPly(mission, dir + "/sc_voxels.ply");

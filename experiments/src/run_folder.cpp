@@ -26,7 +26,7 @@ bool isTemporaryOf(const std::string& name, const std::string& file) { return na
 
 const std::vector<std::string>& runFileNames() {
   static const std::vector<std::string> names = {
-      "metrics.csv",   "summary.json",      "trajectory.csv", "nbv.csv",      "measured.map",
+      "metrics.csv",   "summary.json",      "trajectory.csv", "trajectory.tum", "measured.bt", "nbv.csv",      "measured.map",
       "sc_layer.map",  "measured_mesh.ply", "sc_voxels.ply",  "coverage.dat", "coverage.gp",
       "coverage.png",  "quality.dat",       "quality.gp",     "quality.png",  "recording.screc",
       "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", "viewer_planner.bin.gz",

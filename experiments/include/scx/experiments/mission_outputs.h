@@ -20,6 +20,11 @@ namespace scx::experiments {
 
 void writeMetricsCsv(const std::vector<MetricsSample>& metrics, const std::string& path);
 nlohmann::json missionSummary(const Mission& mission, const MissionResult& result);
+// trajectory.csv (time_s, x, y, z, yaw [rad], vx, vy, vz) and the same poses in TUM format
+// (`timestamp tx ty tz qx qy qz qw`, the body frame in the world frame: a yaw about z), as evo and
+// other SLAM and planning tools read it.
+void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std::string& path);
+void writeTumTrajectory(const std::vector<dynamics::MavState>& flown, const std::string& path);
 void writeMissionOutputs(const Mission& mission, const MissionResult& result, const std::string& dir);
 
 // A YAML tree as JSON (scalars become numbers or booleans where they parse as such).
