@@ -69,6 +69,7 @@ std::string BinaryReader::readString() {
 
 void BinaryReader::extract(void* out, size_t bytes) {
   if (bytes > remaining()) fail("unexpected end of data (truncated)");
+  if (bytes == 0) return;  // `out` may be an empty vector's null data(), which memcpy must not get
   std::memcpy(out, buffer_.data() + pos_, bytes);
   pos_ += bytes;
 }

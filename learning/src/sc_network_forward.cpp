@@ -8,8 +8,12 @@
 
 // The convolutions run in an AVX2/FMA clone where the core has them (every machine of this project
 // does) and in the baseline SSE2 build elsewhere; the kernels below are inlined into both. Products
-// and sums fuse into FMAs (one rounding instead of two).
+// and sums fuse into FMAs (one rounding instead of two); clang (the sanitizer build) spells it its own way.
+#if defined(__clang__)
+#pragma clang fp contract(fast)
+#else
 #pragma GCC optimize("fp-contract=fast")
+#endif
 // Vectors are passed only between always-inlined helpers, never across an ABI boundary.
 #pragma GCC diagnostic ignored "-Wpsabi"
 #define SCX_FORWARD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))

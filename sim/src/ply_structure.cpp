@@ -76,9 +76,11 @@ class Checker {
     if (pos_ != bytes_.size()) fail(std::to_string(bytes_.size() - pos_) + " bytes after the declared elements");
   }
 
+  // One element per line, as assimp reads them: a value on the next line, an empty line or a value
+  // too many would shift every element after it.
   void asciiBody(const std::vector<Element>& elements) {
     for (const Element& e : elements) {
-      for (uint64_t i = 0; i < e.count; ++i)
+      for (uint64_t i = 0; i < e.count; ++i) {
         for (const Property& p : e.properties) {
           if (p.count_size > 0) {
             uint64_t n = 0;
@@ -90,6 +92,10 @@ class Checker {
             number(token(e, i), p.integer, e, i);
           }
         }
+        skipBlanks();
+        if (pos_ < bytes_.size() && bytes_[pos_] != '\n') fail("more values than declared in " + e.name + " " + std::to_string(i));
+        ++pos_;
+      }
     }
     while (pos_ < bytes_.size() && std::isspace(bytes_[pos_])) ++pos_;
     if (pos_ != bytes_.size()) fail("data after the declared elements");
@@ -115,8 +121,14 @@ class Checker {
     return n;
   }
 
+  // Spaces within a line.
+  void skipBlanks() {
+    while (pos_ < bytes_.size() && bytes_[pos_] != '\n' && std::isspace(bytes_[pos_])) ++pos_;
+  }
+
+  // The next value on the current line of element `i` of `e`.
   std::string token(const Element& e, uint64_t i) {
-    while (pos_ < bytes_.size() && std::isspace(bytes_[pos_])) ++pos_;
+    skipBlanks();
     const size_t start = pos_;
     while (pos_ < bytes_.size() && !std::isspace(bytes_[pos_])) ++pos_;
     if (start == pos_) fail("truncated: " + e.name + " " + std::to_string(i) + " of " + std::to_string(e.count));
@@ -127,7 +139,7 @@ class Checker {
     char* end = nullptr;
     if (integer) std::strtoll(t.c_str(), &end, 10);
     else std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0')
+    if (end == t.c_str() || end != t.c_str() + t.size())  // a NUL inside the value ends strtod early
       fail("malformed value '" + t.substr(0, 32) + "' in " + e.name + " " + std::to_string(i));
   }
 

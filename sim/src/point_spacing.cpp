@@ -62,6 +62,8 @@ double medianPointSpacing(const std::vector<Eigen::Vector3d>& points) {
   std::sort(extent.data(), extent.data() + 3);
   double cell = 2.0 * std::sqrt(std::max(extent[1] * extent[2], extent[2] * extent[2] * 1e-6) /
                                 static_cast<double>(points.size()));
+  // A cloud a few hundred orders of magnitude below a metre squares to zero: no cells to search.
+  if (!(cell >= std::numeric_limits<double>::min())) return 0.0;
   const size_t stride = std::max<size_t>(1, points.size() / kSamples);
   const size_t sampled = (points.size() + stride - 1) / stride;
   for (int attempt = 0; attempt < 12; ++attempt, cell *= 2.0) {

@@ -46,6 +46,25 @@ TEST(BinaryIo, RoundTripAndDamageIsRefused) {
   EXPECT_THROW(BinaryReader(path, "SCXTEST1", 3), scx::Error);
 }
 
+TEST(BinaryIo, EmptyAndOverlongVectors) {
+  // Found by fuzz_model_file: an empty vector passed its null data() to memcpy (UBSan), and a length
+  // near 2^64 wrapped the size check (length * element size) and reached the allocation.
+  const std::string path = scx::test::tempPath("bin_vectors.bin");
+  BinaryWriter w("SCXTEST1", 3);
+  w.writeVector(std::vector<int32_t>{});
+  w.write<uint64_t>((uint64_t{1} << 62) + 1);  // times 4 bytes wraps to 4
+  w.write<int32_t>(7);
+  w.save(path);
+  BinaryReader r(path, "SCXTEST1", 3);
+  EXPECT_TRUE(r.readVector<int32_t>().empty());
+  try {
+    r.readVector<int32_t>();
+    FAIL();
+  } catch (const scx::Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": vector length exceeds the file");
+  }
+}
+
 TEST(GroundTruthGrid, SaveLoadRoundTrip) {
   GroundTruthGrid g(0.1, VoxelIndex(-2, -2, -1), Eigen::Vector3i(6, 5, 4));
   g.setLabel(VoxelIndex(0, 0, 0), 3);

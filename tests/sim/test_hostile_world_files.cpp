@@ -162,6 +162,31 @@ TEST(HostileWorldFiles, PlyWithMissingFacesOrTruncatedDataIsRefused) {
                   "2 face elements exceed world.limits.max_faces = 1"));
 }
 
+TEST(HostileWorldFiles, AsciiPlyElementsAreOnePerLine) {
+  // Found by fuzz_mesh: a NUL inside a value ended the value check early, and assimp, which reads one
+  // element per line, then aborted in its triangulation (an ai_assert).
+  EXPECT_TRUE(has(refusal("nul.ply", plyHeader("ascii", 2) + "0 0 0\n1 0 0" + std::string(1, '\0') +
+                                         "\n\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"),
+                  "malformed value '0"));
+  EXPECT_TRUE(has(refusal("empty_line.ply", plyHeader("ascii", 1) + "0 0 0\n\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n"),
+                  "truncated: vertex 1 of 4"));
+  EXPECT_TRUE(has(refusal("split.ply", plyHeader("ascii", 1) + "0 0\n0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n"),
+                  "truncated: vertex 0 of 4"));
+  EXPECT_TRUE(has(refusal("joined.ply", plyHeader("ascii", 1) + "0 0 0 1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n"),
+                  "more values than declared in vertex 0"));
+  const std::string crlf = plyHeader("ascii", 1) + "0 0 0\r\n1 0 0\r\n1 1 0 \r\n0 1 0\r\n3 0 1 2\r\n";
+  EXPECT_EQ(sim::loadWorldFile(write("crlf.ply", crlf)).meshes.size(), 1u);
+}
+
+TEST(HostileWorldFiles, ACloudTooSmallToMeasureHasNoSpacing) {
+  // Found by fuzz_pcd: two points 1e-200 m apart gave zero-sized search cells, and the cell of a
+  // point was NaN cast to an integer (undefined behaviour, UBSan).
+  const std::string doubles = "FIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\n";
+  const auto world = sim::loadWorldFile(write("speck.pcd", pcdHeader(doubles, "2", "ascii") + "0 0 0\n0 0 1e-200\n"));
+  ASSERT_EQ(world.clouds.size(), 1u);
+  EXPECT_EQ(world.clouds[0].spacing, 0.0);
+}
+
 TEST(HostileWorldFiles, FilesAreKnownByTheirContent) {
   const std::string cloud = pcdHeader(kXyz, "1", "ascii") + "1 2 3\n";
   EXPECT_EQ(sim::loadWorldFile(write("cloud.txt", cloud)).clouds.size(), 1u);

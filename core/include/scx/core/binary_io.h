@@ -53,7 +53,8 @@ class BinaryReader {
   template <class T>
   std::vector<T> readVector(uint64_t max_elements = UINT64_MAX) {
     const auto n = read<uint64_t>();
-    if (n > max_elements || n * sizeof(T) > remaining()) fail("vector length exceeds the file");
+    // n > remaining() / sizeof(T), not n * sizeof(T) > remaining(): the product wraps for n near 2^64.
+    if (n > max_elements || n > remaining() / sizeof(T)) fail("vector length exceeds the file");
     std::vector<T> values(n);
     extract(values.data(), n * sizeof(T));
     return values;
