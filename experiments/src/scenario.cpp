@@ -51,7 +51,9 @@ Scenario Scenario::fromYaml(const YAML::Node& root) {
   Scenario s;
   s.resolved = YAML::Clone(root);
   const YAML::Node& const_root = root;  // const access creates no keys
-  s.planner_bounds_from_world = !(const_root["planner"] && const_root["planner"]["bounds"]);
+  // A `planner` that is no mapping is refused by its ConfigNode below; yaml-cpp throws on its subscript.
+  const YAML::Node planner = const_root["planner"];
+  s.planner_bounds_from_world = !(planner && planner.IsMap() && planner["bounds"]);
   core::ConfigNode node(root, "");
   node.get("seed", s.seed);
   s.world.read(node.child("world"));
