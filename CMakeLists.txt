@@ -204,6 +204,7 @@ set_tests_properties(viewer_unit viewer_browser PROPERTIES LABELS viewer)
 # Target `fuzz_targets`: one executable fuzz_<reader> per tests/fuzz/fuzz_<reader>.cpp, run by
 # scripts/fuzz.sh with its seed corpus tests/fuzz/corpus/<reader>/.
 get_property(scx_all_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+# The folders are those of scripts/test.sh's `ctest -L` (a test carries its folder as its label).
 set(scx_torch_free_tests ${scx_all_targets})
 list(FILTER scx_torch_free_tests INCLUDE REGEX "^scx_test_(core|sim|maps|dynamics|planners)_")
 add_custom_target(sanitizer_tests DEPENDS ${scx_torch_free_tests})
