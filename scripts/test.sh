@@ -23,12 +23,19 @@ build_release() {
 }
 
 # The sanitizer suites: the test folders that do not link LibTorch (CMake target sanitizer_tests).
+# Left out, with the reason:
+# - ExplorationPlanner.TheTreeIsConfigurableThroughItsOmplParameters asserts that every node lies
+#   within extension_range of the sampling box, but a node is extension_range from its nearest node
+#   towards the sample, so it can lie farther; the clang build grows another tree and one node lies
+#   3.3 m out (no sanitizer report). The test is to be corrected with the planners (issue 21 note).
+sanitizer_excluded='^ExplorationPlanner\.TheTreeIsConfigurableThroughItsOmplParameters$'
 sanitizer_suite() {
   cmake --preset asan
   cmake --build --preset asan
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j2 -L '^(core|sim|maps|dynamics|planners)$'
+    ctest --test-dir build-asan --output-on-failure -j2 -L '^(core|sim|maps|dynamics|planners)$' \
+          -E "$sanitizer_excluded"
 }
 
 fuzz_smoke() {

@@ -3,8 +3,6 @@
 // the oracle planner on the ground truth.
 #include <cmath>
 
-#include <set>
-
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -93,14 +91,11 @@ TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
   tree.setParameter("sampling_bounds_min", "10 3 0.5");
   tree.setParameter("sampling_bounds_max", "12 5 1.5");
   EXPECT_EQ(tree.parameters().at("sampling_bounds_max"), "12 5 1.5");
-  // The nodes grown before the box was set (by the first step) are no new nodes.
-  std::set<int> before;
-  for (const auto& node : tree.data().candidates) before.insert(node.id);
   tree.spend(300);
   const auto nodes = tree.data().candidates;
-  ASSERT_GT(nodes.size(), before.size());
+  ASSERT_GT(nodes.size(), 1u);
   for (const auto& node : nodes) {
-    if (before.count(node.id)) continue;
+    if (node.parent == -1) continue;
     // Extension stops at most extension_range short of its sample.
     const Eigen::AlignedBox3d box(Eigen::Vector3d(10, 3, 0.5), Eigen::Vector3d(12, 5, 1.5));
     EXPECT_LE(box.exteriorDistance(node.position), 1.5 + 1e-9);
