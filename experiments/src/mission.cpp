@@ -186,15 +186,18 @@ Mission::Mission(const Scenario& scenario, std::string record_path) : s_(std::ma
 
 Mission::~Mission() = default;
 
-MissionResult Mission::run(const std::function<void(const MissionProgress&)>& progress) {
+MissionResult Mission::run(const std::function<void(const MissionProgress&)>& progress, const MissionPauses& pauses) {
   State& s = *s_;
   const MissionOptions& o = s.scenario.mission;
   MissionResult result;
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   double next_eval = 0.0;
+  size_t next_pause = 0;
   // Called after every sensed frame: evaluates on the eval_period grid, keeps the flown state.
   auto sensed = [&](double t, const dynamics::MavState& state) {
+    for (; next_pause < pauses.times.size() && t >= pauses.times[next_pause] - kTimeEpsilon; ++next_pause)
+      pauses.at(pauses.times[next_pause], state);
     if (t >= next_eval - kTimeEpsilon) {
       result.metrics.push_back(s.evaluate(t, result));
       next_eval += o.eval_period;
@@ -267,6 +270,7 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
         result.nbvs.push_back({t, motion->kind, motion->path.back(), motion->utility, motion->backend});
+        if (o.record_planner) result.planner_steps.push_back({t, s.planner->backend()->data()});
       }
     }
     std::vector<dynamics::MavState> flown;

@@ -35,10 +35,17 @@ struct NbvRecord {
   std::string backend;
 };
 
+// What the planner weighed when it chose at one replanning step (mission.record_planner).
+struct PlannerStepRecord {
+  double time = 0.0;              // [s] of the step
+  planners::PlanningData data;    // PlannerBackend::data() right after the step's choice
+};
+
 struct MissionResult {
   std::vector<MetricsSample> metrics;       // every eval_period from 0 to the budget
   std::vector<dynamics::MavState> flown;    // at the render rate
   std::vector<NbvRecord> nbvs;
+  std::vector<PlannerStepRecord> planner_steps;  // one per motion, where mission.record_planner
   double sim_time_s = 0.0;                  // simulated time flown (the collision time if any)
   std::optional<double> collision_time;
   std::array<double, static_cast<size_t>(Stage::Count)> stage_wall_s{};
@@ -50,6 +57,14 @@ struct MissionProgress {
   double sim_time = 0.0, budget = 0.0, coverage = 0.0, wall_time = 0.0;
 };
 
+// Stops inside run(): after the frame sensed at or first after each time of `times` (ascending,
+// [s]), `at` is called with that time and the state flown then, the maps up to date to that frame;
+// it may plan on plannerView() (the open-loop comparison of planners does, on a replay).
+struct MissionPauses {
+  std::vector<double> times;
+  std::function<void(double time, const dynamics::MavState& state)> at;
+};
+
 class Mission {
  public:
   // Builds the world, ground truth, layers, predictor, planner and MAV (throws scx::Error naming what
@@ -57,7 +72,7 @@ class Mission {
   explicit Mission(const Scenario& scenario, std::string record_path = "");
   ~Mission();
 
-  MissionResult run(const std::function<void(const MissionProgress&)>& progress = {});
+  MissionResult run(const std::function<void(const MissionProgress&)>& progress = {}, const MissionPauses& pauses = {});
 
   // The final maps, for the outputs.
   const maps::MeasuredLayer& measured() const;
