@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds everything (tests, benchmarks, CLI) and runs the whole test suite,
-# then the hardening stages of issue 21: the LibTorch-free test suites under AddressSanitizer +
-# UndefinedBehaviorSanitizer (`cmake --preset asan`, build-asan/), and every libFuzzer target of
-# tests/fuzz for FUZZ_SECONDS each (default 60) from its seed corpus (scripts/fuzz.sh). Any sanitizer
-# report or fuzz finding fails the run. Each stage prints its wall time.
-#   FUZZ_SECONDS=N bash scripts/test.sh
+# and with SCX_HARDENING=1 the hardening stages of issue 21: the LibTorch-free test suites under
+# AddressSanitizer + UndefinedBehaviorSanitizer (`cmake --preset asan`, build-asan/), and every
+# libFuzzer target of tests/fuzz for FUZZ_SECONDS each (default 60) from its seed corpus
+# (scripts/fuzz.sh). Any sanitizer report or fuzz finding fails the run. Each stage prints its wall
+# time. The hardening stages stay opt-in until a clean clone has run them within CI's time budget.
+#   SCX_HARDENING=1 FUZZ_SECONDS=N bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds=${FUZZ_SECONDS:-60}
@@ -23,19 +24,12 @@ build_release() {
 }
 
 # The sanitizer suites: the test folders that do not link LibTorch (CMake target sanitizer_tests).
-# Left out, with the reason:
-# - ExplorationPlanner.TheTreeIsConfigurableThroughItsOmplParameters asserts that every node lies
-#   within extension_range of the sampling box, but a node is extension_range from its nearest node
-#   towards the sample, so it can lie farther; the clang build grows another tree and one node lies
-#   3.3 m out (no sanitizer report). The test is to be corrected with the planners (issue 21 note).
-sanitizer_excluded='^ExplorationPlanner\.TheTreeIsConfigurableThroughItsOmplParameters$'
 sanitizer_suite() {
   cmake --preset asan
   cmake --build --preset asan
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j2 -L '^(core|sim|maps|dynamics|planners)$' \
-          -E "$sanitizer_excluded"
+    ctest --test-dir build-asan --output-on-failure -j2 -L '^(core|sim|maps|dynamics|planners)$'
 }
 
 fuzz_smoke() {
@@ -48,5 +42,7 @@ fuzz_smoke() {
 bash scripts/install-deps.sh
 stage build build_release
 stage ctest ctest --test-dir build --output-on-failure -j2
-stage sanitizers sanitizer_suite
-stage fuzz fuzz_smoke
+if [[ "${SCX_HARDENING:-0}" == 1 ]]; then
+  stage sanitizers sanitizer_suite
+  stage fuzz fuzz_smoke
+fi

@@ -87,19 +87,26 @@ TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
   tree.setParameter("extension_range", "1.5");
   EXPECT_EQ(tree.parameters().at("neighbours"), "12");
   EXPECT_EQ(std::stod(tree.parameters().at("extension_range")), 1.5);
-  // The sampling box: every new node lies in it.
+  // The sampling box: the tree grows into it.
   tree.setParameter("sampling_bounds_min", "10 3 0.5");
   tree.setParameter("sampling_bounds_max", "12 5 1.5");
   EXPECT_EQ(tree.parameters().at("sampling_bounds_max"), "12 5 1.5");
   tree.spend(300);
   const auto nodes = tree.data().candidates;
   ASSERT_GT(nodes.size(), 1u);
+  // A node lies on the segment from its nearest node towards a sample in the box; the distance to a
+  // box is convex, so no node lies farther from it than the root.
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(10, 3, 0.5), Eigen::Vector3d(12, 5, 1.5));
+  double root_distance = -1.0;
+  for (const auto& node : nodes)
+    if (node.parent == -1) root_distance = box.exteriorDistance(node.position);
+  ASSERT_GE(root_distance, 0.0);
+  size_t inside = 0;
   for (const auto& node : nodes) {
-    if (node.parent == -1) continue;
-    // Extension stops at most extension_range short of its sample.
-    const Eigen::AlignedBox3d box(Eigen::Vector3d(10, 3, 0.5), Eigen::Vector3d(12, 5, 1.5));
-    EXPECT_LE(box.exteriorDistance(node.position), 1.5 + 1e-9);
+    EXPECT_LE(box.exteriorDistance(node.position), root_distance + 1e-9);
+    inside += box.exteriorDistance(node.position) == 0.0;
   }
+  EXPECT_GT(inside, 0u);  // extension reaches into the box
   EXPECT_THROW(tree.setParameter("sampling_bounds_max", "1 2"), scx::Error);
   EXPECT_THROW(tree.setParameter("neighbors", "3"), scx::Error);
 }
