@@ -43,9 +43,7 @@ void MapSetup::validate(const std::string& path) const {
   measured.validate(path + ".measured");
   fusion.validate(path + ".fusion");
   view.validate(path + ".view");
-  if (view.kind == "scfusion")
-    core::require(measured.kind == "octomap", path + ".view.kind",
-                  "'scfusion' merges OctoMap measurements: set map.measured.kind: octomap");
+  maps::checkViewOnLayer(view, measured, path);
 }
 
 Scenario Scenario::fromYaml(const YAML::Node& root) {

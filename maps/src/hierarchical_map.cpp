@@ -29,6 +29,10 @@ float confidenceCutoff(double tau_c) {
 
 const std::vector<std::string>& mapVariants() { return kVariantNames; }
 
+bool mapVariantNeedsOccupancy(const std::string& name) {
+  return variantNamed(name, "map.view.kind") == MapVariant::ScFusion;
+}
+
 void MapOptions::read(core::ConfigNode node) {
   node.getChoice("kind", kind, kVariantNames);
   node.get("tau_c", tau_c);

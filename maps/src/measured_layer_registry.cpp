@@ -11,20 +11,21 @@ namespace {
 struct LayerEntry {
   const char* name;
   const char* voxel_type;  // in map files
+  bool occupancy;          // keeps occupancy probabilities (MeasuredLayer::occupancy())
   std::unique_ptr<MeasuredLayer> (*make)(const MeasuredLayerOptions&);
   std::unique_ptr<MeasuredLayer> (*load)(const std::string&, const MeasuredLayerOptions&);
 };
 
 // The registration table: adding a layer kind is one line here.
 const LayerEntry kLayers[] = {
-    {"tsdf", TsdfLayer::kVoxelType,
+    {"tsdf", TsdfLayer::kVoxelType, false,
      [](const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
        return std::make_unique<TsdfLayer>(o.voxel_size, o.tsdf);
      },
      [](const std::string& path, const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
        return TsdfLayer::load(path, o.voxel_size, o.tsdf);
      }},
-    {"octomap", OctomapLayer::kVoxelType,
+    {"octomap", OctomapLayer::kVoxelType, true,
      [](const MeasuredLayerOptions& o) -> std::unique_ptr<MeasuredLayer> {
        return std::make_unique<OctomapLayer>(o.voxel_size, o.octomap);
      },
@@ -67,6 +68,22 @@ void MeasuredLayerOptions::validate(const std::string& path) const {
   core::require(std::isfinite(voxel_size) && voxel_size > 0.0, at("voxel_size"), "must be positive");
   tsdf.validate(at("tsdf"));
   octomap.validate(at("octomap"));
+}
+
+bool keepsOccupancy(const std::string& kind) {
+  for (const auto& e : kLayers)
+    if (kind == e.name) return e.occupancy;
+  return false;
+}
+
+void checkViewOnLayer(const MapOptions& view, const MeasuredLayerOptions& measured, const std::string& path) {
+  if (mapVariantNeedsOccupancy(view.kind) && !keepsOccupancy(measured.kind)) {
+    std::string kinds;
+    for (const auto& e : kLayers)
+      if (e.occupancy) kinds += (kinds.empty() ? "" : ", ") + std::string(e.name);
+    throw Error(path + ".view.kind: '" + view.kind + "' merges the measured layer's occupancy probabilities, which " +
+                path + ".measured.kind '" + measured.kind + "' does not keep (one that does: " + kinds + ")");
+  }
 }
 
 std::unique_ptr<MeasuredLayer> makeMeasuredLayer(const MeasuredLayerOptions& options) {

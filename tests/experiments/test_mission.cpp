@@ -105,7 +105,8 @@ TEST(Mission, BadScenariosAreRefusedByPath) {
   EXPECT_NE(error("map: {measured: {voxel_size: 0.1}}").find("differs from map.measured.voxel_size"),
             std::string::npos);
   EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
-  EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind: octomap"), std::string::npos);
+  EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind 'tsdf' does not keep (one that does: octomap)"),
+            std::string::npos);
   // Found by fuzz_scenario: a planner section that is a scalar escaped as yaml-cpp's BadSubscript.
   EXPECT_EQ(error("planner: ramp}").find("planner: expected a mapping"), 0u);
 }

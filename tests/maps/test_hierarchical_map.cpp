@@ -8,6 +8,7 @@
 #include "scx/core/rng.h"
 #include "scx/maps/fusion_strategy.h"
 #include "scx/maps/hierarchical_map.h"
+#include "scx/maps/measured_layer_registry.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;
@@ -230,4 +231,28 @@ TEST(HierarchicalMap, VariantsByNameAndTheirRequirements) {
   EXPECT_THROW(HierarchicalMap(MapVariant::ScLayerOnly, 0.0, nullptr, nullptr), scx::Error);
   ScLayer coarse(0.1);
   EXPECT_THROW(HierarchicalMap(MapVariant::Hierarchical, 0.0, &measured, &coarse), scx::Error);
+}
+
+TEST(HierarchicalMap, AViewNeedingOccupancyIsRefusedOnALayerWithoutIt) {
+  scx::maps::MapOptions view;
+  view.kind = "scfusion";
+  scx::maps::MeasuredLayerOptions measured;
+  measured.kind = "tsdf";
+  try {
+    scx::maps::checkViewOnLayer(view, measured, "map");
+    ADD_FAILURE() << "scfusion on a TSDF was accepted";
+  } catch (const scx::Error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("map.view.kind: 'scfusion'", 0), 0u) << m;
+    EXPECT_NE(m.find("map.measured.kind 'tsdf'"), std::string::npos) << m;
+    EXPECT_NE(m.find("octomap"), std::string::npos) << m;
+  }
+  measured.kind = "octomap";
+  EXPECT_NO_THROW(scx::maps::checkViewOnLayer(view, measured, "map"));
+  for (const std::string& kind : scx::maps::mapVariants()) {
+    if (scx::maps::mapVariantNeedsOccupancy(kind)) continue;
+    view.kind = kind;
+    measured.kind = "tsdf";
+    EXPECT_NO_THROW(scx::maps::checkViewOnLayer(view, measured, "map")) << kind;
+  }
 }

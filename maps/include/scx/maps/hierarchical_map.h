@@ -30,6 +30,8 @@ enum class MapVariant : uint8_t { Measured, ScLayerOnly, Hierarchical, Confidenc
 
 // The names of the variants, in the order of MapVariant.
 const std::vector<std::string>& mapVariants();
+// Whether the variant reads MeasuredLayer::occupancy() (the `scfusion` merge).
+bool mapVariantNeedsOccupancy(const std::string& name);
 
 // Occupancy probabilities of a measured layer that keeps them (the OctoMap layer, whose
 // OctomapLayer::probability has this signature), which the `scfusion` variant merges with the SC
