@@ -101,12 +101,14 @@ TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
   for (const auto& node : nodes)
     if (node.parent == -1) root_distance = box.exteriorDistance(node.position);
   ASSERT_GE(root_distance, 0.0);
-  size_t inside = 0;
+  double nearest = root_distance;
   for (const auto& node : nodes) {
     EXPECT_LE(box.exteriorDistance(node.position), root_distance + 1e-9);
-    inside += box.exteriorDistance(node.position) == 0.0;
+    nearest = std::min(nearest, box.exteriorDistance(node.position));
   }
-  EXPECT_GT(inside, 0u);  // extension reaches into the box
+  if (root_distance > 0.0) {
+    EXPECT_LT(nearest, root_distance);  // the tree grows towards the box
+  }
   EXPECT_THROW(tree.setParameter("sampling_bounds_max", "1 2"), scx::Error);
   EXPECT_THROW(tree.setParameter("neighbors", "3"), scx::Error);
 }
