@@ -10,17 +10,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "scx/experiments/cli.h"
+#include "run_cli.h"
 #include "test_util.h"
 
-namespace {
+using scx::test::runCliWith;
 
-int runCliWith(std::vector<std::string> args) {
-  args.insert(args.begin(), "scx");
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  return scx::experiments::runCli(static_cast<int>(argv.size()), argv.data());
-}
+namespace {
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);

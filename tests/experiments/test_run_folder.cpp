@@ -7,21 +7,16 @@
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
-#include "scx/experiments/cli.h"
 #include "scx/experiments/run_folder.h"
+#include "run_cli.h"
 #include "test_util.h"
 
 using namespace scx;
 using namespace scx::experiments;
 
-namespace {
+using scx::test::runCliWith;
 
-int runCliWith(std::vector<std::string> args) {
-  args.insert(args.begin(), "scx");
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  return runCli(static_cast<int>(argv.size()), argv.data());
-}
+namespace {
 
 std::string writeRoom(const std::string& dir) {
   core::makeDirectories(dir);
