@@ -9,44 +9,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct VoxelBox {
-  core::VoxelIndex lo, hi;  // inclusive
-  bool empty() const { return (hi.array() < lo.array()).any(); }
-  Eigen::Vector3i size() const { return hi - lo + Eigen::Vector3i::Ones(); }
-  VoxelBox dilated(int r) const { return {lo - Eigen::Vector3i::Constant(r), hi + Eigen::Vector3i::Constant(r)}; }
-  VoxelBox intersect(const VoxelBox& o) const { return {lo.cwiseMax(o.lo), hi.cwiseMin(o.hi)}; }
-  bool contains(const core::VoxelIndex& g) const { return (g.array() >= lo.array()).all() && (g.array() <= hi.array()).all(); }
-};
+// Site names: a cell's coordinates in the grid box, 10 bits per axis.
+constexpr int kPackBits = 10;
+constexpr int kPackMask = (1 << kPackBits) - 1;
+int32_t pack(int x, int y, int z) { return x | (y << kPackBits) | (z << (2 * kPackBits)); }
+int unpackX(int32_t s) { return s & kPackMask; }
+int unpackY(int32_t s) { return (s >> kPackBits) & kPackMask; }
+int unpackZ(int32_t s) { return s >> (2 * kPackBits); }
+// Bits of a cell's entry in Esdf::site_: a site; a site whose surface point moved in this update.
+constexpr uint8_t kSite = 1, kMoved = 2;
 
-template <class Range>
-VoxelBox blockBounds(const Range& blocks) {
-  VoxelBox box{Eigen::Vector3i::Constant(std::numeric_limits<int>::max()),
-               Eigen::Vector3i::Constant(std::numeric_limits<int>::min())};
-  for (const core::BlockIndex& b : blocks) {
-    box.lo = box.lo.cwiseMin(b * kBlockSize);
-    box.hi = box.hi.cwiseMax(b * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1));
-  }
-  return box;
-}
-
-// Felzenszwalb & Huttenlocher's 1D transform, f(p) <- min_q (p - q)^2 + f(q), along a line of n
-// samples `stride` apart, carrying the site of the minimum along, at global coordinates origin +
-// index (so that the arithmetic, and therefore the result, does not depend on where the box of the
-// transform starts). The line is worked on in a contiguous copy: the strided passes would otherwise
-// miss the cache on every read.
-void transformLine(double* f, int32_t* site_of, int n, ptrdiff_t stride, int origin, std::vector<int>& sites,
-                   std::vector<double>& bounds, std::vector<double>& line, std::vector<int32_t>& line_sites) {
-  double* in = line.data();
-  double* out = line.data() + n;
-  int32_t* in_site = line_sites.data();
-  int32_t* out_site = line_sites.data() + n;
-  bool any = false;
-  for (int q = 0; q < n; ++q) {
-    in[q] = f[q * stride];
-    in_site[q] = site_of[q * stride];
-    any |= in[q] != kInf;
-  }
-  if (!any) return;
+// Felzenszwalb & Huttenlocher's 1D transform, out(p) = min_q (p - q)^2 + in(q), along a line of n
+// samples, giving the site of each minimum, at global coordinates origin + index (so that the
+// arithmetic, and therefore the result, does not depend on where the grid box starts).
+void lowerEnvelope(const double* in, const int32_t* in_site, int n, int origin, int32_t* out_site, int* sites,
+                   double* bounds) {
   int k = -1;
   for (int q = 0; q < n; ++q) {
     const double fq = in[q];
@@ -64,47 +41,124 @@ void transformLine(double* f, int32_t* site_of, int n, ptrdiff_t stride, int ori
     sites[k] = q;
     bounds[k] = s;
   }
+  if (k < 0) {
+    std::fill(out_site, out_site + n, -1);
+    return;
+  }
   bounds[k + 1] = kInf;
   int j = 0;
   for (int q = 0; q < n; ++q) {
     const double gq = origin + q;
     while (bounds[j + 1] < gq) ++j;
-    const double d = q - sites[j];
-    out[q] = d * d + in[sites[j]];
     out_site[q] = in_site[sites[j]];
-  }
-  for (int q = 0; q < n; ++q) {
-    f[q * stride] = out[q];
-    site_of[q * stride] = out_site[q];
   }
 }
 
-// The TSDF voxel at g of `block` or, outside it, of the layer (null where unallocated).
-const TsdfVoxel* tsdfVoxel(const Layer<TsdfVoxel>& tsdf, const Block<TsdfVoxel>& block, const core::VoxelIndex& g) {
-  const Eigen::Vector3i local = g - block.firstVoxel();
-  const bool inside = (local.array() >= 0).all() && (local.array() < kBlockSize).all();
-  return inside ? &block.voxelAt(g) : tsdf.voxel(g);
-}
+// The TSDF around one block, with a margin of two voxels (unallocated voxels unobserved), so that
+// deriving the sites of the block and of the voxels one beyond it reads no hash map.
+constexpr int kPadding = 2;
+constexpr int kPadded = kBlockSize + 2 * kPadding;
+
+class PaddedBlock {
+ public:
+  PaddedBlock(const Layer<TsdfVoxel>& tsdf, const core::BlockIndex& index, std::vector<TsdfVoxel>& voxels)
+      : first_(index * kBlockSize - core::VoxelIndex::Constant(kPadding)), voxels_(voxels) {
+    voxels_.assign(static_cast<size_t>(kPadded) * kPadded * kPadded, TsdfVoxel());
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Block<TsdfVoxel>* block = tsdf.block(index + core::BlockIndex(dx, dy, dz));
+          if (!block) continue;
+          const core::VoxelIndex lo = block->firstVoxel().cwiseMax(first_);
+          const core::VoxelIndex hi =
+              (block->firstVoxel() + core::VoxelIndex::Constant(kBlockSize - 1))
+                  .cwiseMin(first_ + core::VoxelIndex::Constant(kPadded - 1));
+          for (int z = lo.z(); z <= hi.z(); ++z)
+            for (int y = lo.y(); y <= hi.y(); ++y) {
+              const core::VoxelIndex row(lo.x(), y, z);
+              std::copy_n(&block->voxelAt(row), hi.x() - lo.x() + 1, &voxels_[linear(row)]);
+            }
+        }
+  }
+  const TsdfVoxel& at(const core::VoxelIndex& g) const { return voxels_[linear(g)]; }
+
+ private:
+  size_t linear(const core::VoxelIndex& g) const {
+    const core::VoxelIndex l = g - first_;
+    return static_cast<size_t>(l.x() + kPadded * (l.y() + kPadded * l.z()));
+  }
+  core::VoxelIndex first_;
+  std::vector<TsdfVoxel>& voxels_;
+};
 
 // Central differences of the TSDF over observed 6-neighbours (one-sided where only one side is
 // observed), normalized; zero where no neighbour along any axis is observed.
-Eigen::Vector3f tsdfNormal(const Layer<TsdfVoxel>& tsdf, const Block<TsdfVoxel>& block, const core::VoxelIndex& g) {
-  const float distance = block.voxelAt(g).distance;
+Eigen::Vector3f tsdfNormal(const PaddedBlock& tsdf, const core::VoxelIndex& g) {
+  const float distance = tsdf.at(g).distance;
   Eigen::Vector3f n;
   for (int axis = 0; axis < 3; ++axis) {
     core::VoxelIndex lo = g, hi = g;
     --lo[axis];
     ++hi[axis];
-    const TsdfVoxel* l = tsdfVoxel(tsdf, block, lo);
-    const TsdfVoxel* h = tsdfVoxel(tsdf, block, hi);
-    const bool has_l = l && l->weight > 0.0f, has_h = h && h->weight > 0.0f;
-    if (has_l && has_h) n[axis] = 0.5f * (h->distance - l->distance);
-    else if (has_h) n[axis] = h->distance - distance;
-    else if (has_l) n[axis] = distance - l->distance;
+    const TsdfVoxel& l = tsdf.at(lo);
+    const TsdfVoxel& h = tsdf.at(hi);
+    const bool has_l = l.weight > 0.0f, has_h = h.weight > 0.0f;
+    if (has_l && has_h) n[axis] = 0.5f * (h.distance - l.distance);
+    else if (has_h) n[axis] = h.distance - distance;
+    else if (has_l) n[axis] = distance - l.distance;
     else n[axis] = 0.0f;
   }
   const float norm = n.norm();
   return norm > 0.0f ? Eigen::Vector3f(n / norm) : Eigen::Vector3f::Zero();
+}
+
+// Whether g is a site (see esdf.h) and its distance to the surface: its own TSDF below one voxel, or
+// the zero crossing towards a 6-neighbour behind the surface, whichever is smaller.
+bool siteOffset(const PaddedBlock& tsdf, const core::VoxelIndex& g, double v, double& offset) {
+  const TsdfVoxel& t = tsdf.at(g);
+  if (t.weight <= 0.0f) return false;
+  const float surface = static_cast<float>(v);
+  // Within one voxel behind a surface: a site whose surface point lies in front of it, for surfaces
+  // whose voxels in front were never observed (seen only at grazing angles).
+  if (t.distance < 0.0f) {
+    offset = t.distance;
+    return t.distance > -surface;
+  }
+  offset = t.distance < surface ? t.distance : kInf;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int step = -1; step <= 1; step += 2) {
+      core::VoxelIndex nb = g;
+      nb[axis] += step;
+      const TsdfVoxel& behind = tsdf.at(nb);
+      if (behind.weight > 0.0f && behind.distance < 0.0f)
+        offset = std::min(offset, v * t.distance / (t.distance - behind.distance));
+    }
+  return offset != kInf;
+}
+
+// out = in | in shifted by -1 and +1 along the axis of `stride` (n cells), over all cells.
+void dilateAlong(const std::vector<uint8_t>& in, std::vector<uint8_t>& out, ptrdiff_t stride, int n,
+                 ptrdiff_t period) {
+  const ptrdiff_t cells = static_cast<ptrdiff_t>(in.size());
+  if (stride == 1) {  // along rows
+    for (ptrdiff_t row = 0; row < cells; row += n) {
+      const uint8_t* i = &in[static_cast<size_t>(row)];
+      uint8_t* o = &out[static_cast<size_t>(row)];
+      o[0] = static_cast<uint8_t>(i[0] | (n > 1 ? i[1] : 0));
+      for (int x = 1; x < n - 1; ++x) o[x] = i[x - 1] | i[x] | i[x + 1];
+      if (n > 1) o[n - 1] = i[n - 2] | i[n - 1];
+    }
+    return;
+  }
+  // Across rows: each slab of `period` cells holds n rows of `stride` cells.
+  for (ptrdiff_t slab = 0; slab < cells; slab += period)
+    for (int i = 0; i < n; ++i) {
+      const uint8_t* cur = &in[static_cast<size_t>(slab + i * stride)];
+      const uint8_t* lo = i > 0 ? cur - stride : cur;
+      const uint8_t* hi = i < n - 1 ? cur + stride : cur;
+      uint8_t* o = &out[static_cast<size_t>(slab + i * stride)];
+      for (ptrdiff_t k = 0; k < stride; ++k) o[k] = cur[k] | lo[k] | hi[k];
+    }
 }
 
 }  // namespace
@@ -126,168 +180,279 @@ void EsdfOptions::validate(const std::string& path) const {
 
 Esdf::Esdf(double voxel_size, const EsdfOptions& options) : options_(options), layer_(voxel_size) {
   options_.validate("esdf");
+  reach_ = static_cast<int>(std::ceil(options_.max_distance / voxel_size - 1e-9));
+  // Keys are squared centre distances (integers) plus a fraction below one that tells the sites
+  // within 2^bits voxels apart: every minimum within R is unique, whatever the line, so that an
+  // update finds the sites a rebuild finds.
+  key_bits_ = 1;
+  while ((1 << key_bits_) < 2 * (reach_ + 3)) ++key_bits_;
+  key_fraction_ = std::ldexp(1.0, -3 * key_bits_);
+}
+
+size_t Esdf::siteCell(int32_t s) const {
+  return static_cast<size_t>(unpackX(s) + unpackY(s) * stride_y_ + unpackZ(s) * stride_z_);
+}
+
+ptrdiff_t Esdf::cellOf(const core::VoxelIndex& g) const {
+  const core::VoxelIndex l = g - grid_lo_;
+  return l.x() + l.y() * stride_y_ + l.z() * stride_z_;
 }
 
 void Esdf::update(Layer<TsdfVoxel>& tsdf) {
   std::vector<core::BlockIndex> changed;
-  for (auto& [index, block] : tsdf.blocks())
+  core::VoxelIndex lo = core::VoxelIndex::Constant(std::numeric_limits<int>::max());
+  core::VoxelIndex hi = core::VoxelIndex::Constant(std::numeric_limits<int>::min());
+  for (auto& [index, block] : tsdf.blocks()) {
+    lo = lo.cwiseMin(block->firstVoxel());
+    hi = hi.cwiseMax(block->firstVoxel() + core::VoxelIndex::Constant(kBlockSize));
     if (block->updated) {
       changed.push_back(index);
       block->updated = false;
     }
-  recompute(tsdf, changed);
+  }
+  if (changed.empty()) return;
+  if (lo != grid_lo_ || hi - lo != grid_dims_) {
+    recomputeAll(tsdf, lo, hi - lo);
+    return;
+  }
+  const Eigen::Vector3i& n = grid_dims_;
+  const int R = reach_ + 3;
+  changed_sites_.clear();
+  moved_sites_.clear();
+  for (const core::BlockIndex& b : changed) deriveSites(tsdf, b, true);
+
+  // The lines to redo (esdf.h), then the passes over them; the last marks the cells whose nearest
+  // site changed.
+  for (int pass = 0; pass < 3; ++pass) std::fill(lines_[pass].begin(), lines_[pass].end(), uint8_t{0});
+  for (const int32_t s : changed_sites_) {
+    const int x = unpackX(s), y = unpackY(s), z = unpackZ(s);
+    const int x0 = std::max(0, x - R), x1 = std::min(n.x() - 1, x + R);
+    lines_[0][static_cast<size_t>(y + n.y() * z)] = 1;
+    std::fill(&lines_[1][static_cast<size_t>(x0 + n.x() * z)], &lines_[1][static_cast<size_t>(x1 + n.x() * z)] + 1,
+              uint8_t{1});
+    for (int yy = std::max(0, y - R); yy <= std::min(n.y() - 1, y + R); ++yy)
+      std::fill(&lines_[2][static_cast<size_t>(x0 + n.x() * yy)], &lines_[2][static_cast<size_t>(x1 + n.x() * yy)] + 1,
+                uint8_t{1});
+  }
+  std::fill(flags_.begin(), flags_.end(), uint8_t{0});
+  for (int z = 0; z < n.z(); ++z)
+    for (int y = 0; y < n.y(); ++y)
+      if (lines_[0][static_cast<size_t>(y + n.y() * z)]) transformLine(0, y * stride_y_ + z * stride_z_, false);
+  for (int z = 0; z < n.z(); ++z)
+    for (int x = 0; x < n.x(); ++x)
+      if (lines_[1][static_cast<size_t>(x + n.x() * z)]) transformLine(1, x + z * stride_z_, false);
+  for (int y = 0; y < n.y(); ++y)
+    for (int x = 0; x < n.x(); ++x)
+      if (lines_[2][static_cast<size_t>(x + n.x() * y)]) transformLine(2, x + y * stride_y_, true);
+
+  // The cells whose nearest site moved its surface point: those that matter lie within R of it, in
+  // the block columns (x, y) within R + 1 of a changed block.
+  if (!moved_sites_.empty()) {
+    for (const int32_t s : moved_sites_) site_[siteCell(s)] |= kMoved;
+    const int columns_x = n.x() / kBlockSize, columns_y = n.y() / kBlockSize;
+    std::vector<uint8_t>& columns = lines_[0];  // reused: the x lines are done
+    std::fill(columns.begin(), columns.end(), uint8_t{0});
+    const int reach_blocks = (R + 1 + kBlockSize - 1) / kBlockSize;  // moved sites lie within one voxel of a changed block
+    for (const core::BlockIndex& b : changed) {
+      const core::BlockIndex c = b - grid_lo_ / kBlockSize;
+      for (int by = std::max(0, c.y() - reach_blocks); by <= std::min(columns_y - 1, c.y() + reach_blocks); ++by)
+        for (int bx = std::max(0, c.x() - reach_blocks); bx <= std::min(columns_x - 1, c.x() + reach_blocks); ++bx)
+          columns[static_cast<size_t>(bx + columns_x * by)] = 1;
+    }
+    for (int by = 0; by < columns_y; ++by)
+      for (int bx = 0; bx < columns_x; ++bx) {
+        if (!columns[static_cast<size_t>(bx + columns_x * by)]) continue;
+        for (int z = 0; z < n.z(); ++z)
+          for (int y = by * kBlockSize; y < (by + 1) * kBlockSize; ++y)
+            for (int x = bx * kBlockSize; x < (bx + 1) * kBlockSize; ++x) {
+              const ptrdiff_t c = x + y * stride_y_ + z * stride_z_;
+              const int32_t s = nearest_[2][static_cast<size_t>(c)];
+              if (s >= 0 && (site_[siteCell(s)] & kMoved)) flags_[static_cast<size_t>(c)] = 1;
+            }
+      }
+    for (const int32_t s : moved_sites_) site_[siteCell(s)] &= kSite;
+  }
+
+  // A voxel's distance reads the nearest sites of its 26 neighbours: the flags, dilated by one.
+  dilateAlong(flags_, dilated_, 1, n.x(), n.x());
+  dilateAlong(dilated_, flags_, stride_y_, n.y(), stride_z_);
+  dilateAlong(flags_, dilated_, stride_z_, n.z(), static_cast<ptrdiff_t>(flags_.size()));
+  for (auto& [index, block] : tsdf.blocks()) {
+    Block<EsdfVoxel>& out = layer_.allocateBlock(index);
+    const core::VoxelIndex first = block->firstVoxel();
+    for (int i = 0; i < kBlockVoxels; ++i) {
+      const core::VoxelIndex g = first + Block<TsdfVoxel>::local(i);
+      if (dilated_[static_cast<size_t>(cellOf(g))]) computeVoxel(*block, g, out);
+    }
+  }
+  // The voxels whose own observation changed (behind a surface, their TSDF distance).
+  for (const core::BlockIndex& b : changed) {
+    const Block<TsdfVoxel>& block = *tsdf.block(b);
+    Block<EsdfVoxel>& out = layer_.allocateBlock(b);
+    for (int i = 0; i < kBlockVoxels; ++i) {
+      const TsdfVoxel& t = block.voxel(i);
+      const EsdfVoxel& e = out.voxel(i);
+      const bool observed = t.weight > 0.0f;
+      const bool same = observed ? e.observed && (t.distance < 0.0f ? e.distance == t.distance : e.distance >= 0.0f)
+                                 : !e.observed;
+      if (!same) computeVoxel(block, block.firstVoxel() + Block<TsdfVoxel>::local(i), out);
+    }
+  }
 }
 
 void Esdf::rebuild(const Layer<TsdfVoxel>& tsdf) {
   layer_.clear();
-  recompute(tsdf, tsdf.sortedBlockIndices());
+  grid_dims_.setZero();
+  if (tsdf.blockCount() == 0) return;
+  core::VoxelIndex lo = core::VoxelIndex::Constant(std::numeric_limits<int>::max());
+  core::VoxelIndex hi = core::VoxelIndex::Constant(std::numeric_limits<int>::min());
+  for (const auto& kv : tsdf.blocks()) {
+    lo = lo.cwiseMin(kv.second->firstVoxel());
+    hi = hi.cwiseMax(kv.second->firstVoxel() + core::VoxelIndex::Constant(kBlockSize));
+  }
+  recomputeAll(tsdf, lo, hi - lo);
 }
 
-void Esdf::recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::BlockIndex>& changed) {
-  if (changed.empty()) return;
-  const double v = layer_.voxelSize();
-  const int reach = static_cast<int>(std::ceil(options_.max_distance / v - 1e-9));
-  std::vector<core::BlockIndex> all;
-  all.reserve(tsdf.blockCount());
-  for (const auto& kv : tsdf.blocks()) all.push_back(kv.first);
-  const VoxelBox allocated = blockBounds(all);
-  // The margins of esdf.h: sites change within one voxel of a changed block, a distance can change
-  // within reach + 5 of a changed site, and a voxel's neighbours find their nearest site within
-  // reach + 3 of them.
-  const VoxelBox out = blockBounds(changed).dilated(reach + 6).intersect(allocated);
-  const VoxelBox box = out.dilated(reach + 4).intersect(allocated);
-  const Eigen::Vector3i n = box.size();
-  const ptrdiff_t sx = 1, sy = n.x(), sz = static_cast<ptrdiff_t>(n.x()) * n.y();
-  const size_t cells = static_cast<size_t>(sz) * n.z();
-  // Keys are squared centre distances (integers) plus a fraction below one that tells the sites
-  // within 2^bits voxels apart: every minimum is unique, whatever the box, so that an update finds
-  // the sites a rebuild finds. The sums stay exact below 2^52.
-  int bits = 1;
-  while ((1 << bits) < 2 * (reach + 3)) ++bits;
-  const double longest_line = n.maxCoeff();
-  core::require(3.0 * longest_line * longest_line < std::ldexp(1.0, 52 - 3 * bits), "esdf",
+void Esdf::recomputeAll(const Layer<TsdfVoxel>& tsdf, const core::VoxelIndex& lo, const Eigen::Vector3i& dims) {
+  core::require((dims.array() <= kPackMask + 1).all(), "esdf", "map too large (more than 1024 voxels along an axis)");
+  const double longest = dims.maxCoeff();
+  core::require(3.0 * longest * longest < std::ldexp(1.0, 52 - 3 * key_bits_), "esdf",
                 "region too large for exact distance keys");
-  const int mask = (1 << bits) - 1;
-  const double fraction = std::ldexp(1.0, -3 * bits);
-  grid_.assign(cells, kInf);
-  nearest_.assign(cells, -1);
-  sites_.clear();
-  const auto cell = [&](const core::VoxelIndex& g) {
-    const Eigen::Vector3i l = g - box.lo;
-    return l.x() * sx + l.y() * sy + l.z() * sz;
-  };
-  // Surface voxels (see esdf.h) and their distance to the surface: their own below one voxel, or the
-  // zero crossing towards a neighbour behind the surface, whichever is smaller; held in the grid
-  // until the sites are made. The crossings are found from the (few) voxels behind surfaces, also
-  // just outside the box.
-  const float surface = static_cast<float>(v);
-  // Each cell is listed once, when it is first entered, so that the sites are made from the list
-  // rather than from a scan of the region.
-  candidates_.clear();
-  const auto enter = [&](const core::VoxelIndex& g, double offset) {
-    const ptrdiff_t c = cell(g);
-    double& key = grid_[c];
-    if (key == kInf) candidates_.push_back({g, c});
-    key = std::min(key, offset);
-  };
-  const VoxelBox around = box.dilated(1);
-  for (const auto& [index, block] : tsdf.blocks()) {
-    const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
-                           .intersect(around);
-    if (b.empty()) continue;
-    for (int z = b.lo.z(); z <= b.hi.z(); ++z)
-      for (int y = b.lo.y(); y <= b.hi.y(); ++y)
-        for (int x = b.lo.x(); x <= b.hi.x(); ++x) {
-          const core::VoxelIndex g(x, y, z);
-          const TsdfVoxel& t = block->voxelAt(g);
-          if (t.weight <= 0.0f) continue;
-          if (t.distance >= 0.0f) {
-            if (t.distance < surface && box.contains(g)) enter(g, t.distance);
-            continue;
-          }
-          // Within one voxel behind a surface: a site whose surface point lies in front of it, for
-          // surfaces whose voxels in front were never observed (seen only at grazing angles).
-          if (t.distance > -surface && box.contains(g)) enter(g, t.distance);
-          for (int axis = 0; axis < 3; ++axis)
-            for (int step = -1; step <= 1; step += 2) {
-              core::VoxelIndex nb = g;
-              nb[axis] += step;
-              if (!box.contains(nb)) continue;
-              const TsdfVoxel* front = tsdfVoxel(tsdf, *block, nb);
-              if (front && front->weight > 0.0f && front->distance >= 0.0f)
-                enter(nb, v * front->distance / (front->distance - t.distance));
-            }
-        }
-  }
-  // Each site's surface point: its distance to the surface along the TSDF's normal. (Site ids follow
-  // the candidates' order; no result depends on them.)
-  const Block<TsdfVoxel>* site_block = nullptr;
-  for (const Candidate& candidate : candidates_) {
-    const core::VoxelIndex& g = candidate.voxel;
-    const core::BlockIndex b = core::blockIndex(g, kBlockSize);
-    if (!site_block || site_block->index() != b) site_block = tsdf.block(b);
-    const ptrdiff_t c = candidate.cell;
-    const float offset = static_cast<float>(grid_[c]);
-    nearest_[c] = static_cast<int32_t>(sites_.size());
-    sites_.push_back({g, -offset * tsdfNormal(tsdf, *site_block, g)});
-    grid_[c] = fraction * (((g.x() & mask) << (2 * bits)) | ((g.y() & mask) << bits) | (g.z() & mask));
-  }
-  const int longest = n.maxCoeff();
-  parabolas_.resize(longest + 1);
-  bounds_.resize(longest + 2);
-  line_.resize(2 * static_cast<size_t>(longest));
-  line_sites_.resize(2 * static_cast<size_t>(longest));
-  const auto pass = [&](int n_line, ptrdiff_t stride, int origin, int n_a, ptrdiff_t sa, int n_b, ptrdiff_t sb) {
-    for (int b = 0; b < n_b; ++b)
-      for (int a = 0; a < n_a; ++a)
-        transformLine(&grid_[a * sa + b * sb], &nearest_[a * sa + b * sb], n_line, stride, origin, parabolas_,
-                      bounds_, line_, line_sites_);
-  };
-  pass(n.x(), sx, box.lo.x(), n.y(), sy, n.z(), sz);
-  pass(n.y(), sy, box.lo.y(), n.x(), sx, n.z(), sz);
-  pass(n.z(), sz, box.lo.z(), n.x(), sx, n.y(), sy);
+  grid_lo_ = lo;
+  grid_dims_ = dims;
+  stride_y_ = dims.x();
+  stride_z_ = static_cast<ptrdiff_t>(dims.x()) * dims.y();
+  const size_t cells = static_cast<size_t>(stride_z_) * static_cast<size_t>(dims.z());
+  for (auto& pass : nearest_) pass.assign(cells, -1);
+  site_.assign(cells, 0);
+  to_surface_.assign(cells, Eigen::Vector3f::Zero());
+  flags_.assign(cells, 0);
+  dilated_.assign(cells, 0);
+  lines_[0].assign(static_cast<size_t>(dims.y()) * dims.z(), 0);
+  lines_[1].assign(static_cast<size_t>(dims.x()) * dims.z(), 0);
+  lines_[2].assign(static_cast<size_t>(dims.x()) * dims.y(), 0);
+  const int n = dims.maxCoeff();
+  parabolas_.resize(static_cast<size_t>(n) + 1);
+  bounds_.resize(static_cast<size_t>(n) + 2);
+  line_.resize(static_cast<size_t>(n));
+  line_sites_.resize(2 * static_cast<size_t>(n));
 
-  // The distance of a free voxel: to the nearest surface point among the nearest sites of it and its
-  // 26 neighbours.
-  const float max_distance = static_cast<float>(options_.max_distance);
-  const float voxel = static_cast<float>(v);
+  for (const auto& kv : tsdf.blocks()) deriveSites(tsdf, kv.first, false);
+  for (int z = 0; z < dims.z(); ++z)
+    for (int y = 0; y < dims.y(); ++y) transformLine(0, y * stride_y_ + z * stride_z_, false);
+  for (int z = 0; z < dims.z(); ++z)
+    for (int x = 0; x < dims.x(); ++x) transformLine(1, x + z * stride_z_, false);
+  for (int y = 0; y < dims.y(); ++y)
+    for (int x = 0; x < dims.x(); ++x) transformLine(2, x + y * stride_y_, false);
   for (const auto& [index, block] : tsdf.blocks()) {
-    const VoxelBox b = VoxelBox{index * kBlockSize, index * kBlockSize + Eigen::Vector3i::Constant(kBlockSize - 1)}
-                           .intersect(out);
-    if (b.empty()) continue;
-    Block<EsdfVoxel>& esdf = layer_.allocateBlock(index);
-    for (int z = b.lo.z(); z <= b.hi.z(); ++z)
-      for (int y = b.lo.y(); y <= b.hi.y(); ++y)
-        for (int x = b.lo.x(); x <= b.hi.x(); ++x) {
-          const core::VoxelIndex g(x, y, z);
-          const TsdfVoxel& t = block->voxelAt(g);
-          EsdfVoxel& e = esdf.voxelAt(g);
-          e.observed = t.weight > 0.0f;
-          if (!e.observed) {
-            e.distance = 0.0f;
-            continue;
-          }
-          if (t.distance < 0.0f) {
-            e.distance = t.distance;
-            continue;
-          }
-          const Eigen::Vector3i l = g - box.lo;
-          const Eigen::Vector3i lo = (l.array() > 0).select(Eigen::Vector3i::Constant(-1), 0);
-          const Eigen::Vector3i hi = (l.array() < n.array() - 1).select(Eigen::Vector3i::Constant(1), 0);
-          // Neighbours along x mostly share their nearest site: a repeated one is measured once.
-          float best2 = max_distance * max_distance;
-          for (int dz = lo.z(); dz <= hi.z(); ++dz)
-            for (int dy = lo.y(); dy <= hi.y(); ++dy)
-              for (int dx = lo.x(), last = -1; dx <= hi.x(); ++dx) {
-                const int32_t id = nearest_[(l.x() + dx) * sx + (l.y() + dy) * sy + (l.z() + dz) * sz];
-                if (id < 0 || id == last) continue;
-                last = id;
-                const Site& s = sites_[id];
-                best2 = std::min(best2, ((g - s.voxel).cast<float>() * voxel - s.to_surface).squaredNorm());
-              }
-          e.distance = std::sqrt(best2);
-        }
+    Block<EsdfVoxel>& out = layer_.allocateBlock(index);
+    for (int i = 0; i < kBlockVoxels; ++i) computeVoxel(*block, block->firstVoxel() + Block<TsdfVoxel>::local(i), out);
   }
+}
+
+void Esdf::deriveSites(const Layer<TsdfVoxel>& tsdf, const core::BlockIndex& index, bool ring) {
+  const PaddedBlock padded(tsdf, index, padded_);
+  const double v = layer_.voxelSize();
+  const int margin = ring ? 1 : 0;
+  const core::VoxelIndex first = index * kBlockSize;
+  const core::VoxelIndex lo = (first - core::VoxelIndex::Constant(margin)).cwiseMax(grid_lo_);
+  const core::VoxelIndex hi = (first + core::VoxelIndex::Constant(kBlockSize - 1 + margin))
+                                  .cwiseMin(grid_lo_ + grid_dims_ - core::VoxelIndex::Ones());
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const core::VoxelIndex g(x, y, z);
+        double offset = 0.0;
+        const bool site = siteOffset(padded, g, v, offset);
+        const size_t c = static_cast<size_t>(cellOf(g));
+        const Eigen::Vector3i l = g - grid_lo_;
+        if (site != ((site_[c] & kSite) != 0)) {
+          site_[c] = site ? kSite : 0;
+          changed_sites_.push_back(pack(l.x(), l.y(), l.z()));
+        }
+        if (!site) continue;
+        const Eigen::Vector3f to_surface = -static_cast<float>(offset) * tsdfNormal(padded, g);
+        if (to_surface != to_surface_[c]) {
+          to_surface_[c] = to_surface;
+          moved_sites_.push_back(pack(l.x(), l.y(), l.z()));
+        }
+      }
+}
+
+void Esdf::transformLine(int pass, ptrdiff_t first, bool flag) {
+  const Eigen::Vector3i& n = grid_dims_;
+  const ptrdiff_t strides[3] = {1, stride_y_, stride_z_};
+  const ptrdiff_t stride = strides[pass];
+  const int length = n[pass];
+  const Eigen::Vector3i l0(static_cast<int>(first % stride_y_), static_cast<int>((first / stride_y_) % n.y()),
+                           static_cast<int>(first / stride_z_));
+  const int mask = (1 << key_bits_) - 1;
+  int32_t* in_site = line_sites_.data();
+  int32_t* out_site = line_sites_.data() + length;
+  // The keys entering this pass: from the sites (pass 0) or from the previous pass' nearest sites,
+  // the squared distance over the axes done so far plus the site's fraction.
+  for (int q = 0; q < length; ++q) {
+    const size_t c = static_cast<size_t>(first + q * stride);
+    Eigen::Vector3i l = l0;
+    l[pass] += q;
+    int32_t s;
+    if (pass == 0) s = site_[c] & kSite ? pack(l.x(), l.y(), l.z()) : -1;
+    else s = nearest_[pass - 1][c];
+    in_site[q] = s;
+    if (s < 0) {
+      line_[static_cast<size_t>(q)] = kInf;
+      continue;
+    }
+    const int sx = unpackX(s), sy = unpackY(s), sz = unpackZ(s);
+    const Eigen::Vector3i g = grid_lo_ + Eigen::Vector3i(sx, sy, sz);
+    double key = key_fraction_ * (((g.x() & mask) << (2 * key_bits_)) | ((g.y() & mask) << key_bits_) | (g.z() & mask));
+    if (pass >= 1) key += static_cast<double>((l.x() - sx) * (l.x() - sx));
+    if (pass >= 2) key += static_cast<double>((l.y() - sy) * (l.y() - sy));
+    line_[static_cast<size_t>(q)] = key;
+  }
+  lowerEnvelope(line_.data(), in_site, length, grid_lo_[pass] + l0[pass], out_site, parabolas_.data(), bounds_.data());
+  std::vector<int32_t>& nearest = nearest_[pass];
+  for (int q = 0; q < length; ++q) {
+    const size_t c = static_cast<size_t>(first + q * stride);
+    if (flag && nearest[c] != out_site[q]) flags_[c] = 1;
+    nearest[c] = out_site[q];
+  }
+}
+
+void Esdf::computeVoxel(const Block<TsdfVoxel>& block, const core::VoxelIndex& g, Block<EsdfVoxel>& out) const {
+  const TsdfVoxel& t = block.voxelAt(g);
+  EsdfVoxel& e = out.voxelAt(g);
+  e.observed = t.weight > 0.0f;
+  if (!e.observed) {
+    e.distance = 0.0f;
+    return;
+  }
+  if (t.distance < 0.0f) {
+    e.distance = t.distance;
+    return;
+  }
+  // The distance of a free voxel: to the nearest surface point among the nearest sites of it and its
+  // 26 neighbours (a site removed since, stale beyond R, counts nothing).
+  const float max_distance = static_cast<float>(options_.max_distance);
+  const float voxel = static_cast<float>(layer_.voxelSize());
+  const Eigen::Vector3i l = g - grid_lo_;
+  const Eigen::Vector3i lo = (l.array() > 0).select(Eigen::Vector3i::Constant(-1), 0);
+  const Eigen::Vector3i hi = (l.array() < grid_dims_.array() - 1).select(Eigen::Vector3i::Constant(1), 0);
+  const std::vector<int32_t>& nearest = nearest_[2];
+  // Neighbours along x mostly share their nearest site: a repeated one is measured once.
+  float best2 = max_distance * max_distance;
+  for (int dz = lo.z(); dz <= hi.z(); ++dz)
+    for (int dy = lo.y(); dy <= hi.y(); ++dy)
+      for (int dx = lo.x(), last = -1; dx <= hi.x(); ++dx) {
+        const int32_t s = nearest[static_cast<size_t>((l.x() + dx) + (l.y() + dy) * stride_y_ + (l.z() + dz) * stride_z_)];
+        if (s < 0 || s == last) continue;
+        last = s;
+        const Eigen::Vector3i site(unpackX(s), unpackY(s), unpackZ(s));
+        const size_t c = siteCell(s);
+        if (!(site_[c] & kSite)) continue;
+        best2 = std::min(best2, ((l - site).cast<float>() * voxel - to_surface_[c]).squaredNorm());
+      }
+  e.distance = std::sqrt(best2);
 }
 
 bool Esdf::distanceAt(const core::VoxelIndex& v, double& d) const {

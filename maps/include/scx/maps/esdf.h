@@ -16,13 +16,23 @@
 // not the one with the nearest surface point. Voxels behind a surface hold their (negative) TSDF
 // distance; unobserved voxels hold nothing.
 //
-// update() recomputes only the voxels that the TSDF blocks flagged `updated` can change, so that an
-// incremental update equals a full rebuild exactly. With reach = max_distance in voxels: sites change
-// within one voxel of a changed block; a surface point of a site more than reach + 1 from a centre is
-// beyond max_distance (surface points lie within a voxel of their site), and a neighbour's nearest
-// site changes with a changed site more than reach + 5 away from the voxel only between sites both
-// that far: distances change within reach + 6 of the changed blocks. The nearest sites that matter
-// there lie within reach + 4 of them, the region of the transform.
+// The transform is kept between updates, so that an update's work follows what changed rather than
+// the volume around it. Over the grid box (the bounding box of the allocated blocks) it keeps, per
+// cell, the nearest site after each of the three separable passes (x, then y, then z; sites ranked by
+// exact keys, see esdf.cpp), and per site cell its surface point. An update re-derives the sites
+// within one voxel of the TSDF blocks flagged `updated` and then redoes only
+//   - the x lines through a site that appeared or vanished, the y lines of those sites' planes within
+//     R = reach + 3 voxels of them, the z lines within R of them in x and y (a line elsewhere can
+//     only change in keys beyond R^2: farther than any site that can matter, see below);
+//   - the distance of each voxel next to a cell whose nearest site changed, or moved its surface
+//     point, or whose own observation changed (unobserved, behind or in front of a surface).
+// With reach = max_distance in voxels: a surface point lies within a voxel of its site, so a site
+// more than reach + 1 from a voxel's centre is beyond max_distance; through a neighbour's nearest
+// site it matters only within reach + 1 + sqrt(3) < R of that neighbour. Every nearest site within R
+// of its cell is the one a full rebuild finds (one beyond R may be stale, or a site since removed,
+// which counts nothing), so the distances equal a rebuild's bit for bit
+// (IncrementalUpdateEqualsFullRebuild). The grid box growing (a block allocated outside it) rebuilds
+// everything.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -78,26 +88,40 @@ class Esdf {
   const EsdfOptions& options() const { return options_; }
 
  private:
-  void recompute(const Layer<TsdfVoxel>& tsdf, const std::vector<core::BlockIndex>& changed);
+  // Recomputes everything over the allocated blocks' bounding box `lo`..`lo + dims - 1`.
+  void recomputeAll(const Layer<TsdfVoxel>& tsdf, const core::VoxelIndex& lo, const Eigen::Vector3i& dims);
+  // Re-derives the sites of `block` (and, with `ring`, of the voxels one beyond it), recording the site
+  // cells that appeared or vanished and those whose surface point moved.
+  void deriveSites(const Layer<TsdfVoxel>& tsdf, const core::BlockIndex& block, bool ring);
+  // The transform along one line of `pass` (0: x, 1: y, 2: z) starting at cell `first`; with `flag`,
+  // marks the cells whose nearest site changed.
+  void transformLine(int pass, ptrdiff_t first, bool flag);
+  // The distance of the voxel g of `block` (see above).
+  void computeVoxel(const Block<TsdfVoxel>& block, const core::VoxelIndex& g, Block<EsdfVoxel>& out) const;
+  ptrdiff_t cellOf(const core::VoxelIndex& g) const;
+  size_t siteCell(int32_t site) const;
 
   EsdfOptions options_;
   Layer<EsdfVoxel> layer_;
-  // A site (see above): its voxel and its surface point, relative to the voxel's centre.
-  struct Site {
-    core::VoxelIndex voxel;
-    Eigen::Vector3f to_surface;
-  };
+  int reach_;                         // [voxels] max_distance
+  int key_bits_;                      // per axis, of the keys' fractions that tell sites apart
+  double key_fraction_;
 
-  // Scratch of the distance transform, kept between updates: per voxel of the region its key and
-  // nearest site, the sites, and the lines of the passes.
-  std::vector<double> grid_;
-  std::vector<int32_t> nearest_;
-  std::vector<Site> sites_;
-  struct Candidate {  // a cell entered as a site: its voxel and its cell of the region
-    core::VoxelIndex voxel;
-    ptrdiff_t cell;
-  };
-  std::vector<Candidate> candidates_;
+  // The persistent transform over the grid box (cells x fastest). Sites are named by their cell's
+  // coordinates in the box, packed into 10 bits per axis (-1: none).
+  core::VoxelIndex grid_lo_ = core::VoxelIndex::Zero();
+  Eigen::Vector3i grid_dims_ = Eigen::Vector3i::Zero();
+  ptrdiff_t stride_y_ = 0, stride_z_ = 0;
+  std::vector<int32_t> nearest_[3];          // per cell, after each pass
+  std::vector<uint8_t> site_;                // per cell: whether it is a site (and scratch bits)
+  std::vector<Eigen::Vector3f> to_surface_;  // per site cell: its surface point, from its centre
+
+  // Scratch of one update: the site cells that appeared or vanished and those that moved, the lines
+  // to redo per pass, per cell flags and their dilation, and the buffers of one line.
+  std::vector<int32_t> changed_sites_, moved_sites_;
+  std::vector<uint8_t> lines_[3];
+  std::vector<uint8_t> flags_, dilated_;
+  std::vector<TsdfVoxel> padded_;
   std::vector<double> line_, bounds_;
   std::vector<int32_t> line_sites_;
   std::vector<int> parabolas_;
