@@ -280,10 +280,13 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
   for (auto& [index, block] : tsdf.blocks()) {
     Block<EsdfVoxel>& out = layer_.allocateBlock(index);
     const core::VoxelIndex first = block->firstVoxel();
-    for (int i = 0; i < kBlockVoxels; ++i) {
-      const core::VoxelIndex g = first + Block<TsdfVoxel>::local(i);
-      if (dilated_[static_cast<size_t>(cellOf(g))]) computeVoxel(*block, g, out);
-    }
+    for (int z = 0; z < kBlockSize; ++z)
+      for (int y = 0; y < kBlockSize; ++y) {
+        const core::VoxelIndex row = first + core::VoxelIndex(0, y, z);
+        const uint8_t* dirty = &dilated_[static_cast<size_t>(cellOf(row))];
+        for (int x = 0; x < kBlockSize; ++x)
+          if (dirty[x]) computeVoxel(*block, row + core::VoxelIndex(x, 0, 0), out);
+      }
   }
   // The voxels whose own observation changed (behind a surface, their TSDF distance).
   for (const core::BlockIndex& b : changed) {

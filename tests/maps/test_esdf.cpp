@@ -2,11 +2,14 @@
 // full rebuilds, gradients and sphere queries.
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "analytic_scene.h"
 #include "scx/core/camera.h"
+#include "scx/maps/tsdf_integrator.h"
 #include "scx/maps/tsdf_layer.h"
 
 using namespace scx;
@@ -147,6 +150,43 @@ TEST(Esdf, IncrementalUpdateEqualsFullRebuild) {
     Esdf rebuilt(kVoxel, EsdfOptions());
     rebuilt.rebuild(layer.tsdf());
     expectSameLayer(layer.esdf().layer(), rebuilt.layer());
+  }
+}
+
+// Once the room is mapped the grid box stays, and updates redo only what changed: frames seen again
+// (surface points move, sites flicker) and hand edits that make sites appear and vanish, surfaces
+// flip sign and voxels fall unobserved, in a few blocks at a time. A short max_distance (0.6 m, 8
+// voxels), so that the room holds many voxels whose nearest site lies near the update's margins.
+TEST(Esdf, LocalChangesUpdateAsARebuildWould) {
+  const test::AnalyticScene scene = test::boxesAndSpheres();
+  EsdfOptions options;
+  options.max_distance = 0.6;
+  const std::unique_ptr<TsdfIntegrator> integrator = makeTsdfIntegrator(TsdfIntegratorOptions());
+  Layer<TsdfVoxel> tsdf(kVoxel);
+  Esdf esdf(kVoxel, options);
+  const std::vector<Eigen::Isometry3d> poses = test::surveyPoses();
+  for (const auto& pose : poses) integrator->integrate(scene.render(pose, camera()), tsdf);
+  esdf.update(tsdf);
+  const std::vector<core::BlockIndex> blocks = tsdf.sortedBlockIndices();
+  std::mt19937 rng(7);
+  for (int round = 0; round < 6; ++round) {
+    if (round % 2 == 0) {
+      integrator->integrate(scene.render(poses[static_cast<size_t>(round) * 5 % poses.size()], camera()), tsdf);
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        Block<TsdfVoxel>& block = *tsdf.block(blocks[rng() % blocks.size()]);
+        for (int i = 0; i < 300; ++i) {
+          TsdfVoxel& t = block.voxel(static_cast<int>(rng() % kBlockVoxels));
+          t.weight = rng() % 4 == 0 ? 0.0f : 1.0f;
+          t.distance = std::uniform_real_distribution<float>(-2.0f, 3.0f)(rng) * static_cast<float>(kVoxel);
+        }
+        block.updated = true;
+      }
+    }
+    esdf.update(tsdf);
+    Esdf rebuilt(kVoxel, options);
+    rebuilt.rebuild(tsdf);
+    expectSameLayer(esdf.layer(), rebuilt.layer());
   }
 }
 
