@@ -465,6 +465,12 @@ bool Esdf::distanceAt(const core::VoxelIndex& v, double& d) const {
   return true;
 }
 
+void Esdf::distanceRow(const core::VoxelIndex& first, int count, float none, float* out) const {
+  layer_.visitRow(first, count, [&](const EsdfVoxel* voxels, int k, int n) {
+    for (int i = 0; i < n; ++i) out[k + i] = voxels && voxels[i].observed ? voxels[i].distance : none;
+  });
+}
+
 bool Esdf::distance(const Eigen::Vector3d& p, double& d) const {
   return distanceAt(core::voxelIndex(p, layer_.voxelSize()), d);
 }

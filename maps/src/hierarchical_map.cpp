@@ -1,5 +1,6 @@
 #include "scx/maps/hierarchical_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -95,8 +96,27 @@ MapAnswer HierarchicalMap::measuredAnswer(const core::VoxelIndex& v, core::Voxel
   return {measured_state, core::Source::Measured, probability};
 }
 
-MapAnswer HierarchicalMap::predictedAnswer(const core::VoxelIndex& v) const {
-  const ScVoxel* voxel = sc_->voxel(v);
+void HierarchicalMap::queryRow(const core::VoxelIndex& first, int count, MapAnswer* out) const {
+  const bool layered = variant_ == MapVariant::ScLayerOnly || variant_ == MapVariant::Hierarchical ||
+                       variant_ == MapVariant::Confidence;
+  if (!layered) {
+    core::VoxelIndex v = first;
+    for (int k = 0; k < count; ++k, ++v.x()) out[k] = query(v);
+    return;
+  }
+  // Measured first, then the SC layer, a stretch of a block's row (at most kBlockSize) at a time.
+  core::VoxelState states[kBlockSize];
+  sc_->visitRow(first, count, [&](const ScVoxel* voxels, int k, int n) {
+    const core::VoxelIndex v = first + core::VoxelIndex(k, 0, 0);
+    if (variant_ == MapVariant::ScLayerOnly) std::fill(states, states + n, core::VoxelState::Unknown);
+    else measured_->stateRow(v, n, states);
+    for (int i = 0; i < n; ++i)
+      out[k + i] = states[i] != core::VoxelState::Unknown ? measuredAnswer(v + core::VoxelIndex(i, 0, 0), states[i])
+                                                          : predictedAnswer(voxels ? voxels + i : nullptr);
+  });
+}
+
+MapAnswer HierarchicalMap::predictedAnswer(const ScVoxel* voxel) const {
   if (!voxel || !voxel->predicted()) return {};
   const float l = voxel->log_odds;
   const core::VoxelState state = l >= occupied_log_odds_ ? core::VoxelState::Occupied

@@ -7,6 +7,11 @@ void MeasuredLayer::observedRow(const core::VoxelIndex& first, int count, uint8_
   for (int k = 0; k < count; ++k, ++v.x()) out[k] = observed(v);
 }
 
+void MeasuredLayer::stateRow(const core::VoxelIndex& first, int count, core::VoxelState* out) const {
+  core::VoxelIndex v = first;
+  for (int k = 0; k < count; ++k, ++v.x()) out[k] = state(v);
+}
+
 bool MeasuredLayer::isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const {
   const double v = voxelSize();
   const core::VoxelIndex lo = core::voxelIndex(center - Eigen::Vector3d::Constant(radius), v);

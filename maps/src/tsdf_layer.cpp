@@ -52,20 +52,16 @@ core::VoxelState TsdfLayer::state(const core::VoxelIndex& v) const {
 }
 
 void TsdfLayer::observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const {
-  core::VoxelIndex v = first;
-  for (int k = 0; k < count;) {
-    const core::BlockIndex b = core::blockIndex(v, kBlockSize);
-    const Block<TsdfVoxel>* block = tsdf_.block(b);
-    const int run = std::min(count - k, (b.x() + 1) * kBlockSize - v.x());
-    if (!block) {
-      std::fill(out + k, out + k + run, uint8_t{0});
-    } else {
-      const TsdfVoxel* voxel = &block->voxelAt(v);
-      for (int i = 0; i < run; ++i) out[k + i] = voxel[i].weight > 0.0f;
-    }
-    k += run;
-    v.x() += run;
-  }
+  tsdf_.visitRow(first, count, [&](const TsdfVoxel* voxels, int k, int n) {
+    for (int i = 0; i < n; ++i) out[k + i] = voxels && voxels[i].weight > 0.0f;
+  });
+}
+
+void TsdfLayer::stateRow(const core::VoxelIndex& first, int count, core::VoxelState* out) const {
+  tsdf_.visitRow(first, count, [&](const TsdfVoxel* voxels, int k, int n) {
+    for (int i = 0; i < n; ++i)
+      out[k + i] = voxels ? classifyTsdf(voxels[i], tsdf_.voxelSize()) : core::VoxelState::Unknown;
+  });
 }
 
 bool TsdfLayer::distanceAt(const core::VoxelIndex& v, double& d) const {

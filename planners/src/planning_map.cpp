@@ -1,5 +1,6 @@
 #include "scx/planners/planning_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scx/core/error.h"
@@ -47,8 +48,8 @@ void PlanningMap::set(const core::VoxelIndex& v, core::VoxelState state, core::S
   distance_[i] = distance;
 }
 
-template <class Answer>
-void PlanningMap::update(const Eigen::Vector3d& center, double radius, Answer&& answer) {
+template <class AnswerRow>
+void PlanningMap::update(const Eigen::Vector3d& center, double radius, AnswerRow&& answer_row) {
   core::VoxelIndex lo = origin_, hi = origin_ + dims_ - core::VoxelIndex::Ones();
   const bool everywhere = !std::isfinite(radius);
   if (!everywhere) {
@@ -56,42 +57,56 @@ void PlanningMap::update(const Eigen::Vector3d& center, double radius, Answer&& 
     hi = hi.cwiseMin(core::voxelIndex(center + Eigen::Vector3d::Constant(radius), voxel_size_));
   }
   const double r2 = radius * radius;
+  const auto inside = [&](int x, int y, int z) {
+    return everywhere || (core::voxelCenter(core::VoxelIndex(x, y, z), voxel_size_) - center).squaredNorm() <= r2;
+  };
+  // Per row, the voxels inside the sphere are one stretch, answered in one call.
   for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const core::VoxelIndex v(x, y, z);
-        if (!everywhere && (core::voxelCenter(v, voxel_size_) - center).squaredNorm() > r2) continue;
-        const size_t i = linear(v);
-        answer(v, codes_[i], probability_[i], distance_[i]);
-      }
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      int x0 = lo.x(), x1 = hi.x();
+      while (x0 <= x1 && !inside(x0, y, z)) ++x0;
+      while (x1 >= x0 && !inside(x1, y, z)) --x1;
+      if (x0 > x1) continue;
+      const core::VoxelIndex first(x0, y, z);
+      const size_t i = linear(first);
+      answer_row(first, x1 - x0 + 1, &codes_[i], &probability_[i], &distance_[i]);
+    }
 }
 
 void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf,
                                 const Eigen::Vector3d& center, double radius) {
-  update(center, radius, [&](const core::VoxelIndex& v, VoxelCode& code, float& p, float& d) {
-    const maps::MapAnswer a = map.query(v);
-    code = voxelCode(a.state, a.source);
-    p = a.probability;
-    double distance;
-    d = esdf && esdf->distanceAt(v, distance) ? static_cast<float>(distance) : kNoDistance;
+  std::vector<maps::MapAnswer> answers;
+  update(center, radius, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
+    answers.resize(static_cast<size_t>(count));
+    map.queryRow(first, count, answers.data());
+    for (int k = 0; k < count; ++k) {
+      const maps::MapAnswer& a = answers[static_cast<size_t>(k)];
+      code[k] = voxelCode(a.state, a.source);
+      p[k] = a.probability;
+    }
+    if (esdf) esdf->distanceRow(first, count, kNoDistance, d);
+    else std::fill(d, d + count, kNoDistance);
   });
 }
 
 void PlanningMap::updateFromGroundTruth(const core::GroundTruthGrid& truth, const maps::HierarchicalMap& map,
                                         const Eigen::Vector3d& center, double radius) {
-  update(center, radius, [&](const core::VoxelIndex& v, VoxelCode& code, float& p, float& d) {
-    const bool occupied = truth.occupied(v);
-    const core::VoxelState state = occupied ? core::VoxelState::Occupied : core::VoxelState::Free;
-    // The gain counts the observable voxels not measured yet (source Predicted); rays and collisions
-    // follow the true occupancy everywhere (an unobservable occupied voxel keeps source None).
-    if (map.query(v).source == core::Source::Measured)
-      code = voxelCode(state, core::Source::Measured);
-    else if (truth.observable(v))
-      code = voxelCode(state, core::Source::Predicted);
-    else
-      code = voxelCode(occupied ? state : core::VoxelState::Unknown, core::Source::None);
-    p = occupied ? 1.0f : 0.0f;
-    d = kNoDistance;
+  update(center, radius, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
+    for (int k = 0; k < count; ++k) {
+      const core::VoxelIndex v = first + core::VoxelIndex(k, 0, 0);
+      const bool occupied = truth.occupied(v);
+      const core::VoxelState state = occupied ? core::VoxelState::Occupied : core::VoxelState::Free;
+      // The gain counts the observable voxels not measured yet (source Predicted); rays and collisions
+      // follow the true occupancy everywhere (an unobservable occupied voxel keeps source None).
+      if (map.query(v).source == core::Source::Measured)
+        code[k] = voxelCode(state, core::Source::Measured);
+      else if (truth.observable(v))
+        code[k] = voxelCode(state, core::Source::Predicted);
+      else
+        code[k] = voxelCode(occupied ? state : core::VoxelState::Unknown, core::Source::None);
+      p[k] = occupied ? 1.0f : 0.0f;
+      d[k] = kNoDistance;
+    }
   });
 }
 

@@ -183,7 +183,8 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
         count = stamp != cast_id_;
         stamp = cast_id_;
       }
-      if (count) {
+      // A voxel of value 0 adds nothing: only a recorded cast needs its view test and section.
+      if (count && (visible || value[code] != 0.0f)) {
         const Eigen::Vector3d c(corner.x() + l[0] * v, corner.y() + l[1] * v, corner.z() + l[2] * v);
         if (inView(c)) {
           const double weight = dense ? 1.0 : area * (t_next - t) / v3;

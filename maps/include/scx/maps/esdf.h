@@ -73,6 +73,9 @@ class Esdf {
   // Distance at the voxel holding p; false where that voxel is unobserved.
   bool distance(const Eigen::Vector3d& p, double& d) const;
   bool distanceAt(const core::VoxelIndex& v, double& d) const;
+  // The distances of the row of `count` voxels first, first + x, ... into out, `none` where
+  // unobserved.
+  void distanceRow(const core::VoxelIndex& first, int count, float none, float* out) const;
   // Central differences of the distance at the voxel holding p (one-sided next to unobserved
   // voxels; zero along an axis without observed neighbours); false where p's voxel is unobserved.
   bool gradient(const Eigen::Vector3d& p, Eigen::Vector3d& g) const;

@@ -80,11 +80,14 @@ class HierarchicalMap {
 
   MapAnswer query(const core::VoxelIndex& v) const;
   MapAnswer queryAt(const Eigen::Vector3d& p) const { return query(core::voxelIndex(p, voxelSize())); }
+  // query() of the `count` voxels first, first + x, ... into out, reading each layer once per block.
+  void queryRow(const core::VoxelIndex& first, int count, MapAnswer* out) const;
   core::VoxelState state(const core::VoxelIndex& v) const { return query(v).state; }
 
  private:
   MapAnswer measuredAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const;
-  MapAnswer predictedAnswer(const core::VoxelIndex& v) const;
+  MapAnswer predictedAnswer(const core::VoxelIndex& v) const { return predictedAnswer(sc_->voxel(v)); }
+  MapAnswer predictedAnswer(const ScVoxel* voxel) const;
   MapAnswer scfusionAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const;
 
   MapVariant variant_;

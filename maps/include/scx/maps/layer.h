@@ -106,6 +106,21 @@ class Layer {
     return allocateBlock(core::blockIndex(v, kBlockSize)).voxelAt(v);
   }
   const Voxel* voxelAt(const Eigen::Vector3d& p) const { return voxel(core::voxelIndex(p, voxel_size_)); }
+  // Walks the row of `count` voxels first, first + x, ...: run(voxels, k, n) for each stretch of n
+  // voxels from first + k x inside one block, `voxels` its first (nullptr where unallocated); one
+  // block look-up per stretch instead of one per voxel.
+  template <class Run>
+  void visitRow(const core::VoxelIndex& first, int count, Run&& run) const {
+    core::VoxelIndex v = first;
+    for (int k = 0; k < count;) {
+      const core::BlockIndex b = core::blockIndex(v, kBlockSize);
+      const int n = std::min(count - k, (b.x() + 1) * kBlockSize - v.x());
+      const BlockType* block = this->block(b);
+      run(block ? &block->voxelAt(v) : nullptr, k, n);
+      k += n;
+      v.x() += n;
+    }
+  }
 
   BlockMap& blocks() { return blocks_; }
   const BlockMap& blocks() const { return blocks_; }

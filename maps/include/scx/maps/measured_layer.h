@@ -36,6 +36,8 @@ class MeasuredLayer {
   // one call for a row, so that a layer can look its storage up once per run (the per-voxel virtual
   // call and look-up dominated the fusion of a prediction). The default asks state() per voxel.
   virtual void observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const;
+  // state() of such a row (the planner's snapshot refresh reads whole rows).
+  virtual void stateRow(const core::VoxelIndex& first, int count, core::VoxelState* out) const;
 
   // Whether a sphere is clear of measured obstacles; with unknown_blocks, unobserved space blocks too.
   // The default scans the voxels whose centres lie in the sphere: none may be Occupied (nor Unknown,

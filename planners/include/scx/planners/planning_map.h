@@ -105,8 +105,10 @@ class PlanningMap {
            float distance = kNoDistance);
 
  private:
-  template <class Answer>
-  void update(const Eigen::Vector3d& center, double radius, Answer&& answer);
+  // Calls answer_row(first voxel, count, codes, probabilities, distances) for each row's stretch of
+  // voxels whose centres lie within `radius` of `center`.
+  template <class AnswerRow>
+  void update(const Eigen::Vector3d& center, double radius, AnswerRow&& answer_row);
 
   PlanningBounds bounds_;
   double voxel_size_;
