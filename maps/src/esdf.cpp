@@ -441,20 +441,23 @@ void Esdf::computeVoxel(const Block<TsdfVoxel>& block, const core::VoxelIndex& g
   const Eigen::Vector3i l = g - grid_lo_;
   const Eigen::Vector3i lo = (l.array() > 0).select(Eigen::Vector3i::Constant(-1), 0);
   const Eigen::Vector3i hi = (l.array() < grid_dims_.array() - 1).select(Eigen::Vector3i::Constant(1), 0);
-  const std::vector<int32_t>& nearest = nearest_[2];
-  // Neighbours along x mostly share their nearest site: a repeated one is measured once.
+  const int32_t* centre = &nearest_[2][static_cast<size_t>(cellOf(g))];
+  // Neighbours mostly share their nearest site: one repeating the last is measured once.
   float best2 = max_distance * max_distance;
+  int32_t last = -1;
   for (int dz = lo.z(); dz <= hi.z(); ++dz)
-    for (int dy = lo.y(); dy <= hi.y(); ++dy)
-      for (int dx = lo.x(), last = -1; dx <= hi.x(); ++dx) {
-        const int32_t s = nearest[static_cast<size_t>((l.x() + dx) + (l.y() + dy) * stride_y_ + (l.z() + dz) * stride_z_)];
+    for (int dy = lo.y(); dy <= hi.y(); ++dy) {
+      const int32_t* row = centre + dz * stride_z_ + dy * stride_y_;
+      for (int dx = lo.x(); dx <= hi.x(); ++dx) {
+        const int32_t s = row[dx];
         if (s < 0 || s == last) continue;
         last = s;
-        const Eigen::Vector3i site(unpackX(s), unpackY(s), unpackZ(s));
         const size_t c = siteCell(s);
         if (!(site_[c] & kSite)) continue;
+        const Eigen::Vector3i site(unpackX(s), unpackY(s), unpackZ(s));
         best2 = std::min(best2, ((l - site).cast<float>() * voxel - to_surface_[c]).squaredNorm());
       }
+    }
   e.distance = std::sqrt(best2);
 }
 
