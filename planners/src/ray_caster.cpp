@@ -165,9 +165,21 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     double t = t0;
     bool open = true;  // neither blocked nor out of the bounds
     double blocked_at = -1.0;
+    // The walk's state in scalars (an array indexed by the axis would go through memory each step).
+    int lx = l[0], ly = l[1], lz = l[2];
+    double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+    // One step across the boundary of `axis`; false when it leaves the grid.
+    const auto advance = [&](int axis, int& coordinate, double& boundary) {
+      coordinate += step[axis];
+      if (coordinate < 0 || coordinate >= dims[axis]) return false;
+      idx += step[axis] * stride[axis];
+      boundary += t_delta[axis];
+      return true;
+    };
     while (t < t1) {
-      const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-      const double t_next = std::min(t_max[axis], t1);
+      const int axis = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+      const double t_boundary = axis == 0 ? tx : axis == 1 ? ty : tz;
+      const double t_next = std::min(t_boundary, t1);
       const VoxelCode code = codes[idx];
       if (blocks_[code] && refinable) {
         blocked_at = t;  // the finer rays find the obstacle's outline (and count it)
@@ -185,7 +197,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
       }
       // A voxel of value 0 adds nothing: only a recorded cast needs its view test and section.
       if (count && (visible || value[code] != 0.0f)) {
-        const Eigen::Vector3d c(corner.x() + l[0] * v, corner.y() + l[1] * v, corner.z() + l[2] * v);
+        const Eigen::Vector3d c(corner.x() + lx * v, corner.y() + ly * v, corner.z() + lz * v);
         if (inView(c)) {
           const double weight = dense ? 1.0 : area * (t_next - t) / v3;
           section = sectionOf(c.x(), c.y(), section);
@@ -199,15 +211,12 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
         open = false;
         break;
       }
-      if (t_max[axis] >= t1) break;
-      t = t_max[axis];
-      l[axis] += step[axis];
-      if (l[axis] < 0 || l[axis] >= dims[axis]) {
+      if (t_boundary >= t1) break;
+      t = t_boundary;
+      if (!(axis == 0 ? advance(0, lx, tx) : axis == 1 ? advance(1, ly, ty) : advance(2, lz, tz))) {
         open = false;
         break;
       }
-      idx += step[axis] * stride[axis];
-      t_max[axis] += t_delta[axis];
     }
     if ((open || blocked_at >= 0.0) && refinable) {
       const Level& next = levels_[static_cast<size_t>(ray.level) + 1];
