@@ -110,6 +110,20 @@ double segmentTime(const Waypoint& from, const Waypoint& to, const RampLimits& l
   return std::max(translation, rotation);
 }
 
+double segmentTime(const TrajectoryPoint& from, const Waypoint& to, const RampLimits& limits) {
+  const Eigen::Vector3d d = to.position - from.position;
+  const double distance = d.norm();
+  const Eigen::Vector3d u = distance > 0.0 ? Eigen::Vector3d(d / distance) : Eigen::Vector3d::Zero();
+  const double along = from.velocity.dot(u);
+  const double across = (from.velocity - along * u).norm();
+  const double translation =
+      std::max(RampProfile(distance, along, limits.v_max, limits.a_max).duration(), across / limits.a_max);
+  const double rotation = RampProfile(angleDifference(to.yaw, from.yaw), from.yaw_rate, limits.yaw_rate_max,
+                                      limits.yaw_accel_max)
+                              .duration();
+  return std::max(translation, rotation);
+}
+
 Trajectory brakingTrajectory(const TrajectoryPoint& start, const RampLimits& limits) {
   const double speed = start.velocity.norm();
   const double duration = std::max(speed / limits.a_max, std::abs(start.yaw_rate) / limits.yaw_accel_max);

@@ -1,5 +1,6 @@
 #include "scx/experiments/mission.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -169,6 +170,12 @@ struct Mission::State {
   }
 };
 
+void TrackingError::add(double error) {
+  sum += error;
+  max = std::max(max, error);
+  ++samples;
+}
+
 Mission::Mission(const Scenario& scenario, std::string record_path) : s_(std::make_unique<State>(scenario)) {
   if (record_path.empty()) return;
   if (s_->replay) throw Error("--record: a replayed mission (mission.replay) records nothing new");
@@ -269,7 +276,8 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
                                    s.planner->entry().ground_truth ? &s.truth : nullptr, planner_revision};
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
-        result.nbvs.push_back({t, motion->kind, motion->path.back(), motion->utility, motion->backend});
+        result.nbvs.push_back(
+            {t, motion->kind, motion->path.back(), motion->utility, motion->backend, motion->fallback, current});
         if (o.record_planner) result.planner_steps.push_back({t, s.planner->backend()->data()});
       }
     }
@@ -278,6 +286,7 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
       StageTimer timer(result, Stage::Dynamics);
       flown = s.mav->fly(current, (step + 1) * dt);
     }
+    for (const auto& st : flown) result.tracking.add((st.position - current.sample(st.time).position).norm());
     for (const auto& st : flown)
       if (s.collision.collides(st.position, o.body_radius)) {
         result.collision_time = st.time;

@@ -1,5 +1,6 @@
 #include "scx/experiments/mission_outputs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -61,6 +62,36 @@ void writeScVoxelsPly(const Mission& mission, const std::string& path) {
     out.append(reinterpret_cast<const char*>(c.data()), 3);
   }
   core::writeTextAtomic(path, out);
+}
+
+// Path length [m] of the flown states up to `until` [s] (linear between the last state before and
+// the first after it).
+double pathLength(const std::vector<dynamics::MavState>& flown, double until) {
+  double length = 0.0;
+  for (size_t i = 1; i < flown.size() && flown[i - 1].time < until; ++i) {
+    const double share = std::min(1.0, (until - flown[i - 1].time) / (flown[i].time - flown[i - 1].time));
+    length += share * (flown[i].position - flown[i - 1].position).norm();
+  }
+  return length;
+}
+
+// How the mission flew: speeds, path length, tracking and the trajectory back-end's fallbacks.
+nlohmann::json flightSummary(const MissionResult& result, const std::optional<double>& t_m80) {
+  nlohmann::json fallbacks = nlohmann::json::object();
+  for (const planners::Fallback f : {planners::Fallback::Solver, planners::Fallback::Collision, planners::Fallback::Limits})
+    fallbacks[planners::toString(f)] = std::count_if(result.nbvs.begin(), result.nbvs.end(),
+                                                     [f](const NbvRecord& n) { return n.fallback == f; });
+  const double flown_time = result.flown.empty() ? 0.0 : result.flown.back().time;
+  const double length = pathLength(result.flown, flown_time);
+  const size_t exploring = std::count_if(result.nbvs.begin(), result.nbvs.end(),
+                                         [](const NbvRecord& n) { return n.kind == planners::MotionKind::Explore; });
+  return {{"path_length_m", length},
+          {"mean_speed_mps", flown_time > 0.0 ? length / flown_time : 0.0},
+          {"exploring_speed_mps", t_m80 && *t_m80 > 0.0 ? nlohmann::json(pathLength(result.flown, *t_m80) / *t_m80)
+                                                       : nlohmann::json(nullptr)},
+          {"tracking_error_m", {{"mean", result.tracking.mean()}, {"max", result.tracking.max}}},
+          {"explore_motions", exploring},
+          {"fallbacks", fallbacks}};
 }
 
 }  // namespace
@@ -125,6 +156,7 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
           {"frames", result.frames},
           {"predictions", result.predictions},
           {"motions", result.nbvs.size()},
+          {"flight", flightSummary(result, timeToReach(times, series(result.metrics, &MapMetrics::M), 0.8))},
           {"collisions", result.collision_time ? 1 : 0},
           {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
           {"final", metricsJson(result.metrics.back().all)},
@@ -166,11 +198,11 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   writeTrajectoryCsv(result.flown, dir + "/trajectory.csv");
   writeTumTrajectory(result.flown, dir + "/trajectory.tum");
   std::ostringstream motions;
-  motions << "time_s,kind,x,y,z,yaw,utility,backend\n";
+  motions << "time_s,kind,x,y,z,yaw,utility,backend,fallback\n";
   for (const auto& n : result.nbvs)
-    motions << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{}\n", n.time, planners::toString(n.kind),
-                       n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw, n.utility,
-                       n.backend);
+    motions << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{},{}\n", n.time, planners::toString(n.kind),
+                           n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw,
+                           n.utility, n.backend, planners::toString(n.fallback));
   core::writeTextAtomic(dir + "/nbv.csv", motions.str());
 
   mission.measured().save(dir + "/measured.map");

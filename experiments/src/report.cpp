@@ -19,6 +19,7 @@ std::string defaultTitle(TableSpec::Kind kind) {
     case TableSpec::Kind::MapTypes: return "Mapping performance";
     case TableSpec::Kind::Gains: return "Information gains";
     case TableSpec::Kind::Ablation: return "Ablation";
+    case TableSpec::Kind::Flight: return "Flight";
   }
   return "";
 }

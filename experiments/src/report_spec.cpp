@@ -64,7 +64,7 @@ TableSpec readTable(core::ConfigNode node) {
   TableSpec t;
   t.path = node.path();
   std::string kind;
-  node.getChoice("kind", kind, {"planning", "map_types", "gains", "ablation"});
+  node.getChoice("kind", kind, {"planning", "map_types", "gains", "ablation", "flight"});
   node.get("title", t.title);
   node.get("caption", t.caption);
   t.set = readSet(node);
@@ -91,6 +91,8 @@ TableSpec readTable(core::ConfigNode node) {
       t.bound = readGroup(node, "bound", false);
     } else if (kind == "map_types") {
       t.kind = TableSpec::Kind::MapTypes;
+    } else if (kind == "flight") {
+      t.kind = TableSpec::Kind::Flight;
     } else {
       t.kind = TableSpec::Kind::Ablation;
       t.reference = readGroup(node, "reference", true);

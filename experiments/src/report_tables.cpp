@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -19,10 +20,11 @@ enum class Better { None, Lower, Higher };
 struct Column {
   std::string title;
   Better better = Better::None;
+  int decimals = 1;
 };
 
 struct Cell {
-  double value = kNaN;  // shown with one decimal unless `text` is set
+  double value = kNaN;  // shown with its column's decimals unless `text` is set
   double std = kNaN;    // " ± std" where finite
   bool marked = false;  // the paper's *: not every run reached the target
   std::string text;     // instead of a number ("-": no run reached it, or the reference row)
@@ -42,20 +44,21 @@ Cell textCell(std::string text) {
   return cell;
 }
 
-std::string round1(double v) { return fmt::format("{:.1f}", v); }
+std::string rounded(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
 
 // The best shown value of column c (compared as printed, so ties are bold alike), or "".
 std::string best(const Table& t, size_t c) {
   if (t.columns[c].better == Better::None) return "";
+  const auto shown = [&](double v) { return rounded(v, t.columns[c].decimals); };
   std::string out;
   double best_value = 0;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     const Cell& cell = t.rows[r][c];
     if (t.bound[r] || !cell.text.empty() || !std::isfinite(cell.value)) continue;
-    const double v = std::stod(round1(cell.value));
+    const double v = std::stod(shown(cell.value));
     if (out.empty() || (t.columns[c].better == Better::Lower ? v < best_value : v > best_value)) {
       best_value = v;
-      out = round1(v);
+      out = shown(v);
     }
   }
   return out;
@@ -74,15 +77,16 @@ std::string markdown(const Table& t) {
     for (size_t at = 0; (at = label.find('|', at)) != std::string::npos; at += 2) label.replace(at, 1, "\\|");
     out += "| " + label + " |";
     for (size_t c = 0; c < t.columns.size(); ++c) {
+      const auto shown = [&](double v) { return rounded(v, t.columns[c].decimals); };
       const Cell& cell = t.rows[r][c];
       std::string text = cell.text;
       if (text.empty()) {
-        text = std::isfinite(cell.value) ? round1(cell.value) : "n/a";
+        text = std::isfinite(cell.value) ? shown(cell.value) : "n/a";
         if (t.bound[r]) text = "_" + text + "_";
         else if (!bests[c].empty() && text == bests[c]) text = "**" + text + "**";
       }
       if (cell.marked) text += "\\*";
-      if (cell.text.empty() && std::isfinite(cell.std)) text += " ± " + round1(cell.std);
+      if (cell.text.empty() && std::isfinite(cell.std)) text += " ± " + shown(cell.std);
       out += " " + text + " |";
     }
     out += "\n";
@@ -235,6 +239,59 @@ std::string gains(const SweepResults& results, const TableSpec& table) {
   return markdown(t);
 }
 
+Cell meanStdCell(const std::vector<double>& values, double scale = 1.0) {
+  const MeanStd m = meanStd(values);
+  Cell cell;
+  cell.value = scale * m.mean;
+  cell.std = scale * m.std;
+  return cell;
+}
+
+std::string flight(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  const std::vector<std::string> reasons = {"solver", "collision", "limits"};  // planners::Fallback
+  Table t;
+  t.columns = {{"v̄ until T_M80 [m/s]", Better::Higher, 2}, {"v̄ [m/s]", Better::Higher, 2}, {"path [m]"},
+               {"tracking mean [cm]", Better::Lower}, {"tracking max [cm]", Better::Lower}};
+  for (const auto& reason : reasons) t.columns.push_back({"fallbacks: " + reason + " [%]", Better::Lower});
+  t.columns.push_back({"collisions"});
+  for (const auto& group : rowGroups(results, spec, table)) {
+    std::vector<double> exploring, speed, length, mean_error, max_error;
+    std::map<std::string, std::vector<double>> fallbacks;
+    size_t collisions = 0, runs = 0, without = 0;
+    for (const RunResult* run : results.runsOf(group)) {
+      ++runs;
+      collisions += run->collided;
+      if (!run->flight) {
+        ++without;
+        continue;
+      }
+      const FlightSummary& f = *run->flight;
+      exploring.push_back(f.exploring_speed_mps);
+      speed.push_back(f.mean_speed_mps);
+      length.push_back(f.path_length_m);
+      mean_error.push_back(f.tracking_mean_m);
+      max_error.push_back(f.tracking_max_m);
+      for (const auto& reason : reasons) {
+        const auto it = f.fallbacks.find(reason);
+        const double n = it == f.fallbacks.end() ? 0.0 : it->second;
+        fallbacks[reason].push_back(f.explore_motions > 0 ? n / f.explore_motions : 0.0);
+      }
+    }
+    std::vector<Cell> cells = {meanStdCell(exploring),       meanStdCell(speed),           meanStdCell(length),
+                               meanStdCell(mean_error, 100), meanStdCell(max_error, 100)};
+    for (const auto& reason : reasons) cells.push_back(meanStdCell(fallbacks[reason], 100));
+    cells.push_back(textCell(fmt::format("{}/{}", collisions, runs)));
+    addRow(t, spec.label(group) + (without > 0 ? fmt::format(" ({} of {} runs without flight data)", without, runs) : ""), cells);
+  }
+  t.footnote = kMeanStdNote +
+               ", from each run's flown states (trajectory.csv, at the render rate): v̄ until T_M80 is the path length "
+               "flown until M reached 80 % over that time (runs that never did are left out), v̄ over the whole "
+               "mission; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: explore "
+               "motions whose configured trajectory back-end was replaced by `ramp`, by reason, in % of explore "
+               "motions. Best in bold";
+  return markdown(t);
+}
+
 std::string ablation(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   Table t;
   t.columns = {{"T_C80 [min]"}, {"ΔT_C80 [%]"}, {"T_M80 [min]"}, {"ΔT_M80 [%]"}};
@@ -261,6 +318,7 @@ std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, c
     case TableSpec::Kind::MapTypes: return mapTypes(results, spec, table);
     case TableSpec::Kind::Gains: return gains(results, table);
     case TableSpec::Kind::Ablation: return ablation(results, spec, table);
+    case TableSpec::Kind::Flight: return flight(results, spec, table);
   }
   return "";
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -32,6 +33,23 @@ double number(const nlohmann::json& j, const std::string& key, const std::string
   if (!j.is_object() || !j.contains(key) || !j[key].is_number())
     throw Error(path + ": '" + key + "' missing or not a number");
   return j[key].get<double>();
+}
+
+// summary.json's "flight" section (scx::Error naming a malformed field).
+FlightSummary readFlight(const nlohmann::json& j, const std::string& path) {
+  FlightSummary f;
+  f.path_length_m = number(j, "path_length_m", path);
+  f.mean_speed_mps = number(j, "mean_speed_mps", path);
+  f.exploring_speed_mps = j.contains("exploring_speed_mps") && j["exploring_speed_mps"].is_null()
+                              ? std::numeric_limits<double>::quiet_NaN()
+                              : number(j, "exploring_speed_mps", path);
+  const auto tracking = j.contains("tracking_error_m") ? j["tracking_error_m"] : nlohmann::json();
+  f.tracking_mean_m = number(tracking, "mean", path + " tracking_error_m");
+  f.tracking_max_m = number(tracking, "max", path + " tracking_error_m");
+  f.explore_motions = number(j, "explore_motions", path);
+  if (!j.contains("fallbacks") || !j["fallbacks"].is_object()) throw Error(path + ": 'fallbacks' missing or not an object");
+  for (const auto& [reason, count] : j["fallbacks"].items()) f.fallbacks[reason] = number(j["fallbacks"], reason, path);
+  return f;
 }
 
 std::vector<std::string> split(const std::string& s, const std::string& separator) {
@@ -131,6 +149,7 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
   const nlohmann::json summary = readJson(summary_path);
   run.budget_s = number(summary, "budget_s", summary_path);
   run.collided = number(summary, "collisions", summary_path) > 0;
+  if (summary.contains("flight")) run.flight = readFlight(summary["flight"], summary_path + " flight");
   run.metrics = readMetricsCsv(run_dir + "/metrics.csv");
   return run;
 }

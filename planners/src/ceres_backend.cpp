@@ -162,18 +162,31 @@ CeresBackend::CeresBackend(const CeresBackendOptions& options, const dynamics::R
 std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoint& start,
                                                   const std::vector<dynamics::Waypoint>& path,
                                                   const maps::Esdf* esdf) const {
+  // A moving robot first goes on straight along its velocity for its braking distance (at the
+  // tangential share of a_max; these control points stay fixed, two spacings beyond it, as the
+  // curve is straight only where four of them are): however sharply the path turns, the curve then
+  // leaves room to slow down for it.
+  const double speed = start.velocity.norm();
+  const Eigen::Vector3d along = speed > 0.0 ? Eigen::Vector3d(start.velocity / speed) : Eigen::Vector3d::Zero();
+  const double a_t = std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * limits_.a_max;
+  const double braking = speed * speed / (2.0 * a_t);
+  std::vector<Eigen::Vector3d> points{start.position};
+  for (int k = 1; braking > 0.0 && k * options_.control_spacing < braking + 2.0 * options_.control_spacing; ++k)
+    points.push_back(start.position + along * (k * options_.control_spacing));
   std::vector<size_t> views;
-  const std::vector<Eigen::Vector3d> points = resample(start.position, path, options_.control_spacing, views);
+  const std::vector<Eigen::Vector3d> rest = resample(points.back(), path, options_.control_spacing, views);
+  for (size_t& v : views) v += points.size() - 1;
+  points.insert(points.end(), rest.begin() + 1, rest.end());
   // The start knot is the current position; its neighbours lie along the current velocity (a
   // slower robot commits to its direction over a shorter stretch), or on it at rest.
-  const double speed = start.velocity.norm();
   const Eigen::Vector3d lead = start.velocity * (options_.control_spacing / std::max(speed, limits_.v_max));
   std::vector<Eigen::Vector3d> c{points.front() - lead, points.front()};
   c.insert(c.end(), points.begin(), points.end());
   c[2] += lead;
   c.push_back(points.back());  // tripled end: at rest at the target
   c.push_back(points.back());
-  if (c.size() < 7) return c;  // no free control point
+  const size_t fixed_start = 3 + (points.size() - rest.size());  // c[0..2] and the straight stretch
+  if (c.size() < fixed_start + 4) return c;  // no free control point
 
   ceres::Problem problem;
   for (auto& p : c) problem.AddParameterBlock(p.data(), 3);
@@ -181,7 +194,7 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SecondDifference, 3, 3, 3, 3>(
                                  new SecondDifference(options_.smoothness_weight)),
                              nullptr, c[i - 1].data(), c[i].data(), c[i + 1].data());
-  for (size_t i = 3; i + 3 < c.size(); ++i) {
+  for (size_t i = fixed_start; i + 3 < c.size(); ++i) {
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<PathDistance, 3, 3>(new PathDistance(options_.path_weight, c[i])), nullptr,
         c[i].data());
@@ -192,15 +205,13 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   if (options_.viewpoint_weight > 0.0)
     for (size_t r : views) {
       const size_t j = r + 2;  // points[r] is control point r + 2
-      if (j <= 2 || j + 3 >= c.size()) continue;  // the fixed start, or the exact end
+      if (j < fixed_start || j + 3 >= c.size()) continue;  // the fixed start, or the exact end
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KnotDistance, 3, 3, 3, 3>(
                                    new KnotDistance(options_.viewpoint_weight, points[r])),
                                nullptr, c[j - 1].data(), c[j].data(), c[j + 1].data());
     }
-  for (size_t i = 0; i < 3; ++i) {
-    problem.SetParameterBlockConstant(c[i].data());
-    problem.SetParameterBlockConstant(c[c.size() - 1 - i].data());
-  }
+  for (size_t i = 0; i < fixed_start; ++i) problem.SetParameterBlockConstant(c[i].data());
+  for (size_t i = 0; i < 3; ++i) problem.SetParameterBlockConstant(c[c.size() - 1 - i].data());
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver.max_num_iterations = options_.max_iterations;

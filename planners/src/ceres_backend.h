@@ -1,8 +1,10 @@
 #pragma once
 // The `ceres` trajectory back-end (see trajectory_backend.h).
 //
-// Geometry: the path from the current position is resampled every control_spacing metres; those
-// points are the control points of a uniform cubic B-spline. Its end is tripled (it ends at the
+// Geometry: the path from the current position is resampled every control_spacing metres, after a
+// straight stretch along the current velocity as long as the braking distance at the tangential
+// share of a_max (so that a sharp turn of the path leaves room to slow down); those points are the
+// control points of a uniform cubic B-spline. Its end is tripled (it ends at the
 // target, at rest); its start is the current position with its two neighbours placed along the
 // current velocity (so the curve starts there, tangent to that velocity, without curvature), or
 // tripled when the robot is at rest. Ceres moves the inner control points to minimise smoothness

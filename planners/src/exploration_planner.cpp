@@ -1,5 +1,6 @@
 #include "scx/planners/exploration_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +19,14 @@ const char* toString(MotionKind kind) {
   }
 }
 
+const std::vector<std::string>& ExecutionOptions::replanModes() {
+  static const std::vector<std::string> names{"on_arrival", "ahead"};
+  return names;
+}
+
 void ExecutionOptions::read(core::ConfigNode node) {
+  node.getChoice("replan", replan, replanModes());
+  node.get("horizon", horizon);
   node.get("reach_distance", reach_distance);
   node.get("reach_yaw", reach_yaw);
   node.get("reach_timeout", reach_timeout);
@@ -29,6 +37,9 @@ void ExecutionOptions::read(core::ConfigNode node) {
 }
 
 void ExecutionOptions::validate(const std::string& path) const {
+  core::require(std::find(replanModes().begin(), replanModes().end(), replan) != replanModes().end(),
+                path + ".replan", "must be on_arrival or ahead");
+  core::require(horizon > 0.0 && horizon <= 60.0, path + ".horizon", "must be in (0, 60] s");
   core::require(reach_distance > 0.0, path + ".reach_distance", "must be positive");
   core::require(reach_yaw > 0.0, path + ".reach_yaw", "must be positive");
   core::require(reach_timeout >= 0.0, path + ".reach_timeout", "must not be negative");
@@ -60,6 +71,11 @@ void ExplorationPlannerOptions::validate(const std::string& path) const {
   limits.validate(path + ".limits");
   trajectory.validate(path + ".trajectory");
   execution.validate(path + ".execution");
+  core::require(execution.replan != "ahead" ||
+                    trajectoryBackendEntry(trajectory.backend, path + ".trajectory.backend").starts_moving,
+                path + ".execution.replan",
+                "'ahead' needs a trajectory back-end that starts from a moving state, and " + path +
+                    ".trajectory.backend '" + trajectory.backend + "' brakes to rest first (use ceres)");
   if (entry.check) entry.check(*this, path);
 }
 
@@ -108,27 +124,30 @@ void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
 
 bool ExplorationPlanner::reached(const RobotState& state) const {
   if (!has_target_) return true;
-  if (state.time >= target_end_time_ + options_.execution.reach_timeout) return true;
+  if (state.time >= current_.endTime() + options_.execution.reach_timeout) return true;
   return (state.position - target_.position).norm() <= options_.execution.reach_distance &&
          std::abs(dynamics::angleDifference(state.yaw, target_.yaw)) <= options_.execution.reach_yaw;
 }
 
-PlannedMotion ExplorationPlanner::motion(MotionKind kind, const RobotState& state,
+bool ExplorationPlanner::plansAhead(const RobotState& state) const {
+  return options_.execution.replan == "ahead" && has_target_ && current_kind_ == MotionKind::Explore &&
+         !asked_ahead_ && current_.endTime() - state.time <= options_.execution.horizon;
+}
+
+PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
                                          std::vector<dynamics::Waypoint> path, const MapView& view) {
   PlannedMotion m;
   m.kind = kind;
   m.path = std::move(path);
-  dynamics::TrajectoryPoint from;  // on arrival, the robot is at rest
-  from.time = state.time;
-  from.position = state.position;
-  from.yaw = state.yaw;
   TimedPath timed = trajectory_->plan(from, {m.path.begin() + 1, m.path.end()}, {checker_.get(), view.esdf});
   m.trajectory = std::move(timed.trajectory);
   m.backend = std::move(timed.backend);
   m.fallback = timed.fallback;
   has_target_ = true;
   target_ = m.path.back();
-  target_end_time_ = m.trajectory.endTime();
+  current_kind_ = kind;
+  current_ = m.trajectory;
+  asked_ahead_ = false;
   return m;
 }
 
@@ -140,20 +159,27 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   checker_->setRobotPosition(state.position);
 
   backend_->spend(std::max(0, budget));
-  if (!reached(state)) return std::nullopt;
+  const bool arrived = reached(state);
+  const bool ahead = !arrived && plansAhead(state);
+  if (!arrived && !ahead) return std::nullopt;
 
-  const dynamics::Waypoint from{state.position, state.yaw};
-  if (auto next = backend_->next(from)) {
+  // On arrival the robot starts from rest at its pose; ahead, from where its trajectory has it now.
+  const dynamics::TrajectoryPoint start =
+      ahead ? current_.sample(state.time) : dynamics::TrajectoryPoint::atRest(state.time, state.position, state.yaw);
+  asked_ahead_ = ahead;
+  if (auto next = backend_->next(start)) {
     turns_ = 0;
     // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
     executed_.insert(executed_.end(), next->path.begin(), next->path.end() - 1);
-    PlannedMotion m = motion(MotionKind::Explore, state, std::move(next->path), view);
+    PlannedMotion m = motion(MotionKind::Explore, start, std::move(next->path), view);
     m.utility = next->utility;
     m.gain = next->gain;
     m.cost = next->cost;
     return m;
   }
+  if (ahead) return std::nullopt;  // fly the current motion to its end; recover there if need be
   // Recovery: turn in place, then back-track along the executed path.
+  const dynamics::Waypoint from{state.position, state.yaw};
   dynamics::Waypoint target = from;
   MotionKind kind = MotionKind::Turn;
   if (turns_ < options_.execution.recovery_turns || executed_.empty()) {
@@ -166,7 +192,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     turns_ = 0;
   }
   backend_->start(target);
-  return motion(kind, state, {from, target}, view);
+  return motion(kind, start, {from, target}, view);
 }
 
 }  // namespace scx::planners

@@ -236,7 +236,8 @@ std::vector<int> FrontierPlanner::order(const std::vector<int>& targets, const s
   return out;
 }
 
-std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::Waypoint& from) {
+std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoint& state) {
+  const dynamics::Waypoint from{state.position, state.yaw};
   robot_ = from;
   // A cluster the robot has looked at from its viewpoint and that is still there.
   if (target_final_ && clusters_.count(target_cluster_)) {

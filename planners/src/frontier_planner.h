@@ -40,7 +40,7 @@ class FrontierPlanner final : public PlannerBackend {
   void spend(int budget) override;
   size_t spent() const override { return spent_; }
   void mapChanged(const Eigen::Vector3d& center, double radius) override;
-  std::optional<PlannerTarget> next(const dynamics::Waypoint& from) override;
+  std::optional<PlannerTarget> next(const dynamics::TrajectoryPoint& state) override;
   PlanningData data() const override { return data_; }
   std::map<std::string, std::string> parameters() const override;
   void setParameter(const std::string& name, const std::string& value) override;

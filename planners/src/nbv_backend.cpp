@@ -29,14 +29,29 @@ class NbvBackend final : public PlannerBackend {
   // The tree re-evaluates the nodes near the robot when it chooses (next): nothing to do here.
   void mapChanged(const Eigen::Vector3d&, double) override {}
 
-  std::optional<PlannerTarget> next(const dynamics::Waypoint& from) override {
-    planner_->refresh(from.position);
-    const int best = planner_->advanceRoot();
-    chosen_ = best;
-    if (best == -1) return std::nullopt;
-    const TreeNode& n = planner_->tree().node(best);
-    const dynamics::Waypoint target{n.position, n.yaw};
-    return PlannerTarget{{from, target}, n.utility, n.gain, planner_->segmentCost(from, target)};
+  std::optional<PlannerTarget> next(const dynamics::TrajectoryPoint& from) override {
+    const dynamics::Waypoint at{from.position, from.yaw};
+    const bool moving = from.velocity.norm() > 0.0;
+    planner_->refresh(from.position);  // resets segment costs to rest-to-rest: before rootAt's
+    if (moving) planner_->rootAt(from);
+    PlannerTarget target{{at}, 0.0, 0.0, 0.0};
+    chosen_ = -1;
+    for (int k = 0; k < planner_->options().path_segments; ++k) {
+      const int best = planner_->advanceRoot();
+      if (best == -1) break;
+      const TreeNode& n = planner_->tree().node(best);
+      if (k == 0) {
+        target.utility = n.utility;
+        target.gain = n.gain;
+      }
+      const dynamics::Waypoint reached{n.position, n.yaw};
+      target.cost += k == 0 && moving ? planner_->segmentCost(from, reached)
+                                      : planner_->segmentCost(target.path.back(), reached);
+      target.path.push_back(reached);
+      chosen_ = best;
+    }
+    if (chosen_ == -1) return std::nullopt;
+    return target;
   }
 
   // The tree as it is, rooted at the last chosen node.

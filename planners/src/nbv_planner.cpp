@@ -20,6 +20,7 @@ const core::ParameterTable<NbvPlannerOptions>& NbvPlannerOptions::parameters() {
       {"neighbour_radius", &O::neighbour_radius, 0.1, 20.0, 0.1},
       {"sampling_attempts_per_second", &O::sampling_attempts_per_second, 1.0, 1e4, 1.0},
       {"update_range", &O::update_range, 0.0, 100.0, 0.5},
+      {"path_segments", &O::path_segments, 1, 16, 1},
   };
   return table;
 }
@@ -201,6 +202,12 @@ void NbvPlanner::removeSubtree(int id) {
   rebuildNearestNeighbours();
 }
 
+double NbvPlanner::attachCost(int root, int node) const {
+  return motionValid(tree_.node(root).position, tree_.node(node).position)
+             ? segmentCost(waypoint(root), waypoint(node))
+             : -1.0;
+}
+
 int NbvPlanner::advanceRoot() {
   for (;;) {
     const int best = tree_.bestChild(rng_);
@@ -211,17 +218,25 @@ int NbvPlanner::advanceRoot() {
       continue;
     }
     const double back = segmentCost(waypoint(best), waypoint(old_root));
-    tree_.moveRoot(
-        best,
-        [this](int root, int node) {
-          return motionValid(tree_.node(root).position, tree_.node(node).position)
-                     ? segmentCost(waypoint(root), waypoint(node))
-                     : -1.0;
-        },
-        back);
+    tree_.moveRoot(best, [this](int root, int node) { return attachCost(root, node); }, back);
     rebuildNearestNeighbours();
     return best;
   }
+}
+
+void NbvPlanner::rootAt(const dynamics::TrajectoryPoint& at) {
+  const int old_root = tree_.root();
+  // The segments from the moving root cost what flying them from its velocity takes.
+  const auto from_root = [this, &at](int node) { return segmentCost(at, waypoint(node)); };
+  const double back = from_root(old_root);
+  const int id = tree_.insert(old_root, at.position, at.yaw, 0.0, back);
+  tree_.moveRoot(
+      id,
+      [&](int root, int node) {
+        return motionValid(tree_.node(root).position, tree_.node(node).position) ? from_root(node) : -1.0;
+      },
+      back);
+  rebuildNearestNeighbours();
 }
 
 void NbvPlanner::refresh(const Eigen::Vector3d& robot) {

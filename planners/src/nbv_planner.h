@@ -12,8 +12,9 @@
 // cost is its velocity-ramp execution time (dynamics::segmentTime), position and yaw concurrently.
 //
 // Execution: advanceRoot() makes the root's best child (argmax of u, ties at random) the root, the
-// rest of the tree hanging from it (root moves of NbvTree); refresh() re-evaluates the gains of the
-// nodes near the robot and prunes the subtrees whose segments the map now blocks.
+// rest of the tree hanging from it (root moves of NbvTree); rootAt() does the same for a point
+// between nodes; refresh() re-evaluates the gains of the nodes near the robot and prunes the
+// subtrees whose segments the map now blocks.
 //
 // Every parameter of NbvPlannerOptions::parameters() is an OMPL parameter (declareParam), e.g.
 // planner.params().setParam("neighbours", "20"), and so is the sampling box ("sampling_bounds_min",
@@ -55,6 +56,11 @@ class NbvPlanner : public ompl::base::Planner {
   // Moves the root to its best child and returns that child's id, or -1 when no child has a
   // positive utility (the caller recovers). Children whose segment the map now blocks are pruned.
   int advanceRoot();
+  // Moves the root to `at`, a moving state between nodes (the switch point of a motion planned
+  // ahead): a new node there becomes the root and the rest of the tree is rewired as by a root move,
+  // the old root hanging from it. The root's segments cost their time from `at`'s velocity
+  // (dynamics::segmentTime from a moving state), so that the utility weighs turning back.
+  void rootAt(const dynamics::TrajectoryPoint& at);
   // Re-evaluates gains and yaws of the nodes within update_range of `robot`, prunes the subtrees
   // whose segments are no longer valid, and recomputes all sums and utilities.
   void refresh(const Eigen::Vector3d& robot);
@@ -65,10 +71,15 @@ class NbvPlanner : public ompl::base::Planner {
   double segmentCost(const dynamics::Waypoint& from, const dynamics::Waypoint& to) const {
     return dynamics::segmentTime(from, to, limits_);
   }
+  double segmentCost(const dynamics::TrajectoryPoint& from, const dynamics::Waypoint& to) const {
+    return dynamics::segmentTime(from, to, limits_);
+  }
   size_t attempts() const { return attempts_; }
 
  private:
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // The cost of hanging `node` from `root` by a straight segment, -1 where it is not valid.
+  double attachCost(int root, int node) const;
   std::vector<int> neighboursOf(const Eigen::Vector3d& p);
   void rebuildNearestNeighbours();
   void removeSubtree(int id);

@@ -30,11 +30,11 @@ const CollisionModeEntry kCollisionModes[] = {
 };
 
 const TrajectoryBackendEntry kTrajectoryBackends[] = {
-    {"ramp",
+    {"ramp", false,
      [](const TrajectoryOptions&, const dynamics::RampLimits& l) -> std::unique_ptr<TrajectoryBackend> {
        return std::make_unique<RampBackend>(l);
      }},
-    {"ceres",
+    {"ceres", true,
      [](const TrajectoryOptions& o, const dynamics::RampLimits& l) -> std::unique_ptr<TrajectoryBackend> {
        return std::make_unique<CeresBackend>(o.ceres, l);
      }},

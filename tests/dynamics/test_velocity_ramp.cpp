@@ -92,6 +92,25 @@ TEST(VelocityRamp, SegmentTimeIsTheSlowerOfTranslationAndYaw) {
               rampTime(10 * M_PI / 180, limits.yaw_rate_max, limits.yaw_accel_max), 1e-12);
 }
 
+TEST(VelocityRamp, SegmentTimeFromAMovingStateCountsTheVelocity) {
+  RampLimits limits;  // 1 m/s, 1 m/s^2, 90 deg/s, 90 deg/s^2
+  const Waypoint a{{0, 0, 1}, 0.0};
+  const auto moving = [&](const Eigen::Vector3d& v) {
+    scx::dynamics::TrajectoryPoint p = scx::dynamics::TrajectoryPoint::atRest(0.0, a.position, a.yaw);
+    p.velocity = v;
+    return p;
+  };
+  const Waypoint ahead{{3, 0, 1}, 0.0};
+  EXPECT_DOUBLE_EQ(segmentTime(moving(Eigen::Vector3d::Zero()), ahead, limits), segmentTime(a, ahead, limits));
+  // At cruise speed towards it: 2.5 m at 1 m/s, then 1 s braking over 0.5 m.
+  EXPECT_NEAR(segmentTime(moving({1, 0, 0}), ahead, limits), 3.5, 1e-12);
+  // Flying away: 1 s to brake (0.5 m), then 3.5 m from rest: 2.5 + 1 s.
+  EXPECT_NEAR(segmentTime(moving({-1, 0, 0}), ahead, limits), 1.0 + rampTime(3.5, 1.0, 1.0), 1e-12);
+  // Across it: the sideways speed takes 1 s to brake; the ramp along (4 s) is longer.
+  EXPECT_NEAR(segmentTime(moving({0, 1, 0}), ahead, limits), 4.0, 1e-12);
+  EXPECT_NEAR(segmentTime(moving({0, 1, 0}), {{0.1, 0, 1}, 0.0}, limits), 1.0, 1e-12);
+}
+
 TEST(VelocityRamp, SampledTrajectoryRespectsLimitsAndEndsAtTheWaypoints) {
   RampLimits limits;
   const std::vector<Waypoint> path = {{{0, 0, 1}, 0.0}, {{3, 0, 1}, 1.0}, {{3, 0.4, 1.5}, -2.5}};

@@ -21,6 +21,7 @@ struct FixtureRun {
   std::vector<double> C;      // also M; E = min(1, C + 0.1), P = 0.9, unobserved_C = C / 2, others 0.5
   double budget_s = 180;
   int collisions = 0;
+  nlohmann::json flight = nullptr;  // summary.json's "flight", where not null
 };
 
 inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
@@ -35,7 +36,8 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
   const std::string run_dir = dir + "/runs/" + run.id;
   core::makeDirectories(run_dir);
   experiments::writeMetricsCsv(samples, run_dir + "/metrics.csv");
-  const nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions}};
+  nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions}};
+  if (!run.flight.is_null()) summary["flight"] = run.flight;
   core::writeTextAtomic(run_dir + "/summary.json", summary.dump());
   experiments::markRunFinished(run_dir, {});
 }

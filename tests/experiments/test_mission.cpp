@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -9,7 +10,9 @@
 #include "scx/core/files.h"
 #include "scx/experiments/mission.h"
 #include "scx/experiments/mission_outputs.h"
+#include "scx/experiments/world_collision.h"
 #include "scx/learning/recording.h"
+#include "scx/sim/world_loader.h"
 #include "test_util.h"
 
 using namespace scx;
@@ -291,4 +294,58 @@ TEST(Mission, ReplayRefusesARecordingOfAnotherSetup) {
   EXPECT_NE(test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=/nonexistent.rec"})); })
                 .find("/nonexistent.rec"),
             std::string::npos);
+}
+
+// Continuous flight (planner.execution.replan: ahead with the `ceres` back-end) on the default
+// world: at every switch the new trajectory starts where the robot's reference is, and the velocity
+// jumps no more than a_max allows between the samples on either side; every trajectory keeps the
+// limits by its own samples; no sample touches the world.
+TEST(Mission, FlyingAheadIsContinuousWithinTheLimitsAndCollisionFree) {
+  const Scenario sc = scenario(R"(
+world: {seed: 0}
+map: {measured: {kind: tsdf}, view: {kind: measured}}
+predictor: {kind: oracle}
+planner:
+  gain: {kind: exp}
+  collision: {mode: conservative}
+  tree: {path_segments: 3}
+  trajectory: {backend: ceres}
+  execution: {replan: ahead}
+mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
+)");
+  const auto r = Mission(sc).run();
+  ASSERT_FALSE(r.collision_time.has_value());
+  const auto& limits = sc.planner.limits;
+  const experiments::WorldCollision world(sim::loadWorld(sc.world));
+  constexpr double kSlack = 1e-6;
+  int switches = 0, refined = 0;
+  for (size_t m = 0; m < r.nbvs.size(); ++m) {
+    const auto& samples = r.nbvs[m].trajectory.samples();
+    refined += r.nbvs[m].backend == "ceres";
+    for (size_t i = 1; i < samples.size(); ++i) {
+      const double dt = samples[i].time - samples[i - 1].time;
+      ASSERT_GT(dt, 0.0);
+      EXPECT_LE(samples[i].velocity.norm(), limits.v_max + kSlack);
+      EXPECT_LE((samples[i].velocity - samples[i - 1].velocity).norm(), limits.a_max * dt + kSlack)
+          << "motion " << m << " sample " << i;
+      EXPECT_LE(std::abs(samples[i].yaw_rate), limits.yaw_rate_max + kSlack);
+    }
+    for (const auto& s : samples) EXPECT_FALSE(world.collides(s.position, sc.mission.body_radius)) << "motion " << m;
+    if (m == 0) continue;
+    const auto& before = r.nbvs[m - 1].trajectory;
+    const double t = r.nbvs[m].time;
+    if (t >= before.endTime()) continue;  // the last motion was flown to its end: no switch
+    ++switches;
+    EXPECT_TRUE(samples.front().position.isApprox(before.sample(t).position, 1e-9)) << "switch at " << t;
+    // The last sample of the old trajectory before t and the first of the new one after it.
+    const auto& old_samples = before.samples();
+    const auto last = std::prev(std::upper_bound(old_samples.begin(), old_samples.end(), t,
+                                                 [](double x, const auto& s) { return x < s.time; }));
+    const auto next = std::find_if(samples.begin(), samples.end(), [&](const auto& s) { return s.time > t; });
+    ASSERT_NE(next, samples.end());
+    EXPECT_LE((next->velocity - last->velocity).norm(), limits.a_max * (next->time - last->time) + kSlack)
+        << "switch at " << t;
+  }
+  EXPECT_GT(switches, 3) << "the robot planned ahead";
+  EXPECT_GT(refined, 3) << "the ceres back-end flew";
 }

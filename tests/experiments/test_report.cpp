@@ -146,6 +146,37 @@ TEST(ReportTables, GainsColumnGroupsAndAblationDeltas) {
   EXPECT_EQ(row(ablation, "Active3D"), "| Active3D | -\\* | -16.7\\* | -\\* | -16.7\\* |");
 }
 
+TEST(ReportTables, FlightSpeedsTrackingAndFallbacksPerGroup) {
+  const auto flight = [](double exploring, double speed, double length, double mean, double max, double explore,
+                         int limits) {
+    return nlohmann::json{{"path_length_m", length},
+                          {"mean_speed_mps", speed},
+                          {"exploring_speed_mps", exploring < 0 ? nlohmann::json(nullptr) : nlohmann::json(exploring)},
+                          {"tracking_error_m", {{"mean", mean}, {"max", max}}},
+                          {"explore_motions", explore},
+                          {"fallbacks", {{"solver", 0}, {"collision", 1}, {"limits", limits}}}};
+  };
+  auto runs = test::fixtureRuns();
+  runs[0].flight = flight(0.9, 0.8, 144, 0.01, 0.05, 20, 0);
+  runs[1].flight = flight(0.7, 0.6, 108, 0.03, 0.07, 10, 2);
+  runs[2].flight = flight(-1, 0.5, 90, 0.02, 0.04, 50, 0);  // never reached M = 80 %
+  const std::string dir = test::tempPath("report_flight");
+  test::writeFixtureSweep(dir, runs);
+  const SweepResults r = loadSweepResults(dir, false);
+  const ReportSpec spec = specOf(std::string(kLabels) + "tables: [{kind: flight}]");
+  const std::string md = tableMarkdown(r, spec, spec.tables[0]);
+  EXPECT_NE(md.find("| | v̄ until T_M80 [m/s] | v̄ [m/s] | path [m] | tracking mean [cm] | tracking max [cm] | "
+                    "fallbacks: solver [%] | fallbacks: collision [%] | fallbacks: limits [%] | collisions |"),
+            std::string::npos)
+      << md;
+  // Fallbacks per run: collision 1/20 and 1/10 (5 and 10 %), limits 0 and 2/10 (0 and 20 %).
+  EXPECT_EQ(row(md, "SC-Explorer"),
+            "| SC-Explorer | **0.80** ± 0.14 | **0.70** ± 0.14 | 126.0 ± 25.5 | **2.0** ± 1.4 | 6.0 ± 1.4 | **0.0** ± 0.0 | "
+            "7.5 ± 3.5 | 10.0 ± 14.1 | 0/2 |");
+  EXPECT_EQ(row(md, "Active3D (1 of 2 runs without flight data)"),
+            "| Active3D (1 of 2 runs without flight data) | n/a | 0.50 | 90.0 | **2.0** | **4.0** | **0.0** | **2.0** | **0.0** | 1/2 |");
+}
+
 TEST(ReportTables, RunsPerGroupWorldsSeedsCollisionsAndTargetsReached) {
   const SweepResults r = fixture("report_runs");
   const std::string md = runsMarkdown(r, specOf(kLabels));
@@ -185,7 +216,7 @@ figures:
 TEST(ReportSpec, MistakesAreNamedByTheirPath) {
   auto error = [](const std::string& yaml) { return test::errorOf([&] { specOf(yaml); }); };
   EXPECT_EQ(error("tables: [{kind: planing}]"),
-            "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation");
+            "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation, flight");
   EXPECT_EQ(error("tables: [{kind: planning, rows: [sc_base]}]"),
             "report.tables[0].rows[0]: 'sc_base' is not a group; expected <scenario>/<variant>");
   EXPECT_EQ(error("tables: [{kind: ablation}]"), "report.tables[0].reference: required (a group <scenario>/<variant>)");

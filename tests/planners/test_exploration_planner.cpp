@@ -1,6 +1,7 @@
 // The mission-facing planner: configuration by YAML and by OMPL parameters, a mission step on the
 // benchmark map (a pure function of config and seed), recovery when nothing is worth visiting, and
 // the oracle planner on the ground truth.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -173,6 +174,69 @@ TEST(ExplorationPlanner, StepsExploreAndArePureFunctionsOfTheSeed) {
       EXPECT_EQ(paths[0][i][j].position, paths[1][i][j].position);
       EXPECT_EQ(paths[0][i][j].yaw, paths[1][i][j].yaw);
     }
+}
+
+TEST(ExplorationPlanner, PlanningAheadNeedsABackEndThatStartsMoving) {
+  ExplorationPlannerOptions o = benchOptions();
+  o.execution.replan = "ahead";  // with the default `ramp`, which brakes to rest first
+  try {
+    o.validate("planner");
+    FAIL() << "expected an error";
+  } catch (const scx::Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("planner.execution.replan: ", 0), 0u) << what;
+    EXPECT_NE(what.find("planner.trajectory.backend 'ramp'"), std::string::npos) << what;
+  }
+  o.trajectory.backend = "ceres";
+  EXPECT_NO_THROW(o.validate("planner"));
+}
+
+// With path_segments k, a motion flies up to k segments of the tree's best branch, each valid, and
+// the root has advanced to its end; planning ahead, the next motion starts from the trajectory's
+// state at the step's time, continuous in position and velocity, and goes on along the tree.
+TEST(ExplorationPlanner, PlansBranchesAheadFromTheMovingState) {
+  ExplorationPlannerOptions o = benchOptions();
+  o.tree.path_segments = 3;
+  o.trajectory.backend = "ceres";
+  o.execution.replan = "ahead";
+  o.execution.horizon = 1.0;
+  ExplorationPlanner planner(o, 7);
+  scx::planners::RobotState state{bench().world.start, 0.0, 0.0};
+  auto motion = planner.step(view(), state, 2000);
+  ASSERT_TRUE(motion.has_value());
+  size_t longest = 0;
+  for (int k = 0; k < 4; ++k) {
+    ASSERT_EQ(motion->kind, MotionKind::Explore);
+    const auto& path = motion->path;
+    ASSERT_GE(path.size(), 2u);
+    ASSERT_LE(path.size(), 4u);
+    longest = std::max(longest, path.size());
+    for (size_t i = 1; i < path.size(); ++i)
+      EXPECT_TRUE(planner.collisionChecker()->isMotionValid(path[i - 1].position, path[i].position));
+    const auto data = planner.backend()->data();
+    for (const auto& c : data.candidates)
+      if (c.id == data.chosen) {
+        EXPECT_TRUE(c.position.isApprox(path.back().position));
+      }
+    const auto& trajectory = motion->trajectory;
+    // Before the horizon nothing is planned; at it, the next motion starts on this trajectory.
+    const double early = trajectory.endTime() - o.execution.horizon - 0.3;
+    if (early > trajectory.startTime()) {
+      const auto at = trajectory.sample(early);
+      EXPECT_FALSE(planner.step(view(), {at.position, at.yaw, early}, 100).has_value());
+    }
+    const double t = std::max(trajectory.startTime(), trajectory.endTime() - o.execution.horizon);
+    const auto at = trajectory.sample(t);
+    auto next = planner.step(view(), {at.position, at.yaw, t}, 500);
+    ASSERT_TRUE(next.has_value()) << "motion " << k;
+    const auto& first = next->trajectory.samples().front();
+    EXPECT_DOUBLE_EQ(first.time, t);
+    EXPECT_TRUE(first.position.isApprox(at.position, 1e-12));
+    EXPECT_TRUE(first.velocity.isApprox(at.velocity, 1e-12));
+    EXPECT_TRUE(next->path.front().position.isApprox(at.position, 1e-12));
+    motion = next;
+  }
+  EXPECT_GT(longest, 2u) << "some motion flew more than one segment";
 }
 
 TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {

@@ -221,7 +221,7 @@ TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
     rig.planner->mapChanged(robot, INFINITY);
     ASSERT_GE(rig.planner->clusters().size(), 2u);
     rig.planner->spend(100000);
-    const auto target = rig.planner->next({robot, 0.0});
+    const auto target = rig.planner->next(scx::dynamics::TrajectoryPoint::atRest(0.0, robot, 0.0));
     ASSERT_TRUE(target.has_value()) << ordering;
     const auto data = rig.planner->data();
     ASSERT_NE(data.chosen, -1);
@@ -250,7 +250,7 @@ TEST(Frontier, WhereUnseenSpaceIsTraversableItFacesEachWayBeforeFlying) {
   rig.planner->mapChanged(robot, INFINITY);
   rig.planner->spend(100000);
   const double start_yaw = 2.5;  // facing away from both pockets
-  const auto target = rig.planner->next({robot, start_yaw});
+  const auto target = rig.planner->next(scx::dynamics::TrajectoryPoint::atRest(0.0, robot, start_yaw));
   ASSERT_TRUE(target.has_value());
   const auto& path = target->path;
   int flown = 0;

@@ -33,13 +33,7 @@ double closedForm(const Waypoint& from, const Waypoint& to, const scx::dynamics:
                   trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), l.yaw_rate_max, l.yaw_accel_max));
 }
 
-TrajectoryPoint atRest(const Waypoint& w, double time) {
-  TrajectoryPoint p;
-  p.time = time;
-  p.position = w.position;
-  p.yaw = w.yaw;
-  return p;
-}
+TrajectoryPoint atRest(const Waypoint& w, double time) { return TrajectoryPoint::atRest(time, w.position, w.yaw); }
 
 // The path after its first waypoint (the start).
 std::vector<Waypoint> after(const std::vector<Waypoint>& path) { return {path.begin() + 1, path.end()}; }

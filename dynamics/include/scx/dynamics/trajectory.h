@@ -15,6 +15,14 @@ struct TrajectoryPoint {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
   double yaw = 0.0;
   double yaw_rate = 0.0;
+
+  static TrajectoryPoint atRest(double time, const Eigen::Vector3d& position, double yaw) {
+    TrajectoryPoint p;
+    p.time = time;
+    p.position = position;
+    p.yaw = yaw;
+    return p;
+  }
 };
 
 // Samples in increasing time; sample(t) interpolates linearly between them and holds the end points

@@ -57,6 +57,10 @@ struct Waypoint {
 
 // Execution time of the straight segment from -> to (position and yaw concurrently).
 double segmentTime(const Waypoint& from, const Waypoint& to, const RampLimits& limits);
+// The same from a moving state: the velocity along the segment starts its ramp (RampProfile), the
+// velocity across it must be braked meanwhile (|v_across| / a_max), and the yaw turns from its rate.
+// Equal to segmentTime at rest.
+double segmentTime(const TrajectoryPoint& from, const Waypoint& to, const RampLimits& limits);
 
 // From `start` (possibly moving) to rest: the position brakes along its velocity at a_max and the yaw
 // at yaw_accel_max, concurrently, sampled at limits.sample_rate; only `start` when it is at rest.

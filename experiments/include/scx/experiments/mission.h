@@ -33,6 +33,16 @@ struct NbvRecord {
   dynamics::Waypoint target;
   double utility = 0.0;
   std::string backend;
+  planners::Fallback fallback = planners::Fallback::None;
+  dynamics::Trajectory trajectory;  // as planned; flown from `time` until the next record's
+};
+
+// How closely the flown states (at the dynamics' output rate) followed the reference trajectories.
+struct TrackingError {
+  double sum = 0.0, max = 0.0;  // [m] of |flown position - reference position|
+  size_t samples = 0;
+  void add(double error);
+  double mean() const { return samples > 0 ? sum / static_cast<double>(samples) : 0.0; }
 };
 
 // What the planner weighed when it chose at one replanning step (mission.record_planner).
@@ -44,6 +54,7 @@ struct PlannerStepRecord {
 struct MissionResult {
   std::vector<MetricsSample> metrics;       // every eval_period from 0 to the budget
   std::vector<dynamics::MavState> flown;    // at the render rate
+  TrackingError tracking;
   std::vector<NbvRecord> nbvs;
   std::vector<PlannerStepRecord> planner_steps;  // one per motion, where mission.record_planner
   double sim_time_s = 0.0;                  // simulated time flown (the collision time if any)

@@ -13,6 +13,7 @@
 //       - {kind: gains, columns: [Network, Oracle],                            # tab:ig
 //          rows: [{label: SC-Gain, groups: [net/sc, oracle/sc]}, ...]}
 //       - {kind: ablation, reference: sc_explorer/base, rows: [...]}           # tab:ablation
+//       - {kind: flight}
 //     figures:                                        # each: name, metrics, optional title, caption,
 //       - {kind: curves, name: full, metrics: [C, M]}                         #   groups, set
 //       - {kind: curves, name: ig, metrics: [M], groups: [...], dashed: [...]}
@@ -27,6 +28,9 @@
 //   map_types  F and E of E, P, C [%].
 //   gains      T_M80, T_M50, E_M per column group; a row names one group per column.
 //   ablation   T_C80, dT_C80, T_M80, dT_M80 with dT = T_reference / T - 1 [%].
+//   flight     how the runs flew (summary.json's flight): mean speed until T_M80 and over the
+//              mission [m/s], path length [m], tracking error mean and max [cm], the trajectory
+//              back-end's fallbacks by reason [% of explore motions], collisions.
 // Figures (PNG per metric, or per time for at_times; metrics E, C, M, P, P_f, P_o, R_f, R_o):
 //   curves     mean and +-std band over time, one colour per group; `dashed` pairs a second list of
 //              groups with `groups` position by position (same colours); `secondary` adds that
@@ -52,7 +56,7 @@ struct TableRow {
 };
 
 struct TableSpec {
-  enum class Kind { Planning, MapTypes, Gains, Ablation } kind = Kind::Planning;
+  enum class Kind { Planning, MapTypes, Gains, Ablation, Flight } kind = Kind::Planning;
   std::string path;                  // e.g. "report.tables[1]", for errors
   std::string title, caption;
   VoxelSet set = VoxelSet::All;

@@ -2,6 +2,8 @@
 // A finished sweep read back for `scx report`: DIR/sweep.json (written by scx sweep) and, per
 // finished run (its completion marker, experiments/run_folder.h), DIR/runs/<id>/summary.json and
 // metrics.csv (experiments/mission_outputs.h).
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,15 @@ const std::vector<MetricInfo>& metricInfos();
 // The metric named `name`; scx::Error "<path>: unknown metric ..." otherwise.
 const MetricInfo& metricInfo(const std::string& name, const std::string& path);
 
+// How a run flew (summary.json's "flight"; mission_outputs.h).
+struct FlightSummary {
+  double path_length_m = 0, mean_speed_mps = 0;
+  double exploring_speed_mps = 0;  // path length until T_M80 over T_M80; NaN where M never reached 80 %
+  double tracking_mean_m = 0, tracking_max_m = 0;
+  double explore_motions = 0;
+  std::map<std::string, double> fallbacks;  // by reason (planners::Fallback's names)
+};
+
 struct RunResult {
   std::string id;       // <scenario>__<variant>__<world>__seed<k>
   std::string group;    // <scenario>/<variant>
@@ -29,6 +40,7 @@ struct RunResult {
   double budget_s = 0;
   bool collided = false;
   std::vector<MetricsSample> metrics;  // NaN where a ratio's denominator is empty
+  std::optional<FlightSummary> flight;  // absent in the summaries of scx before it
 };
 
 struct SweepResults {

@@ -13,13 +13,17 @@
 // Mission loop, once per simulated step of dt seconds:
 //   const int budget = planner.budget(dt);                      // in the kind's unit (no clocks)
 //   if (auto motion = planner.step(view, {position, yaw, time}, budget))
-//     fly(motion->trajectory);                                   // starts at time, at rest
+//     fly(motion->trajectory);                                   // starts at time
 // step() refreshes the snapshot when view.revision changed, spends the budget, and, when the robot
 // has reached the current target (within reach_distance and reach_yaw, or once the last trajectory
-// is over by reach_timeout), returns the next motion: the back-end's next target, or a recovery
-// motion (turn in place by recovery_yaw, up to recovery_turns times, then back-track one waypoint
-// along the executed path). Between targets it returns nothing: the current trajectory is still
-// being flown.
+// is over by reach_timeout), returns the next motion from rest at the robot's pose: the back-end's
+// next target, or a recovery motion (turn in place by recovery_yaw, up to recovery_turns times,
+// then back-track one waypoint along the executed path). With execution.replan: ahead it also asks
+// the back-end once per exploring motion, when that motion's trajectory has at most `horizon`
+// seconds left, for a target from the trajectory's own state at the step's time: the motion it
+// returns then starts there, continuous in position and velocity, and replaces the rest of the
+// current one (where the back-end has none, the current motion is flown to its end). Otherwise it
+// returns nothing: the current trajectory is still being flown.
 //
 // The view: `map` (the hierarchical map) always, `esdf` when the measured layer has one (collision
 // and the `ceres` clearance use it), `ground_truth` for kinds whose entry says so. Bump `revision`
@@ -51,6 +55,11 @@
 namespace scx::planners {
 
 struct ExecutionOptions {
+  // When the next target is chosen: on_arrival (the paper's: once the current one is reached) or
+  // ahead (once the current trajectory has `horizon` seconds left; the next one starts from the
+  // state the robot will then have, so the robot flies on without stopping).
+  std::string replan = "on_arrival";
+  double horizon = 2.0;          // [s] (ahead) experiments/results/replan_horizon/
   double reach_distance = 0.1;   // [m] Active3D's replanning tolerance
   double reach_yaw = 0.15;       // [rad]
   double reach_timeout = 2.0;    // [s] after the trajectory's end the target counts as reached
@@ -58,6 +67,7 @@ struct ExecutionOptions {
   int recovery_turns = 3;        // turns in place before back-tracking
   double map_update_radius = 7.0;  // [m] snapshot refresh around the robot (sensor and SC reach)
 
+  static const std::vector<std::string>& replanModes();
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
 };
@@ -120,7 +130,8 @@ class ExplorationPlanner {
   void start(const MapView& view, const RobotState& state);
   void refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius);
   bool reached(const RobotState& state) const;
-  PlannedMotion motion(MotionKind kind, const RobotState& state, std::vector<dynamics::Waypoint> path,
+  bool plansAhead(const RobotState& state) const;
+  PlannedMotion motion(MotionKind kind, const dynamics::TrajectoryPoint& from, std::vector<dynamics::Waypoint> path,
                        const MapView& view);
 
   ExplorationPlannerOptions options_;
@@ -136,7 +147,9 @@ class ExplorationPlanner {
   uint64_t revision_ = 0;
   bool has_target_ = false;
   dynamics::Waypoint target_;
-  double target_end_time_ = 0.0;
+  MotionKind current_kind_ = MotionKind::Explore;
+  dynamics::Trajectory current_;  // the last motion's
+  bool asked_ahead_ = false;      // during the current motion
   int turns_ = 0;
   std::vector<dynamics::Waypoint> executed_;  // the positions flown from, for back-tracking
 };

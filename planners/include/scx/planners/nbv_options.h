@@ -18,6 +18,9 @@ struct NbvPlannerOptions {
   // improving with more sampling: experiments/results/planner_budget/).
   double sampling_attempts_per_second = 200.0;
   double update_range = 5.0;       // [m] around the robot, gains are refreshed at each root move
+  // Segments of the best branch one motion flies (the root advances along all of them); the paper
+  // flies one. More give a trajectory back-end that keeps moving (replan: ahead) a longer path.
+  int path_segments = 1;
 
   static const core::ParameterTable<NbvPlannerOptions>& parameters();
   void read(core::ConfigNode node);

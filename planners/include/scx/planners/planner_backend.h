@@ -7,9 +7,10 @@
 //   spend(budget)          do `budget` units of work in the kind's own unit (PlannerEntry::budget_unit:
 //                          sampling attempts, candidate evaluations); never wall-clock time
 //   mapChanged(center, r)  the snapshot was refreshed within r of center (infinite r: everywhere)
-//   next(from)             once the robot reached its target: the next one, a path from `from` whose
-//                          every segment is valid for the collision checker, or none (the caller
-//                          recovers)
+//   next(from)             the next target, a path from `from` whose every segment is valid for the
+//                          collision checker, or none: once the robot reached its target (`from` at
+//                          rest; none makes the caller recover) or, planning ahead, at the state the
+//                          robot will have when the current trajectory is left (`from` moving)
 //   data()                 the planning data (planning_data.h): the tree as it is, or the frontier
 //                          viewpoints of the last next(); `chosen` the last target
 //   parameters()           name -> value of the kind's parameters (its options section; for an OMPL
@@ -60,7 +61,7 @@ class PlannerBackend {
   virtual void spend(int budget) = 0;
   virtual size_t spent() const = 0;  // budget units spent since construction
   virtual void mapChanged(const Eigen::Vector3d& center, double radius) = 0;
-  virtual std::optional<PlannerTarget> next(const dynamics::Waypoint& from) = 0;
+  virtual std::optional<PlannerTarget> next(const dynamics::TrajectoryPoint& from) = 0;
   virtual PlanningData data() const = 0;
   virtual std::map<std::string, std::string> parameters() const = 0;
   virtual void setParameter(const std::string& name, const std::string& value) = 0;

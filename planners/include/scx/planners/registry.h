@@ -43,6 +43,7 @@ struct CollisionModeEntry {
 };
 struct TrajectoryBackendEntry {
   const char* name;
+  bool starts_moving;  // continues from a moving state (planner.execution.replan: ahead needs it)
   std::unique_ptr<TrajectoryBackend> (*make)(const TrajectoryOptions&, const dynamics::RampLimits&);
 };
 // A planner kind (planner_backend.h). Nothing here changes other settings: a kind that needs some

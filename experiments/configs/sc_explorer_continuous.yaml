@@ -1,0 +1,23 @@
+# SC-Explorer (sc_explorer.yaml) flying continuously (issue 14): each motion is the first 3
+# segments of the tree's best branch, refined into one trajectory by the `ceres` back-end, and the
+# next motion is planned while the current one still has planner.execution.horizon seconds to fly,
+# from the state the robot will then have. Everything else is sc_explorer.yaml's; the horizon (its
+# default) and the 3 segments come from experiments/results/replan_horizon/.
+seed: 0
+world:
+  seed: 0
+camera: {width: 160, height: 120, hfov_deg: 90, max_range: 5}
+map:
+  measured: {kind: tsdf, voxel_size: 0.08}
+  fusion: {kind: occupancy}
+  view: {kind: confidence, tau_c: 0.1}
+predictor:
+  kind: network
+planner:
+  kind: nbv
+  tree: {path_segments: 3}
+  gain: {kind: sc, ray_casting: {mode: non_blocking}}
+  collision: {mode: optimistic}
+  trajectory: {backend: ceres}
+  execution: {replan: ahead}
+mission: {budget_s: 900, render_rate: 5, predict_rate: 1, eval_period: 30}

@@ -1,0 +1,24 @@
+# Fixes planner.execution.horizon and the segments per motion of the continuous configs (issue 14):
+# SC-Explorer with the `ceres` back-end planning ahead, on the default world, 3 seeds, 300-s
+# missions evaluated every 10 s (the default world is explored within about 3 minutes).
+#   build/bin/scx sweep --config experiments/sweeps/replan_horizon.yaml --jobs 2 --out out/replan_horizon
+name: replan_horizon
+scenarios: [../configs/sc_explorer_continuous.yaml]
+variants:
+  s1_h1: ["planner.tree.path_segments=1", "planner.execution.horizon=1"]
+  s1_h2: ["planner.tree.path_segments=1", "planner.execution.horizon=2"]
+  s3_h1: ["planner.tree.path_segments=3", "planner.execution.horizon=1"]
+  s3_h2: ["planner.tree.path_segments=3", "planner.execution.horizon=2"]
+  s3_h3: ["planner.tree.path_segments=3", "planner.execution.horizon=3"]
+seed_count: 3
+common: ["mission.budget_s=300", "mission.eval_period=10"]
+report:
+  title: Segments per motion and replanning horizon of continuous flight (issue 14)
+  labels: {sc_explorer_continuous/s1_h1: 1 segment / 1 s, sc_explorer_continuous/s1_h2: 1 segment / 2 s,
+           sc_explorer_continuous/s3_h1: 3 segments / 1 s, sc_explorer_continuous/s3_h2: 3 segments / 2 s,
+           sc_explorer_continuous/s3_h3: 3 segments / 3 s}
+  tables:
+    - {kind: planning}
+    - {kind: flight}
+  figures:
+    - {kind: curves, name: horizon, metrics: [C, M]}
