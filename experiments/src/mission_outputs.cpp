@@ -75,22 +75,22 @@ double pathLength(const std::vector<dynamics::MavState>& flown, double until) {
   return length;
 }
 
-// How the mission flew: speeds, path length, tracking and the trajectory back-end's fallbacks.
+// How the mission flew: speeds, path length, tracking and the trajectory back-end's fallbacks, the
+// latter among the trajectories that move the robot (turns in place are timed by `ramp` anyway).
 nlohmann::json flightSummary(const MissionResult& result, const std::optional<double>& t_m80) {
+  const auto moves = [](const NbvRecord& n) { return n.kind != planners::MotionKind::Turn; };
   nlohmann::json fallbacks = nlohmann::json::object();
   for (const planners::Fallback f : {planners::Fallback::Solver, planners::Fallback::Collision, planners::Fallback::Limits})
     fallbacks[planners::toString(f)] = std::count_if(result.nbvs.begin(), result.nbvs.end(),
-                                                     [f](const NbvRecord& n) { return n.fallback == f; });
+                                                     [&](const NbvRecord& n) { return moves(n) && n.fallback == f; });
   const double flown_time = result.flown.empty() ? 0.0 : result.flown.back().time;
   const double length = pathLength(result.flown, flown_time);
-  const size_t exploring = std::count_if(result.nbvs.begin(), result.nbvs.end(),
-                                         [](const NbvRecord& n) { return n.kind == planners::MotionKind::Explore; });
   return {{"path_length_m", length},
           {"mean_speed_mps", flown_time > 0.0 ? length / flown_time : 0.0},
           {"exploring_speed_mps", t_m80 && *t_m80 > 0.0 ? nlohmann::json(pathLength(result.flown, *t_m80) / *t_m80)
                                                        : nlohmann::json(nullptr)},
           {"tracking_error_m", {{"mean", result.tracking.mean()}, {"max", result.tracking.max}}},
-          {"explore_motions", exploring},
+          {"trajectories", std::count_if(result.nbvs.begin(), result.nbvs.end(), moves)},
           {"fallbacks", fallbacks}};
 }
 

@@ -274,7 +274,7 @@ std::string flight(const SweepResults& results, const ReportSpec& spec, const Ta
       for (const auto& reason : reasons) {
         const auto it = f.fallbacks.find(reason);
         const double n = it == f.fallbacks.end() ? 0.0 : it->second;
-        fallbacks[reason].push_back(f.explore_motions > 0 ? n / f.explore_motions : 0.0);
+        fallbacks[reason].push_back(f.trajectories > 0 ? n / f.trajectories : 0.0);
       }
     }
     std::vector<Cell> cells = {meanStdCell(exploring),       meanStdCell(speed),           meanStdCell(length),
@@ -286,9 +286,9 @@ std::string flight(const SweepResults& results, const ReportSpec& spec, const Ta
   t.footnote = kMeanStdNote +
                ", from each run's flown states (trajectory.csv, at the render rate): v̄ until T_M80 is the path length "
                "flown until M reached 80 % over that time (runs that never did are left out), v̄ over the whole "
-               "mission; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: explore "
-               "motions whose configured trajectory back-end was replaced by `ramp`, by reason, in % of explore "
-               "motions. Best in bold";
+               "mission; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: "
+               "trajectories whose configured back-end was replaced by `ramp`, by reason, in % of the trajectories that "
+               "move the robot (turns in place excluded). Best in bold";
   return markdown(t);
 }
 

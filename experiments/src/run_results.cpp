@@ -46,7 +46,7 @@ FlightSummary readFlight(const nlohmann::json& j, const std::string& path) {
   const auto tracking = j.contains("tracking_error_m") ? j["tracking_error_m"] : nlohmann::json();
   f.tracking_mean_m = number(tracking, "mean", path + " tracking_error_m");
   f.tracking_max_m = number(tracking, "max", path + " tracking_error_m");
-  f.explore_motions = number(j, "explore_motions", path);
+  f.trajectories = number(j, "trajectories", path);
   if (!j.contains("fallbacks") || !j["fallbacks"].is_object()) throw Error(path + ": 'fallbacks' missing or not an object");
   for (const auto& [reason, count] : j["fallbacks"].items()) f.fallbacks[reason] = number(j["fallbacks"], reason, path);
   return f;

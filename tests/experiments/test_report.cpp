@@ -147,13 +147,13 @@ TEST(ReportTables, GainsColumnGroupsAndAblationDeltas) {
 }
 
 TEST(ReportTables, FlightSpeedsTrackingAndFallbacksPerGroup) {
-  const auto flight = [](double exploring, double speed, double length, double mean, double max, double explore,
+  const auto flight = [](double exploring, double speed, double length, double mean, double max, double trajectories,
                          int limits) {
     return nlohmann::json{{"path_length_m", length},
                           {"mean_speed_mps", speed},
                           {"exploring_speed_mps", exploring < 0 ? nlohmann::json(nullptr) : nlohmann::json(exploring)},
                           {"tracking_error_m", {{"mean", mean}, {"max", max}}},
-                          {"explore_motions", explore},
+                          {"trajectories", trajectories},
                           {"fallbacks", {{"solver", 0}, {"collision", 1}, {"limits", limits}}}};
   };
   auto runs = test::fixtureRuns();

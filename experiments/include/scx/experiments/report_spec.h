@@ -30,7 +30,7 @@
 //   ablation   T_C80, dT_C80, T_M80, dT_M80 with dT = T_reference / T - 1 [%].
 //   flight     how the runs flew (summary.json's flight): mean speed until T_M80 and over the
 //              mission [m/s], path length [m], tracking error mean and max [cm], the trajectory
-//              back-end's fallbacks by reason [% of explore motions], collisions.
+//              back-end's fallbacks by reason [% of the trajectories that move the robot], collisions.
 // Figures (PNG per metric, or per time for at_times; metrics E, C, M, P, P_f, P_o, R_f, R_o):
 //   curves     mean and +-std band over time, one colour per group; `dashed` pairs a second list of
 //              groups with `groups` position by position (same colours); `secondary` adds that

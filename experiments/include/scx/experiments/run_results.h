@@ -28,8 +28,8 @@ struct FlightSummary {
   double path_length_m = 0, mean_speed_mps = 0;
   double exploring_speed_mps = 0;  // path length until T_M80 over T_M80; NaN where M never reached 80 %
   double tracking_mean_m = 0, tracking_max_m = 0;
-  double explore_motions = 0;
-  std::map<std::string, double> fallbacks;  // by reason (planners::Fallback's names)
+  double trajectories = 0;                  // motions that move the robot (not turns in place)
+  std::map<std::string, double> fallbacks;  // by reason (planners::Fallback's names), among them
 };
 
 struct RunResult {
