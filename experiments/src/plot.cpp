@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -55,9 +56,14 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
   }
   core::writeTextAtomic(stem + ".dat", data.str());
 
+  // The script names its files relative to itself and runs in its own folder (the folder moves
+  // with it); it draws the PNG, then the same plot as PDF.
+  const std::filesystem::path path(stem);
+  const std::string name = path.filename().string();
+  const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
   std::ostringstream gp;
   gp << "set terminal pngcairo size 900,600 enhanced font 'sans,11'\n"
-     << "set output " << quoted(stem + ".png") << "\n"
+     << "set output " << quoted(name + ".png") << "\n"
      << "set title " << quoted(options.title) << "\n"
      << "set xlabel " << quoted(options.x_label) << "\nset ylabel " << quoted(options.y_label) << "\n"
      << fmt::format("set yrange [{}:{}]\n", options.y_min, options.y_max);
@@ -67,11 +73,12 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
   if (std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.points; }))
     gp << "set offsets graph 0.05, graph 0.05, 0, 0\n";  // error bars clear of the frame
   gp << "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\nplot ";
-  for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, quoted(stem + ".dat"));
-  gp << "\n";
+  for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, quoted(name + ".dat"));
+  gp << "\nset terminal pdfcairo size 6in,4in enhanced font 'sans,9'\nset output " << quoted(name + ".pdf")
+     << "\nreplot\nset output\n";
   core::writeTextAtomic(stem + ".gp", gp.str());
   // No shell between us and gnuplot: a path may hold any character.
-  const CommandOutput gnuplot = runCommand({"gnuplot", stem + ".gp"});
+  const CommandOutput gnuplot = runCommand({"gnuplot", "-e", "cd " + quoted(dir), name + ".gp"});
   if (gnuplot.exit_code < 0)
     throw Error("plot " + stem + ".png: cannot run gnuplot (is gnuplot-nox installed? scripts/install-deps.sh installs it)");
   if (gnuplot.exit_code != 0)

@@ -28,7 +28,8 @@ const std::vector<std::string>& runFileNames() {
   static const std::vector<std::string> names = {
       "metrics.csv",   "summary.json",      "trajectory.csv", "trajectory.tum", "measured.bt", "nbv.csv",      "measured.map",
       "sc_layer.map",  "measured_mesh.ply", "sc_voxels.ply",  "coverage.dat", "coverage.gp",
-      "coverage.png",  "quality.dat",       "quality.gp",     "quality.png",  "recording.screc",
+      "coverage.png",  "coverage.pdf",      "quality.dat",    "quality.gp",   "quality.png", "quality.pdf",
+      "recording.screc",
       "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", "viewer_planner.bin.gz",
       "viewer_frames.bin.gz", "viewer_completions.bin.gz", kCompletionMarker};
   return names;

@@ -7,7 +7,7 @@
 //   trajectory.csv   the flown states (render rate); nbv.csv the planned motions
 //   measured_mesh.ply (TSDF layers), sc_voxels.ply (occupied predicted, unmeasured voxels coloured
 //                    by class), measured.map and sc_layer.map (maps/layer_file.h)
-//   coverage.png, quality.png  the metric curves (gnuplot)
+//   coverage.png, quality.png  the metric curves (gnuplot; also .pdf, and the .gp/.dat that draw them from their folder)
 //   viewer_*.bin.gz  what the browser viewer shows over time (viewer_outputs.h)
 // metrics.csv depends on (scenario, seed) only; wall times go to summary.json alone.
 #include <string>
