@@ -2,7 +2,9 @@
 // A closed-loop exploration mission (Sec. III, V): the MAV flies the planner's trajectories in the
 // dynamics simulator; depth is rendered from the flown states at mission.render_rate and integrated
 // into the measured layer; scene completions are predicted and fused at mission.predict_rate; the
-// planner expands its tree by its sampling budget every step and replans when the NBV is reached;
+// planner expands its tree by its sampling budget every step and replans when the NBV is reached (or,
+// with planner.execution.replan: ahead, before: exploration_planner.h); the dynamics track every
+// motion's trajectory, and the tracking error is kept;
 // metrics are computed every eval_period. The mission stops at the budget or at a collision of the
 // body sphere with the world (its metrics then stay frozen). A pure function of the scenario: the
 // wall clock is only measured, never consulted.
