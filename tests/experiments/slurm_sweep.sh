@@ -42,7 +42,7 @@ world: {seed: 5, generator: {size: [4.5, 4.0], min_rooms: 1, max_rooms: 1}}
 map: {measured: {kind: tsdf}, view: {kind: measured}}
 predictor: {kind: oracle}
 planner: {gain: {kind: exp}}
-mission: {budget_s: 12, predict_rate: 0, eval_period: 4}
+mission: {budget_s: 30, predict_rate: 0, eval_period: 10}
 YAML
 cat > "$tmp/sweep.yaml" <<'YAML'
 name: slurm_smoke
