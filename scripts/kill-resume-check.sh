@@ -73,7 +73,7 @@ for k in $(seq 1 "$kills"); do
     [ "$orphans" -eq 0 ] && break
     sleep 0.1
   done
-  finished=$(find "$out/killed/runs" -name complete.json 2>/dev/null | wc -l)
+  finished=$(find "$out/killed/runs" -name complete.json 2>/dev/null | wc -l || true)  # no runs/ yet: find fails
   echo "$k $mode $delay $running $finished $orphans" >> "$out/kills.txt"
   [ "$orphans" -eq 0 ] || { echo "kill-resume-check: kill $k left $orphans process(es) of the sweep running" >&2; exit 1; }
 done
