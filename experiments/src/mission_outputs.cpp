@@ -94,6 +94,15 @@ nlohmann::json flightSummary(const MissionResult& result, const std::optional<do
           {"fallbacks", fallbacks}};
 }
 
+// The evaluated volume: the ground-truth grid's box and its observable voxels (the metrics' denominator).
+nlohmann::json worldSummary(const core::GroundTruthGrid& truth) {
+  const Eigen::Vector3d lo = truth.origin().cast<double>() * truth.voxelSize();
+  const Eigen::Vector3d hi = (truth.origin() + truth.dims()).cast<double>() * truth.voxelSize();
+  return {{"bounds_m", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}},
+          {"voxel_size_m", truth.voxelSize()},
+          {"observable_voxels", truth.observableCount()}};
+}
+
 }  // namespace
 
 nlohmann::json yamlToJson(const YAML::Node& node) {
@@ -148,6 +157,7 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
   return {{"scx", {{"version", build.version}, {"commit", build.commit}}},
           {"config", yamlToJson(sc.resolved)},
           {"seed", sc.seed},
+          {"world", worldSummary(mission.groundTruth())},
           {"sim_time_s", result.sim_time_s},
           {"budget_s", sc.mission.budget_s},
           {"wall_time_s", result.wall_time_s},

@@ -67,6 +67,21 @@ TEST(Mission, SingleClosedRoomIsCoveredWithinItsBudget) {
   EXPECT_GT(r.nbvs.size(), 2u);
 }
 
+TEST(Mission, TheSummaryNamesTheEvaluatedVolume) {
+  Mission mission(scenario(kRoomScenario, {"mission.budget_s=1"}));
+  const auto summary = experiments::missionSummary(mission, mission.run());
+  const auto& truth = mission.groundTruth();
+  const auto& world = summary.at("world");
+  EXPECT_EQ(world.at("observable_voxels").get<size_t>(), truth.observableCount());
+  EXPECT_GT(truth.observableCount(), 1000u);
+  EXPECT_DOUBLE_EQ(world.at("voxel_size_m").get<double>(), truth.voxelSize());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(world.at("bounds_m").at("min")[i].get<double>(), truth.origin()[i] * truth.voxelSize());
+    EXPECT_DOUBLE_EQ(world.at("bounds_m").at("max")[i].get<double>(),
+                     (truth.origin()[i] + truth.dims()[i]) * truth.voxelSize());
+  }
+}
+
 TEST(Mission, SameScenarioAndSeedGiveIdenticalMetrics) {
   const auto overrides = std::vector<std::string>{"mission.budget_s=20"};
   Mission a(scenario(kRoomScenario, overrides)), b(scenario(kRoomScenario, overrides));
