@@ -27,14 +27,9 @@ const std::vector<std::pair<std::string, std::string>> kSystems = {{"sc_explorer
 const std::vector<std::pair<std::string, std::string>> kExecutions = {
     {"ramp", "ramp / on arrival (paper)"}, {"ceres", "ceres / on arrival"}, {"continuous", "ceres / ahead"}};
 
-// A run's time to `target` of a metric [s], its budget where never reached (as summary.json's null).
+// A run's time to `target` of a metric [s], its budget where never reached, as the report counts it.
 double timeTo(const RunResult& run, MetricField field, double target) {
-  std::vector<double> times, values;
-  for (const auto& m : run.metrics) {
-    times.push_back(m.time);
-    values.push_back(m.all.*field);
-  }
-  return scx::experiments::timeToReach(times, values, target).value_or(run.budget_s);
+  return scx::experiments::targetTime({&run}, VoxelSet::All, field, target).seconds.mean;
 }
 
 // The runs of a group by (world, seed).

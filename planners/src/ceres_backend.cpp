@@ -168,8 +168,7 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   // leaves room to slow down for it.
   const double speed = start.velocity.norm();
   const Eigen::Vector3d along = speed > 0.0 ? Eigen::Vector3d(start.velocity / speed) : Eigen::Vector3d::Zero();
-  const double a_t = std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * limits_.a_max;
-  const double braking = speed * speed / (2.0 * a_t);
+  const double braking = speed * speed / (2.0 * tangentialAcceleration());
   std::vector<Eigen::Vector3d> points{start.position};
   for (int k = 1; braking > 0.0 && k * options_.control_spacing < braking + 2.0 * options_.control_spacing; ++k)
     points.push_back(start.position + along * (k * options_.control_spacing));
@@ -222,6 +221,10 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   ceres::Solve(solver, &problem, &summary);
   if (!summary.IsSolutionUsable()) return {};
   return c;
+}
+
+double CeresBackend::tangentialAcceleration() const {
+  return std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * limits_.a_max;
 }
 
 TimedPath CeresBackend::fallback(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
@@ -287,8 +290,7 @@ TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::
   double budget = 1.0;  // share of a_max the timing uses; lowered when the samples exceed a limit
   for (int attempt = 0; attempt < kTimingAttempts; ++attempt) {
     const double a_normal = options_.curvature_share * limits_.a_max * budget;
-    const double a_tangential =
-        std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * limits_.a_max * budget;
+    const double a_tangential = tangentialAcceleration() * budget;
     std::vector<double> cap(n);
     for (size_t i = 0; i < n; ++i)
       cap[i] = std::min({limits_.v_max, yaw_cap[i],

@@ -36,6 +36,8 @@ class CeresBackend final : public TrajectoryBackend {
                                       const maps::Esdf* esdf) const;
 
  private:
+  // The share of a_max left to speeding up and slowing down: sqrt(1 - curvature_share^2) a_max.
+  double tangentialAcceleration() const;
   TimedPath fallback(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
                      const TrajectoryContext& context, Fallback reason) const;
 

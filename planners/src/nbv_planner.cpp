@@ -202,10 +202,8 @@ void NbvPlanner::removeSubtree(int id) {
   rebuildNearestNeighbours();
 }
 
-double NbvPlanner::attachCost(int root, int node) const {
-  return motionValid(tree_.node(root).position, tree_.node(node).position)
-             ? segmentCost(waypoint(root), waypoint(node))
-             : -1.0;
+double NbvPlanner::attachCost(int root, int node, double cost) const {
+  return motionValid(tree_.node(root).position, tree_.node(node).position) ? cost : -1.0;
 }
 
 int NbvPlanner::advanceRoot() {
@@ -218,7 +216,9 @@ int NbvPlanner::advanceRoot() {
       continue;
     }
     const double back = segmentCost(waypoint(best), waypoint(old_root));
-    tree_.moveRoot(best, [this](int root, int node) { return attachCost(root, node); }, back);
+    tree_.moveRoot(
+        best, [this](int root, int node) { return attachCost(root, node, segmentCost(waypoint(root), waypoint(node))); },
+        back);
     rebuildNearestNeighbours();
     return best;
   }
@@ -230,12 +230,7 @@ void NbvPlanner::rootAt(const dynamics::TrajectoryPoint& at) {
   const auto from_root = [this, &at](int node) { return segmentCost(at, waypoint(node)); };
   const double back = from_root(old_root);
   const int id = tree_.insert(old_root, at.position, at.yaw, 0.0, back);
-  tree_.moveRoot(
-      id,
-      [&](int root, int node) {
-        return motionValid(tree_.node(root).position, tree_.node(node).position) ? from_root(node) : -1.0;
-      },
-      back);
+  tree_.moveRoot(id, [&](int root, int node) { return attachCost(root, node, from_root(node)); }, back);
   rebuildNearestNeighbours();
 }
 

@@ -78,8 +78,8 @@ class NbvPlanner : public ompl::base::Planner {
 
  private:
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
-  // The cost of hanging `node` from `root` by a straight segment, -1 where it is not valid.
-  double attachCost(int root, int node) const;
+  // `cost` for hanging `node` from `root` by a straight segment, -1 where that segment is not valid.
+  double attachCost(int root, int node, double cost) const;
   std::vector<int> neighboursOf(const Eigen::Vector3d& p);
   void rebuildNearestNeighbours();
   void removeSubtree(int id);
