@@ -1,6 +1,7 @@
 #include "sc_network_forward.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include "scx/core/error.h"
@@ -130,37 +131,38 @@ SCX_FORWARD_CLONES void convolve(const ForwardConv& c, const ScNetworkForward::G
   }
 }
 
-// exp(x) for x <= 0 (Cephes' expf: relative error below 2e-7), in plain arithmetic that vectorizes.
-SCX_FORWARD_INLINE float expNonPositive(float x) {
-  x = std::max(x, -87.0f);
-  const float n = (x * 1.44269504f + 12582912.0f) - 12582912.0f;  // round(x / ln 2)
-  const float r = (x - n * 0.693359375f) + n * 2.12194440e-4f;
-  const float p =
+// exp(x) for x <= 0 (Cephes' expf: relative error below 2e-7), on a vector of voxels.
+typedef int32_t Int8 __attribute__((vector_size(32)));
+SCX_FORWARD_INLINE Float8 expNonPositive(Float8 x) {
+  const Float8 lowest = Float8{} - 87.0f;
+  x = x < lowest ? lowest : x;
+  const Float8 n = (x * 1.44269504f + 12582912.0f) - 12582912.0f;  // round(x / ln 2)
+  const Float8 r = (x - n * 0.693359375f) + n * 2.12194440e-4f;
+  const Float8 p =
       ((((((1.9875691500e-4f * r + 1.3981999507e-3f) * r + 8.3334519073e-3f) * r + 4.1665795894e-2f) * r +
          1.6666665459e-1f) * r + 5.0000001201e-1f) * r * r) + r + 1.0f;
-  const int32_t bits = (static_cast<int32_t>(n) + 127) << 23;
-  float scale;
-  std::memcpy(&scale, &bits, sizeof(scale));
-  return p * scale;
+  const Int8 bits = (__builtin_convertvector(n, Int8) + 127) << 23;
+  return p * (Float8)bits;  // the bits reinterpreted: 2^n
 }
 
-// The softmax over the classes of `count` voxels whose logits are class-major rows `count` apart.
+// The softmax over the classes of `count` voxels (a multiple of the vector width) whose logits are
+// class-major rows `count` apart, eight voxels at a time.
 SCX_FORWARD_CLONES void softmaxRow(float* logits, int count, float empty_logit_bias) {
-  float* empty = logits;
-  for (int i = 0; i < count; ++i) empty[i] += empty_logit_bias;
-  std::vector<float> top(logits, logits + count), sum(count, 0.0f);
-  for (int k = 1; k < kClasses; ++k)
-    for (int i = 0; i < count; ++i) top[i] = std::max(top[i], logits[k * count + i]);
-  for (int k = 0; k < kClasses; ++k) {
-    float* l = logits + k * count;
-    for (int i = 0; i < count; ++i) {
-      l[i] = expNonPositive(l[i] - top[i]);
-      sum[i] += l[i];
+  constexpr int lanes = kLanes<Float8>;
+  for (int i = 0; i < count; i += lanes) {
+    Float8 l[kClasses];
+    for (int k = 0; k < kClasses; ++k) l[k] = load<Float8>(logits + k * count + i);
+    l[0] += empty_logit_bias;
+    Float8 top = l[0];
+    for (int k = 1; k < kClasses; ++k) top = top < l[k] ? l[k] : top;
+    Float8 sum{};
+    for (int k = 0; k < kClasses; ++k) {
+      l[k] = expNonPositive(l[k] - top);
+      sum += l[k];
     }
+    const Float8 inverse = 1.0f / sum;
+    for (int k = 0; k < kClasses; ++k) store<Float8>(logits + k * count + i, l[k] * inverse);
   }
-  for (int i = 0; i < count; ++i) sum[i] = 1.0f / sum[i];
-  for (int k = 0; k < kClasses; ++k)
-    for (int i = 0; i < count; ++i) logits[k * count + i] *= sum[i];
 }
 
 // The last layer's parameters with the classes padded to 16 (two vectors): the transposed
@@ -225,18 +227,20 @@ SCX_FORWARD_CLONES void logitsAndSoftmax(const ForwardWeights& weights, const Sc
   const Eigen::Vector3i& d = volume.dims;
   const size_t n = static_cast<size_t>(d.x()) * d.y() * d.z();
   planes.resize(n * kClasses);
-  std::vector<float> voxels(static_cast<size_t>(kP) * d.x()), classes(static_cast<size_t>(kClasses) * d.x());
+  // A row's classes, class-major, each padded to whole vectors (the padding's softmax is discarded).
+  const int row = (d.x() + kLanes<Float8> - 1) / kLanes<Float8> * kLanes<Float8>;
+  std::vector<float> voxels(static_cast<size_t>(kP) * d.x()), classes(static_cast<size_t>(kClasses) * row, 0.0f);
   for (int z = 0; z < d.z(); ++z)
     for (int y = 0; y < d.y(); ++y) {
       int x = 0;
       for (; x + kBlock <= d.x(); x += kBlock) logitVoxels<kBlock>(w, fused, volume, x, y, z, voxels.data());
       for (; x < d.x(); ++x) logitVoxels<1>(w, fused, volume, x, y, z, voxels.data());
       for (int i = 0; i < d.x(); ++i)
-        for (int k = 0; k < kClasses; ++k) classes[k * d.x() + i] = voxels[i * kP + k];
-      if (output == ScNetworkForward::Output::Probabilities) softmaxRow(classes.data(), d.x(), empty_logit_bias);
+        for (int k = 0; k < kClasses; ++k) classes[k * row + i] = voxels[i * kP + k];
+      if (output == ScNetworkForward::Output::Probabilities) softmaxRow(classes.data(), row, empty_logit_bias);
       const size_t first = (static_cast<size_t>(z) * d.y() + y) * d.x();
       for (int k = 0; k < kClasses; ++k)
-        std::copy_n(classes.data() + static_cast<size_t>(k) * d.x(), d.x(), planes.data() + k * n + first);
+        std::copy_n(classes.data() + static_cast<size_t>(k) * row, d.x(), planes.data() + k * n + first);
     }
 }
 
