@@ -185,20 +185,21 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
         blocked_at = t;  // the finer rays find the obstacle's outline (and count it)
         break;
       }
-      const double mid = 0.5 * (t + t_next);
-      const double area = solid_angle * mid * mid;
-      // Rays denser than voxels count each voxel once; sparser rays sample the volume of their cones.
-      const bool dense = area <= v2;
-      bool count = true;
-      if (dense) {
-        uint32_t& stamp = stamp_[static_cast<size_t>(idx)];
-        count = stamp != cast_id_;
-        stamp = cast_id_;
-      }
-      // A voxel of value 0 adds nothing: only a recorded cast needs its view test and section.
-      if (count && (visible || value[code] != 0.0f)) {
+      // A voxel of value 0 adds nothing, however often it is met: only a recorded cast needs its
+      // stamp, view test and section.
+      if (visible || value[code] != 0.0f) {
+        const double mid = 0.5 * (t + t_next);
+        const double area = solid_angle * mid * mid;
+        // Rays denser than voxels count each voxel once; sparser rays sample the volume of their cones.
+        const bool dense = area <= v2;
+        bool count = true;
+        if (dense) {
+          uint32_t& stamp = stamp_[static_cast<size_t>(idx)];
+          count = stamp != cast_id_;
+          stamp = cast_id_;
+        }
         const Eigen::Vector3d c(corner.x() + lx * v, corner.y() + ly * v, corner.z() + lz * v);
-        if (inView(c)) {
+        if (count && inView(c)) {
           const double weight = dense ? 1.0 : area * (t_next - t) / v3;
           section = sectionOf(c.x(), c.y(), section);
           double contribution = weight * value[code];
