@@ -259,16 +259,26 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
         for (int bx = std::max(0, c.x() - reach_blocks); bx <= std::min(columns_x - 1, c.x() + reach_blocks); ++bx)
           columns[static_cast<size_t>(bx + columns_x * by)] = 1;
     }
-    for (int by = 0; by < columns_y; ++by)
-      for (int bx = 0; bx < columns_x; ++bx) {
-        if (!columns[static_cast<size_t>(bx + columns_x * by)]) continue;
-        for (int z = 0; z < n.z(); ++z)
-          for (int y = by * kBlockSize; y < (by + 1) * kBlockSize; ++y)
-            for (int x = bx * kBlockSize; x < (bx + 1) * kBlockSize; ++x) {
-              const ptrdiff_t c = x + y * stride_y_ + z * stride_z_;
-              const int32_t s = nearest_[2][static_cast<size_t>(c)];
-              if (s >= 0 && (site_[siteCell(s)] & kMoved)) flags_[static_cast<size_t>(c)] = 1;
+    // Row by row in memory order; neighbours mostly share their nearest site, looked up once.
+    for (int z = 0; z < n.z(); ++z)
+      for (int y = 0; y < n.y(); ++y) {
+        const uint8_t* column = &columns[static_cast<size_t>(columns_x * (y / kBlockSize))];
+        const size_t row = static_cast<size_t>(y * stride_y_ + z * stride_z_);
+        const int32_t* nearest = &nearest_[2][row];
+        uint8_t* flags = &flags_[row];
+        int32_t last = -1;
+        bool moved = false;
+        for (int bx = 0; bx < columns_x; ++bx) {
+          if (!column[bx]) continue;
+          for (int x = bx * kBlockSize; x < (bx + 1) * kBlockSize; ++x) {
+            const int32_t s = nearest[x];
+            if (s != last) {
+              last = s;
+              moved = s >= 0 && (site_[siteCell(s)] & kMoved);
             }
+            if (moved) flags[x] = 1;
+          }
+        }
       }
     for (const int32_t s : moved_sites_) site_[siteCell(s)] &= kSite;
   }
