@@ -287,6 +287,7 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
   dilateAlong(flags_, dilated_, 1, n.x(), n.x());
   dilateAlong(dilated_, flags_, stride_y_, n.y(), stride_z_);
   dilateAlong(flags_, dilated_, stride_z_, n.z(), static_cast<ptrdiff_t>(flags_.size()));
+  const uint64_t revision = nextBlockRevision();
   for (auto& [index, block] : tsdf.blocks()) {
     Block<EsdfVoxel>& out = layer_.allocateBlock(index);
     const core::VoxelIndex first = block->firstVoxel();
@@ -295,7 +296,10 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
         const core::VoxelIndex row = first + core::VoxelIndex(0, y, z);
         const uint8_t* dirty = &dilated_[static_cast<size_t>(cellOf(row))];
         for (int x = 0; x < kBlockSize; ++x)
-          if (dirty[x]) computeVoxel(*block, row + core::VoxelIndex(x, 0, 0), out);
+          if (dirty[x]) {
+            computeVoxel(*block, row + core::VoxelIndex(x, 0, 0), out);
+            out.revision = revision;
+          }
       }
   }
   // The voxels whose own observation changed (behind a surface, their TSDF distance).
@@ -308,7 +312,10 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
       const bool observed = t.weight > 0.0f;
       const bool same = observed ? e.observed && (t.distance < 0.0f ? e.distance == t.distance : e.distance >= 0.0f)
                                  : !e.observed;
-      if (!same) computeVoxel(block, block.firstVoxel() + Block<TsdfVoxel>::local(i), out);
+      if (!same) {
+        computeVoxel(block, block.firstVoxel() + Block<TsdfVoxel>::local(i), out);
+        out.revision = revision;
+      }
     }
   }
 }
@@ -360,6 +367,7 @@ void Esdf::recomputeAll(const Layer<TsdfVoxel>& tsdf, const core::VoxelIndex& lo
   for (const auto& [index, block] : tsdf.blocks()) {
     Block<EsdfVoxel>& out = layer_.allocateBlock(index);
     for (int i = 0; i < kBlockVoxels; ++i) computeVoxel(*block, block->firstVoxel() + Block<TsdfVoxel>::local(i), out);
+    Layer<EsdfVoxel>::touch(out);
   }
 }
 

@@ -135,7 +135,10 @@ void forEachPredictedRow(const core::ScPrediction& prediction, ScLayer& layer, V
             row.pad();
             visit(row, core::VoxelIndex(from.x(), y, z));
           }
-        if (block) block->updated = true;
+        if (block) {
+          block->updated = true;
+          layer.touch(*block);
+        }
       }
 }
 

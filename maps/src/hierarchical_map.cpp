@@ -96,6 +96,15 @@ MapAnswer HierarchicalMap::measuredAnswer(const core::VoxelIndex& v, core::Voxel
   return {measured_state, core::Source::Measured, probability};
 }
 
+BlockRevisions HierarchicalMap::blockRevisions(const core::BlockIndex& b) const {
+  BlockRevisions r;
+  r.sc = variant_ == MapVariant::Measured ? 0 : sc_->blockRevision(b);
+  r.measured = variant_ == MapVariant::ScLayerOnly ? 0
+               : measured_occupancy_            ? kUntrackedRevision
+                                                : measured_->blockRevision(b);
+  return r;
+}
+
 void HierarchicalMap::queryRow(const core::VoxelIndex& first, int count, MapAnswer* out) const {
   const bool layered = variant_ == MapVariant::ScLayerOnly || variant_ == MapVariant::Hierarchical ||
                        variant_ == MapVariant::Confidence;

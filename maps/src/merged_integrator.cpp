@@ -85,7 +85,10 @@ void MergedIntegrator::castRay(const core::DepthFrame& frame, const Eigen::Isome
     if (ray_sdf > 0.0f && occluded(center, frame, T_C_W)) return;
     const core::BlockIndex b = core::blockIndex(voxel, kBlockSize);
     if (!block || block->index() != b) block = &layer.allocateBlock(b);
-    block->updated |= update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? ray_sdf : ray_sdf * scale, weight);
+    if (update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? ray_sdf : ray_sdf * scale, weight)) {
+      block->updated = true;
+      layer.touch(*block);
+    }
   });
 }
 

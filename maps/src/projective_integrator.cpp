@@ -41,7 +41,8 @@ class ProjectiveIntegrator final : public TsdfIntegrator {
                         const TsdfUpdate& update);
   bool occluded(const core::BlockIndex& index, const View& view, const TsdfUpdate& update, double block_size) const;
   bool integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update, double voxel_size);
-  void runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update,
+  // Changed blocks are stamped with `revision` (one per frame: the workers share it).
+  void runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update, uint64_t revision,
                  Layer<TsdfVoxel>& layer, Worker& worker);
 
   TsdfIntegratorOptions options_;
@@ -190,13 +191,16 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
 }
 
 void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& view,
-                                     const TsdfUpdate& update, Layer<TsdfVoxel>& layer,
+                                     const TsdfUpdate& update, uint64_t revision, Layer<TsdfVoxel>& layer,
                                      Worker& worker) {
   for (size_t i = first; i < candidates_.size(); i += stride) {
     const core::BlockIndex& index = candidates_[i];
     if (occluded(index, view, update, layer.blockSize())) continue;
     if (Block<TsdfVoxel>* block = layer.block(index)) {
-      block->updated |= integrateBlock(*block, view, update, layer.voxelSize());
+      if (integrateBlock(*block, view, update, layer.voxelSize())) {
+        block->updated = true;
+        block->revision = revision;
+      }
       continue;
     }
     // A block is allocated only when one of its voxels is updated; an untouched one is reused.
@@ -220,16 +224,17 @@ void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVo
                   static_cast<float>(k.cy), k.width, k.height};
   const TsdfUpdate update(options_, layer.voxelSize());
   const size_t threads = static_cast<size_t>(options_.threads);
+  const uint64_t revision = nextBlockRevision();
   workers_.resize(threads);
   if (threads == 1) {
-    runWorker(0, 1, view, update, layer, workers_[0]);
+    runWorker(0, 1, view, update, revision, layer, workers_[0]);
   } else {
     // The map and the image are only read while the workers run (existing blocks are disjoint
     // between them).
     image_.estimateAllNormals(options_.threads);
     std::vector<std::thread> pool;
     for (size_t t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] { runWorker(t, threads, view, update, layer, workers_[t]); });
+      pool.emplace_back([&, t] { runWorker(t, threads, view, update, revision, layer, workers_[t]); });
     for (auto& th : pool) th.join();
   }
   for (auto& worker : workers_) {

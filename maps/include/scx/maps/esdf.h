@@ -76,6 +76,8 @@ class Esdf {
   // The distances of the row of `count` voxels first, first + x, ... into out, `none` where
   // unobserved.
   void distanceRow(const core::VoxelIndex& first, int count, float none, float* out) const;
+  // Equal revisions, equal distances in the block (layer.h).
+  uint64_t blockRevision(const core::BlockIndex& b) const { return layer_.blockRevision(b); }
   // Central differences of the distance at the voxel holding p (one-sided next to unobserved
   // voxels; zero along an axis without observed neighbours); false where p's voxel is unobserved.
   bool gradient(const Eigen::Vector3d& p, Eigen::Vector3d& g) const;

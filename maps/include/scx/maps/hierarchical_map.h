@@ -60,6 +60,14 @@ struct MapAnswer {
   float probability = 0.5f;
 };
 
+// The revisions (layer.h) of the measured and SC blocks a block's answers are made of: equal
+// revisions, equal answers for every voxel of the block.
+struct BlockRevisions {
+  uint64_t measured = kUntrackedRevision, sc = kUntrackedRevision;
+  bool tracked() const { return measured != kUntrackedRevision && sc != kUntrackedRevision; }
+  bool operator==(const BlockRevisions& o) const { return measured == o.measured && sc == o.sc; }
+};
+
 class HierarchicalMap {
  public:
   // The variant's layers must be given: measured for all but sc_layer, sc for all but measured,
@@ -83,6 +91,8 @@ class HierarchicalMap {
   // query() of the `count` voxels first, first + x, ... into out, reading each layer once per block.
   void queryRow(const core::VoxelIndex& first, int count, MapAnswer* out) const;
   core::VoxelState state(const core::VoxelIndex& v) const { return query(v).state; }
+  // Untracked where a layer the variant reads keeps no revisions (OctoMap, a measured occupancy).
+  BlockRevisions blockRevisions(const core::BlockIndex& b) const;
 
  private:
   MapAnswer measuredAnswer(const core::VoxelIndex& v, core::VoxelState measured_state) const;

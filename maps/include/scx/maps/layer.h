@@ -3,6 +3,8 @@
 // demand and found through a hash map from block index. All layers of one voxel size share the grid
 // of core/voxel_index.h, so a voxel of the measured layer and of the SC layer correspond one to one.
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -15,6 +17,16 @@ namespace scx::maps {
 
 constexpr int kBlockSize = 16;
 constexpr int kBlockVoxels = kBlockSize * kBlockSize * kBlockSize;
+
+// A new block revision, unique across all layers of the process, so that a block that replaces
+// another (a layer loaded or rebuilt) never repeats the revision a reader saw.
+inline uint64_t nextBlockRevision() {
+  static std::atomic<uint64_t> count{0};
+  return count.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
+// A reader's answer for a layer that keeps no block revisions: never equal to one seen before.
+constexpr uint64_t kUntrackedRevision = ~uint64_t{0};
 
 template <class Voxel>
 class Block {
@@ -41,11 +53,16 @@ class Block {
   void reset(const core::BlockIndex& index) {
     index_ = index;
     updated = false;
+    revision = 0;
     std::fill(voxels_.get(), voxels_.get() + kBlockVoxels, Voxel());
   }
 
   // Set by integrators, cleared by consumers such as the ESDF (voxblox's "updated" flag).
   bool updated = false;
+  // A revision taken when the block was allocated or its voxels last changed (Layer::touch): any
+  // number of readers compare it with the one they last saw, where `updated` serves one consumer.
+  // 0: never stamped. Writers that change voxels through the block touch it.
+  uint64_t revision = 0;
 
  private:
   core::BlockIndex index_;
@@ -81,29 +98,45 @@ class Layer {
   }
   BlockType& allocateBlock(const core::BlockIndex& b) {
     auto& slot = blocks_[b];
-    if (!slot) slot = std::make_unique<BlockType>(b);
+    if (!slot) {
+      slot = std::make_unique<BlockType>(b);
+      touch(*slot);
+    }
     return *slot;
   }
   // Takes a block filled elsewhere (e.g. by an integrator thread); replaces one of the same index.
   BlockType& insertBlock(std::unique_ptr<BlockType> block) {
     auto& slot = blocks_[block->index()];
     slot = std::move(block);
+    touch(*slot);
     return *slot;
+  }
+  // Records that the block's voxels changed. Writers on several threads stamp their blocks with one
+  // nextBlockRevision() taken before they start instead.
+  static void touch(BlockType& block) { block.revision = nextBlockRevision(); }
+  // The block's revision; 0 where it is not allocated.
+  uint64_t blockRevision(const core::BlockIndex& b) const {
+    const BlockType* found = block(b);
+    return found ? found->revision : 0;
   }
   void removeBlock(const core::BlockIndex& b) { blocks_.erase(b); }
   void clear() { blocks_.clear(); }
 
-  // nullptr when the voxel's block is not allocated.
+  // nullptr when the voxel's block is not allocated. The mutable accessors touch the block.
   Voxel* voxel(const core::VoxelIndex& v) {
     BlockType* b = block(core::blockIndex(v, kBlockSize));
-    return b ? &b->voxelAt(v) : nullptr;
+    if (!b) return nullptr;
+    touch(*b);
+    return &b->voxelAt(v);
   }
   const Voxel* voxel(const core::VoxelIndex& v) const {
     const BlockType* b = block(core::blockIndex(v, kBlockSize));
     return b ? &b->voxelAt(v) : nullptr;
   }
   Voxel& allocateVoxel(const core::VoxelIndex& v) {
-    return allocateBlock(core::blockIndex(v, kBlockSize)).voxelAt(v);
+    BlockType& b = allocateBlock(core::blockIndex(v, kBlockSize));
+    touch(b);
+    return b.voxelAt(v);
   }
   const Voxel* voxelAt(const Eigen::Vector3d& p) const { return voxel(core::voxelIndex(p, voxel_size_)); }
   // Walks the row of `count` voxels first, first + x, ...: run(voxels, k, n) for each stretch of n

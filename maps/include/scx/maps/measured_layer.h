@@ -11,6 +11,7 @@
 #include "scx/core/depth_frame.h"
 #include "scx/core/voxel_index.h"
 #include "scx/core/voxel_state.h"
+#include "scx/maps/layer.h"
 
 namespace scx::maps {
 
@@ -38,6 +39,10 @@ class MeasuredLayer {
   virtual void observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const;
   // state() of such a row (the planner's snapshot refresh reads whole rows).
   virtual void stateRow(const core::VoxelIndex& first, int count, core::VoxelState* out) const;
+
+  // The revision of a block of the layer's grid (layer.h): equal revisions, equal state() and
+  // occupancy of every voxel of the block. kUntrackedRevision for a layer without blocks.
+  virtual uint64_t blockRevision(const core::BlockIndex&) const { return kUntrackedRevision; }
 
   // Whether a sphere is clear of measured obstacles; with unknown_blocks, unobserved space blocks too.
   // The default scans the voxels whose centres lie in the sphere: none may be Occupied (nor Unknown,

@@ -46,6 +46,7 @@ class TsdfLayer final : public MeasuredLayer {
   // One block look-up per run of the row inside a block.
   void observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const override;
   void stateRow(const core::VoxelIndex& first, int count, core::VoxelState* out) const override;
+  uint64_t blockRevision(const core::BlockIndex& b) const override { return tsdf_.blockRevision(b); }
   bool isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const override {
     return esdf_.isSphereFree(center, radius, unknown_blocks);
   }
