@@ -31,6 +31,15 @@ PlanningMap::PlanningMap(const PlanningBounds& bounds, double voxel_size)
   codes_.assign(n, voxelCode(core::VoxelState::Unknown, core::Source::None));
   probability_.assign(n, 0.5f);
   distance_.assign(n, kNoDistance);
+  first_block_ = core::blockIndex(origin_, maps::kBlockSize);
+  block_dims_ = core::blockIndex(origin_ + dims_ - core::VoxelIndex::Ones(), maps::kBlockSize) - first_block_ +
+                Eigen::Vector3i::Ones();
+  refreshed_.assign(static_cast<size_t>(block_dims_.prod()), Revisions{});
+}
+
+PlanningMap::Revisions& PlanningMap::refreshed(const core::BlockIndex& b) {
+  const core::BlockIndex l = b - first_block_;
+  return refreshed_[static_cast<size_t>(l.x() + block_dims_.x() * (l.y() + block_dims_.y() * l.z()))];
 }
 
 core::VoxelIndex PlanningMap::voxelAt(size_t i) const {
@@ -43,40 +52,64 @@ core::VoxelIndex PlanningMap::voxelAt(size_t i) const {
 void PlanningMap::set(const core::VoxelIndex& v, core::VoxelState state, core::Source source, float probability,
                       float distance) {
   const size_t i = linear(v);
+  refreshed(core::blockIndex(v, maps::kBlockSize)) = Revisions{};
   codes_[i] = voxelCode(state, source);
   probability_[i] = probability;
   distance_[i] = distance;
 }
 
-template <class AnswerRow>
-void PlanningMap::update(const Eigen::Vector3d& center, double radius, AnswerRow&& answer_row) {
-  core::VoxelIndex lo = origin_, hi = origin_ + dims_ - core::VoxelIndex::Ones();
+template <class RevisionsOf, class AnswerRow>
+void PlanningMap::update(const Eigen::Vector3d& center, double radius, RevisionsOf&& revisions_of,
+                         AnswerRow&& answer_row) {
+  const core::VoxelIndex grid_hi = origin_ + dims_ - core::VoxelIndex::Ones();
+  core::VoxelIndex lo = origin_, hi = grid_hi;
   const bool everywhere = !std::isfinite(radius);
   if (!everywhere) {
     lo = lo.cwiseMax(core::voxelIndex(center - Eigen::Vector3d::Constant(radius), voxel_size_));
     hi = hi.cwiseMin(core::voxelIndex(center + Eigen::Vector3d::Constant(radius), voxel_size_));
   }
+  if ((lo.array() > hi.array()).any()) return;
   const double r2 = radius * radius;
+  const auto offset = [&](const core::VoxelIndex& v) -> Eigen::Vector3d { return core::voxelCenter(v, voxel_size_) - center; };
   const auto inside = [&](int x, int y, int z) {
-    return everywhere || (core::voxelCenter(core::VoxelIndex(x, y, z), voxel_size_) - center).squaredNorm() <= r2;
+    return everywhere || offset(core::VoxelIndex(x, y, z)).squaredNorm() <= r2;
   };
-  // Per row, the voxels inside the sphere are one stretch, answered in one call.
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y) {
-      int x0 = lo.x(), x1 = hi.x();
-      while (x0 <= x1 && !inside(x0, y, z)) ++x0;
-      while (x1 >= x0 && !inside(x1, y, z)) --x1;
-      if (x0 > x1) continue;
-      const core::VoxelIndex first(x0, y, z);
-      const size_t i = linear(first);
-      answer_row(first, x1 - x0 + 1, &codes_[i], &probability_[i], &distance_[i]);
-    }
+  const core::BlockIndex block_lo = core::blockIndex(lo, maps::kBlockSize), block_hi = core::blockIndex(hi, maps::kBlockSize);
+  for (int bz = block_lo.z(); bz <= block_hi.z(); ++bz)
+    for (int by = block_lo.y(); by <= block_hi.y(); ++by)
+      for (int bx = block_lo.x(); bx <= block_hi.x(); ++bx) {
+        const core::BlockIndex b(bx, by, bz);
+        const Revisions now = revisions_of(b);
+        Revisions& seen = refreshed(b);
+        if (now.tracked() && now == seen) continue;
+        // The block's voxels in the grid; refreshed whole when the one farthest from the centre is
+        // inside (otherwise those outside keep older answers).
+        const core::VoxelIndex first = (b * maps::kBlockSize).cwiseMax(origin_);
+        const core::VoxelIndex last = (b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1)).cwiseMin(grid_hi);
+        const bool whole = everywhere || offset(first).cwiseAbs().cwiseMax(offset(last).cwiseAbs()).squaredNorm() <= r2;
+        seen = whole ? now : Revisions{};
+        // Per row, the voxels inside the sphere are one stretch, answered in one call.
+        const core::VoxelIndex from = first.cwiseMax(lo), to = last.cwiseMin(hi);
+        for (int z = from.z(); z <= to.z(); ++z)
+          for (int y = from.y(); y <= to.y(); ++y) {
+            int x0 = from.x(), x1 = to.x();
+            while (x0 <= x1 && !inside(x0, y, z)) ++x0;
+            while (x1 >= x0 && !inside(x1, y, z)) --x1;
+            if (x0 > x1) continue;
+            const core::VoxelIndex row(x0, y, z);
+            const size_t i = linear(row);
+            answer_row(row, x1 - x0 + 1, &codes_[i], &probability_[i], &distance_[i]);
+          }
+      }
 }
 
 void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf,
                                 const Eigen::Vector3d& center, double radius) {
   std::vector<maps::MapAnswer> answers;
-  update(center, radius, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
+  const auto revisions_of = [&](const core::BlockIndex& b) {
+    return Revisions{map.blockRevisions(b), esdf ? esdf->blockRevision(b) : 0};
+  };
+  update(center, radius, revisions_of, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
     answers.resize(static_cast<size_t>(count));
     map.queryRow(first, count, answers.data());
     for (int k = 0; k < count; ++k) {
@@ -91,7 +124,9 @@ void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Es
 
 void PlanningMap::updateFromGroundTruth(const core::GroundTruthGrid& truth, const maps::HierarchicalMap& map,
                                         const Eigen::Vector3d& center, double radius) {
-  update(center, radius, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
+  // The ground truth keeps no revisions: every block is refreshed.
+  const auto untracked = [](const core::BlockIndex&) { return Revisions{}; };
+  update(center, radius, untracked, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
     for (int k = 0; k < count; ++k) {
       const core::VoxelIndex v = first + core::VoxelIndex(k, 0, 0);
       const bool occupied = truth.occupied(v);

@@ -3,7 +3,9 @@
 // hierarchical map's answer (state, source, probability) and the ESDF distance of the measured
 // layer. Gains, ray casting and collision checks read this grid by index instead of hashing into the
 // layers for every voxel of every ray; the mission refreshes it after each map update (only around
-// the robot, where the sensor and the predictions can have changed anything).
+// the robot, where the sensor and the predictions can have changed anything). A refresh from the map
+// skips the blocks (of the layers' 16^3 grid) that it refreshed whole last time and whose layer
+// blocks kept their revisions since (layer.h): they hold the answers it would write.
 //
 // Two sources fill it:
 //   fromMap       the hierarchical map (every planner of the paper) and, optionally, the ESDF
@@ -105,10 +107,19 @@ class PlanningMap {
            float distance = kNoDistance);
 
  private:
-  // Calls answer_row(first voxel, count, codes, probabilities, distances) for each row's stretch of
-  // voxels whose centres lie within `radius` of `center`.
-  template <class AnswerRow>
-  void update(const Eigen::Vector3d& center, double radius, AnswerRow&& answer_row);
+  // The revisions a block of the snapshot was refreshed from (untracked: it must be refreshed).
+  struct Revisions {
+    maps::BlockRevisions map;
+    uint64_t esdf = maps::kUntrackedRevision;
+    bool tracked() const { return map.tracked() && esdf != maps::kUntrackedRevision; }
+    bool operator==(const Revisions& o) const { return map == o.map && esdf == o.esdf; }
+  };
+  // Calls answer_row(first voxel, count, codes, probabilities, distances) for each stretch of a
+  // block's row of voxels whose centres lie within `radius` of `center`, but not in the blocks last
+  // refreshed whole (every voxel within the sphere then) from the revisions_of(block) they have now.
+  template <class RevisionsOf, class AnswerRow>
+  void update(const Eigen::Vector3d& center, double radius, RevisionsOf&& revisions_of, AnswerRow&& answer_row);
+  Revisions& refreshed(const core::BlockIndex& b);
 
   PlanningBounds bounds_;
   double voxel_size_;
@@ -118,6 +129,9 @@ class PlanningMap {
   std::vector<VoxelCode> codes_;
   std::vector<float> probability_;
   std::vector<float> distance_;
+  core::BlockIndex first_block_;  // the blocks the grid overlaps, [first_block_, + block_dims_)
+  Eigen::Vector3i block_dims_;
+  std::vector<Revisions> refreshed_;
 };
 
 }  // namespace scx::planners
