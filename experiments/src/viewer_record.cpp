@@ -79,6 +79,12 @@ void ViewerRecorder::scanMeasured(const maps::MeasuredLayer& measured, uint32_t 
     for (int by = blo.y(); by <= bhi.y(); ++by)
       for (int bx = blo.x(); bx <= bhi.x(); ++bx) {
         const core::BlockIndex b(bx, by, bz);
+        const uint64_t revision = measured.blockRevision(b);
+        if (revision != maps::kUntrackedRevision) {
+          uint64_t& seen = scanned_[b];
+          if (seen == revision) continue;
+          seen = revision;
+        }
         maps::Block<uint32_t>* block = record_.first_observed.block(b);
         const core::VoxelIndex first = b * maps::kBlockSize;
         for (int z = 0; z < maps::kBlockSize; ++z)

@@ -13,6 +13,7 @@
 // The state at sample s is then: the last event of each voxel at or before s, and "measured" where
 // its first observation is at or before s. The state at the last sample is the final maps'.
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -87,6 +88,8 @@ class ViewerRecorder {
     uint16_t last = 0;  // the last logged state << 8 | label
   };
   maps::Layer<ScTrack> sc_tracks_;
+  // Per measured block, its revision when last scanned: an unchanged block has no new observations.
+  std::unordered_map<core::BlockIndex, uint64_t, core::IndexHash> scanned_;
 };
 
 }  // namespace scx::experiments
