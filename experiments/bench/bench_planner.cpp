@@ -5,9 +5,13 @@
 //   BM_PlannerIteration NBV tree expansions: each iteration grows a fresh tree from the start to 60
 //                       nodes; items/s = expansions per second (an expansion = one accepted node
 //                       with its gain, best parent and rewiring; rejected attempts included in the time)
-//   BM_PlanningMapRefresh the snapshot refresh after a map update: the voxels within the default
-//                       map_update_radius (7 m) of the start, from the hierarchical map and the ESDF
+//   BM_PlanningMapRefresh/<changed> the snapshot refresh of the voxels within the default
+//                       map_update_radius (7 m) of the start, from the hierarchical map and the ESDF:
+//                       changed:1 a first refresh (every block answered), changed:0 a refresh with
+//                       nothing changed since the last (every block skipped by its revisions)
 #include <benchmark/benchmark.h>
+
+#include <memory>
 
 #include "../../tests/planners/benchmark_map.h"
 #include "scx/planners/exploration_planner.h"
@@ -83,14 +87,23 @@ void BM_PlannerIteration(benchmark::State& state) {
 
 void BM_PlanningMapRefresh(benchmark::State& state) {
   const auto& b = benchmarkMap();
-  scx::planners::PlanningMap map(b.bounds, b.measured->voxelSize());
+  const bool changed = state.range(0) != 0;
   const double radius = scx::planners::ExecutionOptions{}.map_update_radius;
-  for (auto _ : state) map.updateFromMap(*b.map, &b.measured->esdf(), b.world.start, radius);
-  state.counters["voxels"] = static_cast<double>(map.size());
+  auto map = std::make_unique<scx::planners::PlanningMap>(b.bounds, b.measured->voxelSize());
+  map->updateFromMap(*b.map, &b.measured->esdf(), b.world.start, radius);
+  for (auto _ : state) {
+    if (changed) {  // a fresh snapshot: no block refreshed before
+      state.PauseTiming();
+      map = std::make_unique<scx::planners::PlanningMap>(b.bounds, b.measured->voxelSize());
+      state.ResumeTiming();
+    }
+    map->updateFromMap(*b.map, &b.measured->esdf(), b.world.start, radius);
+  }
+  state.counters["voxels"] = static_cast<double>(map->size());
 }
 
 }  // namespace
 
 BENCHMARK(BM_GainEvaluation)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlannerIteration)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlanningMapRefresh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanningMapRefresh)->ArgName("changed")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
