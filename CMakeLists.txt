@@ -30,6 +30,7 @@ find_package(octomap REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of the model file in summary.json
 find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
@@ -104,7 +105,7 @@ add_library(scx_experiments STATIC ${experiments_sources})
 target_include_directories(scx_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
 target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
 target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning scx_dynamics scx_planners fcl
-  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads ZLIB::ZLIB)
+  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads ZLIB::ZLIB OpenSSL::Crypto)
 
 # The version and git commit `scx --version` and summary.json report (build_info.h): regenerated at
 # every build, rewritten only when the commit changes, and linked into `scx` alone.

@@ -9,7 +9,7 @@ packages=(
   # libraries of the fixed stack (see ../shared/DESIGN.md)
   libeigen3-dev liboctomap-dev libfcl-dev libompl-dev libceres-dev libsundials-dev
   libtorch-dev libembree-dev libassimp-dev
-  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libstb-dev zlib1g-dev
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libstb-dev zlib1g-dev libssl-dev
   # OMPL 1.5.2's CMake config names these boost .so files
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # tests, benchmarks, plots

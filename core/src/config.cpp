@@ -1,5 +1,6 @@
 #include "scx/core/config.h"
 
+#include <charconv>
 #include <fstream>
 #include <set>
 
@@ -27,7 +28,11 @@ T scalarAs(const YAML::Node& n, const std::string& path, const char* what) {
 
 }  // namespace
 
-ConfigNode::ConfigNode(YAML::Node node, std::string path) : node_(node), path_(std::move(path)) {
+ConfigNode::ConfigNode(YAML::Node node, std::string path)
+    : ConfigNode(std::move(node), std::move(path), YAML::Node(YAML::NodeType::Map)) {}
+
+ConfigNode::ConfigNode(YAML::Node node, std::string path, YAML::Node resolved)
+    : node_(node), path_(std::move(path)), resolved_(resolved) {
   if (node_ && !node_.IsNull() && !node_.IsMap())
     throw Error((path_.empty() ? std::string("config") : path_) + ": expected a mapping, got " +
                 describe(node_));
@@ -51,8 +56,10 @@ void ConfigNode::getChoice(const std::string& key, std::string& value,
 
 ConfigNode ConfigNode::child(const std::string& key) {
   read_.insert(key);
-  if (!has(key)) return ConfigNode(YAML::Node(), pathOf(key));
-  return ConfigNode(node_[key], pathOf(key));
+  YAML::Node resolved(YAML::NodeType::Map);
+  resolved_[key] = resolved;
+  if (!has(key)) return ConfigNode(YAML::Node(), pathOf(key), resolved);
+  return ConfigNode(node_[key], pathOf(key), resolved);
 }
 
 std::vector<ConfigNode> ConfigNode::children(const std::string& key) {
@@ -61,8 +68,13 @@ std::vector<ConfigNode> ConfigNode::children(const std::string& key) {
   if (!has(key)) return out;
   const YAML::Node seq = node_[key];
   if (!seq.IsSequence()) throw Error(pathOf(key) + ": expected a list, got " + describe(seq));
-  for (size_t i = 0; i < seq.size(); ++i)
-    out.emplace_back(seq[i], pathOf(key) + "[" + std::to_string(i) + "]");
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  resolved_[key] = resolved;
+  for (size_t i = 0; i < seq.size(); ++i) {
+    YAML::Node element(YAML::NodeType::Map);
+    resolved.push_back(element);
+    out.push_back(ConfigNode(seq[i], pathOf(key) + "[" + std::to_string(i) + "]", element));
+  }
   return out;
 }
 
@@ -71,6 +83,9 @@ void ConfigNode::finish() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
     if (!read_.count(key)) throw Error(pathOf(key) + ": unknown key");
+    // A key read by has() and yaml(), or a child whose keys were (sweep.cpp's report), as given.
+    const YAML::Node recorded = static_cast<const YAML::Node&>(resolved_)[key];
+    if (!recorded || (recorded.IsMap() && recorded.size() == 0)) resolved_[key] = YAML::Clone(kv.second);
   }
 }
 
@@ -208,6 +223,36 @@ void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out)
   if (v.size() != 3) throw Error(path + ": expected 3 numbers, got " + std::to_string(v.size()));
   out = {v[0], v[1], v[2]};
 }
+
+namespace {
+
+template <class T>
+std::string shortest(T v) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
+}
+
+template <class V>
+YAML::Node encodeList(const V& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (const auto& e : v) n.push_back(encode(e));
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+}  // namespace
+
+YAML::Node encode(double v) { return YAML::Node(shortest(v)); }
+YAML::Node encode(float v) { return YAML::Node(shortest(v)); }
+YAML::Node encode(int v) { return YAML::Node(std::to_string(v)); }
+YAML::Node encode(uint64_t v) { return YAML::Node(std::to_string(v)); }
+YAML::Node encode(bool v) { return YAML::Node(v ? "true" : "false"); }
+YAML::Node encode(const std::string& v) { return YAML::Node(v); }
+YAML::Node encode(const Eigen::Vector2d& v) { return encodeList(std::vector<double>{v.x(), v.y()}); }
+YAML::Node encode(const Eigen::Vector3d& v) { return encodeList(std::vector<double>{v.x(), v.y(), v.z()}); }
+YAML::Node encode(const std::vector<double>& v) { return encodeList(v); }
+YAML::Node encode(const std::vector<std::string>& v) { return encodeList(v); }
 
 void require(bool condition, const std::string& path, const std::string& problem) {
   if (!condition) throw Error(path + ": " + problem);

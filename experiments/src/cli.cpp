@@ -8,6 +8,7 @@
 #include "scx/core/data_files.h"
 #include "scx/core/error.h"
 #include "scx/experiments/build_info.h"
+#include "scx/experiments/log.h"
 #include "scx/sim/world_loader.h"
 
 namespace scx::experiments {
@@ -43,8 +44,15 @@ Scenario worldScenario(const std::string& config, const std::vector<std::string>
 int runCli(int argc, char** argv) {
   CLI::App app{"scx: scene-completion-aware exploration mapping and planning sandbox"};
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows each option's default
   const BuildInfo build = buildInfo();
   app.set_version_flag("--version", std::string("scx ") + build.version + " (commit " + build.commit + ")");
+  bool quiet = false, verbose = false;
+  auto* quiet_flag = app.add_flag("--quiet,-q", quiet, "only warnings and errors on stderr");
+  app.add_flag("--verbose,-v", verbose, "also debug messages on stderr")->excludes(quiet_flag);
+  app.fallthrough();  // both also after the subcommand
+  app.parse_complete_callback(
+      [&] { setUpLogging(quiet ? Verbosity::Quiet : verbose ? Verbosity::Verbose : Verbosity::Normal); });
   addWorldCommand(app);
   addRenderCommand(app);
   addExploreCommand(app);

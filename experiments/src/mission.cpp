@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <spdlog/spdlog.h>
+
 #include "scx/core/error.h"
 #include "scx/core/pose.h"
 #include "scx/core/rng.h"
@@ -33,6 +35,16 @@ class StageTimer {
   Clock::time_point start_;
 };
 
+// A set-up step that may take long (a world's import, its ground truth), reported when done.
+template <class F>
+auto setUpStep(const char* done, F&& step) {
+  const auto start = std::chrono::steady_clock::now();
+  auto out = step();
+  spdlog::info("set-up: {} in {:.1f} s", done,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return out;
+}
+
 }  // namespace
 
 const char* toString(Stage stage) { return kStageNames[static_cast<size_t>(stage)]; }
@@ -40,8 +52,8 @@ const char* toString(Stage stage) { return kStageNames[static_cast<size_t>(stage
 struct Mission::State {
   explicit State(const Scenario& sc)
       : scenario(sc),
-        world(sim::loadWorld(sc.world)),
-        truth(sim::buildGroundTruth(world, sc.map.measured.voxel_size)),
+        world(setUpStep("world loaded", [&] { return sim::loadWorld(sc.world); })),
+        truth(setUpStep("ground truth built", [&] { return sim::buildGroundTruth(world, sc.map.measured.voxel_size); })),
         scene(world),
         camera(scene, sc.camera),
         collision(world),
@@ -193,7 +205,7 @@ Mission::Mission(const Scenario& scenario, std::string record_path) : s_(std::ma
 
 Mission::~Mission() = default;
 
-MissionResult Mission::run(const std::function<void(const MissionProgress&)>& progress, const MissionPauses& pauses) {
+MissionResult Mission::run(const MissionObserver& observer, const MissionPauses& pauses) {
   State& s = *s_;
   const MissionOptions& o = s.scenario.mission;
   MissionResult result;
@@ -208,19 +220,26 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
     if (t >= next_eval - kTimeEpsilon) {
       result.metrics.push_back(s.evaluate(t, result));
       next_eval += o.eval_period;
+      if (observer.evaluated) observer.evaluated({t, o.budget_s, wall(), &result.metrics});
     }
     result.flown.push_back(state);
     s.viewer.sensed(t, state.position, *s.measured, s.sc_layer, s.labels);
-    if (progress) {
-      const double c = result.metrics.back().all.C;
-      progress({t, o.budget_s, std::isnan(c) ? 0.0 : c, wall()});
-    }
+  };
+  const Stop stop = [&] {
+    if (!observer.stop || !observer.stop()) return false;
+    result.completed = false;
+    return true;
   };
   if (s.replay)
-    replayRecording(result, sensed);
+    replayRecording(result, sensed, stop);
   else
-    flyPlanner(result, sensed);
+    flyPlanner(result, sensed, stop);
   s.viewer.finish(*s.measured, s.sc_layer, s.labels);
+  if (!result.completed) {  // stopped: what was evaluated so far, nothing made up for the rest
+    if (s.recording) s.recording->save(recording_path_);
+    result.wall_time_s = wall();
+    return result;
+  }
 
   // The mission ended early (a collision, or the end of a replayed recording): the metrics stay
   // frozen for the rest of the budget. The last sample lands on the budget either way.
@@ -241,7 +260,7 @@ MissionResult Mission::run(const std::function<void(const MissionProgress&)>& pr
   return result;
 }
 
-void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
+void Mission::flyPlanner(MissionResult& result, const Sensed& sensed, const Stop& stop) {
   State& s = *s_;
   const MissionOptions& o = s.scenario.mission;
   const double dt = 1.0 / o.render_rate;
@@ -259,7 +278,8 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
   sense(0.0);
   dynamics::Trajectory current({dynamics::TrajectoryPoint{0.0, s.world.start}});
   const long steps = static_cast<long>(std::floor(o.budget_s / dt + kTimeEpsilon));
-  for (long step = 0; step < steps; ++step) {
+  long step = 0;
+  for (; step < steps && !stop(); ++step) {
     const double t = step * dt;
     const dynamics::MavState now = s.mav->state();
     if (t >= next_map_update - kTimeEpsilon) {
@@ -295,14 +315,14 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed) {
     if (result.collision_time) break;
     sense((step + 1) * dt);
   }
-  result.sim_time_s = result.collision_time ? *result.collision_time : steps * dt;
+  result.sim_time_s = result.collision_time ? *result.collision_time : step * dt;
 }
 
-void Mission::replayRecording(MissionResult& result, const Sensed& sensed) {
+void Mission::replayRecording(MissionResult& result, const Sensed& sensed, const Stop& stop) {
   State& s = *s_;
   const learning::Recording& rec = *s.replay;
   const double budget = s.scenario.mission.budget_s;
-  for (size_t i = 0; i < rec.frameCount() && rec.frame(i).time <= budget + kTimeEpsilon; ++i) {
+  for (size_t i = 0; i < rec.frameCount() && rec.frame(i).time <= budget + kTimeEpsilon && !stop(); ++i) {
     const learning::RecordedFrame& recorded = rec.frame(i);
     core::DepthFrame frame;
     {
@@ -325,6 +345,7 @@ const maps::Layer<uint8_t>& Mission::scLabels() const { return s_->labels; }
 const Scenario& Mission::scenario() const { return s_->scenario; }
 const ViewerRecord& Mission::viewerRecord() const { return s_->viewer.record(); }
 const core::GroundTruthGrid& Mission::groundTruth() const { return s_->truth; }
+const sim::World& Mission::world() const { return s_->world; }
 
 void Mission::loadMaps(const std::string& run_dir) {
   State& s = *s_;

@@ -8,9 +8,11 @@
 
 #include <fmt/format.h>
 
+#include "scx/core/data_files.h"
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
 #include "scx/experiments/build_info.h"
+#include "scx/experiments/file_digest.h"
 #include "scx/experiments/plot.h"
 #include "scx/experiments/viewer_outputs.h"
 #include "scx/maps/layer_file.h"
@@ -103,6 +105,13 @@ nlohmann::json worldSummary(const core::GroundTruthGrid& truth) {
           {"observable_voxels", truth.observableCount()}};
 }
 
+// The network's model file and its SHA-256, where a network predicts (null otherwise).
+nlohmann::json modelSummary(const Scenario& sc) {
+  if (sc.predictor.kind != "network") return nullptr;
+  const std::string file = core::findDataFile(sc.predictor.network.model);
+  return {{"file", file}, {"sha256", sha256OfFile(file)}};
+}
+
 }  // namespace
 
 nlohmann::json yamlToJson(const YAML::Node& node) {
@@ -155,9 +164,12 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
     stages[toString(static_cast<Stage>(i))] = result.stage_wall_s[i];
   const BuildInfo build = buildInfo();
   return {{"scx", {{"version", build.version}, {"commit", build.commit}}},
-          {"config", yamlToJson(sc.resolved)},
+          {"config", yamlToJson(sc.effective)},
+          {"config_given", yamlToJson(sc.resolved)},
+          {"model", modelSummary(sc)},
           {"seed", sc.seed},
           {"world", worldSummary(mission.groundTruth())},
+          {"completed", result.completed},
           {"sim_time_s", result.sim_time_s},
           {"budget_s", sc.mission.budget_s},
           {"wall_time_s", result.wall_time_s},

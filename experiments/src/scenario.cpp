@@ -63,6 +63,7 @@ Scenario Scenario::fromYaml(const YAML::Node& root) {
   s.dynamics.read(node.child("dynamics"));
   s.mission.read(node.child("mission"));
   node.finish();
+  s.effective = node.resolved();
   s.camera.validate("camera");
   // The planner sees what the camera sees (planners::GainOptions::fitToCamera).
   const core::CameraIntrinsics k = s.camera.intrinsics();

@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <cstring>
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "scx/core/config.h"
 #include "scx/core/error.h"
@@ -24,6 +26,8 @@
 #include "scx/experiments/run_folder.h"
 #include "scx/experiments/shard_lock.h"
 #include "scx/experiments/child_process.h"
+#include "scx/experiments/interrupt.h"
+#include "scx/experiments/log.h"
 
 namespace scx::experiments {
 namespace {
@@ -63,33 +67,13 @@ Named readNamedOverrides(core::ConfigNode& node, const std::string& key, const s
   return out;
 }
 
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
 struct Running {
   pid_t pid;
   std::string id;
-};
-
-// SIGINT / SIGTERM during a sweep: its runs are stopped too, so nothing keeps running unseen.
-volatile std::sig_atomic_t g_interrupted = 0;
-void onInterrupt(int signal) { g_interrupted = signal; }
-
-// Installs onInterrupt (without SA_RESTART, so wait() returns) and restores the old handlers.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_interrupted = 0;
-    struct sigaction action {};
-    action.sa_handler = onInterrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {}, old_term_ {};
+  Clock::time_point start;  // for the log only
 };
 
 }  // namespace
@@ -368,13 +352,20 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   }
 
   std::vector<Running> running;
-  size_t done = 0;
-  const InterruptGuard guard;
-  const bool terminal = ::isatty(STDERR_FILENO);
-  auto report = [&] {
-    if (!terminal) return;
-    std::fprintf(stderr, "\rsweep %s: %zu / %zu runs done, %zu running, %zu failed", spec.name.c_str(),
-                 done + outcome.skipped, outcome.total, running.size(), outcome.failed.size());
+  const size_t to_run = todo.size();
+  size_t done = 0, started = 0;
+  const InterruptGuard guard;  // SIGINT / SIGTERM: the runs are stopped too, nothing keeps running unseen
+  const auto sweep_start = Clock::now();
+  spdlog::info("sweep {}: {} runs in this shard, {} already finished, {} to run, {} at once", spec.name, outcome.total,
+               outcome.skipped, to_run, options.jobs);
+  // The estimate assumes that the runs left take as long as those done (the wall time is only shown).
+  auto ended = [&](const Running& r, const std::string& how) {
+    const size_t left = to_run - done;
+    spdlog::info("sweep {}: [{}/{}] {} {} after {}; {} left{}", spec.name, done, to_run, r.id, how,
+                 formatDuration(secondsSince(r.start)), left,
+                 left > 0 ? ", ETA " + formatDuration(secondsSince(sweep_start) / static_cast<double>(done) *
+                                                      static_cast<double>(left))
+                          : std::string());
   };
   // A follower waits while its recording is pending or running (other runs start meanwhile); a
   // failed recording fails it.
@@ -386,7 +377,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     return false;
   };
   while (!todo.empty() || !running.empty()) {
-    if (g_interrupted) {
+    if (interruptSignal()) {
       for (const Running& r : running) ::kill(r.pid, SIGTERM);
       for (const Running& r : running) ::waitpid(r.pid, nullptr, 0);
       throw Error("sweep interrupted: " + std::to_string(running.size()) +
@@ -401,12 +392,13 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
         }
         ++done;
         outcome.failed.push_back(run.id + " (its recording " + run.follows + " failed)");
+        spdlog::warn("sweep {}: [{}/{}] {} not run: its recording {} failed", spec.name, done, to_run, run.id, run.follows);
         it = todo.erase(it);
         continue;
       }
-      running.push_back({spawnRun(run, options, out_dir), run.id});
+      running.push_back({spawnRun(run, options, out_dir), run.id, Clock::now()});
+      spdlog::info("sweep {}: [{}/{}] {} started", spec.name, ++started, to_run, run.id);
       it = todo.erase(it);
-      report();
     }
     if (running.empty()) continue;
     int status = 0;
@@ -418,17 +410,18 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     for (size_t k = 0; k < running.size(); ++k) {
       if (running[k].pid != pid) continue;
       ++done;
-      if (!g_interrupted) appendExitLine(out_dir, running[k].id, status);  // a stopped run is not a failed one
-      if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(out_dir, running[k].id))
+      if (!interruptSignal()) appendExitLine(out_dir, running[k].id, status);  // a stopped run is not a failed one
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(out_dir, running[k].id)) {
         ++outcome.succeeded;
-      else
+        ended(running[k], "finished");
+      } else {
         outcome.failed.push_back(running[k].id);
+        ended(running[k], "FAILED (see its " + std::string(kSweepLog) + ")");
+      }
       running.erase(running.begin() + static_cast<long>(k));
       break;
     }
-    report();
   }
-  if (terminal) std::fprintf(stderr, "\n");
   return outcome;
 }
 

@@ -30,6 +30,24 @@ TEST(Config, ReadsKnownKeysAndKeepsDefaults) {
   EXPECT_EQ(o.kind, "a");
 }
 
+// resolved(): every value read, the defaults of absent keys included, children and lists of them,
+// numbers in their shortest exact form; keys read by has()/yaml() as given.
+TEST(Config, ResolvedHoldsEveryValueReadWithTheDefaults) {
+  ConfigNode root(YAML::Load("inner: {rate: 0.1}\nlist: [{rate: 3}]\nraw: {x: 1}\nseed: 7\n"), "");
+  uint64_t seed = 0;
+  Eigen::Vector3d start(1, 2, 0.5);
+  root.get("seed", seed);
+  root.get("start", start);
+  Options().read(root.child("inner"));
+  Options().read(root.child("absent"));
+  for (ConfigNode& element : root.children("list")) Options().read(element);
+  root.child("raw");  // its keys read through yaml()
+  root.finish();
+  EXPECT_EQ(YAML::Dump(root.resolved()),
+            "seed: 7\nstart: [1, 2, 0.5]\ninner:\n  rate: 0.1\n  kind: a\nabsent:\n  rate: 1\n  kind: a\n"
+            "list:\n  - rate: 3\n    kind: a\nraw: {x: 1}");
+}
+
 TEST(Config, UnknownKeyIsNamedByPath) {
   Options o;
   EXPECT_EQ(errorOf([&] { o.read(ConfigNode(YAML::Load("rte: 2"), "planner")); }), "planner.rte: unknown key");

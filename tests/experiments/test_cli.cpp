@@ -1,5 +1,10 @@
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -191,4 +196,47 @@ TEST(Cli, HostileWorldFilesGiveOneLineAndExitTwo) {
   EXPECT_EQ(code, 2);
   EXPECT_EQ(err.rfind("scx: error: world.start: (100.000000, 100.000000, 1.000000) lies outside the world's bounds", 0),
             0u) << err;
+}
+
+// Ctrl-C in a mission: the flight ends, the outputs are written with "completed": false, no
+// completion marker (a sweep reruns it), exit 2; --progress printed a line per evaluation before.
+TEST(Cli, SigintEndsAMissionCleanlyAndUnfinished) {
+  const std::string dir = scx::test::tempPath("cli_sigint");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string world = writeFile("sigint_room.yaml", kRoomWorld);
+  const std::string config = writeFile("sigint_scenario.yaml", "world: {file: " + world + "}\npredictor: {kind: oracle}\n"
+                                       "mission: {budget_s: 900, eval_period: 1}\n");
+  const std::string out = dir + "/run", log = dir + "/stderr.txt";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    ::execl(SCX_BINARY, "scx", "explore", "--config", config.c_str(), "--progress", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  // Stop it once two evaluations are in metrics.csv (a header and two rows).
+  for (int i = 0; i < 1200; ++i) {
+    std::ifstream csv(out + "/metrics.csv");
+    int lines = 0;
+    for (std::string line; std::getline(csv, line);) ++lines;
+    if (lines >= 3) break;
+    ::usleep(50000);
+  }
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const std::string err = scx::core::readText(log);
+  ASSERT_TRUE(WIFEXITED(status)) << err;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << err;
+  EXPECT_NE(err.find("scx: error: mission stopped by SIGINT at "), std::string::npos) << err;
+  EXPECT_NE(err.find("info] explore: 1 / 900 s, C "), std::string::npos) << err;
+  const auto summary = nlohmann::json::parse(scx::core::readText(out + "/summary.json"));
+  EXPECT_FALSE(summary.at("completed").get<bool>());
+  EXPECT_LT(summary.at("sim_time_s").get<double>(), 900.0);
+  EXPECT_FALSE(std::filesystem::exists(out + "/complete.json"));
+  for (const char* f : {"/metrics.csv", "/trajectory.csv", "/measured.bt", "/sc_voxels.ply"})
+    EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
 }

@@ -91,6 +91,55 @@ TEST(Mission, SameScenarioAndSeedGiveIdenticalMetrics) {
   for (size_t i = 0; i < ra.flown.size(); ++i) EXPECT_EQ(ra.flown[i].position, rb.flown[i].position);
 }
 
+// An observer sees every evaluation as it happens and changes nothing the mission does.
+TEST(Mission, TheObserverSeesEachEvaluationAndChangesNothing) {
+  const auto overrides = std::vector<std::string>{"mission.budget_s=20"};
+  Mission watched(scenario(kRoomScenario, overrides)), plain(scenario(kRoomScenario, overrides));
+  std::vector<double> seen;
+  experiments::MissionObserver observer;
+  observer.evaluated = [&](const experiments::MissionProgress& p) {
+    ASSERT_NE(p.metrics, nullptr);
+    EXPECT_DOUBLE_EQ(p.metrics->back().time, p.sim_time);
+    EXPECT_DOUBLE_EQ(p.budget, 20.0);
+    seen.push_back(p.sim_time);
+  };
+  observer.stop = [] { return false; };
+  const auto rw = watched.run(observer), rp = plain.run();
+  EXPECT_EQ(seen, (std::vector<double>{0.0, 10.0, 20.0}));
+  EXPECT_TRUE(rw.completed);
+  EXPECT_EQ(metricsCsv(rw, "watched.csv"), metricsCsv(rp, "plain.csv"));
+}
+
+// A stop (Ctrl-C) ends the flight at once: the metrics evaluated so far, no made-up rest.
+TEST(Mission, AStopEndsTheFlightWithWhatWasEvaluated) {
+  Mission mission(scenario(kRoomScenario));
+  int polls = 0;
+  experiments::MissionObserver observer;
+  observer.stop = [&] { return ++polls > 60; };  // 60 steps of 0.2 s flown
+  const auto r = mission.run(observer);
+  EXPECT_FALSE(r.completed);
+  EXPECT_DOUBLE_EQ(r.sim_time_s, 12.0);
+  ASSERT_EQ(r.metrics.size(), 2u);  // 0 and 10 s
+  EXPECT_DOUBLE_EQ(r.metrics.back().time, 10.0);
+  EXPECT_EQ(r.frames, 61u);
+  EXPECT_FALSE(experiments::missionSummary(mission, r).at("completed").get<bool>());
+}
+
+// summary.json's `config` holds every option in force, defaults included, integers as integers;
+// `config_given` what the scenario and its overrides said.
+TEST(Mission, TheSummaryHoldsTheConfigurationInForce) {
+  Mission mission(scenario(kRoomScenario, {"mission.budget_s=1"}));
+  const auto summary = experiments::missionSummary(mission, mission.run());
+  const auto& config = summary.at("config");
+  EXPECT_TRUE(config.at("seed").is_number_integer());
+  EXPECT_EQ(config.at("seed").get<int>(), 1);
+  EXPECT_DOUBLE_EQ(config.at("mission").at("render_rate").get<double>(), 5.0);  // a default
+  EXPECT_DOUBLE_EQ(config.at("camera").at("max_range").get<double>(), 5.0);
+  EXPECT_EQ(config.at("map").at("measured").at("voxel_size").get<double>(), 0.08);
+  EXPECT_FALSE(summary.at("config_given").at("mission").contains("render_rate"));
+  EXPECT_TRUE(summary.at("model").is_null());  // the oracle predicts: no model file
+}
+
 TEST(Mission, CollisionEndsTheRunAndFreezesItsMetrics) {
   // A body larger than the start's clearance touches the world at once.
   Mission mission(scenario(kRoomScenario, {"mission.body_radius=1.5"}));

@@ -4,6 +4,8 @@
 //   void validate(const std::string& path) const;
 // ConfigNode remembers which keys were read, so finish() can refuse an unknown or mistyped key by its
 // full path ("planner.gain.kind: unknown value 'sc_gian'; expected one of exp, sc, ...").
+// It also records every value read, the default where the key is absent: resolved() is the
+// configuration in force, defaults included (what summary.json reports).
 #include <memory>
 #include <set>
 #include <string>
@@ -32,15 +34,21 @@ class ConfigNode {
   std::vector<ConfigNode> children(const std::string& key);
   // Throws scx::Error naming the first key that was not read.
   void finish() const;
+  // Every value get() read (given or default) and every child read, as YAML; at finish(), keys
+  // read otherwise (through yaml()) are copied as given.
+  const YAML::Node& resolved() const { return resolved_; }
 
   std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& path() const { return path_; }
   const YAML::Node& yaml() const { return node_; }
 
  private:
+  ConfigNode(YAML::Node node, std::string path, YAML::Node resolved);
+
   YAML::Node node_;
   std::string path_;
   std::set<std::string> read_;
+  mutable YAML::Node resolved_;  // a mapping; shared with the parent's entry for this node
 };
 
 // Parses YAML text read from `file`; errors (malformed YAML, a duplicate or non-scalar key) name the
@@ -61,12 +69,23 @@ void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out)
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<double>& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out);
+// The inverse, for resolved(): numbers in their shortest exact decimal form.
+YAML::Node encode(double v);
+YAML::Node encode(float v);
+YAML::Node encode(int v);
+YAML::Node encode(uint64_t v);
+YAML::Node encode(bool v);
+YAML::Node encode(const std::string& v);
+YAML::Node encode(const Eigen::Vector2d& v);
+YAML::Node encode(const Eigen::Vector3d& v);
+YAML::Node encode(const std::vector<double>& v);
+YAML::Node encode(const std::vector<std::string>& v);
 
 template <class T>
 void ConfigNode::get(const std::string& key, T& value) {
   read_.insert(key);
-  if (!node_.IsMap() || !node_[key]) return;
-  convert(node_[key], pathOf(key), value);
+  if (node_.IsMap() && node_[key]) convert(node_[key], pathOf(key), value);
+  resolved_[key] = encode(value);
 }
 
 // Helpers for validate(): throw scx::Error "<path>: <problem>" unless the condition holds.

@@ -64,10 +64,23 @@ struct MissionResult {
   std::array<double, static_cast<size_t>(Stage::Count)> stage_wall_s{};
   double wall_time_s = 0.0;
   size_t frames = 0, predictions = 0;
+  bool completed = true;  // false: stopped (MissionObserver::stop) before its budget or collision
 };
 
+// Where a mission is, after each evaluation (every mission.eval_period of simulated time).
 struct MissionProgress {
-  double sim_time = 0.0, budget = 0.0, coverage = 0.0, wall_time = 0.0;
+  double sim_time = 0.0, budget = 0.0;                   // [s] simulated
+  double wall_time = 0.0;                                // [s] since run() began: for display only
+  const std::vector<MetricsSample>* metrics = nullptr;   // every evaluation so far, the latest last
+};
+
+// What run() reports while it flies, and how it is stopped early. Neither changes what the mission
+// does up to the stop: the mission stays a pure function of its scenario.
+struct MissionObserver {
+  std::function<void(const MissionProgress&)> evaluated;  // after each evaluation
+  // Polled once per control step (1 / mission.render_rate simulated): true ends the flight there,
+  // with MissionResult::completed false and the metrics evaluated so far (a Ctrl-C).
+  std::function<bool()> stop;
 };
 
 // Stops inside run(): after the frame sensed at or first after each time of `times` (ascending,
@@ -85,7 +98,7 @@ class Mission {
   explicit Mission(const Scenario& scenario, std::string record_path = "");
   ~Mission();
 
-  MissionResult run(const std::function<void(const MissionProgress&)>& progress = {}, const MissionPauses& pauses = {});
+  MissionResult run(const MissionObserver& observer = {}, const MissionPauses& pauses = {});
 
   // The final maps, for the outputs.
   const maps::MeasuredLayer& measured() const;
@@ -96,6 +109,7 @@ class Mission {
   // The maps over time, for the viewer's files (viewer_outputs.h).
   const ViewerRecord& viewerRecord() const;
   const core::GroundTruthGrid& groundTruth() const;
+  const sim::World& world() const;
 
   // Replaces the maps with the ones a run saved in run_dir (measured.map, sc_layer.map), as `scx plan`
   // plans on them; throws scx::Error naming a missing or incompatible file.
@@ -109,9 +123,10 @@ class Mission {
   struct State;
   // Called after each sensed frame with its time and the flown state.
   using Sensed = std::function<void(double, const dynamics::MavState&)>;
+  using Stop = std::function<bool()>;  // polled before each step: true ends the flight
   // The two ways a mission moves: flying the planner's motions, or following mission.replay.
-  void flyPlanner(MissionResult& result, const Sensed& sensed);
-  void replayRecording(MissionResult& result, const Sensed& sensed);
+  void flyPlanner(MissionResult& result, const Sensed& sensed, const Stop& stop);
+  void replayRecording(MissionResult& result, const Sensed& sensed, const Stop& stop);
 
   std::unique_ptr<State> s_;
   std::string recording_path_;

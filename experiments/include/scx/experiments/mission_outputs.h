@@ -1,7 +1,8 @@
 #pragma once
 // What `scx explore` writes for a mission:
 //   metrics.csv      one row per evaluation time: the metrics over V, then over the unobserved voxels
-//   summary.json     resolved config, seed, sim and wall time, wall time per stage, collisions,
+//   summary.json     resolved config, seed, completed (false: stopped early by a signal), sim and
+//                    wall time, wall time per stage, collisions,
 //                    final metrics, time_to {C50, C80, M50, M80} (null where not reached),
 //                    expected {E_E, E_P, E_C, E_M}
 //   trajectory.csv   the flown states (render rate); nbv.csv the planned motions

@@ -72,7 +72,8 @@ struct Scenario {
   planners::ExplorationPlannerOptions planner;
   dynamics::MavOptions dynamics;
   MissionOptions mission;
-  YAML::Node resolved;  // the YAML the scenario was read from, with every override applied
+  YAML::Node resolved;   // the YAML the scenario was read from, with every override applied
+  YAML::Node effective;  // every option's value in force, defaults included (core::ConfigNode::resolved)
   // planner.bounds absent: the mission plans within the world's bounds.
   bool planner_bounds_from_world = true;
 
