@@ -21,6 +21,12 @@ core::VoxelIndex cellOf(const Eigen::Vector3d& p, double v) {
   return {cellOf(p.x(), v), cellOf(p.y(), v), cellOf(p.z(), v)};
 }
 
+// The last voxel that meets [.., p) (p on a face: the voxel below the face).
+core::VoxelIndex lastCellBelow(const Eigen::Vector3d& p, double v) {
+  const auto last = [v](double x) { return static_cast<int>(std::ceil(x / v - kFaceTolerance)) - 1; };
+  return {last(p.x()), last(p.y()), last(p.z())};
+}
+
 // Upper faces of a voxel belong to its neighbour: test against a cube shrunk there by this much.
 double upperFace(int i, double v) { return (i + 1) * v - kFaceTolerance * v; }
 
@@ -69,9 +75,12 @@ core::GroundTruthGrid buildGroundTruth(const World& world, double voxel_size) {
     throw Error("ground truth: voxel size must be positive, got " + std::to_string(voxel_size));
   if (world.empty()) throw Error("ground truth: world '" + world.name + "' has no geometry");
   const double v = voxel_size;
-  // Open worlds (meshes, point clouds) may start outside their geometry's box: the grid covers both.
+  // Open worlds (meshes, point clouds) may start outside their geometry's box: the grid covers both,
+  // with a rim of one voxel. A world clipped by world.bounds has exactly the voxels that meet its box.
   Eigen::AlignedBox3d bounds = world.bounds();
-  bounds.extend(world.start);
+  if (!world.clip) bounds.extend(world.start);
+  if (world.clip && !bounds.contains(world.start))
+    throw Error("ground truth of world '" + world.name + "': the start lies outside world.bounds");
   // The extent is checked in doubles first: a far-away coordinate must not overflow the voxel index.
   const Eigen::Array3d extent = ((bounds.max() - bounds.min()) / v).array().floor() + 4.0;
   const double voxels = extent.prod();
@@ -80,8 +89,9 @@ core::GroundTruthGrid buildGroundTruth(const World& world, double voxel_size) {
     throw Error("ground truth of world '" + world.name + "': " + fmt::format("{:.3g}", voxels) + " voxels at " +
                 std::to_string(v) + " m exceed " + limitKey("max_grid_voxels") + " = " +
                 std::to_string(world.limits.max_grid_voxels));
-  const core::VoxelIndex lo = cellOf(bounds.min(), v) - core::VoxelIndex::Ones();
-  const core::VoxelIndex hi = cellOf(bounds.max(), v) + core::VoxelIndex::Ones();
+  const core::VoxelIndex rim = world.clip ? core::VoxelIndex::Zero() : core::VoxelIndex::Ones();
+  const core::VoxelIndex lo = cellOf(bounds.min(), v) - rim;
+  const core::VoxelIndex hi = world.clip ? lastCellBelow(bounds.max(), v) : cellOf(bounds.max(), v) + rim;
   const Eigen::Vector3i dims = hi - lo + core::VoxelIndex::Ones();
   core::GroundTruthGrid grid(v, lo, dims);
 

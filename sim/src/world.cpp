@@ -4,6 +4,7 @@
 #include <cstring>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
@@ -80,7 +81,7 @@ Eigen::AlignedBox3d World::bounds() const {
       const double r = cloud.inflation + cloud.resolution;
       b.extend(p - Eigen::Vector3d::Constant(r)).extend(p + Eigen::Vector3d::Constant(r));
     }
-  return b;
+  return clip ? b.intersection(*clip) : b;
 }
 
 TriangleSoup World::triangulate() const {
@@ -111,35 +112,39 @@ TriangleSoup World::triangulate() const {
 }
 
 void writeWorldPly(const TriangleSoup& soup, const std::string& path) {
-  const size_t n_tri = soup.triangles.size();
+  // A soup vertex is written once per class of the triangles using it (colours are per vertex), in
+  // the order the triangles first use it.
+  std::unordered_map<uint64_t, int32_t> written;  // soup vertex * 256 + class -> its index in the file
+  std::vector<std::pair<int32_t, uint8_t>> vertices;
+  std::vector<int32_t> corners(3 * soup.triangles.size());
+  for (size_t t = 0; t < soup.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const uint64_t key = static_cast<uint64_t>(soup.triangles[t][k]) << 8 | soup.labels[t];
+      const auto [it, added] = written.emplace(key, static_cast<int32_t>(vertices.size()));
+      if (added) vertices.emplace_back(soup.triangles[t][k], soup.labels[t]);
+      corners[3 * t + k] = it->second;
+    }
   const std::string header = "ply\nformat binary_little_endian 1.0\ncomment scx world, colours by class\n"
-                             "element vertex " + std::to_string(3 * n_tri) +
+                             "element vertex " + std::to_string(vertices.size()) +
                              "\nproperty float x\nproperty float y\nproperty float z\n"
                              "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-                             "element face " + std::to_string(n_tri) +
+                             "element face " + std::to_string(soup.triangles.size()) +
                              "\nproperty list uchar int vertex_indices\nend_header\n";
-  // Each triangle gets its own three vertices so that colours stay per class.
   constexpr size_t kVertexBytes = 3 * 4 + 3;
   constexpr size_t kFaceBytes = 1 + 3 * 4;
-  std::vector<uint8_t> out(header.size() + n_tri * (3 * kVertexBytes + kFaceBytes));
+  std::vector<uint8_t> out(header.size() + vertices.size() * kVertexBytes + soup.triangles.size() * kFaceBytes);
   std::memcpy(out.data(), header.data(), header.size());
   uint8_t* p = out.data() + header.size();
-  for (size_t t = 0; t < n_tri; ++t) {
-    const auto color = core::classColor(soup.labels[t]);
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3f& v = soup.vertices[soup.triangles[t][k]];
-      std::memcpy(p, v.data(), 12);
-      std::memcpy(p + 12, color.data(), 3);
-      p += kVertexBytes;
-    }
+  for (const auto& [vertex, label] : vertices) {
+    const auto color = core::classColor(label);
+    std::memcpy(p, soup.vertices[vertex].data(), 12);
+    std::memcpy(p + 12, color.data(), 3);
+    p += kVertexBytes;
   }
-  for (size_t t = 0; t < n_tri; ++t) {
+  for (size_t t = 0; t < soup.triangles.size(); ++t) {
     *p++ = 3;
-    for (int k = 0; k < 3; ++k) {
-      const int32_t index = static_cast<int32_t>(3 * t + k);
-      std::memcpy(p, &index, 4);
-      p += 4;
-    }
+    std::memcpy(p, &corners[3 * t], 12);
+    p += 12;
   }
   core::writeFileAtomic(path, out.data(), out.size());
 }

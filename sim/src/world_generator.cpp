@@ -63,7 +63,8 @@ void GeneratorOptions::validate(const std::string& path) const {
   require(size.x() >= min_room_side && size.y() >= min_room_side && size.x() <= 60 && size.y() <= 60,
           path + ".size", "each side must be in [min_room_side, 60] m");
   require(min_rooms >= 1 && max_rooms >= min_rooms && max_rooms <= 64, path + ".min_rooms",
-          "needs 1 <= min_rooms <= max_rooms <= 64");
+          "needs 1 <= min_rooms <= max_rooms <= 64, got min_rooms " + std::to_string(min_rooms) + " and max_rooms " +
+              std::to_string(max_rooms));
   require(ceiling_height.x() >= 2.0 && ceiling_height.y() >= ceiling_height.x() && ceiling_height.y() <= 6.0,
           path + ".ceiling_height", "needs 2 <= low <= high <= 6 m");
   require(wall_thickness.x() >= 0.05 && wall_thickness.y() >= wall_thickness.x() && wall_thickness.y() <= 0.5,

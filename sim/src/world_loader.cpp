@@ -8,6 +8,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fmt/format.h>
 
 #include "ply_structure.h"
 #include "point_cloud_file.h"
@@ -119,6 +120,24 @@ Eigen::Vector3d automaticStart(const World& world) {
   const Eigen::AlignedBox3d b = world.bounds();
   const Eigen::Vector3d c = b.center();
   return {c.x(), c.y(), std::min(b.min().z() + kAutoStartHeight, c.z())};
+}
+
+std::string pointText(const Eigen::Vector3d& p) { return fmt::format("({:.2f}, {:.2f}, {:.2f})", p.x(), p.y(), p.z()); }
+
+std::string boxText(const Eigen::AlignedBox3d& b) { return pointText(b.min()) + " .. " + pointText(b.max()) + " m"; }
+
+// The thickness of the slabs of world.floor_z and world.ceiling_z: more than a voxel of any grid.
+constexpr double kPlaneThickness = 0.2;
+
+// world.floor_z / ceiling_z: slabs over the (clipped) box of the geometry.
+void addPlanes(World& world, const WorldOptions& options) {
+  const Eigen::AlignedBox3d b = world.bounds();
+  auto slab = [&](double z0, double z1, core::SemanticClass c) {
+    world.boxes.push_back({Eigen::Vector3d(b.min().x(), b.min().y(), z0), Eigen::Vector3d(b.max().x(), b.max().y(), z1),
+                           static_cast<uint8_t>(c)});
+  };
+  if (options.floor_z) slab(*options.floor_z - kPlaneThickness, *options.floor_z, core::SemanticClass::Floor);
+  if (options.ceiling_z) slab(*options.ceiling_z, *options.ceiling_z + kPlaneThickness, core::SemanticClass::Ceiling);
 }
 
 void requireStartInside(const World& world, const std::string& key) {
@@ -351,6 +370,21 @@ void WorldOptions::read(core::ConfigNode node) {
     node.get("start", s);
     start = s;
   }
+  if (node.has("bounds")) {
+    core::ConfigNode b = node.child("bounds");
+    if (!b.has("min") || !b.has("max")) throw Error(b.path() + ": needs 'min' and 'max'");
+    Eigen::Vector3d lo, hi;
+    b.get("min", lo);
+    b.get("max", hi);
+    b.finish();
+    bounds = Eigen::AlignedBox3d(lo, hi);
+  }
+  for (auto [key, value] : {std::pair{"floor_z", &floor_z}, std::pair{"ceiling_z", &ceiling_z}})
+    if (node.has(key)) {
+      double z = 0.0;
+      node.get(key, z);
+      *value = z;
+    }
   node.finish();
 }
 
@@ -358,16 +392,35 @@ void WorldOptions::validate(const std::string& path) const {
   if (file.empty()) generator.validate(path + ".generator");
   limits.validate(path + ".limits");
   if (start) core::require(start->allFinite(), path + ".start", "must be finite");
+  if (bounds)
+    core::require(bounds->min().allFinite() && bounds->max().allFinite() &&
+                      (bounds->min().array() < bounds->max().array()).all(),
+                  path + ".bounds", "needs finite min < max in x, y and z");
+  if (floor_z) core::require(std::isfinite(*floor_z), path + ".floor_z", "must be finite");
+  if (ceiling_z) core::require(std::isfinite(*ceiling_z), path + ".ceiling_z", "must be finite");
+  if (floor_z && ceiling_z) core::require(*floor_z < *ceiling_z, path + ".ceiling_z", "must lie above floor_z");
 }
 
 World loadWorld(const WorldOptions& options) {
   options.validate("world");
   World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(core::findDataFile(options.file), options.limits);
   world.limits = options.limits;
+  if (options.bounds) {
+    const Eigen::AlignedBox3d geometry = world.bounds();
+    world.clip = *options.bounds;
+    if (world.bounds().isEmpty() || (world.bounds().sizes().array() <= 0).any())
+      throw Error("world.bounds: do not overlap the world's geometry " + boxText(geometry));
+    if (!options.file.empty() && !options.start) world.start = automaticStart(world);
+  }
+  addPlanes(world, options);
+  // A plane closes the map only if no free space leads round its edge: the ground truth keeps to the box.
+  if ((options.floor_z || options.ceiling_z) && !world.clip) world.clip = world.bounds();
   if (options.start) {
     world.start = *options.start;
     requireStartInside(world, "world.start");
   }
+  if (world.clip && !world.bounds().contains(world.start))
+    throw Error("world.bounds: the start " + pointText(world.start) + " lies outside them " + boxText(world.bounds()));
   return world;
 }
 

@@ -147,3 +147,20 @@ TEST(WorldFiles, WorldOptions) {
   EXPECT_TRUE(sim::loadWorld(o).start.isApprox(Eigen::Vector3d(1, 2, 1)));
   EXPECT_THROW(o.read(core::ConfigNode(YAML::Load("generator: {style: castle}"), "world")), Error);
 }
+
+// world.ply shares vertices between the triangles of one class: a box is its 8 corners; a corner
+// used by two classes is written once for each.
+TEST(WorldFiles, WorldPlySharesVerticesWithinAClass) {
+  sim::World w;
+  w.boxes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), 3});
+  sim::TriangleSoup soup = w.triangulate();
+  soup.append(soup);       // a copy with 8 corners of its own
+  soup.labels.back() = 5;  // one of its triangles of another class: its 3 corners again
+  const std::string path = test::tempPath("shared.ply");
+  sim::writeWorldPly(soup, path);
+  const auto bytes = core::readFileBytes(path);
+  const std::string text(bytes.begin(), bytes.end());
+  EXPECT_NE(text.find("element vertex 19\n"), std::string::npos);  // 8 + 8 + 3 of class 5
+  EXPECT_NE(text.find("element face 24\n"), std::string::npos);
+  EXPECT_EQ(bytes.size(), text.find("end_header\n") + 11 + 19 * 15 + 24 * 13);
+}

@@ -2,6 +2,7 @@
 // A simulated indoor world: solid primitives, triangle meshes and point-cloud occupancy, each with a
 // semantic class, plus a free start position. The floor is at z = 0 in generated worlds.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,14 +63,18 @@ struct World {
   std::vector<PointCloud> clouds;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   WorldLimits limits;  // what it was loaded under; its ground truth is held to max_grid_voxels
+  // world.bounds: the volume evaluated and flown in (geometry outside it is still seen); none: the
+  // geometry's box.
+  std::optional<Eigen::AlignedBox3d> clip;
 
+  // The geometry's box, within `clip` when there is one.
   Eigen::AlignedBox3d bounds() const;
   bool empty() const { return boxes.empty() && cylinders.empty() && meshes.empty() && clouds.empty(); }
   TriangleSoup triangulate() const;
 };
 
-// Binary little-endian PLY with per-vertex colours by class (vertices are not shared between
-// triangles of different classes). Deterministic byte for byte.
+// Binary little-endian PLY with per-vertex colours by class: a vertex is written once for all the
+// triangles of one class that use it (again for another class). Deterministic byte for byte.
 void writeWorldPly(const TriangleSoup& soup, const std::string& path);
 
 }  // namespace scx::sim

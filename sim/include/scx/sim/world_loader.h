@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "scx/core/config.h"
 #include "scx/sim/world.h"
@@ -27,17 +27,25 @@ WorldFileKind worldFileKind(const std::string& path);
 World loadWorldFile(const std::string& path, const WorldLimits& limits = {});
 
 // The `world:` section of a scenario file: a file, or the generator with its options.
+//   bounds: {min: [x, y, z], max: [x, y, z]}   [m] clips the evaluated and flown volume (World::clip)
+//   floor_z: Z, ceiling_z: Z                  [m] close an open map (a point cloud without floor or
+//                                             ceiling): a slab of class floor below Z, of class
+//                                             ceiling above Z, over the world's (clipped) box,
+//                                             which then bounds the world (no free rim round it)
 struct WorldOptions {
   std::string file;                        // empty: generate
   GeneratorOptions generator;              // `seed` is world.seed
   std::optional<Eigen::Vector3d> start;    // overrides the world's own start
+  std::optional<Eigen::AlignedBox3d> bounds;
+  std::optional<double> floor_z, ceiling_z;
   WorldLimits limits;
 
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
 };
 
-// A start (the file's or the override) more than 2 m outside the world's bounds is refused.
+// A start (the file's or the override) more than 2 m outside the world's bounds is refused; with
+// world.bounds, one outside them (an imported world's automatic start is then the clipped box's).
 World loadWorld(const WorldOptions& options);
 
 }  // namespace scx::sim
