@@ -33,16 +33,28 @@ void checkSize(const std::string& path, int width, int height, size_t have, size
 
 }  // namespace
 
-void writePngRgb(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
-  checkSize(path, width, height, rgb.size(), 3);
+namespace {
+
+void writePng8(const std::string& path, int width, int height, const std::vector<uint8_t>& pixels, int channels) {
+  checkSize(path, width, height, pixels.size(), channels);
   std::vector<uint8_t> png;
   auto sink = [](void* ctx, void* data, int size) {
     auto* v = static_cast<std::vector<uint8_t>*>(ctx);
     v->insert(v->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
   };
-  if (!stbi_write_png_to_func(sink, &png, width, height, 3, rgb.data(), width * 3))
+  if (!stbi_write_png_to_func(sink, &png, width, height, channels, pixels.data(), width * channels))
     throw Error(path + ": PNG encoding failed");
   writeFileAtomic(path, png.data(), png.size());
+}
+
+}  // namespace
+
+void writePngRgb(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
+  writePng8(path, width, height, rgb, 3);
+}
+
+void writePngGray8(const std::string& path, int width, int height, const std::vector<uint8_t>& v) {
+  writePng8(path, width, height, v, 1);
 }
 
 // stb writes 8-bit PNGs only; a 16-bit grey PNG is a few chunks around one zlib stream.

@@ -50,7 +50,7 @@ planners::RobotState lastTrajectoryState(const std::string& run_dir) {
   planners::RobotState s;
   char comma;
   if (!(row >> s.time >> comma >> s.position.x() >> comma >> s.position.y() >> comma >> s.position.z() >> comma >> s.yaw))
-    throw Error(path + ": no state rows (expected time_s,x,y,z,yaw,...)");
+    throw Error(path + ": no state rows (expected time_s,x,y,z,yaw_rad,...)");
   return s;
 }
 

@@ -1,7 +1,7 @@
 // scx render --world (FILE | seed:N) [--set key=value]... [--pose x,y,z,yaw] --out DIR
 // --world takes what worldScenario (commands.h) takes, or seed:N for the default world of that seed.
 // Writes depth.png (16-bit, millimetres, 0 = no return), depth.pfm (float metres), labels.png (class
-// colours) and camera.yaml (intrinsics and T_W_C).
+// colours), class_ids.png (8-bit class ids, 255 = no return) and camera.yaml (intrinsics and T_W_C).
 #include <cmath>
 #include <iostream>
 
@@ -18,6 +18,9 @@
 
 namespace scx::experiments {
 namespace {
+
+// class_ids.png where the ray hit nothing: the ignore label of the NYU classes.
+constexpr uint8_t kNoReturn = 255;
 
 struct RenderArgs {
   std::string world;
@@ -62,18 +65,20 @@ void runRender(const RenderArgs& args) {
 
   const int w = frame.intrinsics.width, h = frame.intrinsics.height;
   std::vector<uint16_t> mm(frame.depth.size());
-  std::vector<uint8_t> rgb(frame.depth.size() * 3);
+  std::vector<uint8_t> rgb(frame.depth.size() * 3), ids(frame.depth.size(), kNoReturn);
   for (size_t i = 0; i < frame.depth.size(); ++i) {
     mm[i] = static_cast<uint16_t>(std::lround(std::min(65.535f, frame.depth[i]) * 1000.0f));
     const auto c = frame.depth[i] > 0 ? core::classColor(frame.labels[i]) : std::array<uint8_t, 3>{0, 0, 0};
     std::copy(c.begin(), c.end(), rgb.begin() + 3 * i);
+    if (frame.depth[i] > 0) ids[i] = frame.labels[i];
   }
   core::makeDirectories(args.out);
   core::writePngGray16(args.out + "/depth.png", w, h, mm);
   core::writePfm(args.out + "/depth.pfm", w, h, frame.depth);
   core::writePngRgb(args.out + "/labels.png", w, h, rgb);
+  core::writePngGray8(args.out + "/class_ids.png", w, h, ids);
   writeCameraYaml(args.out + "/camera.yaml", frame);
-  std::cout << "wrote " << args.out << "/{depth.png, depth.pfm, labels.png, camera.yaml}\n";
+  std::cout << "wrote " << args.out << "/{depth.png, depth.pfm, labels.png, class_ids.png, camera.yaml}\n";
 }
 
 }  // namespace

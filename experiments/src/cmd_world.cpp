@@ -2,7 +2,8 @@
 // --config takes what worldScenario (commands.h) takes: a scenario, of which the `world:` section and
 // map.measured.voxel_size are used, or a world file.
 // Writes the world mesh (world.ply), its ground-truth grid (ground_truth.bin, format in
-// core/ground_truth_grid.h) and a top-down picture of the floor plan (floor_plan.png); with
+// core/ground_truth_grid.h) and the floor plan from above with axes and a class legend
+// (floor_plan.png and .pdf, experiments/top_view.h); with
 // --mesh-world also DIR/mesh_world/, the world as an imported mesh world (sim/world_export.h).
 #include <iostream>
 #include <memory>
@@ -14,7 +15,7 @@
 #include "scx/core/files.h"
 #include "scx/experiments/scenario.h"
 #include "scx/sim/ground_truth.h"
-#include "scx/sim/top_down_image.h"
+#include "scx/experiments/top_view.h"
 #include "scx/sim/world_export.h"
 #include "scx/sim/world_loader.h"
 
@@ -52,7 +53,7 @@ void runWorld(const WorldArgs& args) {
   core::makeDirectories(args.out);
   sim::writeWorldPly(world.triangulate(), args.out + "/world.ply");
   grid.save(args.out + "/ground_truth.bin");
-  sim::writeTopDownPng(grid, args.out + "/floor_plan.png");
+  plotTopView(args.out + "/floor_plan", grid, "world '" + world.name + "' from above");
   if (args.mesh_world) sim::writeMeshWorld(world, args.out + "/mesh_world");
   const auto b = world.bounds();
   std::cout << fmt::format("world '{}': bounds [{:.2f}, {:.2f}, {:.2f}] .. [{:.2f}, {:.2f}, {:.2f}] m, start "
@@ -60,7 +61,7 @@ void runWorld(const WorldArgs& args) {
                            world.name, b.min().x(), b.min().y(), b.min().z(), b.max().x(), b.max().y(),
                            b.max().z(), world.start.x(), world.start.y(), world.start.z(),
                            grid.observableCount(), grid.voxelSize())
-            << cloudLines(world) << "wrote " << args.out << "/{world.ply, ground_truth.bin, floor_plan.png"
+            << cloudLines(world) << "wrote " << args.out << "/{world.ply, ground_truth.bin, floor_plan.png, floor_plan.pdf"
             << (args.mesh_world ? ", mesh_world/world.yaml" : "") << "}\n";
 }
 

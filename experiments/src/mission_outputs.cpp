@@ -14,10 +14,13 @@
 #include "scx/experiments/build_info.h"
 #include "scx/experiments/file_digest.h"
 #include "scx/experiments/plot.h"
+#include "scx/experiments/top_view.h"
 #include "scx/experiments/viewer_outputs.h"
+#include "scx/experiments/viewer_record.h"
 #include "scx/maps/layer_file.h"
 #include "scx/maps/mesh.h"
 #include "scx/maps/octomap_export.h"
+#include "scx/maps/voxel_mesh.h"
 
 namespace scx::experiments {
 namespace {
@@ -49,14 +52,15 @@ void writeScVoxelsPly(const Mission& mission, const std::string& path) {
       const maps::ScVoxel& v = block->voxel(i);
       if (!v.predicted() || v.log_odds < 0.0f) continue;
       const core::VoxelIndex index = block->firstVoxel() + maps::Block<maps::ScVoxel>::local(i);
-      if (measured.observed(index)) continue;
+      if (measured.observed(index) || !inScBounds(index, sc.voxelSize(), mission.world().bounds())) continue;
       const uint8_t* label = mission.scLabels().voxel(index);
       points.emplace_back(core::voxelCenter(index, sc.voxelSize()).cast<float>(),
                           core::classColor(label && *label ? *label : static_cast<int>(core::SemanticClass::Objects)));
     }
   }
-  std::string out = "ply\nformat binary_little_endian 1.0\ncomment scx SC voxels: predicted occupied, not measured\n"
-                    "element vertex " + std::to_string(points.size()) +
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment scx SC voxels: predicted occupied, not measured, "
+                    "centres within the world's bounds\ncomment voxel_size " + fmt::format("{}", sc.voxelSize()) +
+                    " (m; the points are voxel centres)\nelement vertex " + std::to_string(points.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\n"
                     "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
   for (const auto& [p, c] : points) {
@@ -197,7 +201,7 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
 
 void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std::string& path) {
   std::ostringstream traj;
-  traj << "time_s,x,y,z,yaw,vx,vy,vz\n";
+  traj << "time_s,x,y,z,yaw_rad,vx,vy,vz\n";
   for (const auto& s : flown)
     traj << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", s.time, s.position.x(),
                         s.position.y(), s.position.z(), s.yaw, s.velocity.x(), s.velocity.y(), s.velocity.z());
@@ -220,7 +224,7 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   writeTrajectoryCsv(result.flown, dir + "/trajectory.csv");
   writeTumTrajectory(result.flown, dir + "/trajectory.tum");
   std::ostringstream motions;
-  motions << "time_s,kind,x,y,z,yaw,utility,backend,fallback\n";
+  motions << "time_s,kind,x,y,z,yaw_rad,utility,backend,fallback\n";
   for (const auto& n : result.nbvs)
     motions << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{},{}\n", n.time, planners::toString(n.kind),
                            n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw,
@@ -231,7 +235,10 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   const core::GroundTruthGrid& truth = mission.groundTruth();
   maps::writeOctomapBinary(mission.measured(), truth.origin(), truth.dims(), dir + "/measured.bt");
   maps::writeLayerFile(mission.scLayer(), dir + "/sc_layer.map", "sc");
-  if (maps::Mesh mesh; mission.measured().surfaceMesh(mesh)) maps::writeMeshPly(mesh, dir + "/measured_mesh.ply");
+  // TSDF layers: their zero level; others (OctoMap): the faces of the occupied voxels in the world's box.
+  maps::Mesh mesh;
+  if (!mission.measured().surfaceMesh(mesh)) mesh = maps::occupiedVoxelMesh(mission.measured(), truth.origin(), truth.dims());
+  maps::writeMeshPly(mesh, dir + "/measured_mesh.ply");
   writeScVoxelsPly(mission, dir + "/sc_voxels.ply");
   writeViewerOutputs(mission, result, dir);
 
@@ -248,6 +255,9 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
              {"P_f", minutes, series(result.metrics, &MapMetrics::P_f), {}},
              {"R_o", minutes, series(result.metrics, &MapMetrics::R_o), {}}},
             {"map quality over time", "time [min]", "fraction", 0, 1});
+  std::vector<Eigen::Vector2d> path;
+  for (const auto& s : result.flown) path.push_back(s.position.head<2>());
+  plotTopView(dir + "/path", truth, "flown path over the floor plan", path);
 }
 
 }  // namespace scx::experiments

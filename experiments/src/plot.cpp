@@ -14,12 +14,6 @@
 namespace scx::experiments {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string value(double v) { return std::isnan(v) ? "NaN" : fmt::format("{}", v); }
 
 // The gnuplot plot clauses of series i (its data block is `index i`).
@@ -28,7 +22,7 @@ std::string clauses(const PlotSeries& s, size_t i, const std::string& file) {
   const int dash = s.dash == Dash::Dashed ? 2 : s.dash == Dash::Dotted ? 3 : 1;
   const std::string axes = s.right_axis ? " axes x1y2" : "";
   const std::string data = fmt::format("{} index {}", file, i);
-  const std::string title = " title " + quoted(s.title) + " noenhanced";  // names, not markup
+  const std::string title = " title " + gnuplotQuoted(s.title) + " noenhanced";  // names, not markup
   if (s.points)
     return fmt::format("{} using 1:2:(valid(3) ? $3 : 0) with yerrorbars pt 7 lc {}{}{}, "  // one run: no bar
                        "{} using 1:2 with lines dt {} lc {}{} notitle",
@@ -58,27 +52,38 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
 
   // The script names its files relative to itself and runs in its own folder (the folder moves
   // with it); it draws the PNG, then the same plot as PDF.
-  const std::filesystem::path path(stem);
-  const std::string name = path.filename().string();
-  const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
+  const std::string name = std::filesystem::path(stem).filename().string();
   std::ostringstream gp;
   gp << "set terminal pngcairo size 900,600 enhanced font 'sans,11'\n"
-     << "set output " << quoted(name + ".png") << "\n"
-     << "set title " << quoted(options.title) << "\n"
-     << "set xlabel " << quoted(options.x_label) << "\nset ylabel " << quoted(options.y_label) << "\n"
+     << "set output " << gnuplotQuoted(name + ".png") << "\n"
+     << "set title " << gnuplotQuoted(options.title) << "\n"
+     << "set xlabel " << gnuplotQuoted(options.x_label) << "\nset ylabel " << gnuplotQuoted(options.y_label) << "\n"
      << fmt::format("set yrange [{}:{}]\n", options.y_min, options.y_max);
   if (!options.y2_label.empty())
-    gp << "set y2label " << quoted(options.y2_label) << "\n"
+    gp << "set y2label " << gnuplotQuoted(options.y2_label) << "\n"
        << fmt::format("set y2range [{}:{}]\nset ytics nomirror\nset y2tics\n", options.y2_min, options.y2_max);
   if (std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.points; }))
     gp << "set offsets graph 0.05, graph 0.05, 0, 0\n";  // error bars clear of the frame
   gp << "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\nplot ";
-  for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, quoted(name + ".dat"));
-  gp << "\nset terminal pdfcairo size 6in,4in enhanced font 'sans,9'\nset output " << quoted(name + ".pdf")
+  for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, gnuplotQuoted(name + ".dat"));
+  gp << "\nset terminal pdfcairo size 6in,4in enhanced font 'sans,9'\nset output " << gnuplotQuoted(name + ".pdf")
      << "\nreplot\nset output\n";
   core::writeTextAtomic(stem + ".gp", gp.str());
+  runGnuplot(stem);
+}
+
+std::string gnuplotQuoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+void runGnuplot(const std::string& stem) {
+  const std::filesystem::path path(stem);
+  const std::string name = path.filename().string();
+  const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
   // No shell between us and gnuplot: a path may hold any character.
-  const CommandOutput gnuplot = runCommand({"gnuplot", "-e", "cd " + quoted(dir), name + ".gp"});
+  const CommandOutput gnuplot = runCommand({"gnuplot", "-e", "cd " + gnuplotQuoted(dir), name + ".gp"});
   if (gnuplot.exit_code < 0)
     throw Error("plot " + stem + ".png: cannot run gnuplot (is gnuplot-nox installed? scripts/install-deps.sh installs it)");
   if (gnuplot.exit_code != 0)

@@ -29,6 +29,7 @@ const std::vector<std::string>& runFileNames() {
       "metrics.csv",   "summary.json",      "trajectory.csv", "trajectory.tum", "measured.bt", "nbv.csv",      "measured.map",
       "sc_layer.map",  "measured_mesh.ply", "sc_voxels.ply",  "coverage.dat", "coverage.gp",
       "coverage.png",  "coverage.pdf",      "quality.dat",    "quality.gp",   "quality.png", "quality.pdf",
+      "path.dat",      "path.gp",           "path.png",       "path.pdf",     "path_image.png",
       "recording.screc",
       "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", "viewer_planner.bin.gz",
       "viewer_frames.bin.gz", "viewer_completions.bin.gz", kCompletionMarker};

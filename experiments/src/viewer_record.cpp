@@ -33,10 +33,15 @@ uint32_t ViewerRecord::firstObservedSample(const core::VoxelIndex& v) const {
   return s && *s ? *s - 1 : kNever;
 }
 
+bool inScBounds(const core::VoxelIndex& v, double voxel_size, const Eigen::AlignedBox3d& world) {
+  return world.contains(core::voxelCenter(v, voxel_size));
+}
+
 ViewerRecorder::ViewerRecorder(double voxel_size, double sample_period, double camera_range,
                                const Eigen::AlignedBox3d& world)
     : sample_period_(sample_period),
       observe_radius_(camera_range + kObserveMargin),
+      world_(world),
       region_(world.min() - Eigen::Vector3d::Constant(kObserveMargin), world.max() + Eigen::Vector3d::Constant(kObserveMargin)), record_(voxel_size), sc_tracks_(voxel_size) {}
 
 void ViewerRecorder::sensed(double time, const Eigen::Vector3d& camera_position, const maps::MeasuredLayer& measured,
@@ -106,12 +111,14 @@ void ViewerRecorder::scanSc(maps::ScLayer& sc, const maps::Layer<uint8_t>& label
     for (int i = 0; i < maps::kBlockVoxels; ++i) {
       const uint8_t state = encodeScState(block.voxel(i));
       if (state == 0) continue;
+      const core::VoxelIndex index = block.firstVoxel() + maps::Block<ScTrack>::local(i);
+      if (!inScBounds(index, sc.voxelSize(), world_)) continue;
       const uint8_t label = label_block ? label_block->voxel(i) : 0;
       ScTrack& track = tracks.voxel(i);
       const uint16_t key = static_cast<uint16_t>(state << 8 | label);
       if (track.last == key) continue;
       if (!track.id) {
-        record_.sc_voxels.push_back(block.firstVoxel() + maps::Block<ScTrack>::local(i));
+        record_.sc_voxels.push_back(index);
         track.id = static_cast<uint32_t>(record_.sc_voxels.size());
       }
       track.last = key;

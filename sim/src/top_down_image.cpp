@@ -12,11 +12,9 @@ namespace {
 constexpr double kSliceHeight = 2.0;  // [m]
 }  // namespace
 
-void writeTopDownPng(const core::GroundTruthGrid& grid, const std::string& path, int pixels_per_voxel) {
+std::vector<uint8_t> topDownLabels(const core::GroundTruthGrid& grid) {
   const Eigen::Vector3i d = grid.dims();
-  const int s = std::max(1, pixels_per_voxel);
-  const int width = d.x() * s, height = d.y() * s;
-  std::vector<uint8_t> rgb(static_cast<size_t>(width) * height * 3, 255);
+  std::vector<uint8_t> labels(static_cast<size_t>(d.x()) * d.y(), 0);
   const uint8_t floor = static_cast<uint8_t>(core::SemanticClass::Floor);
   const uint8_t ceiling = static_cast<uint8_t>(core::SemanticClass::Ceiling);
   // Columns are read below 2 m, so doorways show as gaps under their lintels.
@@ -24,7 +22,7 @@ void writeTopDownPng(const core::GroundTruthGrid& grid, const std::string& path,
   for (int y = 0; y < d.y(); ++y)
     for (int x = 0; x < d.x(); ++x) {
       // The highest voxel of the column that is neither floor nor ceiling, else floor if any.
-      int label = 0;
+      uint8_t& label = labels[static_cast<size_t>(y) * d.x() + x];
       for (int z = std::min(d.z(), slice_top) - 1; z >= 0; --z) {
         const uint8_t l = grid.label(grid.origin() + core::VoxelIndex(x, y, z));
         if (l == floor) label = floor;
@@ -33,10 +31,26 @@ void writeTopDownPng(const core::GroundTruthGrid& grid, const std::string& path,
           break;
         }
       }
-      std::array<uint8_t, 3> c = {255, 255, 255};
-      if (label == floor) c = {235, 235, 225};
-      else if (label != 0) c = core::classColor(label);
-      if (label == static_cast<int>(core::SemanticClass::Wall)) c = {60, 60, 60};
+    }
+  return labels;
+}
+
+std::array<uint8_t, 3> topDownColor(uint8_t label) {
+  if (label == 0) return {255, 255, 255};
+  if (label == static_cast<uint8_t>(core::SemanticClass::Floor)) return {235, 235, 225};
+  if (label == static_cast<uint8_t>(core::SemanticClass::Wall)) return {60, 60, 60};
+  return core::classColor(label);
+}
+
+void writeTopDownPng(const core::GroundTruthGrid& grid, const std::string& path, int pixels_per_voxel) {
+  const Eigen::Vector3i d = grid.dims();
+  const int s = std::max(1, pixels_per_voxel);
+  const int width = d.x() * s, height = d.y() * s;
+  std::vector<uint8_t> rgb(static_cast<size_t>(width) * height * 3, 255);
+  const std::vector<uint8_t> labels = topDownLabels(grid);
+  for (int y = 0; y < d.y(); ++y)
+    for (int x = 0; x < d.x(); ++x) {
+      const std::array<uint8_t, 3> c = topDownColor(labels[static_cast<size_t>(y) * d.x() + x]);
       for (int py = 0; py < s; ++py)
         for (int px = 0; px < s; ++px) {
           // Image rows go down; world y goes up.

@@ -11,10 +11,12 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
 
 #include "scx/core/files.h"
 #include "scx/core/ground_truth_grid.h"
 #include "scx/core/image_io.h"
+#include "scx/core/semantic_class.h"
 #include "scx/experiments/cli.h"
 #include "test_util.h"
 
@@ -96,6 +98,14 @@ TEST(Cli, RenderWritesDepthInMillimetres) {
   ASSERT_EQ(depth.height, 120);
   EXPECT_EQ(depth.values[60 * 160 + 80], 1000);  // the wall at x = 4 is 1 m ahead
   for (const char* f : {"/depth.pfm", "/labels.png", "/camera.yaml"}) EXPECT_TRUE(std::filesystem::exists(out + f));
+  // class_ids.png: one 8-bit channel of class ids.
+  int w = 0, h = 0, channels = 0;
+  unsigned char* ids = stbi_load((out + "/class_ids.png").c_str(), &w, &h, &channels, 0);
+  ASSERT_NE(ids, nullptr);
+  EXPECT_EQ(channels, 1);
+  EXPECT_EQ(w * h, 160 * 120);
+  EXPECT_EQ(ids[60 * 160 + 80], static_cast<int>(scx::core::SemanticClass::Wall));
+  stbi_image_free(ids);
 }
 
 TEST(Cli, UserErrorsExitWithTwo) {

@@ -1,11 +1,15 @@
-// What a mission writes besides its maps: the scenario as summary.json records it (YAML scalars typed
-// as they read back), and the flown poses as trajectory.csv and in TUM format.
+// What a mission writes: the scenario as summary.json records it (YAML scalars typed as they read
+// back), the flown poses as trajectory.csv and in TUM format, and its maps in standard formats.
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
+#include "scx/core/files.h"
 #include "scx/experiments/mission_outputs.h"
 #include "test_util.h"
 
@@ -58,4 +62,64 @@ TEST(MissionOutputs, TumPosesEqualTheTrajectoryCsvs) {
   }
   double extra;
   EXPECT_FALSE(static_cast<bool>(t >> extra));
+}
+
+// What a mission writes in standard formats, for both measured layer kinds: measured.bt read back
+// by the OctoMap library with the layer's occupied voxels; trajectory.tum one pose per
+// trajectory.csv row; a measured_mesh.ply; sc_voxels.ply with its voxel size and only voxels inside
+// the world.
+TEST(MissionOutputs, AMissionsStandardFormatsReadBack) {
+  for (const std::string kind : {"tsdf", "octomap"}) {
+    YAML::Node root = YAML::Load(R"(
+seed: 1
+world: {seed: 5, generator: {size: [4.5, 4.0], min_rooms: 1, max_rooms: 1}}
+predictor: {kind: oracle}
+planner: {gain: {kind: exp}, collision: {mode: conservative}}
+mission: {budget_s: 4, eval_period: 2}
+)");
+    root["map"]["measured"]["kind"] = kind;
+    scx::experiments::Mission mission(scx::experiments::Scenario::fromYaml(root));
+    const auto result = mission.run();
+    const std::string dir = scx::test::tempPath("standard_formats_" + kind);
+    scx::experiments::writeMissionOutputs(mission, result, dir);
+
+    octomap::OcTree tree(0.1);
+    ASSERT_TRUE(tree.readBinary(dir + "/measured.bt")) << kind;
+    const auto& truth = mission.groundTruth();
+    size_t occupied = 0, differing = 0;
+    for (int z = 0; z < truth.dims().z(); ++z)
+      for (int y = 0; y < truth.dims().y(); ++y)
+        for (int x = 0; x < truth.dims().x(); ++x) {
+          const scx::core::VoxelIndex v = truth.origin() + scx::core::VoxelIndex(x, y, z);
+          const Eigen::Vector3d c = scx::core::voxelCenter(v, truth.voxelSize());
+          const octomap::OcTreeNode* node = tree.search(c.x(), c.y(), c.z());
+          const bool in_tree = node && tree.isNodeOccupied(node);
+          const bool in_layer = mission.measured().state(v) == scx::core::VoxelState::Occupied;
+          occupied += in_layer;
+          differing += in_tree != in_layer;
+        }
+    EXPECT_GT(occupied, 500u) << kind;
+    EXPECT_EQ(differing, 0u) << kind;
+
+    std::ifstream csv(dir + "/trajectory.csv"), tum(dir + "/trajectory.tum");
+    size_t csv_rows = 0, tum_rows = 0;
+    for (std::string line; std::getline(csv, line);) ++csv_rows;
+    for (std::string line; std::getline(tum, line);) ++tum_rows;
+    EXPECT_EQ(tum_rows + 1, csv_rows) << kind;  // the CSV has a header
+    EXPECT_EQ(tum_rows, result.flown.size());
+
+    EXPECT_GT(std::filesystem::file_size(dir + "/measured_mesh.ply"), 1000u) << kind;
+    const auto ply = scx::core::readFileBytes(dir + "/sc_voxels.ply");
+    const std::string text(ply.begin(), ply.end());
+    EXPECT_NE(text.find("comment voxel_size 0.08 "), std::string::npos);
+    const size_t body = text.find("end_header\n") + 11;
+    const size_t n = std::stoul(text.substr(text.find("element vertex ") + 15));
+    ASSERT_EQ(ply.size(), body + 15 * n);
+    const Eigen::AlignedBox3d bounds = mission.world().bounds();
+    for (size_t i = 0; i < n; ++i) {
+      float p[3];
+      std::memcpy(p, ply.data() + body + 15 * i, 12);
+      EXPECT_TRUE(bounds.contains(Eigen::Vector3d(p[0], p[1], p[2]))) << kind << " point " << i;
+    }
+  }
 }

@@ -161,7 +161,7 @@ export class RunView {
     const m = new THREE.Matrix4(), q = new THREE.Quaternion();
     for (let i = 0; i < n; ++i) {
       // The cone points along the view's heading (three's cone points along +y).
-      q.setFromAxisAngle(new THREE.Vector3(0, 0, 1), c.yaw[i] - Math.PI / 2);
+      q.setFromAxisAngle(new THREE.Vector3(0, 0, 1), (c.yaw_rad ?? c.yaw)[i] - Math.PI / 2);
       m.compose(new THREE.Vector3(c.x[i], c.y[i], c.z[i]), q, new THREE.Vector3(1, 1, 1));
       this.nbvs.setMatrixAt(i, m);
       this.nbvs.setColorAt(i, new THREE.Color(...colorMap(utilities[i] / umax)));

@@ -7,7 +7,7 @@ export class Trajectory {
     this.x = columns.x ?? [];
     this.y = columns.y ?? [];
     this.z = columns.z ?? [];
-    this.yaw = columns.yaw ?? [];
+    this.yaw = columns.yaw_rad ?? columns.yaw ?? [];  // `yaw` in runs made before the unit was named
     this.speed = this.time.map((_, i) => Math.hypot(columns.vx[i], columns.vy[i], columns.vz[i]));
   }
 

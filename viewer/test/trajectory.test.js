@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import { Trajectory } from '../src/trajectory.js';
 import { classColor, colorMap } from '../src/colors.js';
 
-const tr = new Trajectory({ time_s: [0, 1, 2], x: [0, 1, 1], y: [0, 0, 2], z: [1, 1, 1], yaw: [3, -3, 0],
+const tr = new Trajectory({ time_s: [0, 1, 2], x: [0, 1, 1], y: [0, 0, 2], z: [1, 1, 1], yaw_rad: [3, -3, 0],
   vx: [0, 3, 0], vy: [0, 4, 0], vz: [0, 0, 0] });
 
 test('speed is the norm of the velocity', () => {
@@ -31,4 +31,9 @@ test('class colours follow the NYU palette; class 0 shows as objects', () => {
   assert.deepEqual(classColor(0), classColor(11));
   assert.deepEqual(colorMap(-1), colorMap(0));
   assert.deepEqual(colorMap(2), colorMap(1));
+});
+
+test('runs made before the unit was named give their yaw as `yaw`', () => {
+  const old = new Trajectory({ time_s: [0], x: [0], y: [0], z: [1], yaw: [0.5], vx: [0], vy: [0], vz: [0] });
+  assert.equal(old.poseAt(0).yaw, 0.5);
 });

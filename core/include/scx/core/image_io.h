@@ -1,5 +1,6 @@
 #pragma once
-// PNG output: 8-bit RGB (through stb) and 16-bit grey (depth in millimetres), plus PFM float images.
+// PNG output: 8-bit RGB and grey (through stb) and 16-bit grey (depth in millimetres), plus PFM float
+// images.
 // All written atomically.
 #include <cstdint>
 #include <string>
@@ -8,6 +9,7 @@
 namespace scx::core {
 
 void writePngRgb(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
+void writePngGray8(const std::string& path, int width, int height, const std::vector<uint8_t>& v);
 void writePngGray16(const std::string& path, int width, int height, const std::vector<uint16_t>& v);
 // Portable float map, one channel, rows stored bottom-up as the format requires.
 void writePfm(const std::string& path, int width, int height, const std::vector<float>& values);

@@ -6,9 +6,11 @@
 //                    final metrics, time_to {C50, C80, M50, M80} (null where not reached),
 //                    expected {E_E, E_P, E_C, E_M}
 //   trajectory.csv   the flown states (render rate); nbv.csv the planned motions
-//   measured_mesh.ply (TSDF layers), sc_voxels.ply (occupied predicted, unmeasured voxels coloured
-//                    by class), measured.map and sc_layer.map (maps/layer_file.h)
+//   measured_mesh.ply (TSDF layers: the zero level; OctoMap: the occupied voxels' faces), sc_voxels.ply
+//                    (occupied predicted, unmeasured voxels within the world coloured by class, the
+//                    voxel size in a header comment), measured.map and sc_layer.map (maps/layer_file.h)
 //   coverage.png, quality.png  the metric curves (gnuplot; also .pdf, and the .gp/.dat that draw them from their folder)
+//   path.png         the flown path over the floor plan (experiments/top_view.h; also .pdf, .gp, .dat)
 //   viewer_*.bin.gz  what the browser viewer shows over time (viewer_outputs.h)
 // metrics.csv depends on (scenario, seed) only; wall times go to summary.json alone.
 #include <string>
@@ -21,7 +23,7 @@ namespace scx::experiments {
 
 void writeMetricsCsv(const std::vector<MetricsSample>& metrics, const std::string& path);
 nlohmann::json missionSummary(const Mission& mission, const MissionResult& result);
-// trajectory.csv (time_s, x, y, z, yaw [rad], vx, vy, vz) and the same poses in TUM format
+// trajectory.csv (time_s, x, y, z, yaw_rad, vx, vy, vz) and the same poses in TUM format
 // (`timestamp tx ty tz qx qy qz qw`, the body frame in the world frame: a yaw about z), as evo and
 // other SLAM and planning tools read it.
 void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std::string& path);

@@ -35,4 +35,9 @@ struct PlotOptions {
 // A NaN y is undefined for gnuplot: lines break there instead of dropping to 0.
 void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, const PlotOptions& options);
 
+// For other figures: a gnuplot string literal, and running <stem>.gp in its own folder (scx::Error
+// naming the figure when gnuplot fails or is missing).
+std::string gnuplotQuoted(const std::string& s);
+void runGnuplot(const std::string& stem);
+
 }  // namespace scx::experiments

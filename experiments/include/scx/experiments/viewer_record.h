@@ -9,7 +9,8 @@
 //   - scans the measured layer within camera.max_range (+ margin) of the camera positions since the
 //     previous sample (within the world's bounds) and notes each newly observed voxel's sample;
 //   - scans the SC blocks that fusion marked `updated` (the recorder is the consumer of the SC
-//     layer's flags and clears them) and logs every voxel whose encoded state or class changed.
+//     layer's flags and clears them) and logs every voxel within the world's bounds (centre inside,
+//     as sc_voxels.ply keeps them: inScBounds) whose encoded state or class changed.
 // The state at sample s is then: the last event of each voxel at or before s, and "measured" where
 // its first observation is at or before s. The state at the last sample is the final maps'.
 #include <cstdint>
@@ -51,6 +52,10 @@ struct ViewerRecord {
   uint32_t firstObservedSample(const core::VoxelIndex& v) const;
 };
 
+// Whether an SC voxel lies in the world (its centre within the world's bounds): predictions beyond
+// the world are neither in sc_voxels.ply nor in the viewer.
+bool inScBounds(const core::VoxelIndex& v, double voxel_size, const Eigen::AlignedBox3d& world);
+
 class ViewerRecorder {
  public:
   // sample_period [s]; camera_range [m]: camera.max_range, beyond which (plus the TSDF's truncation
@@ -75,6 +80,7 @@ class ViewerRecorder {
 
   double sample_period_;
   double observe_radius_;
+  Eigen::AlignedBox3d world_;          // the world's bounds
   Eigen::AlignedBox3d region_;         // the world's bounds and the margin
   double next_sample_ = 0.0;
   double last_time_ = -1.0;
