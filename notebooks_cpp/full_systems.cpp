@@ -48,7 +48,7 @@ void explainDifferences(const SweepResults& r, Notebook& nb) {
   nb.section("Where scx differs from the paper, and why");
   nb.paragraph(
       "**Scale.** The generated apartments (12 x 10 m, 4 to 6 rooms: `sim::GeneratorOptions`) are much smaller "
-      "than the paper's environment (three scenes combined, fig:simulation). SC-Explorer reaches C = 80 % after " +
+      "than the paper's environment (three scenes combined: its simulation environment, Sec. V-B, figure fig:simulation). SC-Explorer reaches C = 80 % after " +
       fixed(t_ours, 1) + " min here against 8.5 min there, and after 3 of the 15 minutes SC-Explorer has explored E = " +
       percentAt(r, kOurs, &MapMetrics::E, 180.0) + " of the world, Active3D + TSDF " +
       percentAt(r, kTsdf, &MapMetrics::E, 180.0) + ". All times are therefore short (and E_C, E_M high), and the evaluation "

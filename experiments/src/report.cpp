@@ -65,12 +65,21 @@ ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir,
 
   std::string md = "# " + (spec.title.empty() ? results.name : spec.title) + "\n\n" + overview(results, options);
   md += "## Runs\n\n" + runsMarkdown(results, spec) + "\n";
+  core::makeDirectories(out_dir);
+  int number = 0;
   for (const auto& table : spec.tables) {
     md += "## " + (table.title.empty() ? defaultTitle(table.kind) : table.title) + "\n\n";
     if (!table.caption.empty()) md += table.caption + "\n\n";
-    md += tableMarkdown(results, spec, table) + "\n";
+    std::string files;
+    for (const TableText& t : tableTexts(results, spec, table)) {
+      const std::string name = fmt::format("table{}", ++number);
+      core::writeTextAtomic(out_dir + "/" + name + ".csv", t.csv);
+      core::writeTextAtomic(out_dir + "/" + name + ".tex", t.latex);
+      md += (files.empty() ? "" : "\n") + t.markdown;
+      files += (files.empty() ? "" : ", ") + fmt::format("[{0}.csv]({0}.csv), [{0}.tex]({0}.tex)", name);
+    }
+    md += "\nAs files: " + files + ".\n\n";
   }
-  core::makeDirectories(out_dir);
   for (const auto& figure : spec.figures) {
     md += "## Figure " + figure.name + "\n\n";
     if (!figure.caption.empty()) md += figure.caption + "\n\n";

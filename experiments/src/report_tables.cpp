@@ -94,6 +94,73 @@ std::string markdown(const Table& t) {
   return out + "\n" + t.footnote + "\n";
 }
 
+// A CSV field, quoted where it holds a separator, a quote or a line break.
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// The numbers as they are (not rounded): per column its value, its std and a note (`*`: not every
+// run reached the target, or the cell's text).
+std::string csv(const Table& t) {
+  std::string out = "row";
+  for (const auto& c : t.columns) out += "," + csvField(c.title) + "," + csvField(c.title + " std") + "," + csvField(c.title + " note");
+  out += "\n";
+  const auto number = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    out += csvField(t.labels[r]);
+    for (const Cell& cell : t.rows[r])
+      out += "," + (cell.text.empty() ? number(cell.value) : std::string()) + "," + number(cell.std) + "," +
+             csvField(cell.text.empty() ? (cell.marked ? "*" : "") : cell.text + (cell.marked ? "*" : ""));
+    out += "\n";
+  }
+  return out;
+}
+
+// Text for LaTeX: its special characters escaped, ± and × as math.
+std::string tex(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (s.compare(i, 2, "±") == 0) { out += "$\\pm$"; ++i; continue; }
+    if (s.compare(i, 2, "×") == 0) { out += "$\\times$"; ++i; continue; }
+    if (c == '\\') out += "\\textbackslash{}";
+    else if (c == '~') out += "\\textasciitilde{}";
+    else if (c == '^') out += "\\textasciicircum{}";
+    else if (std::string("&%$#_{}").find(c) != std::string::npos) out += std::string("\\") + c;
+    else out += c;
+  }
+  return out;
+}
+
+// A booktabs tabular as report.md shows the table (best bold, bounds italic, `*` marks), its footnote below.
+std::string latex(const Table& t) {
+  std::string out = "% scx report table (needs \\usepackage{booktabs})\n\\begin{tabular}{l" +
+                    std::string(t.columns.size(), 'r') + "}\n\\toprule\n";
+  for (const auto& c : t.columns) out += " & " + tex(c.title);
+  out += " \\\\\n\\midrule\n";
+  std::vector<std::string> bests;
+  for (size_t c = 0; c < t.columns.size(); ++c) bests.push_back(best(t, c));
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    out += tex(t.labels[r]);
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const Cell& cell = t.rows[r][c];
+      std::string text = tex(cell.text);
+      if (cell.text.empty()) {
+        const std::string shown = std::isfinite(cell.value) ? rounded(cell.value, t.columns[c].decimals) : "n/a";
+        text = t.bound[r] ? "\\textit{" + shown + "}" : !bests[c].empty() && shown == bests[c] ? "\\textbf{" + shown + "}" : shown;
+      }
+      if (cell.marked) text += "$^*$";
+      if (cell.text.empty() && std::isfinite(cell.std)) text += " $\\pm$ " + rounded(cell.std, t.columns[c].decimals);
+      out += " & " + text;
+    }
+    out += " \\\\\n";
+  }
+  return out + "\\bottomrule\n\\end{tabular}\n\n{\\footnotesize " + tex(t.footnote) + "}\n";
+}
+
 // A time to a target in minutes: "-*" when no run reached it, marked when some did not.
 Cell timeCell(const TargetTime& t) {
   Cell cell;
@@ -138,6 +205,9 @@ std::string setWords(VoxelSet set) {
   return set == VoxelSet::All ? "over all observable voxels" : "over the observable voxels the sensor did not observe";
 }
 
+// The paper's label named with its quantity and section, so that the text reads without the paper.
+const std::string kExpectedWords = "the final value averaged over budgets drawn uniformly up to the mission's (the "
+                                   "paper's expected performance E_f, Sec. V-C, eq:metric_expected)";
 const std::string kMeanStdNote = "Mean ± sample standard deviation over each group's runs (worlds × seeds)";
 const std::string kStarNote =
     "\\* not every run reached the target: those count at the budget, so the mean is a lower bound (- : no run did)";
@@ -160,7 +230,7 @@ std::string boundNote(const ReportSpec& spec, const std::string& bound) {
   return bound.empty() ? "" : "; _italic_: " + spec.label(bound) + ", an upper bound, not ranked";
 }
 
-std::string planning(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+std::vector<Table> planning(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   const std::vector<Target> targets = {kC80, kC50, kM80, kM50};
   Table t;
   for (const Target& target : targets) t.columns.push_back({fmt::format("T_{} [min]", target.name), Better::Lower});
@@ -174,10 +244,9 @@ std::string planning(const SweepResults& results, const ReportSpec& spec, const 
     addRow(t, spec.label(group), cells, group == table.bound);
   }
   t.footnote = kMeanStdNote + ", " + setWords(table.set) +
-               ". T_X80: minutes till X reaches 80 %; E_X: expected X (eq:metric_expected). " + kStarNote +
+               ". T_X80: minutes till X reaches 80 %; E_X: expected X, " + kExpectedWords + ". " + kStarNote +
                ". Best in bold" + boundNote(spec, table.bound);
-  std::string out = markdown(t);
-  if (table.baseline.empty()) return out;
+  if (table.baseline.empty()) return {t};
 
   Table s;
   for (const Target& target : targets) s.columns.push_back({fmt::format("T_{} [%]", target.name), Better::Higher});
@@ -193,10 +262,10 @@ std::string planning(const SweepResults& results, const ReportSpec& spec, const 
                ": T_baseline / T − 1 of the mean times above (runs that never reach a target count at the budget; "
                "\\* where such runs are in either group). Best in bold" +
                boundNote(spec, table.bound);
-  return out + "\n" + markdown(s);
+  return {t, s};
 }
 
-std::string mapTypes(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+std::vector<Table> mapTypes(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   Table t;
   const std::vector<std::pair<std::string, MetricField>> metrics = {
       {"E", &MapMetrics::E}, {"P", &MapMetrics::P}, {"C", &MapMetrics::C}};
@@ -213,12 +282,12 @@ std::string mapTypes(const SweepResults& results, const ReportSpec& spec, const 
     addRow(t, spec.label(group), cells);
   }
   t.footnote = kMeanStdNote + ", " + setWords(table.set) +
-               ". F: final (at the budget), E: expected (eq:metric_expected) exploration E, precision P and "
+               ". F: final (at the budget), E: expected (" + kExpectedWords + ") exploration E, precision P and "
                "coverage C. Best in bold";
-  return markdown(t);
+  return {t};
 }
 
-std::string gains(const SweepResults& results, const TableSpec& table) {
+std::vector<Table> gains(const SweepResults& results, const TableSpec& table) {
   Table t;
   for (const auto& column : table.columns) {
     t.columns.push_back({column + " T_M80 [min]", Better::Lower});
@@ -236,7 +305,7 @@ std::string gains(const SweepResults& results, const TableSpec& table) {
   }
   t.footnote = kMeanStdNote + ", " + setWords(table.set) + ". T_M80: minutes till M reaches 80 %; E_M: expected M. " +
                kStarNote + ". Best in bold";
-  return markdown(t);
+  return {t};
 }
 
 Cell meanStdCell(const std::vector<double>& values, double scale = 1.0) {
@@ -247,7 +316,7 @@ Cell meanStdCell(const std::vector<double>& values, double scale = 1.0) {
   return cell;
 }
 
-std::string flight(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   const std::vector<std::string> reasons = {"solver", "collision", "limits"};  // planners::Fallback
   Table t;
   t.columns = {{"v̄ until T_M80 [m/s]", Better::Higher, 2}, {"v̄ [m/s]", Better::Higher, 2}, {"path [m]"},
@@ -289,10 +358,10 @@ std::string flight(const SweepResults& results, const ReportSpec& spec, const Ta
                "mission; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: "
                "trajectories whose configured back-end was replaced by `ramp`, by reason, in % of the trajectories that "
                "move the robot (turns in place excluded). Best in bold";
-  return markdown(t);
+  return {t};
 }
 
-std::string ablation(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+std::vector<Table> ablation(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   Table t;
   t.columns = {{"T_C80 [min]"}, {"ΔT_C80 [%]"}, {"T_M80 [min]"}, {"ΔT_M80 [%]"}};
   for (const auto& group : rowGroups(results, spec, table)) {
@@ -307,12 +376,11 @@ std::string ablation(const SweepResults& results, const ReportSpec& spec, const 
   }
   t.footnote = kMeanStdNote + ", " + setWords(table.set) + ". ΔT: improvement over " + spec.label(table.reference) +
                ", T_reference / T − 1 of the mean times. " + kStarNote;
-  return markdown(t);
+  return {t};
 }
 
-}  // namespace
 
-std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+std::vector<Table> tables(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   switch (table.kind) {
     case TableSpec::Kind::Planning: return planning(results, spec, table);
     case TableSpec::Kind::MapTypes: return mapTypes(results, spec, table);
@@ -320,7 +388,21 @@ std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, c
     case TableSpec::Kind::Ablation: return ablation(results, spec, table);
     case TableSpec::Kind::Flight: return flight(results, spec, table);
   }
-  return "";
+  return {};
+}
+
+}  // namespace
+
+std::vector<TableText> tableTexts(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  std::vector<TableText> out;
+  for (const Table& t : tables(results, spec, table)) out.push_back({markdown(t), csv(t), latex(t)});
+  return out;
+}
+
+std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  std::string out;
+  for (const TableText& t : tableTexts(results, spec, table)) out += (out.empty() ? "" : "\n") + t.markdown;
+  return out;
 }
 
 std::string runsMarkdown(const SweepResults& results, const ReportSpec& spec) {

@@ -12,7 +12,7 @@ worlds:
 seed_count: 2
 common: ["mission.budget_s=900", "mission.eval_period=10"]
 report:
-  title: Complete systems on larger worlds (scale check of tab:full)
+  title: Complete systems on larger worlds (scale check of the full-system table, Sec. VI-G, tab:full)
   labels: {sc_explorer/base: SC-Explorer (Ours), active3d_tsdf/base: Active3D + TSDF}
   tables:
     - {kind: planning, baseline: active3d_tsdf/base}

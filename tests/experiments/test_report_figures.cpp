@@ -106,3 +106,23 @@ TEST(ReportFigures, TheCliWritesTheDefaultReportAndRefusesAnEmptyDirectory) {
   core::makeDirectories(empty);
   EXPECT_EQ(cli({"report", "--in", empty, "--out", empty + "/report"}), 2);
 }
+
+// Every table also as CSV (unrounded numbers) and LaTeX (booktabs), linked from report.md; a paper
+// label is cited with its quantity and section, never as a LaTeX reference.
+TEST(ReportFigures, TablesAreAlsoCsvAndLatex) {
+  const std::string dir = test::tempPath("report_tables_files");
+  test::writeFixtureSweep(dir, test::fixtureRuns(), experiments::yamlToJson(YAML::Load(kReport)));
+  const std::string out = dir + "/report";
+  experiments::writeReport(dir, out, {});
+  const std::string md = core::readText(out + "/report.md");
+  EXPECT_NE(md.find("[table1.csv](table1.csv), [table1.tex](table1.tex)"), std::string::npos) << md;
+  const std::string csv = core::readText(out + "/table1.csv");
+  EXPECT_EQ(csv.rfind("row,T_C80 [min],T_C80 [min] std,T_C80 [min] note,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\nSC-Explorer,2.5,0.70710678118654"), std::string::npos) << csv;
+  const std::string tex = core::readText(out + "/table1.tex");
+  for (const char* text : {"\\begin{tabular}{lrrrrrr}", "\\toprule", "\\midrule", "\\bottomrule",
+                           "SC-Explorer & \\textbf{2.5} $\\pm$ 0.7", "Sec. V-C, eq:metric\\_expected"})
+    EXPECT_NE(tex.find(text), std::string::npos) << text << "\n" << tex;
+  EXPECT_EQ(tex.find("\\ref"), std::string::npos);
+  EXPECT_NE(md.find("expected performance E_f, Sec. V-C, eq:metric_expected"), std::string::npos);
+}

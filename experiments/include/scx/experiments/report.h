@@ -3,6 +3,7 @@
 // figures its report section asks for (experiments/report_spec.h), or a planning table and C, M
 // curves of every group without one. The report names the sweep's command, the runs per group,
 // the worlds and seeds, and notes every run left out and every curve that had to be interpolated.
+// Every table is also written as tableK.csv and tableK.tex (booktabs) beside report.md.
 #include <string>
 #include <vector>
 

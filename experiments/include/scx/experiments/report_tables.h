@@ -10,7 +10,14 @@
 
 namespace scx::experiments {
 
-// The table of `table` with its footnote (speed-ups against a planning table's baseline included).
+// One table three ways: as report.md shows it (with its footnote), as CSV (the unrounded numbers: per
+// column its value, std and note) and as a LaTeX booktabs tabular with its footnote below.
+struct TableText {
+  std::string markdown, csv, latex;
+};
+// The tables of `table`: one, or for a planning table with a baseline also its speed-ups.
+std::vector<TableText> tableTexts(const SweepResults& results, const ReportSpec& spec, const TableSpec& table);
+// Their markdown, one after the other.
 std::string tableMarkdown(const SweepResults& results, const ReportSpec& spec, const TableSpec& table);
 
 // Per group: runs, worlds, seeds, collision rate (runs with a collision / runs) and how many runs
