@@ -10,6 +10,9 @@
 namespace scx::sim {
 namespace {
 constexpr double kSliceHeight = 2.0;  // [m]
+// [m] Geometry below this height is floor (z = 0 is the floor in every world): point-cloud floors
+// have no class of their own.
+constexpr double kSliceBottom = 0.1;
 }  // namespace
 
 std::vector<uint8_t> topDownLabels(const core::GroundTruthGrid& grid) {
@@ -17,16 +20,18 @@ std::vector<uint8_t> topDownLabels(const core::GroundTruthGrid& grid) {
   std::vector<uint8_t> labels(static_cast<size_t>(d.x()) * d.y(), 0);
   const uint8_t floor = static_cast<uint8_t>(core::SemanticClass::Floor);
   const uint8_t ceiling = static_cast<uint8_t>(core::SemanticClass::Ceiling);
-  // Columns are read below 2 m, so doorways show as gaps under their lintels.
+  // Columns are read between 0.1 and 2 m, so doorways show as gaps under their lintels.
   const int slice_top = static_cast<int>(std::floor(kSliceHeight / grid.voxelSize())) - grid.origin().z();
+  const int slice_bottom = static_cast<int>(std::floor(kSliceBottom / grid.voxelSize())) - grid.origin().z();
   for (int y = 0; y < d.y(); ++y)
     for (int x = 0; x < d.x(); ++x) {
-      // The highest voxel of the column that is neither floor nor ceiling, else floor if any.
+      // The highest voxel of the slice that is neither floor nor ceiling, else floor if the column
+      // holds floor or anything below the slice.
       uint8_t& label = labels[static_cast<size_t>(y) * d.x() + x];
       for (int z = std::min(d.z(), slice_top) - 1; z >= 0; --z) {
         const uint8_t l = grid.label(grid.origin() + core::VoxelIndex(x, y, z));
-        if (l == floor) label = floor;
-        if (l != 0 && l != floor && l != ceiling) {
+        if (l == floor || (l != 0 && l != ceiling && z < slice_bottom)) label = floor;
+        else if (l != 0 && l != ceiling) {
           label = l;
           break;
         }

@@ -1,7 +1,7 @@
 #pragma once
 // A top-down picture of a ground-truth grid: each column coloured by the class of its highest
-// occupied voxel between the floor and 2 m (floor colour where the column is empty inside the
-// building), with the start marked by a red cross.
+// occupied voxel between 0.1 and 2 m above the floor (floor colour where the column holds only
+// floor, or geometry below 0.1 m as point-cloud floors do), with the start marked by a red cross.
 #include <array>
 #include <cstdint>
 #include <string>
