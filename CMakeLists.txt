@@ -164,6 +164,9 @@ foreach(study ${notebook_sources})
 endforeach()
 install(FILES learning/models/scx_sc_net.scxnet DESTINATION share/scx/learning/models)
 install(DIRECTORY experiments/configs experiments/sweeps experiments/worlds DESTINATION share/scx/experiments)
+# Every command of the README's CLI tour, as written (missions and sweeps shortened): tests/readme_tour.sh.
+add_test(NAME readme_tour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/readme_tour.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(readme_tour PROPERTIES TIMEOUT 900 LABELS experiments)
 # An installation into a temporary prefix runs a short default mission from another directory.
 add_test(NAME install_runs_anywhere
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DVERSION=${PROJECT_VERSION}
