@@ -15,6 +15,7 @@
 #include "scx/core/files.h"
 #include "scx/experiments/scenario.h"
 #include "scx/sim/ground_truth.h"
+#include "scx/experiments/log.h"
 #include "scx/experiments/top_view.h"
 #include "scx/sim/world_export.h"
 #include "scx/sim/world_loader.h"
@@ -46,9 +47,10 @@ void runWorld(const WorldArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (args.seed) overrides.insert(overrides.begin(), "world.seed=" + std::to_string(*args.seed));
   const Scenario scenario = worldScenario(args.config, overrides);
-  const sim::World world = sim::loadWorld(scenario.world);
+  const sim::World world = setUpStep("world loaded", [&] { return sim::loadWorld(scenario.world); });
   const double voxel_size = args.voxel_size.value_or(scenario.map.measured.voxel_size);
-  const core::GroundTruthGrid grid = sim::buildGroundTruth(world, voxel_size);
+  const core::GroundTruthGrid grid =
+      setUpStep("ground truth built", [&] { return sim::buildGroundTruth(world, voxel_size); });
 
   core::makeDirectories(args.out);
   sim::writeWorldPly(world.triangulate(), args.out + "/world.ply");

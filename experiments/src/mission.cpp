@@ -4,11 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include <spdlog/spdlog.h>
-
 #include "scx/core/error.h"
 #include "scx/core/pose.h"
 #include "scx/core/rng.h"
+#include "scx/experiments/log.h"
 #include "scx/experiments/viewer_record.h"
 #include "scx/experiments/world_collision.h"
 #include "scx/learning/recording.h"
@@ -34,16 +33,6 @@ class StageTimer {
   double& slot_;
   Clock::time_point start_;
 };
-
-// A set-up step that may take long (a world's import, its ground truth), reported when done.
-template <class F>
-auto setUpStep(const char* done, F&& step) {
-  const auto start = std::chrono::steady_clock::now();
-  auto out = step();
-  spdlog::info("set-up: {} in {:.1f} s", done,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  return out;
-}
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -113,7 +114,7 @@ nlohmann::json worldSummary(const core::GroundTruthGrid& truth) {
 nlohmann::json modelSummary(const Scenario& sc) {
   if (sc.predictor.kind != "network") return nullptr;
   const std::string file = core::findDataFile(sc.predictor.network.model);
-  return {{"file", file}, {"sha256", sha256OfFile(file)}};
+  return {{"file", std::filesystem::absolute(file).lexically_normal().string()}, {"sha256", sha256OfFile(file)}};
 }
 
 }  // namespace
