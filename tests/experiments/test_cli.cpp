@@ -7,6 +7,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -249,4 +250,22 @@ TEST(Cli, SigintEndsAMissionCleanlyAndUnfinished) {
   EXPECT_FALSE(std::filesystem::exists(out + "/complete.json"));
   for (const char* f : {"/metrics.csv", "/trajectory.csv", "/measured.bt", "/sc_voxels.ply"})
     EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
+}
+
+// --help shows each option's default; --quiet keeps the set-up lines off stderr, which shows them otherwise.
+TEST(Cli, HelpShowsDefaultsAndQuietSilencesTheLog) {
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run({"render", "--help"}), 0);
+  const std::string help = testing::internal::GetCapturedStdout();
+  EXPECT_NE(help.find("--width INT=160"), std::string::npos) << help;
+  EXPECT_NE(help.find("--hfov FLOAT=90"), std::string::npos) << help;
+  const std::string world = writeFile("quiet_room.yaml", kRoomWorld), out = scx::test::tempPath("cli_quiet");
+  testing::internal::CaptureStdout();
+  auto [code, err] = runCaptured({"world", "--config", world, "--out", out});
+  EXPECT_EQ(code, 0);
+  EXPECT_NE(err.find("info] set-up: ground truth built in "), std::string::npos) << err;
+  std::tie(code, err) = runCaptured({"--quiet", "world", "--config", world, "--out", out});
+  testing::internal::GetCapturedStdout();
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(err, "");
 }

@@ -13,6 +13,7 @@
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/experiments/child_process.h"
+#include "scx/experiments/log.h"
 #include "scx/experiments/run_folder.h"
 #include "scx/experiments/slurm.h"
 #include "scx/experiments/sweep.h"
@@ -300,4 +301,25 @@ TEST(Sweep, SlurmScriptRunsEachShardWithAbsolutePathsAndSubmitsOnlyWhatIsLeft) {
   EXPECT_NE(test::errorOf([&] { experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {}); })
                 .find("--time ten minutes: expected HH:MM:SS"),
             std::string::npos);
+}
+
+// A sweep logs each run's start and end with its count, its duration and an ETA for the rest.
+TEST(Sweep, LogsEachRunsStartAndEndWithACountAndAnEta) {
+  const std::string dir = test::tempPath("sweep_log");
+  auto spec = experiments::loadSweep(writeSweep(dir));
+  spec.runs.erase(spec.runs.begin() + 2, spec.runs.end());  // the base variant's two seeds
+  SweepOptions options;
+  options.scx_binary = SCX_BINARY;
+  experiments::setUpLogging(experiments::Verbosity::Normal);
+  testing::internal::CaptureStderr();
+  const auto outcome = experiments::runSweep(spec, options, dir + "/out");
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(outcome.succeeded, 2u);
+  for (const char* line : {"info] sweep tiny: 2 runs in this shard, 0 already finished, 2 to run, 1 at once\n",
+                           "info] sweep tiny: [1/2] room__base__default__seed0 started\n",
+                           "info] sweep tiny: [1/2] room__base__default__seed0 finished after ",
+                           "; 1 left, ETA ", "info] sweep tiny: [2/2] room__base__default__seed1 started\n",
+                           "info] sweep tiny: [2/2] room__base__default__seed1 finished after "})
+    EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
+  EXPECT_NE(log.find("; 0 left\n"), std::string::npos) << log;
 }
