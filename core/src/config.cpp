@@ -176,8 +176,8 @@ void applyOverride(YAML::Node& root, const std::string& assignment) {
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   std::string text = assignment.substr(eq + 1);
-  // "x,y,z" without brackets is a list, for --set world.start=1,2,1.2
-  if (text.find(',') != std::string::npos && text.front() != '[') text = "[" + text + "]";
+  // "x,y,z" without brackets is a list, for --set world.start=1,2,1.2 ({...} stays a mapping)
+  if (text.find(',') != std::string::npos && text.front() != '[' && text.front() != '{') text = "[" + text + "]";
   setPath(root, keys, 0, parseValue(text, assignment), assignment);
 }
 

@@ -72,6 +72,9 @@ TEST(Config, OverrideCreatesNestedKeysAndParsesLists) {
   EXPECT_EQ(root["world"]["seed"].as<int>(), 7);
   ASSERT_TRUE(root["world"]["start"].IsSequence());
   EXPECT_DOUBLE_EQ(root["world"]["start"][2].as<double>(), 1.5);
+  scx::core::applyOverride(root, "world.bounds={min: [0, 0, 0], max: [4, 3, 2.5]}");
+  ASSERT_TRUE(root["world"]["bounds"].IsMap());
+  EXPECT_DOUBLE_EQ(root["world"]["bounds"]["max"][1].as<double>(), 3.0);
   EXPECT_NE(errorOf([&] { scx::core::applyOverride(root, "novalue"); }), "");
 }
 
