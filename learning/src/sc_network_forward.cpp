@@ -145,24 +145,26 @@ SCX_FORWARD_INLINE Float8 expNonPositive(Float8 x) {
   return p * (Float8)bits;  // the bits reinterpreted: 2^n
 }
 
-// The softmax over the classes of `count` voxels (a multiple of the vector width) whose logits are
-// class-major rows `count` apart, eight voxels at a time.
-SCX_FORWARD_CLONES void softmaxRow(float* logits, int count, float empty_logit_bias) {
-  constexpr int lanes = kLanes<Float8>;
-  for (int i = 0; i < count; i += lanes) {
-    Float8 l[kClasses];
-    for (int k = 0; k < kClasses; ++k) l[k] = load<Float8>(logits + k * count + i);
-    l[0] += empty_logit_bias;
-    Float8 top = l[0];
-    for (int k = 1; k < kClasses; ++k) top = top < l[k] ? l[k] : top;
-    Float8 sum{};
-    for (int k = 0; k < kClasses; ++k) {
-      l[k] = expNonPositive(l[k] - top);
-      sum += l[k];
-    }
-    const Float8 inverse = 1.0f / sum;
-    for (int k = 0; k < kClasses; ++k) store<Float8>(logits + k * count + i, l[k] * inverse);
+// The softmax over the classes of the eight voxels at `logits`, whose class-major rows are `stride` apart.
+SCX_FORWARD_INLINE void softmaxVoxels(float* logits, int stride, float empty_logit_bias) {
+  Float8 l[kClasses];
+  for (int k = 0; k < kClasses; ++k) l[k] = load<Float8>(logits + k * stride);
+  l[0] += empty_logit_bias;
+  Float8 top = l[0];
+  for (int k = 1; k < kClasses; ++k) top = top < l[k] ? l[k] : top;
+  Float8 sum{};
+  for (int k = 0; k < kClasses; ++k) {
+    l[k] = expNonPositive(l[k] - top);
+    sum += l[k];
   }
+  const Float8 inverse = 1.0f / sum;
+  for (int k = 0; k < kClasses; ++k) store<Float8>(logits + k * stride, l[k] * inverse);
+}
+
+// The softmax over the classes of `count` voxels (a multiple of the vector width) whose logits are
+// class-major rows `count` apart.
+SCX_FORWARD_CLONES void softmaxRow(float* logits, int count, float empty_logit_bias) {
+  for (int i = 0; i < count; i += kLanes<Float8>) softmaxVoxels(logits + i, count, empty_logit_bias);
 }
 
 // The last layer's parameters with the classes padded to 16 (two vectors): the transposed
