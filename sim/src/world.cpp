@@ -61,6 +61,11 @@ void appendCylinder(TriangleSoup& soup, const Cylinder& c) {
 }  // namespace
 
 void TriangleSoup::append(const TriangleSoup& other) {
+  if (&other == this) {  // its ranges would be read while they grow
+    const TriangleSoup copy = other;
+    append(copy);
+    return;
+  }
   const int base = static_cast<int>(vertices.size());
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   for (const auto& t : other.triangles) triangles.push_back(t + Eigen::Vector3i::Constant(base));
