@@ -135,10 +135,7 @@ void forEachPredictedRow(const core::ScPrediction& prediction, ScLayer& layer, V
             row.pad();
             visit(row, core::VoxelIndex(from.x(), y, z));
           }
-        if (block) {
-          block->updated = true;
-          layer.touch(*block);
-        }
+        if (block) block->markUpdated(nextBlockRevision());
       }
 }
 

@@ -33,8 +33,9 @@ class MergedIntegrator final : public TsdfIntegrator {
   };
 
   bool occluded(const Eigen::Vector3d& center, const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W) const;
+  // Changed blocks are stamped with `revision` (one per frame).
   void castRay(const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W, const Merged& m,
-               const TsdfUpdate& update, Layer<TsdfVoxel>& layer) const;
+               const TsdfUpdate& update, uint64_t revision, Layer<TsdfVoxel>& layer) const;
 
   TsdfIntegratorOptions options_;
   PixelImage image_;
@@ -63,7 +64,7 @@ bool MergedIntegrator::occluded(const Eigen::Vector3d& center, const core::Depth
 }
 
 void MergedIntegrator::castRay(const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W, const Merged& m,
-                               const TsdfUpdate& update, Layer<TsdfVoxel>& layer) const {
+                               const TsdfUpdate& update, uint64_t revision, Layer<TsdfVoxel>& layer) const {
   const Eigen::Vector3d origin = frame.T_W_C.translation();
   const double length = (m.point - origin).norm();
   if (length <= 0.0) return;
@@ -85,10 +86,8 @@ void MergedIntegrator::castRay(const core::DepthFrame& frame, const Eigen::Isome
     if (ray_sdf > 0.0f && occluded(center, frame, T_C_W)) return;
     const core::BlockIndex b = core::blockIndex(voxel, kBlockSize);
     if (!block || block->index() != b) block = &layer.allocateBlock(b);
-    if (update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? ray_sdf : ray_sdf * scale, weight)) {
-      block->updated = true;
-      layer.touch(*block);
-    }
+    if (update.apply(block->voxelAt(voxel), ray_sdf, m.carve ? ray_sdf : ray_sdf * scale, weight))
+      block->markUpdated(revision);
   });
 }
 
@@ -115,6 +114,7 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
             [](const Point& a, const Point& b) { return a.key != b.key ? a.key < b.key : a.pixel < b.pixel; });
   const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const float carve_weight = update.measurementWeight(update.max_range);
+  const uint64_t revision = nextBlockRevision();
   for (size_t begin = 0; begin < points_.size();) {
     size_t end = begin;
     Merged m{Eigen::Vector3d::Zero(), 0.0, 0.0, (points_[begin].key >> 63) != 0};
@@ -127,7 +127,7 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
     const double n = static_cast<double>(end - begin);
     m.point /= n;
     m.scale /= n;
-    castRay(frame, T_C_W, m, update, layer);
+    castRay(frame, T_C_W, m, update, revision, layer);
     begin = end;
   }
 }

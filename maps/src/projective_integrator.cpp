@@ -197,10 +197,7 @@ void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& vi
     const core::BlockIndex& index = candidates_[i];
     if (occluded(index, view, update, layer.blockSize())) continue;
     if (Block<TsdfVoxel>* block = layer.block(index)) {
-      if (integrateBlock(*block, view, update, layer.voxelSize())) {
-        block->updated = true;
-        block->revision = revision;
-      }
+      if (integrateBlock(*block, view, update, layer.voxelSize())) block->markUpdated(revision);
       continue;
     }
     // A block is allocated only when one of its voxels is updated; an untouched one is reused.

@@ -64,6 +64,12 @@ class Block {
   // 0: never stamped. Writers that change voxels through the block touch it.
   uint64_t revision = 0;
 
+  // What an integrator or a fusion does to a block it changed: flags it and stamps its revision.
+  void markUpdated(uint64_t new_revision) {
+    updated = true;
+    revision = new_revision;
+  }
+
  private:
   core::BlockIndex index_;
   std::unique_ptr<Voxel[]> voxels_;
