@@ -282,7 +282,7 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed, const Stop
     {
       StageTimer timer(result, Stage::Plan);
       const planners::MapView view{s.map.get(), s.measured->distanceField(),
-                                   s.planner->entry().ground_truth ? &s.truth : nullptr, planner_revision};
+                                   s.planner->plansOnGroundTruth() ? &s.truth : nullptr, planner_revision};
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
         result.nbvs.push_back(
@@ -349,7 +349,7 @@ void Mission::loadMaps(const std::string& run_dir) {
 planners::MapView Mission::plannerView() {
   State& s = *s_;
   s.measured->flush();
-  return {s.map.get(), s.measured->distanceField(), s.planner->entry().ground_truth ? &s.truth : nullptr,
+  return {s.map.get(), s.measured->distanceField(), s.planner->plansOnGroundTruth() ? &s.truth : nullptr,
           s.revision};
 }
 

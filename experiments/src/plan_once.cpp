@@ -17,7 +17,7 @@ PlanOutcome planOnce(const Mission& mission, const planners::MapView& view,
   out.unit = planner.entry().budget_unit;
   out.budget = planner.budget(budget_s);
   planners::MapView v = view;
-  v.ground_truth = planner.entry().ground_truth ? &mission.groundTruth() : nullptr;
+  v.ground_truth = planner.plansOnGroundTruth() ? &mission.groundTruth() : nullptr;
   out.motion = planner.step(v, state, out.budget);
   out.plan_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.data = planner.backend()->data();

@@ -10,11 +10,17 @@ namespace scx::planners {
 using core::Source;
 using core::VoxelState;
 
+const std::vector<std::string>& CollisionOptions::checks() {
+  static const std::vector<std::string> names{"centre", "sphere"};
+  return names;
+}
+
 void CollisionOptions::read(core::ConfigNode node) {
   node.getChoice("mode", mode, collisionModes());
   node.get("radius", radius);
   node.get("clearing_radius", clearing_radius);
   node.get("motion_resolution", motion_resolution);
+  node.getChoice("check", check, checks());
   node.finish();
 }
 
@@ -23,10 +29,12 @@ void CollisionOptions::validate(const std::string& path) const {
   core::require(radius > 0.0, path + ".radius", "must be positive");
   core::require(clearing_radius >= 0.0, path + ".clearing_radius", "must not be negative");
   core::require(motion_resolution > 0.0, path + ".motion_resolution", "must be positive");
+  core::require(std::find(checks().begin(), checks().end(), check) != checks().end(), path + ".check",
+                "must be centre or sphere, got '" + check + "'");
 }
 
 CollisionChecker::CollisionChecker(const PlanningMap& map, const CollisionOptions& options)
-    : map_(map), options_(options) {
+    : map_(map), options_(options), centre_check_(options.check == "centre") {
   options.validate("planner.collision");
   const bool optimistic = collisionModeEntry(options.mode, "planner.collision.mode").predicted_free_traversable;
   for (int c = 0; c < kVoxelCodes; ++c) {
@@ -57,6 +65,14 @@ bool CollisionChecker::traversable(const core::VoxelIndex& v, const Eigen::Vecto
 
 bool CollisionChecker::isValid(const Eigen::Vector3d& p) const {
   if (!map_.bounds().box().contains(p)) return false;
+  if (centre_check_) {
+    const core::VoxelIndex centre = map_.index(p);
+    if (map_.contains(centre)) {
+      const size_t i = map_.linear(centre);
+      const float d = map_.distance(i);
+      if (codeSource(map_.code(i)) == Source::Measured && d != PlanningMap::kNoDistance) return d > options_.radius;
+    }
+  }
   const double v = map_.voxelSize();
   const double r = options_.radius;
   const double r2 = r * r;
@@ -92,14 +108,27 @@ bool CollisionChecker::isValid(const Eigen::Vector3d& p) const {
   return true;
 }
 
+int CollisionChecker::motionSteps(double length) const {
+  return std::max(1, static_cast<int>(std::ceil(length / options_.motion_resolution)));
+}
+
 bool CollisionChecker::isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  const double length = (b - a).norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / options_.motion_resolution)));
+  const int steps = motionSteps((b - a).norm());
   // Ends first: most rejected motions end in a blocked place.
   if (!isValid(b) || !isValid(a)) return false;
   for (int i = 1; i < steps; ++i)
     if (!isValid(a + (b - a) * (static_cast<double>(i) / steps))) return false;
   return true;
+}
+
+std::optional<double> CollisionChecker::blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const double length = (b - a).norm();
+  const int steps = motionSteps(length);
+  for (int i = 0; i <= steps; ++i) {
+    const double f = static_cast<double>(i) / steps;
+    if (!isValid(a + (b - a) * f)) return f * length;
+  }
+  return std::nullopt;
 }
 
 }  // namespace scx::planners

@@ -32,6 +32,7 @@ void ExecutionOptions::read(core::ConfigNode node) {
   node.get("reach_timeout", reach_timeout);
   node.get("recovery_yaw", recovery_yaw);
   node.get("recovery_turns", recovery_turns);
+  node.get("backtrack_depth", backtrack_depth);
   node.get("map_update_radius", map_update_radius);
   node.finish();
 }
@@ -45,11 +46,18 @@ void ExecutionOptions::validate(const std::string& path) const {
   core::require(reach_timeout >= 0.0, path + ".reach_timeout", "must not be negative");
   core::require(recovery_yaw > 0.0 && recovery_yaw < M_PI, path + ".recovery_yaw", "must be in (0, pi)");
   core::require(recovery_turns >= 0, path + ".recovery_turns", "must not be negative");
+  core::require(backtrack_depth >= 0, path + ".backtrack_depth", "must not be negative");
   core::require(map_update_radius > 0.0, path + ".map_update_radius", "must be positive");
+}
+
+const std::vector<std::string>& ExplorationPlannerOptions::completionSources() {
+  static const std::vector<std::string> names{"map", "ground_truth"};
+  return names;
 }
 
 void ExplorationPlannerOptions::read(core::ConfigNode node) {
   node.getChoice("kind", kind, plannerKinds());
+  node.getChoice("completions", completions, completionSources());
   bounds.read(node.child("bounds"));
   tree.read(node.child("tree"));
   frontier.read(node.child("frontier"));
@@ -63,6 +71,9 @@ void ExplorationPlannerOptions::read(core::ConfigNode node) {
 
 void ExplorationPlannerOptions::validate(const std::string& path) const {
   const PlannerEntry& entry = plannerEntry(kind, path + ".kind");
+  core::require(std::find(completionSources().begin(), completionSources().end(), completions) !=
+                    completionSources().end(),
+                path + ".completions", "must be map or ground_truth, got '" + completions + "'");
   bounds.validate(path + ".bounds");
   tree.validate(path + ".tree");
   frontier.validate(path + ".frontier");
@@ -96,8 +107,10 @@ int ExplorationPlanner::budget(double dt) {
 
 void ExplorationPlanner::refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius) {
   core::require(view.map != nullptr, "planner", "the map view holds no hierarchical map");
-  if (entry_.ground_truth) {
-    core::require(view.ground_truth != nullptr, "planner.kind", "'" + options_.kind + "' needs the ground truth in the map view");
+  if (plansOnGroundTruth()) {
+    core::require(view.ground_truth != nullptr, entry_.ground_truth ? "planner.kind" : "planner.completions",
+                  "'" + (entry_.ground_truth ? options_.kind : options_.completions) +
+                      "' needs the ground truth in the map view");
     map_->updateFromGroundTruth(*view.ground_truth, *view.map, robot, radius);
   } else {
     map_->updateFromMap(*view.map, view.esdf, robot, radius);
@@ -171,6 +184,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     turns_ = 0;
     // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
     executed_.insert(executed_.end(), next->path.begin(), next->path.end() - 1);
+    while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
     PlannedMotion m = motion(MotionKind::Explore, start, std::move(next->path), view);
     m.utility = next->utility;
     m.gain = next->gain;

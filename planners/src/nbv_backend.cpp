@@ -13,7 +13,7 @@ class NbvBackend final : public PlannerBackend {
  public:
   explicit NbvBackend(const PlannerContext& c)
       : kind_(c.options.kind),
-        planner_(std::make_shared<NbvPlanner>(c.si, c.options.tree, c.gain, c.options.limits, c.rng)) {
+        planner_(std::make_shared<NbvPlanner>(c.si, c.checker, c.options.tree, c.gain, c.options.limits, c.rng)) {
     planner_->setup();
   }
 

@@ -21,12 +21,16 @@ const core::ParameterTable<NbvPlannerOptions>& NbvPlannerOptions::parameters() {
       {"sampling_attempts_per_second", &O::sampling_attempts_per_second, 1.0, 1e4, 1.0},
       {"update_range", &O::update_range, 0.0, 100.0, 0.5},
       {"path_segments", &O::path_segments, 1, 16, 1},
+      {"crop_margin", &O::crop_margin, 0.0, 5.0, 0.05},
+      {"crop_min_length", &O::crop_min_length, 0.0, 10.0, 0.05},
   };
   return table;
 }
 
 void NbvPlannerOptions::read(core::ConfigNode node) {
   core::readParameters(parameters(), node, *this);
+  node.get("crop_segments", crop_segments);
+  node.get("execute_zero_utility", execute_zero_utility);
   node.finish();
 }
 
@@ -36,9 +40,10 @@ void NbvPlannerOptions::validate(const std::string& path) const {
                 "must be at least extension_range (the nearest node is always a candidate parent)");
 }
 
-NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const NbvPlannerOptions& options, GainEvaluator& gain,
-                       const dynamics::RampLimits& limits, core::Rng& rng)
-    : ob::Planner(si, "NbvTree"), options_(options), gain_(gain), limits_(limits), rng_(rng) {
+NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
+                       const NbvPlannerOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
+                       core::Rng& rng)
+    : ob::Planner(si, "NbvTree"), checker_(checker), options_(options), gain_(gain), limits_(limits), rng_(rng) {
   options.validate("planner.tree");
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
@@ -126,6 +131,14 @@ bool NbvPlanner::motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   return si_->checkMotion(from_, to_);
 }
 
+std::optional<Eigen::Vector3d> NbvPlanner::cropped(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  const std::optional<double> blocked = checker_.blockedAt(from, to);
+  if (!blocked) return to;
+  const double length = *blocked - options_.crop_margin;
+  if (length <= options_.crop_min_length) return std::nullopt;
+  return from + (to - from) * (length / (to - from).norm());
+}
+
 std::vector<int> NbvPlanner::neighboursOf(const Eigen::Vector3d& p) {
   query_ = p;
   std::vector<int> near;
@@ -146,6 +159,11 @@ bool NbvPlanner::expand() {
   Eigen::Vector3d p = goal;
   const double length = (goal - from).norm();
   if (length > options_.extension_range) p = from + (goal - from) * (options_.extension_range / length);
+  if (options_.crop_segments) {
+    const std::optional<Eigen::Vector3d> kept = cropped(from, p);
+    if (!kept) return false;
+    p = *kept;
+  }
   query_ = p;
   if ((tree_.node(nn_.nearest(-1)).position - p).norm() < options_.min_node_distance) return false;
   setState(to_, p, 0.0);
@@ -209,7 +227,7 @@ double NbvPlanner::attachCost(int root, int node, double cost) const {
 int NbvPlanner::advanceRoot() {
   for (;;) {
     const int best = tree_.bestChild(rng_);
-    if (best == -1 || tree_.node(best).utility <= 0.0) return -1;
+    if (best == -1 || (!options_.execute_zero_utility && tree_.node(best).utility <= 0.0)) return -1;
     const int old_root = tree_.root();
     if (!motionValid(tree_.node(old_root).position, tree_.node(best).position)) {
       removeSubtree(best);

@@ -3,8 +3,9 @@
 // expands the NbvTree one sampling attempt at a time until the termination condition holds.
 //
 // One expansion: sample a position uniformly in the bounds (the space's sampler, on the run's
-// core::Rng); extend from the nearest node by at most extension_range; reject it within
-// min_node_distance of a node, in collision, or when the motion from the nearest node is not valid;
+// core::Rng); extend from the nearest node by at most extension_range, cut back where the way is
+// blocked (crop_segments, as Active3D); reject it within min_node_distance of a node, in
+// collision, or when the motion from the nearest node is not valid;
 // evaluate its yaw-optimised gain (ties face the direction of travel from the nearest node); hang it
 // from the one of the `neighbours` nearest nodes within neighbour_radius that maximises its
 // utility (eq:global_utility) and reaches it by a valid motion; then rewire every other such
@@ -19,6 +20,7 @@
 // Every parameter of NbvPlannerOptions::parameters() is an OMPL parameter (declareParam), e.g.
 // planner.params().setParam("neighbours", "20"), and so is the sampling box ("sampling_bounds_min",
 // "sampling_bounds_max", each "x y z"; the planning bounds by default).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,7 @@
 
 #include "scx/core/rng.h"
 #include "scx/dynamics/velocity_ramp.h"
+#include "scx/planners/collision_checker.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/nbv_options.h"
 #include "nbv_tree.h"
@@ -36,9 +39,11 @@ namespace scx::planners {
 
 class NbvPlanner : public ompl::base::Planner {
  public:
-  // The gain evaluator (on the planning map the space's checkers use) must outlive the planner.
-  NbvPlanner(const ompl::base::SpaceInformationPtr& si, const NbvPlannerOptions& options, GainEvaluator& gain,
-             const dynamics::RampLimits& limits, core::Rng& rng);
+  // The checker (the one the space's validity checkers use) and the gain evaluator (on its planning
+  // map) must outlive the planner; the checker crops extensions (crop_segments).
+  NbvPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionChecker& checker,
+             const NbvPlannerOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
+             core::Rng& rng);
   ~NbvPlanner() override;
 
   // Expands until ptc says stop (each check of ptc is one sampling attempt away from the last).
@@ -53,8 +58,9 @@ class NbvPlanner : public ompl::base::Planner {
   // `attempts` sampling attempts; returns the nodes added.
   int expand(int attempts);
 
-  // Moves the root to its best child and returns that child's id, or -1 when no child has a
-  // positive utility (the caller recovers). Children whose segment the map now blocks are pruned.
+  // Moves the root to its best child and returns that child's id, or -1 when the root has no child
+  // (or, without execute_zero_utility, no child of positive utility): the caller recovers. Children
+  // whose segment the map now blocks are pruned.
   int advanceRoot();
   // Moves the root to `at`, a moving state between nodes (the switch point of a motion planned
   // ahead): a new node there becomes the root and the rest of the tree is rewired as by a root move,
@@ -64,6 +70,11 @@ class NbvPlanner : public ompl::base::Planner {
   // Re-evaluates gains and yaws of the nodes within update_range of `robot`, prunes the subtrees
   // whose segments are no longer valid, and recomputes all sums and utilities.
   void refresh(const Eigen::Vector3d& robot);
+
+  // Active3D's cropping of an extension (crop_segments): `to` itself where the motion from -> to is
+  // valid, else the point crop_margin before its first blocked check point (CollisionChecker::
+  // blockedAt), or nothing where that leaves at most crop_min_length.
+  std::optional<Eigen::Vector3d> cropped(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
   const NbvTree& tree() const { return tree_; }
   const NbvPlannerOptions& options() const { return options_; }
@@ -85,6 +96,7 @@ class NbvPlanner : public ompl::base::Planner {
   void removeSubtree(int id);
   dynamics::Waypoint waypoint(int id) const { return {tree_.node(id).position, tree_.node(id).yaw}; }
 
+  const CollisionChecker& checker_;
   NbvPlannerOptions options_;
   GainEvaluator& gain_;
   dynamics::RampLimits limits_;

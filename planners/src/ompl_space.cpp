@@ -56,8 +56,7 @@ bool MapMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
 bool MapMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                      std::pair<ob::State*, double>& last_valid) const {
   const Eigen::Vector3d a = statePosition(s1), b = statePosition(s2);
-  const double step = checker_.options().motion_resolution;
-  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+  const int steps = checker_.motionSteps((b - a).norm());
   double last = 0.0;
   for (int i = 0; i <= steps; ++i) {
     const double f = static_cast<double>(i) / steps;

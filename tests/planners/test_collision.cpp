@@ -1,5 +1,6 @@
 // Collision modes against a brute-force scan of the robot's sphere: conservative and optimistic
-// differ exactly on predicted free space; the clearing radius, the planning bounds and the ESDF.
+// differ exactly on predicted free space; the clearing radius, the planning bounds and the ESDF;
+// Active3D's centre check; the first blocked point of a motion against its analytic place.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -27,9 +28,10 @@ PlanningBounds bounds() {
   return b;
 }
 
-CollisionOptions options(const std::string& mode) {
+CollisionOptions options(const std::string& mode, const std::string& check = "sphere") {
   CollisionOptions o;
   o.mode = mode;
+  o.check = check;
   return o;
 }
 
@@ -157,4 +159,78 @@ TEST(Collision, OptionsNameTheirField) {
   o = CollisionOptions{};
   o.radius = -1.0;
   EXPECT_THROW(o.validate("planner.collision"), scx::Error);
+  o = CollisionOptions{};
+  o.check = "corners";
+  try {
+    o.validate("planner.collision");
+    FAIL();
+  } catch (const scx::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "planner.collision.check: must be centre or sphere, got 'corners'");
+  }
+}
+
+TEST(Collision, TheCentreCheckReadsOnlyTheEsdfDistanceOfAMeasuredCentre) {
+  // Measured free, with the ESDF's surface at x = 2.0, a slab of unknown voxels at x in [1.36, 1.44)
+  // and one predicted occupied voxel next to the first position.
+  PlanningMap map(bounds(), kVoxel);
+  const VoxelIndex predicted = scx::core::voxelIndex({1.22, 1.3, 1.02}, kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) {
+    const VoxelIndex v = map.voxelAt(i);
+    const double x = scx::core::voxelCenter(v, kVoxel).x();
+    if (x > 1.36 && x < 1.44)
+      map.set(v, VoxelState::Unknown, Source::None, 0.5f);
+    else if (v == predicted)
+      map.set(v, VoxelState::Occupied, Source::Predicted, 0.9f);
+    else
+      map.set(v, VoxelState::Free, Source::Measured, 0.0f, static_cast<float>(std::abs(x - 2.0)));
+  }
+  const Eigen::Vector3d robot(0.3, 0.3, 0.3);  // the positions below lie outside its clearing radius
+  for (const std::string mode : {"conservative", "optimistic"}) {
+    CollisionChecker centre(map, options(mode, "centre")), sphere(map, options(mode, "sphere"));
+    centre.setRobotPosition(robot);
+    sphere.setRobotPosition(robot);
+    // Centre voxel x in [1.2, 1.28), ESDF 0.76 m: the unknown slab and the predicted occupied
+    // voxel, both about 0.18 m away, are in the sphere, and only the sphere check sees them.
+    EXPECT_TRUE(centre.isValid({1.22, 1.5, 1.02})) << mode;
+    EXPECT_FALSE(sphere.isValid({1.22, 1.5, 1.02})) << mode;
+    EXPECT_FALSE(sphere.isValid({1.22, 1.9, 1.02})) << mode;  // the unknown slab alone
+    // The ESDF: centre voxel x in [1.6, 1.68) at 0.36 m passes, [1.68, 1.76) at 0.28 m does not.
+    EXPECT_TRUE(centre.isValid({1.61, 1.5, 1.0})) << mode;
+    EXPECT_FALSE(centre.isValid({1.7, 1.5, 1.0})) << mode;
+    // An unknown centre is checked as a sphere.
+    EXPECT_EQ(centre.isValid({1.4, 1.5, 1.0}), sphere.isValid({1.4, 1.5, 1.0})) << mode;
+    EXPECT_FALSE(centre.isValid({1.4, 1.5, 1.0})) << mode;
+  }
+  // Without an ESDF distance a measured centre is checked as a sphere too.
+  PlanningMap no_esdf(bounds(), kVoxel);
+  for (size_t i = 0; i < no_esdf.size(); ++i) {
+    const VoxelIndex v = no_esdf.voxelAt(i);
+    const bool slab = scx::core::voxelCenter(v, kVoxel).x() > 1.36 && scx::core::voxelCenter(v, kVoxel).x() < 1.44;
+    no_esdf.set(v, slab ? VoxelState::Unknown : VoxelState::Free, slab ? Source::None : Source::Measured, 0.0f);
+  }
+  CollisionChecker centre(no_esdf, options("conservative", "centre"));
+  centre.setRobotPosition(robot);
+  EXPECT_FALSE(centre.isValid({1.22, 1.5, 1.02}));
+}
+
+TEST(Collision, BlockedAtIsTheFirstBlockedCheckPointOfTheMotion) {
+  // Measured free with a wall of measured occupied voxels at x in [2.4, 2.48) (centres at 2.44). On
+  // the line y = 1.48, z = 1.0 (voxel centres) a sphere of 0.35 m is blocked from x = 2.09 on.
+  PlanningMap map(bounds(), kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) {
+    const VoxelIndex v = map.voxelAt(i);
+    map.set(v, v.x() == 30 ? VoxelState::Occupied : VoxelState::Free, Source::Measured, v.x() == 30 ? 1.0f : 0.0f);
+  }
+  const CollisionChecker checker(map, options("conservative"));
+  const Eigen::Vector3d a(0.5, 1.48, 1.0), b(2.9, 1.48, 1.0);
+  // 24 steps of 0.1 m from x = 0.5: the first check point at x >= 2.09 is x = 2.1, 1.6 m along.
+  ASSERT_EQ(checker.motionSteps((b - a).norm()), 24);
+  const auto blocked = checker.blockedAt(a, b);
+  ASSERT_TRUE(blocked.has_value());
+  EXPECT_NEAR(*blocked, 1.6, 1e-9);
+  EXPECT_FALSE(checker.blockedAt(a, {2.05, 1.48, 1.0}).has_value());
+  EXPECT_EQ(checker.isMotionValid(a, {2.05, 1.48, 1.0}), true);
+  const auto at_start = checker.blockedAt({2.2, 1.48, 1.0}, a);
+  ASSERT_TRUE(at_start.has_value());
+  EXPECT_EQ(*at_start, 0.0);
 }

@@ -45,14 +45,22 @@ TEST(ExplorationPlanner, ReadsEveryPartFromYaml) {
 kind: frontier
 bounds: {min: [0, 0, 0], max: [5, 6, 3]}
 frontier: {ordering: tour, horizon: 2.0}
-tree: {extension_range: 2.0, neighbours: 20, sampling_attempts_per_second: 250}
+completions: ground_truth
+tree: {extension_range: 2.0, neighbours: 20, sampling_attempts_per_second: 250, crop_segments: false,
+       crop_margin: 0.2, execute_zero_utility: false}
 gain: {kind: conf, yaw_sections: 8, yaw_window: 2, ray_casting: {mode: non_blocking, ray_spacing: 2}}
-collision: {mode: optimistic, radius: 0.4}
+collision: {mode: optimistic, radius: 0.4, check: sphere}
 trajectory: {backend: ceres, ceres: {clearance: 0.5}}
-execution: {recovery_turns: 1}
+execution: {recovery_turns: 1, backtrack_depth: 4}
 )"),
                                  "planner"));
   EXPECT_EQ(o.kind, "frontier");
+  EXPECT_EQ(o.completions, "ground_truth");
+  EXPECT_FALSE(o.tree.crop_segments);
+  EXPECT_EQ(o.tree.crop_margin, 0.2);
+  EXPECT_FALSE(o.tree.execute_zero_utility);
+  EXPECT_EQ(o.collision.check, "sphere");
+  EXPECT_EQ(o.execution.backtrack_depth, 4);
   EXPECT_EQ(o.frontier.ordering, "tour");
   EXPECT_EQ(o.frontier.horizon, 2.0);
   EXPECT_EQ(o.bounds.max, Eigen::Vector3d(5, 6, 3));
@@ -82,7 +90,7 @@ TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
   planner.step(view(), {bench().world.start, 0.0, 0.0}, 0);
   scx::planners::PlannerBackend& tree = *planner.backend();
   for (const char* name : {"extension_range", "min_node_distance", "neighbours", "neighbour_radius",
-                           "sampling_attempts_per_second", "update_range"})
+                           "sampling_attempts_per_second", "update_range", "crop_margin", "crop_min_length"})
     EXPECT_TRUE(tree.parameters().count(name)) << name;
   tree.setParameter("neighbours", "12");
   tree.setParameter("extension_range", "1.5");
@@ -244,6 +252,7 @@ TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
   // finds nothing worth visiting any more.
   ExplorationPlannerOptions o = benchOptions();
   o.gain.kind = "sc";
+  o.tree.execute_zero_utility = false;  // scx's recovery before issue 16
   o.execution.recovery_turns = 2;
   o.execution.map_update_radius = 100.0;
   o.tree.update_range = 100.0;
@@ -270,6 +279,80 @@ TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
   EXPECT_EQ(kinds, (std::vector<MotionKind>{MotionKind::Turn, MotionKind::Turn, MotionKind::Backtrack}));
   EXPECT_NEAR(scx::dynamics::angleDifference(yaws[1], yaws[0]), 0.5 * M_PI, 1e-9);  // quarter turns
   EXPECT_TRUE(motion->path.back().position.isApprox(start));  // back where the last segment began
+}
+
+TEST(ExplorationPlanner, Active3dFliesZeroUtilityChildrenAndBacktracksAlongABoundedStack) {
+  // As above: one step with predictions, then none, so that every node of the `sc` gain is worth 0.
+  ExplorationPlannerOptions o = benchOptions();
+  o.gain.kind = "sc";
+  o.execution.map_update_radius = 100.0;
+  o.tree.update_range = 100.0;
+  o.tree.path_segments = 2;
+  const scx::maps::HierarchicalMap measured_only(scx::maps::MapVariant::Measured, 0.0, bench().measured.get(), nullptr);
+  MapView without = view(2);
+  without.map = &measured_only;
+  const Eigen::Vector3d start = bench().world.start;
+  const auto after_first = [&](ExplorationPlanner& planner) {
+    auto first = planner.step(view(), {start, 0.0, 0.0}, 300);
+    EXPECT_TRUE(first.has_value() && first->kind == MotionKind::Explore && first->path.size() == 3);
+    return first;
+  };
+  {  // The defaults (the release's): the best child is flown at utility 0.
+    ExplorationPlanner planner(o, 3);
+    const auto first = after_first(planner);
+    const auto end = first->trajectory.samples().back();
+    const auto next = planner.step(without, {end.position, end.yaw, end.time}, 100);
+    ASSERT_TRUE(next.has_value());
+    EXPECT_EQ(next->kind, MotionKind::Explore);
+    EXPECT_EQ(next->utility, 0.0);
+  }
+  // Recovering at once, without turns, from a stack of one waypoint: the branch's first two
+  // segments were flown, so the stack holds the node between them; then it is empty, and the robot turns.
+  o.tree.execute_zero_utility = false;
+  o.execution.backtrack_depth = 1;
+  ExplorationPlanner planner(o, 3);
+  auto motion = after_first(planner);
+  const Eigen::Vector3d middle = motion->path[1].position;
+  std::vector<MotionKind> kinds;
+  for (int k = 0; k < 2; ++k) {
+    const auto end = motion->trajectory.samples().back();
+    motion = planner.step(without, {end.position, end.yaw, end.time}, 100);
+    ASSERT_TRUE(motion.has_value());
+    kinds.push_back(motion->kind);
+    if (k == 0) {
+      EXPECT_TRUE(motion->path.back().position.isApprox(middle));
+    }
+  }
+  EXPECT_EQ(kinds, (std::vector<MotionKind>{MotionKind::Backtrack, MotionKind::Turn}));
+}
+
+TEST(ExplorationPlanner, TheNbvTreeCanPlanOnTheGroundTruthAsItsCompletions) {
+  // The release's oracle map under any gain: the snapshot is the oracle kind's.
+  ExplorationPlannerOptions o = benchOptions();
+  o.completions = "ground_truth";
+  ExplorationPlanner planner(o, 5);
+  ASSERT_TRUE(planner.plansOnGroundTruth());
+  ASSERT_TRUE(planner.step(view(), {bench().world.start, 0.0, 0.0}, 300).has_value());
+  const auto* map = planner.planningMap();
+  size_t predicted = 0;
+  for (size_t i = 0; i < map->size(); i += 97) {
+    const auto v = map->voxelAt(i);
+    EXPECT_EQ(scx::planners::codeState(map->code(i)) == scx::core::VoxelState::Occupied, bench().truth.occupied(v));
+    if (bench().map->query(v).source != scx::core::Source::Measured && bench().truth.observable(v)) {
+      EXPECT_EQ(scx::planners::codeSource(map->code(i)), scx::core::Source::Predicted);
+      ++predicted;
+    }
+  }
+  EXPECT_GT(predicted, 100u);
+  MapView no_truth = view();
+  no_truth.ground_truth = nullptr;
+  try {
+    ExplorationPlanner(o, 5).step(no_truth, {bench().world.start, 0.0, 0.0}, 0);
+    FAIL();
+  } catch (const scx::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "planner.completions: 'ground_truth' needs the ground truth in the map view");
+  }
+  EXPECT_FALSE(ExplorationPlanner(benchOptions(), 5).plansOnGroundTruth());
 }
 
 TEST(ExplorationPlanner, OraclePlansOnTheGroundTruth) {

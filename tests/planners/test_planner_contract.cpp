@@ -132,7 +132,7 @@ TEST_P(PlannerContract, NeverAPathInCollision) {
   EXPECT_GE(explored, 1) << GetParam();
 }
 
-TEST_P(PlannerContract, NoTargetOnceAClosedRoomIsFullyMeasured) {
+TEST_P(PlannerContract, NothingIsWorthVisitingOnceAClosedRoomIsFullyMeasured) {
   MeasuredRoom room;
   const scx::maps::HierarchicalMap map(scx::maps::MapVariant::Measured, 0.1, &room, nullptr);
   scx::core::GroundTruthGrid truth(MeasuredRoom::kVoxel, {-2, -2, -2}, {46, 36, 30});
@@ -152,7 +152,11 @@ TEST_P(PlannerContract, NoTargetOnceAClosedRoomIsFullyMeasured) {
   for (int k = 0; k < 4; ++k) {
     auto motion = planner.step(view, state, planner.budget(5.0));
     ASSERT_TRUE(motion.has_value());
-    EXPECT_NE(motion->kind, MotionKind::Explore) << GetParam() << " step " << k;
+    // Recovery, or (the NBV tree flying its best child as Active3D does) a target worth nothing.
+    if (motion->kind == MotionKind::Explore) {
+      EXPECT_EQ(motion->gain, 0.0) << GetParam() << " step " << k;
+      EXPECT_EQ(motion->utility, 0.0) << GetParam() << " step " << k;
+    }
     const auto end = motion->trajectory.samples().back();
     state = {end.position, end.yaw, end.time};
   }

@@ -7,6 +7,15 @@
 // (distance(o) + |c_o - p| < radius, as Esdf::isSphereFree); unknown space within the clearing
 // radius of the robot counts as free, since the camera never sees the sphere around itself.
 // The sphere is the set of voxels whose centres lie within the collision radius of the position.
+//
+// How much of the sphere is looked at (`check`):
+//   centre  Active3D's and the release's (the default; the paper does not say): where the position's
+//           own voxel is measured and has an ESDF distance, the position is free when that distance
+//           exceeds the radius, and nothing else of the sphere is looked at (unknown voxels in it
+//           pass); elsewhere, and on layers without an ESDF, as `sphere`
+//   sphere  every voxel of the sphere by the rules above (scx before issue 16: in the conservative
+//           mode the whole sphere must be measured free outside the clearing radius)
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +32,9 @@ struct CollisionOptions {
   double radius = 0.35;               // [m] the paper's collision radius
   double clearing_radius = 1.0;       // [m] around the robot, unknown counts as free (Active3D)
   double motion_resolution = 0.1;     // [m] spacing of the sphere checks along a motion
+  std::string check = "centre";       // one of checks()
 
+  static const std::vector<std::string>& checks();
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
 };
@@ -47,11 +58,17 @@ class CollisionChecker {
   bool isValid(const Eigen::Vector3d& p) const;
   // Every sphere along the straight motion, at motion_resolution and at both ends.
   bool isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // The check points of a motion of `length`: motionSteps(length) + 1, evenly spaced, both ends included.
+  int motionSteps(double length) const;
+  // The distance from `a` of the first check point of the motion a -> b that is not valid, walking
+  // from `a`; nothing when every one is valid.
+  std::optional<double> blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
  private:
   const PlanningMap& map_;
   CollisionOptions options_;
   Traversal table_[kVoxelCodes];
+  bool centre_check_;
   Eigen::Vector3d robot_ = Eigen::Vector3d::Zero();
 };
 

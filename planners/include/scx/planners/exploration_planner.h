@@ -18,7 +18,7 @@
 // has reached the current target (within reach_distance and reach_yaw, or once the last trajectory
 // is over by reach_timeout), returns the next motion from rest at the robot's pose: the back-end's
 // next target, or a recovery motion (turn in place by recovery_yaw, up to recovery_turns times,
-// then back-track one waypoint along the executed path). With execution.replan: ahead it also asks
+// then back-track one waypoint along the executed path, at most backtrack_depth waypoints back). With execution.replan: ahead it also asks
 // the back-end once per exploring motion, when that motion's trajectory has at most `horizon`
 // seconds left, for a target from the trajectory's own state at the step's time: the motion it
 // returns then starts there, continuous in position and velocity, and replaces the rest of the
@@ -26,12 +26,13 @@
 // returns nothing: the current trajectory is still being flown.
 //
 // The view: `map` (the hierarchical map) always, `esdf` when the measured layer has one (collision
-// and the `ceres` clearance use it), `ground_truth` for kinds whose entry says so. Bump `revision`
+// and the `ceres` clearance use it), `ground_truth` when plansOnGroundTruth(). Bump `revision`
 // after each map update: the planner then refreshes its snapshot within map_update_radius of the
 // robot (about 9 ms for the default 7 m); the first step builds it whole. A first step with no
 // budget may find nothing to do and turn in place (recovery), which is a sensible first move too.
 // Every draw comes from the seed: a mission is a pure function of (options, seed, the views and
 // states it is given).
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -63,8 +64,12 @@ struct ExecutionOptions {
   double reach_distance = 0.1;   // [m] Active3D's replanning tolerance
   double reach_yaw = 0.15;       // [rad]
   double reach_timeout = 2.0;    // [s] after the trajectory's end the target counts as reached
+  // Recovery, when the back-end has no target: turn in place by recovery_yaw up to recovery_turns
+  // times (the release: 0; scx before issue 16: 3), then back-track along the last backtrack_depth
+  // executed waypoints (the release's stack: 10), turning in place once they are used up.
   double recovery_yaw = 0.5 * M_PI;  // [rad] per turn in place
-  int recovery_turns = 3;        // turns in place before back-tracking
+  int recovery_turns = 0;
+  int backtrack_depth = 10;
   double map_update_radius = 7.0;  // [m] snapshot refresh around the robot (sensor and SC reach)
 
   static const std::vector<std::string>& replanModes();
@@ -74,6 +79,14 @@ struct ExecutionOptions {
 
 struct ExplorationPlannerOptions {
   std::string kind = "nbv";  // one of plannerKinds()
+  // What the planner takes for the space not measured yet: `map`, the completions fused into the
+  // mission's hierarchical map (the paper's systems), or `ground_truth`, the whole ground truth of
+  // observable space from t = 0 (the release's oracle map, SSCVoxbloxOracleMap: the oracle of
+  // tab:ig and tab:ablation; the mission's own map, and so its metrics, still fuse the scenario's
+  // predictor). The `oracle` kind always plans on the ground truth.
+  std::string completions = "map";
+
+  static const std::vector<std::string>& completionSources();
   PlanningBounds bounds;
   NbvPlannerOptions tree;          // kinds nbv and oracle
   FrontierOptions frontier;        // kind frontier
@@ -119,6 +132,8 @@ class ExplorationPlanner {
 
   const ExplorationPlannerOptions& options() const { return options_; }
   const PlannerEntry& entry() const { return entry_; }
+  // Whether step() needs MapView::ground_truth.
+  bool plansOnGroundTruth() const { return entry_.ground_truth || options_.completions == "ground_truth"; }
   // Available after the first step.
   const PlanningMap* planningMap() const { return map_.get(); }
   PlannerBackend* backend() { return backend_.get(); }
@@ -151,7 +166,7 @@ class ExplorationPlanner {
   dynamics::Trajectory current_;  // the last motion's
   bool asked_ahead_ = false;      // during the current motion
   int turns_ = 0;
-  std::vector<dynamics::Waypoint> executed_;  // the positions flown from, for back-tracking
+  std::deque<dynamics::Waypoint> executed_;  // the last positions flown from, for back-tracking
 };
 
 }  // namespace scx::planners

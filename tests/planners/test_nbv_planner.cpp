@@ -1,0 +1,109 @@
+// The NBV planner's Active3D behaviours on hand-made maps: cropping an extension in front of a wall
+// (at its analytic place), and flying the best child even when no child is worth anything.
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "scx/core/rng.h"
+#include "scx/dynamics/velocity_ramp.h"
+#include "scx/planners/collision_checker.h"
+#include "scx/planners/gain.h"
+#include "scx/planners/ompl_space.h"
+#include "benchmark_map.h"
+#include "../../planners/src/nbv_planner.h"
+
+using scx::core::Source;
+using scx::core::VoxelIndex;
+using scx::core::VoxelState;
+using scx::planners::NbvPlannerOptions;
+using scx::planners::PlanningMap;
+
+namespace {
+
+constexpr double kVoxel = 0.08;
+
+// Measured free over 6 x 3 x 2 m, with a wall of measured occupied voxels at x in [4.0, 4.08)
+// (centres at 4.04) when `wall` is set; no ESDF, so that the sphere's voxels decide.
+PlanningMap wallMap(bool wall) {
+  scx::planners::PlanningBounds b;
+  b.min = {0.0, 0.0, 0.0};
+  b.max = {6.0, 3.0, 2.0};
+  PlanningMap map(b, kVoxel);
+  for (size_t i = 0; i < map.size(); ++i) {
+    const VoxelIndex v = map.voxelAt(i);
+    const bool occupied = wall && v.x() == 50;
+    map.set(v, occupied ? VoxelState::Occupied : VoxelState::Free, Source::Measured, occupied ? 1.0f : 0.0f);
+  }
+  return map;
+}
+
+struct Planner {
+  Planner(const PlanningMap& map, const NbvPlannerOptions& options)
+      : checker(map, {"conservative", 0.35, 1.0, 0.1}),
+        gain(map, scx::test::fittedGain()),
+        rng(3),
+        si(scx::planners::makeSpaceInformation(map.bounds(), rng, checker)),
+        nbv(si, checker, options, gain, limits, rng) {
+    nbv.setup();
+  }
+  scx::planners::CollisionChecker checker;
+  scx::planners::GainEvaluator gain;
+  scx::core::Rng rng;
+  ompl::base::SpaceInformationPtr si;
+  scx::dynamics::RampLimits limits;
+  scx::planners::NbvPlanner nbv;
+};
+
+}  // namespace
+
+TEST(NbvPlanner, CroppingCutsABlockedExtensionBackByTheMarginBeforeTheFirstBlockedPoint) {
+  const PlanningMap map = wallMap(true);
+  NbvPlannerOptions o;
+  Planner p(map, o);
+  // On y = 1.48, z = 1.0 (voxel centres) the 0.35-m sphere is blocked from x = 3.69 on. From
+  // x = 1.5 to 4.5, 30 check points 0.1 m apart: the first blocked one is x = 3.7, 2.2 m along.
+  const Eigen::Vector3d from(1.5, 1.48, 1.0), to(4.5, 1.48, 1.0);
+  const std::optional<Eigen::Vector3d> kept = p.nbv.cropped(from, to);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_TRUE(kept->isApprox(Eigen::Vector3d(1.5 + 2.2 - o.crop_margin, 1.48, 1.0), 1e-9)) << kept->transpose();
+  // A free motion keeps its end; one that is blocked within crop_margin + crop_min_length is dropped.
+  EXPECT_TRUE(p.nbv.cropped(from, {3.0, 1.48, 1.0})->isApprox(Eigen::Vector3d(3.0, 1.48, 1.0)));
+  EXPECT_FALSE(p.nbv.cropped({3.0, 1.48, 1.0}, to).has_value());  // blocked 0.7 m along: 0.4 m would stay
+  // Without cropping, the sampled extensions into the wall are dropped whole: fewer nodes come of
+  // the same draws, none of them beyond the wall.
+  o.crop_segments = false;
+  Planner uncropped(map, o);
+  Planner cropping(map, NbvPlannerOptions{});
+  for (Planner* q : {&uncropped, &cropping}) {
+    q->checker.setRobotPosition(from);
+    q->nbv.reset({from, 0.0});
+    q->nbv.expand(100);
+    for (int id : q->nbv.tree().ids()) EXPECT_LT(q->nbv.tree().node(id).position.x(), 3.69);
+  }
+  EXPECT_GT(cropping.nbv.tree().size(), uncropped.nbv.tree().size());
+}
+
+TEST(NbvPlanner, TheBestChildIsFlownAtZeroUtilityOnlyWhenAsked) {
+  // Everything is measured: every gain, so every utility, is 0.
+  const PlanningMap map = wallMap(false);
+  for (const bool execute : {true, false}) {
+    NbvPlannerOptions o;
+    o.execute_zero_utility = execute;
+    Planner p(map, o);
+    const Eigen::Vector3d start(1.5, 1.48, 1.0);
+    p.checker.setRobotPosition(start);
+    p.nbv.reset({start, 0.0});
+    p.nbv.expand(200);
+    const int root = p.nbv.tree().root();
+    ASSERT_FALSE(p.nbv.tree().node(root).children.empty());
+    const int best = p.nbv.advanceRoot();
+    if (execute) {
+      ASSERT_NE(best, -1);
+      EXPECT_EQ(p.nbv.tree().node(best).utility, 0.0);
+      EXPECT_EQ(p.nbv.tree().root(), best);
+    } else {
+      EXPECT_EQ(best, -1);
+      EXPECT_EQ(p.nbv.tree().root(), root);
+    }
+  }
+}
