@@ -10,7 +10,7 @@ namespace scx::sim::detail {
 namespace {
 
 constexpr double kDoorMargin = 0.15;      // [m] wall left on each side of a doorway
-constexpr double kCorridorWidth = 1.8;    // [m] office corridor
+constexpr double kCorridorWidth = 1.8;    // [m] corridor of offices and flats
 constexpr int kPlanAttempts = 64;
 
 struct Segment {
@@ -123,7 +123,7 @@ bool tryPlan(const GeneratorOptions& o, core::Rng& rng, FloorPlan& plan) {
                                    {1, 0.0, 0.0, o.size.y(), true},
                                    {1, o.size.x(), 0.0, o.size.y(), true}};
   std::vector<Rect> rects;
-  const bool corridor = o.style == "office" && count >= 3 &&
+  const bool corridor = o.style != "apartment" && count >= 3 &&
                         std::min(o.size.x(), o.size.y()) >= 2 * o.min_room_side + kCorridorWidth;
   if (corridor) {
     // A corridor along the longer axis, rooms on both sides.

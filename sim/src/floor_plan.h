@@ -1,7 +1,7 @@
 #pragma once
-// The floor plan of a generated world: rooms tiling a rectangular footprint (binary space partition,
-// with a corridor for offices), the walls on their boundaries, doorways joining every room, and
-// windows on exterior walls. Internal to the generator.
+// The floor plan of a generated world: rooms tiling a rectangular footprint (binary space
+// partition, with a corridor for offices and flats), the walls on their boundaries, doorways
+// joining every room, and windows on exterior walls. Internal to the generator.
 #include <string>
 #include <vector>
 

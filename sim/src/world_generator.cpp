@@ -38,9 +38,34 @@ Eigen::Vector3d chooseStart(const detail::FloorPlan& plan, const std::vector<det
 
 }  // namespace
 
+const std::vector<std::string>& GeneratorOptions::styles() {
+  static const std::vector<std::string> names{"apartment", "office", "flat"};
+  return names;
+}
+
+const std::vector<std::string>& GeneratorOptions::presets() {
+  static const std::vector<std::string> names{"none", "paper_scale"};
+  return names;
+}
+
+void GeneratorOptions::applyPreset(const std::string& name, const std::string& path) {
+  core::require(std::find(presets().begin(), presets().end(), name) != presets().end(), path,
+                "unknown preset '" + name + "'; expected one of none, paper_scale");
+  preset = name;
+  if (name == "paper_scale") {
+    style = "flat";
+    size = {24.0, 16.0};
+    min_rooms = 10;
+    max_rooms = 14;
+  }
+}
+
 void GeneratorOptions::read(core::ConfigNode node) {
+  std::string named = preset;
+  node.getChoice("preset", named, presets());
+  applyPreset(named, node.pathOf("preset"));
   node.get("seed", seed);
-  node.getChoice("style", style, {"apartment", "office"});
+  node.getChoice("style", style, styles());
   node.get("size", size);
   node.get("min_rooms", min_rooms);
   node.get("max_rooms", max_rooms);
@@ -57,7 +82,8 @@ void GeneratorOptions::read(core::ConfigNode node) {
 
 void GeneratorOptions::validate(const std::string& path) const {
   using core::require;
-  require(style == "apartment" || style == "office", path + ".style", "must be apartment or office");
+  require(std::find(styles().begin(), styles().end(), style) != styles().end(), path + ".style",
+          "must be apartment, office or flat");
   require(min_room_side >= 1.5 && max_room_side >= min_room_side, path + ".min_room_side",
           "needs 1.5 <= min_room_side <= max_room_side");
   require(size.x() >= min_room_side && size.y() >= min_room_side && size.x() <= 60 && size.y() <= 60,

@@ -2,6 +2,9 @@
 
 #include <set>
 
+#include <yaml-cpp/yaml.h>
+
+#include "scx/core/config.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
@@ -52,7 +55,7 @@ TEST(WorldGenerator, SameSeedGivesByteIdenticalFiles) {
 }
 
 TEST(WorldGenerator, WorldsAreClosedConnectedAndFurnished) {
-  for (const std::string style : {"apartment", "office"})
+  for (const std::string style : {"apartment", "office", "flat"})
     for (uint64_t seed = 0; seed < 6; ++seed) {
       sim::GeneratorOptions o;
       o.seed = seed;
@@ -102,4 +105,26 @@ TEST(WorldGenerator, SizeKnobFromOneRoomToLargeFloors) {
   sim::GeneratorOptions bad;
   bad.size = {1.0, 10.0};
   EXPECT_THROW(sim::generateWorld(bad), Error);
+}
+
+TEST(WorldGenerator, ThePaperScalePresetIsALargeFlatWithACorridor) {
+  sim::GeneratorOptions o;
+  o.read(core::ConfigNode(YAML::Load("{preset: paper_scale, seed: 3, max_rooms: 12}"), "world.generator"));
+  EXPECT_EQ(o.preset, "paper_scale");
+  EXPECT_EQ(o.style, "flat");
+  EXPECT_EQ(o.size, Eigen::Vector2d(24.0, 16.0));
+  EXPECT_EQ(o.min_rooms, 10);
+  EXPECT_EQ(o.max_rooms, 12);  // a key beside the preset overrides it
+  EXPECT_EQ(o.seed, 3u);
+  const sim::World w = sim::generateWorld(o);
+  const auto g = sim::buildGroundTruth(w, 0.08);
+  const auto [free, reached] = freeSlice(g, 1.0, o.size);
+  EXPECT_GT(static_cast<double>(reached), 0.97 * free);
+  EXPECT_NEAR(w.bounds().max().x() - w.bounds().min().x(), 24.0, 0.21);
+  try {
+    sim::GeneratorOptions().read(core::ConfigNode(YAML::Load("{preset: huge}"), "world.generator"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "world.generator.preset: unknown value 'huge'; expected one of none, paper_scale");
+  }
 }
