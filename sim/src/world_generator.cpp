@@ -55,8 +55,10 @@ void GeneratorOptions::applyPreset(const std::string& name, const std::string& p
   if (name == "paper_scale") {
     style = "flat";
     size = {24.0, 16.0};
-    min_rooms = 10;
-    max_rooms = 14;
+    min_rooms = 12;
+    max_rooms = 18;
+    max_room_side = 6.0;
+    furniture_density = 1.5;
   }
 }
 

@@ -109,12 +109,13 @@ TEST(WorldGenerator, SizeKnobFromOneRoomToLargeFloors) {
 
 TEST(WorldGenerator, ThePaperScalePresetIsALargeFlatWithACorridor) {
   sim::GeneratorOptions o;
-  o.read(core::ConfigNode(YAML::Load("{preset: paper_scale, seed: 3, max_rooms: 12}"), "world.generator"));
+  o.read(core::ConfigNode(YAML::Load("{preset: paper_scale, seed: 3, max_rooms: 14}"), "world.generator"));
   EXPECT_EQ(o.preset, "paper_scale");
   EXPECT_EQ(o.style, "flat");
   EXPECT_EQ(o.size, Eigen::Vector2d(24.0, 16.0));
-  EXPECT_EQ(o.min_rooms, 10);
-  EXPECT_EQ(o.max_rooms, 12);  // a key beside the preset overrides it
+  EXPECT_EQ(o.min_rooms, 12);
+  EXPECT_EQ(o.furniture_density, 1.5);
+  EXPECT_EQ(o.max_rooms, 14);  // a key beside the preset overrides it
   EXPECT_EQ(o.seed, 3u);
   const sim::World w = sim::generateWorld(o);
   const auto g = sim::buildGroundTruth(w, 0.08);

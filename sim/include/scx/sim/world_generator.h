@@ -10,8 +10,8 @@
 // Presets: named sets of these options, applied before the keys written beside them (which then
 // override them). `paper_scale` is a world of the paper's scale (Sec. VI: SC-Explorer needs
 // 8.5 min to C = 80 %; the paper gives no dimensions, the release's large_flat bounds its map to
-// 30 x 20 m): a 24 x 16 m flat of 10 to 14 rooms and a corridor along its length, furnished as
-// every other room is.
+// 30 x 20 m): a 24 x 16 m flat of 12 to 18 rooms (sides up to 6 m) along a corridor, with 1.5 times
+// the furniture of the default rooms (the paper's simulated flats are fully furnished).
 #include <cstdint>
 #include <string>
 #include <vector>
