@@ -32,7 +32,13 @@
 namespace scx::experiments {
 namespace {
 
-using Named = std::vector<std::pair<std::string, std::vector<std::string>>>;
+// A named override set; a variant may apply to some of the sweep's scenarios only.
+struct NamedOverrides {
+  std::string name;
+  std::vector<std::string> sets;       // --set assignments
+  std::vector<std::string> scenarios;  // the scenario names (file stems) it applies to; empty: all
+};
+using Named = std::vector<NamedOverrides>;
 
 // Every entry of a list of --set assignments is key=value.
 void requireAssignments(const std::vector<std::string>& list, const std::string& path) {
@@ -49,11 +55,13 @@ std::vector<std::string> readAssignments(const YAML::Node& list, const std::stri
   return out;
 }
 
-// A mapping of names to lists of --set assignments, in file order; its keys are free names.
-Named readNamedOverrides(core::ConfigNode& node, const std::string& key, const std::string& fallback) {
+// A mapping of names to lists of --set assignments, in file order; its keys are free names. Where
+// `restrictable`, an entry may instead be {scenarios: [names], set: [key=value, ...]}.
+Named readNamedOverrides(core::ConfigNode& node, const std::string& key, const std::string& fallback,
+                         bool restrictable) {
   const YAML::Node map = node.yaml()[key];
   node.child(key);  // marks the key as read; the names inside are the user's
-  if (!map) return {{fallback, {}}};
+  if (!map) return {{fallback, {}, {}}};
   if (!map.IsMap() || map.size() == 0)
     throw Error(node.pathOf(key) + ": expected a non-empty mapping of name: [key=value, ...]");
   Named out;
@@ -62,7 +70,18 @@ Named readNamedOverrides(core::ConfigNode& node, const std::string& key, const s
     const std::string path = node.pathOf(key) + "." + name;
     if (name.empty() || name.find_first_of("/ _") != std::string::npos)
       throw Error(path + ": names may not contain '/', ' ' or '_'");
-    out.push_back({name, readAssignments(kv.second, path)});
+    if (restrictable && kv.second.IsMap()) {
+      core::ConfigNode entry(kv.second, path);
+      NamedOverrides named{name, {}, {}};
+      entry.get("scenarios", named.scenarios);
+      if (named.scenarios.empty()) throw Error(path + ".scenarios: expected a non-empty list of scenario names");
+      entry.get("set", named.sets);
+      requireAssignments(named.sets, path + ".set");
+      entry.finish();
+      out.push_back(named);
+    } else {
+      out.push_back({name, readAssignments(kv.second, path), {}});
+    }
   }
   return out;
 }
@@ -123,8 +142,8 @@ SweepSpec readSweep(const std::string& path) {
     spec.report = YAML::Clone(node.yaml()["report"]);
     node.child("report");  // checked below, once the groups are known
   }
-  const Named variants = readNamedOverrides(node, "variants", "base");
-  const Named worlds = readNamedOverrides(node, "worlds", "default");
+  const Named variants = readNamedOverrides(node, "variants", "base", true);
+  const Named worlds = readNamedOverrides(node, "worlds", "default", false);
   std::vector<double> seeds;
   int seed_count = 0;
   node.get("seeds", seeds);
@@ -157,11 +176,16 @@ SweepSpec readSweep(const std::string& path) {
   };
   if (!record_scenario.empty())
     for (const auto& v : variants)
-      if (v.first == "record") throw Error(node.pathOf("variants") + ".record: the name is taken by the recording runs");
+      if (v.name == "record") throw Error(node.pathOf("variants") + ".record: the name is taken by the recording runs");
+  const auto stem = [](const std::string& file) { return std::filesystem::path(file).stem().string(); };
+  for (const auto& v : variants)
+    for (const auto& name : v.scenarios)
+      if (std::none_of(scenarios.begin(), scenarios.end(), [&](const std::string& f) { return stem(f) == name; }))
+        throw Error(node.pathOf("variants") + "." + v.name + ".scenarios: no scenario '" + name + "' in this sweep");
   // With a recording stage, one recording per world and seed; its followers share its shard.
   std::map<std::pair<std::string, double>, const SweepRun*> recordings;
   if (!record_scenario.empty()) {
-    for (const auto& [world, world_sets] : worlds)
+    for (const auto& [world, world_sets, unused] : worlds)
       for (const double seed : seeds) {
         SweepRun run = makeRun(record_scenario, "record", record_overrides, world, world_sets, seed);
         run.records = true;
@@ -172,8 +196,9 @@ SweepSpec readSweep(const std::string& path) {
   }
   std::vector<SweepRun> followers;
   for (const auto& scenario : scenarios)
-    for (const auto& [variant, variant_sets] : variants)
-      for (const auto& [world, world_sets] : worlds)
+    for (const auto& [variant, variant_sets, only] : variants) {
+      if (!only.empty() && std::find(only.begin(), only.end(), stem(scenario)) == only.end()) continue;
+      for (const auto& [world, world_sets, unused] : worlds)
         for (const double seed : seeds) {
           SweepRun run = makeRun(scenario, variant, variant_sets, world, world_sets, seed);
           run.shard_key = spec.runs.size() + followers.size();
@@ -183,6 +208,7 @@ SweepSpec readSweep(const std::string& path) {
           }
           followers.push_back(run);
         }
+    }
   spec.runs.insert(spec.runs.end(), followers.begin(), followers.end());
   // Two runs of one id would share a folder and count twice in the report.
   std::map<std::string, size_t> ids;

@@ -1,6 +1,8 @@
 # Impact of the information gains (Sec. VI-F, tab:ig, fig:ig): one planner on the hierarchical map
-# (conservative, non-blocking, tau_c = 0), only the gain varied, each once with the network's
-# completions and once with the oracle's (perfect completions: the gains' potential).
+# (conservative, non-blocking, tau_c = 0), only the gain varied, each with the network's completions
+# and with both oracles (perfect completions: the gains' potential): `-oracle` the oracle
+# predictor's ground truth inside each prediction volume, `-oraclemap` the release's oracle map
+# (the whole ground truth of observable space from t = 0, planner.completions: ground_truth).
 #   full:  build/bin/scx sweep --config experiments/sweeps/information_gains.yaml --jobs 2 --out out/information_gains
 #   smoke: ... --seeds 0 --worlds w0 --set mission.budget_s=20 --set world.generator.size=6,5
 name: information_gains
@@ -16,6 +18,11 @@ variants:
   occ-oracle: ["planner.gain.kind=occ", "predictor.kind=oracle"]
   conf-oracle: ["planner.gain.kind=conf", "predictor.kind=oracle"]
   exp-oracle: ["planner.gain.kind=exp", "predictor.kind=oracle"]
+  sc-oraclemap: ["planner.gain.kind=sc", "planner.completions=ground_truth"]
+  hybrid-oraclemap: ["planner.gain.kind=hybrid", "planner.completions=ground_truth"]
+  occ-oraclemap: ["planner.gain.kind=occ", "planner.completions=ground_truth"]
+  conf-oraclemap: ["planner.gain.kind=conf", "planner.completions=ground_truth"]
+  exp-oraclemap: ["planner.gain.kind=exp", "planner.completions=ground_truth"]
 worlds:
   w0: ["world.seed=0"]
   w1: ["world.seed=1"]
@@ -28,13 +35,13 @@ report:
   title: Impact of information gains (Sec. VI-F, tab:ig)
   tables:
     - kind: gains
-      columns: [Network, Oracle]
+      columns: [Network, Oracle volumes, Oracle map]
       rows:
-        - {label: SC-Gain, groups: [sc_explorer/sc-network, sc_explorer/sc-oracle]}
-        - {label: Hybrid, groups: [sc_explorer/hybrid-network, sc_explorer/hybrid-oracle]}
-        - {label: Occupied, groups: [sc_explorer/occ-network, sc_explorer/occ-oracle]}
-        - {label: Confidence, groups: [sc_explorer/conf-network, sc_explorer/conf-oracle]}
-        - {label: Exp. Gain, groups: [sc_explorer/exp-network, sc_explorer/exp-oracle]}
+        - {label: SC-Gain, groups: [sc_explorer/sc-network, sc_explorer/sc-oracle, sc_explorer/sc-oraclemap]}
+        - {label: Hybrid, groups: [sc_explorer/hybrid-network, sc_explorer/hybrid-oracle, sc_explorer/hybrid-oraclemap]}
+        - {label: Occupied, groups: [sc_explorer/occ-network, sc_explorer/occ-oracle, sc_explorer/occ-oraclemap]}
+        - {label: Confidence, groups: [sc_explorer/conf-network, sc_explorer/conf-oracle, sc_explorer/conf-oraclemap]}
+        - {label: Exp. Gain, groups: [sc_explorer/exp-network, sc_explorer/exp-oracle, sc_explorer/exp-oraclemap]}
   figures:
     - kind: curves
       name: ig

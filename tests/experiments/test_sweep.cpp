@@ -62,6 +62,42 @@ TEST(Sweep, CrossProductInAFixedOrder) {
   EXPECT_THROW(experiments::parseShard("x", i, n), Error);
 }
 
+TEST(Sweep, AVariantMayApplyToSomeScenariosOnly) {
+  const std::string dir = test::tempPath("sweep_restricted");
+  writeSweep(dir);
+  core::writeTextAtomic(dir + "/hall.yaml", core::readText(dir + "/room.yaml"));
+  core::writeTextAtomic(dir + "/only.yaml", R"(
+scenarios: [room.yaml, hall.yaml]
+variants:
+  base: []
+  exp: {scenarios: [hall], set: ["planner.gain.kind=sc"]}
+seeds: [0]
+)");
+  const auto spec = experiments::loadSweep(dir + "/only.yaml");
+  std::vector<std::string> ids;
+  for (const auto& r : spec.runs) ids.push_back(r.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"room__base__default__seed0", "hall__base__default__seed0",
+                                           "hall__exp__default__seed0"}));
+  EXPECT_EQ(spec.runs[2].overrides, (std::vector<std::string>{"planner.gain.kind=sc", "seed=0"}));
+  core::writeTextAtomic(dir + "/typo.yaml", R"(
+scenarios: [room.yaml]
+variants: {exp: {scenarios: [hal], set: ["planner.gain.kind=sc"]}}
+seeds: [0]
+)");
+  try {
+    experiments::loadSweep(dir + "/typo.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "/typo.yaml: variants.exp.scenarios: no scenario 'hal' in this sweep");
+  }
+  core::writeTextAtomic(dir + "/typo.yaml", R"(
+scenarios: [room.yaml]
+variants: {exp: {scenarios: [room], sets: ["planner.gain.kind=sc"]}}
+seeds: [0]
+)");
+  EXPECT_THROW(experiments::loadSweep(dir + "/typo.yaml"), Error);
+}
+
 TEST(Sweep, RunsInParallelReportsCrashesAndResumes) {
   const std::string dir = test::tempPath("sweep_run");
   const auto spec = experiments::loadSweep(writeSweep(dir));

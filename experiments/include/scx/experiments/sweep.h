@@ -12,7 +12,8 @@
 //   scenarios: [../configs/sc_explorer.yaml, ../configs/active3d_tsdf.yaml]  # relative to this file
 //   variants:                       # named override sets (default: one set "base" without overrides)
 //     base: []
-//     no_confidence: ["map.view.kind=hierarchical"]
+//     noconfidence: ["map.view.kind=hierarchical"]
+//     exp: {scenarios: [sc_explorer], set: ["planner.gain.kind=exp"]}  # for these scenarios only
 //   worlds:                         # named world overrides (default: the scenarios' own world)
 //     w1000: ["world.seed=1000"]
 //     office: ["world.generator.style=office", "world.seed=1001"]
