@@ -1,5 +1,6 @@
 #include "scx/core/sc_prediction.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scx/core/config.h"
@@ -7,7 +8,33 @@
 
 namespace scx::core {
 
+const std::vector<std::string>& ScVolumeOptions::placements() {
+  static const std::vector<std::string> names{"ahead", "points_min"};
+  return names;
+}
+
+VoxelIndex ScVolumeOptions::origin(const DepthFrame& frame) const {
+  if (placement == "ahead") return origin(frame.T_W_C);
+  // The release's: the minimum corner of the returns in the world frame. A frame without any return
+  // places the volume at the camera.
+  Eigen::Vector2d lo = frame.T_W_C.translation().head<2>();
+  bool any = false;
+  const CameraIntrinsics& k = frame.intrinsics;
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      const float d = frame.at(u, v);
+      if (!(d > 0.0f)) continue;
+      const Eigen::Vector2d p = (frame.T_W_C * (k.pixelRay(u, v) * d)).head<2>();
+      lo = any ? lo.cwiseMin(p) : p;
+      any = true;
+    }
+  return {static_cast<int>(std::lround(lo.x() / voxel_size)), static_cast<int>(std::lround(lo.y() / voxel_size)),
+          static_cast<int>(std::lround(z_min / voxel_size))};
+}
+
 VoxelIndex ScVolumeOptions::origin(const Eigen::Isometry3d& T_W_C) const {
+  require(placement == "ahead", "predictor.volume.placement",
+          "'" + placement + "' places the volume from the depth image, which is not at hand here");
   const double heading = cameraHeading(T_W_C);
   const Eigen::Vector3d c = T_W_C.translation();
   const double centre_x = c.x() + ahead * std::cos(heading);
@@ -21,16 +48,18 @@ VoxelIndex ScVolumeOptions::origin(const Eigen::Isometry3d& T_W_C) const {
 void ScVolumeOptions::validate(const std::string& path) const {
   require((dims.array() > 0).all() && (dims.array() <= 512).all(), path + ".dims", "must be in 1..512");
   require(std::isfinite(voxel_size) && voxel_size > 0, path + ".voxel_size", "must be positive");
+  require(std::find(placements().begin(), placements().end(), placement) != placements().end(),
+          path + ".placement", "must be ahead or points_min, got '" + placement + "'");
   require(std::isfinite(ahead), path + ".ahead", "must be finite");
   require(std::isfinite(z_min), path + ".z_min", "must be finite");
 }
 
-ScPrediction ScPrediction::empty(const ScVolumeOptions& options, const Eigen::Isometry3d& T_W_C, double time) {
+ScPrediction ScPrediction::empty(const ScVolumeOptions& options, const DepthFrame& frame) {
   ScPrediction p;
-  p.time = time;
-  p.T_W_C = T_W_C;
+  p.time = frame.time;
+  p.T_W_C = frame.T_W_C;
   p.voxel_size = options.voxel_size;
-  p.origin = options.origin(T_W_C);
+  p.origin = options.origin(frame);
   p.dims = options.dims;
   p.probs.assign(p.voxelCount() * kNumClasses, 0.0f);
   p.valid.assign(p.voxelCount(), 0);

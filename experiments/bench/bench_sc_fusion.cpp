@@ -52,9 +52,9 @@ class HalfObservedLayer : public scx::maps::MeasuredLayer {
 };
 
 scx::core::ScPrediction networkLikePrediction() {
-  const scx::core::ScVolumeOptions volume;
-  scx::core::ScPrediction p =
-      scx::core::ScPrediction::empty(volume, scx::core::cameraPose({1.3, -0.7, 1.2}, 0.4), 0.0);
+  scx::core::DepthFrame frame;
+  frame.T_W_C = scx::core::cameraPose({1.3, -0.7, 1.2}, 0.4);
+  scx::core::ScPrediction p = scx::core::ScPrediction::empty(scx::core::ScVolumeOptions{}, frame);
   scx::core::Rng rng(1);
   for (size_t i = 0; i < p.voxelCount(); ++i) {
     p.valid[i] = 1;

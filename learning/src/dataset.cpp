@@ -79,6 +79,8 @@ void DatasetOptions::validate(const std::string& path) const {
   world.validate(path + ".world");
   camera.validate(path + ".camera");
   volume.validate(path + ".volume");
+  core::require(volume.placement == "ahead", path + ".volume.placement",
+                "datasets record the 'ahead' placement only, not '" + volume.placement + "'");
   sampling.validate(path + ".sampling");
 }
 

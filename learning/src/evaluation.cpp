@@ -51,7 +51,7 @@ ScEvaluation evaluate(ScPredictor& predictor, const ScDataset& data,
     const auto start = std::chrono::steady_clock::now();
     const core::ScPrediction p = predictor.predict(s.frame);
     e.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (p.origin != data.volume.origin(s.frame.T_W_C) || p.dims != data.volume.dims)
+    if (p.origin != data.volume.origin(s.frame) || p.dims != data.volume.dims)
       throw Error("evaluation: predictor '" + predictor.kind() + "' places its volume differently from the dataset");
     accumulate(e, p, s);
     if (progress) progress(n + 1, data.samples.size());

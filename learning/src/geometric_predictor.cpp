@@ -24,7 +24,7 @@ core::ScPrediction GeometricPredictor::predict(const core::DepthFrame& frame) {
   const NetworkInput in = makeNetworkInput(frame, volume_, 1.0);
   const Eigen::Vector3i d = volume_.dims;
   const double v = volume_.voxel_size;
-  const int z0 = volume_.origin(frame.T_W_C).z();
+  const int z0 = volume_.origin(frame).z();
   auto index = [&](int x, int y, int z) { return static_cast<size_t>(x) + static_cast<size_t>(d.x()) * (y + static_cast<size_t>(d.y()) * z); };
   auto surface = [&](int x, int y, int z) { return in.view[index(x, y, z)] == ViewClass::ObservedSurface; };
   auto layerBottom = [&](int z) { return (z0 + z) * v; };
@@ -65,7 +65,7 @@ core::ScPrediction GeometricPredictor::predict(const core::DepthFrame& frame) {
     }
   }
 
-  core::ScPrediction p = core::ScPrediction::empty(volume_, frame.T_W_C, frame.time);
+  core::ScPrediction p = core::ScPrediction::empty(volume_, frame);
   std::fill(p.valid.begin(), p.valid.end(), 1);
   for (int z = 0; z < d.z(); ++z)
     for (int y = 0; y < d.y(); ++y)

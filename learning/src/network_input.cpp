@@ -15,7 +15,7 @@ double maxDepthOfPixel(const core::CameraIntrinsics& k, int u, int v) { return k
 
 std::vector<int64_t> pixelToVoxel(const core::DepthFrame& frame, const core::ScVolumeOptions& volume) {
   const auto& k = frame.intrinsics;
-  const core::VoxelIndex origin = volume.origin(frame.T_W_C);
+  const core::VoxelIndex origin = volume.origin(frame);
   const auto spare = static_cast<int64_t>(volume.voxelCount());
   std::vector<int64_t> out(static_cast<size_t>(k.width) * k.height, spare);
   for (int v = 0; v < k.height; ++v)
@@ -44,7 +44,7 @@ NetworkInput makeNetworkInput(const core::DepthFrame& frame, const core::ScVolum
   for (int64_t i : in.pixel_voxel)
     if (i < static_cast<int64_t>(n)) in.view[static_cast<size_t>(i)] = ViewClass::ObservedSurface;
 
-  const core::VoxelIndex origin = volume.origin(frame.T_W_C);
+  const core::VoxelIndex origin = volume.origin(frame);
   const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const double truncation = kTsdfTruncationVoxels * volume.voxel_size;
   float* tsdf = in.channels.data();
@@ -99,7 +99,7 @@ std::vector<float> positionAwareWeights(const std::vector<uint8_t>& labels, cons
 
 core::ScPrediction predictionFromClassPlanes(const std::vector<float>& planes, const core::ScVolumeOptions& volume,
                                              const core::DepthFrame& frame, const std::vector<uint8_t>& valid) {
-  core::ScPrediction p = core::ScPrediction::empty(volume, frame.T_W_C, frame.time);
+  core::ScPrediction p = core::ScPrediction::empty(volume, frame);
   const size_t n = p.voxelCount();
   if (planes.size() != n * core::kNumClasses) throw Error("predictionFromClassPlanes: planes do not match the volume");
   if (!valid.empty() && valid.size() != n) throw Error("predictionFromClassPlanes: valid mask does not match the volume");

@@ -27,6 +27,9 @@ std::unique_ptr<NetworkPredictor> NetworkPredictor::fromOptions(const NetworkOpt
   options.validate("predictor.network");
   auto network = std::make_shared<ScNetwork>(ScNetwork::load(core::findDataFile(options.model)));
   const core::ScVolumeOptions& trained = network->conventions().volume;
+  if (trained.placement != volume.placement)
+    throw Error(options.model + ": trained for predictor.volume.placement '" + trained.placement + "', not '" +
+                volume.placement + "' (model files record no other placement yet)");
   if (trained.dims != volume.dims || std::abs(trained.voxel_size - volume.voxel_size) > 1e-9 ||
       std::abs(trained.ahead - volume.ahead) > 1e-9 || std::abs(trained.z_min - volume.z_min) > 1e-9)
     throw Error(options.model + ": incompatible model: trained for another prediction volume than predictor.volume");

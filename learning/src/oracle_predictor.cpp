@@ -21,7 +21,7 @@ OraclePredictor::OraclePredictor(const core::GroundTruthGrid& ground_truth, cons
 }
 
 core::ScPrediction OraclePredictor::predict(const core::DepthFrame& frame) {
-  core::ScPrediction p = core::ScPrediction::empty(volume_, frame.T_W_C, frame.time);
+  core::ScPrediction p = core::ScPrediction::empty(volume_, frame);
   for (int z = 0; z < p.dims.z(); ++z)
     for (int y = 0; y < p.dims.y(); ++y)
       for (int x = 0; x < p.dims.x(); ++x) {

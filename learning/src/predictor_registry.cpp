@@ -44,6 +44,7 @@ void readVolume(core::ConfigNode node, core::ScVolumeOptions& volume) {
     }
   }
   node.get("voxel_size", volume.voxel_size);
+  node.getChoice("placement", volume.placement, core::ScVolumeOptions::placements());
   node.get("ahead", volume.ahead);
   node.get("z_min", volume.z_min);
   node.finish();

@@ -60,7 +60,7 @@ TEST(OraclePredictor, PredictsTheGroundTruthInsideTheGrid) {
   EXPECT_TRUE(oracle.bypassesFusion());
   for (const auto& frame : frames()) {
     const auto p = oracle.predict(frame);
-    EXPECT_EQ(p.origin, scx::core::ScVolumeOptions{}.origin(frame.T_W_C));
+    EXPECT_EQ(p.origin, scx::core::ScVolumeOptions{}.origin(frame));
     EXPECT_EQ(p.time, frame.time);
     size_t valid = 0;
     for (size_t i = 0; i < p.voxelCount(); ++i) {

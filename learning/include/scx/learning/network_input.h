@@ -31,7 +31,7 @@ struct NetworkInput {
 // Truncation of the flipped TSDF, in voxels.
 constexpr double kTsdfTruncationVoxels = 3.0;
 
-// The volume sits where volume.origin(frame.T_W_C) puts it. depth_scale divides the depth input.
+// The volume sits where volume.origin(frame) puts it. depth_scale divides the depth input.
 NetworkInput makeNetworkInput(const core::DepthFrame& frame, const core::ScVolumeOptions& volume, double depth_scale);
 
 // Only the pixel-to-voxel map (what makeNetworkInput computes first).
