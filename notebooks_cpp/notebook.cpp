@@ -1,6 +1,9 @@
 #include "notebook.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -38,6 +41,16 @@ void runSweepOf(const Args& args, const std::string& study) {
                 " (see " + args.in + "/runs/<id>/explore.log)");
 }
 
+// Adds the runs and groups of `more` to `into`; a group in both would mix two sweeps' runs.
+void mergeRuns(SweepResults& into, const SweepResults& more) {
+  for (const std::string& g : more.groups)
+    if (std::find(into.groups.begin(), into.groups.end(), g) != into.groups.end())
+      throw Error("--also " + more.dir + ": group " + g + " is in " + into.dir + " too");
+  into.runs.insert(into.runs.end(), more.runs.begin(), more.runs.end());
+  into.groups.insert(into.groups.end(), more.groups.begin(), more.groups.end());
+  into.notes.insert(into.notes.end(), more.notes.begin(), more.notes.end());
+}
+
 }  // namespace
 
 void Notebook::section(const std::string& title) { md_ += "\n## " + title + "\n\n"; }
@@ -57,6 +70,32 @@ void Notebook::table(const std::vector<std::string>& header, const std::vector<s
 }
 
 std::string fixed(double value, int digits) { return std::isnan(value) ? "-" : fmt::format("{:.{}f}", value, digits); }
+
+double timeTo(const experiments::RunResult& run, MetricField field, double target) {
+  return experiments::targetTime({&run}, VoxelSet::All, field, target).seconds.mean;
+}
+
+PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& baseline, const std::string& group,
+                            MetricField field, double target) {
+  std::map<std::pair<std::string, unsigned long long>, const experiments::RunResult*> base;
+  for (const auto* run : results.runsOf(baseline)) base[{run->world, run->seed}] = run;
+  PairedSpeedUp out;
+  std::vector<double> ups;
+  for (const auto* run : results.runsOf(group)) {
+    const auto it = base.find({run->world, run->seed});
+    if (it == base.end()) continue;
+    const double t_base = timeTo(*it->second, field, target), t = timeTo(*run, field, target);
+    ups.push_back(experiments::speedUp(t_base, t));
+    ++out.pairs;
+    out.faster += t < t_base;
+  }
+  out.speed_up = experiments::meanStd(ups);
+  return out;
+}
+
+std::string plusMinus(const experiments::MeanStd& m, double scale, int digits) {
+  return fixed(scale * m.mean, digits) + " ± " + fixed(scale * m.std, digits);
+}
 
 double meanMinutesTo(const SweepResults& results, const std::string& group, MetricField field, double target) {
   return experiments::targetTime(results.runsOf(group), VoxelSet::All, field, target).seconds.mean / 60.0;
@@ -111,6 +150,7 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
   app.add_flag("--smoke", args.smoke, "with --run: first world and seed, 10-second missions in a small world");
   app.add_flag("--skip-missing", args.skip_missing, "read a sweep still running: leave out its unfinished runs (noted)");
   app.add_option("--in", args.in, "the sweep's output directory")->required();
+  app.add_option("--also", args.also, "further finished sweep outputs to read beside --in (repeatable)");
   app.add_option("--out", args.out, "report directory")->required();
   try {
     app.parse(argc, argv);
@@ -119,16 +159,30 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
   }
   try {
     if (args.run) runSweepOf(args, study);
-    const SweepResults results = experiments::loadSweepResults(args.in, args.skip_missing);
+    SweepResults results = experiments::loadSweepResults(args.in, args.skip_missing);
+    for (const std::string& dir : args.also) mergeRuns(results, experiments::loadSweepResults(dir, args.skip_missing));
     Notebook nb;
     analyse(results, nb);
-    experiments::ReportOptions options;
-    options.skip_missing = args.skip_missing;
-    options.command = "notebook_" + study + " --in " + args.in + " --out " + args.out;
-    const auto report = experiments::writeReport(args.in, args.out, options);
+    std::string command = "notebook_" + study + " --in " + args.in;
+    for (const std::string& dir : args.also) command += " --also " + dir;
+    command += " --out " + args.out;
+    // Each sweep's own report: the first in REPORT_DIR, the others in subfolders named after them.
+    std::string reports;
+    size_t figures = 0;
+    std::vector<std::string> dirs{args.in};
+    dirs.insert(dirs.end(), args.also.begin(), args.also.end());
+    for (size_t k = 0; k < dirs.size(); ++k) {
+      experiments::ReportOptions options;
+      options.skip_missing = args.skip_missing;
+      options.command = command;
+      const std::string out = k == 0 ? args.out : args.out + "/" + std::filesystem::path(dirs[k]).filename().string();
+      const auto report = experiments::writeReport(dirs[k], out, options);
+      reports += "\n---\n\n" + core::readText(report.markdown);
+      figures += report.figures.size();
+    }
     const std::string path = args.out + "/notebook.md";
-    core::writeTextAtomic(path, "# " + title + "\n" + nb.markdown() + "\n---\n\n" + core::readText(report.markdown));
-    std::cout << "wrote " << path << " (with " << report.figures.size() << " figures)\n";
+    core::writeTextAtomic(path, "# " + title + "\n" + nb.markdown() + reports);
+    std::cout << "wrote " << path << " (with " << figures << " figures)\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "notebook_" << study << ": error: " << e.what() << "\n";

@@ -5,10 +5,11 @@
 // `scx report`, written beside it). Its comments carry the narrative; its code is the analysis.
 //
 //   build/bin/notebook_<study> [--run [--jobs N] [--worlds A,B] [--seeds 0,1] [--smoke]] [--skip-missing]
-//                              --in SWEEP_DIR --out REPORT_DIR
+//                              --in SWEEP_DIR [--also SWEEP_DIR ...] --out REPORT_DIR
 // --run runs the sweep into SWEEP_DIR first (resumable; --worlds/--seeds a part of it; --smoke: its
-// first world and seed with 10-second missions in a small world, as the test suite does). Run from
-// the repository root.
+// first world and seed with 10-second missions in a small world, as the test suite does). --also
+// reads the runs of further finished sweeps beside it (their groups must differ from the first's;
+// their reports are appended too). Run from the repository root.
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ using experiments::VoxelSet;
 
 struct Args {
   std::string in, out;
+  std::vector<std::string> also;          // further sweep outputs read beside `in`
   bool run = false, smoke = false, skip_missing = false;
   int jobs = 1;
   std::vector<std::string> worlds;        // --run: only these of the sweep's worlds
@@ -49,6 +51,21 @@ std::string fixed(double value, int digits = 1);
 std::string minutesTo(const SweepResults& results, const std::string& group, MetricField field, double target);
 // The mean time itself [min] (unreached runs at the budget).
 double meanMinutesTo(const SweepResults& results, const std::string& group, MetricField field, double target);
+
+// A run's time to `target` of a metric [s], its budget where never reached, as the report counts it.
+double timeTo(const experiments::RunResult& run, MetricField field, double target);
+
+// SC-Explorer-style comparisons: runs of two groups paired by (world, seed). speed_up is
+// T_baseline / T_group - 1 per pair (positive: the group is faster), mean and sample std over the
+// pairs; `faster` counts the pairs where the group reached the target sooner.
+struct PairedSpeedUp {
+  experiments::MeanStd speed_up;
+  size_t pairs = 0, faster = 0;
+};
+PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& baseline, const std::string& group,
+                            MetricField field, double target);
+// "12.3 ± 4.5" of a MeanStd times `scale`.
+std::string plusMinus(const experiments::MeanStd& m, double scale, int digits);
 
 // A column of a comparison with the paper: its title and how scx's figure of a group is computed.
 struct Column {

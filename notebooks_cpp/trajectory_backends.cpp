@@ -27,31 +27,12 @@ const std::vector<std::pair<std::string, std::string>> kSystems = {{"sc_explorer
 const std::vector<std::pair<std::string, std::string>> kExecutions = {
     {"ramp", "ramp / on arrival (paper)"}, {"ceres", "ceres / on arrival"}, {"continuous", "ceres / ahead"}};
 
-// A run's time to `target` of a metric [s], its budget where never reached, as the report counts it.
-double timeTo(const RunResult& run, MetricField field, double target) {
-  return scx::experiments::targetTime({&run}, VoxelSet::All, field, target).seconds.mean;
-}
-
 // The runs of a group by (world, seed).
 std::map<std::pair<std::string, unsigned long long>, const RunResult*> byPair(const SweepResults& r,
                                                                               const std::string& group) {
   std::map<std::pair<std::string, unsigned long long>, const RunResult*> out;
   for (const RunResult* run : r.runsOf(group)) out[{run->world, run->seed}] = run;
   return out;
-}
-
-// Paired speed-up of `group` over `paper` to a target, mean and std over the pairs both have.
-scx::experiments::MeanStd pairedSpeedUp(const SweepResults& r, const std::string& paper, const std::string& group,
-                                        MetricField field, double target) {
-  const auto a = byPair(r, paper), b = byPair(r, group);
-  std::vector<double> ups;
-  for (const auto& [key, run] : b)
-    if (a.count(key)) ups.push_back(scx::experiments::speedUp(timeTo(*a.at(key), field, target), timeTo(*run, field, target)));
-  return scx::experiments::meanStd(ups);
-}
-
-std::string plusMinus(const scx::experiments::MeanStd& m, double scale, int digits) {
-  return fixed(scale * m.mean, digits) + " ± " + fixed(scale * m.std, digits);
 }
 
 // Mean and std of a flight figure over a group's runs (NaN values left out).
@@ -113,8 +94,8 @@ int main(int argc, char** argv) {
         const auto paper_speed =
             flightStat(r.runsOf(paper), [](const scx::experiments::FlightSummary& f) { return f.mean_speed_mps; });
         rows.push_back({system_label + ", " + label,
-                        plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::C, 0.8), 100, 1),
-                        plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::M, 0.8), 100, 1),
+                        plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::C, 0.8).speed_up, 100, 1),
+                        plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::M, 0.8).speed_up, 100, 1),
                         plusMinus(speed, 1, 2) + " (paper's: " + plusMinus(paper_speed, 1, 2) + ")"});
       }
     nb.table({"system, execution", "T_C80 speed-up [%]", "T_M80 speed-up [%]", "mean speed [m/s]"}, rows);

@@ -142,6 +142,7 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
     throw Error("run id '" + id + "': expected <scenario>__<variant>__<world>__seed<k>");
   RunResult run;
   run.id = id;
+  run.dir = run_dir;
   run.group = parts[0] + "/" + parts[1];
   run.world = parts[2];
   run.seed = std::stoull(parts[3].substr(4));
