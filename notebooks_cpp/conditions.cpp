@@ -45,6 +45,11 @@ const std::vector<Comparison> kComparisons = {
     {"(d) recovery, collision checking", "scx's own before issue 16", "sc_explorer/scx", "active3d_tsdf/scx"},
     {"(d) against Active3D + SCFusion", "the release's (default)", "sc_explorer/release", "active3d_scfusion/release"},
     {"(d) against Active3D + SCFusion", "scx's own before issue 16", "sc_explorer/scx", "active3d_scfusion/scx"},
+    {"(d) within a system", "SC-Explorer: the release's against scx's own", "sc_explorer/release", "sc_explorer/scx", "", ""},
+    {"(d) within a system", "Active3D + TSDF: the release's against scx's own", "active3d_tsdf/release", "active3d_tsdf/scx",
+     "", ""},
+    {"(d) within a system", "Active3D + SCFusion: the release's against scx's own", "active3d_scfusion/release",
+     "active3d_scfusion/scx", "", ""},
     {"(a) gain on SC-Explorer's stack", "sc (eq:gain_sc, the paper's)", "sc_explorer/release", "active3d_tsdf/release"},
     {"(a) gain on SC-Explorer's stack", "exp (eq:gain_exploration)", "sc_explorer/exp", "active3d_tsdf/release"},
     {"(a) gain on SC-Explorer's stack", "hybrid (eq:gain_hybrid)", "sc_explorer/hybrid", "active3d_tsdf/release"},
@@ -151,11 +156,13 @@ int main(int argc, char** argv) {
                       minutesTo(r, c.ours, &MapMetrics::M, 0.8) + " / " + minutesTo(r, c.baseline, &MapMetrics::M, 0.8),
                       plusMinus(up_c.speed_up, 100, 1), count(up_c), plusMinus(up_m.speed_up, 100, 1), count(up_m)});
       const bool holds = (c.paper_c.empty() || ordering(up_c) == c.paper_c) && (c.paper_m.empty() || ordering(up_m) == c.paper_m);
-      verdicts.push_back({c.factor + ": " + c.condition, c.baseline, ordering(up_c), ordering(up_m), holds ? "yes" : "no",
+      const bool claimed = !c.paper_c.empty() || !c.paper_m.empty();
+      verdicts.push_back({c.factor + ": " + c.condition, c.baseline, ordering(up_c), ordering(up_m),
+                          claimed ? (holds ? "yes" : "no") : "(no claim)",
                           "T_M80 " + plusMinus(up_m.speed_up, 100, 1) + " % (" + count(up_m) + " pairs faster), T_C80 " +
                               plusMinus(up_c.speed_up, 100, 1) + " % (" + count(up_c) + ")"});
     }
-    nb.table({"factor", "condition", "SC-Explorer vs baseline", "T_C80 [min]", "T_M80 [min]", "T_C80 speed-up [%]",
+    nb.table({"factor", "condition", "group vs baseline", "T_C80 [min]", "T_M80 [min]", "T_C80 speed-up [%]",
               "faster to C80", "T_M80 speed-up [%]", "faster to M80"},
              rows);
     nb.section("How each group flew until M = 80 %");
@@ -170,7 +177,7 @@ int main(int argc, char** argv) {
         groups.push_back(g);
     howTheyFlew(r, groups, nb);
     nb.section("Where scx reproduces tab:full's ordering");
-    nb.paragraph("SC-Explorer against each baseline: faster or slower where the mean speed-up and most pairs agree, "
+    nb.paragraph("Each group against its baseline: faster or slower where the mean speed-up and most pairs agree, "
                  "mixed otherwise. tab:full's ordering: SC-Explorer faster than Active3D + voxblox and than Active3D + "
                  "SCFusion to C = 80 % and to M = 80 %, slower than the Oracle to C = 80 % (and within 3 % of it to "
                  "M = 80 %, no claim). `reproduces`: scx's ordering is the paper's on every target it claims.");

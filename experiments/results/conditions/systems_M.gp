@@ -1,0 +1,14 @@
+set terminal pngcairo size 900,600 enhanced font 'sans,11'
+set output 'systems_M.png'
+set title 'measured volume M'
+set xlabel 'time [min]'
+set ylabel 'measured volume M [%]'
+set yrange [0:100]
+set grid
+set key bottom right
+set style fill transparent solid 0.2 noborder
+plot 'systems_M.dat' index 0 using 1:($2-$3):($2+$3) with filledcurves lc 1 notitle, 'systems_M.dat' index 0 using 1:2 with lines lw 2 dt 1 lc 1 title 'SC-Explorer' noenhanced, 'systems_M.dat' index 1 using 1:($2-$3):($2+$3) with filledcurves lc 2 notitle, 'systems_M.dat' index 1 using 1:2 with lines lw 2 dt 1 lc 2 title 'Active3D + TSDF' noenhanced, 'systems_M.dat' index 2 using 1:($2-$3):($2+$3) with filledcurves lc 3 notitle, 'systems_M.dat' index 2 using 1:2 with lines lw 2 dt 1 lc 3 title 'Active3D + SCFusion' noenhanced, 'systems_M.dat' index 3 using 1:($2-$3):($2+$3) with filledcurves lc 4 notitle, 'systems_M.dat' index 3 using 1:2 with lines lw 2 dt 1 lc 4 title 'SC-Explorer (scx recovery)' noenhanced, 'systems_M.dat' index 4 using 1:($2-$3):($2+$3) with filledcurves lc 5 notitle, 'systems_M.dat' index 4 using 1:2 with lines lw 2 dt 1 lc 5 title 'Active3D + TSDF (scx recovery)' noenhanced, 'systems_M.dat' index 5 using 1:($2-$3):($2+$3) with filledcurves lc 6 notitle, 'systems_M.dat' index 5 using 1:2 with lines lw 2 dt 1 lc 6 title 'Active3D + SCFusion (scx recovery)' noenhanced
+set terminal pdfcairo size 6in,4in enhanced font 'sans,9'
+set output 'systems_M.pdf'
+replot
+set output
