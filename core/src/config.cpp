@@ -1,5 +1,6 @@
 #include "scx/core/config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <set>
@@ -44,14 +45,8 @@ void ConfigNode::getChoice(const std::string& key, std::string& value,
                            const std::vector<std::string>& allowed) {
   std::string v = value;
   get(key, v);
-  for (const auto& a : allowed)
-    if (a == v) {
-      value = v;
-      return;
-    }
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  throw Error(pathOf(key) + ": unknown value '" + v + "'; expected one of " + list);
+  requireChoice(v, allowed, pathOf(key));
+  value = v;
 }
 
 ConfigNode ConfigNode::child(const std::string& key) {
@@ -256,6 +251,13 @@ YAML::Node encode(const std::vector<std::string>& v) { return encodeList(v); }
 
 void require(bool condition, const std::string& path, const std::string& problem) {
   if (!condition) throw Error(path + ": " + problem);
+}
+
+void requireChoice(const std::string& value, const std::vector<std::string>& allowed, const std::string& path) {
+  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw Error(path + ": unknown value '" + value + "'; expected one of " + list);
 }
 
 }  // namespace scx::core

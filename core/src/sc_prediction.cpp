@@ -1,6 +1,5 @@
 #include "scx/core/sc_prediction.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "scx/core/config.h"
@@ -48,8 +47,7 @@ VoxelIndex ScVolumeOptions::origin(const Eigen::Isometry3d& T_W_C) const {
 void ScVolumeOptions::validate(const std::string& path) const {
   require((dims.array() > 0).all() && (dims.array() <= 512).all(), path + ".dims", "must be in 1..512");
   require(std::isfinite(voxel_size) && voxel_size > 0, path + ".voxel_size", "must be positive");
-  require(std::find(placements().begin(), placements().end(), placement) != placements().end(),
-          path + ".placement", "must be ahead or points_min, got '" + placement + "'");
+  requireChoice(placement, placements(), path + ".placement");
   require(std::isfinite(ahead), path + ".ahead", "must be finite");
   require(std::isfinite(z_min), path + ".z_min", "must be finite");
 }

@@ -29,8 +29,7 @@ void CollisionOptions::validate(const std::string& path) const {
   core::require(radius > 0.0, path + ".radius", "must be positive");
   core::require(clearing_radius >= 0.0, path + ".clearing_radius", "must not be negative");
   core::require(motion_resolution > 0.0, path + ".motion_resolution", "must be positive");
-  core::require(std::find(checks().begin(), checks().end(), check) != checks().end(), path + ".check",
-                "must be centre or sphere, got '" + check + "'");
+  core::requireChoice(check, checks(), path + ".check");
 }
 
 CollisionChecker::CollisionChecker(const PlanningMap& map, const CollisionOptions& options)

@@ -38,8 +38,7 @@ void ExecutionOptions::read(core::ConfigNode node) {
 }
 
 void ExecutionOptions::validate(const std::string& path) const {
-  core::require(std::find(replanModes().begin(), replanModes().end(), replan) != replanModes().end(),
-                path + ".replan", "must be on_arrival or ahead");
+  core::requireChoice(replan, replanModes(), path + ".replan");
   core::require(horizon > 0.0 && horizon <= 60.0, path + ".horizon", "must be in (0, 60] s");
   core::require(reach_distance > 0.0, path + ".reach_distance", "must be positive");
   core::require(reach_yaw > 0.0, path + ".reach_yaw", "must be positive");
@@ -71,9 +70,7 @@ void ExplorationPlannerOptions::read(core::ConfigNode node) {
 
 void ExplorationPlannerOptions::validate(const std::string& path) const {
   const PlannerEntry& entry = plannerEntry(kind, path + ".kind");
-  core::require(std::find(completionSources().begin(), completionSources().end(), completions) !=
-                    completionSources().end(),
-                path + ".completions", "must be map or ground_truth, got '" + completions + "'");
+  core::requireChoice(completions, completionSources(), path + ".completions");
   bounds.validate(path + ".bounds");
   tree.validate(path + ".tree");
   frontier.validate(path + ".frontier");

@@ -49,8 +49,7 @@ const std::vector<std::string>& GeneratorOptions::presets() {
 }
 
 void GeneratorOptions::applyPreset(const std::string& name, const std::string& path) {
-  core::require(std::find(presets().begin(), presets().end(), name) != presets().end(), path,
-                "unknown preset '" + name + "'; expected one of none, paper_scale");
+  core::requireChoice(name, presets(), path);
   preset = name;
   if (name == "paper_scale") {
     style = "flat";
@@ -84,8 +83,7 @@ void GeneratorOptions::read(core::ConfigNode node) {
 
 void GeneratorOptions::validate(const std::string& path) const {
   using core::require;
-  require(std::find(styles().begin(), styles().end(), style) != styles().end(), path + ".style",
-          "must be apartment, office or flat");
+  core::requireChoice(style, styles(), path + ".style");
   require(min_room_side >= 1.5 && max_room_side >= min_room_side, path + ".min_room_side",
           "needs 1.5 <= min_room_side <= max_room_side");
   require(size.x() >= min_room_side && size.y() >= min_room_side && size.x() <= 60 && size.y() <= 60,

@@ -165,7 +165,7 @@ TEST(Collision, OptionsNameTheirField) {
     o.validate("planner.collision");
     FAIL();
   } catch (const scx::Error& e) {
-    EXPECT_EQ(std::string(e.what()), "planner.collision.check: must be centre or sphere, got 'corners'");
+    EXPECT_EQ(std::string(e.what()), "planner.collision.check: unknown value 'corners'; expected one of centre, sphere");
   }
 }
 

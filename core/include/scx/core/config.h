@@ -90,5 +90,8 @@ void ConfigNode::get(const std::string& key, T& value) {
 
 // Helpers for validate(): throw scx::Error "<path>: <problem>" unless the condition holds.
 void require(bool condition, const std::string& path, const std::string& problem);
+// "<path>: unknown value '<value>'; expected one of a, b" unless value is one of `allowed` (the
+// message ConfigNode::getChoice gives while reading).
+void requireChoice(const std::string& value, const std::vector<std::string>& allowed, const std::string& path);
 
 }  // namespace scx::core
