@@ -120,14 +120,18 @@ bool CollisionChecker::isMotionValid(const Eigen::Vector3d& a, const Eigen::Vect
   return true;
 }
 
-std::optional<double> CollisionChecker::blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  const double length = (b - a).norm();
-  const int steps = motionSteps(length);
-  for (int i = 0; i <= steps; ++i) {
-    const double f = static_cast<double>(i) / steps;
-    if (!isValid(a + (b - a) * f)) return f * length;
-  }
+std::optional<int> CollisionChecker::firstBlockedCheck(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const int steps = motionSteps((b - a).norm());
+  for (int i = 0; i <= steps; ++i)
+    if (!isValid(a + (b - a) * (static_cast<double>(i) / steps))) return i;
   return std::nullopt;
+}
+
+std::optional<double> CollisionChecker::blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const std::optional<int> i = firstBlockedCheck(a, b);
+  if (!i) return std::nullopt;
+  const double length = (b - a).norm();
+  return static_cast<double>(*i) / motionSteps(length) * length;
 }
 
 }  // namespace scx::planners

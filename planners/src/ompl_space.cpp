@@ -56,20 +56,17 @@ bool MapMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
 bool MapMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                      std::pair<ob::State*, double>& last_valid) const {
   const Eigen::Vector3d a = statePosition(s1), b = statePosition(s2);
-  const int steps = checker_.motionSteps((b - a).norm());
-  double last = 0.0;
-  for (int i = 0; i <= steps; ++i) {
-    const double f = static_cast<double>(i) / steps;
-    if (!checker_.isValid(a + (b - a) * f)) {
-      if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last, last_valid.first);
-      last_valid.second = last;
-      invalid_++;
-      return false;
-    }
-    last = f;
+  const std::optional<int> blocked = checker_.firstBlockedCheck(a, b);
+  if (!blocked) {
+    valid_++;
+    return true;
   }
-  valid_++;
-  return true;
+  // The check point before the blocked one (the start itself when that is blocked).
+  const double last = *blocked == 0 ? 0.0 : static_cast<double>(*blocked - 1) / checker_.motionSteps((b - a).norm());
+  if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last, last_valid.first);
+  last_valid.second = last;
+  invalid_++;
+  return false;
 }
 
 ob::SpaceInformationPtr makeSpaceInformation(const PlanningBounds& bounds, core::Rng& rng,

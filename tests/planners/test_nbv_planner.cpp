@@ -1,8 +1,10 @@
 // The NBV planner's Active3D behaviours on hand-made maps: cropping an extension in front of a wall
-// (at its analytic place), and flying the best child even when no child is worth anything.
+// (at its analytic place), flying the best child even when no child is worth anything, and the
+// space's motion validator reporting the last valid check point before a wall.
 #include <optional>
 
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
 
 #include "scx/core/rng.h"
 #include "scx/dynamics/velocity_ramp.h"
@@ -106,4 +108,24 @@ TEST(NbvPlanner, TheBestChildIsFlownAtZeroUtilityOnlyWhenAsked) {
       EXPECT_EQ(p.nbv.tree().root(), root);
     }
   }
+}
+
+TEST(NbvPlanner, TheSpacesMotionValidatorReportsTheLastValidCheckPoint) {
+  // The wall above: from x = 1.5 to 4.5, check point 22 of 30 (x = 3.7) is the first blocked one.
+  const PlanningMap map = wallMap(true);
+  Planner p(map, NbvPlannerOptions{});
+  ompl::base::ScopedState<> from(p.si), to(p.si), last(p.si);
+  scx::planners::setState(from.get(), {1.5, 1.48, 1.0}, 0.0);
+  scx::planners::setState(to.get(), {4.5, 1.48, 1.0}, 0.0);
+  std::pair<ompl::base::State*, double> last_valid{last.get(), -1.0};
+  EXPECT_FALSE(p.si->getMotionValidator()->checkMotion(from.get(), to.get(), last_valid));
+  EXPECT_DOUBLE_EQ(last_valid.second, 21.0 / 30.0);
+  EXPECT_NEAR(scx::planners::statePosition(last.get()).x(), 1.5 + 3.0 * 21.0 / 30.0, 1e-9);
+  // Blocked at the start: the start is the last valid state.
+  scx::planners::setState(from.get(), {3.8, 1.48, 1.0}, 0.0);
+  EXPECT_FALSE(p.si->getMotionValidator()->checkMotion(from.get(), to.get(), last_valid));
+  EXPECT_EQ(last_valid.second, 0.0);
+  scx::planners::setState(to.get(), {3.0, 1.48, 1.0}, 0.0);
+  scx::planners::setState(from.get(), {1.5, 1.48, 1.0}, 0.0);
+  EXPECT_TRUE(p.si->getMotionValidator()->checkMotion(from.get(), to.get(), last_valid));
 }

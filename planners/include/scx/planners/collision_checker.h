@@ -60,8 +60,10 @@ class CollisionChecker {
   bool isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // The check points of a motion of `length`: motionSteps(length) + 1, evenly spaced, both ends included.
   int motionSteps(double length) const;
-  // The distance from `a` of the first check point of the motion a -> b that is not valid, walking
+  // The index (0 at `a`) of the first check point of the motion a -> b that is not valid, walking
   // from `a`; nothing when every one is valid.
+  std::optional<int> firstBlockedCheck(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // The distance from `a` of that check point.
   std::optional<double> blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
  private:
