@@ -40,6 +40,9 @@ struct NamedOverrides {
 };
 using Named = std::vector<NamedOverrides>;
 
+// A scenario's or sweep's name: its file's stem.
+std::string stemOf(const std::string& file) { return std::filesystem::path(file).stem().string(); }
+
 // Every entry of a list of --set assignments is key=value.
 void requireAssignments(const std::vector<std::string>& list, const std::string& path) {
   for (size_t i = 0; i < list.size(); ++i)
@@ -113,7 +116,7 @@ SweepSpec readSweep(const std::string& path) {
   if (!root || !root.IsMap()) throw Error(path + ": a sweep file must be a YAML mapping");
   core::ConfigNode node(root, "");
   SweepSpec spec;
-  spec.name = std::filesystem::path(path).stem().string();
+  spec.name = stemOf(path);
   node.get("name", spec.name);
   spec.file = path;
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
@@ -163,7 +166,7 @@ SweepSpec readSweep(const std::string& path) {
                      const std::string& world, const std::vector<std::string>& world_sets, double seed) {
     SweepRun run;
     run.scenario = scenario;
-    run.scenario_name = std::filesystem::path(scenario).stem().string();
+    run.scenario_name = stemOf(scenario);
     run.variant = variant;
     run.world = world;
     run.seed = static_cast<unsigned long long>(seed);
@@ -177,10 +180,9 @@ SweepSpec readSweep(const std::string& path) {
   if (!record_scenario.empty())
     for (const auto& v : variants)
       if (v.name == "record") throw Error(node.pathOf("variants") + ".record: the name is taken by the recording runs");
-  const auto stem = [](const std::string& file) { return std::filesystem::path(file).stem().string(); };
   for (const auto& v : variants)
     for (const auto& name : v.scenarios)
-      if (std::none_of(scenarios.begin(), scenarios.end(), [&](const std::string& f) { return stem(f) == name; }))
+      if (std::none_of(scenarios.begin(), scenarios.end(), [&](const std::string& f) { return stemOf(f) == name; }))
         throw Error(node.pathOf("variants") + "." + v.name + ".scenarios: no scenario '" + name + "' in this sweep");
   // With a recording stage, one recording per world and seed; its followers share its shard.
   std::map<std::pair<std::string, double>, const SweepRun*> recordings;
@@ -197,7 +199,7 @@ SweepSpec readSweep(const std::string& path) {
   std::vector<SweepRun> followers;
   for (const auto& scenario : scenarios)
     for (const auto& [variant, variant_sets, only] : variants) {
-      if (!only.empty() && std::find(only.begin(), only.end(), stem(scenario)) == only.end()) continue;
+      if (!only.empty() && std::find(only.begin(), only.end(), stemOf(scenario)) == only.end()) continue;
       for (const auto& [world, world_sets, unused] : worlds)
         for (const double seed : seeds) {
           SweepRun run = makeRun(scenario, variant, variant_sets, world, world_sets, seed);
