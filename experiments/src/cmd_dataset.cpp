@@ -1,7 +1,10 @@
-// scx dataset --split train|val|test --worlds N --views M --out DIR [--noise] [--style apartment|office]
+// scx dataset --split train|val|test --worlds N --views M --out DIR [--noise] [--style STYLE]
 // Synthesises scene-completion samples from procedural worlds of the split's seed range
 // (learning/dataset.h): one shard per world.
 #include <iostream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "commands.h"
 #include "scx/learning/dataset.h"
@@ -20,7 +23,8 @@ void addDatasetCommand(CLI::App& app) {
   cmd->add_option("--worlds", o.worlds, "number of worlds")->required();
   cmd->add_option("--views", o.views, "views per world")->required();
   cmd->add_option("--out", args->out, "output directory")->required();
-  cmd->add_option("--style", o.world.style, "world style: apartment | office");
+  cmd->add_option("--style", o.world.style,
+                  fmt::format("world style: {}", fmt::join(sim::GeneratorOptions::styles(), " | ")));
   cmd->add_option("--width", o.camera.width, "image width [px]");
   cmd->add_option("--height", o.camera.height, "image height [px]");
   cmd->add_flag("--noise", o.camera.noise.enabled, "apply the depth noise model");

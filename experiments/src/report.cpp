@@ -24,11 +24,13 @@ std::string defaultTitle(TableSpec::Kind kind) {
   return "";
 }
 
-// The sweep's report section, checked against the groups that have runs; errors name sweep.json.
-ReportSpec reportSpec(const SweepResults& results) {
+// The sweep's report section, checked against the groups that have runs (or, skipping missing runs,
+// without the groups that have none, noted); errors name sweep.json.
+ReportSpec reportSpec(const SweepResults& results, bool skip_missing, std::vector<std::string>& notes) {
   const std::string where = results.dir + "/sweep.json: ";
   try {
     ReportSpec spec = readReportSpec(results.report, "report");
+    if (skip_missing) spec = withoutMissingGroups(std::move(spec), results.groups, notes);
     checkReportGroups(spec, results.groups);
     return spec;
   } catch (const Error& e) {
@@ -55,9 +57,9 @@ std::string overview(const SweepResults& results, const ReportOptions& options) 
 
 ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir, const ReportOptions& options) {
   const SweepResults results = loadSweepResults(in_dir, options.skip_missing);
-  const ReportSpec spec = reportSpec(results);
   ReportOutcome outcome;
   outcome.notes = results.notes;
+  const ReportSpec spec = reportSpec(results, options.skip_missing, outcome.notes);
   for (const auto& group : results.groups) {
     const std::string note = commonTimesNote(group, results.runsOf(group));
     if (!note.empty()) outcome.notes.push_back(note);

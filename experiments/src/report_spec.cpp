@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -243,6 +244,68 @@ void checkReportGroups(const ReportSpec& spec, const std::vector<std::string>& g
     for (const auto& g : f.dashed) check(g, f.path + ".dashed");
     for (const auto& [g, x] : f.x) check(g, f.path + ".x");
   }
+}
+
+ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>& groups, std::vector<std::string>& notes) {
+  auto missing = [&](const std::string& g) { return !g.empty() && std::find(groups.begin(), groups.end(), g) == groups.end(); };
+  auto drop = [&](const std::string& what, const std::string& group) {
+    notes.push_back(what + " left out: no finished runs of group '" + group + "'");
+  };
+  spec.order.erase(std::remove_if(spec.order.begin(), spec.order.end(), missing), spec.order.end());
+  std::vector<TableSpec> tables;
+  for (TableSpec t : spec.tables) {
+    if (t.kind == TableSpec::Kind::Ablation && missing(t.reference)) {
+      drop(t.path, t.reference);
+      continue;
+    }
+    if (missing(t.baseline)) drop(t.path + ".baseline", std::exchange(t.baseline, ""));
+    if (missing(t.bound)) drop(t.path + ".bound", std::exchange(t.bound, ""));
+    std::vector<TableRow> rows;
+    for (const TableRow& row : t.rows) {
+      const auto g = std::find_if(row.groups.begin(), row.groups.end(), missing);
+      if (g == row.groups.end()) rows.push_back(row);
+      else drop(t.path + ": the row of '" + (row.label.empty() ? *g : row.label) + "'", *g);
+    }
+    if (!t.rows.empty() && rows.empty()) {  // no rows would mean every group
+      notes.push_back(t.path + " left out: none of its rows has finished runs");
+      continue;
+    }
+    t.rows = std::move(rows);
+    tables.push_back(std::move(t));
+  }
+  spec.tables = std::move(tables);
+  std::vector<FigureSpec> figures;
+  for (FigureSpec f : spec.figures) {
+    const bool listed = !f.groups.empty(), placed = !f.x.empty();
+    std::vector<std::string> curves, dashed;
+    for (size_t i = 0; i < f.groups.size(); ++i) {
+      const bool paired = i < f.dashed.size();
+      const std::string& absent = missing(f.groups[i]) || !paired ? f.groups[i] : f.dashed[i];
+      if (!missing(absent)) {
+        curves.push_back(f.groups[i]);
+        if (paired) dashed.push_back(f.dashed[i]);
+      } else {
+        drop(f.path + ": the curve of '" + f.groups[i] + "'" + (paired ? " (dashed '" + f.dashed[i] + "')" : ""), absent);
+      }
+    }
+    f.groups = std::move(curves);
+    f.dashed = std::move(dashed);
+    for (auto it = f.x.begin(); it != f.x.end();) {
+      if (!missing(it->first)) {
+        ++it;
+        continue;
+      }
+      drop(f.path + ".x: '" + it->first + "'", it->first);
+      it = f.x.erase(it);
+    }
+    if ((listed && f.groups.empty()) || (placed && f.x.empty())) {
+      notes.push_back(f.path + " left out: none of its curves has finished runs");
+      continue;
+    }
+    figures.push_back(std::move(f));
+  }
+  spec.figures = std::move(figures);
+  return spec;
 }
 
 }  // namespace scx::experiments

@@ -213,6 +213,49 @@ figures:
             "report.tables[0].rows: no runs of group 'sc/tau10' (groups: sc/base, a3d/base, oracle/base)");
 }
 
+TEST(ReportSpec, SkippingMissingRunsLeavesOutWhatNamesAGroupWithoutRuns) {
+  const ReportSpec spec = specOf(R"(
+order: [oracle/base, sc/base]
+tables:
+  - {kind: planning, baseline: a3d/base, bound: oracle/base, rows: [sc/base, sc/tau10, a3d/base]}
+  - {kind: gains, columns: [Net, Oracle], rows: [{label: SC, groups: [sc/base, oracle/base]}]}
+  - {kind: ablation, reference: oracle/base}
+  - {kind: planning}
+figures:
+  - {kind: curves, name: c, metrics: [C], groups: [sc/base, sc/tau10, a3d/base], dashed: [a3d/base, sc/base, oracle/base]}
+  - {kind: at_times, name: t, metrics: [C], times: [60], x: {sc/base: 0, sc/tau10: 0.1}}
+  - {kind: at_times, name: u, metrics: [C], times: [60], x: {oracle/base: 0}}
+)");
+  const std::vector<std::string> groups{"sc/base", "a3d/base"};
+  std::vector<std::string> notes;
+  const ReportSpec kept = withoutMissingGroups(spec, groups, notes);
+  EXPECT_EQ(notes, (std::vector<std::string>{
+                       "report.tables[0].bound left out: no finished runs of group 'oracle/base'",
+                       "report.tables[0]: the row of 'sc/tau10' left out: no finished runs of group 'sc/tau10'",
+                       "report.tables[1]: the row of 'SC' left out: no finished runs of group 'oracle/base'",
+                       "report.tables[1] left out: none of its rows has finished runs",
+                       "report.tables[2] left out: no finished runs of group 'oracle/base'",
+                       "report.figures[0]: the curve of 'sc/tau10' (dashed 'sc/base') left out: no finished runs of "
+                       "group 'sc/tau10'",
+                       "report.figures[0]: the curve of 'a3d/base' (dashed 'oracle/base') left out: no finished runs of "
+                       "group 'oracle/base'",
+                       "report.figures[1].x: 'sc/tau10' left out: no finished runs of group 'sc/tau10'",
+                       "report.figures[2].x: 'oracle/base' left out: no finished runs of group 'oracle/base'",
+                       "report.figures[2] left out: none of its curves has finished runs"}));
+  EXPECT_EQ(kept.order, (std::vector<std::string>{"sc/base"}));
+  ASSERT_EQ(kept.tables.size(), 2u);
+  EXPECT_EQ(kept.tables[0].baseline, "a3d/base");
+  EXPECT_EQ(kept.tables[0].bound, "");
+  ASSERT_EQ(kept.tables[0].rows.size(), 2u);
+  EXPECT_EQ(kept.tables[0].rows[1].groups, (std::vector<std::string>{"a3d/base"}));
+  EXPECT_TRUE(kept.tables[1].rows.empty());  // listed none: every group, as before
+  ASSERT_EQ(kept.figures.size(), 2u);
+  EXPECT_EQ(kept.figures[0].groups, (std::vector<std::string>{"sc/base"}));
+  EXPECT_EQ(kept.figures[0].dashed, (std::vector<std::string>{"a3d/base"}));
+  EXPECT_EQ(kept.figures[1].x, (std::map<std::string, double>{{"sc/base", 0.0}}));
+  EXPECT_NO_THROW(checkReportGroups(kept, groups));
+}
+
 TEST(ReportSpec, MistakesAreNamedByTheirPath) {
   auto error = [](const std::string& yaml) { return test::errorOf([&] { specOf(yaml); }); };
   EXPECT_EQ(error("tables: [{kind: planing}]"),
@@ -296,4 +339,10 @@ TEST(ReportInputs, AReportSectionThatNamesAbsentGroupsNamesSweepJson) {
                           nlohmann::json::parse(R"({"tables": [{"kind": "planning", "baseline": "x/y"}]})"));
   EXPECT_EQ(test::errorOf([&] { writeReport(dir, dir + "/report", {}); }),
             dir + "/sweep.json: report.tables[0].baseline: no runs of group 'x/y' (groups: sc/base, a3d/base, oracle/base)");
+  // Skipping missing runs, the table is written without the speed-ups, and the note says why.
+  ReportOptions skip;
+  skip.skip_missing = true;
+  const ReportOutcome outcome = writeReport(dir, dir + "/report", skip);
+  EXPECT_EQ(outcome.notes.front(), "report.tables[0].baseline left out: no finished runs of group 'x/y'");
+  EXPECT_EQ(core::readText(outcome.markdown).find("Speed-up over"), std::string::npos);
 }

@@ -108,5 +108,10 @@ ReportSpec defaultReportSpec();
 // Throws scx::Error naming the table or figure that refers to a group not among `groups` (which
 // may repeat: one entry per run will do).
 void checkReportGroups(const ReportSpec& spec, const std::vector<std::string>& groups);
+// For a report without unfinished runs (--skip-missing): the spec without what names a group not
+// among `groups`, each omission a note: such a baseline, bound or figure group is dropped (with its
+// dashed partner), a table row naming one is dropped, and a table left with no rows of its own, or
+// an ablation without its reference, is left out whole.
+ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>& groups, std::vector<std::string>& notes);
 
 }  // namespace scx::experiments
