@@ -175,9 +175,12 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
       experiments::ReportOptions options;
       options.skip_missing = args.skip_missing;
       options.command = command;
-      const std::string out = k == 0 ? args.out : args.out + "/" + std::filesystem::path(dirs[k]).filename().string();
-      const auto report = experiments::writeReport(dirs[k], out, options);
-      reports += "\n---\n\n" + core::readText(report.markdown);
+      std::filesystem::path dir(dirs[k]);
+      if (!dir.has_filename()) dir = dir.parent_path();  // "out/sweep/" names the folder "sweep"
+      const std::string folder = dir.filename().string();
+      const auto report = experiments::writeReport(dirs[k], k == 0 ? args.out : args.out + "/" + folder, options);
+      const std::string md = core::readText(report.markdown);
+      reports += "\n---\n\n" + (k == 0 ? md : experiments::withLinksUnder(md, folder));
       figures += report.figures.size();
     }
     const std::string path = args.out + "/notebook.md";

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <regex>
+
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/experiments/group_stats.h"
@@ -98,6 +100,12 @@ ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir,
   outcome.markdown = out_dir + "/report.md";
   core::writeTextAtomic(outcome.markdown, md);
   return outcome;
+}
+
+std::string withLinksUnder(const std::string& markdown, const std::string& folder) {
+  // The report links its own files only, by bare name: "](table1.csv)", "](full_C.png)".
+  static const std::regex bare_link(R"(\]\(([^/:()#\s]+)\))");
+  return std::regex_replace(markdown, bare_link, "](" + folder + "/$1)");
 }
 
 }  // namespace scx::experiments

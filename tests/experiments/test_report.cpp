@@ -185,6 +185,14 @@ TEST(ReportTables, RunsPerGroupWorldsSeedsCollisionsAndTargetsReached) {
   EXPECT_NE(runsMarkdown(r, specOf("labels: {sc/base: 'a|b'}")).find("| a\\|b | `sc/base` |"), std::string::npos);
 }
 
+TEST(ReportMarkdown, LinksToItsOwnFilesGoThroughTheFolderItIsReadFrom) {
+  EXPECT_EQ(withLinksUnder("![full_C.png](full_C.png)\nAs files: [table1.csv](table1.csv), [table1.tex](table1.tex).\n"
+                           "see [the paper](https://x.org/a.pdf), [up](../README.md), [notes](#notes)",
+                           "paper_scale"),
+            "![full_C.png](paper_scale/full_C.png)\nAs files: [table1.csv](paper_scale/table1.csv), "
+            "[table1.tex](paper_scale/table1.tex).\nsee [the paper](https://x.org/a.pdf), [up](../README.md), [notes](#notes)");
+}
+
 TEST(ReportSpec, OrderLabelsAndTheRoundTripThroughSweepJson) {
   const char* yaml = R"(
 title: Full systems

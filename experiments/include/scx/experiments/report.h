@@ -22,4 +22,9 @@ struct ReportOutcome {
 
 ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir, const ReportOptions& options);
 
+// A report's markdown read from the folder above REPORT_DIR (a notebook appending the report of a
+// further sweep written to its subfolder `folder`): each link to a file beside report.md goes
+// through `folder`/.
+std::string withLinksUnder(const std::string& markdown, const std::string& folder);
+
 }  // namespace scx::experiments
