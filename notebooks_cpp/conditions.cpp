@@ -16,7 +16,9 @@
 //   (d) the release's recovery and collision checking (the defaults) or scx's own before issue 16,
 //       for all three systems;
 //   (c) where the prediction volume sits, with oracle completions (conditions_placement.yaml);
-//   (e) worlds of the paper's scale (conditions_paper_scale.yaml), tab:full's rows.
+//   (e) worlds of the paper's scale (conditions_paper_scale.yaml), tab:full's rows;
+//   (f) domain shift: the apartment-trained network on noisy depth of offices
+//       (conditions_domain_shift.yaml).
 // The other sweeps are read with --also (their groups differ from this sweep's).
 // A condition reproduces tab:full's ordering when scx's SC-Explorer is faster (slower) than the
 // baseline where the paper's is, on average and in most pairs.
@@ -64,6 +66,9 @@ const std::vector<Comparison> kComparisons = {
     {"(c) prediction volume placement, oracle", "centred 3.4 m ahead", "sc_explorer/oracleahead34", "active3d_tsdf/release"},
     {"(c) prediction volume placement, oracle", "from the returns' minimum corner (the release's)",
      "sc_explorer/oraclepointsmin", "active3d_tsdf/release"},
+    {"(f) domain shift", "offices, noisy depth, apartment-trained network", "sc_explorer/shift", "active3d_tsdf/shift"},
+    {"(f) domain shift, against SCFusion", "offices, noisy depth, apartment-trained network", "sc_explorer/shift",
+     "active3d_scfusion/shift"},
     {"(e) paper-scale worlds", "24 x 16 m flats, 15-min budget", "sc_explorer/base", "active3d_tsdf/base"},
     {"(e) paper-scale worlds, against SCFusion", "24 x 16 m flats, 15-min budget", "sc_explorer/base",
      "active3d_scfusion/base"},
