@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -169,6 +170,7 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
     // Each sweep's own report: the first in REPORT_DIR, the others in subfolders named after them.
     std::string reports;
     size_t figures = 0;
+    std::set<std::string> folders;
     std::vector<std::string> dirs{args.in};
     dirs.insert(dirs.end(), args.also.begin(), args.also.end());
     for (size_t k = 0; k < dirs.size(); ++k) {
@@ -178,6 +180,8 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
       std::filesystem::path dir(dirs[k]);
       if (!dir.has_filename()) dir = dir.parent_path();  // "out/sweep/" names the folder "sweep"
       const std::string folder = dir.filename().string();
+      if (k > 0 && !folders.insert(folder).second)
+        throw Error("--also " + dirs[k] + ": another --also sweep's report is written to " + args.out + "/" + folder);
       const auto report = experiments::writeReport(dirs[k], k == 0 ? args.out : args.out + "/" + folder, options);
       const std::string md = core::readText(report.markdown);
       reports += "\n---\n\n" + (k == 0 ? md : experiments::withLinksUnder(md, folder));

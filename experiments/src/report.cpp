@@ -1,9 +1,9 @@
 #include "scx/experiments/report.h"
 
+#include <regex>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-
-#include <regex>
 
 #include "scx/core/error.h"
 #include "scx/core/files.h"
