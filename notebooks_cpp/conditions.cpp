@@ -18,7 +18,7 @@
 //   (c) where the prediction volume sits, with oracle completions (conditions_placement.yaml);
 //   (e) worlds of the paper's scale (conditions_paper_scale.yaml), tab:full's rows;
 //   (f) domain shift: the apartment-trained network on noisy depth of offices
-//       (conditions_domain_shift.yaml).
+//       (conditions_domain_shift.yaml), and noise alone on apartments (conditions_noise.yaml).
 // The other sweeps are read with --also (their groups differ from this sweep's).
 // A condition reproduces tab:full's ordering when scx's SC-Explorer is faster (slower) than the
 // baseline where the paper's is, on average and in most pairs.
@@ -69,6 +69,7 @@ const std::vector<Comparison> kComparisons = {
     {"(f) domain shift", "offices, noisy depth, apartment-trained network", "sc_explorer/shift", "active3d_tsdf/shift"},
     {"(f) domain shift, against SCFusion", "offices, noisy depth, apartment-trained network", "sc_explorer/shift",
      "active3d_scfusion/shift"},
+    {"(f) noise alone", "apartments (the training family), noisy depth", "sc_explorer/noisy", "active3d_tsdf/noisy"},
     {"(e) paper-scale worlds", "24 x 16 m flats, 15-min budget", "sc_explorer/base", "active3d_tsdf/base"},
     {"(e) paper-scale worlds, against SCFusion", "24 x 16 m flats, 15-min budget", "sc_explorer/base",
      "active3d_scfusion/base"},
