@@ -123,7 +123,9 @@ void howTheyFlew(const SweepResults& r, const std::vector<std::string>& groups, 
   std::vector<std::vector<std::string>> rows;
   for (const std::string& g : groups) {
     std::vector<double> path, speed, explore, zero, recoveries;
+    size_t collided = 0;
     for (const RunResult* run : r.runsOf(g)) {
+      collided += run->collided;
       const Choices c = choicesUntilM80(*run);
       explore.push_back(c.explore);
       zero.push_back(c.explore > 0 ? c.zero_utility / c.explore : 0.0);
@@ -135,10 +137,11 @@ void howTheyFlew(const SweepResults& r, const std::vector<std::string>& groups, 
     }
     using scx::experiments::meanStd;
     rows.push_back({g, std::to_string(r.runsOf(g).size()), plusMinus(meanStd(path), 1, 0), plusMinus(meanStd(speed), 1, 2),
-                    plusMinus(meanStd(explore), 1, 0), plusMinus(meanStd(zero), 100, 0), plusMinus(meanStd(recoveries), 1, 1)});
+                    plusMinus(meanStd(explore), 1, 0), plusMinus(meanStd(zero), 100, 0), plusMinus(meanStd(recoveries), 1, 1),
+                    std::to_string(collided)});
   }
   nb.table({"group", "runs", "path until T_M80 [m]", "speed until T_M80 [m/s]", "explore motions", "zero-utility targets [%]",
-            "turns + back-tracks"},
+            "turns + back-tracks", "runs that collided"},
            rows);
 }
 
@@ -174,8 +177,9 @@ int main(int argc, char** argv) {
     nb.section("How each group flew until M = 80 %");
     nb.paragraph("Means ± std over a group's runs, until its M reached 80 % (the budget where it never did): the path "
                  "flown, its mean speed, the exploring motions the planner chose (nbv.csv), the share of them aimed at "
-                 "a target worth nothing (the NBV tree flying its best child at utility 0, as Active3D does), and the "
-                 "recoveries.");
+                 "a target worth nothing (the NBV tree flying its best child at utility 0, as Active3D does), the "
+                 "recoveries, and the runs that collided (a mission ends at its first collision; its metrics stay "
+                 "frozen until the budget).");
     std::vector<std::string> groups;
     for (const std::string& g : r.groups)
       if (std::any_of(kComparisons.begin(), kComparisons.end(),
