@@ -74,6 +74,8 @@ const std::vector<Comparison> kComparisons = {
     {"(f) domain shift, against SCFusion", "offices, noisy depth, apartment-trained network", "sc_explorer/shift",
      "active3d_scfusion/shift"},
     {"(f) noise alone", "apartments (the training family), noisy depth", "sc_explorer/noisy", "active3d_tsdf/noisy"},
+    {"(f) noise alone, against SCFusion", "apartments (the training family), noisy depth", "sc_explorer/noisy",
+     "active3d_scfusion/noisy"},
     {"(f) noise, within a system", "SC-Explorer: noisy against noise-free depth", "sc_explorer/noisy", "sc_explorer/release",
      "", ""},
     {"(f) noise, within a system", "Active3D + TSDF: noisy against noise-free depth", "active3d_tsdf/noisy",
