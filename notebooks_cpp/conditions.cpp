@@ -70,6 +70,11 @@ const std::vector<Comparison> kComparisons = {
      "sc_explorer/oraclevolume", "", ""},
     {"(c) within SC-Explorer, oracle", "the returns' minimum corner against 2.4 m ahead", "sc_explorer/oraclepointsmin",
      "sc_explorer/oraclevolume", "", ""},
+    {"(e) paper-scale worlds", "24 x 16 m flats, 15-min budget", "sc_explorer/base", "active3d_tsdf/base"},
+    {"(e) paper-scale worlds, against SCFusion", "24 x 16 m flats, 15-min budget", "sc_explorer/base",
+     "active3d_scfusion/base"},
+    {"(e) paper-scale worlds, against the Oracle", "24 x 16 m flats, 15-min budget", "sc_explorer/base", "oracle/base",
+     "slower", ""},
     {"(f) domain shift", "offices, noisy depth, apartment-trained network", "sc_explorer/shift", "active3d_tsdf/shift"},
     {"(f) domain shift, against SCFusion", "offices, noisy depth, apartment-trained network", "sc_explorer/shift",
      "active3d_scfusion/shift"},
@@ -80,11 +85,6 @@ const std::vector<Comparison> kComparisons = {
      "", ""},
     {"(f) noise, within a system", "Active3D + TSDF: noisy against noise-free depth", "active3d_tsdf/noisy",
      "active3d_tsdf/release", "", ""},
-    {"(e) paper-scale worlds", "24 x 16 m flats, 15-min budget", "sc_explorer/base", "active3d_tsdf/base"},
-    {"(e) paper-scale worlds, against SCFusion", "24 x 16 m flats, 15-min budget", "sc_explorer/base",
-     "active3d_scfusion/base"},
-    {"(e) paper-scale worlds, against the Oracle", "24 x 16 m flats, 15-min budget", "sc_explorer/base", "oracle/base",
-     "slower", ""},
 };
 
 std::string count(const PairedSpeedUp& p) { return std::to_string(p.faster) + " of " + std::to_string(p.pairs); }
