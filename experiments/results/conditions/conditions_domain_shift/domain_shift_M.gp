@@ -1,0 +1,14 @@
+set terminal pngcairo size 900,600 enhanced font 'sans,11'
+set output 'domain_shift_M.png'
+set title 'measured volume M'
+set xlabel 'time [min]'
+set ylabel 'measured volume M [%]'
+set yrange [0:100]
+set grid
+set key bottom right
+set style fill transparent solid 0.2 noborder
+plot 'domain_shift_M.dat' index 0 using 1:($2-$3):($2+$3) with filledcurves lc 1 notitle, 'domain_shift_M.dat' index 0 using 1:2 with lines lw 2 dt 1 lc 1 title 'SC-Explorer' noenhanced, 'domain_shift_M.dat' index 1 using 1:($2-$3):($2+$3) with filledcurves lc 2 notitle, 'domain_shift_M.dat' index 1 using 1:2 with lines lw 2 dt 1 lc 2 title 'Active3D + TSDF' noenhanced, 'domain_shift_M.dat' index 2 using 1:($2-$3):($2+$3) with filledcurves lc 3 notitle, 'domain_shift_M.dat' index 2 using 1:2 with lines lw 2 dt 1 lc 3 title 'Active3D + SCFusion' noenhanced
+set terminal pdfcairo size 6in,4in enhanced font 'sans,9'
+set output 'domain_shift_M.pdf'
+replot
+set output
