@@ -1,7 +1,10 @@
 // The studies scx ships read and validate as they are: every scenario of experiments/configs and
 // every run of every sweep of experiments/sweeps (its scenario with the run's overrides), so that a
 // typo in a sweep nobody has run yet is found here, not an hour into a study.
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
