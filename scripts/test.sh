@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds everything (tests, benchmarks, CLI) and runs the whole test suite,
-# and with SCX_HARDENING=1 the hardening stages of issue 21: the LibTorch-free test suites under
-# AddressSanitizer + UndefinedBehaviorSanitizer (`cmake --preset asan`, build-asan/), and every
-# libFuzzer target of tests/fuzz for FUZZ_SECONDS each (default 60) from its seed corpus
+# then the hardening stages of issue 21 (SCX_HARDENING=0 skips them): the LibTorch-free test suites
+# under AddressSanitizer + UndefinedBehaviorSanitizer (`cmake --preset asan`, build-asan/), and
+# every libFuzzer target of tests/fuzz for FUZZ_SECONDS each (default 60) from its seed corpus
 # (scripts/fuzz.sh). Any sanitizer report or fuzz finding fails the run. Each stage prints its wall
-# time. The hardening stages stay opt-in until a clean clone has run them within CI's time budget.
-#   SCX_HARDENING=1 FUZZ_SECONDS=N bash scripts/test.sh
+# time.
+#   [SCX_HARDENING=0] [FUZZ_SECONDS=N] bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds=${FUZZ_SECONDS:-60}
@@ -42,7 +42,7 @@ fuzz_smoke() {
 bash scripts/install-deps.sh
 stage build build_release
 stage ctest ctest --test-dir build --output-on-failure -j2
-if [[ "${SCX_HARDENING:-0}" == 1 ]]; then
+if [[ "${SCX_HARDENING:-1}" == 1 ]]; then
   stage sanitizers sanitizer_suite
   stage fuzz fuzz_smoke
 fi
