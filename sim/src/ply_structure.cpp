@@ -69,7 +69,7 @@ class Checker {
       for (uint64_t i = 0; i < e.count; ++i)
         for (const Property& p : e.properties) {
           uint64_t n = 1;
-          if (p.count_size > 0) n = readBinaryCount(p.count_size, big_endian, e.name);
+          if (p.count_size > 0) n = listLength(readBinaryCount(p.count_size, big_endian, e.name), e, i);
           skip(n * p.size, e, i);
         }
     }
@@ -85,8 +85,8 @@ class Checker {
           if (p.count_size > 0) {
             uint64_t n = 0;
             const std::string t = token(e, i);
-            if (!parseCount(t, n) || n > kMaxListLength)
-              fail("invalid list length '" + t.substr(0, 32) + "' in " + e.name + " " + std::to_string(i));
+            if (!parseCount(t, n)) fail("invalid list length '" + t.substr(0, 32) + "' in " + e.name + " " + std::to_string(i));
+            listLength(n, e, i);
             for (uint64_t k = 0; k < n; ++k) number(token(e, i), true, e, i);
           } else {
             number(token(e, i), p.integer, e, i);
@@ -117,7 +117,14 @@ class Checker {
     std::memcpy(&n, b, 4);
     if (size == 2) n &= 0xffff;
     if (size == 1) n &= 0xff;
-    if (n > kMaxListLength) fail("list of " + std::to_string(n) + " items in " + element);
+    return n;
+  }
+
+  // A list's length `n` in element `i` of `e`, refused when no mesh has such a list: a face without
+  // corners reached an ai_assert (an abort) in assimp 5.2.5's triangulation.
+  uint64_t listLength(uint64_t n, const Element& e, uint64_t i) const {
+    if (n > kMaxListLength) fail("list of " + std::to_string(n) + " items in " + e.name + " " + std::to_string(i));
+    if (n == 0 && e.name == "face") fail("face " + std::to_string(i) + " has no vertex indices");
     return n;
   }
 

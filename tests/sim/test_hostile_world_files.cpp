@@ -140,6 +140,16 @@ TEST(HostileWorldFiles, PlyWithOutOfRangeFaceIndicesIsRefused) {
   EXPECT_TRUE(has(refusal("short_b.ply", good.substr(0, good.size() - 9)), "truncated: face 1 of 2"));
 }
 
+TEST(HostileWorldFiles, PlyFaceWithoutCornersIsRefused) {
+  // Found by fuzz_mesh in CI: assimp flagged the mesh as polygons, and its triangulation aborted.
+  EXPECT_TRUE(has(refusal("empty_face.ply", plyHeader("ascii", 2) + kAsciiVertices + "0\n3 0 1 2\n"),
+                  "face 0 has no vertex indices"));
+  std::string binary = binaryPly(3);
+  const size_t second_face = binary.size() - (1 + 3 * 4);
+  binary = binary.substr(0, second_face) + std::string(1, '\0');
+  EXPECT_TRUE(has(refusal("empty_face_b.ply", binary), "face 1 has no vertex indices"));
+}
+
 TEST(HostileWorldFiles, PlyThatWouldHangAssimpIsRefused) {
   EXPECT_TRUE(has(refusal("noend.ply", "ply\nformat ascii 1.0\n"), "PLY header has no end_header line"));
   std::string noise;
