@@ -24,6 +24,7 @@ out=out/fuzz/$target
 mkdir -p "$out/corpus"
 # A run of one input may take 10 s and 2 GB; the map-file seeds are a 32-kB block.
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:allocator_may_return_null=0
+export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan_suppressions.txt
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 exec "$bin" -seed="${FUZZ_SEED:-0}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
   -artifact_prefix="$out/" -print_final_stats=1 "$out/corpus" "tests/fuzz/corpus/$target"

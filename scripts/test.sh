@@ -29,6 +29,7 @@ sanitizer_suite() {
   cmake --preset asan
   cmake --build --preset asan
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
+  LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan_suppressions.txt \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j2 -L '^(core|sim|maps|dynamics|planners)$'
 }

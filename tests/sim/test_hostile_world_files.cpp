@@ -150,6 +150,13 @@ TEST(HostileWorldFiles, PlyFaceWithoutCornersIsRefused) {
   EXPECT_TRUE(has(refusal("empty_face_b.ply", binary), "face 1 has no vertex indices"));
 }
 
+TEST(HostileWorldFiles, MalformedObjIsRefused) {
+  // Found by fuzz_mesh: assimp's OBJ reader gives up on it (and leaks, see tests/fuzz/lsan_suppressions.txt).
+  const std::vector<uint8_t> file = core::readFileBytes(std::string(SCX_SOURCE_DIR) + "/tests/fuzz/corpus/mesh/assimp_obj_leak.obj");
+  const std::string bytes(file.begin(), file.end());
+  EXPECT_TRUE(has(refusal("leak.obj", bytes), "cannot read mesh"));
+}
+
 TEST(HostileWorldFiles, PlyThatWouldHangAssimpIsRefused) {
   EXPECT_TRUE(has(refusal("noend.ply", "ply\nformat ascii 1.0\n"), "PLY header has no end_header line"));
   std::string noise;
