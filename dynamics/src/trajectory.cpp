@@ -47,6 +47,15 @@ TrajectoryPoint Trajectory::sample(double t) const {
   return p;
 }
 
+Trajectory Trajectory::after(double t) const {
+  if (samples_.empty()) return {};
+  std::vector<TrajectoryPoint> rest{sample(t)};
+  const auto later = std::upper_bound(samples_.begin(), samples_.end(), rest.front().time,
+                                      [](double time, const TrajectoryPoint& p) { return time < p.time; });
+  rest.insert(rest.end(), later, samples_.end());
+  return Trajectory(std::move(rest));
+}
+
 void Trajectory::append(const Trajectory& next) {
   if (next.empty()) return;
   const double shift = empty() ? 0.0 : endTime() - next.startTime();

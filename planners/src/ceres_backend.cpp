@@ -137,20 +137,6 @@ bool withinLimits(const std::vector<dynamics::TrajectoryPoint>& s, const dynamic
   return true;
 }
 
-// Whether the robot's sphere is free at the samples and between them, at most half a voxel apart.
-bool collisionFree(const std::vector<dynamics::TrajectoryPoint>& s, const CollisionChecker& checker) {
-  const double step = 0.5 * checker.voxelSize();
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (!checker.isValid(s[i].position)) return false;
-    if (i == 0) continue;
-    const Eigen::Vector3d a = s[i - 1].position, b = s[i].position;
-    const int n = static_cast<int>(std::ceil((b - a).norm() / step));
-    for (int k = 1; k < n; ++k)
-      if (!checker.isValid(a + (b - a) * (static_cast<double>(k) / n))) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 CeresBackend::CeresBackend(const CeresBackendOptions& options, const dynamics::RampLimits& limits)
@@ -339,7 +325,7 @@ TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::
       budget *= 0.9;
       continue;
     }
-    if (context.checker && !collisionFree(samples, *context.checker))
+    if (context.checker && !context.checker->isTrajectoryValid(samples))
       return fallback(start, path, context, Fallback::Collision);
     return {dynamics::Trajectory(std::move(samples)), name()};
   }

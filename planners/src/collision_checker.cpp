@@ -120,6 +120,19 @@ bool CollisionChecker::isMotionValid(const Eigen::Vector3d& a, const Eigen::Vect
   return true;
 }
 
+bool CollisionChecker::isTrajectoryValid(const std::vector<dynamics::TrajectoryPoint>& samples) const {
+  const double step = 0.5 * voxelSize();
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (!isValid(samples[i].position)) return false;
+    if (i == 0) continue;
+    const Eigen::Vector3d a = samples[i - 1].position, b = samples[i].position;
+    const int n = static_cast<int>(std::ceil((b - a).norm() / step));
+    for (int k = 1; k < n; ++k)
+      if (!isValid(a + (b - a) * (static_cast<double>(k) / n))) return false;
+  }
+  return true;
+}
+
 std::optional<int> CollisionChecker::firstBlockedCheck(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   const int steps = motionSteps((b - a).norm());
   for (int i = 0; i <= steps; ++i)

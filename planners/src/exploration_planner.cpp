@@ -6,6 +6,7 @@
 
 #include "scx/core/error.h"
 #include "scx/planners/ompl_space.h"
+#include "path_shortcut.h"
 
 namespace scx::planners {
 const char* toString(MotionKind kind) {
@@ -34,6 +35,7 @@ void ExecutionOptions::read(core::ConfigNode node) {
   node.get("recovery_turns", recovery_turns);
   node.get("backtrack_depth", backtrack_depth);
   node.get("map_update_radius", map_update_radius);
+  node.get("shortcut", shortcut);
   node.finish();
 }
 
@@ -150,6 +152,18 @@ PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::Trajec
   m.kind = kind;
   m.path = std::move(path);
   TimedPath timed = trajectory_->plan(from, {m.path.begin() + 1, m.path.end()}, {checker_.get(), view.esdf});
+  const bool fly_on = timed.fallback != Fallback::None && from.velocity.norm() > 0.0 &&
+                      !checker_->isTrajectoryValid(timed.trajectory.samples());
+  if (fly_on) {
+    // A fallback from a moving state brakes straight ahead and flies straight on from where it
+    // stops, through space no check has seen. The current trajectory was checked and ends at rest
+    // at its target: the robot flies on along it to plan there on arrival, where the back-end
+    // starts anew.
+    timed.trajectory = current_.after(from.time);
+    timed.backend = kCurrentTrajectory;
+    m.path = {m.path.front(), target_};
+    backend_->start(target_);
+  }
   m.trajectory = std::move(timed.trajectory);
   m.backend = std::move(timed.backend);
   m.fallback = timed.fallback;
@@ -157,7 +171,7 @@ PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::Trajec
   target_ = m.path.back();
   current_kind_ = kind;
   current_ = m.trajectory;
-  asked_ahead_ = false;
+  asked_ahead_ = fly_on;
   return m;
 }
 
@@ -179,10 +193,11 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   asked_ahead_ = ahead;
   if (auto next = backend_->next(start)) {
     turns_ = 0;
-    // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
-    executed_.insert(executed_.end(), next->path.begin(), next->path.end() - 1);
-    while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
+    if (options_.execution.shortcut) next->path = shortcutPath(next->path, *checker_);
     PlannedMotion m = motion(MotionKind::Explore, start, std::move(next->path), view);
+    // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
+    executed_.insert(executed_.end(), m.path.begin(), m.path.end() - 1);
+    while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
     m.utility = next->utility;
     m.gain = next->gain;
     m.cost = next->cost;

@@ -131,6 +131,25 @@ TEST(VelocityRamp, SampledTrajectoryRespectsLimitsAndEndsAtTheWaypoints) {
   EXPECT_NEAR(t.sample(t1).velocity.norm(), 0.0, 1e-12);
 }
 
+TEST(VelocityRamp, TheRestOfATrajectoryStartsAtItsSampleAndKeepsTheLaterSamples) {
+  const std::vector<Waypoint> path = {{{0, 0, 1}, 0.0}, {{3, 0, 1}, 1.0}};
+  const Trajectory t = rampTrajectory(path, RampLimits{}, 10.0);
+  const double mid = 0.5 * (t.startTime() + t.endTime()) + 1e-3;  // between two samples
+  const Trajectory rest = t.after(mid);
+  EXPECT_DOUBLE_EQ(rest.startTime(), mid);
+  EXPECT_DOUBLE_EQ(rest.endTime(), t.endTime());
+  EXPECT_TRUE(rest.samples().front().position.isApprox(t.sample(mid).position, 1e-12));
+  EXPECT_TRUE(rest.samples().front().velocity.isApprox(t.sample(mid).velocity, 1e-12));
+  size_t later = 0;
+  for (const auto& p : t.samples()) later += p.time > mid;
+  EXPECT_EQ(rest.samples().size(), later + 1);
+  EXPECT_EQ(t.after(t.startTime() - 1.0).samples().size(), t.samples().size() + 1);  // at rest before the start
+  const Trajectory end = t.after(t.endTime() + 1.0);  // the end point, at rest
+  ASSERT_EQ(end.samples().size(), 1u);
+  EXPECT_TRUE(end.samples().front().position.isApprox(path[1].position));
+  EXPECT_TRUE(Trajectory().after(0.0).empty());
+}
+
 TEST(VelocityRamp, OptionsAreValidated) {
   RampLimits limits;
   limits.read(scx::core::ConfigNode(YAML::Load("v_max: 2\nyaw_rate_deg: 45"), "planner.ramp"));

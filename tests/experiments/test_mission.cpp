@@ -361,10 +361,12 @@ TEST(Mission, ReplayRefusesARecordingOfAnotherSetup) {
 }
 
 // Continuous flight (planner.execution.replan: ahead with the `ceres` back-end) on the default
-// world: at every switch the new trajectory starts where the robot's reference is, and the velocity
-// jumps no more than a_max allows between the samples on either side; every trajectory keeps the
-// limits by its own samples; no sample touches the world.
-TEST(Mission, FlyingAheadIsContinuousWithinTheLimitsAndCollisionFree) {
+// world, with and without shortcut paths: at every switch the new trajectory starts where the
+// robot's reference is, and the velocity jumps no more than a_max allows between the samples on
+// either side; every trajectory keeps the limits by its own samples; no sample touches the world.
+class FlyingAhead : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FlyingAhead, IsContinuousWithinTheLimitsAndCollisionFree) {
   const Scenario sc = scenario(R"(
 world: {seed: 0}
 map: {measured: {kind: tsdf}, view: {kind: measured}}
@@ -376,7 +378,8 @@ planner:
   trajectory: {backend: ceres}
   execution: {replan: ahead}
 mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
-)");
+)",
+                               {std::string("planner.execution.shortcut=") + (GetParam() ? "true" : "false")});
   const auto r = Mission(sc).run();
   ASSERT_FALSE(r.collision_time.has_value());
   const auto& limits = sc.planner.limits;
@@ -413,3 +416,6 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
   EXPECT_GT(switches, 3) << "the robot planned ahead";
   EXPECT_GT(refined, 3) << "the ceres back-end flew";
 }
+
+INSTANTIATE_TEST_SUITE_P(Mission, FlyingAhead, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Shortcut" : "ThroughEveryNode"; });

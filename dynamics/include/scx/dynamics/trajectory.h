@@ -39,6 +39,8 @@ class Trajectory {
   const std::vector<TrajectoryPoint>& samples() const { return samples_; }
 
   TrajectoryPoint sample(double t) const;
+  // The part from t on: sample(t), then the samples after t (the end point alone from endTime()).
+  Trajectory after(double t) const;
   // Appends another trajectory that starts where this one ends (times are shifted to follow on).
   void append(const Trajectory& next);
 

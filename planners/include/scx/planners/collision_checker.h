@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "scx/core/config.h"
+#include "scx/dynamics/trajectory.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"
 
@@ -60,6 +61,8 @@ class CollisionChecker {
   bool isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // The check points of a motion of `length`: motionSteps(length) + 1, evenly spaced, both ends included.
   int motionSteps(double length) const;
+  // Every sphere at the samples and between them, at most half a voxel apart.
+  bool isTrajectoryValid(const std::vector<dynamics::TrajectoryPoint>& samples) const;
   // The index (0 at `a`) of the first check point of the motion a -> b that is not valid, walking
   // from `a`; nothing when every one is valid.
   std::optional<int> firstBlockedCheck(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;

@@ -71,6 +71,9 @@ struct ExecutionOptions {
   int recovery_turns = 0;
   int backtrack_depth = 10;
   double map_update_radius = 7.0;  // [m] snapshot refresh around the robot (sensor and SC reach)
+  // Explore paths are shortcut before they are timed: a waypoint is dropped where a valid straight
+  // motion passes it by (the paper flies through every node: false). See path_shortcut.h.
+  bool shortcut = false;
 
   static const std::vector<std::string>& replanModes();
   void read(core::ConfigNode node);
@@ -109,11 +112,15 @@ struct RobotState {
 enum class MotionKind : uint8_t { Explore, Turn, Backtrack };
 const char* toString(MotionKind kind);
 
+// The `backend` of a motion that flies on along the current trajectory: a fallback from a moving
+// state that its own check refused.
+inline constexpr const char* kCurrentTrajectory = "current";
+
 struct PlannedMotion {
   MotionKind kind = MotionKind::Explore;
   std::vector<dynamics::Waypoint> path;  // from the robot's pose to the target
   dynamics::Trajectory trajectory;       // starts at the robot's state's time
-  std::string backend;                   // the back-end that timed it
+  std::string backend;                   // the back-end that timed it, or kCurrentTrajectory
   Fallback fallback = Fallback::None;    // why the configured back-end's trajectory was replaced
   double utility = 0.0;                  // the back-end's utility of the target (Explore)
   double gain = 0.0;                     // its score of the target's view (Explore)
