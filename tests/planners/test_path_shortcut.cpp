@@ -4,13 +4,10 @@
 
 #include "../../planners/src/path_shortcut.h"
 
+using namespace scx::planners;
 using scx::core::Source;
 using scx::core::VoxelState;
 using scx::dynamics::Waypoint;
-using scx::planners::CollisionChecker;
-using scx::planners::CollisionOptions;
-using scx::planners::PlanningBounds;
-using scx::planners::PlanningMap;
 
 namespace {
 
@@ -18,10 +15,7 @@ constexpr double kVoxel = 0.08;
 
 // Measured free space over 4 x 4 x 2 m with a wall across x = 2 from y = 0 to y = 2.5.
 PlanningMap walledMap() {
-  PlanningBounds bounds;
-  bounds.min = {0.0, 0.0, 0.0};
-  bounds.max = {4.0, 4.0, 2.0};
-  PlanningMap map(bounds, kVoxel);
+  PlanningMap map(PlanningBounds{{0.0, 0.0, 0.0}, {4.0, 4.0, 2.0}}, kVoxel);
   for (size_t i = 0; i < map.size(); ++i) {
     const auto v = map.voxelAt(i);
     const Eigen::Vector3d c = scx::core::voxelCenter(v, kVoxel);
@@ -52,23 +46,23 @@ TEST(PathShortcut, DropsTheWaypointsAStraightMotionPassesBy) {
   const PlanningMap map = walledMap();
   const CollisionChecker checker(map, sphere());
   // In the open: only the ends stay, with their yaws.
-  const auto open = scx::planners::shortcutPath({at(0.5, 3.5, 0.1), at(1.0, 3.0, 0.2), at(1.5, 3.5, 0.3)}, checker);
+  const auto open = shortcutPath({at(0.5, 3.5, 0.1), at(1.0, 3.0, 0.2), at(1.5, 3.5, 0.3)}, checker);
   ASSERT_EQ(open.size(), 2u);
   EXPECT_DOUBLE_EQ(open[0].yaw, 0.1);
   EXPECT_DOUBLE_EQ(open[1].yaw, 0.3);
   // Around the wall's end: (1, 1) -> (3, 3) crosses the wall at y = 2, (1, 3) -> (3, 3) passes
   // 0.5 m beyond its end (more than the 0.35-m radius).
-  const auto around = scx::planners::shortcutPath({at(1, 1, 0), at(1, 2, 0), at(1, 3, 0), at(3, 3, 0)}, checker);
+  const auto around = shortcutPath({at(1, 1, 0), at(1, 2, 0), at(1, 3, 0), at(3, 3, 0)}, checker);
   EXPECT_EQ(positions(around), (std::vector<Eigen::Vector2d>{{1, 1}, {1, 3}, {3, 3}}));
   // Through the gap and back: nothing can go.
   const std::vector<Waypoint> hairpin = {at(1, 1, 0), at(1, 3, 0), at(3, 3, 0), at(3, 1, 0)};
-  EXPECT_EQ(positions(scx::planners::shortcutPath(hairpin, checker)), positions(hairpin));
+  EXPECT_EQ(positions(shortcutPath(hairpin, checker)), positions(hairpin));
 }
 
 TEST(PathShortcut, ShortPathsComeBackAsTheyAre) {
   const PlanningMap map = walledMap();
   const CollisionChecker checker(map, sphere());
-  EXPECT_TRUE(scx::planners::shortcutPath({}, checker).empty());
+  EXPECT_TRUE(shortcutPath({}, checker).empty());
   const std::vector<Waypoint> two = {at(1, 1, 0), at(3, 1, 0)};  // blocked, but not the shortcut's to judge
-  EXPECT_EQ(positions(scx::planners::shortcutPath(two, checker)), positions(two));
+  EXPECT_EQ(positions(shortcutPath(two, checker)), positions(two));
 }
