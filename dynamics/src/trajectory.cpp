@@ -6,6 +6,15 @@
 #include "scx/core/error.h"
 
 namespace scx::dynamics {
+namespace {
+
+// The first of `samples` later than t.
+std::vector<TrajectoryPoint>::const_iterator firstAfter(const std::vector<TrajectoryPoint>& samples, double t) {
+  return std::upper_bound(samples.begin(), samples.end(), t,
+                          [](double time, const TrajectoryPoint& p) { return time < p.time; });
+}
+
+}  // namespace
 
 double angleDifference(double a, double b) {
   double d = std::fmod(a - b, 2.0 * M_PI);
@@ -31,8 +40,7 @@ TrajectoryPoint Trajectory::sample(double t) const {
   };
   if (t <= samples_.front().time) return at_rest(samples_.front());
   if (t >= samples_.back().time) return at_rest(samples_.back());
-  const auto it = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                   [](double time, const TrajectoryPoint& p) { return time < p.time; });
+  const auto it = firstAfter(samples_, t);
   const TrajectoryPoint& b = *it;
   const TrajectoryPoint& a = *(it - 1);
   const double span = b.time - a.time;
@@ -50,9 +58,7 @@ TrajectoryPoint Trajectory::sample(double t) const {
 Trajectory Trajectory::after(double t) const {
   if (samples_.empty()) return {};
   std::vector<TrajectoryPoint> rest{sample(t)};
-  const auto later = std::upper_bound(samples_.begin(), samples_.end(), rest.front().time,
-                                      [](double time, const TrajectoryPoint& p) { return time < p.time; });
-  rest.insert(rest.end(), later, samples_.end());
+  rest.insert(rest.end(), firstAfter(samples_, t), samples_.end());
   return Trajectory(std::move(rest));
 }
 

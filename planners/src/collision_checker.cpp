@@ -114,7 +114,10 @@ int CollisionChecker::motionSteps(double length) const {
 bool CollisionChecker::isMotionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   const int steps = motionSteps((b - a).norm());
   // Ends first: most rejected motions end in a blocked place.
-  if (!isValid(b) || !isValid(a)) return false;
+  return isValid(b) && isValid(a) && isBetweenValid(a, b, steps);
+}
+
+bool CollisionChecker::isBetweenValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int steps) const {
   for (int i = 1; i < steps; ++i)
     if (!isValid(a + (b - a) * (static_cast<double>(i) / steps))) return false;
   return true;
@@ -125,10 +128,9 @@ bool CollisionChecker::isTrajectoryValid(const std::vector<dynamics::TrajectoryP
   for (size_t i = 0; i < samples.size(); ++i) {
     if (!isValid(samples[i].position)) return false;
     if (i == 0) continue;
-    const Eigen::Vector3d a = samples[i - 1].position, b = samples[i].position;
-    const int n = static_cast<int>(std::ceil((b - a).norm() / step));
-    for (int k = 1; k < n; ++k)
-      if (!isValid(a + (b - a) * (static_cast<double>(k) / n))) return false;
+    const Eigen::Vector3d& a = samples[i - 1].position;
+    const Eigen::Vector3d& b = samples[i].position;
+    if (!isBetweenValid(a, b, static_cast<int>(std::ceil((b - a).norm() / step)))) return false;
   }
   return true;
 }

@@ -70,6 +70,9 @@ class CollisionChecker {
   std::optional<double> blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
  private:
+  // The steps - 1 evenly spaced points strictly between a and b.
+  bool isBetweenValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int steps) const;
+
   const PlanningMap& map_;
   CollisionOptions options_;
   Traversal table_[kVoxelCodes];
