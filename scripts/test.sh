@@ -3,8 +3,8 @@
 # then the hardening stages of issue 21 (SCX_HARDENING=0 skips them): the LibTorch-free test suites
 # under AddressSanitizer + UndefinedBehaviorSanitizer (`cmake --preset asan`, build-asan/), and
 # every libFuzzer target of tests/fuzz for FUZZ_SECONDS each (default 60) from its seed corpus with
-# libFuzzer's seed FUZZ_SEED (default 1, so that a finding reproduces; scripts/fuzz.sh). Any sanitizer report or fuzz finding fails the run. Each stage prints its wall
-# time.
+# libFuzzer's seed FUZZ_SEED (default 1, so that a finding reproduces; scripts/fuzz.sh). Any
+# sanitizer report or fuzz finding fails the run. Each stage prints its wall time.
 #   [SCX_HARDENING=0] [FUZZ_SECONDS=N] [FUZZ_SEED=N] bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
