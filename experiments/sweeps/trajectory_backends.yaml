@@ -1,17 +1,19 @@
 # Rest-to-rest against continuous flight (issue 14): SC-Explorer and Active3D + TSDF, each with the
 # paper's execution (ramp back-end, one tree segment per motion, replanning on arrival), the ceres
-# back-end on arrival, and continuous flight (ceres, 3 segments per motion, replanning ahead: the
-# *_continuous.yaml configs as they are). The variants undo what the continuous configs add, so
-# `ramp` is sc_explorer.yaml / active3d_tsdf.yaml exactly. 300-s missions (the default worlds are
-# explored within about 3 minutes), evaluated every 10 s.
+# back-end on arrival (one segment), and continuous flight (the *_continuous.yaml configs as they
+# are: ceres, 5 segments shortcut, continuous segment costs, replanning ahead). The variants undo
+# what the continuous configs add, so `ramp` is sc_explorer.yaml / active3d_tsdf.yaml exactly.
+# 300-s missions (the default worlds are explored within about 3 minutes), evaluated every 10 s.
 #   build/bin/notebook_trajectory_backends --run --jobs 2 --in out/trajectory_backends --out experiments/results/trajectory_backends
 name: trajectory_backends
 scenarios:
   - ../configs/sc_explorer_continuous.yaml
   - ../configs/active3d_tsdf_continuous.yaml
 variants:
-  ramp: ["planner.trajectory.backend=ramp", "planner.execution.replan=on_arrival", "planner.tree.path_segments=1"]
-  ceres: ["planner.execution.replan=on_arrival", "planner.tree.path_segments=1"]
+  ramp: ["planner.trajectory.backend=ramp", "planner.execution.replan=on_arrival", "planner.tree.path_segments=1",
+         "planner.tree.segment_cost=ramp", "planner.execution.shortcut=false"]
+  ceres: ["planner.execution.replan=on_arrival", "planner.tree.path_segments=1", "planner.tree.segment_cost=ramp",
+          "planner.execution.shortcut=false"]
   continuous: []
 worlds:
   w0: ["world.seed=0"]

@@ -6,6 +6,8 @@
 
 #include <ceres/ceres.h>
 
+#include "scx/dynamics/speed_profile.h"
+
 namespace scx::planners {
 namespace {
 
@@ -113,28 +115,20 @@ std::vector<Eigen::Vector3d> sampleCurve(const std::vector<Eigen::Vector3d>& c, 
   return p;
 }
 
-// Speeds at the samples: the largest within `cap`, from v0 with tangential acceleration a_t, to
-// rest at the end (a forward and a backward pass). v[0] < v0 when the curve is too short to stop.
-std::vector<double> speeds(const std::vector<double>& ds, std::vector<double> v, double v0, double a_t) {
-  const size_t n = v.size();
-  v[0] = v0;
-  v[n - 1] = 0.0;
-  for (size_t i = 1; i < n; ++i) v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + 2.0 * a_t * ds[i]));
-  for (size_t i = n - 1; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * a_t * ds[i + 1]));
-  return v;
-}
-
-// Whether the samples keep the limits, from their own values and finite differences.
-bool withinLimits(const std::vector<dynamics::TrajectoryPoint>& s, const dynamics::RampLimits& limits) {
+// The samples i whose step from sample i - 1 breaks a limit, from the samples' own values and
+// finite differences.
+std::vector<size_t> violations(const std::vector<dynamics::TrajectoryPoint>& s, const dynamics::RampLimits& limits) {
+  std::vector<size_t> out;
   for (size_t i = 1; i < s.size(); ++i) {
     const double dt = s[i].time - s[i - 1].time;
-    if (!(dt > 0.0)) return false;
-    if (s[i].velocity.norm() > limits.v_max + kLimitSlack) return false;
-    if ((s[i].velocity - s[i - 1].velocity).norm() > limits.a_max * dt + kLimitSlack) return false;
-    if (std::abs(s[i].yaw_rate) > limits.yaw_rate_max + kLimitSlack) return false;
-    if (std::abs(s[i].yaw_rate - s[i - 1].yaw_rate) > limits.yaw_accel_max * dt + kLimitSlack) return false;
+    if (!(dt > 0.0) || s[i].velocity.norm() > limits.v_max + kLimitSlack ||
+        (s[i].velocity - s[i - 1].velocity).norm() > limits.a_max * dt + kLimitSlack ||
+        s[i - 1].acceleration.norm() > limits.a_max + kLimitSlack ||
+        std::abs(s[i].yaw_rate) > limits.yaw_rate_max + kLimitSlack ||
+        std::abs(s[i].yaw_rate - s[i - 1].yaw_rate) > limits.yaw_accel_max * dt + kLimitSlack)
+      out.push_back(i);
   }
-  return true;
+  return out;
 }
 
 }  // namespace
@@ -146,18 +140,14 @@ CeresBackend::CeresBackend(const CeresBackendOptions& options, const dynamics::R
 }
 
 std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoint& start,
-                                                  const std::vector<dynamics::Waypoint>& path,
-                                                  const maps::Esdf* esdf) const {
-  // A moving robot first goes on straight along its velocity for its braking distance (at the
-  // tangential share of a_max; these control points stay fixed, two spacings beyond it, as the
-  // curve is straight only where four of them are): however sharply the path turns, the curve then
-  // leaves room to slow down for it.
+                                                  const std::vector<dynamics::Waypoint>& path, const maps::Esdf* esdf,
+                                                  int straight) const {
+  // A moving robot may first go on straight along its velocity, `straight` control spacings (these
+  // control points stay fixed, and the curve is straight only where four of them are).
   const double speed = start.velocity.norm();
   const Eigen::Vector3d along = speed > 0.0 ? Eigen::Vector3d(start.velocity / speed) : Eigen::Vector3d::Zero();
-  const double braking = speed * speed / (2.0 * tangentialAcceleration());
   std::vector<Eigen::Vector3d> points{start.position};
-  for (int k = 1; braking > 0.0 && k * options_.control_spacing < braking + 2.0 * options_.control_spacing; ++k)
-    points.push_back(start.position + along * (k * options_.control_spacing));
+  for (int k = 1; speed > 0.0 && k <= straight; ++k) points.push_back(start.position + along * (k * options_.control_spacing));
   std::vector<size_t> views;
   const std::vector<Eigen::Vector3d> rest = resample(points.back(), path, options_.control_spacing, views);
   for (size_t& v : views) v += points.size() - 1;
@@ -209,8 +199,10 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   return c;
 }
 
-double CeresBackend::tangentialAcceleration() const {
-  return std::sqrt(1.0 - options_.curvature_share * options_.curvature_share) * limits_.a_max;
+int CeresBackend::longestStraight(double speed) const {
+  if (speed <= 0.0) return 0;
+  const double braking = speed * speed / (2.0 * limits_.a_max);
+  return static_cast<int>(std::ceil(braking / options_.control_spacing)) + 2;
 }
 
 TimedPath CeresBackend::fallback(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
@@ -227,11 +219,25 @@ TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::
   for (size_t i = 1; i < path.size(); ++i) length += (path[i].position - path[i - 1].position).norm();
   const double v0 = start.velocity.norm();
   if (length < options_.sample_spacing && v0 < kAtRest) return ramp_.plan(start, path, context);  // a turn in place
-  const std::vector<Eigen::Vector3d> c = refine(start, path, context.esdf);
-  if (c.empty()) return fallback(start, path, context, Fallback::Solver);
+  // A moving robot turns as early as it can: the first straight stretch along its velocity, from
+  // none up to its braking distance and two control spacings more, whose curve keeps the limits
+  // and is free. A failure falls back for the reason of the longest stretch.
+  TimedPath timed;
+  for (int straight = 0; straight <= longestStraight(v0); ++straight) {
+    const std::vector<Eigen::Vector3d> c = refine(start, path, context.esdf, straight);
+    timed = c.empty() ? TimedPath{{}, name(), Fallback::Solver} : timeCurve(start, path, context, c);
+    if (timed.fallback == Fallback::None) return timed;
+  }
+  return fallback(start, path, context, timed.fallback);
+}
+
+TimedPath CeresBackend::timeCurve(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
+                                  const TrajectoryContext& context, const std::vector<Eigen::Vector3d>& c) const {
+  const TimedPath limits{{}, name(), Fallback::Limits};
+  const double v0 = start.velocity.norm();
   std::vector<Eigen::Vector3d> p = sampleCurve(c, options_.control_spacing, options_.sample_spacing);
   const size_t n = p.size();
-  if (n < 3) return fallback(start, path, context, Fallback::Limits);
+  if (n < 3) return limits;
   p.front() = start.position;
 
   // Curvature (Menger, from neighbours), tangents and normals at the samples.
@@ -272,17 +278,17 @@ TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::
     keys.push_back({best, path[w].yaw});
   }
 
-  std::vector<double> yaw_cap(n, std::numeric_limits<double>::infinity());
-  double budget = 1.0;  // share of a_max the timing uses; lowered when the samples exceed a limit
+  // Speed caps where a turn of the yaw or a limit of the samples needs the curve flown slower.
+  std::vector<double> slower(n, std::numeric_limits<double>::infinity());
+  const double a_max = limits_.a_max;
   for (int attempt = 0; attempt < kTimingAttempts; ++attempt) {
-    const double a_normal = options_.curvature_share * limits_.a_max * budget;
-    const double a_tangential = tangentialAcceleration() * budget;
     std::vector<double> cap(n);
     for (size_t i = 0; i < n; ++i)
-      cap[i] = std::min({limits_.v_max, yaw_cap[i],
-                         kappa[i] > 0.0 ? std::sqrt(a_normal / kappa[i]) : std::numeric_limits<double>::infinity()});
-    const std::vector<double> v = speeds(ds, cap, v0, a_tangential);
-    if (v[0] < v0 - kLimitSlack) return fallback(start, path, context, Fallback::Limits);  // cannot stop in time
+      cap[i] = std::min({limits_.v_max, slower[i],
+                         kappa[i] > 0.0 ? std::sqrt(options_.curvature_share * a_max / kappa[i])
+                                        : std::numeric_limits<double>::infinity()});
+    const std::vector<double> v = dynamics::curveSpeeds(ds, kappa, cap, v0, a_max);
+    if (v[0] < v0 - kLimitSlack) return limits;  // cannot slow down in time
     std::vector<double> t(n, 0.0);
     for (size_t i = 1; i < n; ++i) t[i] = t[i - 1] + 2.0 * ds[i] / (v[i - 1] + v[i]);
 
@@ -297,7 +303,7 @@ TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::
       if (needed <= available) continue;
       slowed = true;
       for (size_t i = keys[k - 1].sample + 1; i <= keys[k].sample; ++i)
-        yaw_cap[i] = std::min(yaw_cap[i], 0.9 * v[i] * available / needed);
+        slower[i] = std::min(slower[i], 0.9 * v[i] * available / needed);
     }
     if (slowed) continue;
 
@@ -321,15 +327,17 @@ TimedPath CeresBackend::plan(const dynamics::TrajectoryPoint& start, const std::
         samples[i].yaw = dynamics::angleDifference(keys[k - 1].yaw + turned, 0.0);
         samples[i].yaw_rate = rate;
       }
-    if (!withinLimits(samples, limits_)) {
-      budget *= 0.9;
+    const std::vector<size_t> bad = violations(samples, limits_);
+    if (!bad.empty()) {
+      // Both ends of each step that breaks a limit (the start's speed is given).
+      for (size_t i : bad)
+        for (size_t j = std::max<size_t>(i - 1, 1); j <= i; ++j) slower[j] = std::min(slower[j], 0.95 * v[j]);
       continue;
     }
-    if (context.checker && !context.checker->isTrajectoryValid(samples))
-      return fallback(start, path, context, Fallback::Collision);
+    if (context.checker && !context.checker->isTrajectoryValid(samples)) return {{}, name(), Fallback::Collision};
     return {dynamics::Trajectory(std::move(samples)), name()};
   }
-  return fallback(start, path, context, Fallback::Limits);
+  return limits;
 }
 
 }  // namespace scx::planners

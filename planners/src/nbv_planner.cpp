@@ -27,15 +27,22 @@ const core::ParameterTable<NbvPlannerOptions>& NbvPlannerOptions::parameters() {
   return table;
 }
 
+const std::vector<std::string>& NbvPlannerOptions::segmentCosts() {
+  static const std::vector<std::string> names{"ramp", "continuous"};
+  return names;
+}
+
 void NbvPlannerOptions::read(core::ConfigNode node) {
   core::readParameters(parameters(), node, *this);
   node.get("crop_segments", crop_segments);
   node.get("execute_zero_utility", execute_zero_utility);
+  node.getChoice("segment_cost", segment_cost, segmentCosts());
   node.finish();
 }
 
 void NbvPlannerOptions::validate(const std::string& path) const {
   core::validateParameters(parameters(), *this, path);
+  core::requireChoice(segment_cost, segmentCosts(), path + ".segment_cost");
   core::require(neighbour_radius >= extension_range, path + ".neighbour_radius",
                 "must be at least extension_range (the nearest node is always a candidate parent)");
 }
@@ -108,6 +115,7 @@ void NbvPlanner::clear() {
 }
 
 void NbvPlanner::reset(const dynamics::Waypoint& root) {
+  root_velocity_.setZero();
   nn_.clear();
   tree_.reset(root.position, root.yaw);
   nn_.add(tree_.root());
@@ -183,7 +191,7 @@ bool NbvPlanner::expand() {
   std::vector<Option> options;
   for (int c : candidates) {
     const TreeNode& n = tree_.node(c);
-    const double cost = segmentCost(waypoint(c), here);
+    const double cost = edgeCost(c, here);
     options.push_back({c, cost, (n.path_gain + view.gain) / (n.path_cost + cost)});
   }
   std::stable_sort(options.begin(), options.end(),
@@ -202,7 +210,7 @@ bool NbvPlanner::expand() {
   // Rewiring through the new node where it raises a neighbour's utility.
   for (int c : candidates) {
     if (c == parent || c == tree_.root() || tree_.isAncestor(c, id)) continue;
-    const double cost = segmentCost(here, waypoint(c));
+    const double cost = edgeCost(id, waypoint(c));
     const double u = tree_.utilityIfRewired(c, id, cost);
     if (u > tree_.node(c).utility * (1.0 + 1e-12) && motionValid(p, tree_.node(c).position)) tree_.rewire(c, id, cost);
   }
@@ -220,6 +228,21 @@ void NbvPlanner::removeSubtree(int id) {
   rebuildNearestNeighbours();
 }
 
+double NbvPlanner::edgeCost(int parent, const dynamics::Waypoint& to) const {
+  const TreeNode& p = tree_.node(parent);
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  if (parent == tree_.root()) {
+    velocity = root_velocity_;
+  } else if (options_.segment_cost == "continuous") {
+    const Eigen::Vector3d in = p.position - tree_.node(p.parent).position;
+    if (in.norm() > 0.0) velocity = in.normalized() * limits_.v_max;
+  }
+  if (velocity.isZero()) return segmentCost(waypoint(parent), to);
+  dynamics::TrajectoryPoint at = dynamics::TrajectoryPoint::atRest(0.0, p.position, p.yaw);
+  at.velocity = velocity;
+  return segmentCost(at, to);
+}
+
 double NbvPlanner::attachCost(int root, int node, double cost) const {
   return motionValid(tree_.node(root).position, tree_.node(node).position) ? cost : -1.0;
 }
@@ -233,10 +256,10 @@ int NbvPlanner::advanceRoot() {
       removeSubtree(best);
       continue;
     }
+    root_velocity_.setZero();  // the robot reaches a node at rest (or plans there ahead: rootAt)
     const double back = segmentCost(waypoint(best), waypoint(old_root));
-    tree_.moveRoot(
-        best, [this](int root, int node) { return attachCost(root, node, segmentCost(waypoint(root), waypoint(node))); },
-        back);
+    tree_.moveRoot(best, [this](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); },
+                   back);
     rebuildNearestNeighbours();
     return best;
   }
@@ -244,15 +267,16 @@ int NbvPlanner::advanceRoot() {
 
 void NbvPlanner::rootAt(const dynamics::TrajectoryPoint& at) {
   const int old_root = tree_.root();
-  // The segments from the moving root cost what flying them from its velocity takes.
-  const auto from_root = [this, &at](int node) { return segmentCost(at, waypoint(node)); };
-  const double back = from_root(old_root);
+  // The segments from the moving root cost what flying them from its velocity takes (edgeCost).
+  const double back = segmentCost(at, waypoint(old_root));
   const int id = tree_.insert(old_root, at.position, at.yaw, 0.0, back);
-  tree_.moveRoot(id, [&](int root, int node) { return attachCost(root, node, from_root(node)); }, back);
+  root_velocity_ = at.velocity;
+  tree_.moveRoot(id, [&](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); }, back);
   rebuildNearestNeighbours();
 }
 
 void NbvPlanner::refresh(const Eigen::Vector3d& robot) {
+  root_velocity_.setZero();
   const double range2 = options_.update_range * options_.update_range;
   bool pruned = false;
   // Parents before children, so that a pruned subtree is not visited.
@@ -276,7 +300,7 @@ void NbvPlanner::refresh(const Eigen::Vector3d& robot) {
   }
   // Yaws may have changed: every segment cost follows.
   for (int id : tree_.ids())
-    if (id != tree_.root()) tree_.setCost(id, segmentCost(waypoint(tree_.node(id).parent), waypoint(id)));
+    if (id != tree_.root()) tree_.setCost(id, edgeCost(tree_.node(id).parent, waypoint(id)));
   tree_.recomputeAll();
   if (pruned) rebuildNearestNeighbours();
 }

@@ -10,7 +10,8 @@
 // from the one of the `neighbours` nearest nodes within neighbour_radius that maximises its
 // utility (eq:global_utility) and reaches it by a valid motion; then rewire every other such
 // neighbour (not an ancestor) through it where that raises the neighbour's utility. A segment's
-// cost is its velocity-ramp execution time (dynamics::segmentTime), position and yaw concurrently.
+// cost is its velocity-ramp execution time (dynamics::segmentTime), position and yaw concurrently,
+// from rest or (segment_cost: continuous) from v_max along the segment before it.
 //
 // Execution: advanceRoot() makes the root's best child (argmax of u, ties at random) the root, the
 // rest of the tree hanging from it (root moves of NbvTree); rootAt() does the same for a point
@@ -68,7 +69,8 @@ class NbvPlanner : public ompl::base::Planner {
   // (dynamics::segmentTime from a moving state), so that the utility weighs turning back.
   void rootAt(const dynamics::TrajectoryPoint& at);
   // Re-evaluates gains and yaws of the nodes within update_range of `robot`, prunes the subtrees
-  // whose segments are no longer valid, and recomputes all sums and utilities.
+  // whose segments are no longer valid, and recomputes all costs (the root's at rest), sums and
+  // utilities.
   void refresh(const Eigen::Vector3d& robot);
 
   // Active3D's cropping of an extension (crop_segments): `to` itself where the motion from -> to is
@@ -89,6 +91,10 @@ class NbvPlanner : public ompl::base::Planner {
 
  private:
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // The cost of the segment parent -> to: its time from the velocity the robot has at `parent`
+  // (the moving root's; under segment_cost `continuous`, v_max along the segment into it; else
+  // rest). The costs of a rewired node's subtree follow its new parent at the next refresh().
+  double edgeCost(int parent, const dynamics::Waypoint& to) const;
   // `cost` for hanging `node` from `root` by a straight segment, -1 where that segment is not valid.
   double attachCost(int root, int node, double cost) const;
   std::vector<int> neighboursOf(const Eigen::Vector3d& p);
@@ -112,6 +118,7 @@ class NbvPlanner : public ompl::base::Planner {
   ompl::base::State* to_ = nullptr;
   mutable std::vector<ompl::base::State*> data_states_;
   size_t attempts_ = 0;
+  Eigen::Vector3d root_velocity_ = Eigen::Vector3d::Zero();  // the robot's at the root (rootAt)
 };
 
 }  // namespace scx::planners

@@ -1,7 +1,9 @@
 // The NBV planner's Active3D behaviours on hand-made maps: cropping an extension in front of a wall
-// (at its analytic place), flying the best child even when no child is worth anything, and the
-// space's motion validator reporting the last valid check point before a wall.
+// (at its analytic place), flying the best child even when no child is worth anything, the space's
+// motion validator reporting the last valid check point before a wall, and the segment costs of
+// both models (from rest, or from v_max along the segment before).
 #include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -128,4 +130,54 @@ TEST(NbvPlanner, TheSpacesMotionValidatorReportsTheLastValidCheckPoint) {
   scx::planners::setState(to.get(), {3.0, 1.48, 1.0}, 0.0);
   scx::planners::setState(from.get(), {1.5, 1.48, 1.0}, 0.0);
   EXPECT_TRUE(p.si->getMotionValidator()->checkMotion(from.get(), to.get(), last_valid));
+}
+
+TEST(NbvPlanner, SegmentCostsAreFlightTimesFromRestOrFromTheSegmentBefore) {
+  // Going on at v_max costs less than turning, and turning back most (1.5 m, yaw unchanged):
+  // 1 s cruising and 1 s braking; the 2.5-s ramp, the velocity across braked meanwhile; 1 s
+  // braking (0.5 m beyond), then the 2-m ramp back.
+  const scx::dynamics::RampLimits limits;
+  const auto from = [](const Eigen::Vector3d& v) {
+    scx::dynamics::TrajectoryPoint at = scx::dynamics::TrajectoryPoint::atRest(0.0, Eigen::Vector3d::Zero(), 0.0);
+    at.velocity = v;
+    return at;
+  };
+  const scx::dynamics::Waypoint ahead{{1.5, 0.0, 0.0}, 0.0};
+  EXPECT_NEAR(scx::dynamics::segmentTime(from({1, 0, 0}), ahead, limits), 2.0, 1e-12);
+  EXPECT_NEAR(scx::dynamics::segmentTime(from({0, 1, 0}), ahead, limits), 2.5, 1e-12);
+  EXPECT_NEAR(scx::dynamics::segmentTime(from({-1, 0, 0}), ahead, limits), 3.0 + 1.0, 1e-12);
+
+  // Every segment of a grown tree costs its time from rest (ramp), or (continuous) from v_max along
+  // its parent's segment, from rest for the root's.
+  const PlanningMap map = wallMap(false);
+  for (const char* model : {"ramp", "continuous"}) {
+    NbvPlannerOptions o;
+    o.segment_cost = model;
+    Planner p(map, o);
+    const Eigen::Vector3d start(1.5, 1.48, 1.0);
+    p.checker.setRobotPosition(start);
+    p.nbv.reset({start, 0.0});
+    p.nbv.expand(300);
+    p.nbv.refresh(start);
+    const auto& tree = p.nbv.tree();
+    int grandchildren = 0;
+    for (int id : tree.ids()) {
+      if (id == tree.root()) continue;
+      const scx::planners::TreeNode& n = tree.node(id);
+      const scx::planners::TreeNode& parent = tree.node(n.parent);
+      const scx::dynamics::Waypoint to{n.position, n.yaw};
+      double expected = scx::dynamics::segmentTime({parent.position, parent.yaw}, to, limits);
+      if (std::string(model) == "continuous" && n.parent != tree.root()) {
+        scx::dynamics::TrajectoryPoint at = from((parent.position - tree.node(parent.parent).position).normalized() * limits.v_max);
+        at.position = parent.position;
+        at.yaw = parent.yaw;
+        expected = scx::dynamics::segmentTime(at, to, limits);
+        ++grandchildren;
+      }
+      EXPECT_DOUBLE_EQ(n.cost, expected) << model << " node " << id;
+    }
+    if (std::string(model) == "continuous") {
+      EXPECT_GT(grandchildren, 10);
+    }
+  }
 }

@@ -1,8 +1,9 @@
 // Segment costs and the trajectory back-ends: the tree's costs are the closed-form trapezoid times
 // of position and yaw; `ramp` brakes a moving robot and times segments by them; `ceres` starts at
-// the robot's state (at rest or moving), keeps within the limits (checked from the samples' own
-// finite differences), faces each viewpoint when it passes it, ends at rest on the target, and
-// falls back to `ramp` with the reason when its curve is not free or cannot keep the limits.
+// the robot's state (at rest or moving), turns a moving robot as soon as it can slow down for the
+// turn, keeps within the limits (checked from the samples' own values and finite differences), faces
+// each viewpoint when it passes it, ends at rest on the target, and falls back to `ramp` with the
+// reason when its curve is not free or cannot keep the limits.
 #include <algorithm>
 #include <cmath>
 
@@ -45,6 +46,7 @@ void expectWithinLimits(const std::vector<TrajectoryPoint>& s, const scx::dynami
     ASSERT_GT(dt, 0.0);
     EXPECT_LE(s[i].velocity.norm(), l.v_max + 1e-9);
     EXPECT_LE((s[i].velocity - s[i - 1].velocity).norm(), l.a_max * dt + 1e-6) << i;
+    EXPECT_LE(s[i - 1].acceleration.norm(), l.a_max + 1e-9) << i;
     EXPECT_LE((s[i].position - s[i - 1].position).norm() / dt, l.v_max + 1e-9);
     EXPECT_LE(std::abs(s[i].yaw_rate), l.yaw_rate_max + 1e-9);
     EXPECT_LE(std::abs(s[i].yaw_rate - s[i - 1].yaw_rate), l.yaw_accel_max * dt + 1e-6) << i;
@@ -172,6 +174,27 @@ TEST(CeresBackend, FliesFromAMovingStateThroughItsViewpointsWithoutStopping) {
   EXPECT_LT(timed.trajectory.duration(), ramp.plan(start, views, {}).trajectory.duration() - 1.0);
 }
 
+TEST(CeresBackend, AMovingRobotTurnsAsSoonAsItCanSlowDownForIt) {
+  // At 1 m/s along +x towards a target 2.5 m to its left, 0.5 m ahead: the curve leaves the line of
+  // the velocity within the braking distance (0.5 m) and a control spacing (0.3 m), sooner than the
+  // longest straight stretch tried (the braking distance and two spacings more) would let it.
+  const PlanningMap map = openMap();
+  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
+  const scx::dynamics::RampLimits limits;
+  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  TrajectoryPoint start;
+  start.position = {1.5, 1.5, 1.2};
+  start.velocity = {1.0, 0.0, 0.0};
+  const auto timed = ceres.plan(start, {{{2.0, 4.0, 1.2}, M_PI / 2}}, {&checker, nullptr});
+  ASSERT_EQ(timed.fallback, scx::planners::Fallback::None);
+  const auto& s = timed.trajectory.samples();
+  expectWithinLimits(s, limits);
+  const auto bent = std::find_if(s.begin(), s.end(), [&](const TrajectoryPoint& p) { return p.position.y() > start.position.y() + 0.05; });
+  ASSERT_NE(bent, s.end());
+  EXPECT_LT(bent->position.x() - start.position.x(), 0.8);
+  EXPECT_TRUE(s.back().position.isApprox(Eigen::Vector3d(2.0, 4.0, 1.2), 1e-9));
+}
+
 TEST(RampBackend, BrakesAMovingRobotBeforeItsSegments) {
   const scx::dynamics::RampLimits limits;
   const scx::planners::RampBackend ramp(limits);
@@ -257,11 +280,11 @@ TEST(CeresBackend, ClearanceFromTheEsdfPushesCurvesAwayFromSurfaces) {
     const Eigen::Vector3d b = a + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0);
     if (!checker.isMotionValid(a, b)) continue;
     const std::vector<Waypoint> path{{a, 0.0}, {b, 1.0}};
-    const auto plain = ceres.refine(atRest(path[0], 0.0), after(path), nullptr);
+    const auto plain = ceres.refine(atRest(path[0], 0.0), after(path), nullptr, 0);
     const double before = min_distance(plain);
     if (!(before < 0.6)) continue;  // only segments that pass close to a surface
     ++segments;
-    const auto refined = ceres.refine(atRest(path[0], 0.0), after(path), &esdf);
+    const auto refined = ceres.refine(atRest(path[0], 0.0), after(path), &esdf, 0);
     improved += min_distance(refined) > before + 0.01;
     const auto t = ceres.plan(atRest(path[0], 0.0), after(path), {&checker, &esdf});
     timed += t.backend == "ceres";

@@ -5,6 +5,7 @@
 // the two switches are read beside it. Where the paper says nothing, the defaults are the paper's
 // release (ssc_exploration's planners/baseline.yaml on Active3D); each comment says whose they are.
 #include <string>
+#include <vector>
 
 #include "scx/core/config.h"
 #include "scx/core/parameter_table.h"
@@ -33,7 +34,13 @@ struct NbvPlannerOptions {
   // only when the root has no child (release: true); false recovers as soon as no child is worth
   // anything, and the recovery then replants the tree.
   bool execute_zero_utility = true;
+  // A segment's cost (its execution time): `ramp` flies it from rest to rest (the paper's, Active3D's
+  // velocity ramps); `continuous` enters it at v_max along the segment before it (a motion of
+  // several segments flown without stopping: dynamics::segmentTime from a moving state), so that
+  // going on costs less than turning, and turning back most.
+  std::string segment_cost = "ramp";
 
+  static const std::vector<std::string>& segmentCosts();  // ramp, continuous
   static const core::ParameterTable<NbvPlannerOptions>& parameters();
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;

@@ -5,8 +5,9 @@
 //   ramp   brakes to rest if moving, then flies the straight segments, each timed by velocity ramps
 //          (dynamics::rampTrajectory; the paper's execution)
 //   ceres  a uniform cubic B-spline from the current state through the path, refined with Ceres for
-//          smoothness, ESDF clearance and closeness to the path and its viewpoints, timed within the
-//          dynamic limits with the yaw facing each viewpoint when the curve passes it, and checked
+//          smoothness, ESDF clearance and closeness to the path and its viewpoints, turning as early
+//          as the limits let a moving robot, timed within the dynamic limits (|a| <= a_max at every
+//          sample) with the yaw facing each viewpoint when the curve passes it, and checked
 //          against the planning map; falls back to `ramp` when the solver, the limits or the check
 //          fail (TimedPath::fallback says which)
 #include <memory>
@@ -30,9 +31,9 @@ struct CeresBackendOptions {
   double path_weight = 0.5;        // on the distance of a control point from its start on the path
   double viewpoint_weight = 4.0;   // on the distance of the curve from the path's viewpoints
   int max_iterations = 50;
-  // Share of a_max the curvature may take (centripetal v^2 kappa); the rest, sqrt(1 - share^2) a_max,
-  // goes to speeding up and slowing down, so that |a| <= a_max.
-  double curvature_share = 0.6;
+  // Share of a_max the centripetal acceleration v^2 kappa may take; speeding up and slowing down take
+  // what a_max leaves beside it, sqrt(a_max^2 - (v^2 kappa)^2) (experiments/results/trajectory_backends/).
+  double curvature_share = 0.8;
   double sample_spacing = 0.04;    // [m] of the timed samples along the curve
 
   void read(core::ConfigNode node);
