@@ -156,13 +156,16 @@ PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::Trajec
                       !checker_->isTrajectoryValid(timed.trajectory.samples());
   if (fly_on) {
     // A fallback from a moving state brakes straight ahead and flies straight on from where it
-    // stops, through space no check has seen. The current trajectory was checked and ends at rest
-    // at its target: the robot flies on along it to plan there on arrival, where the back-end
-    // starts anew.
-    timed.trajectory = current_.after(from.time);
-    timed.backend = kCurrentTrajectory;
-    m.path = {m.path.front(), target_};
-    backend_->start(target_);
+    // stops, through space no check has seen. The current trajectory ends at rest at its target:
+    // where the map still leaves it free, the robot flies on along it to plan there on arrival,
+    // else it brakes; the back-end starts anew where the robot will stop.
+    const dynamics::Trajectory rest = current_.after(from.time);
+    const bool free = checker_->isTrajectoryValid(rest.samples());
+    timed.trajectory = free ? rest : dynamics::brakingTrajectory(from, options_.limits);
+    timed.backend = free ? kCurrentTrajectory : kBraking;
+    const dynamics::TrajectoryPoint& stop = timed.trajectory.samples().back();
+    m.path = {m.path.front(), free ? target_ : dynamics::Waypoint{stop.position, stop.yaw}};
+    backend_->start(m.path.back());
   }
   m.trajectory = std::move(timed.trajectory);
   m.backend = std::move(timed.backend);
@@ -176,15 +179,20 @@ PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::Trajec
 }
 
 std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const RobotState& state, int budget) {
+  const bool map_changed = backend_ && view.revision != revision_;
   if (!backend_)
     start(view, state);
-  else if (view.revision != revision_)
+  else if (map_changed)
     refreshMap(view, state.position, options_.execution.map_update_radius);
   checker_->setRobotPosition(state.position);
 
   backend_->spend(std::max(0, budget));
   const bool arrived = reached(state);
-  const bool ahead = !arrived && plansAhead(state);
+  // Flying ahead commits to trajectories of several segments through space the map has since seen
+  // more of: one the updated map blocks is replaced at once, from the robot's state on it.
+  const bool blocked = map_changed && !arrived && options_.execution.replan == "ahead" &&
+                       !checker_->isTrajectoryValid(current_.after(state.time).samples());
+  const bool ahead = !arrived && (blocked || plansAhead(state));
   if (!arrived && !ahead) return std::nullopt;
 
   // On arrival the robot starts from rest at its pose; ahead, from where its trajectory has it now.
@@ -202,6 +210,10 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     m.gain = next->gain;
     m.cost = next->cost;
     return m;
+  }
+  if (blocked) {  // no next target: the current one anew from here (or flying on, or braking)
+    backend_->start(target_);
+    return motion(current_kind_, start, {{start.position, start.yaw}, target_}, view);
   }
   if (ahead) return std::nullopt;  // fly the current motion to its end; recover there if need be
   // Recovery: turn in place, then back-track along the executed path.

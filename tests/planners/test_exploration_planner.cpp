@@ -1,6 +1,7 @@
 // The mission-facing planner: configuration by YAML and by OMPL parameters, a mission step on the
-// benchmark map (a pure function of config and seed), recovery when nothing is worth visiting, and
-// the oracle planner on the ground truth.
+// benchmark map (a pure function of config and seed), planning ahead (and at once where a map update
+// blocks the trajectory), recovery when nothing is worth visiting, and the oracle planner on the
+// ground truth.
 #include <algorithm>
 #include <cmath>
 
@@ -245,6 +246,49 @@ TEST(ExplorationPlanner, PlansBranchesAheadFromTheMovingState) {
     motion = next;
   }
   EXPECT_GT(longest, 2u) << "some motion flew more than one segment";
+}
+
+// Flying ahead, a trajectory that a map update blocks is replaced at once, from the robot's state on
+// it: an obstacle appears on the trajectory 1.5 s ahead, well before the horizon.
+TEST(ExplorationPlanner, FlyingAheadReplansAtOnceWhereTheMapBlocksTheTrajectory) {
+  scx::test::BenchmarkMap b = scx::test::makeBenchmarkMap();  // its own: the test adds to its map
+  ExplorationPlannerOptions o = benchOptions();
+  o.tree.path_segments = 3;
+  o.trajectory.backend = "ceres";
+  o.execution.replan = "ahead";
+  o.execution.horizon = 1.0;
+  ExplorationPlanner planner(o, 7);
+  MapView v;
+  v.map = b.map.get();
+  v.esdf = &b.measured->esdf();
+  v.revision = 1;
+  const auto motion = planner.step(v, {b.world.start, 0.0, 0.0}, 2000);
+  ASSERT_TRUE(motion.has_value());
+  const scx::dynamics::Trajectory& flown = motion->trajectory;
+  const double t = flown.startTime() + 0.5;
+  ASSERT_GT(flown.endTime() - t, 1.5 + o.execution.horizon);
+  const scx::dynamics::TrajectoryPoint at = flown.sample(t);
+  const Eigen::Vector3d obstacle = flown.sample(t + 1.5).position;
+  EXPECT_FALSE(planner.step(v, {at.position, at.yaw, t}, 100).has_value());  // the map has not changed
+
+  // The camera, at the robot and facing the obstacle, sees it.
+  scx::sim::World world = b.world;
+  world.boxes.push_back({obstacle - Eigen::Vector3d::Constant(0.25), obstacle + Eigen::Vector3d::Constant(0.25)});
+  const scx::sim::RayScene scene(world);
+  const scx::sim::DepthCamera camera(scene, scx::sim::DepthCameraOptions{});
+  const Eigen::Vector3d towards = obstacle - at.position;
+  b.measured->integrate(camera.render(scx::core::cameraPose(at.position, std::atan2(towards.y(), towards.x())), 10.0));
+  v.revision = 2;
+  const auto next = planner.step(v, {at.position, at.yaw, t}, 100);
+  ASSERT_TRUE(next.has_value());
+  const scx::planners::CollisionChecker& checker = *planner.collisionChecker();
+  EXPECT_FALSE(checker.isTrajectoryValid(flown.after(t).samples()));  // the old one is blocked now
+  const auto& first = next->trajectory.samples().front();
+  EXPECT_DOUBLE_EQ(first.time, t);
+  EXPECT_TRUE(first.position.isApprox(at.position, 1e-12));
+  EXPECT_TRUE(first.velocity.isApprox(at.velocity, 1e-12));
+  EXPECT_TRUE(next->backend == scx::planners::kBraking || checker.isTrajectoryValid(next->trajectory.samples()))
+      << next->backend;
 }
 
 TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {

@@ -22,8 +22,11 @@
 // the back-end once per exploring motion, when that motion's trajectory has at most `horizon`
 // seconds left, for a target from the trajectory's own state at the step's time: the motion it
 // returns then starts there, continuous in position and velocity, and replaces the rest of the
-// current one (where the back-end has none, the current motion is flown to its end). Otherwise it
-// returns nothing: the current trajectory is still being flown.
+// current one (where the back-end has none, the current motion is flown to its end). Flying ahead,
+// it also re-checks the rest of the current trajectory at each map update, and where the map now
+// blocks it, plans the next motion at once from the robot's state on it (where the back-end has
+// none, the current target anew; a moving fallback that is not free brakes). Otherwise it returns
+// nothing: the current trajectory is still being flown.
 //
 // The view: `map` (the hierarchical map) always, `esdf` when the measured layer has one (collision
 // and the `ceres` clearance use it), `ground_truth` when plansOnGroundTruth(). Bump `revision`
@@ -112,9 +115,11 @@ struct RobotState {
 enum class MotionKind : uint8_t { Explore, Turn, Backtrack };
 const char* toString(MotionKind kind);
 
-// The `backend` of a motion that flies on along the current trajectory: a fallback from a moving
-// state that its own check refused.
+// The `backend` of a motion that flies on along the current trajectory (a fallback from a moving
+// state that its own check refused), and of one that brakes to rest straight ahead (the same where
+// the map has since blocked the current trajectory too).
 inline constexpr const char* kCurrentTrajectory = "current";
+inline constexpr const char* kBraking = "brake";
 
 struct PlannedMotion {
   MotionKind kind = MotionKind::Explore;

@@ -2,8 +2,9 @@
 // The options of the NBV tree (planner.tree), the `nbv` and `oracle` kinds' back-end (Active3D's
 // planner as configured by SC-Explorer). Each numeric option is declared once, in parameters():
 // YAML reading, validation, the planner's parameter listing and OMPL's declareParam use that table;
-// the two switches are read beside it. Where the paper says nothing, the defaults are the paper's
-// release (ssc_exploration's planners/baseline.yaml on Active3D); each comment says whose they are.
+// the two switches and the segment cost model are read beside it. Where the paper says nothing, the
+// defaults are the paper's release (ssc_exploration's planners/baseline.yaml on Active3D); each
+// comment says whose they are.
 #include <string>
 #include <vector>
 
