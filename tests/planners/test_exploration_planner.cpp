@@ -29,6 +29,16 @@ ExplorationPlannerOptions benchOptions() {
   return o;
 }
 
+// Continuous flight: 3 segments a motion, refined by `ceres`, planned 1 s before the end.
+ExplorationPlannerOptions aheadOptions() {
+  ExplorationPlannerOptions o = benchOptions();
+  o.tree.path_segments = 3;
+  o.trajectory.backend = "ceres";
+  o.execution.replan = "ahead";
+  o.execution.horizon = 1.0;
+  return o;
+}
+
 MapView view(uint64_t revision = 1) {
   MapView v;
   v.map = bench().map.get();
@@ -204,11 +214,7 @@ TEST(ExplorationPlanner, PlanningAheadNeedsABackEndThatStartsMoving) {
 // the root has advanced to its end; planning ahead, the next motion starts from the trajectory's
 // state at the step's time, continuous in position and velocity, and goes on along the tree.
 TEST(ExplorationPlanner, PlansBranchesAheadFromTheMovingState) {
-  ExplorationPlannerOptions o = benchOptions();
-  o.tree.path_segments = 3;
-  o.trajectory.backend = "ceres";
-  o.execution.replan = "ahead";
-  o.execution.horizon = 1.0;
+  const ExplorationPlannerOptions o = aheadOptions();
   ExplorationPlanner planner(o, 7);
   scx::planners::RobotState state{bench().world.start, 0.0, 0.0};
   auto motion = planner.step(view(), state, 2000);
@@ -252,11 +258,7 @@ TEST(ExplorationPlanner, PlansBranchesAheadFromTheMovingState) {
 // it: an obstacle appears on the trajectory 1.5 s ahead, well before the horizon.
 TEST(ExplorationPlanner, FlyingAheadReplansAtOnceWhereTheMapBlocksTheTrajectory) {
   scx::test::BenchmarkMap b = scx::test::makeBenchmarkMap();  // its own: the test adds to its map
-  ExplorationPlannerOptions o = benchOptions();
-  o.tree.path_segments = 3;
-  o.trajectory.backend = "ceres";
-  o.execution.replan = "ahead";
-  o.execution.horizon = 1.0;
+  const ExplorationPlannerOptions o = aheadOptions();
   ExplorationPlanner planner(o, 7);
   MapView v;
   v.map = b.map.get();

@@ -50,6 +50,12 @@ struct Planner {
         nbv(si, checker, options, gain, limits, rng) {
     nbv.setup();
   }
+  // A tree planted at `start` after `attempts` sampling attempts.
+  void grow(const Eigen::Vector3d& start, int attempts) {
+    checker.setRobotPosition(start);
+    nbv.reset({start, 0.0});
+    nbv.expand(attempts);
+  }
   scx::planners::CollisionChecker checker;
   scx::planners::GainEvaluator gain;
   scx::core::Rng rng;
@@ -79,9 +85,7 @@ TEST(NbvPlanner, CroppingCutsABlockedExtensionBackByTheMarginBeforeTheFirstBlock
   Planner uncropped(map, o);
   Planner cropping(map, NbvPlannerOptions{});
   for (Planner* q : {&uncropped, &cropping}) {
-    q->checker.setRobotPosition(from);
-    q->nbv.reset({from, 0.0});
-    q->nbv.expand(100);
+    q->grow(from, 100);
     for (int id : q->nbv.tree().ids()) EXPECT_LT(q->nbv.tree().node(id).position.x(), 3.69);
   }
   EXPECT_GT(cropping.nbv.tree().size(), uncropped.nbv.tree().size());
@@ -94,10 +98,7 @@ TEST(NbvPlanner, TheBestChildIsFlownAtZeroUtilityOnlyWhenAsked) {
     NbvPlannerOptions o;
     o.execute_zero_utility = execute;
     Planner p(map, o);
-    const Eigen::Vector3d start(1.5, 1.48, 1.0);
-    p.checker.setRobotPosition(start);
-    p.nbv.reset({start, 0.0});
-    p.nbv.expand(200);
+    p.grow({1.5, 1.48, 1.0}, 200);
     const int root = p.nbv.tree().root();
     ASSERT_FALSE(p.nbv.tree().node(root).children.empty());
     const int best = p.nbv.advanceRoot();
@@ -155,9 +156,7 @@ TEST(NbvPlanner, SegmentCostsAreFlightTimesFromRestOrFromTheSegmentBefore) {
     o.segment_cost = model;
     Planner p(map, o);
     const Eigen::Vector3d start(1.5, 1.48, 1.0);
-    p.checker.setRobotPosition(start);
-    p.nbv.reset({start, 0.0});
-    p.nbv.expand(300);
+    p.grow(start, 300);
     p.nbv.refresh(start);
     const auto& tree = p.nbv.tree();
     int grandchildren = 0;
