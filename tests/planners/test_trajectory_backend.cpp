@@ -62,6 +62,16 @@ PlanningMap openMap(VoxelState state = VoxelState::Free, Source source = Source:
   return map;
 }
 
+// The ceres back-end with the default options and limits, and a collision checker on an open map.
+struct OpenCeres {
+  OpenCeres() = default;
+  OpenCeres(const OpenCeres&) = delete;  // the checker refers to this map
+  PlanningMap map = openMap();
+  scx::planners::CollisionChecker checker{map, scx::planners::CollisionOptions{}};
+  scx::dynamics::RampLimits limits;
+  scx::planners::CeresBackend ceres{scx::planners::CeresBackendOptions{}, limits};
+};
+
 }  // namespace
 
 TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
@@ -109,10 +119,7 @@ TEST(RampBackend, TimesEachSegmentByItsTrapezoid) {
 }
 
 TEST(CeresBackend, StaysWithinTheDynamicLimits) {
-  const PlanningMap map = openMap();
-  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
-  const scx::dynamics::RampLimits limits;
-  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  const OpenCeres o;
   scx::core::Rng rng(9);
   for (int trial = 0; trial < 10; ++trial) {
     // A random zig-zag of 2 to 4 segments.
@@ -120,7 +127,7 @@ TEST(CeresBackend, StaysWithinTheDynamicLimits) {
     const int n = rng.uniformInt(3, 5);
     for (int i = 0; i < n; ++i)
       path.push_back({{rng.uniform(1, 5), rng.uniform(1, 5), rng.uniform(0.8, 1.6)}, rng.uniform(-M_PI, M_PI)});
-    const auto timed = ceres.plan(atRest(path[0], 2.0), after(path), {&checker, nullptr});
+    const auto timed = o.ceres.plan(atRest(path[0], 2.0), after(path), {&o.checker, nullptr});
     ASSERT_EQ(timed.backend, "ceres") << toString(timed.fallback) << " trial " << trial;
     const auto& s = timed.trajectory.samples();
     EXPECT_DOUBLE_EQ(s.front().time, 2.0);
@@ -129,17 +136,14 @@ TEST(CeresBackend, StaysWithinTheDynamicLimits) {
     EXPECT_EQ(s.front().velocity.norm(), 0.0);
     EXPECT_EQ(s.back().velocity.norm(), 0.0);
     EXPECT_NEAR(scx::dynamics::angleDifference(s.back().yaw, path.back().yaw), 0.0, 1e-9);
-    for (const auto& sample : s) EXPECT_LE(sample.acceleration.norm(), limits.a_max + 1e-9);
-    expectWithinLimits(s, limits);
+    for (const auto& sample : s) EXPECT_LE(sample.acceleration.norm(), o.limits.a_max + 1e-9);
+    expectWithinLimits(s, o.limits);
   }
 }
 
 TEST(CeresBackend, FliesFromAMovingStateThroughItsViewpointsWithoutStopping) {
-  const PlanningMap map = openMap();
-  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
-  const scx::dynamics::RampLimits limits;
-  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
-  const scx::planners::RampBackend ramp(limits);
+  const OpenCeres o;
+  const scx::planners::RampBackend ramp(o.limits);
   TrajectoryPoint start;
   start.time = 7.0;
   start.position = {1.0, 1.0, 1.2};
@@ -147,7 +151,7 @@ TEST(CeresBackend, FliesFromAMovingStateThroughItsViewpointsWithoutStopping) {
   start.yaw = 0.3;
   start.yaw_rate = 0.5;
   const std::vector<Waypoint> views{{{2.4, 1.6, 1.2}, 0.8}, {{3.6, 2.8, 1.3}, 1.6}, {{4.4, 4.4, 1.2}, 1.2}};
-  const auto timed = ceres.plan(start, views, {&checker, nullptr});
+  const auto timed = o.ceres.plan(start, views, {&o.checker, nullptr});
   ASSERT_EQ(timed.backend, "ceres");
   ASSERT_EQ(timed.fallback, scx::planners::Fallback::None);
   const auto& s = timed.trajectory.samples();
@@ -157,7 +161,7 @@ TEST(CeresBackend, FliesFromAMovingStateThroughItsViewpointsWithoutStopping) {
   EXPECT_EQ(s.front().velocity, start.velocity);
   EXPECT_EQ(s.front().yaw, start.yaw);
   EXPECT_EQ(s.front().yaw_rate, start.yaw_rate);
-  expectWithinLimits(s, limits);
+  expectWithinLimits(s, o.limits);
   EXPECT_TRUE(s.back().position.isApprox(views.back().position, 1e-9));
   EXPECT_EQ(s.back().velocity.norm(), 0.0);
   // Near each viewpoint the camera faces it, and the robot does not stop there.
@@ -178,17 +182,14 @@ TEST(CeresBackend, AMovingRobotTurnsAsSoonAsItCanSlowDownForIt) {
   // At 1 m/s along +x towards a target 2.5 m to its left, 0.5 m ahead: the curve leaves the line of
   // the velocity within the braking distance (0.5 m) and a control spacing (0.3 m), sooner than the
   // longest straight stretch tried (the braking distance and two spacings more) would let it.
-  const PlanningMap map = openMap();
-  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
-  const scx::dynamics::RampLimits limits;
-  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  const OpenCeres o;
   TrajectoryPoint start;
   start.position = {1.5, 1.5, 1.2};
   start.velocity = {1.0, 0.0, 0.0};
-  const auto timed = ceres.plan(start, {{{2.0, 4.0, 1.2}, M_PI / 2}}, {&checker, nullptr});
+  const auto timed = o.ceres.plan(start, {{{2.0, 4.0, 1.2}, M_PI / 2}}, {&o.checker, nullptr});
   ASSERT_EQ(timed.fallback, scx::planners::Fallback::None);
   const auto& s = timed.trajectory.samples();
-  expectWithinLimits(s, limits);
+  expectWithinLimits(s, o.limits);
   const auto bent = std::find_if(s.begin(), s.end(), [&](const TrajectoryPoint& p) { return p.position.y() > start.position.y() + 0.05; });
   ASSERT_NE(bent, s.end());
   EXPECT_LT(bent->position.x() - start.position.x(), 0.8);
@@ -216,18 +217,15 @@ TEST(RampBackend, BrakesAMovingRobotBeforeItsSegments) {
 }
 
 TEST(CeresBackend, AMovingRobotThatCannotStopBeforeTheTargetFallsBackForItsLimits) {
-  const PlanningMap map = openMap();
-  scx::planners::CollisionChecker checker(map, scx::planners::CollisionOptions{});
-  const scx::dynamics::RampLimits limits;
-  const scx::planners::CeresBackend ceres(scx::planners::CeresBackendOptions{}, limits);
+  const OpenCeres o;
   TrajectoryPoint start;
   start.position = {2, 2, 1.2};
   start.velocity = {1.0, 0.0, 0.0};  // needs 0.5 m to stop; the target is 0.1 m ahead
-  const auto timed = ceres.plan(start, {{{2.1, 2, 1.2}, 0.0}}, {&checker, nullptr});
+  const auto timed = o.ceres.plan(start, {{{2.1, 2, 1.2}, 0.0}}, {&o.checker, nullptr});
   EXPECT_EQ(timed.backend, "ramp");
   EXPECT_EQ(timed.fallback, scx::planners::Fallback::Limits);
   EXPECT_EQ(timed.trajectory.samples().front().velocity, start.velocity);
-  expectWithinLimits(timed.trajectory.samples(), limits);
+  expectWithinLimits(timed.trajectory.samples(), o.limits);
 }
 
 TEST(CeresBackend, FallsBackToRampWhenTheCurveIsBlocked) {
