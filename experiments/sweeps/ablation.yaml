@@ -16,7 +16,7 @@ worlds:
   w2: ["world.seed=2"]
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
-common: ["mission.budget_s=900"]
+common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
   title: Ablation of SC-Explorer (Sec. VI-H, tab:ablation)
   labels: {sc_explorer/full: SC-Explorer, sc_explorer/nogain: w/o Information Gain, sc_explorer/nooptimistic: w/o Optimistic Planning,

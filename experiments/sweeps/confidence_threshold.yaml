@@ -23,7 +23,7 @@ worlds:
   w2: ["world.seed=2"]
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
-common: ["mission.budget_s=900", "map.fusion.kind=occupancy"]
+common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
   title: Impact of the confidence threshold (Sec. VI-C)
   tables:
@@ -31,9 +31,9 @@ report:
        rows: [sc_explorer/tau0, sc_explorer/tau10, sc_explorer/tau20, sc_explorer/tau30,
               sc_explorer/tau50, sc_explorer/tau70, sc_explorer/tau90]}
   figures:
-    - {kind: at_times, name: confidence_quality, metrics: [R_o, P, P_o, P_f], times: [60, 600], set: unobserved, x_label: tau_c,
+    - {kind: at_times, name: confidence_quality, metrics: [R_o, P, P_o, P_f], times: [60, 300], set: unobserved, x_label: tau_c,
        x: {sc_explorer/tau0: 0, sc_explorer/tau10: 0.1, sc_explorer/tau20: 0.2, sc_explorer/tau30: 0.3, sc_explorer/tau50: 0.5,
            sc_explorer/tau70: 0.7, sc_explorer/tau90: 0.9}}
-    - {kind: at_times, name: confidence_coverage, metrics: [E, C], times: [60, 600], set: unobserved, x_label: tau_c,
+    - {kind: at_times, name: confidence_coverage, metrics: [E, C], times: [60, 300], set: unobserved, x_label: tau_c,
        x: {sc_explorer/tau0: 0, sc_explorer/tau10: 0.1, sc_explorer/tau20: 0.2, sc_explorer/tau30: 0.3, sc_explorer/tau50: 0.5,
            sc_explorer/tau70: 0.7, sc_explorer/tau90: 0.9}}

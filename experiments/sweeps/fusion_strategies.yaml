@@ -23,7 +23,7 @@ worlds:
   w2: ["world.seed=2"]
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
-common: ["mission.budget_s=900"]
+common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
   title: Incremental fusion of scene completions (Sec. VI-B)
   labels: {sc_explorer/occupancy: Occupancy (Ours), sc_explorer/probabilistic: Probabilistic,

@@ -29,7 +29,7 @@ worlds:
   w2: ["world.seed=2"]
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
-common: ["mission.budget_s=900", "map.view.kind=hierarchical", "planner.collision.mode=conservative",
+common: ["mission.budget_s=300", "mission.eval_period=10", "map.view.kind=hierarchical", "planner.collision.mode=conservative",
          "planner.gain.ray_casting.mode=non_blocking"]
 report:
   title: Impact of information gains (Sec. VI-F, tab:ig)

@@ -21,7 +21,7 @@ worlds:
   w2: ["world.seed=2"]
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
-common: ["mission.budget_s=900", "map.fusion.kind=occupancy"]
+common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
   title: Scene-completed mapping performance (Sec. VI-D, tab:map_type)
   labels: {sc_explorer/hierarchical: Hierarchical (Ours), sc_explorer/confidence: Confidence (Ours), sc_explorer/sclayer: SC Layer,

@@ -1,6 +1,6 @@
 # Fixes the planner's default budget (the planner and missions issues): the lowest number of
-# sampling attempts per simulated second at which doubling it changes T_C80 on the default world by
-# under 5 %. T_C80 is reached within 5 minutes there, so the runs stop at 300 s and evaluate every
+# sampling attempts per simulated second at which doubling it changes T_C80 on the default worlds by
+# under 5 %. T_C80 is reached within 5 minutes on them, so the runs stop at 300 s and evaluate every
 # 10 s for resolution.
 #   build/bin/scx sweep --config experiments/sweeps/planner_budget.yaml --jobs 1 --out out/planner_budget
 name: planner_budget
@@ -13,7 +13,11 @@ variants:
   r200: ["planner.tree.sampling_attempts_per_second=200"]
   r400: ["planner.tree.sampling_attempts_per_second=400"]
   r800: ["planner.tree.sampling_attempts_per_second=800"]
-seed_count: 10
+worlds:
+  w0: ["world.seed=0"]
+  w1: ["world.seed=1"]
+  w2: ["world.seed=2"]
+seed_count: 5
 common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
   title: The planner's sampling budget (issue 7's doubling rule)

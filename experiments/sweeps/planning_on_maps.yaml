@@ -22,7 +22,7 @@ worlds:
   w2: ["world.seed=2"]
   officemesh: ["world.file=experiments/worlds/office_mesh/world.yaml", "camera.noise.enabled=true"]
 seed_count: 5
-common: ["mission.budget_s=900", "planner.gain.kind=exp"]
+common: ["mission.budget_s=300", "mission.eval_period=10", "planner.gain.kind=exp"]
 report:
   title: Exploration on scene-completed maps (Sec. VI-E, tab:map_exp)
   labels: {sc_explorer/optimistic: Optimistic (Ours), sc_explorer/confidence: Confidence (Ours), sc_explorer/scblocking: SC-Blocking (Ours),
