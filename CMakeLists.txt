@@ -133,12 +133,13 @@ set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 180 LABELS experiments)
 
 # notebooks_cpp/: one literate study per question of Sec. VI, each an executable notebook_<study>
 # (notebook.h); each has a smoke test that runs its sweep's first world and seed and writes its report.
-add_library(scx_notebook STATIC notebooks_cpp/notebook.cpp)
+add_library(scx_notebook STATIC notebooks_cpp/notebook.cpp notebooks_cpp/claim.cpp)
 target_include_directories(scx_notebook PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp)
 target_compile_options(scx_notebook PRIVATE ${SCX_WARNINGS})
 target_link_libraries(scx_notebook PUBLIC scx_experiments)
+scx_add_tests(notebooks DEPS scx_notebook)
 file(GLOB notebook_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp/*.cpp)
-list(FILTER notebook_sources EXCLUDE REGEX "/notebook\\.cpp$")
+list(FILTER notebook_sources EXCLUDE REGEX "/(notebook|claim)\\.cpp$")
 foreach(src ${notebook_sources})
   get_filename_component(study ${src} NAME_WE)
   add_executable(notebook_${study} ${src})

@@ -18,19 +18,82 @@
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
+using scx::experiments::RunResult;
 
 namespace {
 
-// Least-squares slope of the finite points [per minute].
-double slopePerMinute(const std::vector<double>& t, const std::vector<double>& v) {
+const std::vector<std::string> kStrategies = {"occupancy", "probabilistic", "counting", "scfusion", "none"};
+const std::vector<std::string> kOthers = {"probabilistic", "counting", "none"};  // SCFusion: R_o 100 % by construction
+
+std::string group(const std::string& strategy) { return "sc_explorer/" + strategy; }
+
+// The paper's early point: one minute, or half the budget of a shorter (smoke) run.
+double earlyTime(const RunResult& run) { return std::min(60.0, run.budget_s / 2.0); }
+
+// Least-squares slope of a run's unobserved R_o from the early point to its end [per minute].
+double recallSlope(const RunResult& run) {
   double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
-  for (size_t i = 0; i < t.size(); ++i) {
-    if (!std::isfinite(v[i])) continue;
-    const double m = t[i] / 60.0;
-    n += 1, st += m, sv += v[i], stt += m * m, stv += m * v[i];
+  for (const auto& s : run.metrics) {
+    if (s.time < earlyTime(run) - 1e-9 || !std::isfinite(s.unobserved.R_o)) continue;
+    const double m = s.time / 60.0;
+    n += 1, st += m, sv += s.unobserved.R_o, stt += m * m, stv += m * s.unobserved.R_o;
   }
   const double d = n * stt - st * st;
   return n < 2 || d == 0 ? NAN : (n * stv - st * sv) / d;
+}
+
+scx::experiments::MeanStd slopes(const SweepResults& r, const std::string& strategy) {
+  std::vector<double> v;
+  for (const auto* run : r.runsOf(group(strategy))) v.push_back(recallSlope(*run));
+  return scx::experiments::meanStd(v);
+}
+
+void claims(const SweepResults& r, Notebook& nb) {
+  std::vector<std::string> groups;
+  for (const auto& s : kStrategies) groups.push_back(group(s));
+  if (!hasRuns(r, groups)) return;
+  const size_t runs = r.runsOf(group("occupancy")).size();
+  std::vector<Verdict> parts = {directionVerdict(slopes(r, "occupancy"), +1)};
+  std::string text = "R_o slope of occupancy fusion " + plusMinus(slopes(r, "occupancy"), 100, 2) + " %/min";
+  for (const auto& s : kOthers) {
+    parts.push_back(directionVerdict(slopes(r, s), -1));
+    text += ", " + s + " " + plusMinus(slopes(r, s), 100, 2);
+  }
+  nb.claim({"occupancy_recall_rises",
+            "Occupancy fusion is the only strategy whose occupied recall R_o of the unobserved voxels rises over the "
+            "mission; probabilistic fusion, counting and no fusion fall (Sec. VI-B, fig:fusion_quality)",
+            text + " %/min (mean ± std over runs)", allOf(parts),
+            "Least-squares slope of each run's R_o on the voxels the sensor has not observed, from 1 min to the end, "
+            "over " + std::to_string(runs) + " recordings per strategy (identical frames and completions); SCFusion's "
+            "R_o is 100 % by construction and is left out."});
+
+  auto meanP = [](const RunResult& run) { return expectedOf(run, VoxelSet::Unobserved, &MapMetrics::P); };
+  parts.clear();
+  text.clear();
+  for (const auto& s : kOthers) {
+    const auto d = pairedDifference(r, group(s), group("occupancy"), meanP);
+    parts.push_back(directionVerdict(d, +1));
+    text += (text.empty() ? "" : ", ") + plusMinus(d, 100, 1) + " points over " + s;
+  }
+  nb.claim({"occupancy_precision_highest",
+            "Occupancy fusion keeps a higher overall precision P of the unobserved voxels than probabilistic fusion, "
+            "counting and no fusion (Sec. VI-B, fig:fusion_quality)",
+            "time-averaged P of occupancy fusion " + text, allOf(parts),
+            "P averaged over the mission (eq:metric_expected on the unobserved voxels), paired by recording."});
+
+  auto earlyC = [](const RunResult& run) {
+    return scx::experiments::valueAt(run, VoxelSet::Unobserved, &MapMetrics::C, earlyTime(run));
+  };
+  auto lastC = [](const RunResult& run) { return finalOf(run, VoxelSet::Unobserved, &MapMetrics::C); };
+  const auto early = pairedDifference(r, group("scfusion"), group("occupancy"), earlyC);
+  const auto late = pairedDifference(r, group("scfusion"), group("occupancy"), lastC);
+  nb.claim({"occupancy_covers_earlier",
+            "Occupancy fusion adds more true information early than SCFusion (free-space completions too), and both "
+            "converge to a similar coverage C (Sec. VI-B, fig:fusion_coverage)",
+            "C of the unobserved voxels, occupancy minus SCFusion: " + plusMinus(early, 100, 1) + " points at 1 min, " +
+                plusMinus(late, 100, 1) + " points at the end",
+            allOf({directionVerdict(early, +1), parityVerdict(late)}),
+            "Coverage of the voxels the sensor has not observed, paired by recording; \"similar\" read as on par."});
 }
 
 }  // namespace
@@ -38,39 +101,21 @@ double slopePerMinute(const std::vector<double>& t, const std::vector<double>& v
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "fusion_strategies", "Incremental fusion of scene completions (Sec. VI-B)",
                      [](const SweepResults& r, Notebook& nb) {
-    // R_o from the first evaluation at or after one minute (the paper's early point; half the
-    // budget for shorter runs) to the end.
-    nb.section("Occupied recall R_o of the unobserved voxels over time");
+    claims(r, nb);
+    nb.section("Occupied recall R_o of the unobserved voxels over time (mean curve)");
     std::vector<std::vector<std::string>> rows;
-    std::map<std::string, double> slope;
-    for (const char* strategy : {"occupancy", "probabilistic", "counting", "scfusion", "none"}) {
-      const auto runs = r.runsOf(std::string("sc_explorer/") + strategy);
+    for (const auto& strategy : kStrategies) {
+      const auto runs = r.runsOf(group(strategy));
       if (runs.empty()) continue;
       const auto curve = scx::experiments::meanCurve(runs, VoxelSet::Unobserved, &MapMetrics::R_o);
-      const double early = std::min(60.0, curve.time.back() / 2.0);
-      std::vector<double> t, v;
-      for (size_t i = 0; i < curve.time.size(); ++i)
-        if (curve.time[i] >= early - 1e-9) t.push_back(curve.time[i]), v.push_back(curve.mean[i]);
-      if (t.empty()) continue;
-      slope[strategy] = slopePerMinute(t, v);
-      const double change = v.back() - v.front();
-      const char* trend = std::abs(change) < 0.01 ? "flat" : change > 0 ? "rises" : "falls";
-      rows.push_back({strategy, fixed(100.0 * v.front()) + " % at " + fixed(t.front() / 60.0) + " min",
-                      fixed(100.0 * v.back()) + " % at " + fixed(t.back() / 60.0) + " min",
-                      fixed(100.0 * slope[strategy], 2) + " %/min", trend});
+      const double early = earlyTime(*runs.front());
+      const auto first = std::find_if(curve.time.begin(), curve.time.end(), [&](double t) { return t >= early - 1e-9; });
+      if (first == curve.time.end()) continue;
+      const size_t i = static_cast<size_t>(first - curve.time.begin());
+      rows.push_back({strategy, fixed(100.0 * curve.mean[i]) + " % at " + fixed(curve.time[i] / 60.0) + " min",
+                      fixed(100.0 * curve.mean.back()) + " % at " + fixed(curve.time.back() / 60.0) + " min",
+                      plusMinus(slopes(r, strategy), 100, 2) + " %/min"});
     }
-    nb.table({"strategy", "R_o early", "R_o final", "least-squares slope", "trend"}, rows);
-    // The paper's claim as a yes/no: occupancy rises while probabilistic, counting and none fall.
-    auto has = [&](const char* s) { return slope.count(s) && std::isfinite(slope[s]); };
-    if (has("occupancy") && has("probabilistic") && has("counting") && has("none")) {
-      const bool holds = slope["occupancy"] > 0 && slope["probabilistic"] < 0 && slope["counting"] < 0 && slope["none"] < 0;
-      nb.paragraph(std::string("**The paper's finding ") + (holds ? "holds" : "does not hold") +
-                   " here**: occupancy fusion's R_o slope is " + fixed(100.0 * slope["occupancy"], 2) +
-                   " %/min; probabilistic " + fixed(100.0 * slope["probabilistic"], 2) + ", counting " +
-                   fixed(100.0 * slope["counting"], 2) + ", none " + fixed(100.0 * slope["none"], 2) +
-                   " %/min. SCFusion's R_o is 100 % by construction wherever it has occupied voxels.");
-    } else {
-      nb.paragraph("Not every strategy has runs: the paper's finding cannot be checked on this sweep.");
-    }
+    nb.table({"strategy", "R_o early", "R_o final", "slope per run (mean ± std)"}, rows);
   });
 }

@@ -4,7 +4,9 @@
 // potential (its performance with perfect completions, the oracle) does the imperfect network
 // realise? The paper: the SC-only gains beat the exploration gain, and SC-Gain, Occupied and
 // Confidence realise over half of their improvement potential over Exploration with the network.
-// The share realised is (T_exp - T_network) / (T_exp - T_oracle) on T_M80.
+// The share realised is (T_exp - T_network) / (T_exp - T_oracle) on T_M80. scx has two oracles:
+// `oracle`, the ground truth inside each prediction volume (the network's place), and `oraclemap`,
+// the release's oracle map (the whole ground truth of observable space from t = 0).
 #include <string>
 #include <tuple>
 #include <vector>
@@ -14,37 +16,102 @@
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
 
+namespace {
+
+struct Gain {
+  std::string label, name;
+  std::vector<std::string> paper_network, paper_oracle;  // T_M80, T_M50, E_M
+};
+const std::vector<Gain> kGains = {{"SC-Gain", "sc", {"9.0", "6.0", "63.8"}, {"7.6", "4.8", "67.2"}},
+                                  {"Hybrid", "hybrid", {"10.3", "6.9", "60.5"}, {"10.1", "6.4", "60.3"}},
+                                  {"Occupied", "occ", {"11.1", "5.4", "62.3"}, {"8.2", "5.2", "65.0"}},
+                                  {"Confidence", "conf", {"9.2", "5.9", "63.2"}, {"7.6", "4.8", "67.2"}},
+                                  {"Exp. Gain", "exp", {"10.8", "6.9", "59.0"}, {"10.8", "6.9", "59.0"}}};
+const std::vector<std::string> kScOnly = {"sc", "occ", "conf"};
+const std::vector<std::pair<std::string, std::string>> kOracles = {{"oracle", "oracle volumes"}, {"oraclemap", "oracle map"}};
+
+std::string group(const std::string& gain, const std::string& source) { return "sc_explorer/" + gain + "-" + source; }
+
+// (T_exp - T_network) / (T_exp - T_oracle) of the group means, T_M80 [min].
+double shareRealised(const SweepResults& r, const std::string& gain, const std::string& oracle) {
+  const double t_exp = meanMinutesTo(r, group("exp", "network"), &MapMetrics::M, 0.8);
+  return (t_exp - meanMinutesTo(r, group(gain, "network"), &MapMetrics::M, 0.8)) /
+         (t_exp - meanMinutesTo(r, group(gain, oracle), &MapMetrics::M, 0.8));
+}
+
+void claims(const SweepResults& r, Notebook& nb) {
+  std::vector<std::string> groups;
+  for (const auto& g : kGains)
+    for (const char* source : {"network", "oracle", "oraclemap"}) groups.push_back(group(g.name, source));
+  if (!hasRuns(r, groups)) return;
+  const std::string how = "T_M80 per run, T_baseline / T - 1 per world and seed (" +
+                          std::to_string(r.runsOf(group("sc", "network")).size()) + " pairs).";
+  // (1) With the network: the SC-only gains beat the exploration gain, Hybrid in between.
+  std::vector<Verdict> parts;
+  std::string text;
+  for (const auto& gain : kScOnly) {
+    const PairedSpeedUp up = pairedSpeedUp(r, group("exp", "network"), group(gain, "network"), &MapMetrics::M, 0.8);
+    parts.push_back(directionVerdict(up.speed_up, +1));
+    text += (text.empty() ? "" : "; ") + gain + " " + describe(up);
+  }
+  const PairedSpeedUp hybrid = pairedSpeedUp(r, group("exp", "network"), group("hybrid", "network"), &MapMetrics::M, 0.8);
+  const PairedSpeedUp sc_over_hybrid = pairedSpeedUp(r, group("hybrid", "network"), group("sc", "network"), &MapMetrics::M, 0.8);
+  parts.push_back(directionVerdict(hybrid.speed_up, +1));
+  parts.push_back(directionVerdict(sc_over_hybrid.speed_up, +1));
+  nb.claim({"sc_gains_beat_exploration_gain",
+            "With the network's completions the SC-only gains (SC-Gain, Occupied, Confidence) measure M = 80 % sooner "
+            "than the exploration gain, Hybrid in between (Sec. VI-F, tab:ig, fig:ig)",
+            "T_M80 speed-up over the exploration gain: " + text + "; Hybrid " + describe(hybrid) +
+                ", SC-Gain over Hybrid " + describe(sc_over_hybrid),
+            allOf(parts), how});
+  // (2) With perfect completions SC-Gain measures up to 30 % sooner than the exploration gain.
+  parts.clear();
+  text.clear();
+  for (const auto& [oracle, label] : kOracles) {
+    const PairedSpeedUp up = pairedSpeedUp(r, group("exp", oracle), group("sc", oracle), &MapMetrics::M, 0.8);
+    parts.push_back(directionVerdict(up.speed_up, +1));
+    text += (text.empty() ? "" : "; ") + label + " " + describe(up);
+  }
+  nb.claim({"oracle_potential",
+            "With perfect completions SC-Gain measures M = 80 % up to 30 % sooner than the exploration gain (Sec. VI-F, "
+            "tab:ig: 7.6 against 10.8 min)",
+            "T_M80 speed-up of SC-Gain over the exploration gain, each with the oracle's completions: " + text,
+            allOf(parts), how + " Both oracle definitions; the paper's is the ground truth as the SC layer."});
+  // (3) The network realises over half of each SC-only gain's potential; SC-Gain 17 % over Exploration.
+  parts.clear();
+  text.clear();
+  for (const auto& gain : kScOnly)
+    for (const auto& [oracle, label] : kOracles) {
+      const double share = shareRealised(r, gain, oracle);
+      const PairedSpeedUp potential = pairedSpeedUp(r, group("exp", "network"), group(gain, oracle), &MapMetrics::M, 0.8);
+      // A share means something only where the oracle is faster than the exploration gain.
+      parts.push_back(directionVerdict(potential.speed_up, +1) == Verdict::Holds && share > 0.5 ? Verdict::Holds
+                                                                                               : Verdict::DoesNotHold);
+      text += (text.empty() ? "" : ", ") + gain + " " + fixed(100.0 * share, 0) + " % (" + label + ")";
+    }
+  nb.claim({"network_realises_half",
+            "With the network, SC-Gain, Occupied and Confidence realise over 50 % of their improvement potential over "
+            "the exploration gain, (T_exp - T_network) / (T_exp - T_oracle) of T_M80 (Sec. VI-F, tab:ig)",
+            "share realised: " + text, allOf(parts),
+            "Shares of the group means; a share counts only where the gain with the oracle is faster than the exploration "
+            "gain beyond two standard errors (otherwise there is no potential to realise)."});
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "information_gains", "Impact of information gains (Sec. VI-F)",
                      [](const SweepResults& r, Notebook& nb) {
+    claims(r, nb);
     const std::vector<Column> columns = {timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8),
                                          timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
                                          expectedColumn("E_M [%]", &MapMetrics::M)};
-    const std::vector<std::tuple<std::string, std::string, std::vector<std::string>, std::vector<std::string>>> gains = {
-        {"SC-Gain", "sc", {"9.0", "6.0", "63.8"}, {"7.6", "4.8", "67.2"}},
-        {"Hybrid", "hybrid", {"10.3", "6.9", "60.5"}, {"10.1", "6.4", "60.3"}},
-        {"Occupied", "occ", {"11.1", "5.4", "62.3"}, {"8.2", "5.2", "65.0"}},
-        {"Confidence", "conf", {"9.2", "5.9", "63.2"}, {"7.6", "4.8", "67.2"}},
-        {"Exp. Gain", "exp", {"10.8", "6.9", "59.0"}, {"10.8", "6.9", "59.0"}}};
-    for (const char* source : {"network", "oracle"}) {
+    for (const char* source : {"network", "oracle", "oraclemap"}) {
       nb.section(std::string("With the ") + source + "'s completions, against the paper's Table V");
       std::vector<PaperRow> rows;
-      for (const auto& [label, gain, paper_network, paper_oracle] : gains)
-        rows.push_back({label, "sc_explorer/" + gain + "-" + source,
-                        std::string(source) == "network" ? paper_network : paper_oracle});
+      for (const auto& g : kGains)
+        rows.push_back({g.label, group(g.name, source), std::string(source) == "network" ? g.paper_network : g.paper_oracle});
       compareWithPaper(nb, r, columns, rows);
     }
-    nb.section("Share of each gain's potential the network realises (T_M80)");
-    const double t_exp = meanMinutesTo(r, "sc_explorer/exp-network", &MapMetrics::M, 0.8);
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& [label, gain, paper_network, paper_oracle] : gains) {
-      if (gain == "exp") continue;
-      const double net = meanMinutesTo(r, "sc_explorer/" + gain + "-network", &MapMetrics::M, 0.8);
-      const double oracle = meanMinutesTo(r, "sc_explorer/" + gain + "-oracle", &MapMetrics::M, 0.8);
-      const double paper_share = (10.8 - std::stod(paper_network[0])) / (10.8 - std::stod(paper_oracle[0]));
-      rows.push_back({label, fixed(100.0 * (t_exp - net) / (t_exp - oracle), 0) + " %", fixed(100.0 * paper_share, 0) + " %"});
-    }
-    nb.table({"gain", "scx", "paper"}, rows);
-    nb.paragraph("A share is undefined (or meaningless) where the oracle is not faster than the exploration gain.");
   });
 }

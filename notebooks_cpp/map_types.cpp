@@ -8,10 +8,63 @@
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
+using scx::experiments::RunResult;
+
+namespace {
+
+const std::vector<std::pair<std::string, std::string>> kMaps = {{"hierarchical", "Hierarchical"},
+                                                                 {"confidence", "Confidence"},
+                                                                 {"sclayer", "SC Layer"},
+                                                                 {"measured", "Measured"},
+                                                                 {"scfusion", "SCFusion"}};
+
+// `best`'s expected value of `field` against every other map: the text and the parts' verdicts.
+std::pair<std::string, Verdict> highest(const SweepResults& r, const std::string& best, MetricField field) {
+  std::string text;
+  std::vector<Verdict> parts;
+  for (const auto& [name, label] : kMaps) {
+    if (name == best) continue;
+    const auto d = pairedDifference(r, "sc_explorer/" + name, "sc_explorer/" + best,
+                                    [&](const RunResult& run) { return expectedOf(run, VoxelSet::All, field); });
+    parts.push_back(directionVerdict(d, +1));
+    text += (text.empty() ? "" : ", ") + plusMinus(d, 100, 1) + " over " + label;
+  }
+  return {text, allOf(parts)};
+}
+
+void claims(const SweepResults& r, Notebook& nb) {
+  std::vector<std::string> groups;
+  for (const auto& [name, label] : kMaps) groups.push_back("sc_explorer/" + name);
+  if (!hasRuns(r, groups)) return;
+  const std::string paired = "Expected values (eq:metric_expected over the mission) on the whole observable volume, "
+                             "paired by recording (identical frames and completions); " +
+                             std::to_string(r.runsOf("sc_explorer/hierarchical").size()) + " recordings.";
+  const auto [coverage, coverage_verdict] = highest(r, "hierarchical", &MapMetrics::C);
+  nb.claim({"hierarchical_most_true_information",
+            "Of five maps fed identical data, the hierarchical map holds the most true information: the highest "
+            "expected coverage E_C (Sec. VI-D, tab:map_type, fig:map_type)",
+            "E_C of Hierarchical " + coverage + " points", coverage_verdict, paired});
+  const auto [data, data_verdict] = highest(r, "hierarchical", &MapMetrics::E);
+  nb.claim({"hierarchical_most_data",
+            "The hierarchical map holds the most data: the highest expected exploration E_E, as it adds completions "
+            "where nothing was measured (Sec. VI-D, tab:map_type)",
+            "E_E of Hierarchical " + data + " points", data_verdict, paired});
+  const auto [precision, precision_verdict] = highest(r, "measured", &MapMetrics::P);
+  nb.claim({"measured_most_precise",
+            "The measured map alone is the most precise: the highest expected precision E_P, about 90 % (Sec. VI-D, "
+            "tab:map_type)",
+            "E_P of Measured " + precision + " points (Measured: " +
+                fixed(100.0 * scx::experiments::expectedValue(r.runsOf("sc_explorer/measured"), VoxelSet::All, &MapMetrics::P).mean) +
+                " %)",
+            precision_verdict, paired});
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "map_types", "Scene-completed mapping performance (Sec. VI-D)",
                      [](const SweepResults& r, Notebook& nb) {
+    claims(r, nb);
     nb.section("scx against the paper's Table III (final F and expected E, whole map) [%]");
     compareWithPaper(nb, r,
                      {finalColumn("F_E", &MapMetrics::E), expectedColumn("E_E", &MapMetrics::E),
@@ -22,5 +75,6 @@ int main(int argc, char** argv) {
                       {"SC Layer", "sc_explorer/sclayer", {"91.9", "73.9", "72.2", "73.2", "66.3", "54.0"}},
                       {"Measured", "sc_explorer/measured", {"82.5", "55.6", "88.9", "89.4", "73.3", "49.6"}},
                       {"SCFusion", "sc_explorer/scfusion", {"92.8", "65.1", "88.1", "87.3", "81.8", "57.1"}}});
+    nb.paragraph("E averages over budgets up to this sweep's, not the paper's 15 min.");
   });
 }

@@ -52,11 +52,57 @@ void mergeRuns(SweepResults& into, const SweepResults& more) {
   into.notes.insert(into.notes.end(), more.notes.begin(), more.notes.end());
 }
 
+// "made at commit X" of the runs (each with its count where they are several).
+std::string commitsOf(const SweepResults& results) {
+  std::map<std::string, size_t> count;
+  for (const auto& run : results.runs) ++count[run.commit.empty() ? "(not recorded)" : run.commit];
+  std::string out;
+  for (const auto& [commit, n] : count)
+    out += (out.empty() ? "" : ", ") + commit + (count.size() > 1 ? " (" + std::to_string(n) + " runs)" : "");
+  return out;
+}
+
+// The claims first: a table of the paper's claim, scx's answer and the verdict, then the evidence.
+std::string claimsMarkdown(const std::vector<Claim>& claims) {
+  if (claims.empty()) return "";
+  std::string md = "\n## The paper's claims and scx's answers\n\n" + std::string(kVerdictRule) + "\n\n";
+  md += "| | the paper | scx | verdict |\n|---|---|---|---|\n";
+  for (size_t k = 0; k < claims.size(); ++k)
+    md += fmt::format("| {} | {} | {} | **{}** |\n", k + 1, claims[k].paper, claims[k].scx, verdictName(claims[k].verdict));
+  md += "\n";
+  for (size_t k = 0; k < claims.size(); ++k) md += fmt::format("{}. {}\n", k + 1, claims[k].evidence);
+  return md;
+}
+
+nlohmann::json claimsJson(const std::string& study, const std::string& title, const SweepResults& results,
+                          const std::string& notebook_command, const std::vector<Claim>& claims) {
+  std::set<std::string> commits;
+  for (const auto& run : results.runs) commits.insert(run.commit);
+  nlohmann::json out = {{"study", study},
+                        {"title", title},
+                        {"sweep", results.name},
+                        {"runs", results.runs.size()},
+                        {"commits", commits},
+                        {"sweep_command", results.command},
+                        {"notebook_command", notebook_command},
+                        {"claims", nlohmann::json::array()}};
+  for (const auto& c : claims)
+    out["claims"].push_back(
+        {{"id", c.id}, {"paper", c.paper}, {"scx", c.scx}, {"verdict", verdictName(c.verdict)}, {"evidence", c.evidence}});
+  return out;
+}
+
 }  // namespace
 
 void Notebook::section(const std::string& title) { md_ += "\n## " + title + "\n\n"; }
 
 void Notebook::paragraph(const std::string& text) { md_ += text + "\n\n"; }
+
+void Notebook::claim(const Claim& claim) {
+  for (const auto& c : claims_)
+    if (c.id == claim.id) throw Error("notebook: claim '" + claim.id + "' is made twice");
+  claims_.push_back(claim);
+}
 
 void Notebook::table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   auto line = [](const std::vector<std::string>& cells) {
@@ -72,26 +118,54 @@ void Notebook::table(const std::vector<std::string>& header, const std::vector<s
 
 std::string fixed(double value, int digits) { return std::isnan(value) ? "-" : fmt::format("{:.{}f}", value, digits); }
 
+bool hasRuns(const SweepResults& results, const std::vector<std::string>& groups) {
+  return std::all_of(groups.begin(), groups.end(), [&](const std::string& g) { return !results.runsOf(g).empty(); });
+}
+
 double timeTo(const experiments::RunResult& run, MetricField field, double target) {
   return experiments::targetTime({&run}, VoxelSet::All, field, target).seconds.mean;
 }
 
-PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& baseline, const std::string& group,
-                            MetricField field, double target) {
+double finalOf(const experiments::RunResult& run, VoxelSet set, MetricField field) {
+  return experiments::finalValue({&run}, set, field).mean;
+}
+
+double expectedOf(const experiments::RunResult& run, VoxelSet set, MetricField field) {
+  return experiments::expectedValue({&run}, set, field).mean;
+}
+
+std::vector<double> perPair(const SweepResults& results, const std::string& baseline, const std::string& group,
+                            const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f) {
   std::map<std::pair<std::string, unsigned long long>, const experiments::RunResult*> base;
   for (const auto* run : results.runsOf(baseline)) base[{run->world, run->seed}] = run;
-  PairedSpeedUp out;
-  std::vector<double> ups;
-  for (const auto* run : results.runsOf(group)) {
-    const auto it = base.find({run->world, run->seed});
-    if (it == base.end()) continue;
-    const double t_base = timeTo(*it->second, field, target), t = timeTo(*run, field, target);
-    ups.push_back(experiments::speedUp(t_base, t));
-    ++out.pairs;
-    out.faster += t < t_base;
-  }
-  out.speed_up = experiments::meanStd(ups);
+  std::vector<double> out;
+  for (const auto* run : results.runsOf(group))
+    if (const auto it = base.find({run->world, run->seed}); it != base.end()) out.push_back(f(*it->second, *run));
   return out;
+}
+
+experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
+                                      const std::function<double(const experiments::RunResult&)>& value) {
+  return experiments::meanStd(perPair(results, baseline, group, [&](const auto& base, const auto& run) {
+    return value(run) - value(base);
+  }));
+}
+
+PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& baseline, const std::string& group,
+                            MetricField field, double target) {
+  const std::vector<double> ups = perPair(results, baseline, group, [&](const auto& base, const auto& run) {
+    return experiments::speedUp(timeTo(base, field, target), timeTo(run, field, target));
+  });
+  PairedSpeedUp out;
+  out.speed_up = experiments::meanStd(ups);
+  out.pairs = ups.size();
+  out.faster = static_cast<size_t>(std::count_if(ups.begin(), ups.end(), [](double u) { return u > 0.0; }));
+  return out;
+}
+
+std::string describe(const PairedSpeedUp& p) {
+  return (p.speed_up.mean > 0 ? "+" : "") + plusMinus(p.speed_up, 100, 0) + " % (" + std::to_string(p.faster) + " of " +
+         std::to_string(p.pairs) + " pairs faster)";
 }
 
 std::string plusMinus(const experiments::MeanStd& m, double scale, int digits) {
@@ -187,8 +261,12 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
       reports += "\n---\n\n" + (k == 0 ? md : experiments::withLinksUnder(md, folder));
       figures += report.figures.size();
     }
+    const std::string made = fmt::format("\n{} runs of sweep `{}`, made at commit {}.\n", results.runs.size(),
+                                         results.name, commitsOf(results));
     const std::string path = args.out + "/notebook.md";
-    core::writeTextAtomic(path, "# " + title + "\n" + nb.markdown() + reports);
+    core::writeTextAtomic(path, "# " + title + "\n" + made + claimsMarkdown(nb.claims()) + nb.markdown() + reports);
+    core::writeTextAtomic(args.out + "/claims.json",
+                          claimsJson(study, title, results, command, nb.claims()).dump(2) + "\n");
     std::cout << "wrote " << path << " (with " << figures << " figures)\n";
     return 0;
   } catch (const std::exception& e) {

@@ -9,11 +9,13 @@
 // --run runs the sweep into SWEEP_DIR first (resumable; --worlds/--seeds a part of it; --smoke: its
 // first world and seed with 10-second missions in a small world, as the test suite does). --also
 // reads the runs of further finished sweeps beside it (their groups must differ from the first's;
-// their reports are appended too). Run from the repository root.
+// their reports are appended too). Run from the repository root. The report opens with the commit
+// that made the runs and the notebook's claims (claim.h), also written to REPORT_DIR/claims.json.
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "claim.h"
 #include "scx/experiments/group_stats.h"
 #include "scx/experiments/run_results.h"
 
@@ -38,10 +40,14 @@ class Notebook {
   void section(const std::string& title);
   void paragraph(const std::string& text);
   void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+  // A finding of the paper and scx's answer: listed before the sections (scx::Error on a repeated id).
+  void claim(const Claim& claim);
   const std::string& markdown() const { return md_; }
+  const std::vector<Claim>& claims() const { return claims_; }
 
  private:
   std::string md_;
+  std::vector<Claim> claims_;
 };
 
 // "12.3" with `digits` decimals, "-" for NaN.
@@ -52,8 +58,21 @@ std::string minutesTo(const SweepResults& results, const std::string& group, Met
 // The mean time itself [min] (unreached runs at the budget).
 double meanMinutesTo(const SweepResults& results, const std::string& group, MetricField field, double target);
 
+// Whether every one of `groups` has runs (a claim needs all of its groups; a smoke or partial sweep may lack some).
+bool hasRuns(const SweepResults& results, const std::vector<std::string>& groups);
+
 // A run's time to `target` of a metric [s], its budget where never reached, as the report counts it.
 double timeTo(const experiments::RunResult& run, MetricField field, double target);
+// A run's final (at its budget) and expected (eq:metric_expected) value of a metric.
+double finalOf(const experiments::RunResult& run, VoxelSet set, MetricField field);
+double expectedOf(const experiments::RunResult& run, VoxelSet set, MetricField field);
+
+// f(baseline's run, group's run) for each run of `group` whose world and seed `baseline` also ran.
+std::vector<double> perPair(const SweepResults& results, const std::string& baseline, const std::string& group,
+                            const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f);
+// The mean and sample std over the pairs of a per-run value's difference, group minus baseline.
+experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
+                                      const std::function<double(const experiments::RunResult&)>& value);
 
 // SC-Explorer-style comparisons: runs of two groups paired by (world, seed). speed_up is
 // T_baseline / T_group - 1 per pair (positive: the group is faster), mean and sample std over the
@@ -66,6 +85,8 @@ PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& base
                             MetricField field, double target);
 // "12.3 ± 4.5" of a MeanStd times `scale`.
 std::string plusMinus(const experiments::MeanStd& m, double scale, int digits);
+// "+12 ± 30 % (9 of 15 pairs faster)"
+std::string describe(const PairedSpeedUp& p);
 
 // A column of a comparison with the paper: its title and how scx's figure of a group is computed.
 struct Column {

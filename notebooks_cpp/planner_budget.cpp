@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "notebook.h"
+#include "scx/planners/nbv_options.h"
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
@@ -55,6 +56,25 @@ int main(int argc, char** argv) {
     nb.table({"attempts / s", "runs", "T_C80 [s]", "standard error [s]", "std [s]", "T_C80(2r) / T_C80(r) - 1",
               "mean T_C80(> r) / T_C80(r) - 1"},
              rows);
+    const double default_rate = scx::planners::NbvPlannerOptions{}.sampling_attempts_per_second;
+    if (!rates.empty()) {
+      const std::optional<double> picked = by_doubling ? by_doubling : by_plateau;
+      const Verdict verdict = by_doubling && *by_doubling == default_rate ? Verdict::Holds
+                              : picked && *picked == default_rate         ? Verdict::Partly
+                                                                          : Verdict::DoesNotHold;
+      nb.claim({"default_budget_holds",
+                "Not the paper's (scx's rule, issue 7): the planner's default budget of " + fixed(default_rate, 0) +
+                    " sampling attempts per simulated second is the lowest at which doubling changes the mean T_C80 "
+                    "of SC-Explorer by under 5 %",
+                by_doubling ? "the doubling rule picks " + fixed(*by_doubling, 0) + " attempts/s"
+                : by_plateau ? "no doubling changes T_C80 by under 5 %; the plateau reading picks " + fixed(*by_plateau, 0) +
+                                   " attempts/s"
+                             : "no rate meets the rule",
+                verdict,
+                "Holds where the doubling rule picks the default, partly where only the plateau reading (within 5 % of "
+                "the mean over all higher rates) does; mean T_C80 over " +
+                    std::to_string(rates.front().t.runs) + " runs per rate (table below)."});
+    }
     if (by_doubling)
       nb.paragraph("**The doubling rule picks " + fixed(*by_doubling, 0) + " attempts per simulated second.**");
     else if (by_plateau)

@@ -10,9 +10,61 @@
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
 
+namespace {
+
+const std::string kExploration = "sc_explorer/exploration";
+const std::vector<std::pair<std::string, std::string>> kOurs = {
+    {"sc_explorer/optimistic", "Optimistic"}, {"sc_explorer/confidence", "Confidence"}, {"sc_explorer/scblocking", "SC-Blocking"}};
+const std::vector<std::pair<std::string, std::string>> kScMaps = {{"sc_explorer/sclayer", "SC Layer"},
+                                                                  {"sc_explorer/scfusion", "SCFusion"}};
+
+// The paired speed-ups of `groups` over Exploration, with `rule` applied to each.
+std::pair<std::string, Verdict> againstExploration(const SweepResults& r,
+                                                   const std::vector<std::pair<std::string, std::string>>& groups,
+                                                   MetricField field,
+                                                   const std::function<Verdict(const scx::experiments::MeanStd&)>& rule) {
+  std::string text;
+  std::vector<Verdict> parts;
+  for (const auto& [group, label] : groups) {
+    const PairedSpeedUp up = pairedSpeedUp(r, kExploration, group, field, 0.8);
+    parts.push_back(rule(up.speed_up));
+    text += (text.empty() ? "" : "; ") + label + " " + describe(up);
+  }
+  return {text, allOf(parts)};
+}
+
+void claims(const SweepResults& r, Notebook& nb) {
+  if (!hasRuns(r, {kExploration, "sc_explorer/optimistic", "sc_explorer/confidence", "sc_explorer/scblocking",
+                   "sc_explorer/sclayer", "sc_explorer/scfusion"}))
+    return;
+  const std::string how = "T_X80 per run, T_Exploration / T - 1 per world and seed, " +
+                          std::to_string(r.runsOf(kExploration).size()) + " pairs per map; unreached targets count at the budget.";
+  auto faster = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, +1); };
+  auto slower = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, -1); };
+  auto notSlower = [](const scx::experiments::MeanStd& m) { return notWorseVerdict(m, +1); };
+  const auto [cover, cover_v] = againstExploration(r, kOurs, &MapMetrics::C, faster);
+  nb.claim({"multilayer_covers_faster",
+            "The exploration gain covers C = 80 % sooner on scx's multi-layer map (Optimistic, Confidence, SC-Blocking) "
+            "than on the measured map alone, the Exploration pipeline (Sec. VI-E, tab:map_exp, fig:map_exp)",
+            "T_C80 speed-up over Exploration: " + cover, cover_v, how});
+  const auto [measure, measure_v] = againstExploration(r, kOurs, &MapMetrics::M, notSlower);
+  nb.claim({"multilayer_measures_at_least_as_fast",
+            "On the multi-layer map the exploration gain measures M = 80 % at least as fast as on the measured map alone "
+            "(Sec. VI-E, tab:map_exp, fig:map_exp)",
+            "T_M80 speed-up over Exploration: " + measure, measure_v, how});
+  const auto [hurt, hurt_v] = againstExploration(r, kScMaps, &MapMetrics::M, slower);
+  nb.claim({"sc_maps_slow_planning",
+            "Planning on the SC layer alone or on SCFusion's map is slower than on the measured map alone: wrong "
+            "predicted occupied voxels block views and paths (Sec. VI-E, tab:map_exp: T_M80 -* and 13.2* against 10.8* min)",
+            "T_M80 speed-up over Exploration: " + hurt, hurt_v, how});
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "planning_on_maps", "Exploration on scene-completed maps (Sec. VI-E)",
                      [](const SweepResults& r, Notebook& nb) {
+    claims(r, nb);
     nb.section("scx against the paper's Table IV");
     compareWithPaper(nb, r,
                      {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), timeToColumn("T_C50 [min]", &MapMetrics::C, 0.5),
@@ -23,7 +75,7 @@ int main(int argc, char** argv) {
                       {"SC-Blocking", "sc_explorer/scblocking", {"10.9", "3.2", "10.8", "6.9", "64.4", "59.0"}},
                       {"SC Layer", "sc_explorer/sclayer", {"-*", "3.4", "-*", "9.2*", "55.7", "44.8"}},
                       {"SCFusion", "sc_explorer/scfusion", {"-*", "8.6", "13.2*", "8.2*", "49.6", "53.2"}},
-                      {"Exploration", "sc_explorer/exploration", {"-*", "8.2", "10.8*", "7.6", "50.3", "56.4"}}});
+                      {"Exploration", kExploration, {"-*", "8.2", "10.8*", "7.6", "50.3", "56.4"}}});
     nb.paragraph("`*`: not every run reached the target (counted at the budget). The report below adds the "
                  "speed-ups against Exploration and the collision rate of each map: optimistic planning on "
                  "completed maps trades safety for speed (the paper saw one collision of Confidence).");

@@ -151,6 +151,9 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
   run.budget_s = number(summary, "budget_s", summary_path);
   run.collided = number(summary, "collisions", summary_path) > 0;
   if (summary.contains("flight")) run.flight = readFlight(summary["flight"], summary_path + " flight");
+  if (summary.contains("scx") && summary["scx"].is_object() && summary["scx"].contains("commit") &&
+      summary["scx"]["commit"].is_string())
+    run.commit = summary["scx"]["commit"];
   run.metrics = readMetricsCsv(run_dir + "/metrics.csv");
   return run;
 }

@@ -22,6 +22,7 @@ struct FixtureRun {
   double budget_s = 180;
   int collisions = 0;
   nlohmann::json flight = nullptr;  // summary.json's "flight", where not null
+  std::string commit = "f00d";      // summary.json's scx.commit
 };
 
 inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
@@ -36,7 +37,8 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
   const std::string run_dir = dir + "/runs/" + run.id;
   core::makeDirectories(run_dir);
   experiments::writeMetricsCsv(samples, run_dir + "/metrics.csv");
-  nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions}};
+  nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions},
+                            {"scx", {{"version", "0.4.0"}, {"commit", run.commit}}}};
   if (!run.flight.is_null()) summary["flight"] = run.flight;
   core::writeTextAtomic(run_dir + "/summary.json", summary.dump());
   experiments::markRunFinished(run_dir, {});

@@ -63,6 +63,7 @@ TEST(ReportStats, MeanSampleStdTargetTimesAndSpeedUps) {
   // eq:metric_expected by trapezoids over [0, 180] s: 105 / 180 and 90 / 180.
   EXPECT_DOUBLE_EQ(expectedValue(r.runsOf("sc/base"), VoxelSet::All, &MapMetrics::C).mean, (105.0 + 90.0) / 360.0);
   EXPECT_DOUBLE_EQ(finalValue(r.runsOf("sc/base"), VoxelSet::Unobserved, &MapMetrics::C).mean, 0.425);
+  EXPECT_EQ(r.runs.front().commit, "f00d");  // the commit that made the run, from its summary
 }
 
 TEST(ReportStats, RunsAtOtherTimesAreInterpolatedAndNoted) {

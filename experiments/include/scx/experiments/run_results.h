@@ -42,6 +42,7 @@ struct RunResult {
   bool collided = false;
   std::vector<MetricsSample> metrics;  // NaN where a ratio's denominator is empty
   std::optional<FlightSummary> flight;  // absent in the summaries of scx before it
+  std::string commit;                  // the commit of the scx that made it (summary.json's scx.commit)
 };
 
 struct SweepResults {
