@@ -91,7 +91,7 @@ ReportOutcome writeReport(const std::string& in_dir, const std::string& out_dir,
       md += "![" + png + "](" + png + ")\n";
       outcome.figures.push_back(out_dir + "/" + png);
     }
-    md += "\n";
+    md += "\n" + runsCaption(results, spec, figure) + "\n\n";
   }
   if (!outcome.notes.empty()) {
     md += "## Notes\n\n";

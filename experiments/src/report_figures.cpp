@@ -26,6 +26,34 @@ PlotSeries curveSeries(const SweepResults& results, const std::string& group, co
   return s;
 }
 
+// The groups a figure draws: its curves (solid, then dashed) or its points along the parameter axis.
+std::vector<std::string> drawnGroups(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f) {
+  if (f.kind == FigureSpec::Kind::AtTimes) {
+    std::vector<std::pair<double, std::string>> by_x;
+    for (const auto& [group, x] : f.x) by_x.push_back({x, group});
+    std::sort(by_x.begin(), by_x.end());
+    std::vector<std::string> out;
+    for (const auto& [x, group] : by_x) out.push_back(group);
+    return out;
+  }
+  std::vector<std::string> out = f.groups.empty() ? spec.ordered(results.groups) : f.groups;
+  out.insert(out.end(), f.dashed.begin(), f.dashed.end());
+  return out;
+}
+
+// "15 runs each", or "A 15, B 14" where the groups differ.
+std::string runCounts(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f) {
+  const std::vector<std::string> groups = drawnGroups(results, spec, f);
+  std::string each;
+  bool same = true;
+  for (const auto& g : groups) {
+    const size_t n = results.runsOf(g).size();
+    same = same && n == results.runsOf(groups.front()).size();
+    each += (each.empty() ? "" : ", ") + spec.label(g) + " " + std::to_string(n);
+  }
+  return same && !groups.empty() ? fmt::format("{} runs each", results.runsOf(groups.front()).size()) : each;
+}
+
 std::vector<std::string> curves(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f,
                                 const std::string& out_dir) {
   const std::vector<std::string> groups = f.groups.empty() ? spec.ordered(results.groups) : f.groups;
@@ -40,7 +68,8 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
       series.back().dash = Dash::Dashed;
     }
     PlotOptions options;
-    options.title = f.title.empty() ? metric.description + " " + metric.name + setWords(f.set) : f.title;
+    options.title = (f.title.empty() ? metric.description + " " + metric.name + setWords(f.set) : f.title) + " (" +
+                    runCounts(results, spec, f) + ")";
     options.y_label = metric.description + " " + metric.name + " [%]";
     options.y_max = 100;
     if (!f.secondary.empty()) {
@@ -62,8 +91,8 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
   return pngs;
 }
 
-std::vector<std::string> atTimes(const SweepResults& results, const FigureSpec& f, const std::string& out_dir,
-                                 std::vector<std::string>& notes) {
+std::vector<std::string> atTimes(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f,
+                                 const std::string& out_dir, std::vector<std::string>& notes) {
   std::vector<std::pair<double, std::string>> by_x;  // the groups along the parameter axis
   for (const auto& [group, x] : f.x) by_x.push_back({x, group});
   std::sort(by_x.begin(), by_x.end());
@@ -102,7 +131,8 @@ std::vector<std::string> atTimes(const SweepResults& results, const FigureSpec& 
       series.push_back(s);
     }
     PlotOptions options;
-    options.title = (f.title.empty() ? "metrics" : f.title) + fmt::format(" at t = {:g} min", time / 60.0) + setWords(f.set);
+    options.title = (f.title.empty() ? "metrics" : f.title) + fmt::format(" at t = {:g} min", time / 60.0) + setWords(f.set) +
+                    " (" + runCounts(results, spec, f) + ")";
     options.x_label = f.x_label;
     options.y_label = "[%]";
     options.y_max = 100;
@@ -118,7 +148,16 @@ std::vector<std::string> atTimes(const SweepResults& results, const FigureSpec& 
 std::vector<std::string> writeFigure(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure,
                                      const std::string& out_dir, std::vector<std::string>& notes) {
   return figure.kind == FigureSpec::Kind::Curves ? curves(results, spec, figure, out_dir)
-                                                 : atTimes(results, figure, out_dir, notes);
+                                                 : atTimes(results, spec, figure, out_dir, notes);
+}
+
+std::string runsCaption(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure) {
+  const std::string counts = runCounts(results, spec, figure);
+  return figure.kind == FigureSpec::Kind::Curves
+             ? "Mean (line) and ± sample standard deviation (band) over the runs of each curve, pooled over worlds and "
+               "seeds: " + counts + ". Time in minutes, metrics in %" + (figure.set == VoxelSet::All ? "" : " of the voxels the sensor did not observe") + "."
+             : "Mean and ± sample standard deviation over the runs of each point, pooled over worlds and seeds: " + counts +
+                   ". Metrics in %" + (figure.set == VoxelSet::All ? "" : " of the voxels the sensor did not observe") + ".";
 }
 
 }  // namespace scx::experiments

@@ -56,11 +56,15 @@ TEST(ReportFigures, EveryKindIsDrawnAndLinkedFromReportMd) {
     EXPECT_NE(md.find("![" + pngs[i] + "](" + pngs[i] + ")"), std::string::npos) << pngs[i];
   }
   for (const char* text : {"# Fixture study", "- sweep file: `fixture.yaml`", "- sweep: `scx sweep --config fixture.yaml", "- report: `scx report --in in",
-                           "- worlds: w0, w1", "- seeds: 0, 1", "As tab:full.", "As fig:full.", "| SC-Explorer | **2.5**"})
+                           "- worlds: w0, w1", "- seeds: 0, 1", "As tab:full.", "As fig:full.", "| SC-Explorer | **2.5**",
+                           "over the runs of each curve, pooled over worlds and seeds: SC-Explorer 2, Active3D 2, Oracle 1. Time in minutes",
+                           "over the runs of each curve, pooled over worlds and seeds: SC-Explorer 2, Oracle 1.",
+                           "over the runs of each point, pooled over worlds and seeds: Active3D 2, SC-Explorer 2, Oracle 1."})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   // The oracle pairs with SC-Explorer: same colour, dashed; E of the coverage figure dotted on y2.
   const std::string ig = core::readText(out + "/ig_M.gp");
   EXPECT_NE(ig.find("index 1 using 1:2 with lines lw 2 dt 2 lc 1 title 'Oracle' noenhanced"), std::string::npos) << ig;
+  EXPECT_NE(ig.find("set title 'measured volume M (SC-Explorer 2, Oracle 1)'"), std::string::npos) << ig;
   EXPECT_NE(core::readText(out + "/fusion_coverage_C.gp").find("dt 3 lc 1 axes x1y2 title 'SC-Explorer E' noenhanced"),
             std::string::npos);
   // At 150 s, between evaluations, along tau_c: C of a3d/base (0) is 60 and 35 %, of sc/base (0.1)

@@ -15,5 +15,8 @@ namespace scx::experiments {
 // some run's evaluations is skipped with a line in `notes`.
 std::vector<std::string> writeFigure(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure,
                                      const std::string& out_dir, std::vector<std::string>& notes);
+// The figure's statistics in words, with the number of runs behind each curve or point ("15 runs
+// each" where all have the same), as the caption under it says.
+std::string runsCaption(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure);
 
 }  // namespace scx::experiments
