@@ -62,6 +62,26 @@ std::string commitsOf(const SweepResults& results) {
   return out;
 }
 
+// Whether the budget covered the exploration: the runs whose coverage C still grew by a point or
+// more over the last minute of their mission.
+std::string budgetCheck(const SweepResults& results) {
+  size_t growing = 0, checked = 0;
+  std::string example;
+  for (const auto& run : results.runs) {
+    if (run.metrics.empty() || run.budget_s < 120.0) continue;  // a smoke run has no last minute to read
+    ++checked;
+    const double late = experiments::valueAt(run, VoxelSet::All, &experiments::MapMetrics::C, run.budget_s) -
+                        experiments::valueAt(run, VoxelSet::All, &experiments::MapMetrics::C, run.budget_s - 60.0);
+    if (late >= 0.01) {
+      ++growing;
+      if (example.empty()) example = fmt::format(" (e.g. {}: +{:.1f} points)", run.id, 100.0 * late);
+    }
+  }
+  if (checked == 0) return "";
+  return fmt::format("Budget: in {} of {} runs the coverage C grew by under one point over the mission's last minute{}.\n",
+                     checked - growing, checked, growing > 0 ? example : "");
+}
+
 // The claims first: a table of the paper's claim, scx's answer and the verdict, then the evidence.
 std::string claimsMarkdown(const std::vector<Claim>& claims) {
   if (claims.empty()) return "";
@@ -178,7 +198,7 @@ double meanMinutesTo(const SweepResults& results, const std::string& group, Metr
 
 std::string minutesTo(const SweepResults& results, const std::string& group, MetricField field, double target) {
   const auto t = experiments::targetTime(results.runsOf(group), VoxelSet::All, field, target);
-  return fixed(t.seconds.mean / 60.0) + (t.allReached() ? "" : "*");
+  return fixed(t.seconds.mean / 60.0, 2) + (t.allReached() ? "" : "*");
 }
 
 Column timeToColumn(const std::string& title, MetricField field, double target) {
@@ -262,7 +282,7 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
       figures += report.figures.size();
     }
     const std::string made = fmt::format("\n{} runs of sweep `{}`, made at commit {}.\n", results.runs.size(),
-                                         results.name, commitsOf(results));
+                                         results.name, commitsOf(results)) + budgetCheck(results);
     const std::string path = args.out + "/notebook.md";
     core::writeTextAtomic(path, "# " + title + "\n" + made + claimsMarkdown(nb.claims()) + nb.markdown() + reports);
     core::writeTextAtomic(args.out + "/claims.json",

@@ -52,7 +52,8 @@ class Notebook {
 
 // "12.3" with `digits` decimals, "-" for NaN.
 std::string fixed(double value, int digits = 1);
-// The group's mean time to `target` of a metric over all voxels, in minutes, with the paper's `*`
+// The group's mean time to `target` of a metric over all voxels, in minutes to two decimals (the
+// evaluation grid is a sixth of a minute), with the paper's `*`
 // when not every run reached it (those count at the budget).
 std::string minutesTo(const SweepResults& results, const std::string& group, MetricField field, double target);
 // The mean time itself [min] (unreached runs at the budget).
