@@ -1,10 +1,14 @@
 set terminal pngcairo size 900,600 enhanced font 'sans,11'
-set output 'experiments/results/full_systems/full_M.png'
-set title 'measured volume M'
+set output 'full_M.png'
+set title 'measured volume M (15 runs each)'
 set xlabel 'time [min]'
 set ylabel 'measured volume M [%]'
 set yrange [0:100]
 set grid
 set key bottom right
 set style fill transparent solid 0.2 noborder
-plot 'experiments/results/full_systems/full_M.dat' index 0 using 1:($2-$3):($2+$3) with filledcurves lc 1 notitle, 'experiments/results/full_systems/full_M.dat' index 0 using 1:2 with lines lw 2 dt 1 lc 1 title 'SC-Explorer (Ours)' noenhanced, 'experiments/results/full_systems/full_M.dat' index 1 using 1:($2-$3):($2+$3) with filledcurves lc 2 notitle, 'experiments/results/full_systems/full_M.dat' index 1 using 1:2 with lines lw 2 dt 1 lc 2 title 'Active3D + TSDF' noenhanced, 'experiments/results/full_systems/full_M.dat' index 2 using 1:($2-$3):($2+$3) with filledcurves lc 3 notitle, 'experiments/results/full_systems/full_M.dat' index 2 using 1:2 with lines lw 2 dt 1 lc 3 title 'Active3D + SCFusion' noenhanced, 'experiments/results/full_systems/full_M.dat' index 3 using 1:($2-$3):($2+$3) with filledcurves lc 4 notitle, 'experiments/results/full_systems/full_M.dat' index 3 using 1:2 with lines lw 2 dt 1 lc 4 title 'Oracle' noenhanced
+plot 'full_M.dat' index 0 using 1:($2-$3):($2+$3) with filledcurves lc 1 notitle, 'full_M.dat' index 0 using 1:2 with lines lw 2 dt 1 lc 1 title 'SC-Explorer (Ours)' noenhanced, 'full_M.dat' index 1 using 1:($2-$3):($2+$3) with filledcurves lc 2 notitle, 'full_M.dat' index 1 using 1:2 with lines lw 2 dt 1 lc 2 title 'Active3D + TSDF' noenhanced, 'full_M.dat' index 2 using 1:($2-$3):($2+$3) with filledcurves lc 3 notitle, 'full_M.dat' index 2 using 1:2 with lines lw 2 dt 1 lc 3 title 'Active3D + SCFusion' noenhanced, 'full_M.dat' index 3 using 1:($2-$3):($2+$3) with filledcurves lc 4 notitle, 'full_M.dat' index 3 using 1:2 with lines lw 2 dt 1 lc 4 title 'Oracle' noenhanced, 'full_M.dat' index 4 using 1:($2-$3):($2+$3) with filledcurves lc 5 notitle, 'full_M.dat' index 4 using 1:2 with lines lw 2 dt 1 lc 5 title 'Frontier + TSDF' noenhanced, 'full_M.dat' index 5 using 1:($2-$3):($2+$3) with filledcurves lc 6 notitle, 'full_M.dat' index 5 using 1:2 with lines lw 2 dt 1 lc 6 title 'Frontier + SC map' noenhanced, 'full_M.dat' index 6 using 1:($2-$3):($2+$3) with filledcurves lc 7 notitle, 'full_M.dat' index 6 using 1:2 with lines lw 2 dt 1 lc 7 title 'SC-Explorer continuous' noenhanced, 'full_M.dat' index 7 using 1:($2-$3):($2+$3) with filledcurves lc 8 notitle, 'full_M.dat' index 7 using 1:2 with lines lw 2 dt 1 lc 8 title 'Active3D + TSDF continuous' noenhanced
+set terminal pdfcairo size 6in,4in enhanced font 'sans,9'
+set output 'full_M.pdf'
+replot
+set output
