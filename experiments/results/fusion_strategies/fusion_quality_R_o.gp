@@ -1,10 +1,14 @@
 set terminal pngcairo size 900,600 enhanced font 'sans,11'
-set output 'experiments/results/fusion_strategies/fusion_quality_R_o.png'
-set title 'occupied recall R_o (voxels not observed)'
+set output 'fusion_quality_R_o.png'
+set title 'occupied recall R_o (voxels not observed) (15 runs each)'
 set xlabel 'time [min]'
 set ylabel 'occupied recall R_o [%]'
 set yrange [0:100]
 set grid
 set key bottom right
 set style fill transparent solid 0.2 noborder
-plot 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 0 using 1:($2-$3):($2+$3) with filledcurves lc 1 notitle, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 0 using 1:2 with lines lw 2 dt 1 lc 1 title 'Occupancy (Ours)' noenhanced, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 1 using 1:($2-$3):($2+$3) with filledcurves lc 2 notitle, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 1 using 1:2 with lines lw 2 dt 1 lc 2 title 'Probabilistic' noenhanced, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 2 using 1:($2-$3):($2+$3) with filledcurves lc 3 notitle, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 2 using 1:2 with lines lw 2 dt 1 lc 3 title 'Counting' noenhanced, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 3 using 1:($2-$3):($2+$3) with filledcurves lc 4 notitle, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 3 using 1:2 with lines lw 2 dt 1 lc 4 title 'SCFusion' noenhanced, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 4 using 1:($2-$3):($2+$3) with filledcurves lc 5 notitle, 'experiments/results/fusion_strategies/fusion_quality_R_o.dat' index 4 using 1:2 with lines lw 2 dt 1 lc 5 title 'No Fusion' noenhanced
+plot 'fusion_quality_R_o.dat' index 0 using 1:($2-$3):($2+$3) with filledcurves lc 1 notitle, 'fusion_quality_R_o.dat' index 0 using 1:2 with lines lw 2 dt 1 lc 1 title 'Occupancy (Ours)' noenhanced, 'fusion_quality_R_o.dat' index 1 using 1:($2-$3):($2+$3) with filledcurves lc 2 notitle, 'fusion_quality_R_o.dat' index 1 using 1:2 with lines lw 2 dt 1 lc 2 title 'Probabilistic' noenhanced, 'fusion_quality_R_o.dat' index 2 using 1:($2-$3):($2+$3) with filledcurves lc 3 notitle, 'fusion_quality_R_o.dat' index 2 using 1:2 with lines lw 2 dt 1 lc 3 title 'Counting' noenhanced, 'fusion_quality_R_o.dat' index 3 using 1:($2-$3):($2+$3) with filledcurves lc 4 notitle, 'fusion_quality_R_o.dat' index 3 using 1:2 with lines lw 2 dt 1 lc 4 title 'SCFusion' noenhanced, 'fusion_quality_R_o.dat' index 4 using 1:($2-$3):($2+$3) with filledcurves lc 5 notitle, 'fusion_quality_R_o.dat' index 4 using 1:2 with lines lw 2 dt 1 lc 5 title 'No Fusion' noenhanced
+set terminal pdfcairo size 6in,4in enhanced font 'sans,9'
+set output 'fusion_quality_R_o.pdf'
+replot
+set output
