@@ -39,11 +39,20 @@ void claims(const SweepResults& r, Notebook& nb) {
   const std::string paired = "Expected values (eq:metric_expected over the mission) on the whole observable volume, "
                              "paired by recording (identical frames and completions); " +
                              std::to_string(r.runsOf("sc_explorer/hierarchical").size()) + " recordings.";
+  // SCFusion's measured layer is an OctoMap, the others' a TSDF: how each classifies the observed surfaces.
+  auto final = [&](const std::string& name, MetricField field) {
+    return fixed(100.0 * scx::experiments::finalValue(r.runsOf("sc_explorer/" + name), VoxelSet::All, field).mean) + " %";
+  };
+  const std::string octomap =
+      " SCFusion measures with an OctoMap, the other maps with the TSDF, which (as the paper's release) classifies an "
+      "observed voxel within a voxel of a surface as occupied: final occupied precision P_o " + final("scfusion", &MapMetrics::P_o) +
+      " on SCFusion's map against " + final("measured", &MapMetrics::P_o) + " on Measured, free recall R_f " +
+      final("scfusion", &MapMetrics::R_f) + " against " + final("measured", &MapMetrics::R_f) + ".";
   const auto [coverage, coverage_verdict] = highest(r, "hierarchical", &MapMetrics::C);
   nb.claim({"hierarchical_most_true_information",
             "Of five maps fed identical data, the hierarchical map holds the most true information: the highest "
             "expected coverage E_C (Sec. VI-D, tab:map_type, fig:map_type)",
-            "E_C of Hierarchical " + coverage + " points", coverage_verdict, paired});
+            "E_C of Hierarchical " + coverage + " points", coverage_verdict, paired + octomap});
   const auto [data, data_verdict] = highest(r, "hierarchical", &MapMetrics::E);
   nb.claim({"hierarchical_most_data",
             "The hierarchical map holds the most data: the highest expected exploration E_E, as it adds completions "
@@ -56,7 +65,7 @@ void claims(const SweepResults& r, Notebook& nb) {
             "E_P of Measured " + precision + " points (Measured: " +
                 fixed(100.0 * scx::experiments::expectedValue(r.runsOf("sc_explorer/measured"), VoxelSet::All, &MapMetrics::P).mean) +
                 " %)",
-            precision_verdict, paired});
+            precision_verdict, paired + octomap});
 }
 
 }  // namespace
