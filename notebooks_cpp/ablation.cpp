@@ -24,18 +24,23 @@ void claims(const SweepResults& r, Notebook& nb) {
   const std::string how = "dT = T_SC-Explorer / T - 1 per world and seed (" + std::to_string(r.runsOf(kFull).size()) +
                           " pairs); negative: the component helps.";
   std::vector<Verdict> parts;
-  std::string text;
+  std::string text, hinders;
   for (const auto& [group, label] : kRemoved) {
     const PairedSpeedUp c = pairedSpeedUp(r, kFull, group, &MapMetrics::C, 0.8);
     const PairedSpeedUp m = pairedSpeedUp(r, kFull, group, &MapMetrics::M, 0.8);
     parts.push_back(directionVerdict(c.speed_up, -1));
     parts.push_back(directionVerdict(m.speed_up, -1));
     text += (text.empty() ? "" : "; ") + label + ": dT_C80 " + describe(c) + ", dT_M80 " + describe(m);
+    // A change that makes SC-Explorer faster: how it flies then, against SC-Explorer.
+    if (directionVerdict(m.speed_up, +1) == Verdict::Holds)
+      hinders += " " + label + " SC-Explorer measures M = 80 % sooner: until then it flies " +
+                 flightUntilM80(r, group).text() + " against " + flightUntilM80(r, kFull).text() + ", " +
+                 pathOrSpeed(flightUntilM80(r, group), flightUntilM80(r, kFull)) + ".";
   }
   nb.claim({"every_component_helps",
             "Every component helps: without the SC gain, optimistic planning or the confidence threshold, or with "
             "SC-blocking, SC-Explorer takes longer to C = 80 % and M = 80 % (Sec. VI-H, tab:ablation)",
-            text, allOf(parts), how});
+            text, allOf(parts), how + hinders});
   // The ordering: the gain matters most (its removal is slower than each other change), SC-blocking second.
   parts.clear();
   text.clear();

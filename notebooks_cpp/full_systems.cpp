@@ -51,29 +51,6 @@ std::pair<std::string, std::vector<Verdict>> fasterThan(const SweepResults& r, c
   return {text, parts};
 }
 
-// How a group flew until M = 80 %: mean path length [m] and speed [m/s], from the runs' flight summaries.
-struct Flight {
-  double path = NAN, speed = NAN;
-  std::string text() const { return fixed(path, 0) + " m at " + fixed(speed, 2) + " m/s"; }
-};
-Flight flightUntilM80(const SweepResults& r, const std::string& group) {
-  std::vector<double> path, speed;
-  for (const auto* run : r.runsOf(group))
-    if (run->flight && std::isfinite(run->flight->exploring_speed_mps)) {
-      speed.push_back(run->flight->exploring_speed_mps);
-      path.push_back(run->flight->exploring_speed_mps * timeTo(*run, &MapMetrics::M, 0.8));
-    }
-  return {experiments::meanStd(path).mean, experiments::meanStd(speed).mean};
-}
-
-// Which of path and speed makes the larger part of the difference in T_M80 (T = path / speed).
-std::string pathOrSpeed(const Flight& ours, const Flight& base) {
-  const double path = std::abs(std::log(ours.path / base.path)), speed = std::abs(std::log(ours.speed / base.speed));
-  if (!std::isfinite(path) || !std::isfinite(speed)) return "";
-  return std::string(": against Active3D + TSDF the ") + (path >= speed ? "path length" : "speed") +
-         " differs more (path x" + fixed(ours.path / base.path, 2) + ", speed x" + fixed(ours.speed / base.speed, 2) + ")";
-}
-
 void claims(const SweepResults& r, Notebook& nb) {
   const std::string runs = std::to_string(r.runsOf(kOurs).size()) + " runs per system (worlds x seeds)";
   if (hasRuns(r, {kOurs, kTsdf, kScFusion})) {
@@ -94,7 +71,8 @@ void claims(const SweepResults& r, Notebook& nb) {
                   " (TSDF) and " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) +
                   " min (SCFusion). Until M = 80 % SC-Explorer flies " + flightUntilM80(r, kOurs).text() +
                   ", Active3D + TSDF " + flightUntilM80(r, kTsdf).text() + ", Active3D + SCFusion " +
-                  flightUntilM80(r, kScFusion).text() + pathOrSpeed(flightUntilM80(r, kOurs), flightUntilM80(r, kTsdf)) +
+                  flightUntilM80(r, kScFusion).text() + ": against Active3D + TSDF " +
+                  pathOrSpeed(flightUntilM80(r, kOurs), flightUntilM80(r, kTsdf)) +
                   ". Which component makes the path is separated by the gain study (information_gains: the gain alone "
                   "varied) and the ablation (SC-Explorer without its gain)."});
     const PairedSpeedUp scf = pairedSpeedUp(r, kTsdf, kScFusion, &MapMetrics::M, 0.8);

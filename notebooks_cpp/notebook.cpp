@@ -183,6 +183,25 @@ PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& base
   return out;
 }
 
+std::string FlightUntilM80::text() const { return fixed(path, 0) + " m at " + fixed(speed, 2) + " m/s"; }
+
+FlightUntilM80 flightUntilM80(const SweepResults& results, const std::string& group) {
+  std::vector<double> path, speed;
+  for (const auto* run : results.runsOf(group))
+    if (run->flight && std::isfinite(run->flight->exploring_speed_mps)) {
+      speed.push_back(run->flight->exploring_speed_mps);
+      path.push_back(run->flight->exploring_speed_mps * timeTo(*run, &experiments::MapMetrics::M, 0.8));
+    }
+  return {experiments::meanStd(path).mean, experiments::meanStd(speed).mean};
+}
+
+std::string pathOrSpeed(const FlightUntilM80& group, const FlightUntilM80& baseline) {
+  const double path = std::abs(std::log(group.path / baseline.path)), speed = std::abs(std::log(group.speed / baseline.speed));
+  if (!std::isfinite(path) || !std::isfinite(speed)) return "path and speed not recorded";
+  return std::string("the ") + (path >= speed ? "path length" : "speed") + " differs more (path x" +
+         fixed(group.path / baseline.path, 2) + ", speed x" + fixed(group.speed / baseline.speed, 2) + ")";
+}
+
 std::string describe(const PairedSpeedUp& p) {
   return (p.speed_up.mean > 0 ? "+" : "") + plusMinus(p.speed_up, 100, 0) + " % (" + std::to_string(p.faster) + " of " +
          std::to_string(p.pairs) + " pairs faster)";

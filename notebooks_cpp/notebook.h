@@ -75,6 +75,17 @@ std::vector<double> perPair(const SweepResults& results, const std::string& base
 experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
                                       const std::function<double(const experiments::RunResult&)>& value);
 
+// How a group flew until M = 80 %: mean path length [m] and speed [m/s] over its runs that reached
+// it, from their flight summaries (T_M80 = path / speed).
+struct FlightUntilM80 {
+  double path = 0, speed = 0;
+  std::string text() const;  // "59 m at 0.65 m/s"
+};
+FlightUntilM80 flightUntilM80(const SweepResults& results, const std::string& group);
+// Which of path length and speed makes the larger part of the difference in T_M80 between two
+// groups: "the path length differs more (path x1.65, speed x1.03)".
+std::string pathOrSpeed(const FlightUntilM80& group, const FlightUntilM80& baseline);
+
 // SC-Explorer-style comparisons: runs of two groups paired by (world, seed). speed_up is
 // T_baseline / T_group - 1 per pair (positive: the group is faster), mean and sample std over the
 // pairs; `faster` counts the pairs where the group reached the target sooner.
