@@ -5,6 +5,8 @@
 // (Optimistic 9.5 min to C = 80 %), SC-Blocking a little slower (erroneous predicted occupied
 // voxels block views), and SC Layer and SCFusion slower than planning on the measured map alone:
 // completions added to a map can hurt planning.
+#include <numeric>
+
 #include "notebook.h"
 
 using namespace scx::notebook;
@@ -48,15 +50,44 @@ void claims(const SweepResults& r, Notebook& nb) {
             "than on the measured map alone, the Exploration pipeline (Sec. VI-E, tab:map_exp, fig:map_exp)",
             "T_C80 speed-up over Exploration: " + cover, cover_v, how});
   const auto [measure, measure_v] = againstExploration(r, kOurs, &MapMetrics::M, notSlower);
+  // The exploration gain counts what is not measured yet, so a map changes the planner's choices only
+  // through ray blocking and collision checking: pairs that measure exactly alike show where it does not.
+  std::string alike;
+  for (const auto& [group, label] : kOurs) {
+    const auto same = perPair(r, kExploration, group, [](const auto& base, const auto& run) {
+      return timeTo(base, &MapMetrics::M, 0.8) == timeTo(run, &MapMetrics::M, 0.8) ? 1.0 : 0.0;
+    });
+    alike += (alike.empty() ? "" : ", ") + label + " " + fixed(std::accumulate(same.begin(), same.end(), 0.0), 0) + " of " +
+             std::to_string(same.size());
+  }
   nb.claim({"multilayer_measures_at_least_as_fast",
             "On the multi-layer map the exploration gain measures M = 80 % at least as fast as on the measured map alone "
             "(Sec. VI-E, tab:map_exp, fig:map_exp)",
-            "T_M80 speed-up over Exploration: " + measure, measure_v, how});
+            "T_M80 speed-up over Exploration: " + measure, measure_v,
+            how + " The exploration gain counts the voxels not measured yet on every map, so the map changes the "
+            "planner's choices only through ray blocking and collision checking; pairs with the very same T_M80 as "
+            "Exploration: " + alike + "."});
+  // How far each map let the planner fly: a planner that cannot leave its start measures nothing more.
+  std::string flown;
+  for (const auto& [group, label] : std::vector<std::pair<std::string, std::string>>{
+           {"sc_explorer/sclayer", "SC Layer"}, {"sc_explorer/scfusion", "SCFusion"}, {kExploration, "Exploration"}}) {
+    std::vector<double> path;
+    size_t still = 0;
+    for (const auto* run : r.runsOf(group))
+      if (run->flight) path.push_back(run->flight->path_length_m), still += run->flight->path_length_m < 0.1;
+    flown += (flown.empty() ? "" : ", ") + label + " " + fixed(scx::experiments::meanStd(path).mean, 0) + " m (" +
+             std::to_string(still) + " of " + std::to_string(path.size()) + " runs never left their start)";
+  }
   const auto [hurt, hurt_v] = againstExploration(r, kScMaps, &MapMetrics::M, slower);
   nb.claim({"sc_maps_slow_planning",
             "Planning on the SC layer alone or on SCFusion's map is slower than on the measured map alone: wrong "
             "predicted occupied voxels block views and paths (Sec. VI-E, tab:map_exp: T_M80 -* and 13.2* against 10.8* min)",
-            "T_M80 speed-up over Exploration: " + hurt, hurt_v, how});
+            "T_M80 speed-up over Exploration: " + hurt, hurt_v,
+            how + " Path flown per run: " + flown + ". scx's conservative checking admits measured free space only "
+            "(planners/src/collision_checker.cpp) and every answer of the SC-layer view is a prediction, so on that view "
+            "no motion leaves the start: the SC Layer part tests that, not the paper's planner on an SC-only map (which "
+            "traverses the map's own free space). M counts the voxels whose answer in the view comes from the measured "
+            "layer, so on the SC-layer view it is 0 by construction as well."});
 }
 
 }  // namespace
