@@ -22,11 +22,9 @@ const std::vector<std::pair<std::string, double>> kTaus = {{"tau0", 0.0},  {"tau
 // The claims compare the unthresholded map with a moderate threshold, where voxels are left to score.
 const std::string kLow = "sc_explorer/tau0", kHigh = "sc_explorer/tau50";
 
-double early(const RunResult& run) { return std::min(60.0, run.budget_s / 2.0); }
-
 std::function<double(const RunResult&)> at(MetricField field, bool late) {
   return [=](const RunResult& run) {
-    return scx::experiments::valueAt(run, VoxelSet::Unobserved, field, late ? run.budget_s : early(run));
+    return scx::experiments::valueAt(run, VoxelSet::Unobserved, field, late ? run.budget_s : earlyTime(run));
   };
 }
 

@@ -63,16 +63,16 @@ void claims(const SweepResults& r, Notebook& nb) {
                   " min against " + minutesTo(r, kTsdf, &MapMetrics::C, 0.8) + " and " +
                   minutesTo(r, kScFusion, &MapMetrics::C, 0.8) + " min."});
     const auto [text_m, parts_m] = fasterThan(r, kOurs, {kTsdf, kScFusion}, &MapMetrics::M);
+    const FlightUntilM80 ours = flightUntilM80(r, kOurs), tsdf = flightUntilM80(r, kTsdf);
     nb.claim({"measures_faster",
               "SC-Explorer measures M = 80 % of the world 35 % sooner than Active3D + voxblox (TSDF) and 65 % sooner "
               "than Active3D + SCFusion (Sec. VI-G, tab:full: T_M80 8.0 against 10.8 and 13.2* min)",
               "paired T_M80 speed-up of SC-Explorer " + text_m, allOf(parts_m),
               "T_M80 " + minutesTo(r, kOurs, &MapMetrics::M, 0.8) + " min against " + minutesTo(r, kTsdf, &MapMetrics::M, 0.8) +
                   " (TSDF) and " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) +
-                  " min (SCFusion). Until M = 80 % SC-Explorer flies " + flightUntilM80(r, kOurs).text() +
-                  ", Active3D + TSDF " + flightUntilM80(r, kTsdf).text() + ", Active3D + SCFusion " +
-                  flightUntilM80(r, kScFusion).text() + ": against Active3D + TSDF " +
-                  pathOrSpeed(flightUntilM80(r, kOurs), flightUntilM80(r, kTsdf)) +
+                  " min (SCFusion). Until M = 80 % SC-Explorer flies " + ours.text() + ", Active3D + TSDF " +
+                  tsdf.text() + ", Active3D + SCFusion " + flightUntilM80(r, kScFusion).text() +
+                  ": against Active3D + TSDF " + pathOrSpeed(ours, tsdf) +
                   ". Which component makes the path is separated by the gain study (information_gains: the gain alone "
                   "varied) and the ablation (SC-Explorer without its gain)."});
     const PairedSpeedUp scf = pairedSpeedUp(r, kTsdf, kScFusion, &MapMetrics::M, 0.8);

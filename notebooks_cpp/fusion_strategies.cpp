@@ -27,9 +27,6 @@ const std::vector<std::string> kOthers = {"probabilistic", "counting", "none"}; 
 
 std::string group(const std::string& strategy) { return "sc_explorer/" + strategy; }
 
-// The paper's early point: one minute, or half the budget of a shorter (smoke) run.
-double earlyTime(const RunResult& run) { return std::min(60.0, run.budget_s / 2.0); }
-
 // Least-squares slope of a run's unobserved R_o from the early point to its end [per minute].
 double recallSlope(const RunResult& run) {
   double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
@@ -53,11 +50,13 @@ void claims(const SweepResults& r, Notebook& nb) {
   for (const auto& s : kStrategies) groups.push_back(group(s));
   if (!hasRuns(r, groups)) return;
   const size_t runs = r.runsOf(group("occupancy")).size();
-  std::vector<Verdict> parts = {directionVerdict(slopes(r, "occupancy"), +1)};
-  std::string text = "R_o slope of occupancy fusion " + plusMinus(slopes(r, "occupancy"), 100, 2) + " %/min";
+  const auto occupancy = slopes(r, "occupancy");
+  std::vector<Verdict> parts = {directionVerdict(occupancy, +1)};
+  std::string text = "R_o slope of occupancy fusion " + plusMinus(occupancy, 100, 2) + " %/min";
   for (const auto& s : kOthers) {
-    parts.push_back(directionVerdict(slopes(r, s), -1));
-    text += ", " + s + " " + plusMinus(slopes(r, s), 100, 2);
+    const auto other = slopes(r, s);
+    parts.push_back(directionVerdict(other, -1));
+    text += ", " + s + " " + plusMinus(other, 100, 2);
   }
   nb.claim({"occupancy_recall_rises",
             "Occupancy fusion is the only strategy whose occupied recall R_o of the unobserved voxels rises over the "

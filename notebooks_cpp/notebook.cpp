@@ -52,13 +52,19 @@ void mergeRuns(SweepResults& into, const SweepResults& more) {
   into.notes.insert(into.notes.end(), more.notes.begin(), more.notes.end());
 }
 
-// "made at commit X" of the runs (each with its count where they are several).
-std::string commitsOf(const SweepResults& results) {
+// The commits that made the runs, with the runs of each ("" where a summary does not record it).
+std::map<std::string, size_t> commitCounts(const SweepResults& results) {
   std::map<std::string, size_t> count;
-  for (const auto& run : results.runs) ++count[run.commit.empty() ? "(not recorded)" : run.commit];
+  for (const auto& run : results.runs) ++count[run.commit];
+  return count;
+}
+
+// "made at commit X" of the runs (each with its count where they are several).
+std::string commitsText(const std::map<std::string, size_t>& count) {
   std::string out;
   for (const auto& [commit, n] : count)
-    out += (out.empty() ? "" : ", ") + commit + (count.size() > 1 ? " (" + std::to_string(n) + " runs)" : "");
+    out += (out.empty() ? "" : ", ") + (commit.empty() ? std::string("(not recorded)") : commit) +
+           (count.size() > 1 ? " (" + std::to_string(n) + " runs)" : "");
   return out;
 }
 
@@ -95,9 +101,10 @@ std::string claimsMarkdown(const std::vector<Claim>& claims) {
 }
 
 nlohmann::json claimsJson(const std::string& study, const std::string& title, const SweepResults& results,
-                          const std::string& notebook_command, const std::vector<Claim>& claims) {
-  std::set<std::string> commits;
-  for (const auto& run : results.runs) commits.insert(run.commit);
+                          const std::map<std::string, size_t>& commit_counts, const std::string& notebook_command,
+                          const std::vector<Claim>& claims) {
+  std::vector<std::string> commits;
+  for (const auto& [commit, n] : commit_counts) commits.push_back(commit);
   nlohmann::json out = {{"study", study},
                         {"title", title},
                         {"sweep", results.name},
@@ -145,6 +152,8 @@ bool hasRuns(const SweepResults& results, const std::vector<std::string>& groups
 double timeTo(const experiments::RunResult& run, MetricField field, double target) {
   return experiments::targetTime({&run}, VoxelSet::All, field, target).seconds.mean;
 }
+
+double earlyTime(const experiments::RunResult& run) { return std::min(60.0, run.budget_s / 2.0); }
 
 double finalOf(const experiments::RunResult& run, VoxelSet set, MetricField field) {
   return experiments::finalValue({&run}, set, field).mean;
@@ -300,12 +309,13 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
       reports += "\n---\n\n" + (k == 0 ? md : experiments::withLinksUnder(md, folder));
       figures += report.figures.size();
     }
+    const auto commits = commitCounts(results);
     const std::string made = fmt::format("\n{} runs of sweep `{}`, made at commit {}.\n", results.runs.size(),
-                                         results.name, commitsOf(results)) + budgetCheck(results);
+                                         results.name, commitsText(commits)) + budgetCheck(results);
     const std::string path = args.out + "/notebook.md";
     core::writeTextAtomic(path, "# " + title + "\n" + made + claimsMarkdown(nb.claims()) + nb.markdown() + reports);
     core::writeTextAtomic(args.out + "/claims.json",
-                          claimsJson(study, title, results, command, nb.claims()).dump(2) + "\n");
+                          claimsJson(study, title, results, commits, command, nb.claims()).dump(2) + "\n");
     std::cout << "wrote " << path << " (with " << figures << " figures)\n";
     return 0;
   } catch (const std::exception& e) {

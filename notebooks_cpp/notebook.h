@@ -64,6 +64,8 @@ bool hasRuns(const SweepResults& results, const std::vector<std::string>& groups
 
 // A run's time to `target` of a metric [s], its budget where never reached, as the report counts it.
 double timeTo(const experiments::RunResult& run, MetricField field, double target);
+// The paper's early point of a mission: one minute, or half the budget of a shorter (smoke) run [s].
+double earlyTime(const experiments::RunResult& run);
 // A run's final (at its budget) and expected (eq:metric_expected) value of a metric.
 double finalOf(const experiments::RunResult& run, VoxelSet set, MetricField field);
 double expectedOf(const experiments::RunResult& run, VoxelSet set, MetricField field);

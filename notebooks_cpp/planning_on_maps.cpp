@@ -20,6 +20,12 @@ const std::vector<std::pair<std::string, std::string>> kOurs = {
 const std::vector<std::pair<std::string, std::string>> kScMaps = {{"sc_explorer/sclayer", "SC Layer"},
                                                                   {"sc_explorer/scfusion", "SCFusion"}};
 
+// The groups of `maps`, then Exploration's.
+std::vector<std::pair<std::string, std::string>> withExploration(std::vector<std::pair<std::string, std::string>> maps) {
+  maps.push_back({kExploration, "Exploration"});
+  return maps;
+}
+
 // The paired speed-ups of `groups` over Exploration, with `rule` applied to each.
 std::pair<std::string, Verdict> againstExploration(const SweepResults& r,
                                                    const std::vector<std::pair<std::string, std::string>>& groups,
@@ -36,9 +42,10 @@ std::pair<std::string, Verdict> againstExploration(const SweepResults& r,
 }
 
 void claims(const SweepResults& r, Notebook& nb) {
-  if (!hasRuns(r, {kExploration, "sc_explorer/optimistic", "sc_explorer/confidence", "sc_explorer/scblocking",
-                   "sc_explorer/sclayer", "sc_explorer/scfusion"}))
-    return;
+  std::vector<std::string> groups;
+  for (const auto& [group, label] : withExploration(kOurs)) groups.push_back(group);
+  for (const auto& [group, label] : kScMaps) groups.push_back(group);
+  if (!hasRuns(r, groups)) return;
   const std::string how = "T_X80 per run, T_Exploration / T - 1 per world and seed, " +
                           std::to_string(r.runsOf(kExploration).size()) + " pairs per map; unreached targets count at the budget.";
   auto faster = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, +1); };
@@ -69,8 +76,7 @@ void claims(const SweepResults& r, Notebook& nb) {
             "Exploration: " + alike + "."});
   // How far each map let the planner fly: a planner that cannot leave its start measures nothing more.
   std::string flown;
-  for (const auto& [group, label] : std::vector<std::pair<std::string, std::string>>{
-           {"sc_explorer/sclayer", "SC Layer"}, {"sc_explorer/scfusion", "SCFusion"}, {kExploration, "Exploration"}}) {
+  for (const auto& [group, label] : withExploration(kScMaps)) {
     std::vector<double> path;
     size_t still = 0;
     for (const auto* run : r.runsOf(group))
