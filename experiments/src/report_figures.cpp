@@ -26,17 +26,27 @@ PlotSeries curveSeries(const SweepResults& results, const std::string& group, co
   return s;
 }
 
+// A curves figure's solid curves: its groups, or every group in the report's order.
+std::vector<std::string> solidGroups(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f) {
+  return f.groups.empty() ? spec.ordered(results.groups) : f.groups;
+}
+
+// An at_times figure's groups along its parameter axis, by ascending parameter.
+std::vector<std::pair<double, std::string>> groupsByX(const FigureSpec& f) {
+  std::vector<std::pair<double, std::string>> by_x;
+  for (const auto& [group, x] : f.x) by_x.push_back({x, group});
+  std::sort(by_x.begin(), by_x.end());
+  return by_x;
+}
+
 // The groups a figure draws: its curves (solid, then dashed) or its points along the parameter axis.
 std::vector<std::string> drawnGroups(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f) {
+  std::vector<std::string> out;
   if (f.kind == FigureSpec::Kind::AtTimes) {
-    std::vector<std::pair<double, std::string>> by_x;
-    for (const auto& [group, x] : f.x) by_x.push_back({x, group});
-    std::sort(by_x.begin(), by_x.end());
-    std::vector<std::string> out;
-    for (const auto& [x, group] : by_x) out.push_back(group);
+    for (const auto& [x, group] : groupsByX(f)) out.push_back(group);
     return out;
   }
-  std::vector<std::string> out = f.groups.empty() ? spec.ordered(results.groups) : f.groups;
+  out = solidGroups(results, spec, f);
   out.insert(out.end(), f.dashed.begin(), f.dashed.end());
   return out;
 }
@@ -56,7 +66,8 @@ std::string runCounts(const SweepResults& results, const ReportSpec& spec, const
 
 std::vector<std::string> curves(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f,
                                 const std::string& out_dir) {
-  const std::vector<std::string> groups = f.groups.empty() ? spec.ordered(results.groups) : f.groups;
+  const std::vector<std::string> groups = solidGroups(results, spec, f);
+  const std::string counts = runCounts(results, spec, f);
   std::vector<std::string> pngs;
   for (const auto& name : f.metrics) {
     const MetricInfo& metric = metricInfo(name, f.path);
@@ -68,8 +79,8 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
       series.back().dash = Dash::Dashed;
     }
     PlotOptions options;
-    options.title = (f.title.empty() ? metric.description + " " + metric.name + setWords(f.set) : f.title) + " (" +
-                    runCounts(results, spec, f) + ")";
+    options.title =
+        (f.title.empty() ? metric.description + " " + metric.name + setWords(f.set) : f.title) + " (" + counts + ")";
     options.y_label = metric.description + " " + metric.name + " [%]";
     options.y_max = 100;
     if (!f.secondary.empty()) {
@@ -93,9 +104,8 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
 
 std::vector<std::string> atTimes(const SweepResults& results, const ReportSpec& spec, const FigureSpec& f,
                                  const std::string& out_dir, std::vector<std::string>& notes) {
-  std::vector<std::pair<double, std::string>> by_x;  // the groups along the parameter axis
-  for (const auto& [group, x] : f.x) by_x.push_back({x, group});
-  std::sort(by_x.begin(), by_x.end());
+  const std::vector<std::pair<double, std::string>> by_x = groupsByX(f);
+  const std::string counts = runCounts(results, spec, f);
   std::vector<std::string> pngs;
   for (const double time : f.times) {
     // A time beyond a run's evaluations (a short version of the study) gives no figure, and a note.
@@ -132,7 +142,7 @@ std::vector<std::string> atTimes(const SweepResults& results, const ReportSpec& 
     }
     PlotOptions options;
     options.title = (f.title.empty() ? "metrics" : f.title) + fmt::format(" at t = {:g} min", time / 60.0) + setWords(f.set) +
-                    " (" + runCounts(results, spec, f) + ")";
+                    " (" + counts + ")";
     options.x_label = f.x_label;
     options.y_label = "[%]";
     options.y_max = 100;
@@ -153,11 +163,12 @@ std::vector<std::string> writeFigure(const SweepResults& results, const ReportSp
 
 std::string runsCaption(const SweepResults& results, const ReportSpec& spec, const FigureSpec& figure) {
   const std::string counts = runCounts(results, spec, figure);
+  const std::string voxels = figure.set == VoxelSet::All ? "" : " of the voxels the sensor did not observe";
   return figure.kind == FigureSpec::Kind::Curves
              ? "Mean (line) and ± sample standard deviation (band) over the runs of each curve, pooled over worlds and "
-               "seeds: " + counts + ". Time in minutes, metrics in %" + (figure.set == VoxelSet::All ? "" : " of the voxels the sensor did not observe") + "."
+               "seeds: " + counts + ". Time in minutes, metrics in %" + voxels + "."
              : "Mean and ± sample standard deviation over the runs of each point, pooled over worlds and seeds: " + counts +
-                   ". Metrics in %" + (figure.set == VoxelSet::All ? "" : " of the voxels the sensor did not observe") + ".";
+                   ". Metrics in %" + voxels + ".";
 }
 
 }  // namespace scx::experiments
