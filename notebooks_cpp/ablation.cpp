@@ -18,13 +18,14 @@ const std::vector<std::pair<std::string, std::string>> kRemoved = {{"sc_explorer
                                                                    {"sc_explorer/scblocking", "w/ SC-blocking"}};
 
 void claims(const SweepResults& r, Notebook& nb) {
-  if (!hasRuns(r, {kFull, "sc_explorer/nogain", "sc_explorer/nooptimistic", "sc_explorer/noconfidence",
-                   "sc_explorer/scblocking", "sc_explorer/perfectnetwork"}))
-    return;
+  std::vector<std::string> groups = {kFull, "sc_explorer/perfectnetwork"};
+  for (const auto& [group, label] : kRemoved) groups.push_back(group);
+  if (!hasRuns(r, groups)) return;
   const std::string how = "dT = T_SC-Explorer / T - 1 per world and seed (" + std::to_string(r.runsOf(kFull).size()) +
                           " pairs); negative: the component helps.";
   std::vector<Verdict> parts;
   std::string text, hinders;
+  const FlightUntilM80 full = flightUntilM80(r, kFull);
   for (const auto& [group, label] : kRemoved) {
     const PairedSpeedUp c = pairedSpeedUp(r, kFull, group, &MapMetrics::C, 0.8);
     const PairedSpeedUp m = pairedSpeedUp(r, kFull, group, &MapMetrics::M, 0.8);
@@ -32,10 +33,11 @@ void claims(const SweepResults& r, Notebook& nb) {
     parts.push_back(directionVerdict(m.speed_up, -1));
     text += (text.empty() ? "" : "; ") + label + ": dT_C80 " + describe(c) + ", dT_M80 " + describe(m);
     // A change that makes SC-Explorer faster: how it flies then, against SC-Explorer.
-    if (directionVerdict(m.speed_up, +1) == Verdict::Holds)
-      hinders += " " + label + " SC-Explorer measures M = 80 % sooner: until then it flies " +
-                 flightUntilM80(r, group).text() + " against " + flightUntilM80(r, kFull).text() + ", " +
-                 pathOrSpeed(flightUntilM80(r, group), flightUntilM80(r, kFull)) + ".";
+    if (directionVerdict(m.speed_up, +1) == Verdict::Holds) {
+      const FlightUntilM80 changed = flightUntilM80(r, group);
+      hinders += " " + label + " SC-Explorer measures M = 80 % sooner: until then it flies " + changed.text() +
+                 " against " + full.text() + ", " + pathOrSpeed(changed, full) + ".";
+    }
   }
   nb.claim({"every_component_helps",
             "Every component helps: without the SC gain, optimistic planning or the confidence threshold, or with "
