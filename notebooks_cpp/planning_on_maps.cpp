@@ -76,6 +76,7 @@ void claims(const SweepResults& r, Notebook& nb) {
             "Exploration: " + alike + "."});
   // How far each map let the planner fly: a planner that cannot leave its start measures nothing more.
   std::string flown;
+  bool sc_layer_never_flew = false, sc_layer_measured_nothing = true;
   for (const auto& [group, label] : withExploration(kScMaps)) {
     std::vector<double> path;
     size_t still = 0;
@@ -83,17 +84,26 @@ void claims(const SweepResults& r, Notebook& nb) {
       if (run->flight) path.push_back(run->flight->path_length_m), still += run->flight->path_length_m < 0.1;
     flown += (flown.empty() ? "" : ", ") + label + " " + fixed(scx::experiments::meanStd(path).mean, 0) + " m (" +
              std::to_string(still) + " of " + std::to_string(path.size()) + " runs never left their start)";
+    if (group == kScMaps.front().first) sc_layer_never_flew = !path.empty() && still == path.size();
   }
+  for (const auto* run : r.runsOf(kScMaps.front().first))
+    sc_layer_measured_nothing = sc_layer_measured_nothing && finalOf(*run, VoxelSet::All, &MapMetrics::M) == 0.0;
+  // Runs made before scx refused conservative checking on the SC-layer view, and before M counted the
+  // sensor's observations whatever the view, test something else than the paper: say what.
+  std::string cause;
+  if (sc_layer_never_flew)
+    cause += " At the runs' commit the SC Layer runs checked collisions conservatively, which admits measured free "
+             "space only, and every answer of the SC-layer view is a prediction, so no motion left the start: the SC "
+             "Layer part tests that, not the paper's planner on an SC-only map (which traverses the map's own free "
+             "space); scx now refuses conservative checking on that view.";
+  if (sc_layer_measured_nothing)
+    cause += " M counted the voxels whose answer in the view came from the measured layer, 0 on the SC-layer view by "
+             "construction; it now counts what the sensor observed whatever the view (experiments/metrics.h).";
   const auto [hurt, hurt_v] = againstExploration(r, kScMaps, &MapMetrics::M, slower);
   nb.claim({"sc_maps_slow_planning",
             "Planning on the SC layer alone or on SCFusion's map is slower than on the measured map alone: wrong "
             "predicted occupied voxels block views and paths (Sec. VI-E, tab:map_exp: T_M80 -* and 13.2* against 10.8* min)",
-            "T_M80 speed-up over Exploration: " + hurt, hurt_v,
-            how + " Path flown per run: " + flown + ". scx's conservative checking admits measured free space only "
-            "(planners/src/collision_checker.cpp) and every answer of the SC-layer view is a prediction, so on that view "
-            "no motion leaves the start: the SC Layer part tests that, not the paper's planner on an SC-only map (which "
-            "traverses the map's own free space). M counts the voxels whose answer in the view comes from the measured "
-            "layer, so on the SC-layer view it is 0 by construction as well."});
+            "T_M80 speed-up over Exploration: " + hurt, hurt_v, how + " Path flown per run: " + flown + "." + cause});
 }
 
 }  // namespace

@@ -14,9 +14,9 @@ struct Counts {
   size_t map_free = 0, map_occupied = 0, true_free_known = 0, true_occupied_known = 0;
   size_t free_hits = 0, occupied_hits = 0;
 
-  void add(bool truly_occupied, const maps::MapAnswer& a) {
+  void add(bool truly_occupied, const maps::MapAnswer& a, bool sensed) {
     ++total;
-    measured += a.source == core::Source::Measured;
+    measured += sensed;
     if (a.state == core::VoxelState::Unknown) return;
     ++known;
     const bool map_occ = a.state == core::VoxelState::Occupied;
@@ -51,15 +51,18 @@ struct Counts {
 
 }  // namespace
 
-MetricsSample evaluateMap(const core::GroundTruthGrid& truth, const MapQuery& query, double time) {
+MetricsSample evaluateMap(const core::GroundTruthGrid& truth, const MapQuery& query, const SensedQuery& sensed,
+                          double time) {
   Counts all, unobserved;
   const auto& observable = truth.observableMask();
   const auto& labels = truth.labels();
   for (size_t i = 0; i < truth.size(); ++i) {
     if (!observable[i]) continue;
-    const maps::MapAnswer a = query(truth.voxelAt(i));
-    all.add(labels[i] != 0, a);
-    if (a.source != core::Source::Measured) unobserved.add(labels[i] != 0, a);
+    const core::VoxelIndex v = truth.voxelAt(i);
+    const maps::MapAnswer a = query(v);
+    const bool observed = sensed(v);
+    all.add(labels[i] != 0, a, observed);
+    if (!observed) unobserved.add(labels[i] != 0, a, false);
   }
   MetricsSample s;
   s.time = time;

@@ -167,7 +167,9 @@ struct Mission::State {
 
   MetricsSample evaluate(double time, MissionResult& result) const {
     StageTimer t(result, Stage::Metrics);
-    return evaluateMap(truth, [this](const core::VoxelIndex& v) { return map->query(v); }, time);
+    return evaluateMap(
+        truth, [this](const core::VoxelIndex& v) { return map->query(v); },
+        [this](const core::VoxelIndex& v) { return measured->observed(v); }, time);
   }
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scx/core/error.h"
+#include "scx/planners/registry.h"
 
 namespace scx::experiments {
 
@@ -86,6 +87,14 @@ void Scenario::validate() const {
     throw Error("predictor.volume.voxel_size: " + std::to_string(predictor.volume.voxel_size) +
                 " m differs from map.measured.voxel_size " + std::to_string(map.measured.voxel_size) +
                 " m; the SC layer shares the measured layer's grid");
+  // Conservative checking traverses measured free space only: on a view without measurements the
+  // robot could not leave its clearing radius, a run that explores nothing.
+  const bool conservative =
+      !planners::collisionModeEntry(planner.collision.mode, "planner.collision.mode").predicted_free_traversable;
+  if (conservative && !maps::mapVariantAnswersMeasured(map.view.kind))
+    throw Error("planner.collision.mode: '" + planner.collision.mode +
+                "' traverses measured free space only, and map.view.kind '" + map.view.kind +
+                "' answers no voxel as measured; plan optimistically on it");
 }
 
 }  // namespace scx::experiments

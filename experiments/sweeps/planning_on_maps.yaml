@@ -1,8 +1,9 @@
 # Exploration on scene-completed maps (Sec. VI-E, tab:map_exp, fig:map_exp): the classical
 # volumetric gain eq:gain_exploration on every map type, closed loop. Optimistic and Confidence plan
 # optimistically on the hierarchical map (Confidence with tau_c = 0.1), SC-Blocking lets predicted
-# occupied voxels block the gain's rays, SC Layer and SCFusion plan conservatively on their maps,
-# Exploration is Active3D on the measured TSDF alone.
+# occupied voxels block the gain's rays, SC Layer plans on the SC layer's own free space (it holds no
+# measurements, so conservative checking could not leave the start), SCFusion plans conservatively
+# on its map, Exploration is Active3D on the measured TSDF alone.
 #   full:  build/bin/scx sweep --config experiments/sweeps/planning_on_maps.yaml --jobs 2 --out out/planning_on_maps
 #   smoke: ... --seeds 0 --worlds w0 --set mission.budget_s=20 --set world.generator.size=6,5
 name: planning_on_maps
@@ -11,7 +12,7 @@ variants:
   optimistic: ["map.view.kind=hierarchical", "planner.collision.mode=optimistic"]
   confidence: ["map.view.kind=confidence", "map.view.tau_c=0.1", "planner.collision.mode=optimistic"]
   scblocking: ["map.view.kind=hierarchical", "planner.gain.ray_casting.mode=blocking", "planner.collision.mode=conservative"]
-  sclayer: ["map.view.kind=sc_layer", "planner.collision.mode=conservative"]
+  sclayer: ["map.view.kind=sc_layer", "planner.collision.mode=optimistic"]
   scfusion: ["map.measured.kind=octomap", "map.fusion.kind=scfusion", "map.view.kind=scfusion",
              "planner.gain.ray_casting.mode=blocking", "planner.collision.mode=conservative"]
   exploration: ["map.view.kind=measured", "mission.predict_rate=0", "planner.gain.ray_casting.mode=blocking",

@@ -34,6 +34,10 @@ bool mapVariantNeedsOccupancy(const std::string& name) {
   return variantNamed(name, "map.view.kind") == MapVariant::ScFusion;
 }
 
+bool mapVariantAnswersMeasured(const std::string& name) {
+  return variantNamed(name, "map.view.kind") != MapVariant::ScLayerOnly;
+}
+
 void MapOptions::read(core::ConfigNode node) {
   node.getChoice("kind", kind, kVariantNames);
   node.get("tau_c", tau_c);

@@ -36,7 +36,9 @@ TEST(Metrics, HandMadeMapHasKnownAnswers) {
       default: return maps::MapAnswer{};
     }
   };
-  const auto s = experiments::evaluateMap(g, query, 30.0);
+  // The sensor observed 0..2, which a view layered on the measured layer answers as measured.
+  const auto sensed = [](const core::VoxelIndex& v) { return v.x() <= 2; };
+  const auto s = experiments::evaluateMap(g, query, sensed, 30.0);
   EXPECT_EQ(s.time, 30.0);
   EXPECT_DOUBLE_EQ(s.all.E, 6.0 / 7);
   EXPECT_DOUBLE_EQ(s.all.C, 4.0 / 7);
@@ -53,8 +55,23 @@ TEST(Metrics, HandMadeMapHasKnownAnswers) {
   EXPECT_DOUBLE_EQ(s.unobserved.P_o, 1.0 / 2);
 }
 
+// The SC-layer view answers every voxel from its predictions: M still counts what the sensor
+// observed (the paper's measured volume), and the unobserved subset leaves those voxels out.
+TEST(Metrics, MeasuredVolumeIsWhatTheSensorObservedWhateverTheView) {
+  const auto g = lineWorld();
+  const auto predicted_only = [](const core::VoxelIndex& v) {
+    return maps::MapAnswer{v.x() < 6 ? VoxelState::Free : VoxelState::Occupied, Source::Predicted, 0.5f};
+  };
+  const auto s = experiments::evaluateMap(g, predicted_only, [](const core::VoxelIndex& v) { return v.x() <= 3; }, 0);
+  EXPECT_DOUBLE_EQ(s.all.M, 4.0 / 7);
+  EXPECT_DOUBLE_EQ(s.all.C, 7.0 / 7);
+  EXPECT_DOUBLE_EQ(s.unobserved.E, 3.0 / 3);  // 4, 5, 6
+  EXPECT_DOUBLE_EQ(s.unobserved.M, 0.0);
+}
+
 TEST(Metrics, EmptyMapHasNaNPrecision) {
-  const auto s = experiments::evaluateMap(lineWorld(), [](const core::VoxelIndex&) { return maps::MapAnswer{}; }, 0);
+  const auto s = experiments::evaluateMap(
+      lineWorld(), [](const core::VoxelIndex&) { return maps::MapAnswer{}; }, [](const core::VoxelIndex&) { return false; }, 0);
   EXPECT_DOUBLE_EQ(s.all.E, 0.0);
   EXPECT_TRUE(std::isnan(s.all.P));
   EXPECT_TRUE(std::isnan(s.all.R_o));

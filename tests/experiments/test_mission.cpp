@@ -174,6 +174,11 @@ TEST(Mission, BadScenariosAreRefusedByPath) {
   EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
   EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind 'tsdf' does not keep (one that does: octomap)"),
             std::string::npos);
+  // Conservative planning on the SC layer alone would never leave the clearing radius.
+  EXPECT_EQ(error("map: {view: {kind: sc_layer}}\nplanner: {collision: {mode: conservative}}"),
+            "planner.collision.mode: 'conservative' traverses measured free space only, and map.view.kind 'sc_layer' "
+            "answers no voxel as measured; plan optimistically on it");
+  EXPECT_EQ(scenario("map: {view: {kind: sc_layer}}\nplanner: {collision: {mode: optimistic}}").map.view.kind, "sc_layer");
   // Found by fuzz_scenario: a planner section that is a scalar escaped as yaml-cpp's BadSubscript.
   EXPECT_EQ(error("planner: ramp}").find("planner: expected a mapping"), 0u);
 }

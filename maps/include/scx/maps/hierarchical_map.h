@@ -32,6 +32,8 @@ enum class MapVariant : uint8_t { Measured, ScLayerOnly, Hierarchical, Confidenc
 const std::vector<std::string>& mapVariants();
 // Whether the variant reads MeasuredLayer::occupancy() (the `scfusion` merge).
 bool mapVariantNeedsOccupancy(const std::string& name);
+// Whether the variant answers the voxels the sensor observed as measured (all but sc_layer).
+bool mapVariantAnswersMeasured(const std::string& name);
 
 // Occupancy probabilities of a measured layer that keeps them (the OctoMap layer, whose
 // OctomapLayer::probability has this signature), which the `scfusion` variant merges with the SC
