@@ -23,15 +23,14 @@ void claims(const SweepResults& r, Notebook& nb) {
   if (!hasRuns(r, groups)) return;
   const std::string how = "dT = T_SC-Explorer / T - 1 per world and seed (" + std::to_string(r.runsOf(kFull).size()) +
                           " pairs); negative: the component helps.";
-  std::vector<Verdict> parts;
-  std::string text, hinders;
+  Parts every;
+  std::string hinders;
   const FlightUntilM80 full = flightUntilM80(r, kFull);
   for (const auto& [group, label] : kRemoved) {
     const PairedSpeedUp c = pairedSpeedUp(r, kFull, group, &MapMetrics::C, 0.8);
     const PairedSpeedUp m = pairedSpeedUp(r, kFull, group, &MapMetrics::M, 0.8);
-    parts.push_back(directionVerdict(c.speed_up, -1));
-    parts.push_back(directionVerdict(m.speed_up, -1));
-    text += (text.empty() ? "" : "; ") + label + ": dT_C80 " + describe(c) + ", dT_M80 " + describe(m);
+    every.add(label + ": dT_C80 " + describe(c) + ", dT_M80 " + describe(m),
+              {directionVerdict(c.speed_up, -1), directionVerdict(m.speed_up, -1)});
     // A change that makes SC-Explorer faster: how it flies then, against SC-Explorer.
     if (directionVerdict(m.speed_up, +1) == Verdict::Holds) {
       const FlightUntilM80 changed = flightUntilM80(r, group);
@@ -42,14 +41,12 @@ void claims(const SweepResults& r, Notebook& nb) {
   nb.claim({"every_component_helps",
             "Every component helps: without the SC gain, optimistic planning or the confidence threshold, or with "
             "SC-blocking, SC-Explorer takes longer to C = 80 % and M = 80 % (Sec. VI-H, tab:ablation)",
-            text, allOf(parts), how + hinders});
+            every.text(), every.verdict(), how + hinders});
   // The ordering: the gain matters most (its removal is slower than each other change), SC-blocking second.
-  parts.clear();
-  text.clear();
+  Parts order;
   auto slowerThan = [&](const std::string& slow, const std::string& other, const std::string& label) {
     const PairedSpeedUp up = pairedSpeedUp(r, other, slow, &MapMetrics::C, 0.8);
-    parts.push_back(directionVerdict(up.speed_up, -1));
-    text += (text.empty() ? "" : "; ") + label + " " + describe(up);
+    order.add(label + " " + describe(up), {directionVerdict(up.speed_up, -1)});
   };
   slowerThan("sc_explorer/nogain", "sc_explorer/nooptimistic", "w/o gain against w/o optimistic");
   slowerThan("sc_explorer/nogain", "sc_explorer/noconfidence", "w/o gain against w/o confidence");
@@ -59,7 +56,7 @@ void claims(const SweepResults& r, Notebook& nb) {
   nb.claim({"gain_matters_most",
             "The information gain has the strongest effect on the time to C = 80 %, SC-blocking the second (Sec. VI-H, "
             "tab:ablation: dT_C80 -20.6 and -14.1 against -6.6 and -2.3 %)",
-            "paired T_C80 speed-ups: " + text, allOf(parts), "T_other / T - 1 per world and seed; negative: slower."});
+            "paired T_C80 speed-ups: " + order.text(), order.verdict(), "T_other / T - 1 per world and seed; negative: slower."});
   const PairedSpeedUp c = pairedSpeedUp(r, kFull, "sc_explorer/perfectnetwork", &MapMetrics::C, 0.8);
   const PairedSpeedUp m = pairedSpeedUp(r, kFull, "sc_explorer/perfectnetwork", &MapMetrics::M, 0.8);
   const auto more_on_c = scx::experiments::meanStd(perPair(r, kFull, "sc_explorer/perfectnetwork", [](const auto& full, const auto& run) {

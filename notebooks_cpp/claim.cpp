@@ -54,4 +54,9 @@ Verdict allOf(const std::vector<Verdict>& parts) {
   return Verdict::Partly;
 }
 
+void Parts::add(const std::string& words, std::initializer_list<Verdict> verdicts) {
+  if (!words.empty()) text_ += (text_.empty() ? "" : separator_) + words;
+  verdicts_.insert(verdicts_.end(), verdicts);
+}
+
 }  // namespace scx::notebook

@@ -3,7 +3,9 @@
 // numbers, and a verdict that the notebook computes from the runs by the one rule below, the same
 // in every notebook. runNotebook puts a notebook's claims first in its report and into
 // REPORT_DIR/claims.json, which experiments/results/catalogue.py gathers into the results' table.
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scx/experiments/group_stats.h"
@@ -34,6 +36,21 @@ Verdict notWorseVerdict(const experiments::MeanStd& difference, int sign);
 // A claim of several parts: holds where every part holds, does not hold where no part holds or
 // partly holds, partly otherwise.
 Verdict allOf(const std::vector<Verdict>& parts);
+
+// A claim of several parts as a notebook assembles it: each part's words, joined by `separator`,
+// and its verdicts, combined by allOf.
+class Parts {
+ public:
+  explicit Parts(std::string separator = "; ") : separator_(std::move(separator)) {}
+  // One part: its words (empty: a verdict whose numbers are written elsewhere) and its verdicts.
+  void add(const std::string& words, std::initializer_list<Verdict> verdicts);
+  const std::string& text() const { return text_; }
+  Verdict verdict() const { return allOf(verdicts_); }
+
+ private:
+  std::string separator_, text_;
+  std::vector<Verdict> verdicts_;
+};
 // The rule in words, printed above every notebook's claims.
 extern const char* const kVerdictRule;
 

@@ -30,20 +30,18 @@ std::function<double(const RunResult&)> at(MetricField field, bool late) {
 
 void claims(const SweepResults& r, Notebook& nb) {
   if (!hasRuns(r, {kLow, kHigh})) return;
-  std::vector<Verdict> parts;
-  std::string text;
+  Parts trade;
   for (const bool late : {false, true}) {
     const auto recall = pairedDifference(r, kLow, kHigh, at(&MapMetrics::R_o, late));
     const auto coverage = pairedDifference(r, kLow, kHigh, at(&MapMetrics::C, late));
-    parts.push_back(directionVerdict(recall, +1));
-    parts.push_back(directionVerdict(coverage, -1));
-    text += std::string(late ? "; at the end " : "at 1 min ") + "R_o " + plusMinus(recall, 100, 1) + " and C " +
-            plusMinus(coverage, 100, 1) + " points";
+    trade.add(std::string(late ? "at the end " : "at 1 min ") + "R_o " + plusMinus(recall, 100, 1) + " and C " +
+                  plusMinus(coverage, 100, 1) + " points",
+              {directionVerdict(recall, +1), directionVerdict(coverage, -1)});
   }
   nb.claim({"threshold_trades_coverage_for_recall",
             "A higher confidence threshold tau_c raises the occupied recall R_o and lowers the coverage C of the "
             "unobserved voxels, early (1 min) and later in the mission (Sec. VI-C, fig:confidence)",
-            "tau_c = 0.5 against 0: " + text, allOf(parts),
+            "tau_c = 0.5 against 0: " + trade.text(), trade.verdict(),
             "Paired by recording (identical frames and completions, occupancy fusion), on the voxels the sensor has "
             "not observed; " + std::to_string(r.runsOf(kLow).size()) + " recordings."});
   // The share of C the threshold discards, early minus late: the paper finds it smaller later.

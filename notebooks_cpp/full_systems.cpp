@@ -38,36 +38,34 @@ std::string labelOf(const std::string& group) {
   return group;
 }
 
-// "+12 ± 30 % (9 of 15 pairs faster) against X" for each baseline, and the parts' verdicts.
-std::pair<std::string, std::vector<Verdict>> fasterThan(const SweepResults& r, const std::string& ours,
-                                                        const std::vector<std::string>& baselines, MetricField field) {
-  std::string text;
-  std::vector<Verdict> parts;
+// "+12 ± 30 % (9 of 15 pairs faster) against X" for each baseline, with its verdict.
+Parts fasterThan(const SweepResults& r, const std::string& ours, const std::vector<std::string>& baselines,
+                 MetricField field) {
+  Parts parts;
   for (const auto& base : baselines) {
     const PairedSpeedUp up = pairedSpeedUp(r, base, ours, field, 0.8);
-    text += (text.empty() ? "" : "; ") + describe(up) + " against " + labelOf(base);
-    parts.push_back(directionVerdict(up.speed_up, +1));
+    parts.add(describe(up) + " against " + labelOf(base), {directionVerdict(up.speed_up, +1)});
   }
-  return {text, parts};
+  return parts;
 }
 
 void claims(const SweepResults& r, Notebook& nb) {
   const std::string runs = std::to_string(r.runsOf(kOurs).size()) + " runs per system (worlds x seeds)";
   if (hasRuns(r, {kOurs, kTsdf, kScFusion})) {
-    const auto [text, parts] = fasterThan(r, kOurs, {kTsdf, kScFusion}, &MapMetrics::C);
+    const Parts cover = fasterThan(r, kOurs, {kTsdf, kScFusion}, &MapMetrics::C);
     nb.claim({"covers_faster",
               "SC-Explorer reaches coverage C = 80 % sooner than Active3D + voxblox (TSDF) and Active3D + SCFusion, "
               "73 % sooner than Active3D (Sec. VI-G, tab:full, fig:full: T_C80 8.5 against 14.6* min)",
-              "paired T_C80 speed-up of SC-Explorer " + text, allOf(parts),
+              "paired T_C80 speed-up of SC-Explorer " + cover.text(), cover.verdict(),
               "T_C80 per run (" + runs + "), T_baseline / T - 1 per world and seed; T_C80 " + minutesTo(r, kOurs, &MapMetrics::C, 0.8) +
                   " min against " + minutesTo(r, kTsdf, &MapMetrics::C, 0.8) + " and " +
                   minutesTo(r, kScFusion, &MapMetrics::C, 0.8) + " min."});
-    const auto [text_m, parts_m] = fasterThan(r, kOurs, {kTsdf, kScFusion}, &MapMetrics::M);
+    const Parts measure = fasterThan(r, kOurs, {kTsdf, kScFusion}, &MapMetrics::M);
     const FlightUntilM80 ours = flightUntilM80(r, kOurs), tsdf = flightUntilM80(r, kTsdf);
     nb.claim({"measures_faster",
               "SC-Explorer measures M = 80 % of the world 35 % sooner than Active3D + voxblox (TSDF) and 65 % sooner "
               "than Active3D + SCFusion (Sec. VI-G, tab:full: T_M80 8.0 against 10.8 and 13.2* min)",
-              "paired T_M80 speed-up of SC-Explorer " + text_m, allOf(parts_m),
+              "paired T_M80 speed-up of SC-Explorer " + measure.text(), measure.verdict(),
               "T_M80 " + minutesTo(r, kOurs, &MapMetrics::M, 0.8) + " min against " + minutesTo(r, kTsdf, &MapMetrics::M, 0.8) +
                   " (TSDF) and " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) +
                   " min (SCFusion). Until M = 80 % SC-Explorer flies " + ours.text() + ", Active3D + TSDF " +
@@ -96,13 +94,13 @@ void claims(const SweepResults& r, Notebook& nb) {
                   " min (Oracle)."});
   }
   if (hasRuns(r, {kOursContinuous, kTsdfContinuous})) {
-    const auto [text, parts] = fasterThan(r, kOursContinuous, {kTsdfContinuous}, &MapMetrics::C);
-    const auto [text_m, parts_m] = fasterThan(r, kOursContinuous, {kTsdfContinuous}, &MapMetrics::M);
+    const Parts cover = fasterThan(r, kOursContinuous, {kTsdfContinuous}, &MapMetrics::C);
+    const Parts measure = fasterThan(r, kOursContinuous, {kTsdfContinuous}, &MapMetrics::M);
     nb.claim({"faster_in_continuous_flight",
               "The first two claims (SC-Explorer covers and measures sooner than Active3D + TSDF, Sec. VI-G, tab:full) "
               "with both systems flying continuously (scx's extra rows, issue 14: Ceres-refined 5-segment trajectories, "
               "replanning ahead)",
-              "T_C80 " + text + "; T_M80 " + text_m, allOf({parts[0], parts_m[0]}),
+              "T_C80 " + cover.text() + "; T_M80 " + measure.text(), allOf({cover.verdict(), measure.verdict()}),
               "T_C80 " + minutesTo(r, kOursContinuous, &MapMetrics::C, 0.8) + " against " +
                   minutesTo(r, kTsdfContinuous, &MapMetrics::C, 0.8) + " min, T_M80 " +
                   minutesTo(r, kOursContinuous, &MapMetrics::M, 0.8) + " against " +

@@ -51,33 +51,30 @@ void claims(const SweepResults& r, Notebook& nb) {
   if (!hasRuns(r, groups)) return;
   const size_t runs = r.runsOf(group("occupancy")).size();
   const auto occupancy = slopes(r, "occupancy");
-  std::vector<Verdict> parts = {directionVerdict(occupancy, +1)};
-  std::string text = "R_o slope of occupancy fusion " + plusMinus(occupancy, 100, 2) + " %/min";
+  Parts recall(", ");
+  recall.add("R_o slope of occupancy fusion " + plusMinus(occupancy, 100, 2) + " %/min", {directionVerdict(occupancy, +1)});
   for (const auto& s : kOthers) {
     const auto other = slopes(r, s);
-    parts.push_back(directionVerdict(other, -1));
-    text += ", " + s + " " + plusMinus(other, 100, 2);
+    recall.add(s + " " + plusMinus(other, 100, 2), {directionVerdict(other, -1)});
   }
   nb.claim({"occupancy_recall_rises",
             "Occupancy fusion is the only strategy whose occupied recall R_o of the unobserved voxels rises over the "
             "mission; probabilistic fusion, counting and no fusion fall (Sec. VI-B, fig:fusion_quality)",
-            text + " %/min (mean ± std over runs)", allOf(parts),
+            recall.text() + " %/min (mean ± std over runs)", recall.verdict(),
             "Least-squares slope of each run's R_o on the voxels the sensor has not observed, from 1 min to the end, "
             "over " + std::to_string(runs) + " recordings per strategy (identical frames and completions); SCFusion's "
             "R_o is 100 % by construction and is left out."});
 
   auto meanP = [](const RunResult& run) { return expectedOf(run, VoxelSet::Unobserved, &MapMetrics::P); };
-  parts.clear();
-  text.clear();
+  Parts precision(", ");
   for (const auto& s : kOthers) {
     const auto d = pairedDifference(r, group(s), group("occupancy"), meanP);
-    parts.push_back(directionVerdict(d, +1));
-    text += (text.empty() ? "" : ", ") + plusMinus(d, 100, 1) + " points over " + s;
+    precision.add(plusMinus(d, 100, 1) + " points over " + s, {directionVerdict(d, +1)});
   }
   nb.claim({"occupancy_precision_highest",
             "Occupancy fusion keeps a higher overall precision P of the unobserved voxels than probabilistic fusion, "
             "counting and no fusion (Sec. VI-B, fig:fusion_quality)",
-            "time-averaged P of occupancy fusion " + text, allOf(parts),
+            "time-averaged P of occupancy fusion " + precision.text(), precision.verdict(),
             "P averaged over the mission (eq:metric_expected on the unobserved voxels), paired by recording."});
 
   auto earlyC = [](const RunResult& run) {

@@ -47,52 +47,46 @@ void claims(const SweepResults& r, Notebook& nb) {
   const std::string how = "T_M80 per run, T_baseline / T - 1 per world and seed (" +
                           std::to_string(r.runsOf(group("sc", "network")).size()) + " pairs).";
   // (1) With the network: the SC-only gains beat the exploration gain, Hybrid in between.
-  std::vector<Verdict> parts;
-  std::string text;
+  Parts beat;
   for (const auto& gain : kScOnly) {
     const PairedSpeedUp up = pairedSpeedUp(r, group("exp", "network"), group(gain, "network"), &MapMetrics::M, 0.8);
-    parts.push_back(directionVerdict(up.speed_up, +1));
-    text += (text.empty() ? "" : "; ") + gain + " " + describe(up);
+    beat.add(gain + " " + describe(up), {directionVerdict(up.speed_up, +1)});
   }
   const PairedSpeedUp hybrid = pairedSpeedUp(r, group("exp", "network"), group("hybrid", "network"), &MapMetrics::M, 0.8);
   const PairedSpeedUp sc_over_hybrid = pairedSpeedUp(r, group("hybrid", "network"), group("sc", "network"), &MapMetrics::M, 0.8);
-  parts.push_back(directionVerdict(hybrid.speed_up, +1));
-  parts.push_back(directionVerdict(sc_over_hybrid.speed_up, +1));
+  beat.add("", {directionVerdict(hybrid.speed_up, +1), directionVerdict(sc_over_hybrid.speed_up, +1)});
   nb.claim({"sc_gains_beat_exploration_gain",
             "With the network's completions the SC-only gains (SC-Gain, Occupied, Confidence) measure M = 80 % sooner "
             "than the exploration gain, Hybrid in between (Sec. VI-F, tab:ig, fig:ig)",
-            "T_M80 speed-up over the exploration gain: " + text + "; Hybrid " + describe(hybrid) +
+            "T_M80 speed-up over the exploration gain: " + beat.text() + "; Hybrid " + describe(hybrid) +
                 ", SC-Gain over Hybrid " + describe(sc_over_hybrid),
-            allOf(parts), how});
+            beat.verdict(), how});
   // (2) With perfect completions SC-Gain measures up to 30 % sooner than the exploration gain.
-  parts.clear();
-  text.clear();
+  Parts potential;
   for (const auto& [oracle, label] : kOracles) {
     const PairedSpeedUp up = pairedSpeedUp(r, group("exp", oracle), group("sc", oracle), &MapMetrics::M, 0.8);
-    parts.push_back(directionVerdict(up.speed_up, +1));
-    text += (text.empty() ? "" : "; ") + label + " " + describe(up);
+    potential.add(label + " " + describe(up), {directionVerdict(up.speed_up, +1)});
   }
   nb.claim({"oracle_potential",
             "With perfect completions SC-Gain measures M = 80 % up to 30 % sooner than the exploration gain (Sec. VI-F, "
             "tab:ig: 7.6 against 10.8 min)",
-            "T_M80 speed-up of SC-Gain over the exploration gain, each with the oracle's completions: " + text,
-            allOf(parts), how + " Both oracle definitions; the paper's is the ground truth as the SC layer."});
+            "T_M80 speed-up of SC-Gain over the exploration gain, each with the oracle's completions: " + potential.text(),
+            potential.verdict(), how + " Both oracle definitions; the paper's is the ground truth as the SC layer."});
   // (3) The network realises over half of each SC-only gain's potential; SC-Gain 17 % over Exploration.
-  parts.clear();
-  text.clear();
+  Parts realised(", ");
   for (const auto& gain : kScOnly)
     for (const auto& [oracle, label] : kOracles) {
       const double share = shareRealised(r, gain, oracle);
-      const PairedSpeedUp potential = pairedSpeedUp(r, group("exp", "network"), group(gain, oracle), &MapMetrics::M, 0.8);
+      const PairedSpeedUp up = pairedSpeedUp(r, group("exp", "network"), group(gain, oracle), &MapMetrics::M, 0.8);
       // A share means something only where the oracle is faster than the exploration gain.
-      parts.push_back(directionVerdict(potential.speed_up, +1) == Verdict::Holds && share > 0.5 ? Verdict::Holds
-                                                                                               : Verdict::DoesNotHold);
-      text += (text.empty() ? "" : ", ") + gain + " " + fixed(100.0 * share, 0) + " % (" + label + ")";
+      const bool holds = directionVerdict(up.speed_up, +1) == Verdict::Holds && share > 0.5;
+      realised.add(gain + " " + fixed(100.0 * share, 0) + " % (" + label + ")",
+                   {holds ? Verdict::Holds : Verdict::DoesNotHold});
     }
   nb.claim({"network_realises_half",
             "With the network, SC-Gain, Occupied and Confidence realise over 50 % of their improvement potential over "
             "the exploration gain, (T_exp - T_network) / (T_exp - T_oracle) of T_M80 (Sec. VI-F, tab:ig)",
-            "share realised: " + text, allOf(parts),
+            "share realised: " + realised.text(), realised.verdict(),
             "Shares of the group means; a share counts only where the gain with the oracle is faster than the exploration "
             "gain beyond two standard errors (otherwise there is no potential to realise)."});
 }

@@ -18,18 +18,16 @@ const std::vector<std::pair<std::string, std::string>> kMaps = {{"hierarchical",
                                                                  {"measured", "Measured"},
                                                                  {"scfusion", "SCFusion"}};
 
-// `best`'s expected value of `field` against every other map: the text and the parts' verdicts.
-std::pair<std::string, Verdict> highest(const SweepResults& r, const std::string& best, MetricField field) {
-  std::string text;
-  std::vector<Verdict> parts;
+// `best`'s expected value of `field` against every other map.
+Parts highest(const SweepResults& r, const std::string& best, MetricField field) {
+  Parts parts(", ");
   for (const auto& [name, label] : kMaps) {
     if (name == best) continue;
     const auto d = pairedDifference(r, "sc_explorer/" + name, "sc_explorer/" + best,
                                     [&](const RunResult& run) { return expectedOf(run, VoxelSet::All, field); });
-    parts.push_back(directionVerdict(d, +1));
-    text += (text.empty() ? "" : ", ") + plusMinus(d, 100, 1) + " over " + label;
+    parts.add(plusMinus(d, 100, 1) + " over " + label, {directionVerdict(d, +1)});
   }
-  return {text, allOf(parts)};
+  return parts;
 }
 
 void claims(const SweepResults& r, Notebook& nb) {
@@ -48,24 +46,24 @@ void claims(const SweepResults& r, Notebook& nb) {
       "observed voxel within a voxel of a surface as occupied: final occupied precision P_o " + final("scfusion", &MapMetrics::P_o) +
       " on SCFusion's map against " + final("measured", &MapMetrics::P_o) + " on Measured, free recall R_f " +
       final("scfusion", &MapMetrics::R_f) + " against " + final("measured", &MapMetrics::R_f) + ".";
-  const auto [coverage, coverage_verdict] = highest(r, "hierarchical", &MapMetrics::C);
+  const Parts coverage = highest(r, "hierarchical", &MapMetrics::C);
   nb.claim({"hierarchical_most_true_information",
             "Of five maps fed identical data, the hierarchical map holds the most true information: the highest "
             "expected coverage E_C (Sec. VI-D, tab:map_type, fig:map_type)",
-            "E_C of Hierarchical " + coverage + " points", coverage_verdict, paired + octomap});
-  const auto [data, data_verdict] = highest(r, "hierarchical", &MapMetrics::E);
+            "E_C of Hierarchical " + coverage.text() + " points", coverage.verdict(), paired + octomap});
+  const Parts data = highest(r, "hierarchical", &MapMetrics::E);
   nb.claim({"hierarchical_most_data",
             "The hierarchical map holds the most data: the highest expected exploration E_E, as it adds completions "
             "where nothing was measured (Sec. VI-D, tab:map_type)",
-            "E_E of Hierarchical " + data + " points", data_verdict, paired});
-  const auto [precision, precision_verdict] = highest(r, "measured", &MapMetrics::P);
+            "E_E of Hierarchical " + data.text() + " points", data.verdict(), paired});
+  const Parts precision = highest(r, "measured", &MapMetrics::P);
   nb.claim({"measured_most_precise",
             "The measured map alone is the most precise: the highest expected precision E_P, about 90 % (Sec. VI-D, "
             "tab:map_type)",
-            "E_P of Measured " + precision + " points (Measured: " +
+            "E_P of Measured " + precision.text() + " points (Measured: " +
                 fixed(100.0 * scx::experiments::expectedValue(r.runsOf("sc_explorer/measured"), VoxelSet::All, &MapMetrics::P).mean) +
                 " %)",
-            precision_verdict, paired + octomap});
+            precision.verdict(), paired + octomap});
 }
 
 }  // namespace

@@ -27,18 +27,14 @@ std::vector<std::pair<std::string, std::string>> withExploration(std::vector<std
 }
 
 // The paired speed-ups of `groups` over Exploration, with `rule` applied to each.
-std::pair<std::string, Verdict> againstExploration(const SweepResults& r,
-                                                   const std::vector<std::pair<std::string, std::string>>& groups,
-                                                   MetricField field,
-                                                   const std::function<Verdict(const scx::experiments::MeanStd&)>& rule) {
-  std::string text;
-  std::vector<Verdict> parts;
+Parts againstExploration(const SweepResults& r, const std::vector<std::pair<std::string, std::string>>& groups,
+                         MetricField field, const std::function<Verdict(const scx::experiments::MeanStd&)>& rule) {
+  Parts parts;
   for (const auto& [group, label] : groups) {
     const PairedSpeedUp up = pairedSpeedUp(r, kExploration, group, field, 0.8);
-    parts.push_back(rule(up.speed_up));
-    text += (text.empty() ? "" : "; ") + label + " " + describe(up);
+    parts.add(label + " " + describe(up), {rule(up.speed_up)});
   }
-  return {text, allOf(parts)};
+  return parts;
 }
 
 void claims(const SweepResults& r, Notebook& nb) {
@@ -51,12 +47,12 @@ void claims(const SweepResults& r, Notebook& nb) {
   auto faster = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, +1); };
   auto slower = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, -1); };
   auto notSlower = [](const scx::experiments::MeanStd& m) { return notWorseVerdict(m, +1); };
-  const auto [cover, cover_v] = againstExploration(r, kOurs, &MapMetrics::C, faster);
+  const Parts cover = againstExploration(r, kOurs, &MapMetrics::C, faster);
   nb.claim({"multilayer_covers_faster",
             "The exploration gain covers C = 80 % sooner on scx's multi-layer map (Optimistic, Confidence, SC-Blocking) "
             "than on the measured map alone, the Exploration pipeline (Sec. VI-E, tab:map_exp, fig:map_exp)",
-            "T_C80 speed-up over Exploration: " + cover, cover_v, how});
-  const auto [measure, measure_v] = againstExploration(r, kOurs, &MapMetrics::M, notSlower);
+            "T_C80 speed-up over Exploration: " + cover.text(), cover.verdict(), how});
+  const Parts measure = againstExploration(r, kOurs, &MapMetrics::M, notSlower);
   // The exploration gain counts what is not measured yet, so a map changes the planner's choices only
   // through ray blocking and collision checking: pairs that measure exactly alike show where it does not.
   std::string alike;
@@ -70,7 +66,7 @@ void claims(const SweepResults& r, Notebook& nb) {
   nb.claim({"multilayer_measures_at_least_as_fast",
             "On the multi-layer map the exploration gain measures M = 80 % at least as fast as on the measured map alone "
             "(Sec. VI-E, tab:map_exp, fig:map_exp)",
-            "T_M80 speed-up over Exploration: " + measure, measure_v,
+            "T_M80 speed-up over Exploration: " + measure.text(), measure.verdict(),
             how + " The exploration gain counts the voxels not measured yet on every map, so the map changes the "
             "planner's choices only through ray blocking and collision checking; pairs with the very same T_M80 as "
             "Exploration: " + alike + "."});
@@ -99,11 +95,11 @@ void claims(const SweepResults& r, Notebook& nb) {
   if (sc_layer_measured_nothing)
     cause += " M counted the voxels whose answer in the view came from the measured layer, 0 on the SC-layer view by "
              "construction; it now counts what the sensor observed whatever the view (experiments/metrics.h).";
-  const auto [hurt, hurt_v] = againstExploration(r, kScMaps, &MapMetrics::M, slower);
+  const Parts hurt = againstExploration(r, kScMaps, &MapMetrics::M, slower);
   nb.claim({"sc_maps_slow_planning",
             "Planning on the SC layer alone or on SCFusion's map is slower than on the measured map alone: wrong "
             "predicted occupied voxels block views and paths (Sec. VI-E, tab:map_exp: T_M80 -* and 13.2* against 10.8* min)",
-            "T_M80 speed-up over Exploration: " + hurt, hurt_v, how + " Path flown per run: " + flown + "." + cause});
+            "T_M80 speed-up over Exploration: " + hurt.text(), hurt.verdict(), how + " Path flown per run: " + flown + "." + cause});
 }
 
 }  // namespace

@@ -48,3 +48,18 @@ TEST(Claim, APartsVerdictsCombine) {
   EXPECT_EQ(allOf({}), Verdict::DoesNotHold);
   EXPECT_STREQ(verdictName(Verdict::DoesNotHold), "does not hold");
 }
+
+TEST(Claim, PartsJoinTheirWordsAndCombineTheirVerdicts) {
+  Parts parts(", ");
+  EXPECT_EQ(parts.text(), "");
+  EXPECT_EQ(parts.verdict(), Verdict::DoesNotHold);
+  parts.add("a +3 %", {Verdict::Holds});
+  parts.add("", {Verdict::Holds});  // a verdict whose numbers are written elsewhere
+  parts.add("b +1 %", {Verdict::Holds, Verdict::Holds});
+  EXPECT_EQ(parts.text(), "a +3 %, b +1 %");
+  EXPECT_EQ(parts.verdict(), Verdict::Holds);
+  parts.add("c -2 %", {Verdict::DoesNotHold});
+  EXPECT_EQ(parts.text(), "a +3 %, b +1 %, c -2 %");
+  EXPECT_EQ(parts.verdict(), Verdict::Partly);
+  EXPECT_EQ(Parts().verdict(), allOf({}));
+}
