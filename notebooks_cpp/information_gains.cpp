@@ -15,6 +15,7 @@
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
+using scx::experiments::RunResult;
 
 namespace {
 
@@ -48,9 +49,13 @@ void claims(const SweepResults& r, Notebook& nb) {
                           std::to_string(r.runsOf(group("sc", "network")).size()) + " pairs).";
   // (1) With the network: the SC-only gains beat the exploration gain, Hybrid in between.
   Parts beat;
+  const FlightUntilM80 exp_flight = flightUntilM80(r, group("exp", "network"));
+  std::string flights = "Until M = 80 % the exploration gain flies " + exp_flight.text();
   for (const auto& gain : kScOnly) {
     const PairedSpeedUp up = pairedSpeedUp(r, group("exp", "network"), group(gain, "network"), &MapMetrics::M, 0.8);
     beat.add(gain + " " + describe(up), {directionVerdict(up.speed_up, +1)});
+    const FlightUntilM80 flight = flightUntilM80(r, group(gain, "network"));
+    flights += "; " + gain + " " + flight.text() + ", " + pathOrSpeed(flight, exp_flight);
   }
   const PairedSpeedUp hybrid = pairedSpeedUp(r, group("exp", "network"), group("hybrid", "network"), &MapMetrics::M, 0.8);
   const PairedSpeedUp sc_over_hybrid = pairedSpeedUp(r, group("hybrid", "network"), group("sc", "network"), &MapMetrics::M, 0.8);
@@ -60,9 +65,17 @@ void claims(const SweepResults& r, Notebook& nb) {
             "than the exploration gain, Hybrid in between (Sec. VI-F, tab:ig, fig:ig)",
             "T_M80 speed-up over the exploration gain: " + beat.text() + "; Hybrid " + describe(hybrid) +
                 ", SC-Gain over Hybrid " + describe(sc_over_hybrid),
-            beat.verdict(), how});
+            beat.verdict(), how + " " + flights + "."});
   // (2) With perfect completions SC-Gain measures up to 30 % sooner than the exploration gain.
   Parts potential;
+  // eq:gain_sc and eq:gain_hybrid count the voxels a prediction reached, not its labels: with the
+  // oracle inside the network's prediction volumes they see what they see with the network.
+  std::string alike;
+  for (const auto& g : kGains)
+    if (g.name != "exp")
+      alike += (alike.empty() ? "" : ", ") + g.name + " " +
+               pairsAlike(r, group(g.name, "network"), group(g.name, "oracle"),
+                          [](const RunResult& run) { return expectedOf(run, VoxelSet::All, &MapMetrics::M); });
   for (const auto& [oracle, label] : kOracles) {
     const PairedSpeedUp up = pairedSpeedUp(r, group("exp", oracle), group("sc", oracle), &MapMetrics::M, 0.8);
     potential.add(label + " " + describe(up), {directionVerdict(up.speed_up, +1)});
@@ -71,7 +84,11 @@ void claims(const SweepResults& r, Notebook& nb) {
             "With perfect completions SC-Gain measures M = 80 % up to 30 % sooner than the exploration gain (Sec. VI-F, "
             "tab:ig: 7.6 against 10.8 min)",
             "T_M80 speed-up of SC-Gain over the exploration gain, each with the oracle's completions: " + potential.text(),
-            potential.verdict(), how + " Both oracle definitions; the paper's is the ground truth as the SC layer."});
+            potential.verdict(),
+            how + " Both oracle definitions; the paper's is the ground truth as the SC layer (the oracle map). Runs "
+                  "with the oracle volumes identical to the network's (the same E_M): " + alike +
+                  "; eq:gain_sc and eq:gain_hybrid count the voxels a prediction reached, which the oracle volumes "
+                  "share with the network, and only eq:gain_occ and eq:gain_conf read the predicted labels."});
   // (3) The network realises over half of each SC-only gain's potential; SC-Gain 17 % over Exploration.
   Parts realised(", ");
   for (const auto& gain : kScOnly)
@@ -79,9 +96,9 @@ void claims(const SweepResults& r, Notebook& nb) {
       const double share = shareRealised(r, gain, oracle);
       const PairedSpeedUp up = pairedSpeedUp(r, group("exp", "network"), group(gain, oracle), &MapMetrics::M, 0.8);
       // A share means something only where the oracle is faster than the exploration gain.
-      const bool holds = directionVerdict(up.speed_up, +1) == Verdict::Holds && share > 0.5;
-      realised.add(gain + " " + fixed(100.0 * share, 0) + " % (" + label + ")",
-                   {holds ? Verdict::Holds : Verdict::DoesNotHold});
+      const bool has_potential = directionVerdict(up.speed_up, +1) == Verdict::Holds;
+      realised.add(gain + " " + fixed(100.0 * share, 0) + " % (" + label + (has_potential ? ")" : ", no potential)"),
+                   {has_potential && share > 0.5 ? Verdict::Holds : Verdict::DoesNotHold});
     }
   nb.claim({"network_realises_half",
             "With the network, SC-Gain, Occupied and Confidence realise over 50 % of their improvement potential over "

@@ -173,6 +173,15 @@ std::vector<double> perPair(const SweepResults& results, const std::string& base
   return out;
 }
 
+std::string pairsAlike(const SweepResults& results, const std::string& baseline, const std::string& group,
+                       const std::function<double(const experiments::RunResult&)>& value) {
+  const std::vector<double> same = perPair(results, baseline, group, [&](const auto& base, const auto& run) {
+    return value(base) == value(run) ? 1.0 : 0.0;
+  });
+  return std::to_string(static_cast<size_t>(std::count(same.begin(), same.end(), 1.0))) + " of " +
+         std::to_string(same.size());
+}
+
 experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
                                       const std::function<double(const experiments::RunResult&)>& value) {
   return experiments::meanStd(perPair(results, baseline, group, [&](const auto& base, const auto& run) {

@@ -73,6 +73,10 @@ double expectedOf(const experiments::RunResult& run, VoxelSet set, MetricField f
 // f(baseline's run, group's run) for each run of `group` whose world and seed `baseline` also ran.
 std::vector<double> perPair(const SweepResults& results, const std::string& baseline, const std::string& group,
                             const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f);
+// "k of n": of the n runs of `group` paired with `baseline`'s, the k whose `value` is exactly the
+// baseline run's (identical runs, where the value sums a whole curve such as E_M).
+std::string pairsAlike(const SweepResults& results, const std::string& baseline, const std::string& group,
+                       const std::function<double(const experiments::RunResult&)>& value);
 // The mean and sample std over the pairs of a per-run value's difference, group minus baseline.
 experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
                                       const std::function<double(const experiments::RunResult&)>& value);

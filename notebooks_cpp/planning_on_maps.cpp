@@ -5,12 +5,11 @@
 // (Optimistic 9.5 min to C = 80 %), SC-Blocking a little slower (erroneous predicted occupied
 // voxels block views), and SC Layer and SCFusion slower than planning on the measured map alone:
 // completions added to a map can hurt planning.
-#include <numeric>
-
 #include "notebook.h"
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
+using scx::experiments::RunResult;
 
 namespace {
 
@@ -56,13 +55,9 @@ void claims(const SweepResults& r, Notebook& nb) {
   // The exploration gain counts what is not measured yet, so a map changes the planner's choices only
   // through ray blocking and collision checking: pairs that measure exactly alike show where it does not.
   std::string alike;
-  for (const auto& [group, label] : kOurs) {
-    const auto same = perPair(r, kExploration, group, [](const auto& base, const auto& run) {
-      return timeTo(base, &MapMetrics::M, 0.8) == timeTo(run, &MapMetrics::M, 0.8) ? 1.0 : 0.0;
-    });
-    alike += (alike.empty() ? "" : ", ") + label + " " + fixed(std::accumulate(same.begin(), same.end(), 0.0), 0) + " of " +
-             std::to_string(same.size());
-  }
+  for (const auto& [group, label] : kOurs)
+    alike += (alike.empty() ? "" : ", ") + label + " " +
+             pairsAlike(r, kExploration, group, [](const RunResult& run) { return timeTo(run, &MapMetrics::M, 0.8); });
   nb.claim({"multilayer_measures_at_least_as_fast",
             "On the multi-layer map the exploration gain measures M = 80 % at least as fast as on the measured map alone "
             "(Sec. VI-E, tab:map_exp, fig:map_exp)",
