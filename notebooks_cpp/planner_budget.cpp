@@ -2,12 +2,13 @@
 //
 // Question: how many sampling attempts per simulated second does the NBV planner need? The
 // missions issue fixes the default as the lowest rate at which doubling it changes the mean T_C80
-// of SC-Explorer on the default world by under 5 %. T_C80 varies a lot from seed to seed and is
-// read on the evaluation grid (10 s in this sweep, 13 % of a 75-s T_C80), so a 5 % change between
-// two means of 10 runs is below what the sweep resolves: the table gives each mean's standard
-// error. Where no single doubling meets the rule, the notebook falls back to its noise-robust
+// of SC-Explorer by under 5 %. T_C80 varies a lot from world to world and seed to seed and is read
+// on the evaluation grid (10 s in this sweep), so a 5 % change between two means of 15 runs may be
+// below what the sweep resolves: the table gives each mean's standard error, and the claim says
+// where the errors exceed the 5 %. Where no single doubling meets the rule, the notebook falls back to its noise-robust
 // reading: the lowest rate whose T_C80 is within 5 % of the mean over all higher rates (the
 // plateau that more sampling no longer improves).
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -59,9 +60,23 @@ int main(int argc, char** argv) {
     const double default_rate = scx::planners::NbvPlannerOptions{}.sampling_attempts_per_second;
     if (!rates.empty()) {
       const std::optional<double> picked = by_doubling ? by_doubling : by_plateau;
-      const Verdict verdict = by_doubling && *by_doubling == default_rate ? Verdict::Holds
-                              : picked && *picked == default_rate         ? Verdict::Partly
-                                                                          : Verdict::DoesNotHold;
+      // Whether the sweep resolves a 5 % change: every mean's standard error under 5 % of T_C80.
+      double lowest_error = INFINITY, highest_error = 0, mean_time = 0;
+      for (const auto& rate : rates) {
+        const double error = rate.t.seconds.std / std::sqrt(double(rate.t.seconds.n));
+        lowest_error = std::min(lowest_error, error), highest_error = std::max(highest_error, error);
+        mean_time += rate.t.seconds.mean / rates.size();
+      }
+      const bool resolved = highest_error <= 0.05 * mean_time;
+      std::string resolution;
+      if (!resolved)
+        resolution = " The means' standard errors (" + fixed(lowest_error) + "-" + fixed(highest_error) +
+                     " s) are not all under 5 % of T_C80 (" + fixed(0.05 * mean_time) +
+                     " s): the rule's 5 % is below what the sweep resolves" +
+                     (by_plateau ? ", and the plateau reading picks " + fixed(*by_plateau, 0) + " attempts/s." : ".");
+      const Verdict verdict = by_doubling && *by_doubling == default_rate && resolved ? Verdict::Holds
+                              : picked && *picked == default_rate                     ? Verdict::Partly
+                                                                                      : Verdict::DoesNotHold;
       nb.claim({"default_budget_holds",
                 "Not the paper's (scx's rule, issue 7): the planner's default budget of " + fixed(default_rate, 0) +
                     " sampling attempts per simulated second is the lowest at which doubling changes the mean T_C80 "
@@ -71,9 +86,10 @@ int main(int argc, char** argv) {
                                    " attempts/s"
                              : "no rate meets the rule",
                 verdict,
-                "Holds where the doubling rule picks the default, partly where only the plateau reading (within 5 % of "
-                "the mean over all higher rates) does; mean T_C80 over " +
-                    std::to_string(rates.front().t.runs) + " runs per rate (table below)."});
+                "Holds where the doubling rule picks the default and the sweep resolves 5 %, partly where it picks the "
+                "default unresolved or only the plateau reading (within 5 % of the mean over all higher rates) does; "
+                "mean T_C80 over " +
+                    std::to_string(rates.front().t.runs) + " runs per rate (table below)." + resolution});
     }
     if (by_doubling)
       nb.paragraph("**The doubling rule picks " + fixed(*by_doubling, 0) + " attempts per simulated second.**");
