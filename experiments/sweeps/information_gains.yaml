@@ -33,6 +33,14 @@ common: ["mission.budget_s=300", "mission.eval_period=10", "map.view.kind=hierar
          "planner.gain.ray_casting.mode=non_blocking"]
 report:
   title: Impact of information gains (Sec. VI-F, tab:ig)
+  labels: {sc_explorer/sc-network: SC-Gain, sc_explorer/hybrid-network: Hybrid, sc_explorer/occ-network: Occupied,
+           sc_explorer/conf-network: Confidence, sc_explorer/exp-network: Exp. Gain,
+           sc_explorer/sc-oracle: SC-Gain (oracle volumes), sc_explorer/hybrid-oracle: Hybrid (oracle volumes),
+           sc_explorer/occ-oracle: Occupied (oracle volumes), sc_explorer/conf-oracle: Confidence (oracle volumes),
+           sc_explorer/exp-oracle: Exp. Gain (oracle volumes),
+           sc_explorer/sc-oraclemap: SC-Gain (oracle map), sc_explorer/hybrid-oraclemap: Hybrid (oracle map),
+           sc_explorer/occ-oraclemap: Occupied (oracle map), sc_explorer/conf-oraclemap: Confidence (oracle map),
+           sc_explorer/exp-oraclemap: Exp. Gain (oracle map)}
   tables:
     - kind: gains
       columns: [Network, Oracle volumes, Oracle map]
@@ -45,6 +53,13 @@ report:
   figures:
     - kind: curves
       name: ig
+      metrics: [M]
+      groups: [sc_explorer/sc-network, sc_explorer/hybrid-network, sc_explorer/occ-network, sc_explorer/conf-network, sc_explorer/exp-network]
+      dashed: [sc_explorer/sc-oraclemap, sc_explorer/hybrid-oraclemap, sc_explorer/occ-oraclemap, sc_explorer/conf-oraclemap,
+               sc_explorer/exp-oraclemap]
+    # The oracle inside the prediction volumes: SC-Gain and Hybrid fly as with the network there.
+    - kind: curves
+      name: ig_oracle_volumes
       metrics: [M]
       groups: [sc_explorer/sc-network, sc_explorer/hybrid-network, sc_explorer/occ-network, sc_explorer/conf-network, sc_explorer/exp-network]
       dashed: [sc_explorer/sc-oracle, sc_explorer/hybrid-oracle, sc_explorer/occ-oracle, sc_explorer/conf-oracle, sc_explorer/exp-oracle]
