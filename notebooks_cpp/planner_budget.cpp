@@ -5,9 +5,9 @@
 // of SC-Explorer by under 5 %. T_C80 varies a lot from world to world and seed to seed and is read
 // on the evaluation grid (10 s in this sweep), so a 5 % change between two means of 15 runs may be
 // below what the sweep resolves: the table gives each mean's standard error, and the claim says
-// where the errors exceed the 5 %. Where no single doubling meets the rule, the notebook falls back to its noise-robust
-// reading: the lowest rate whose T_C80 is within 5 % of the mean over all higher rates (the
-// plateau that more sampling no longer improves).
+// where the errors exceed the 5 %. Where no single doubling meets the rule, the notebook falls back
+// to its noise-robust reading: the lowest rate whose T_C80 is within 5 % of the mean over all
+// higher rates (the plateau that more sampling no longer improves).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       std::string name;
       double rate;
       scx::experiments::TargetTime t;
+      double error() const { return t.seconds.std / std::sqrt(double(t.seconds.n)); }  // of the mean T_C80 [s]
     };
     std::vector<Rate> rates;
     for (const auto& [name, rate] : std::vector<std::pair<std::string, double>>{
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
         if (!by_plateau && std::abs(rel) < 0.05) by_plateau = rates[i].rate;
       }
       rows.push_back({fixed(rates[i].rate, 0), std::to_string(rates[i].t.runs),
-                      fixed(t.mean) + (rates[i].t.allReached() ? "" : "*"), fixed(t.std / std::sqrt(double(t.n))),
+                      fixed(t.mean) + (rates[i].t.allReached() ? "" : "*"), fixed(rates[i].error()),
                       fixed(t.std), doubling, plateau});
     }
     nb.section("Mean T_C80 per rate, against the doubled rate and against all higher rates");
@@ -63,8 +64,7 @@ int main(int argc, char** argv) {
       // Whether the sweep resolves a 5 % change: every mean's standard error under 5 % of T_C80.
       double lowest_error = INFINITY, highest_error = 0, mean_time = 0;
       for (const auto& rate : rates) {
-        const double error = rate.t.seconds.std / std::sqrt(double(rate.t.seconds.n));
-        lowest_error = std::min(lowest_error, error), highest_error = std::max(highest_error, error);
+        lowest_error = std::min(lowest_error, rate.error()), highest_error = std::max(highest_error, rate.error());
         mean_time += rate.t.seconds.mean / rates.size();
       }
       const bool resolved = highest_error <= 0.05 * mean_time;
