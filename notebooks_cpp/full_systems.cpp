@@ -115,7 +115,6 @@ int main(int argc, char** argv) {
                      [](const SweepResults& r, Notebook& nb) {
     claims(r, nb);
     nb.section("scx against the paper's Table VI");
-    const std::vector<std::string> none(6, "n/a");
     compareWithPaper(nb, r,
                      {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), timeToColumn("T_C50 [min]", &MapMetrics::C, 0.5),
                       timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
@@ -124,10 +123,10 @@ int main(int argc, char** argv) {
                       {"Active3D + TSDF", kTsdf, {"-*", "8.2", "10.8", "7.6", "50.3", "56.4"}},
                       {"Active3D + SCFusion", kScFusion, {"14.6*", "8.4*", "13.2*", "8.2*", "51.6", "53.2"}},
                       {"Oracle", kOracle, {"4.7", "1.2", "8.2", "3.6", "79.4", "69.1"}},
-                      {"SC-Explorer, continuous flight (scx)", kOursContinuous, none},
-                      {"Active3D + TSDF, continuous flight (scx)", kTsdfContinuous, none},
-                      {"Frontier + TSDF (scx)", "frontier_tsdf/base", none},
-                      {"Frontier + SC map (scx)", "frontier_sc/base", none}});
+                      {"SC-Explorer, continuous flight (scx)", kOursContinuous, {}},
+                      {"Active3D + TSDF, continuous flight (scx)", kTsdfContinuous, {}},
+                      {"Frontier + TSDF (scx)", "frontier_tsdf/base", {}},
+                      {"Frontier + SC map (scx)", "frontier_sc/base", {}}});
     nb.paragraph("`*`: not every run reached the target; such runs count at the budget, so the mean is a lower bound. "
                  "n/a: not in the paper. E_C and E_M average over budgets up to this sweep's, not the paper's 15 min.");
     if (hasRuns(r, {kOurs}))

@@ -260,11 +260,14 @@ void compareWithPaper(Notebook& nb, const SweepResults& results, const std::vect
   for (const auto& c : columns) header.push_back(c.title);
   std::vector<std::vector<std::string>> cells;
   for (const auto& row : rows) {
-    if (row.paper.size() != columns.size()) throw Error("compareWithPaper: row " + row.label + " has the wrong width");
+    const bool scx_only = row.paper.empty(), ran = !results.runsOf(row.group).empty();
+    if (!scx_only && row.paper.size() != columns.size())
+      throw Error("compareWithPaper: row " + row.label + " has the wrong width");
+    if (scx_only && !ran) continue;
     std::vector<std::string> line = {row.label};
     for (size_t c = 0; c < columns.size(); ++c) {
-      const std::string ours = results.runsOf(row.group).empty() ? "(no runs)" : columns[c].ours(results, row.group);
-      line.push_back(ours + " / " + row.paper[c]);
+      const std::string ours = ran ? columns[c].ours(results, row.group) : "(no runs)";
+      line.push_back(ours + " / " + (scx_only ? "n/a" : row.paper[c]));
     }
     cells.push_back(line);
   }

@@ -115,7 +115,8 @@ Column timeToColumn(const std::string& title, MetricField field, double target);
 Column expectedColumn(const std::string& title, MetricField field, VoxelSet set = VoxelSet::All);  // [%]
 Column finalColumn(const std::string& title, MetricField field, VoxelSet set = VoxelSet::All);     // [%]
 
-// One row: a group of the sweep and the paper's figures for it, as printed there ("-*" included).
+// One row: a group of the sweep and the paper's figures for it, as printed there ("-*" included);
+// none for a row of scx's own (printed n/a, and left out where the sweep did not run the group).
 struct PaperRow {
   std::string label, group;
   std::vector<std::string> paper;

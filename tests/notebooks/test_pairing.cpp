@@ -42,3 +42,18 @@ TEST(Pairing, SpeedUpsAndDifferencesAreTheHandComputedOnes) {
   EXPECT_EQ(diff.n, 1u);
   EXPECT_NEAR(diff.mean, 0.2, 1e-12);
 }
+
+TEST(CompareWithPaper, LeavesOutScxOnlyRowsTheSweepDidNotRun) {
+  const SweepResults r = fixture();
+  Notebook nb;
+  compareWithPaper(nb, r, {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8)},
+                   {{"SC", "sc/base", {"8.5"}}, {"Absent", "absent/base", {"4.7"}}, {"SC (scx)", "sc/base", {}},
+                    {"Absent (scx)", "absent_scx/base", {}}});
+  const std::string& md = nb.markdown();
+  EXPECT_NE(md.find("| SC | "), std::string::npos);
+  EXPECT_NE(md.find("| Absent | (no runs) / 4.7 |"), std::string::npos);
+  EXPECT_NE(md.find(" / n/a |"), std::string::npos);
+  EXPECT_EQ(md.find("Absent (scx)"), std::string::npos);
+  EXPECT_THROW(compareWithPaper(nb, r, {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8)}, {{"SC", "sc/base", {"1", "2"}}}),
+               Error);
+}
