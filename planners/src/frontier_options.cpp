@@ -13,6 +13,7 @@ const core::ParameterTable<FrontierOptions>& FrontierOptions::parameters() {
       {"viewpoint_samples", &O::viewpoint_samples, 1, 1000, 1},
       {"viewpoint_radius_min", &O::viewpoint_radius_min, 0.0, 20.0, 0.1},
       {"viewpoint_radius_max", &O::viewpoint_radius_max, 0.0, 20.0, 0.1},
+      {"viewpoint_clearance", &O::viewpoint_clearance, 0.0, 5.0, 0.05},
       {"min_coverage", &O::min_coverage, 1, 100000, 1},
       {"max_visits", &O::max_visits, 1, 255, 1},
       {"tour_size", &O::tour_size, 1, 64, 1},

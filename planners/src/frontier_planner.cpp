@@ -56,6 +56,20 @@ bool FrontierPlanner::isFrontier(size_t i) const {
   return false;
 }
 
+bool FrontierPlanner::nearUnknown(const Eigen::Vector3d& p) const {
+  const double r = o_.viewpoint_clearance;
+  if (r <= 0.0) return false;
+  const core::VoxelIndex lo = map_.index(p - Eigen::Vector3d::Constant(r)), hi = map_.index(p + Eigen::Vector3d::Constant(r));
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const core::VoxelIndex v(x, y, z);
+        if (!map_.contains(v) || (core::voxelCenter(v, map_.voxelSize()) - p).norm() > r) continue;
+        if (codeState(map_.code(map_.linear(v))) == VoxelState::Unknown) return true;
+      }
+  return false;
+}
+
 void FrontierPlanner::removeCluster(int id) {
   const auto it = clusters_.find(id);
   if (it == clusters_.end()) return;
@@ -153,7 +167,7 @@ void FrontierPlanner::evaluate(Cluster& c) {
   const PlanningBounds& b = map_.bounds();
   const double margin = checker_.options().radius + map_.voxelSize();
   p.z() = std::clamp(p.z(), b.min.z() + margin, std::max(b.min.z() + margin, b.max.z() - margin));
-  if (!map_.containsPoint(p) || !checker_.isValid(p)) return;
+  if (!map_.containsPoint(p) || !checker_.isValid(p) || nearUnknown(p)) return;
   std::vector<double> sums(static_cast<size_t>(caster_.sections()), 0.0);
   visible_.clear();
   caster_.cast(p, kNoValue, false, sums.data(), &visible_);

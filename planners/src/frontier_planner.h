@@ -50,6 +50,8 @@ class FrontierPlanner final : public PlannerBackend {
 
  private:
   bool isFrontier(size_t voxel) const;
+  // Whether a voxel whose centre lies within viewpoint_clearance of `p` is unknown in the view.
+  bool nearUnknown(const Eigen::Vector3d& p) const;
   void removeCluster(int id);
   void addClusters(std::vector<uint32_t> voxels);
   void evaluate(Cluster& cluster);

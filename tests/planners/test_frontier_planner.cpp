@@ -270,3 +270,35 @@ TEST(Frontier, WhereUnseenSpaceIsTraversableItFacesEachWayBeforeFlying) {
   EXPECT_NEAR(scx::dynamics::angleDifference(path.back().yaw, chosen.best->yaw), 0.0, 1e-9);
   EXPECT_TRUE(path.back().view);
 }
+
+TEST(Frontier, ViewpointsKeepTheirClearanceFromUnknownSpace) {
+  const PlanningMap map = twoPockets();
+  std::vector<Eigen::Vector3d> unknown;
+  for (size_t i = 0; i < map.size(); ++i)
+    if (scx::planners::codeState(map.code(i)) == VoxelState::Unknown)
+      unknown.push_back(scx::core::voxelCenter(map.voxelAt(i), map.voxelSize()));
+  // The clusters' best viewpoints, each with its least distance to an unknown voxel's centre.
+  const auto viewpoints = [&](double clearance) {
+    Rig rig(map);
+    rig.planner->setParameter("viewpoint_clearance", std::to_string(clearance));
+    const Eigen::Vector3d robot(0.5, 2.0, 1.2);
+    rig.checker.setRobotPosition(robot);
+    rig.planner->mapChanged(robot, INFINITY);
+    rig.planner->spend(100000);
+    std::vector<double> least;
+    for (const auto& [id, c] : rig.planner->clusters())
+      if (c.best) {
+        least.push_back(INFINITY);
+        for (const auto& u : unknown) least.back() = std::min(least.back(), (c.best->position - u).norm());
+      }
+    return least;
+  };
+  // A clearance wider than the nearest viewpoint's without it moves every viewpoint out of it.
+  const std::vector<double> unchecked = viewpoints(0.0);
+  ASSERT_FALSE(unchecked.empty());
+  const double nearest = *std::min_element(unchecked.begin(), unchecked.end());
+  const double clearance = nearest + 0.2;
+  const std::vector<double> checked = viewpoints(clearance);
+  ASSERT_FALSE(checked.empty());
+  for (double d : checked) EXPECT_GT(d, clearance);
+}

@@ -15,7 +15,9 @@
 // dropped. Each cluster gets viewpoint_samples candidate positions around its centroid (radius in
 // [viewpoint_radius_min, viewpoint_radius_max], at its height), each scored by the frontier voxels
 // of the cluster it sees (the gains' ray caster and yaw optimisation, eq:yaw_optimization); the
-// budget unit is one such evaluation. A cluster visited max_visits times without vanishing (its
+// budget unit is one such evaluation. A candidate with unknown space (in the view) within
+// viewpoint_clearance is dropped, as FUEL's isNearUnknown does: a view taken there would sit beside
+// space nobody has seen, which the collision check's clearing radius and centre check let pass. A cluster visited max_visits times without vanishing (its
 // unknown neighbours cannot be seen) is ignored from then on.
 //
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost, the velocity-ramp time along its
@@ -39,6 +41,7 @@ struct FrontierOptions {
   int viewpoint_samples = 16;           // per cluster
   double viewpoint_radius_min = 1.0;    // [m] from the centroid, horizontally
   double viewpoint_radius_max = 2.5;    // [m]
+  double viewpoint_clearance = 0.35;    // [m] free of unknown space around a viewpoint (0: not checked)
   int min_coverage = 8;                 // [voxels] seen for a viewpoint to be a target
   int max_visits = 2;                   // targets at one cluster before it is ignored
   int tour_size = 10;                   // viewpoints in the tour (ordering: tour)
