@@ -17,8 +17,9 @@
 // of the cluster it sees (the gains' ray caster and yaw optimisation, eq:yaw_optimization); the
 // budget unit is one such evaluation. A candidate with unknown space (in the view) within
 // viewpoint_clearance is dropped, as FUEL's isNearUnknown does: a view taken there would sit beside
-// space nobody has seen, which the collision check's clearing radius and centre check let pass. A cluster visited max_visits times without vanishing (its
-// unknown neighbours cannot be seen) is ignored from then on.
+// space nobody has seen, which the collision check's clearing radius and centre check let pass. A
+// cluster visited max_visits times without vanishing (its unknown neighbours cannot be seen) is
+// ignored from then on.
 //
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost, the velocity-ramp time along its
 // path (A* through the planning map's free space in the scenario's collision mode); tour solves
