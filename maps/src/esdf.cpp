@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scx/core/voxel_sphere.h"
+
 namespace scx::maps {
 namespace {
 
@@ -515,33 +517,20 @@ bool Esdf::gradient(const Eigen::Vector3d& p, Eigen::Vector3d& g) const {
 }
 
 bool Esdf::isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const {
-  const double v = layer_.voxelSize();
-  const core::VoxelIndex lo = core::voxelIndex(center - Eigen::Vector3d::Constant(radius), v);
-  const core::VoxelIndex hi = core::voxelIndex(center + Eigen::Vector3d::Constant(radius), v);
-  const double r2 = radius * radius;
   const Block<EsdfVoxel>* block = nullptr;
   bool cached = false;
   core::BlockIndex block_index = core::BlockIndex::Zero();
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const core::VoxelIndex g(x, y, z);
-        const double offset2 = (core::voxelCenter(g, v) - center).squaredNorm();
-        if (offset2 > r2) continue;
-        const core::BlockIndex b = core::blockIndex(g, kBlockSize);
-        if (!cached || b != block_index) {
-          block = layer_.block(b);
-          block_index = b;
-          cached = true;
-        }
-        const EsdfVoxel* e = block ? &block->voxelAt(g) : nullptr;
-        if (!e || !e->observed) {
-          if (unknown_blocks) return false;
-          continue;
-        }
-        if (e->distance + std::sqrt(offset2) < radius) return false;
-      }
-  return true;
+  return core::everyVoxelInSphere(center, radius, layer_.voxelSize(), [&](const core::VoxelIndex& g, double offset2) {
+    const core::BlockIndex b = core::blockIndex(g, kBlockSize);
+    if (!cached || b != block_index) {
+      block = layer_.block(b);
+      block_index = b;
+      cached = true;
+    }
+    const EsdfVoxel* e = block ? &block->voxelAt(g) : nullptr;
+    if (!e || !e->observed) return !unknown_blocks;
+    return !(e->distance + std::sqrt(offset2) < radius);
+  });
 }
 
 }  // namespace scx::maps

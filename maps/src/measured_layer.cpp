@@ -1,5 +1,7 @@
 #include "scx/maps/measured_layer.h"
 
+#include "scx/core/voxel_sphere.h"
+
 namespace scx::maps {
 
 void MeasuredLayer::observedRow(const core::VoxelIndex& first, int count, uint8_t* out) const {
@@ -13,19 +15,10 @@ void MeasuredLayer::stateRow(const core::VoxelIndex& first, int count, core::Vox
 }
 
 bool MeasuredLayer::isSphereFree(const Eigen::Vector3d& center, double radius, bool unknown_blocks) const {
-  const double v = voxelSize();
-  const core::VoxelIndex lo = core::voxelIndex(center - Eigen::Vector3d::Constant(radius), v);
-  const core::VoxelIndex hi = core::voxelIndex(center + Eigen::Vector3d::Constant(radius), v);
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const core::VoxelIndex g(x, y, z);
-        if ((core::voxelCenter(g, v) - center).squaredNorm() > radius * radius) continue;
-        const core::VoxelState s = state(g);
-        if (s == core::VoxelState::Occupied || (unknown_blocks && s == core::VoxelState::Unknown))
-          return false;
-      }
-  return true;
+  return core::everyVoxelInSphere(center, radius, voxelSize(), [&](const core::VoxelIndex& g, double) {
+    const core::VoxelState s = state(g);
+    return s != core::VoxelState::Occupied && !(unknown_blocks && s == core::VoxelState::Unknown);
+  });
 }
 
 }  // namespace scx::maps

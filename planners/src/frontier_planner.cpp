@@ -8,6 +8,7 @@
 
 #include "atsp.h"
 #include "scx/core/error.h"
+#include "scx/core/voxel_sphere.h"
 #include "scx/planners/exploration_planner.h"
 
 namespace scx::planners {
@@ -57,17 +58,10 @@ bool FrontierPlanner::isFrontier(size_t i) const {
 }
 
 bool FrontierPlanner::nearUnknown(const Eigen::Vector3d& p) const {
-  const double r = o_.viewpoint_clearance;
-  if (r <= 0.0) return false;
-  const core::VoxelIndex lo = map_.index(p - Eigen::Vector3d::Constant(r)), hi = map_.index(p + Eigen::Vector3d::Constant(r));
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const core::VoxelIndex v(x, y, z);
-        if (!map_.contains(v) || (core::voxelCenter(v, map_.voxelSize()) - p).norm() > r) continue;
-        if (codeState(map_.code(map_.linear(v))) == VoxelState::Unknown) return true;
-      }
-  return false;
+  if (o_.viewpoint_clearance <= 0.0) return false;
+  return !core::everyVoxelInSphere(p, o_.viewpoint_clearance, map_.voxelSize(), [&](const core::VoxelIndex& v, double) {
+    return !map_.contains(v) || codeState(map_.code(map_.linear(v))) != VoxelState::Unknown;
+  });
 }
 
 void FrontierPlanner::removeCluster(int id) {
