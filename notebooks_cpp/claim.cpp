@@ -23,10 +23,7 @@ const char* verdictName(Verdict verdict) {
 
 namespace {
 
-// Two standard errors, NaN where under two values leave the spread unknown.
-double twoStandardErrors(const experiments::MeanStd& m) {
-  return m.n < 2 || !std::isfinite(m.std) ? NAN : 2.0 * m.std / std::sqrt(static_cast<double>(m.n));
-}
+double twoStandardErrors(const experiments::MeanStd& m) { return 2.0 * m.standardError(); }
 
 }  // namespace
 

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       std::string name;
       double rate;
       scx::experiments::TargetTime t;
-      double error() const { return t.seconds.std / std::sqrt(double(t.seconds.n)); }  // of the mean T_C80 [s]
+      double error() const { return t.seconds.standardError(); }  // of the mean T_C80 [s]
     };
     std::vector<Rate> rates;
     for (const auto& [name, rate] : std::vector<std::pair<std::string, double>>{
@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
       // Whether the sweep resolves a 5 % change: every mean's standard error under 5 % of T_C80.
       double lowest_error = INFINITY, highest_error = 0, mean_time = 0;
       for (const auto& rate : rates) {
-        lowest_error = std::min(lowest_error, rate.error()), highest_error = std::max(highest_error, rate.error());
+        lowest_error = std::min(lowest_error, rate.error());
+        highest_error = std::max(highest_error, rate.error());
         mean_time += rate.t.seconds.mean / rates.size();
       }
       const bool resolved = highest_error <= 0.05 * mean_time;

@@ -2,6 +2,7 @@
 // Statistics of a group's runs (its worlds x seeds pooled) as the paper reports them (Sec. V-C):
 // mean and sample standard deviation, times to a target, final and expected performance,
 // speed-ups, and mean curves over time.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ using MetricField = double MapMetrics::*;
 struct MeanStd {
   double mean = 0, std = 0;  // NaN without values; std is the sample one, NaN for one value
   size_t n = 0;              // finite values among the inputs
+  // The standard error of the mean, std / sqrt(n); NaN where under two values leave the spread unknown.
+  double standardError() const { return n < 2 || !std::isfinite(std) ? NAN : std / std::sqrt(static_cast<double>(n)); }
 };
 MeanStd meanStd(const std::vector<double>& values);
 
