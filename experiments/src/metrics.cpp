@@ -79,6 +79,25 @@ std::optional<double> timeToReach(const std::vector<double>& times, const std::v
   return std::nullopt;
 }
 
+int stallCount(const std::vector<double>& times, const std::vector<double>& values, double until) {
+  if (times.size() != values.size()) throw Error("stallCount: times and values differ in length");
+  constexpr double kEpsilon = 1e-9;
+  int stalls = 0;
+  size_t i = 0;
+  while (i < times.size()) {
+    size_t j = i;
+    while (j < times.size() && times[j] < times[i] + kStallWindowS - kEpsilon) ++j;
+    if (j == times.size() || times[j] > until + kEpsilon) break;
+    if (values[j] - values[i] < kStallGrowth) {
+      ++stalls;
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return stalls;
+}
+
 double expectedPerformance(const std::vector<double>& times, const std::vector<double>& values) {
   if (times.size() != values.size() || times.empty())
     throw Error("expectedPerformance: needs equally long, non-empty series");

@@ -82,9 +82,14 @@ double pathLength(const std::vector<dynamics::MavState>& flown, double until) {
   return length;
 }
 
-// How the mission flew: speeds, path length, tracking and the trajectory back-end's fallbacks, the
-// latter among the trajectories that move the robot (turns in place are timed by `ramp` anyway).
-nlohmann::json flightSummary(const MissionResult& result, const std::optional<double>& t_m80) {
+// How the mission flew: speeds, path length (whole and until T_M80), stalls of M before T_M80 (or the
+// budget), tracking and the trajectory back-end's fallbacks, the latter among the trajectories that
+// move the robot (turns in place are timed by `ramp` anyway).
+nlohmann::json flightSummary(const MissionResult& result, double budget_s) {
+  std::vector<double> times;
+  for (const auto& s : result.metrics) times.push_back(s.time);
+  const std::vector<double> measured = series(result.metrics, &MapMetrics::M);
+  const std::optional<double> t_m80 = timeToReach(times, measured, 0.8);
   const auto moves = [](const NbvRecord& n) { return n.kind != planners::MotionKind::Turn; };
   nlohmann::json fallbacks = nlohmann::json::object();
   for (const planners::Fallback f : {planners::Fallback::Solver, planners::Fallback::Collision, planners::Fallback::Limits})
@@ -96,6 +101,8 @@ nlohmann::json flightSummary(const MissionResult& result, const std::optional<do
           {"mean_speed_mps", flown_time > 0.0 ? length / flown_time : 0.0},
           {"exploring_speed_mps", t_m80 && *t_m80 > 0.0 ? nlohmann::json(pathLength(result.flown, *t_m80) / *t_m80)
                                                        : nlohmann::json(nullptr)},
+          {"path_to_m80_m", t_m80 ? nlohmann::json(pathLength(result.flown, *t_m80)) : nlohmann::json(nullptr)},
+          {"stalls", stallCount(times, measured, t_m80 ? *t_m80 : budget_s)},
           {"tracking_error_m", {{"mean", result.tracking.mean()}, {"max", result.tracking.max}}},
           {"trajectories", std::count_if(result.nbvs.begin(), result.nbvs.end(), moves)},
           {"fallbacks", fallbacks}};
@@ -183,7 +190,7 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
           {"frames", result.frames},
           {"predictions", result.predictions},
           {"motions", result.nbvs.size()},
-          {"flight", flightSummary(result, timeToReach(times, series(result.metrics, &MapMetrics::M), 0.8))},
+          {"flight", flightSummary(result, sc.mission.budget_s)},
           {"collisions", result.collision_time ? 1 : 0},
           {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
           {"final", metricsJson(result.metrics.back().all)},

@@ -319,25 +319,31 @@ Cell meanStdCell(const std::vector<double>& values, double scale = 1.0) {
 std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   const std::vector<std::string> reasons = {"solver", "collision", "limits"};  // planners::Fallback
   Table t;
-  t.columns = {{"v̄ until T_M80 [m/s]", Better::Higher, 2}, {"v̄ [m/s]", Better::Higher, 2}, {"path [m]"},
+  t.columns = {{"v̄ until T_M80 [m/s]", Better::Higher, 2}, {"path until T_M80 [m]", Better::Lower},
+               {"stalls", Better::Lower, 1}, {"v̄ [m/s]", Better::Higher, 2}, {"path [m]"},
+               {"motions"}, {"plan [ms/s]", Better::Lower, 1},
                {"tracking mean [cm]", Better::Lower}, {"tracking max [cm]", Better::Lower}};
   for (const auto& reason : reasons) t.columns.push_back({"fallbacks: " + reason + " [%]", Better::Lower});
   t.columns.push_back({"collisions"});
   for (const auto& group : rowGroups(results, spec, table)) {
-    std::vector<double> exploring, speed, length, mean_error, max_error;
+    std::vector<double> exploring, to_m80, stalls, speed, length, motions, plan, mean_error, max_error;
     std::map<std::string, std::vector<double>> fallbacks;
     size_t collisions = 0, runs = 0, without = 0;
     for (const RunResult* run : results.runsOf(group)) {
       ++runs;
       collisions += run->collided;
+      plan.push_back(run->plan_ms_per_s);
       if (!run->flight) {
         ++without;
         continue;
       }
       const FlightSummary& f = *run->flight;
       exploring.push_back(f.exploring_speed_mps);
+      to_m80.push_back(f.path_to_m80_m);
+      stalls.push_back(f.stalls);
       speed.push_back(f.mean_speed_mps);
       length.push_back(f.path_length_m);
+      motions.push_back(f.trajectories);
       mean_error.push_back(f.tracking_mean_m);
       max_error.push_back(f.tracking_max_m);
       for (const auto& reason : reasons) {
@@ -346,8 +352,9 @@ std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, c
         fallbacks[reason].push_back(f.trajectories > 0 ? n / f.trajectories : 0.0);
       }
     }
-    std::vector<Cell> cells = {meanStdCell(exploring),       meanStdCell(speed),           meanStdCell(length),
-                               meanStdCell(mean_error, 100), meanStdCell(max_error, 100)};
+    std::vector<Cell> cells = {meanStdCell(exploring),  meanStdCell(to_m80),          meanStdCell(stalls),
+                               meanStdCell(speed),      meanStdCell(length),          meanStdCell(motions),
+                               meanStdCell(plan),       meanStdCell(mean_error, 100), meanStdCell(max_error, 100)};
     for (const auto& reason : reasons) cells.push_back(meanStdCell(fallbacks[reason], 100));
     cells.push_back(textCell(fmt::format("{}/{}", collisions, runs)));
     addRow(t, spec.label(group) + (without > 0 ? fmt::format(" ({} of {} runs without flight data)", without, runs) : ""), cells);
@@ -355,7 +362,9 @@ std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, c
   t.footnote = kMeanStdNote +
                ", from each run's flown states (trajectory.csv, at the render rate): v̄ until T_M80 is the path length "
                "flown until M reached 80 % over that time (runs that never did are left out), v̄ over the whole "
-               "mission; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: "
+               "mission; path until T_M80 likewise; stalls: 30-s windows before T_M80 (or the budget) in which M grew by "
+               "under 0.1 point (disjoint, at the evaluation period); motions: trajectories that move the robot (each "
+               "replan is one); plan: the plan stage's wall time per simulated second; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: "
                "trajectories whose configured back-end was replaced by `ramp`, by reason, in % of the trajectories that "
                "move the robot (turns in place excluded). Best in bold";
   return {t};

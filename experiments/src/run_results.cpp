@@ -43,6 +43,12 @@ FlightSummary readFlight(const nlohmann::json& j, const std::string& path) {
   f.exploring_speed_mps = j.contains("exploring_speed_mps") && j["exploring_speed_mps"].is_null()
                               ? std::numeric_limits<double>::quiet_NaN()
                               : number(j, "exploring_speed_mps", path);
+  // Written since the stall count was added; NaN in older summaries, like a run that never reached M80.
+  const auto optional_number = [&](const char* key) {
+    return !j.contains(key) || j[key].is_null() ? std::numeric_limits<double>::quiet_NaN() : number(j, key, path);
+  };
+  f.path_to_m80_m = optional_number("path_to_m80_m");
+  f.stalls = optional_number("stalls");
   const auto tracking = j.contains("tracking_error_m") ? j["tracking_error_m"] : nlohmann::json();
   f.tracking_mean_m = number(tracking, "mean", path + " tracking_error_m");
   f.tracking_max_m = number(tracking, "max", path + " tracking_error_m");
@@ -151,6 +157,12 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
   run.budget_s = number(summary, "budget_s", summary_path);
   run.collided = number(summary, "collisions", summary_path) > 0;
   if (summary.contains("flight")) run.flight = readFlight(summary["flight"], summary_path + " flight");
+  run.plan_ms_per_s = std::numeric_limits<double>::quiet_NaN();
+  if (summary.contains("stage_wall_time_s") && summary["stage_wall_time_s"].is_object() &&
+      summary["stage_wall_time_s"].contains("plan") && summary.contains("sim_time_s")) {
+    const double sim = number(summary, "sim_time_s", summary_path);
+    if (sim > 0) run.plan_ms_per_s = 1000.0 * number(summary["stage_wall_time_s"], "plan", summary_path + " stage_wall_time_s") / sim;
+  }
   if (summary.contains("scx") && summary["scx"].is_object() && summary["scx"].contains("commit") &&
       summary["scx"]["commit"].is_string())
     run.commit = summary["scx"]["commit"];

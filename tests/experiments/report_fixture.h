@@ -22,6 +22,7 @@ struct FixtureRun {
   double budget_s = 180;
   int collisions = 0;
   nlohmann::json flight = nullptr;  // summary.json's "flight", where not null
+  double plan_s = -1;               // the plan stage's wall time over the budget, where not negative
   std::string commit = "f00d";      // summary.json's scx.commit
 };
 
@@ -40,6 +41,7 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
   nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions},
                             {"scx", {{"version", "0.4.0"}, {"commit", run.commit}}}};
   if (!run.flight.is_null()) summary["flight"] = run.flight;
+  if (run.plan_s >= 0) summary.update({{"sim_time_s", run.budget_s}, {"stage_wall_time_s", {{"plan", run.plan_s}}}});
   core::writeTextAtomic(run_dir + "/summary.json", summary.dump());
   experiments::markRunFinished(run_dir, {});
 }

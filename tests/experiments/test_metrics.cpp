@@ -87,3 +87,21 @@ TEST(Metrics, TimeToReachAndExpectedPerformance) {
   EXPECT_DOUBLE_EQ(experiments::expectedPerformance(t, c), (0.2 + 0.5 + 0.75) * 30.0 / 90.0);
   EXPECT_DOUBLE_EQ(experiments::expectedPerformance({0, 10}, {0.5, 0.5}), 0.5);
 }
+
+// Every 5 s: M grows 0.2 points per 5 s, then stands still from 40 to 110 s, then grows again. The
+// disjoint windows of 30 s from 40 s (40-70, 70-100) are stalls; 100-130 is not (it grows 0.8 points
+// from 110 s). A window must end by `until`: with until 95 s only the first counts.
+TEST(Metrics, StallsAreDisjointWindowsOfLittleGrowthBeforeTheEnd) {
+  std::vector<double> t, m;
+  for (int k = 0; k <= 36; ++k) {
+    t.push_back(5.0 * k);
+    const double s = 5.0 * k;
+    m.push_back(s <= 40 ? 0.0004 * s : s <= 110 ? 0.016 : 0.016 + 0.0016 * (s - 110));
+  }
+  EXPECT_EQ(experiments::stallCount(t, m, 180.0), 2);
+  EXPECT_EQ(experiments::stallCount(t, m, 95.0), 1);
+  EXPECT_EQ(experiments::stallCount(t, m, 60.0), 0);
+  // Growth just under 0.1 point over 30 s is a stall, just over it is not.
+  EXPECT_EQ(experiments::stallCount({0, 30}, {0.5, 0.5 + 0.00099}, 30.0), 1);
+  EXPECT_EQ(experiments::stallCount({0, 30}, {0.5, 0.5 + 0.00101}, 30.0), 0);
+}

@@ -147,35 +147,42 @@ TEST(ReportTables, GainsColumnGroupsAndAblationDeltas) {
   EXPECT_EQ(row(ablation, "Active3D"), "| Active3D | -\\* | -16.7\\* | -\\* | -16.7\\* |");
 }
 
-TEST(ReportTables, FlightSpeedsTrackingAndFallbacksPerGroup) {
-  const auto flight = [](double exploring, double speed, double length, double mean, double max, double trajectories,
-                         int limits) {
+TEST(ReportTables, FlightSpeedsStallsPlanningTrackingAndFallbacksPerGroup) {
+  const auto flight = [](double exploring, double to_m80, int stalls, double speed, double length, double mean, double max,
+                         double trajectories, int limits) {
+    const auto unless_negative = [](double v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
     return nlohmann::json{{"path_length_m", length},
                           {"mean_speed_mps", speed},
-                          {"exploring_speed_mps", exploring < 0 ? nlohmann::json(nullptr) : nlohmann::json(exploring)},
+                          {"exploring_speed_mps", unless_negative(exploring)},
+                          {"path_to_m80_m", unless_negative(to_m80)},
+                          {"stalls", stalls},
                           {"tracking_error_m", {{"mean", mean}, {"max", max}}},
                           {"trajectories", trajectories},
                           {"fallbacks", {{"solver", 0}, {"collision", 1}, {"limits", limits}}}};
   };
   auto runs = test::fixtureRuns();
-  runs[0].flight = flight(0.9, 0.8, 144, 0.01, 0.05, 20, 0);
-  runs[1].flight = flight(0.7, 0.6, 108, 0.03, 0.07, 10, 2);
-  runs[2].flight = flight(-1, 0.5, 90, 0.02, 0.04, 50, 0);  // never reached M = 80 %
+  runs[0].flight = flight(0.9, 130, 0, 0.8, 144, 0.01, 0.05, 20, 0);
+  runs[1].flight = flight(0.7, 100, 2, 0.6, 108, 0.03, 0.07, 10, 2);
+  runs[2].flight = flight(-1, -1, 1, 0.5, 90, 0.02, 0.04, 50, 0);  // never reached M = 80 %
+  runs[0].plan_s = 1.8;  // 10 ms per simulated second of the 180-s budget
+  runs[1].plan_s = 3.6;
   const std::string dir = test::tempPath("report_flight");
   test::writeFixtureSweep(dir, runs);
   const SweepResults r = loadSweepResults(dir, false);
   const ReportSpec spec = specOf(std::string(kLabels) + "tables: [{kind: flight}]");
   const std::string md = tableMarkdown(r, spec, spec.tables[0]);
-  EXPECT_NE(md.find("| | v̄ until T_M80 [m/s] | v̄ [m/s] | path [m] | tracking mean [cm] | tracking max [cm] | "
+  EXPECT_NE(md.find("| | v̄ until T_M80 [m/s] | path until T_M80 [m] | stalls | v̄ [m/s] | path [m] | motions | "
+                    "plan [ms/s] | tracking mean [cm] | tracking max [cm] | "
                     "fallbacks: solver [%] | fallbacks: collision [%] | fallbacks: limits [%] | collisions |"),
             std::string::npos)
       << md;
   // Fallbacks per run: collision 1/20 and 1/10 (5 and 10 %), limits 0 and 2/10 (0 and 20 %).
   EXPECT_EQ(row(md, "SC-Explorer"),
-            "| SC-Explorer | **0.80** ± 0.14 | **0.70** ± 0.14 | 126.0 ± 25.5 | **2.0** ± 1.4 | 6.0 ± 1.4 | **0.0** ± 0.0 | "
-            "7.5 ± 3.5 | 10.0 ± 14.1 | 0/2 |");
+            "| SC-Explorer | **0.80** ± 0.14 | **115.0** ± 21.2 | **1.0** ± 1.4 | **0.70** ± 0.14 | 126.0 ± 25.5 | "
+            "15.0 ± 7.1 | **15.0** ± 7.1 | **2.0** ± 1.4 | 6.0 ± 1.4 | **0.0** ± 0.0 | 7.5 ± 3.5 | 10.0 ± 14.1 | 0/2 |");
   EXPECT_EQ(row(md, "Active3D (1 of 2 runs without flight data)"),
-            "| Active3D (1 of 2 runs without flight data) | n/a | 0.50 | 90.0 | **2.0** | **4.0** | **0.0** | **2.0** | **0.0** | 1/2 |");
+            "| Active3D (1 of 2 runs without flight data) | n/a | n/a | **1.0** | 0.50 | 90.0 | 50.0 | n/a | **2.0** | **4.0** | "
+            "**0.0** | **2.0** | **0.0** | 1/2 |");
 }
 
 TEST(ReportTables, RunsPerGroupWorldsSeedsCollisionsAndTargetsReached) {

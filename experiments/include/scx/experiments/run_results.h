@@ -27,6 +27,8 @@ const MetricInfo& metricInfo(const std::string& name, const std::string& path);
 struct FlightSummary {
   double path_length_m = 0, mean_speed_mps = 0;
   double exploring_speed_mps = 0;  // path length until T_M80 over T_M80; NaN where M never reached 80 %
+  double path_to_m80_m = 0;        // path length until T_M80; NaN where M never reached 80 %
+  double stalls = 0;               // metrics.h's stallCount of M before T_M80 (or the budget)
   double tracking_mean_m = 0, tracking_max_m = 0;
   double trajectories = 0;                  // motions that move the robot (not turns in place)
   std::map<std::string, double> fallbacks;  // by reason (planners::Fallback's names), among them
@@ -42,6 +44,7 @@ struct RunResult {
   bool collided = false;
   std::vector<MetricsSample> metrics;  // NaN where a ratio's denominator is empty
   std::optional<FlightSummary> flight;  // absent in the summaries of scx before it
+  double plan_ms_per_s = 0;            // the plan stage's wall time per simulated second (NaN where absent)
   std::string commit;                  // the commit of the scx that made it (summary.json's scx.commit)
 };
 
