@@ -1,5 +1,6 @@
 #include "atsp.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 
@@ -8,7 +9,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<int> heldKarp(const std::vector<std::vector<double>>& c) {
+std::vector<int> heldKarpOrder(const std::vector<std::vector<double>>& c) {
   const int n = static_cast<int>(c.size());
   const int m = n - 1;  // nodes 1..n-1 as bits 0..m-1
   const size_t subsets = size_t{1} << m;
@@ -45,12 +46,13 @@ std::vector<int> heldKarp(const std::vector<std::vector<double>>& c) {
   return order;
 }
 
-std::vector<int> nearestNeighbourOrOpt(const std::vector<std::vector<double>>& c) {
+// From node 0 through `first`, then always to the nearest node not visited yet.
+std::vector<int> nearestNeighbourFrom(const std::vector<std::vector<double>>& c, size_t first) {
   const size_t n = c.size();
-  std::vector<int> order{0};
+  std::vector<int> order{0, static_cast<int>(first)};
   std::vector<bool> used(n, false);
-  used[0] = true;
-  for (size_t k = 1; k < n; ++k) {
+  used[0] = used[first] = true;
+  for (size_t k = 2; k < n; ++k) {
     int best = -1;
     for (size_t j = 0; j < n; ++j)
       if (!used[j] && (best == -1 || c[static_cast<size_t>(order.back())][j] < c[static_cast<size_t>(order.back())][static_cast<size_t>(best)]))
@@ -58,24 +60,47 @@ std::vector<int> nearestNeighbourOrOpt(const std::vector<std::vector<double>>& c
     used[static_cast<size_t>(best)] = true;
     order.push_back(best);
   }
-  for (bool improved = true; improved;) {
-    improved = false;
-    const double current = tourCost(c, order);
-    for (size_t len = 1; len <= 3 && !improved; ++len)
-      for (size_t i = 1; i + len <= n && !improved; ++i)
-        for (size_t at = 1; at + len <= n && !improved; ++at) {
+  return order;
+}
+
+std::vector<int> localSearchOrder(const std::vector<std::vector<double>>& c) {
+  const size_t n = c.size();
+  // Local search: or-opt (a segment of 1 to 3 nodes moved elsewhere) and 2-opt (a segment reversed),
+  // the first improving move kept, until none improves.
+  const auto improve = [&](std::vector<int>& o) {
+    const double current = tourCost(c, o);
+    for (size_t len = 1; len <= 3; ++len)
+      for (size_t i = 1; i + len <= n; ++i)
+        for (size_t at = 1; at + len <= n; ++at) {
           if (at == i) continue;
-          std::vector<int> moved(order.begin(), order.begin() + static_cast<long>(i));
-          moved.insert(moved.end(), order.begin() + static_cast<long>(i + len), order.end());
-          const std::vector<int> segment(order.begin() + static_cast<long>(i), order.begin() + static_cast<long>(i + len));
+          std::vector<int> moved(o.begin(), o.begin() + static_cast<long>(i));
+          moved.insert(moved.end(), o.begin() + static_cast<long>(i + len), o.end());
+          const std::vector<int> segment(o.begin() + static_cast<long>(i), o.begin() + static_cast<long>(i + len));
           moved.insert(moved.begin() + static_cast<long>(at), segment.begin(), segment.end());
           if (tourCost(c, moved) < current - 1e-12) {
-            order = std::move(moved);
-            improved = true;
+            o = std::move(moved);
+            return true;
           }
         }
+    for (size_t i = 1; i + 1 < n; ++i)
+      for (size_t j = i + 1; j < n; ++j) {
+        std::vector<int> reversed = o;
+        std::reverse(reversed.begin() + static_cast<long>(i), reversed.begin() + static_cast<long>(j + 1));
+        if (tourCost(c, reversed) < current - 1e-12) {
+          o = std::move(reversed);
+          return true;
+        }
+      }
+    return false;
+  };
+  // Every first leg, each tour improved; the cheapest wins (the lowest first node on a tie).
+  std::vector<int> best;
+  for (size_t first = 1; first < n; ++first) {
+    std::vector<int> order = nearestNeighbourFrom(c, first);
+    for (int improvements = 0; improvements < kMaxImprovements && improve(order);) ++improvements;
+    if (best.empty() || tourCost(c, order) < tourCost(c, best) - 1e-12) best = std::move(order);
   }
-  return order;
+  return best;
 }
 
 }  // namespace
@@ -93,7 +118,15 @@ std::vector<int> solveOpenAtsp(const std::vector<std::vector<double>>& cost) {
     for (size_t i = 0; i < cost.size(); ++i) order.push_back(static_cast<int>(i));
     return order;
   }
-  return static_cast<int>(cost.size()) <= kExactNodes ? heldKarp(cost) : nearestNeighbourOrOpt(cost);
+  return static_cast<int>(cost.size()) <= kExactNodes ? exactOpenAtsp(cost) : heuristicOpenAtsp(cost);
+}
+
+std::vector<int> exactOpenAtsp(const std::vector<std::vector<double>>& cost) {
+  return cost.size() <= 2 ? solveOpenAtsp(cost) : heldKarpOrder(cost);
+}
+
+std::vector<int> heuristicOpenAtsp(const std::vector<std::vector<double>>& cost) {
+  return cost.size() <= 2 ? solveOpenAtsp(cost) : localSearchOrder(cost);
 }
 
 }  // namespace scx::planners
