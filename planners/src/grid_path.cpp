@@ -2,12 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
-#include <unordered_map>
 
 #include "scx/core/error.h"
 
 namespace scx::planners {
+namespace {
+
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
+// Lengths of the steps to the 26 neighbours, by the number of axes they change, in cells.
+const double kStep[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
+
+}  // namespace
 
 GridPathFinder::GridPathFinder(const PlanningMap& map, const CollisionChecker& checker, double resolution,
                                int max_expansions)
@@ -25,7 +32,14 @@ void GridPathFinder::configure(double resolution, int max_expansions) {
 }
 
 void GridPathFinder::clear() {
-  open_.assign(static_cast<size_t>(dims_.x()) * static_cast<size_t>(dims_.y()) * static_cast<size_t>(dims_.z()), -1);
+  const size_t cells = static_cast<size_t>(dims_.x()) * static_cast<size_t>(dims_.y()) * static_cast<size_t>(dims_.z());
+  open_.assign(cells, -1);
+  if (stamp_.size() != cells) {
+    stamp_.assign(cells, 0);
+    cost_.assign(cells, kUnreached);
+    parent_.assign(cells, -1);
+    search_ = 0;
+  }
 }
 
 Eigen::Vector3d GridPathFinder::centre(int cell) const {
@@ -40,7 +54,28 @@ int GridPathFinder::cellOf(const Eigen::Vector3d& p) const {
   return c.x() + dims_.x() * (c.y() + dims_.y() * c.z());
 }
 
+void GridPathFinder::forget(const Eigen::AlignedBox3d& region) {
+  for (int k = 0; k < 3; ++k)
+    if (region.min()[k] > region.max()[k]) return;
+  const int lo = cellOf(region.min()), hi = cellOf(region.max());
+  const Eigen::Vector3i a(lo % dims_.x(), lo / dims_.x() % dims_.y(), lo / (dims_.x() * dims_.y()));
+  const Eigen::Vector3i b(hi % dims_.x(), hi / dims_.x() % dims_.y(), hi / (dims_.x() * dims_.y()));
+  for (int z = a.z(); z <= b.z(); ++z)
+    for (int y = a.y(); y <= b.y(); ++y)
+      for (int x = a.x(); x <= b.x(); ++x) {
+        const int cell = x + dims_.x() * (y + dims_.y() * z);
+        if (region.contains(centre(cell))) open_[static_cast<size_t>(cell)] = -1;
+      }
+}
+
+bool GridPathFinder::motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  searched_.extend(a);
+  searched_.extend(b);
+  return checker_.isMotionValid(a, b);
+}
+
 bool GridPathFinder::open(int cell) {
+  searched_.extend(centre(cell));
   int8_t& o = open_[static_cast<size_t>(cell)];
   if (o < 0) o = checker_.isValid(centre(cell)) ? 1 : 0;
   return o == 1;
@@ -48,7 +83,8 @@ bool GridPathFinder::open(int cell) {
 
 std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Vector3d& from,
                                                                  const Eigen::Vector3d& to) {
-  if (checker_.isMotionValid(from, to)) return std::vector<Eigen::Vector3d>{from, to};
+  searched_.setEmpty();
+  if (motionValid(from, to)) return std::vector<Eigen::Vector3d>{from, to};
   const int start = cellOf(from), goal = cellOf(to);
   struct Entry {
     double f;
@@ -56,8 +92,11 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
     bool operator>(const Entry& o) const { return f > o.f || (f == o.f && cell > o.cell); }
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::unordered_map<int, double> g;
-  std::unordered_map<int, int> parent;
+  // Costs and parents of this search: a cell's entries count only where its stamp is this search's.
+  ++search_;
+  const auto g = [&](int cell) {
+    return stamp_[static_cast<size_t>(cell)] == search_ ? cost_[static_cast<size_t>(cell)] : kUnreached;
+  };
   // The start is the robot's position, joined to the cells around it by valid motions.
   const Eigen::Vector3i d = dims_;
   const auto neighbours = [&](int cell, auto&& visit) {
@@ -68,18 +107,19 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
           const int nx = x + dx, ny = y + dy, nz = z + dz;
           if ((dx == 0 && dy == 0 && dz == 0) || nx < 0 || ny < 0 || nz < 0 || nx >= d.x() || ny >= d.y() || nz >= d.z())
             continue;
-          visit(nx + d.x() * (ny + d.y() * nz), std::sqrt(double(dx * dx + dy * dy + dz * dz)) * resolution_);
+          visit(nx + d.x() * (ny + d.y() * nz), kStep[(dx != 0) + (dy != 0) + (dz != 0)] * resolution_);
         }
   };
   const auto push = [&](int cell, double cost, int from_cell) {
-    const auto it = g.find(cell);
-    if (it != g.end() && it->second <= cost) return;
-    g[cell] = cost;
-    parent[cell] = from_cell;
+    if (g(cell) <= cost) return;
+    const size_t c = static_cast<size_t>(cell);
+    stamp_[c] = search_;
+    cost_[c] = cost;
+    parent_[c] = from_cell;
     queue.push({cost + (centre(cell) - to).norm(), cell});
   };
   const auto seed = [&](int cell) {
-    if (open(cell) && checker_.isMotionValid(from, centre(cell))) push(cell, (centre(cell) - from).norm(), -1);
+    if (open(cell) && motionValid(from, centre(cell))) push(cell, (centre(cell) - from).norm(), -1);
   };
   seed(start);
   neighbours(start, [&](int cell, double) { seed(cell); });
@@ -88,14 +128,14 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
   while (!queue.empty() && expanded < max_expansions_) {
     const Entry e = queue.top();
     queue.pop();
-    if (e.f - (centre(e.cell) - to).norm() > g[e.cell] + 1e-9) continue;  // stale entry
+    if (e.f - (centre(e.cell) - to).norm() > g(e.cell) + 1e-9) continue;  // stale entry
     ++expanded;
     if ((e.cell == goal || (centre(e.cell) - to).norm() <= 1.5 * resolution_) &&
-        checker_.isMotionValid(centre(e.cell), to)) {
+        motionValid(centre(e.cell), to)) {
       reached = e.cell;
       break;
     }
-    const double base = g[e.cell];
+    const double base = g(e.cell);
     neighbours(e.cell, [&](int cell, double step) {
       if (open(cell)) push(cell, base + step, e.cell);
     });
@@ -103,21 +143,21 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
   expansions_ += static_cast<size_t>(expanded);
   if (reached == -1) return std::nullopt;
   std::vector<Eigen::Vector3d> reversed{to};
-  for (int c = reached; c != -1; c = parent[c]) reversed.push_back(centre(c));
+  for (int c = reached; c != -1; c = parent_[static_cast<size_t>(c)]) reversed.push_back(centre(c));
   reversed.push_back(from);
   const std::vector<Eigen::Vector3d> cells(reversed.rbegin(), reversed.rend());
   std::vector<Eigen::Vector3d> path = shorten(cells);
   for (size_t k = 1; k < path.size(); ++k)
-    if (!checker_.isMotionValid(path[k - 1], path[k])) return std::nullopt;
+    if (!motionValid(path[k - 1], path[k])) return std::nullopt;
   return path;
 }
 
-std::vector<Eigen::Vector3d> GridPathFinder::shorten(const std::vector<Eigen::Vector3d>& path) const {
+std::vector<Eigen::Vector3d> GridPathFinder::shorten(const std::vector<Eigen::Vector3d>& path) {
   std::vector<Eigen::Vector3d> out{path.front()};
   size_t i = 0;
   while (i + 1 < path.size()) {
     size_t j = i + 1;
-    while (j + 1 < path.size() && checker_.isMotionValid(path[i], path[j + 1])) ++j;
+    while (j + 1 < path.size() && motionValid(path[i], path[j + 1])) ++j;
     out.push_back(path[j]);
     i = j;
   }

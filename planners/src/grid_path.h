@@ -4,11 +4,13 @@
 // A cell is open when the robot's sphere at its centre is valid for the collision checker (in the
 // scenario's collision mode). The cell path is then shortened greedily (each waypoint joined to the
 // farthest later one a valid straight motion reaches), and every segment of the result is a valid
-// motion (CollisionChecker::isMotionValid), or there is no path.
+// motion (CollisionChecker::isMotionValid), or there is no path. Each search also reports the box of
+// every point whose collision check it read, so that a caller can tell whether a map change can have
+// altered its answer.
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/planning_map.h"
@@ -20,17 +22,23 @@ class GridPathFinder {
   GridPathFinder(const PlanningMap& map, const CollisionChecker& checker, double resolution, int max_expansions);
 
   // From `from` to `to` (both included); nothing when `to` is not reached within max_expansions.
-  // Open cells are cached until clear() (call it when the map or the robot moved).
+  // Open cells are cached until clear() (call it when the map or the robot moved) or forget().
   std::optional<std::vector<Eigen::Vector3d>> find(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  // The box of the points the last find() checked (cell centres and motion ends): its answer can only
+  // change where the map changed within the collision radius of that box.
+  const Eigen::AlignedBox3d& searched() const { return searched_; }
   void clear();
+  // Forgets the cached cells whose centres lie in `region` (where the map changed, grown by the radius).
+  void forget(const Eigen::AlignedBox3d& region);
   void configure(double resolution, int max_expansions);
   size_t expansions() const { return expansions_; }  // over all searches since construction
 
  private:
   bool open(int cell);
+  bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
   Eigen::Vector3d centre(int cell) const;
   int cellOf(const Eigen::Vector3d& p) const;
-  std::vector<Eigen::Vector3d> shorten(const std::vector<Eigen::Vector3d>& path) const;
+  std::vector<Eigen::Vector3d> shorten(const std::vector<Eigen::Vector3d>& path);
 
   const PlanningMap& map_;
   const CollisionChecker& checker_;
@@ -38,7 +46,13 @@ class GridPathFinder {
   int max_expansions_ = 0;
   Eigen::Vector3i dims_;
   std::vector<int8_t> open_;  // -1 unknown, 0 blocked, 1 open
+  // The search's state per cell, valid where stamp_ is the current search's number.
+  std::vector<uint32_t> stamp_;
+  std::vector<double> cost_;
+  std::vector<int> parent_;
+  uint32_t search_ = 0;
   size_t expansions_ = 0;
+  Eigen::AlignedBox3d searched_;
 };
 
 }  // namespace scx::planners
