@@ -1,8 +1,10 @@
-# Frontier + SC map: the frontier planner on SC-Explorer's map stack (the hierarchical map with
-# tau_c = 0.1 and occupancy fusion of the shipped network's completions), optimistic collision
-# checking, so that paths may cross space the completion predicts free. Frontiers stay those of the
-# measured layer (planner.frontier.definition: measured; `predicted` would also drop the frontiers
-# whose unknown side the completion filled in). Rays stop at measured and predicted surfaces.
+# Frontier + SC map: the FUEL-class frontier planner of frontier_tsdf.yaml on SC-Explorer's map
+# stack (the hierarchical map with tau_c = 0.1 and occupancy fusion of the shipped network's
+# completions), optimistic collision checking, so that paths may cross space the completion predicts
+# free; the camera faces the way it flies wherever it turns only near a leg's end, so space a path
+# enters is in view. Frontiers stay those of the measured layer (planner.frontier.definition:
+# measured; `predicted` would also drop the frontiers whose unknown side the completion filled in).
+# Rays stop at measured and predicted surfaces.
 seed: 0
 world:
   seed: 0
@@ -15,8 +17,9 @@ predictor:
   kind: network
 planner:
   kind: frontier
-  frontier: {definition: measured, ordering: greedy}
+  frontier: {definition: measured, ordering: tour}
   gain: {ray_casting: {mode: blocking}}
   collision: {mode: optimistic}
-  trajectory: {backend: ramp}
+  trajectory: {backend: ceres}
+  execution: {replan: ahead, replan_period: 1.5}
 mission: {budget_s: 900, render_rate: 5, predict_rate: 1, eval_period: 30}

@@ -1,8 +1,12 @@
-# Frontier + TSDF (the exploration literature's standard baseline: Yamauchi's frontiers with FUEL's
-# clusters, viewpoints and ordering) on the measured TSDF map alone, conservative collision checking,
-# no scene completion. Paths to viewpoints out of sight go by A* through measured free space.
-# planner.frontier.ordering: greedy (least time to a viewpoint) or tour (FUEL's ATSP over the
-# clusters); options in planners/include/scx/planners/frontier_options.h.
+# Frontier + TSDF: FUEL-class frontier exploration on the measured TSDF map alone, conservative
+# collision checking, no scene completion. Frontier clusters are kept incrementally, each with its
+# best viewpoints on rings around it; an open ATSP over the clusters (costs cached between map
+# updates) picks the next one and the viewpoints of the next few are refined together; paths go by
+# A* through measured free space. The robot flies without stopping: each motion is at most
+# planner.frontier.horizon metres of the path, refined into one trajectory by the `ceres` back-end
+# from the robot's moving state, and the next one is planned while it flies (at its last
+# planner.execution.horizon seconds, every replan_period seconds, and when the map changed the
+# target cluster). Options: planners/include/scx/planners/frontier_options.h.
 seed: 0
 world:
   seed: 0
@@ -15,7 +19,8 @@ predictor:
 mission: {budget_s: 900, render_rate: 5, predict_rate: 0, eval_period: 30}
 planner:
   kind: frontier
-  frontier: {definition: measured, ordering: greedy}
+  frontier: {definition: measured, ordering: tour}
   gain: {ray_casting: {mode: blocking}}
   collision: {mode: conservative}
-  trajectory: {backend: ramp}
+  trajectory: {backend: ceres}
+  execution: {replan: ahead, replan_period: 1.5}

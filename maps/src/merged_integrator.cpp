@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "tsdf_integration.h"
-#include "voxel_walk.h"
+#include "scx/core/voxel_walk.h"
 
 namespace scx::maps::internal {
 namespace {
@@ -80,7 +80,7 @@ void MergedIntegrator::castRay(const core::DepthFrame& frame, const Eigen::Isome
   const float weight = static_cast<float>(m.weight);
   const float scale = static_cast<float>(m.scale);
   Block<TsdfVoxel>* block = nullptr;
-  walkVoxels(origin + dir * t_start, origin + dir * t_end, v, [&](const core::VoxelIndex& voxel) {
+  core::walkVoxels(origin + dir * t_start, origin + dir * t_end, v, [&](const core::VoxelIndex& voxel) {
     const Eigen::Vector3d center = core::voxelCenter(voxel, v);
     const float ray_sdf = m.carve ? update.truncation : static_cast<float>(length - (center - origin).dot(dir));
     if (ray_sdf > 0.0f && occluded(center, frame, T_C_W)) return;

@@ -28,6 +28,7 @@ const std::vector<std::string>& ExecutionOptions::replanModes() {
 void ExecutionOptions::read(core::ConfigNode node) {
   node.getChoice("replan", replan, replanModes());
   node.get("horizon", horizon);
+  node.get("replan_period", replan_period);
   node.get("reach_distance", reach_distance);
   node.get("reach_yaw", reach_yaw);
   node.get("reach_timeout", reach_timeout);
@@ -42,6 +43,7 @@ void ExecutionOptions::read(core::ConfigNode node) {
 void ExecutionOptions::validate(const std::string& path) const {
   core::requireChoice(replan, replanModes(), path + ".replan");
   core::require(horizon > 0.0 && horizon <= 60.0, path + ".horizon", "must be in (0, 60] s");
+  core::require(replan_period >= 0.0 && replan_period <= 60.0, path + ".replan_period", "must be in [0, 60] s");
   core::require(reach_distance > 0.0, path + ".reach_distance", "must be positive");
   core::require(reach_yaw > 0.0, path + ".reach_yaw", "must be positive");
   core::require(reach_timeout >= 0.0, path + ".reach_timeout", "must not be negative");
@@ -142,8 +144,10 @@ bool ExplorationPlanner::reached(const RobotState& state) const {
 }
 
 bool ExplorationPlanner::plansAhead(const RobotState& state) const {
-  return options_.execution.replan == "ahead" && has_target_ && current_kind_ == MotionKind::Explore &&
-         !asked_ahead_ && current_.endTime() - state.time <= options_.execution.horizon;
+  const ExecutionOptions& e = options_.execution;
+  if (e.replan != "ahead" || !has_target_ || current_kind_ != MotionKind::Explore) return false;
+  return (!asked_ahead_ && current_.endTime() - state.time <= e.horizon) ||
+         (e.replan_period > 0.0 && state.time >= next_ask_ - 1e-9) || backend_->targetObsolete();
 }
 
 PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
@@ -175,6 +179,7 @@ PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::Trajec
   current_kind_ = kind;
   current_ = m.trajectory;
   asked_ahead_ = fly_on;
+  next_ask_ = from.time + options_.execution.replan_period;
   return m;
 }
 
@@ -195,10 +200,14 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   const bool ahead = !arrived && (blocked || plansAhead(state));
   if (!arrived && !ahead) return std::nullopt;
 
-  // On arrival the robot starts from rest at its pose; ahead, from where its trajectory has it now.
-  const dynamics::TrajectoryPoint start =
-      ahead ? current_.sample(state.time) : dynamics::TrajectoryPoint::atRest(state.time, state.position, state.yaw);
-  asked_ahead_ = ahead;
+  // On arrival the robot starts from rest at its pose; ahead, from where its trajectory has it now,
+  // also where it arrives (within reach_distance) while that trajectory still moves it.
+  const dynamics::TrajectoryPoint rest = dynamics::TrajectoryPoint::atRest(state.time, state.position, state.yaw);
+  const bool still_moving = options_.execution.replan == "ahead" && has_target_ && state.time < current_.endTime() &&
+                            current_.sample(state.time).velocity.norm() > 0.0;
+  const dynamics::TrajectoryPoint start = ahead || still_moving ? current_.sample(state.time) : rest;
+  asked_ahead_ = ahead && current_.endTime() - state.time <= options_.execution.horizon;
+  if (ahead) next_ask_ = state.time + options_.execution.replan_period;
   if (auto next = backend_->next(start)) {
     turns_ = 0;
     if (options_.execution.shortcut) next->path = shortcutPath(next->path, *checker_);
@@ -216,7 +225,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     return motion(current_kind_, start, {{start.position, start.yaw}, target_}, view);
   }
   if (ahead) return std::nullopt;  // fly the current motion to its end; recover there if need be
-  // Recovery: turn in place, then back-track along the executed path.
+  // Recovery (from rest): turn in place, then back-track along the executed path.
   const dynamics::Waypoint from{state.position, state.yaw};
   dynamics::Waypoint target = from;
   MotionKind kind = MotionKind::Turn;
@@ -230,7 +239,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     turns_ = 0;
   }
   backend_->start(target);
-  return motion(kind, start, {from, target}, view);
+  return motion(kind, rest, {from, target}, view);
 }
 
 }  // namespace scx::planners

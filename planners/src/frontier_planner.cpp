@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
-#include <type_traits>
+
+#include <Eigen/Eigenvalues>
 
 #include "atsp.h"
 #include "scx/core/error.h"
 #include "scx/core/voxel_sphere.h"
+#include "scx/core/voxel_walk.h"
 #include "scx/planners/exploration_planner.h"
 
 namespace scx::planners {
@@ -17,9 +18,14 @@ namespace {
 using core::Source;
 using core::VoxelState;
 
-constexpr float kNoValue[kVoxelCodes] = {};
-// A tour leg no path was found for: the solver puts it last.
+// A leg no path was found for: the tour puts it last.
 constexpr double kNoPathCost = 1e6;
+// Where the tour checker's clearing sphere lies: nowhere near the bounds.
+const Eigen::Vector3d kNowhere = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+
+double heading(const Eigen::Vector3d& d, double otherwise) {
+  return d.head<2>().norm() > 1e-9 ? std::atan2(d.y(), d.x()) : otherwise;
+}
 
 }  // namespace
 
@@ -28,16 +34,17 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       o_(c.options.frontier),
       map_(c.map),
       checker_(c.checker),
-      rng_(c.rng),
+      tour_checker_(c.map, c.checker.options()),
       predicted_is_known_(o_.definition == "predicted"),
-      look_before_flying_(collisionModeEntry(c.options.collision.mode, "planner.collision.mode").predicted_free_traversable),
       caster_(c.map, c.options.gain.ray_casting, c.options.gain.yaw_sections),
       window_(c.options.gain.yaw_window),
       paths_(c.map, c.checker, o_.path_resolution, o_.max_path_cells),
+      tour_paths_(c.map, tour_checker_, o_.path_resolution, o_.max_path_cells),
       frontier_(c.map.size(), 0),
       label_(c.map.size(), -1),
       visits_(c.map.size(), 0) {
   o_.validate("planner.frontier");
+  tour_checker_.setRobotPosition(kNowhere);
 }
 
 bool FrontierPlanner::isFrontier(size_t i) const {
@@ -69,36 +76,62 @@ void FrontierPlanner::removeCluster(int id) {
   if (it == clusters_.end()) return;
   for (uint32_t i : it->second.voxels) label_[i] = -1;
   clusters_.erase(it);
+  dropCosts(id);
+}
+
+void FrontierPlanner::dropCosts(int id) {
   for (auto p = pair_cost_.begin(); p != pair_cost_.end();)
     p = p->first.first == id || p->first.second == id ? pair_cost_.erase(p) : std::next(p);
 }
 
-void FrontierPlanner::addClusters(std::vector<uint32_t> voxels) {
-  Eigen::AlignedBox3i box;
-  for (uint32_t i : voxels) box.extend(Eigen::Vector3i(map_.voxelAt(i)));
-  const Eigen::Vector3i side = box.sizes() + Eigen::Vector3i::Ones();
-  int axis;
-  const int longest = side.maxCoeff(&axis);
-  if (longest * map_.voxelSize() > o_.max_cluster_extent && voxels.size() >= 2) {
-    // Halves along the longest side, at the middle of the box.
-    const double middle = 0.5 * (box.min()[axis] + box.max()[axis]);
-    std::vector<uint32_t> low, high;
-    for (uint32_t i : voxels) (map_.voxelAt(i)[axis] <= middle ? low : high).push_back(i);
-    addClusters(std::move(low));
-    addClusters(std::move(high));
-    return;
+void FrontierPlanner::addClusters(std::vector<uint32_t> voxels, std::map<std::vector<uint32_t>, Cluster>& replaced,
+                                  std::vector<int>& created) {
+  // Split across the principal axis where the spread along it is too wide (FUEL's splitting).
+  if (voxels.size() >= 2) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (uint32_t i : voxels) mean += core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
+    mean /= static_cast<double>(voxels.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (uint32_t i : voxels) {
+      const Eigen::Vector3d d = core::voxelCenter(map_.voxelAt(i), map_.voxelSize()) - mean;
+      covariance += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    const Eigen::Vector3d axis = solver.eigenvectors().col(2);  // the largest eigenvalue's
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (uint32_t i : voxels) {
+      const double s = (core::voxelCenter(map_.voxelAt(i), map_.voxelSize()) - mean).dot(axis);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    if (hi - lo > o_.max_cluster_extent) {
+      std::vector<uint32_t> low, high;
+      for (uint32_t i : voxels)
+        ((core::voxelCenter(map_.voxelAt(i), map_.voxelSize()) - mean).dot(axis) <= 0.0 ? low : high).push_back(i);
+      if (!low.empty() && !high.empty()) {
+        addClusters(std::move(low), replaced, created);
+        addClusters(std::move(high), replaced, created);
+        return;
+      }
+    }
   }
   if (static_cast<int>(voxels.size()) < o_.min_cluster_size) return;
+  std::sort(voxels.begin(), voxels.end());
   Cluster c;
-  c.id = next_id_++;
-  c.box = box;
-  for (uint32_t i : voxels) {
-    label_[i] = c.id;
-    c.centroid += core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
+  const auto same = replaced.find(voxels);
+  if (same != replaced.end()) {
+    c = std::move(same->second);
+    replaced.erase(same);
+  } else {
+    c.id = next_id_++;
+    for (uint32_t i : voxels) c.box.extend(Eigen::Vector3i(map_.voxelAt(i)));
+    for (uint32_t i : voxels) c.centroid += core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
+    c.centroid /= static_cast<double>(voxels.size());
+    c.voxels = std::move(voxels);
+    pending_.push_back(c.id);
+    created.push_back(c.id);
   }
-  c.centroid /= static_cast<double>(voxels.size());
-  c.voxels = std::move(voxels);
-  pending_.push_back(c.id);
+  for (uint32_t i : c.voxels) label_[i] = c.id;
   clusters_.emplace(c.id, std::move(c));
 }
 
@@ -107,17 +140,33 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
   if (std::isfinite(radius)) {
     lo = lo.cwiseMax(map_.index(center - Eigen::Vector3d::Constant(radius)));
     hi = hi.cwiseMin(map_.index(center + Eigen::Vector3d::Constant(radius)));
+    // What a collision check at a point of this box reads may have changed.
+    const Eigen::Vector3d grown = Eigen::Vector3d::Constant(radius + checker_.options().radius + 2.0 * map_.voxelSize());
+    const Eigen::AlignedBox3d changed(center - grown, center + grown);
+    tour_paths_.forget(changed);
+    for (auto p = pair_cost_.begin(); p != pair_cost_.end();)
+      p = p->second.searched.intersects(changed) ? pair_cost_.erase(p) : std::next(p);
+  } else {
+    tour_paths_.clear();
+    pair_cost_.clear();
   }
   const Eigen::AlignedBox3i region{Eigen::Vector3i(lo), Eigen::Vector3i(hi)};
-  // The clusters reaching into the region are rebuilt from scratch, with their voxels outside it.
+  // The clusters reaching into the region are rebuilt, with their voxels outside it; a rebuilt one
+  // with the same voxels is the same cluster.
   std::vector<uint32_t> candidates;
-  std::vector<int> touched;
-  for (const auto& [id, c] : clusters_)
-    if (c.box.intersects(region)) touched.push_back(id);
-  for (int id : touched) {
-    for (uint32_t i : clusters_.at(id).voxels)
+  std::map<std::vector<uint32_t>, Cluster> replaced;
+  std::vector<int> created;
+  for (auto it = clusters_.begin(); it != clusters_.end();) {
+    if (!it->second.box.intersects(region)) {
+      ++it;
+      continue;
+    }
+    for (uint32_t i : it->second.voxels) {
+      label_[i] = -1;
       if (!region.contains(Eigen::Vector3i(map_.voxelAt(i)))) candidates.push_back(i);
-    removeCluster(id);
+    }
+    replaced.emplace(it->second.voxels, std::move(it->second));
+    it = clusters_.erase(it);
   }
   for (int z = lo.z(); z <= hi.z(); ++z)
     for (int y = lo.y(); y <= hi.y(); ++y)
@@ -149,74 +198,157 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
           }
     }
     for (uint32_t i : component) label_[i] = -1;
-    addClusters(std::move(component));
+    addClusters(std::move(component), replaced, created);
+  }
+  // New clusters inherit the viewpoints of the replaced cluster they share most voxels with.
+  std::map<uint32_t, const Cluster*> old_owner;
+  for (const auto& [voxels, gone] : replaced) {
+    dropCosts(gone.id);
+    for (uint32_t i : voxels) old_owner[i] = &gone;
+  }
+  for (int id : created) {
+    Cluster& c = clusters_.at(id);
+    std::map<const Cluster*, int> shared;
+    for (uint32_t i : c.voxels) {
+      const auto it = old_owner.find(i);
+      if (it != old_owner.end()) ++shared[it->second];
+    }
+    const auto most = std::max_element(shared.begin(), shared.end(), [](const auto& a, const auto& b) {
+      return a.second < b.second || (a.second == b.second && a.first->id > b.first->id);
+    });
+    if (most != shared.end()) c.inherited = ready(*most->first) ? most->first->viewpoints : most->first->inherited;
   }
 }
 
+bool FrontierPlanner::targetObsolete() const {
+  // FUEL's "mostly covered": under half of the target's frontier voxels are still frontier.
+  if (target_cluster_ < 0 || clusters_.count(target_cluster_)) return false;
+  size_t left = 0;
+  for (uint32_t i : target_voxels_) left += frontier_[i];
+  return 2 * left < target_voxels_.size();
+}
+
+bool FrontierPlanner::inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  const core::VoxelIndex end = map_.index(to);
+  bool clear = true;
+  core::walkVoxels(from, to, map_.voxelSize(), [&](const core::VoxelIndex& v) {
+    if (v == end) return false;
+    if (!map_.contains(v) || caster_.blocks(map_.code(map_.linear(v)))) clear = false;
+    return clear;
+  });
+  return clear;
+}
+
+FrontierPlanner::Viewpoint FrontierPlanner::view(const Cluster& c, const Eigen::Vector3d& p) const {
+  const size_t n = c.voxels.size();
+  const size_t stride = std::max<size_t>(1, (n + static_cast<size_t>(o_.coverage_samples) - 1) / static_cast<size_t>(o_.coverage_samples));
+  std::vector<double> sums(static_cast<size_t>(caster_.sections()), 0.0);
+  size_t sampled = 0;
+  int section = 0;
+  for (size_t k = 0; k < n; k += stride) {
+    ++sampled;
+    const Eigen::Vector3d q = core::voxelCenter(map_.voxelAt(c.voxels[k]), map_.voxelSize());
+    const Eigen::Vector3d d = q - p;
+    if (!caster_.inView(d) || !inLineOfSight(p, q)) continue;
+    section = caster_.sectionOf(d.x(), d.y(), section);
+    sums[static_cast<size_t>(section)] += 1.0;
+  }
+  const ViewGain best = bestWindow(sums, window_, std::atan2(c.centroid.y() - p.y(), c.centroid.x() - p.x()));
+  return {p, best.yaw, best.gain * static_cast<double>(n) / static_cast<double>(std::max<size_t>(sampled, 1))};
+}
+
 void FrontierPlanner::evaluate(Cluster& c) {
-  ++c.evaluated;
-  const double r = o_.viewpoint_radius_min + (o_.viewpoint_radius_max - o_.viewpoint_radius_min) * rng_.uniform(0.0, 1.0);
-  const double a = rng_.uniform(-M_PI, M_PI);
+  // Candidate k: ring, angle and level, the rings staggered by half an angle step.
+  const int k = c.evaluated++;
+  const int level = k % o_.viewpoint_levels;
+  const int angle = k / o_.viewpoint_levels % o_.viewpoint_angles;
+  const int ring = k / (o_.viewpoint_levels * o_.viewpoint_angles);
+  const double r = o_.viewpoint_rings == 1 ? 0.5 * (o_.viewpoint_radius_min + o_.viewpoint_radius_max)
+                                           : o_.viewpoint_radius_min + (o_.viewpoint_radius_max - o_.viewpoint_radius_min) *
+                                                                           ring / (o_.viewpoint_rings - 1.0);
+  const double a = 2.0 * M_PI * (angle + 0.5 * (ring % 2)) / o_.viewpoint_angles;
   Eigen::Vector3d p = c.centroid + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  p.z() += (level - 0.5 * (o_.viewpoint_levels - 1)) * o_.viewpoint_level_spacing;
   const PlanningBounds& b = map_.bounds();
   const double margin = checker_.options().radius + map_.voxelSize();
   p.z() = std::clamp(p.z(), b.min.z() + margin, std::max(b.min.z() + margin, b.max.z() - margin));
-  if (!map_.containsPoint(p) || !checker_.isValid(p) || nearUnknown(p)) return;
-  std::vector<double> sums(static_cast<size_t>(caster_.sections()), 0.0);
-  visible_.clear();
-  caster_.cast(p, kNoValue, false, sums.data(), &visible_);
-  for (const VisibleVoxel& v : visible_)
-    if (label_[v.index] == c.id) sums[v.section] += v.weight;
-  const ViewGain view = bestWindow(sums, window_, std::atan2(c.centroid.y() - p.y(), c.centroid.x() - p.x()));
-  if (!c.best || view.gain > c.best->coverage) c.best = Viewpoint{p, view.yaw, view.gain};
+  if (!map_.containsPoint(p) || !tour_checker_.isValid(p) || nearUnknown(p)) return;
+  const Viewpoint v = view(c, p);
+  if (v.coverage < o_.min_coverage) return;
+  const auto at = std::upper_bound(c.viewpoints.begin(), c.viewpoints.end(), v,
+                                   [](const Viewpoint& x, const Viewpoint& y) { return x.coverage > y.coverage; });
+  c.viewpoints.insert(at, v);
+  if (static_cast<int>(c.viewpoints.size()) > o_.viewpoints_kept) c.viewpoints.pop_back();
 }
 
 void FrontierPlanner::spend(int budget) {
-  for (int k = 0; k < budget && !pending_.empty(); ++k) {
+  for (int k = 0; k < budget && !pending_.empty();) {
     const auto it = clusters_.find(pending_.front());
-    if (it == clusters_.end()) {
+    if (it == clusters_.end() || ready(it->second)) {  // a removed or finished cluster costs nothing
       pending_.pop_front();
-      --k;  // a removed cluster costs nothing
       continue;
     }
     evaluate(it->second);
     ++spent_;
-    if (it->second.evaluated >= o_.viewpoint_samples) pending_.pop_front();
+    ++k;
+    if (ready(it->second)) {  // its own viewpoints from now on: the costs of the inherited ones go
+      it->second.inherited.clear();
+      dropCosts(it->first);
+    }
   }
 }
 
-double FrontierPlanner::pathCost(const std::vector<dynamics::Waypoint>& path) const {
-  double t = 0.0;
-  for (size_t k = 1; k < path.size(); ++k) t += dynamics::segmentTime(path[k - 1], path[k], options_.limits);
-  return t;
+double FrontierPlanner::legCost(double length, double yaw_from, double yaw_to) const {
+  return std::max(length / options_.limits.v_max,
+                  std::abs(dynamics::angleDifference(yaw_to, yaw_from)) / options_.limits.yaw_rate_max);
+}
+
+double FrontierPlanner::pathLength(const std::vector<Eigen::Vector3d>& points) const {
+  double length = 0.0;
+  for (size_t k = 1; k < points.size(); ++k) length += (points[k] - points[k - 1]).norm();
+  return length;
+}
+
+double FrontierPlanner::pairCost(int from, int to) {
+  const std::pair<int, int> key{from, to};
+  auto it = pair_cost_.find(key);
+  if (it == pair_cost_.end()) {
+    const Viewpoint& a = targetViewpoints(clusters_.at(from)).front();
+    const Viewpoint& b = targetViewpoints(clusters_.at(to)).front();
+    const auto path = tour_paths_.find(a.position, b.position);
+    it = pair_cost_.emplace(key, PairCost{path ? legCost(pathLength(*path), a.yaw, b.yaw) : kNoPathCost,
+                                          tour_paths_.searched()})
+             .first;
+  }
+  return it->second.cost;
 }
 
 std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eigen::Vector3d>& points,
                                                            double start_yaw, double end_yaw) const {
-  // Between the ends the camera looks where the robot goes. Where the collision mode lets the robot
-  // fly through space no sensor has seen (predicted free), it also turns to face each way before it
-  // flies and only turns to the view on arrival: it then stays in the measured part of the map as
-  // long as it faces the direction of travel (the paper's discussion of optimistic planning), where
-  // turning while flying would take it sideways into unseen space.
-  std::vector<dynamics::Waypoint> out{{points.front(), start_yaw}};
-  const auto turn_to = [&out](double yaw, bool view) {
-    if (std::abs(dynamics::angleDifference(yaw, out.back().yaw)) > 1e-6) out.push_back({out.back().position, yaw, view});
+  // The camera looks where the robot goes: along each leg it faces the leg's heading, turning to the
+  // next heading (or, on the last leg, to the view) only within the distance the turn (on its ramp)
+  // takes at full speed before the corner, and to the first heading as early. Each yaw is a key the trajectory
+  // keeps (a view), so that space the path enters is in front of the camera when it is entered.
+  const dynamics::RampLimits& l = options_.limits;
+  const auto turn_distance = [&](double from, double to) {
+    return l.v_max * dynamics::RampProfile(dynamics::angleDifference(to, from), 0.0, l.yaw_rate_max, l.yaw_accel_max).duration();
   };
+  std::vector<dynamics::Waypoint> out{{points.front(), start_yaw, false}};
+  double yaw = start_yaw;
   for (size_t k = 1; k < points.size(); ++k) {
-    const Eigen::Vector3d d = points[k] - points[k - 1];
-    const double heading = d.head<2>().norm() > 1e-9 ? std::atan2(d.y(), d.x()) : out.back().yaw;
+    const Eigen::Vector3d a = points[k - 1], d = points[k] - a;
+    const double length = d.norm();
+    const double h = heading(d, yaw);
     const bool last = k + 1 == points.size();
-    if (look_before_flying_) {
-      turn_to(heading, false);
-      out.push_back({points[k], heading, false});
-    } else {
-      // Only the viewpoint at the end is a view; the A* points before it are passed through.
-      out.push_back({points[k], last ? end_yaw : heading, last});
+    const double next = last ? end_yaw : heading(points[k + 1] - points[k], h);
+    if (length > 1e-9) {
+      const double early = std::min(0.5 * length, turn_distance(yaw, h));
+      const double late = std::min(0.5 * length, turn_distance(h, next));
+      if (early > 1e-6 && early < length - late) out.push_back({a + d * (early / length), h, true});
+      if (late > 1e-6 && length - late > early + 1e-6) out.push_back({a + d * ((length - late) / length), h, true});
     }
-  }
-  if (look_before_flying_) {
-    turn_to(end_yaw, true);
-    out.back().view = true;
+    out.push_back({points[k], next, true});
+    yaw = next;
   }
   return out;
 }
@@ -226,76 +358,134 @@ std::vector<int> FrontierPlanner::order(const std::vector<int>& targets, const s
   std::vector<std::vector<double>> cost(n, std::vector<double>(n, 0.0));
   for (size_t j = 1; j < n; ++j) cost[0][j] = robot_costs[j - 1];
   for (size_t i = 1; i < n; ++i)
-    for (size_t j = 1; j < n; ++j) {
-      if (i == j) continue;
-      const std::pair<int, int> key{targets[i - 1], targets[j - 1]};
-      auto it = pair_cost_.find(key);
-      if (it == pair_cost_.end()) {
-        const Viewpoint& a = *clusters_.at(key.first).best;
-        const Viewpoint& b = *clusters_.at(key.second).best;
-        const auto path = paths_.find(a.position, b.position);
-        it = pair_cost_.emplace(key, path ? pathCost(waypoints(*path, a.yaw, b.yaw)) : kNoPathCost).first;
-      }
-      cost[i][j] = it->second;
-    }
+    for (size_t j = 1; j < n; ++j)
+      if (i != j) cost[i][j] = pairCost(targets[i - 1], targets[j - 1]);
   const std::vector<int> tour = solveOpenAtsp(cost);
   std::vector<int> out;
   for (size_t k = 1; k < tour.size(); ++k) out.push_back(targets[static_cast<size_t>(tour[k] - 1)]);
   return out;
 }
 
+size_t FrontierPlanner::refine(const std::vector<int>& tour, const std::vector<std::vector<double>>& first_costs) const {
+  // Layered shortest path: layer 0 the first cluster's viewpoints (costs from the robot along their
+  // paths), then each next cluster's viewpoints with straight-line leg costs (a lower bound).
+  const size_t layers = std::min(tour.size(), static_cast<size_t>(o_.refine_clusters));
+  std::vector<double> best = first_costs[0];
+  std::vector<size_t> origin(best.size());
+  for (size_t j = 0; j < origin.size(); ++j) origin[j] = j;
+  const std::vector<Viewpoint>* previous = &targetViewpoints(clusters_.at(tour[0]));
+  for (size_t layer = 1; layer < layers; ++layer) {
+    const std::vector<Viewpoint>& here = targetViewpoints(clusters_.at(tour[layer]));
+    std::vector<double> next(here.size(), std::numeric_limits<double>::infinity());
+    std::vector<size_t> next_origin(here.size(), 0);
+    for (size_t j = 0; j < here.size(); ++j)
+      for (size_t i = 0; i < previous->size(); ++i) {
+        const Viewpoint& a = (*previous)[i];
+        const double c = best[i] + legCost((here[j].position - a.position).norm(), a.yaw, here[j].yaw);
+        if (c < next[j]) {
+          next[j] = c;
+          next_origin[j] = origin[i];
+        }
+      }
+    best = std::move(next);
+    origin = std::move(next_origin);
+    previous = &here;
+  }
+  return origin[static_cast<size_t>(std::min_element(best.begin(), best.end()) - best.begin())];
+}
+
 std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoint& state) {
   const dynamics::Waypoint from{state.position, state.yaw};
   robot_ = from;
-  // A cluster the robot has looked at from its viewpoint and that is still there.
-  if (target_final_ && clusters_.count(target_cluster_)) {
-    bool exhausted = false;
-    for (uint32_t i : clusters_.at(target_cluster_).voxels) exhausted |= ++visits_[i] >= o_.max_visits;
-    if (exhausted) {
-      for (uint32_t i : clusters_.at(target_cluster_).voxels) frontier_[i] = 0;
-      removeCluster(target_cluster_);
-    }
+  // A cluster whose best viewpoint the robot is at (in position and in view) and that is still
+  // there: its unknown side may not be visible from anywhere. It counts a visit, and this step goes
+  // elsewhere if anywhere else is worth it.
+  const double half_view = M_PI * window_ / caster_.sections();
+  std::vector<int> visited, exhausted;
+  for (auto& [id, c] : clusters_) {
+    const std::vector<Viewpoint>& views = targetViewpoints(c);
+    if (views.empty() || (from.position - views.front().position).norm() > o_.visit_distance ||
+        std::abs(dynamics::angleDifference(from.yaw, views.front().yaw)) > half_view)
+      continue;
+    visited.push_back(id);
+    bool used_up = false;
+    for (uint32_t i : c.voxels) used_up |= ++visits_[i] >= o_.max_visits;
+    if (used_up) exhausted.push_back(id);
+  }
+  for (int id : exhausted) {
+    for (uint32_t i : clusters_.at(id).voxels) frontier_[i] = 0;
+    removeCluster(id);
   }
   target_cluster_ = -1;
-  target_final_ = false;
 
   data_ = PlanningData();
   data_.kind = options_.kind;
   std::vector<std::pair<double, int>> nearest;
-  for (const auto& [id, c] : clusters_) {
+  for (auto& [id, c] : clusters_) {
     FrontierClusterData cd{id, c.centroid, {}};
     for (uint32_t i : c.voxels) cd.voxels.push_back(core::voxelCenter(map_.voxelAt(i), map_.voxelSize()));
     data_.clusters.push_back(std::move(cd));
-    if (c.best && c.best->coverage >= o_.min_coverage && checker_.isValid(c.best->position))
-      nearest.push_back({(c.best->position - from.position).norm(), id});
+    std::vector<Viewpoint>& views = ready(c) ? c.viewpoints : c.inherited;
+    if (views.empty()) continue;
+    // Viewpoints the map has since made unsafe are dropped; their pair costs go with the best one.
+    const Viewpoint best = views.front();
+    views.erase(std::remove_if(views.begin(), views.end(),
+                               [&](const Viewpoint& v) { return !tour_checker_.isValid(v.position) || nearUnknown(v.position); }),
+                views.end());
+    if (views.empty() || views.front().position != best.position) dropCosts(id);
+    if (!views.empty()) nearest.push_back({(views.front().position - from.position).norm(), id});
   }
+  const auto was_visited = [&](const auto& n) { return std::count(visited.begin(), visited.end(), n.second) > 0; };
+  if (!std::all_of(nearest.begin(), nearest.end(), was_visited))
+    nearest.erase(std::remove_if(nearest.begin(), nearest.end(), was_visited), nearest.end());
   std::sort(nearest.begin(), nearest.end());
   if (static_cast<int>(nearest.size()) > o_.max_targets) nearest.resize(static_cast<size_t>(o_.max_targets));
 
   // Paths from the robot; the cache of open cells holds for this robot position only.
   paths_.clear();
-  pair_cost_.clear();
+  const double speed = state.velocity.norm();
+  const auto robot_cost = [&](const std::vector<Eigen::Vector3d>& points, double yaw) {
+    double c = legCost(pathLength(points), from.yaw, yaw);
+    if (speed > 1e-6 && points.size() > 1 && (points[1] - points[0]).norm() > 1e-9) {
+      const double cosine = state.velocity.dot(points[1] - points[0]) / (speed * (points[1] - points[0]).norm());
+      c += o_.direction_weight * std::acos(std::clamp(cosine, -1.0, 1.0));
+    }
+    return c;
+  };
   std::vector<int> reachable;
   std::vector<double> costs;
-  std::map<int, std::vector<dynamics::Waypoint>> paths;
+  std::map<int, std::vector<Eigen::Vector3d>> paths;
+  std::vector<int> unreachable;
   for (const auto& [distance, id] : nearest) {
-    const Viewpoint& vp = *clusters_.at(id).best;
+    const Viewpoint& vp = targetViewpoints(clusters_.at(id)).front();
     const auto points = paths_.find(from.position, vp.position);
     PlanningCandidate candidate{id, -1, id, vp.position, vp.yaw, vp.coverage, 0.0, 0.0};
     if (points) {
-      paths[id] = waypoints(*points, from.yaw, vp.yaw);
-      candidate.cost = pathCost(paths[id]);
+      candidate.cost = robot_cost(*points, vp.yaw);
       candidate.utility = vp.coverage / std::max(candidate.cost, 1e-9);
+      paths[id] = *points;
       reachable.push_back(id);
       costs.push_back(candidate.cost);
+    } else if (++clusters_.at(id).unreachable >= o_.max_unreachable) {
+      unreachable.push_back(id);
     }
     data_.candidates.push_back(candidate);
   }
+  for (int id : unreachable) {  // its best viewpoint is never retried forever: the next best takes over
+    Cluster& c = clusters_.at(id);
+    std::vector<Viewpoint>& views = ready(c) ? c.viewpoints : c.inherited;
+    views.erase(views.begin());
+    c.unreachable = 0;
+    dropCosts(id);
+  }
   if (reachable.empty()) return std::nullopt;
 
-  int chosen = reachable.front();
+  int chosen = reachable[static_cast<size_t>(std::min_element(costs.begin(), costs.end()) - costs.begin())];
+  std::vector<Eigen::Vector3d> points = paths.at(chosen);
+  Viewpoint vp = targetViewpoints(clusters_.at(chosen)).front();
   if (o_.ordering == "tour") {
-    // The tour_size cheapest to reach, in FUEL's order.
+    // The tour_size cheapest to reach, in FUEL's order; then the first cluster's viewpoint refined
+    // with the next clusters'.
     std::vector<size_t> by_cost(reachable.size());
     for (size_t k = 0; k < by_cost.size(); ++k) by_cost[k] = k;
     std::stable_sort(by_cost.begin(), by_cost.end(), [&](size_t a, size_t b) { return costs[a] < costs[b]; });
@@ -308,34 +498,42 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     }
     data_.tour = order(targets, robot_costs);
     chosen = data_.tour.front();
-  } else {
-    const size_t cheapest = static_cast<size_t>(std::min_element(costs.begin(), costs.end()) - costs.begin());
-    chosen = reachable[cheapest];
+    const std::vector<Viewpoint>& views = targetViewpoints(clusters_.at(chosen));
+    std::vector<std::vector<double>> first_costs(1);
+    std::vector<std::optional<std::vector<Eigen::Vector3d>>> first_paths;
+    for (const Viewpoint& v : views) {
+      first_paths.push_back(&v == &views.front() ? std::optional(paths.at(chosen)) : paths_.find(from.position, v.position));
+      first_costs[0].push_back(first_paths.back() ? robot_cost(*first_paths.back(), v.yaw) : std::numeric_limits<double>::infinity());
+    }
+    const size_t pick = refine(data_.tour, first_costs);
+    points = *first_paths[pick];
+    vp = views[pick];
   }
   data_.chosen = chosen;
 
-  std::vector<dynamics::Waypoint> path = paths.at(chosen);
-  const Viewpoint& vp = *clusters_.at(chosen).best;
-  PlannerTarget target{{}, 0.0, vp.coverage, pathCost(path)};
-  target.utility = vp.coverage / std::max(target.cost, 1e-9);
+  PlannerTarget target{{}, 0.0, vp.coverage, 0.0};
   target_cluster_ = chosen;
-  target_final_ = true;
+  target_ = vp;
+  target_voxels_ = clusters_.at(chosen).voxels;
+  double end_yaw = vp.yaw;
   if (o_.horizon > 0.0) {
     // Receding horizon: the first `horizon` metres, facing the way on.
     double left = o_.horizon;
-    for (size_t k = 1; k < path.size(); ++k) {
-      const Eigen::Vector3d d = path[k].position - path[k - 1].position;
+    for (size_t k = 1; k < points.size(); ++k) {
+      const Eigen::Vector3d d = points[k] - points[k - 1];
       if (d.norm() <= left) {
         left -= d.norm();
         continue;
       }
-      path[k] = {path[k - 1].position + d * (left / d.norm()), std::atan2(d.y(), d.x())};
-      path.resize(k + 1);
-      target_final_ = false;
+      points[k] = points[k - 1] + d * (left / d.norm());
+      points.resize(k + 1);
+      end_yaw = heading(d, vp.yaw);
       break;
     }
   }
-  target.path = std::move(path);
+  target.cost = robot_cost(points, end_yaw);
+  target.utility = vp.coverage / std::max(target.cost, 1e-9);
+  target.path = waypoints(points, from.yaw, end_yaw);
   return target;
 }
 
@@ -355,6 +553,8 @@ void FrontierPlanner::setParameter(const std::string& name, const std::string& v
   changed.validate("planner.frontier");
   o_ = changed;
   paths_.configure(o_.path_resolution, o_.max_path_cells);
+  tour_paths_.configure(o_.path_resolution, o_.max_path_cells);
+  pair_cost_.clear();
 }
 
 std::unique_ptr<PlannerBackend> makeFrontierBackend(const PlannerContext& context) {

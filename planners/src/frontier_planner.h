@@ -1,8 +1,9 @@
 #pragma once
-// The `frontier` kind's back-end (the frontier definition, clustering, viewpoints and ordering are
-// described with its options in frontier_options.h). State kept between steps, all derived from the
-// planning map: a frontier flag and a cluster label per voxel, the clusters with their viewpoints,
-// and the queue of clusters whose viewpoints are still to be evaluated (the budget drains it).
+// The `frontier` kind's back-end (the frontier definition, clusters, viewpoints, costs and ordering
+// are described with its options in frontier_options.h). State kept between steps, all derived from
+// the planning map: a frontier flag and a cluster label per voxel, the clusters with their kept
+// viewpoints, the queue of clusters whose candidates are still to be evaluated (the budget drains
+// it), and the cost cache between clusters with the box each cost's path search read.
 #include <deque>
 #include <map>
 #include <memory>
@@ -23,15 +24,24 @@ class FrontierPlanner final : public PlannerBackend {
   struct Viewpoint {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     double yaw = 0.0;
-    double coverage = 0.0;  // frontier voxels of the cluster in view (weighted as the gains' counts)
+    double coverage = 0.0;  // cluster voxels in view (estimated from the sampled ones)
   };
   struct Cluster {
     int id = -1;
-    std::vector<uint32_t> voxels;  // linear indices in the planning map
+    std::vector<uint32_t> voxels;  // linear indices in the planning map, ascending
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     Eigen::AlignedBox3i box;       // of the voxel indices
-    int evaluated = 0;             // viewpoint samples evaluated
-    std::optional<Viewpoint> best;
+    int evaluated = 0;             // candidates evaluated
+    std::vector<Viewpoint> viewpoints;  // the best first, at most viewpoints_kept
+    // Until its own candidates are all evaluated, a cluster that replaced others flies to the
+    // viewpoints of the one it shares most voxels with (a frontier seen a little more stays a goal).
+    std::vector<Viewpoint> inherited;
+    int unreachable = 0;           // path searches from the robot that failed
+  };
+  // A cached cost between the best viewpoints of two clusters, and what its path search read.
+  struct PairCost {
+    double cost = 0.0;
+    Eigen::AlignedBox3d searched;
   };
 
   explicit FrontierPlanner(const PlannerContext& context);
@@ -41,47 +51,65 @@ class FrontierPlanner final : public PlannerBackend {
   size_t spent() const override { return spent_; }
   void mapChanged(const Eigen::Vector3d& center, double radius) override;
   std::optional<PlannerTarget> next(const dynamics::TrajectoryPoint& state) override;
+  bool targetObsolete() const override;
   PlanningData data() const override { return data_; }
   std::map<std::string, std::string> parameters() const override;
   void setParameter(const std::string& name, const std::string& value) override;
 
   const std::map<int, Cluster>& clusters() const { return clusters_; }
   bool frontier(size_t voxel) const { return frontier_[voxel] != 0; }
+  bool ready(const Cluster& c) const { return c.evaluated >= o_.candidates(); }
+  // The viewpoints a target may be chosen from: its own once ready, else those it inherited.
+  const std::vector<Viewpoint>& targetViewpoints(const Cluster& c) const { return ready(c) ? c.viewpoints : c.inherited; }
+  // The cost between two clusters' best viewpoints (cached, or searched and cached now).
+  double pairCost(int from, int to);
+  const std::map<std::pair<int, int>, PairCost>& pairCosts() const { return pair_cost_; }
 
  private:
   bool isFrontier(size_t voxel) const;
   // Whether a voxel whose centre lies within viewpoint_clearance of `p` is unknown in the view.
   bool nearUnknown(const Eigen::Vector3d& p) const;
   void removeCluster(int id);
-  void addClusters(std::vector<uint32_t> voxels);
+  void dropCosts(int id);  // the cached costs from and to a cluster
+  // Splits a component and files its parts: parts equal to one of `replaced` keep that cluster.
+  // `created` receives the ids of new clusters.
+  void addClusters(std::vector<uint32_t> voxels, std::map<std::vector<uint32_t>, Cluster>& replaced,
+                   std::vector<int>& created);
   void evaluate(Cluster& cluster);
-  double pathCost(const std::vector<dynamics::Waypoint>& path) const;
+  // Coverage and yaw of a candidate position for a cluster (coverage 0 where nothing is in view).
+  Viewpoint view(const Cluster& cluster, const Eigen::Vector3d& p) const;
+  bool inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  double legCost(double length, double yaw_from, double yaw_to) const;
+  double pathLength(const std::vector<Eigen::Vector3d>& points) const;
   std::vector<dynamics::Waypoint> waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
                                             double end_yaw) const;
   std::vector<int> order(const std::vector<int>& targets, const std::vector<double>& robot_costs);
+  // The viewpoint of the tour's first cluster that the layered shortest path over the first
+  // refine_clusters clusters' viewpoints starts with.
+  size_t refine(const std::vector<int>& tour, const std::vector<std::vector<double>>& first_costs) const;
 
   const ExplorationPlannerOptions& options_;
   FrontierOptions o_;
   const PlanningMap& map_;
   const CollisionChecker& checker_;
-  core::Rng& rng_;
+  CollisionChecker tour_checker_;  // the same checks without the clearing sphere: costs depend on the map only
   bool predicted_is_known_;
-  bool look_before_flying_;  // the collision mode flies through unmeasured (predicted free) space
   RayCaster caster_;
   int window_;
-  GridPathFinder paths_;
+  GridPathFinder paths_;       // from the robot (its clearing sphere counts): cleared at every next()
+  GridPathFinder tour_paths_;  // between viewpoints: cells forgotten where the map changed
   std::vector<uint8_t> frontier_;
   std::vector<int32_t> label_;
   std::vector<uint8_t> visits_;
   std::map<int, Cluster> clusters_;
   std::deque<int> pending_;
-  std::map<std::pair<int, int>, double> pair_cost_;  // between clusters' viewpoints, for the tour
+  std::map<std::pair<int, int>, PairCost> pair_cost_;
   int next_id_ = 0;
   size_t spent_ = 0;
   dynamics::Waypoint robot_;
-  int target_cluster_ = -1;  // the cluster the last motion went to view
-  bool target_final_ = false;  // the last motion ended at its viewpoint (not cut at the horizon)
-  std::vector<VisibleVoxel> visible_;
+  int target_cluster_ = -1;      // the cluster the last motion went to view
+  Viewpoint target_;             // its viewpoint
+  std::vector<uint32_t> target_voxels_;  // its frontier voxels then
   PlanningData data_;
 };
 

@@ -4,6 +4,7 @@
 #include <iterator>
 #include <set>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "scx/core/error.h"
@@ -366,10 +367,15 @@ TEST(Mission, ReplayRefusesARecordingOfAnotherSetup) {
 }
 
 // Continuous flight (planner.execution.replan: ahead with the `ceres` back-end) on the default
-// world, with and without shortcut paths: at every switch the new trajectory starts where the
-// robot's reference is, and the velocity jumps no more than a_max allows between the samples on
-// either side; every trajectory keeps the limits by its own samples; no sample touches the world.
-class FlyingAhead : public ::testing::TestWithParam<bool> {};
+// world: the tree with and without shortcut paths, and the frontier planner replanning while it flies
+// (as frontier_tsdf.yaml). At every switch the new trajectory starts where the robot's reference is,
+// and the velocity jumps no more than a_max allows between the samples on either side; every
+// trajectory keeps the limits by its own samples; no sample touches the world.
+struct FlightCase {
+  const char* name;
+  std::vector<std::string> sets;
+};
+class FlyingAhead : public ::testing::TestWithParam<FlightCase> {};
 
 TEST_P(FlyingAhead, IsContinuousWithinTheLimitsAndCollisionFree) {
   const Scenario sc = scenario(R"(
@@ -384,7 +390,7 @@ planner:
   execution: {replan: ahead}
 mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
 )",
-                               {std::string("planner.execution.shortcut=") + (GetParam() ? "true" : "false")});
+                               GetParam().sets);
   const auto r = Mission(sc).run();
   ASSERT_FALSE(r.collision_time.has_value());
   const auto& limits = sc.planner.limits;
@@ -408,19 +414,24 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
     const double t = r.nbvs[m].time;
     if (t >= before.endTime()) continue;  // the last motion was flown to its end: no switch
     ++switches;
-    EXPECT_TRUE(samples.front().position.isApprox(before.sample(t).position, 1e-9)) << "switch at " << t;
+    const std::string what = fmt::format("switch at {} to a {} motion by {} (fallback {})", t,
+                                         planners::toString(r.nbvs[m].kind), r.nbvs[m].backend,
+                                         planners::toString(r.nbvs[m].fallback));
+    EXPECT_TRUE(samples.front().position.isApprox(before.sample(t).position, 1e-9)) << what;
     // The last sample of the old trajectory before t and the first of the new one after it.
     const auto& old_samples = before.samples();
     const auto last = std::prev(std::upper_bound(old_samples.begin(), old_samples.end(), t,
                                                  [](double x, const auto& s) { return x < s.time; }));
     const auto next = std::find_if(samples.begin(), samples.end(), [&](const auto& s) { return s.time > t; });
     ASSERT_NE(next, samples.end());
-    EXPECT_LE((next->velocity - last->velocity).norm(), limits.a_max * (next->time - last->time) + kSlack)
-        << "switch at " << t;
+    EXPECT_LE((next->velocity - last->velocity).norm(), limits.a_max * (next->time - last->time) + kSlack) << what;
   }
   EXPECT_GT(switches, 3) << "the robot planned ahead";
   EXPECT_GT(refined, 3) << "the ceres back-end flew";
 }
 
-INSTANTIATE_TEST_SUITE_P(Mission, FlyingAhead, ::testing::Bool(),
-                         [](const auto& info) { return info.param ? "Shortcut" : "ThroughEveryNode"; });
+INSTANTIATE_TEST_SUITE_P(Mission, FlyingAhead,
+                         ::testing::Values(FlightCase{"TreeThroughEveryNode", {"planner.execution.shortcut=false"}},
+                                           FlightCase{"TreeShortcut", {"planner.execution.shortcut=true"}},
+                                           FlightCase{"Frontier", {"planner.kind=frontier", "planner.execution.replan_period=1.5"}}),
+                         [](const auto& info) { return std::string(info.param.name); });

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <set>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "../../planners/src/atsp.h"
@@ -23,6 +24,9 @@ using scx::planners::PlanningMap;
 namespace {
 
 constexpr double kVoxel = 0.1;
+// Bounds on the open ATSP heuristic's gaps to the optimum, a little above those it reaches at seed 3
+// (TheHeuristicStaysNearTheExactOptimum).
+constexpr double kMeanGap = 0.005, kWorstGap = 0.05;
 
 PlanningMap box(VoxelState state, Source source) {
   scx::planners::PlanningBounds b;
@@ -88,6 +92,23 @@ PlanningMap twoPockets() {
   return map;
 }
 
+// The spread of voxel centres along their principal axis.
+double principalSpread(const PlanningMap& map, const std::vector<uint32_t>& voxels) {
+  std::vector<Eigen::Vector3d> p;
+  for (uint32_t i : voxels) p.push_back(scx::core::voxelCenter(map.voxelAt(i), map.voxelSize()));
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& q : p) mean += q / static_cast<double>(p.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& q : p) covariance += (q - mean) * (q - mean).transpose();
+  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(2);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& q : p) {
+    lo = std::min(lo, (q - mean).dot(axis));
+    hi = std::max(hi, (q - mean).dot(axis));
+  }
+  return hi - lo;
+}
+
 }  // namespace
 
 TEST(OpenAtsp, HeldKarpMatchesBruteForce) {
@@ -129,6 +150,28 @@ TEST(OpenAtsp, TheHeuristicVisitsEveryNodeNoWorseThanNearestNeighbour) {
     nn.push_back(best);
   }
   EXPECT_LE(scx::planners::tourCost(c, order), scx::planners::tourCost(c, nn) + 1e-9);
+}
+
+// The heuristic against Held-Karp's optimum on random instances as large as the exact solver takes.
+TEST(OpenAtsp, TheHeuristicStaysNearTheExactOptimum) {
+  scx::core::Rng rng(3);
+  double sum = 0.0, worst = 0.0;
+  int instances = 0;
+  for (int n = 4; n <= scx::planners::kExactNodes; ++n)
+    for (int trial = 0; trial < 20; ++trial) {
+      const auto c = randomMatrix(n, rng);
+      const double optimum = scx::planners::tourCost(c, scx::planners::exactOpenAtsp(c));
+      const std::vector<int> order = scx::planners::heuristicOpenAtsp(c);
+      ASSERT_EQ(std::set<int>(order.begin(), order.end()).size(), static_cast<size_t>(n));
+      const double gap = scx::planners::tourCost(c, order) / optimum - 1.0;
+      ASSERT_GE(gap, -1e-12);
+      sum += gap;
+      worst = std::max(worst, gap);
+      ++instances;
+    }
+  std::printf("open ATSP heuristic: mean gap %.4f, worst %.4f over %d instances\n", sum / instances, worst, instances);
+  EXPECT_LE(sum / instances, kMeanGap);
+  EXPECT_LE(worst, kWorstGap);
 }
 
 TEST(GridPath, GoesAroundAWallThroughItsGapOnly) {
@@ -184,8 +227,7 @@ TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
     size_t clustered = 0;
     for (const auto& [id, c] : rig.planner->clusters()) {
       clustered += c.voxels.size();
-      const Eigen::Vector3i side = c.box.sizes() + Eigen::Vector3i::Ones();
-      EXPECT_LE(side.maxCoeff() * kVoxel, rig.options.frontier.max_cluster_extent + 1e-9);
+      EXPECT_LE(principalSpread(map, c.voxels), rig.options.frontier.max_cluster_extent + 1e-9);
     }
     EXPECT_EQ(clustered, frontier) << definition;  // every cluster is larger than min_cluster_size here
   }
@@ -242,7 +284,9 @@ TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
   }
 }
 
-TEST(Frontier, WhereUnseenSpaceIsTraversableItFacesEachWayBeforeFlying) {
+// Along every leg the camera faces the way it flies, but within the distance a turn takes at full
+// speed of the leg's ends: where the path enters unseen space (optimistic planning), it is in view.
+TEST(Frontier, TheCameraFacesEachLegButNearItsEnds) {
   const PlanningMap map = twoPockets();
   Rig rig(map, "measured", "greedy", "optimistic");
   const Eigen::Vector3d robot(0.5, 2.0, 1.2);
@@ -253,22 +297,27 @@ TEST(Frontier, WhereUnseenSpaceIsTraversableItFacesEachWayBeforeFlying) {
   const auto target = rig.planner->next(scx::dynamics::TrajectoryPoint::atRest(0.0, robot, start_yaw));
   ASSERT_TRUE(target.has_value());
   const auto& path = target->path;
-  int flown = 0;
+  const scx::dynamics::RampLimits& limits = rig.options.limits;
+  double facing = 0.0, length = 0.0, turns = 0.0;
   for (size_t k = 1; k < path.size(); ++k) {
     const Eigen::Vector3d d = path[k].position - path[k - 1].position;
-    if (d.head<2>().norm() < 1e-9) continue;  // a turn in place
-    ++flown;
+    ASSERT_GT(d.head<2>().norm(), 1e-9) << "no turn in place";
     const double heading = std::atan2(d.y(), d.x());
-    EXPECT_NEAR(scx::dynamics::angleDifference(path[k - 1].yaw, heading), 0.0, 1e-9) << "segment " << k;
-    EXPECT_NEAR(scx::dynamics::angleDifference(path[k].yaw, heading), 0.0, 1e-9) << "segment " << k;
+    length += d.norm();
+    if (std::abs(scx::dynamics::angleDifference(path[k - 1].yaw, heading)) < 1e-9 &&
+        std::abs(scx::dynamics::angleDifference(path[k].yaw, heading)) < 1e-9)
+      facing += d.norm();
+    else
+      turns += limits.v_max * std::abs(scx::dynamics::angleDifference(path[k].yaw, path[k - 1].yaw)) / limits.yaw_rate_max;
+    EXPECT_TRUE(path[k].view) << "every yaw is a key the trajectory keeps";
   }
-  EXPECT_GE(flown, 1);
+  EXPECT_GT(facing, 0.0);
+  EXPECT_NEAR(facing + (length - facing), length, 1e-9);
+  EXPECT_LE(length - facing, turns + 1e-9);
   EXPECT_EQ(path.front().yaw, start_yaw);
-  const auto data = rig.planner->data();
-  const auto& chosen = rig.planner->clusters().at(data.chosen);
-  ASSERT_TRUE(chosen.best.has_value());
-  EXPECT_NEAR(scx::dynamics::angleDifference(path.back().yaw, chosen.best->yaw), 0.0, 1e-9);
-  EXPECT_TRUE(path.back().view);
+  const auto& chosen = rig.planner->clusters().at(rig.planner->data().chosen);
+  ASSERT_FALSE(chosen.viewpoints.empty());
+  EXPECT_NEAR(scx::dynamics::angleDifference(path.back().yaw, chosen.viewpoints.front().yaw), 0.0, 1e-9);
 }
 
 TEST(Frontier, ViewpointsKeepTheirClearanceFromUnknownSpace) {
@@ -277,7 +326,7 @@ TEST(Frontier, ViewpointsKeepTheirClearanceFromUnknownSpace) {
   for (size_t i = 0; i < map.size(); ++i)
     if (scx::planners::codeState(map.code(i)) == VoxelState::Unknown)
       unknown.push_back(scx::core::voxelCenter(map.voxelAt(i), map.voxelSize()));
-  // The clusters' best viewpoints, each with its least distance to an unknown voxel's centre.
+  // The clusters' viewpoints, each with its least distance to an unknown voxel's centre.
   const auto viewpoints = [&](double clearance) {
     Rig rig(map);
     rig.planner->setParameter("viewpoint_clearance", std::to_string(clearance));
@@ -287,9 +336,9 @@ TEST(Frontier, ViewpointsKeepTheirClearanceFromUnknownSpace) {
     rig.planner->spend(100000);
     std::vector<double> least;
     for (const auto& [id, c] : rig.planner->clusters())
-      if (c.best) {
+      for (const auto& v : c.viewpoints) {
         least.push_back(INFINITY);
-        for (const auto& u : unknown) least.back() = std::min(least.back(), (c.best->position - u).norm());
+        for (const auto& u : unknown) least.back() = std::min(least.back(), (v.position - u).norm());
       }
     return least;
   };
@@ -301,4 +350,81 @@ TEST(Frontier, ViewpointsKeepTheirClearanceFromUnknownSpace) {
   const std::vector<double> checked = viewpoints(clearance);
   ASSERT_FALSE(checked.empty());
   for (double d : checked) EXPECT_GT(d, clearance);
+}
+
+// After a map update the clusters are those a rebuild from scratch finds, the clusters the update did
+// not change keep their viewpoints, and every cached cost is what a path search on the new map gives.
+TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
+  const scx::test::BenchmarkMap& bench = scx::test::sharedBenchmarkMap();
+  PlanningMap map(bench.bounds, 0.08);
+  map.updateFromMap(*bench.map, &bench.measured->esdf(), bench.world.start);
+  Rig incremental(map);
+  FrontierPlanner& planner = *incremental.planner;
+  planner.mapChanged(bench.world.start, INFINITY);
+  planner.spend(1000000);
+  std::vector<int> ready;
+  for (const auto& [id, c] : planner.clusters())
+    if (planner.ready(c) && !c.viewpoints.empty()) ready.push_back(id);
+  ASSERT_GE(ready.size(), 4u);
+  for (int a : ready)
+    for (int b : ready)
+      if (a != b) planner.pairCost(a, b);
+  const auto before = planner.clusters();
+  const size_t cached = planner.pairCosts().size();
+
+  // The update: a measured wall and free space appear within 1 m of a cluster's centroid.
+  const Eigen::Vector3d centre = planner.clusters().at(ready.front()).centroid;
+  const double radius = 1.0;
+  for (size_t i = 0; i < map.size(); ++i) {
+    const Eigen::Vector3d p = scx::core::voxelCenter(map.voxelAt(i), map.voxelSize());
+    if ((p - centre).norm() > radius) continue;
+    const bool wall = std::abs(p.x() - centre.x()) < 0.1;
+    map.set(map.voxelAt(i), wall ? VoxelState::Occupied : VoxelState::Free, Source::Measured, wall ? 1.0f : 0.0f,
+            wall ? 0.0f : 1.0f);
+  }
+  planner.mapChanged(centre, radius);
+  planner.spend(1000000);
+  Rig scratch(map);
+  scratch.planner->mapChanged(bench.world.start, INFINITY);
+  const auto sets = [](const FrontierPlanner& p) {
+    std::set<std::vector<uint32_t>> out;
+    for (const auto& [id, c] : p.clusters()) out.insert(c.voxels);
+    return out;
+  };
+  EXPECT_EQ(sets(planner), sets(*scratch.planner));
+
+  // Unchanged clusters (the same voxels) keep their id and viewpoints; the others are new.
+  int kept = 0;
+  for (const auto& [id, c] : planner.clusters()) {
+    const auto old = before.find(id);
+    if (old == before.end()) continue;
+    ++kept;
+    EXPECT_EQ(old->second.voxels, c.voxels);
+    ASSERT_EQ(old->second.viewpoints.size(), c.viewpoints.size());
+    for (size_t k = 0; k < c.viewpoints.size(); ++k) EXPECT_EQ(old->second.viewpoints[k].position, c.viewpoints[k].position);
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, static_cast<int>(before.size()));
+
+  // Every cached cost is a fresh search's on the new map; some survived the update, some did not.
+  scx::planners::CollisionChecker far(map, incremental.options.collision);
+  far.setRobotPosition(Eigen::Vector3d::Constant(1e9));
+  scx::planners::GridPathFinder fresh(map, far, incremental.options.frontier.path_resolution,
+                                      incremental.options.frontier.max_path_cells);
+  const scx::dynamics::RampLimits& l = incremental.options.limits;
+  size_t compared = 0;
+  for (const auto& [key, cost] : planner.pairCosts()) {
+    const auto& a = planner.targetViewpoints(planner.clusters().at(key.first)).front();
+    const auto& b = planner.targetViewpoints(planner.clusters().at(key.second)).front();
+    const auto path = fresh.find(a.position, b.position);
+    ASSERT_TRUE(path.has_value() || cost.cost >= 1e6);
+    if (!path) continue;
+    double length = 0.0;
+    for (size_t k = 1; k < path->size(); ++k) length += ((*path)[k] - (*path)[k - 1]).norm();
+    EXPECT_NEAR(cost.cost, std::max(length / l.v_max, std::abs(scx::dynamics::angleDifference(b.yaw, a.yaw)) / l.yaw_rate_max),
+                1e-9);
+    ++compared;
+  }
+  EXPECT_GT(compared, 0u);
+  EXPECT_LT(planner.pairCosts().size(), cached);
 }

@@ -22,7 +22,8 @@
 // the back-end once per exploring motion, when that motion's trajectory has at most `horizon`
 // seconds left, for a target from the trajectory's own state at the step's time: the motion it
 // returns then starts there, continuous in position and velocity, and replaces the rest of the
-// current one (where the back-end has none, the current motion is flown to its end). Flying ahead,
+// current one (where the back-end has none, the current motion is flown to its end). It asks so
+// also every replan_period seconds and when the back-end calls its target obsolete. Flying ahead,
 // it also re-checks the rest of the current trajectory at each map update, and where the map now
 // blocks it, plans the next motion at once from the robot's state on it (where the back-end has
 // none, the current target anew; a moving fallback that is not free brakes). Otherwise it returns
@@ -64,6 +65,10 @@ struct ExecutionOptions {
   // state the robot will then have, so the robot flies on without stopping).
   std::string replan = "on_arrival";
   double horizon = 2.0;          // [s] (ahead) experiments/results/replan_horizon/
+  // Flying ahead, also ask for a new target every replan_period seconds of a motion (0: never) and
+  // whenever the back-end finds its target obsolete (FUEL replans while flying, so a target the map
+  // has since changed is given up before the robot gets there).
+  double replan_period = 0.0;    // [s]
   double reach_distance = 0.1;   // [m] Active3D's replanning tolerance
   double reach_yaw = 0.15;       // [rad]
   double reach_timeout = 2.0;    // [s] after the trajectory's end the target counts as reached
@@ -176,7 +181,8 @@ class ExplorationPlanner {
   dynamics::Waypoint target_;
   MotionKind current_kind_ = MotionKind::Explore;
   dynamics::Trajectory current_;  // the last motion's
-  bool asked_ahead_ = false;      // during the current motion
+  bool asked_ahead_ = false;      // at the horizon of the current motion
+  double next_ask_ = 0.0;         // [s] when the replan period asks ahead next
   int turns_ = 0;
   std::deque<dynamics::Waypoint> executed_;  // the last positions flown from, for back-tracking
 };

@@ -1,7 +1,8 @@
 #pragma once
-// The options of the `frontier` planner kind (planner.frontier): frontier-based exploration
-// (Yamauchi's frontiers, with FUEL's clusters, viewpoints and global tour), on the same planning map,
-// collision modes and trajectory back-ends as the NBV tree.
+// The options of the `frontier` planner kind (planner.frontier): FUEL-class frontier exploration
+// (frontier clusters kept incrementally, viewpoints on rings, a cached cost matrix, a global tour,
+// local refinement of the next viewpoints), on the same planning map, collision modes, ray casting
+// rule and trajectory back-ends as the NBV tree.
 //
 // Frontiers are measured-free voxels next to (6-neighbourhood) unknown space, where `definition` says
 // what unknown means on the hierarchical map's view:
@@ -10,21 +11,31 @@
 //   predicted  neither measured nor predicted (Unknown in the view): space the completion filled in
 //              is no longer worth a visit, so the robot only goes where neither sensor nor network
 //              knows the answer
-// They are clustered (26-connectivity) within each updated region, clusters wider than
-// max_cluster_extent split in halves along their longest side and smaller than min_cluster_size
-// dropped. Each cluster gets viewpoint_samples candidate positions around its centroid (radius in
-// [viewpoint_radius_min, viewpoint_radius_max], at its height), each scored by the frontier voxels
-// of the cluster it sees (the gains' ray caster and yaw optimisation, eq:yaw_optimization); the
-// budget unit is one such evaluation. A candidate with unknown space (in the view) within
-// viewpoint_clearance is dropped, as FUEL's isNearUnknown does: a view taken there would sit beside
-// space nobody has seen, which the collision check's clearing radius and centre check let pass. A
-// cluster visited max_visits times without vanishing (its unknown neighbours cannot be seen) is
-// ignored from then on.
-//
-// Ordering (`ordering`): greedy goes to the viewpoint of least cost, the velocity-ramp time along its
-// path (A* through the planning map's free space in the scenario's collision mode); tour solves
-// FUEL's asymmetric TSP over the nearest tour_size viewpoints, the robot the start, and goes to the
-// first. A motion follows at most `horizon` metres of the path (0: all of it) before replanning.
+// Clusters: connected components (26-connectivity) of frontier voxels, rebuilt only within the region
+// a map update refreshed; a component whose spread along its principal axis exceeds
+// max_cluster_extent is split in two across that axis (recursively), and one of fewer than
+// min_cluster_size voxels is ignored. A rebuilt cluster with exactly the voxels of one it replaces is
+// that cluster: it keeps its viewpoints and costs.
+// Viewpoints: candidates on viewpoint_rings rings (radii from viewpoint_radius_min to _max around the
+// centroid) of viewpoint_angles positions, at viewpoint_levels heights viewpoint_level_spacing apart
+// around the centroid's (within the bounds); a candidate sees the cluster's voxels (at most
+// coverage_samples of them, evenly picked) that lie within the sensor's range and vertical field of
+// view and in line of sight (the gains' ray-casting rule says what blocks), and the yaw window
+// (eq:yaw_optimization) that holds most of them is its yaw and coverage. A candidate within
+// viewpoint_clearance of unknown space is dropped (FUEL's isNearUnknown), as is one whose coverage is
+// under min_coverage; each cluster keeps its viewpoints_kept best. The budget unit is one candidate.
+// Costs (FUEL's): from viewpoint a to b, the larger of the A* path length over v_max and the yaw
+// change over the yaw rate; from the robot, the path term also grows by direction_weight times the
+// angle between the robot's velocity and the path's first leg. Costs between clusters are cached and
+// recomputed only where a map update touched what their path search read.
+// Ordering (`ordering`): greedy goes to the viewpoint of least cost; tour solves the open asymmetric
+// TSP from the robot over the tour_size clusters cheapest to reach (of the max_targets nearest, whose
+// paths from the robot are searched), then refines the viewpoints of the first refine_clusters
+// clusters of the tour together (a layered shortest path over their kept viewpoints). A motion
+// follows at most `horizon` metres of the path (0: all of it): flying ahead, the next plan starts
+// before it ends. A viewpoint no path reached max_unreachable times is dropped (the cluster's next best
+// takes over); a cluster visited max_visits times without vanishing (its unknown side cannot be seen
+// from where the robot was) is ignored from then on.
 #include <string>
 #include <vector>
 
@@ -35,21 +46,30 @@ namespace scx::planners {
 
 struct FrontierOptions {
   std::string definition = "measured";  // measured | predicted
-  std::string ordering = "greedy";      // greedy | tour
-  double evaluations_per_second = 200.0;  // the budget: viewpoint evaluations per simulated second
+  std::string ordering = "tour";        // greedy | tour
+  double evaluations_per_second = 1000.0;  // the budget: viewpoint candidates evaluated per simulated second
   int min_cluster_size = 8;             // [voxels]
-  double max_cluster_extent = 2.0;      // [m] longest side of a cluster's bounding box
-  int viewpoint_samples = 16;           // per cluster
-  double viewpoint_radius_min = 1.0;    // [m] from the centroid, horizontally
+  double max_cluster_extent = 2.0;      // [m] spread of a cluster along its principal axis
+  double viewpoint_radius_min = 1.5;    // [m] from the centroid, horizontally
   double viewpoint_radius_max = 2.5;    // [m]
+  int viewpoint_rings = 3;
+  int viewpoint_angles = 12;            // per ring
+  int viewpoint_levels = 2;             // heights per ring position
+  double viewpoint_level_spacing = 0.4; // [m]
   double viewpoint_clearance = 0.35;    // [m] free of unknown space around a viewpoint (0: not checked)
-  int min_coverage = 8;                 // [voxels] seen for a viewpoint to be a target
-  int max_visits = 2;                   // targets at one cluster before it is ignored
-  int tour_size = 10;                   // viewpoints in the tour (ordering: tour)
+  int coverage_samples = 64;            // cluster voxels whose visibility a candidate tests
+  int min_coverage = 8;                 // [voxels] seen for a viewpoint to be kept
+  int viewpoints_kept = 5;              // per cluster, the best
+  int max_visits = 2;                   // arrivals at one cluster before it is ignored
+  double visit_distance = 1.0;          // [m] from its viewpoint (and facing it), where a replan counts as a visit
+  int max_unreachable = 3;              // failed path searches to a cluster's best viewpoint before it is dropped
+  int tour_size = 16;                   // clusters in the tour (ordering: tour)
+  int refine_clusters = 3;              // first clusters of the tour whose viewpoints are refined together
+  double direction_weight = 1.5;        // [s/rad] on the turn from the robot's velocity to its first leg
   double path_resolution = 0.2;         // [m] of the A* grid
-  int max_path_cells = 40000;           // A* expansions per path before it gives up
-  int max_targets = 12;                 // nearest viewpoints whose paths next() searches
-  double horizon = 3.0;                 // [m] of the path one motion follows; 0: the whole path
+  int max_path_cells = 200000;          // A* expansions per path before it gives up
+  int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches
+  double horizon = 5.0;                 // [m] of the path one motion follows; 0: the whole path
 
   // Each numeric option once: name, field, range (read(), validate() and the planner's parameters).
   static const core::ParameterTable<FrontierOptions>& parameters();
@@ -57,7 +77,7 @@ struct FrontierOptions {
   static const std::vector<std::string>& orderings();
   void read(core::ConfigNode node);
   void validate(const std::string& path) const;
-
+  int candidates() const { return viewpoint_rings * viewpoint_angles * viewpoint_levels; }
 };
 
 }  // namespace scx::planners

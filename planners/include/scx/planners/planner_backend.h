@@ -11,6 +11,8 @@
 //                          collision checker, or none: once the robot reached its target (`from` at
 //                          rest; none makes the caller recover) or, planning ahead, at the state the
 //                          robot will have when the current trajectory is left (`from` moving)
+//   targetObsolete()       whether the target of the last next() is no longer worth flying to (the
+//                          map has changed what it was chosen for): flying ahead, ask next() anew
 //   data()                 the planning data (planning_data.h): the tree as it is, or the frontier
 //                          viewpoints of the last next(); `chosen` the last target
 //   parameters()           name -> value of the kind's parameters (its options section; for an OMPL
@@ -62,6 +64,7 @@ class PlannerBackend {
   virtual size_t spent() const = 0;  // budget units spent since construction
   virtual void mapChanged(const Eigen::Vector3d& center, double radius) = 0;
   virtual std::optional<PlannerTarget> next(const dynamics::TrajectoryPoint& from) = 0;
+  virtual bool targetObsolete() const { return false; }
   virtual PlanningData data() const = 0;
   virtual std::map<std::string, std::string> parameters() const = 0;
   virtual void setParameter(const std::string& name, const std::string& value) = 0;

@@ -66,6 +66,8 @@ class RayCaster {
   int sectionOf(double dx, double dy, int j) const;
   // Whether a voxel centre at offset d from the sensor is in view (range and vertical FoV).
   bool inView(const Eigen::Vector3d& d) const;
+  // Whether a voxel of this code stops a ray (and is itself the last voxel it sees).
+  bool blocks(VoxelCode code) const { return blocks_[code]; }
 
   // Casts from `origin`, adding weight * value[code] (times |0.5 - p| where `confidence`) of every
   // visible voxel to section_sums[section]; records the visible voxels in `visible` when non-null.

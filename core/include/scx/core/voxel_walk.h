@@ -1,20 +1,22 @@
 #pragma once
-// Internal: the voxels a segment passes through, in order (Amanatides & Woo's 3D DDA).
+// The voxels a segment passes through, in order (Amanatides & Woo's 3D DDA).
 #include <cmath>
 #include <cstdlib>
+#include <type_traits>
 
 #include <Eigen/Core>
 
 #include "scx/core/voxel_index.h"
 
-namespace scx::maps::internal {
+namespace scx::core {
 
-// Calls visit(voxel_index) for every voxel from the one holding `a` to the one holding `b`.
+// Calls visit(voxel_index) for every voxel from the one holding `a` to the one holding `b`; a visit
+// that returns bool ends the walk by returning false.
 template <class Visit>
 void walkVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double voxel_size, Visit&& visit) {
   const Eigen::Vector3d pa = a / voxel_size, pb = b / voxel_size;
-  core::VoxelIndex cur = core::voxelIndex(a, voxel_size);
-  const core::VoxelIndex end = core::voxelIndex(b, voxel_size);
+  VoxelIndex cur = voxelIndex(a, voxel_size);
+  const VoxelIndex end = voxelIndex(b, voxel_size);
   const Eigen::Vector3d d = pb - pa;
   Eigen::Vector3i step;
   Eigen::Vector3d t_max, t_delta;
@@ -26,7 +28,13 @@ void walkVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double voxel
   }
   // The walk takes exactly the L1 distance between the end voxels in steps.
   const int steps = (end - cur).cwiseAbs().sum();
-  visit(cur);
+  const auto go_on = [&visit](const VoxelIndex& v) {
+    if constexpr (std::is_same_v<decltype(visit(v)), bool>)
+      return visit(v);
+    else
+      return visit(v), true;
+  };
+  if (!go_on(cur)) return;
   for (int n = 0; n < steps; ++n) {
     int axis = 0;
     if (t_max[1] < t_max[axis]) axis = 1;
@@ -38,8 +46,8 @@ void walkVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double voxel
     }
     cur[axis] += step[axis] != 0 ? step[axis] : (end[axis] > cur[axis] ? 1 : -1);
     t_max[axis] += t_delta[axis];
-    visit(cur);
+    if (!go_on(cur)) return;
   }
 }
 
-}  // namespace scx::maps::internal
+}  // namespace scx::core
