@@ -265,7 +265,7 @@ TimedPath CeresBackend::timeCurve(const dynamics::TrajectoryPoint& start, const 
   };
   std::vector<Key> keys{{0, start.yaw}};
   for (size_t w = 0; w < path.size(); ++w) {
-    if (!path[w].view && w + 1 < path.size()) continue;
+    if (!path[w].view && !path[w].aim && w + 1 < path.size()) continue;
     size_t best = keys.back().sample;
     if (w + 1 == path.size()) {
       best = n - 1;

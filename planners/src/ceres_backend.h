@@ -14,8 +14,8 @@
 // Timing: along the curve sampled every sample_spacing metres, the speed is the largest with
 // v <= v_max, v^2 kappa <= curvature_share a_max, and at every sample |a| <= a_max, the tangential
 // acceleration taking what the centripetal one leaves (a forward pass from the current speed and a
-// backward pass to rest). The yaw goes from the current yaw (and yaw rate) to each viewpoint's yaw by
-// the time the curve passes it, on its own ramp; where a turn needs longer than the curve takes, the
+// backward pass to rest). The yaw goes from the current yaw (and yaw rate) to each viewpoint's (and
+// aimed waypoint's) yaw by the time the curve passes it, on its own ramp; where a turn needs longer than the curve takes, the
 // speed there is lowered. The samples' speeds, accelerations and finite-difference accelerations are
 // checked against the limits and every sample (and points between them at most half a voxel apart)
 // against the planning map; a failure falls back to `ramp` from the current state, with the reason

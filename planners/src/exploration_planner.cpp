@@ -150,12 +150,14 @@ bool ExplorationPlanner::plansAhead(const RobotState& state) const {
          (e.replan_period > 0.0 && state.time >= next_ask_ - 1e-9) || backend_->targetObsolete();
 }
 
-PlannedMotion ExplorationPlanner::motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
-                                         std::vector<dynamics::Waypoint> path, const MapView& view) {
+std::optional<PlannedMotion> ExplorationPlanner::motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
+                                                        std::vector<dynamics::Waypoint> path, const MapView& view,
+                                                        bool optional) {
   PlannedMotion m;
   m.kind = kind;
   m.path = std::move(path);
   TimedPath timed = trajectory_->plan(from, {m.path.begin() + 1, m.path.end()}, {checker_.get(), view.esdf});
+  if (optional && timed.fallback != Fallback::None) return std::nullopt;
   const bool fly_on = timed.fallback != Fallback::None && from.velocity.norm() > 0.0 &&
                       !checker_->isTrajectoryValid(timed.trajectory.samples());
   if (fly_on) {
@@ -208,17 +210,23 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   const dynamics::TrajectoryPoint start = ahead || still_moving ? current_.sample(state.time) : rest;
   asked_ahead_ = ahead && current_.endTime() - state.time <= options_.execution.horizon;
   if (ahead) next_ask_ = state.time + options_.execution.replan_period;
+  // Asked while the current trajectory is neither blocked nor near its end (the replan period, an
+  // obsolete target), a target whose trajectory only the fallback can time is not worth a stop: the
+  // current trajectory is flown on.
+  const bool optional = ahead && !blocked && current_.endTime() - state.time > options_.execution.horizon;
   if (auto next = backend_->next(start)) {
     turns_ = 0;
     if (options_.execution.shortcut) next->path = shortcutPath(next->path, *checker_);
-    PlannedMotion m = motion(MotionKind::Explore, start, std::move(next->path), view);
+    std::optional<PlannedMotion> planned = motion(MotionKind::Explore, start, std::move(next->path), view, optional);
+    if (!planned) return std::nullopt;
+    PlannedMotion& m = *planned;
     // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
     executed_.insert(executed_.end(), m.path.begin(), m.path.end() - 1);
     while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
     m.utility = next->utility;
     m.gain = next->gain;
     m.cost = next->cost;
-    return m;
+    return planned;
   }
   if (blocked) {  // no next target: the current one anew from here (or flying on, or braking)
     backend_->start(target_);

@@ -29,6 +29,7 @@ const core::ParameterTable<FrontierOptions>& FrontierOptions::parameters() {
       {"path_resolution", &O::path_resolution, 0.05, 2.0, 0.05},
       {"max_path_cells", &O::max_path_cells, 1, 10000000, 1000},
       {"max_targets", &O::max_targets, 1, 1000, 1},
+      {"views_per_motion", &O::views_per_motion, 1, 16, 1},
       {"horizon", &O::horizon, 0.0, 100.0, 0.5},
   };
   return table;

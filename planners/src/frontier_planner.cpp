@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include <Eigen/Eigenvalues>
 
@@ -10,6 +11,7 @@
 #include "scx/core/error.h"
 #include "scx/core/voxel_sphere.h"
 #include "scx/core/voxel_walk.h"
+#include "scx/maps/layer.h"
 #include "scx/planners/exploration_planner.h"
 
 namespace scx::planners {
@@ -20,6 +22,8 @@ using core::VoxelState;
 
 // A leg no path was found for: the tour puts it last.
 constexpr double kNoPathCost = 1e6;
+// A code no voxel has (codes use 4 bits): every voxel counts as changed at the first update.
+constexpr VoxelCode kNeverSeen = 0xFF;
 // Where the tour checker's clearing sphere lies: nowhere near the bounds.
 const Eigen::Vector3d kNowhere = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
 
@@ -42,7 +46,9 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       tour_paths_(c.map, tour_checker_, o_.path_resolution, o_.max_path_cells),
       frontier_(c.map.size(), 0),
       label_(c.map.size(), -1),
-      visits_(c.map.size(), 0) {
+      visits_(c.map.size(), 0),
+      seen_code_(c.map.size(), kNeverSeen),
+      seen_distance_(c.map.size(), std::numeric_limits<float>::quiet_NaN()) {
   o_.validate("planner.frontier");
   tour_checker_.setRobotPosition(kNowhere);
 }
@@ -140,47 +146,71 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
   if (std::isfinite(radius)) {
     lo = lo.cwiseMax(map_.index(center - Eigen::Vector3d::Constant(radius)));
     hi = hi.cwiseMin(map_.index(center + Eigen::Vector3d::Constant(radius)));
-    // What a collision check at a point of this box reads may have changed.
-    const Eigen::Vector3d grown = Eigen::Vector3d::Constant(radius + checker_.options().radius + 2.0 * map_.voxelSize());
-    const Eigen::AlignedBox3d changed(center - grown, center + grown);
-    tour_paths_.forget(changed);
-    for (auto p = pair_cost_.begin(); p != pair_cost_.end();)
-      p = p->second.searched.intersects(changed) ? pair_cost_.erase(p) : std::next(p);
-  } else {
-    tour_paths_.clear();
-    pair_cost_.clear();
   }
-  const Eigen::AlignedBox3i region{Eigen::Vector3i(lo), Eigen::Vector3i(hi)};
-  // The clusters reaching into the region are rebuilt, with their voxels outside it; a rebuilt one
-  // with the same voxels is the same cluster.
-  std::vector<uint32_t> candidates;
-  std::map<std::vector<uint32_t>, Cluster> replaced;
-  std::vector<int> created;
-  for (auto it = clusters_.begin(); it != clusters_.end();) {
-    if (!it->second.box.intersects(region)) {
-      ++it;
-      continue;
-    }
-    for (uint32_t i : it->second.voxels) {
-      label_[i] = -1;
-      if (!region.contains(Eigen::Vector3i(map_.voxelAt(i)))) candidates.push_back(i);
-    }
-    replaced.emplace(it->second.voxels, std::move(it->second));
-    it = clusters_.erase(it);
-  }
+  // The voxels whose answer (code or ESDF distance) changed since the last update.
+  std::vector<uint32_t> dirty;
   for (int z = lo.z(); z <= hi.z(); ++z)
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const size_t i = map_.linear({x, y, z});
-        frontier_[i] = isFrontier(i);
-        if (frontier_[i]) candidates.push_back(static_cast<uint32_t>(i));
+        const float d = map_.distance(i);
+        if (seen_code_[i] == map_.code(i) && (seen_distance_[i] == d || (std::isnan(d) && std::isnan(seen_distance_[i]))))
+          continue;
+        seen_code_[i] = map_.code(i);
+        seen_distance_[i] = d;
+        dirty.push_back(static_cast<uint32_t>(i));
       }
-  // Connected components (26-neighbourhood) of unlabelled frontier voxels.
+  forgetPathsThrough(dirty);
+  // Frontier flags can change at a changed voxel and its 6-neighbours; the clusters holding or
+  // touching a voxel whose flag changed are rebuilt with the whole components they belong to.
+  std::vector<uint32_t> flipped;
+  const auto refresh = [&](const core::VoxelIndex& v) {
+    if (!map_.contains(v)) return;
+    const size_t i = map_.linear(v);
+    const uint8_t now = isFrontier(i);
+    if (now == frontier_[i]) return;
+    frontier_[i] = now;
+    flipped.push_back(static_cast<uint32_t>(i));
+  };
+  for (uint32_t i : dirty) {
+    const core::VoxelIndex v = map_.voxelAt(i);
+    refresh(v);
+    for (int axis = 0; axis < 3; ++axis)
+      for (int step : {-1, 1}) {
+        core::VoxelIndex n = v;
+        n[axis] += step;
+        refresh(n);
+      }
+  }
+  std::map<std::vector<uint32_t>, Cluster> replaced;
+  const auto release = [&](int id) {
+    const auto it = clusters_.find(id);
+    if (it == clusters_.end()) return;
+    for (uint32_t i : it->second.voxels) label_[i] = -1;
+    replaced.emplace(it->second.voxels, std::move(it->second));
+    clusters_.erase(it);
+  };
+  std::vector<uint32_t> seeds;
+  for (uint32_t i : flipped) {
+    const core::VoxelIndex v = map_.voxelAt(i);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const core::VoxelIndex n = v + core::VoxelIndex(dx, dy, dz);
+          if (map_.contains(n) && label_[map_.linear(n)] >= 0) release(label_[map_.linear(n)]);
+        }
+    if (frontier_[i]) seeds.push_back(i);
+  }
+  for (const auto& [voxels, gone] : replaced) seeds.insert(seeds.end(), voxels.begin(), voxels.end());
+  // Connected components (26-neighbourhood) of the frontier voxels from the seeds; a component that
+  // reaches a cluster kept so far takes it in, so that every component is rebuilt whole.
+  std::vector<int> created;
   std::vector<uint32_t> stack;
-  for (uint32_t seed : candidates) {
+  constexpr int32_t kVisited = -2;
+  for (uint32_t seed : seeds) {
     if (!frontier_[seed] || label_[seed] != -1) continue;
     std::vector<uint32_t> component{seed};
-    label_[seed] = -2;  // visited
+    label_[seed] = kVisited;
     stack.assign(1, seed);
     while (!stack.empty()) {
       const core::VoxelIndex v = map_.voxelAt(stack.back());
@@ -191,8 +221,9 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
             const core::VoxelIndex n = v + core::VoxelIndex(dx, dy, dz);
             if (!map_.contains(n)) continue;
             const uint32_t j = static_cast<uint32_t>(map_.linear(n));
-            if (!frontier_[j] || label_[j] != -1) continue;
-            label_[j] = -2;
+            if (!frontier_[j] || label_[j] == kVisited) continue;
+            if (label_[j] >= 0) release(label_[j]);
+            label_[j] = kVisited;
             component.push_back(j);
             stack.push_back(j);
           }
@@ -217,6 +248,25 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
       return a.second < b.second || (a.second == b.second && a.first->id > b.first->id);
     });
     if (most != shared.end()) c.inherited = ready(*most->first) ? most->first->viewpoints : most->first->inherited;
+  }
+}
+
+void FrontierPlanner::forgetPathsThrough(const std::vector<uint32_t>& dirty) {
+  // The changed blocks of the layers' grid, each grown by what a collision check at a point reads.
+  std::unordered_set<core::BlockIndex, core::IndexHash> blocks;
+  for (uint32_t i : dirty) blocks.insert(core::blockIndex(map_.voxelAt(i), maps::kBlockSize));
+  const double grow = checker_.options().radius + 2.0 * map_.voxelSize();
+  std::vector<Eigen::AlignedBox3d> changed;
+  const double side = maps::kBlockSize * map_.voxelSize();
+  for (const core::BlockIndex& b : blocks) {
+    const Eigen::Vector3d low = b.cast<double>() * side;
+    changed.emplace_back(low - Eigen::Vector3d::Constant(grow), low + Eigen::Vector3d::Constant(side + grow));
+    tour_paths_.forget(changed.back());
+  }
+  for (auto p = pair_cost_.begin(); p != pair_cost_.end();) {
+    const bool touched = std::any_of(changed.begin(), changed.end(),
+                                     [&](const Eigen::AlignedBox3d& box) { return p->second.searched.intersects(box); });
+    p = touched ? pair_cost_.erase(p) : std::next(p);
   }
 }
 
@@ -267,9 +317,13 @@ void FrontierPlanner::evaluate(Cluster& c) {
                                            : o_.viewpoint_radius_min + (o_.viewpoint_radius_max - o_.viewpoint_radius_min) *
                                                                            ring / (o_.viewpoint_rings - 1.0);
   const double a = 2.0 * M_PI * (angle + 0.5 * (ring % 2)) / o_.viewpoint_angles;
-  Eigen::Vector3d p = c.centroid + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-  p.z() += (level - 0.5 * (o_.viewpoint_levels - 1)) * o_.viewpoint_level_spacing;
+  // The levels centre on the cluster's height, kept within the middle third of the bounds' height:
+  // a frontier at the floor or the ceiling is seen from further up or down, not flown to.
   const PlanningBounds& b = map_.bounds();
+  const double third = (b.max.z() - b.min.z()) / 3.0;
+  Eigen::Vector3d p = c.centroid + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  p.z() = std::clamp(p.z(), b.min.z() + third, b.max.z() - third) +
+          (level - 0.5 * (o_.viewpoint_levels - 1)) * o_.viewpoint_level_spacing;
   const double margin = checker_.options().radius + map_.voxelSize();
   p.z() = std::clamp(p.z(), b.min.z() + margin, std::max(b.min.z() + margin, b.max.z() - margin));
   if (!map_.containsPoint(p) || !tour_checker_.isValid(p) || nearUnknown(p)) return;
@@ -323,12 +377,13 @@ double FrontierPlanner::pairCost(int from, int to) {
   return it->second.cost;
 }
 
-std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eigen::Vector3d>& points,
-                                                           double start_yaw, double end_yaw) const {
+std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
+                                                           const std::map<size_t, double>& views) const {
   // The camera looks where the robot goes: along each leg it faces the leg's heading, turning to the
-  // next heading (or, on the last leg, to the view) only within the distance the turn (on its ramp)
-  // takes at full speed before the corner, and to the first heading as early. Each yaw is a key the trajectory
-  // keeps (a view), so that space the path enters is in front of the camera when it is entered.
+  // next heading (or to the view that ends the leg) only within the distance the turn (on its ramp)
+  // takes at full speed before the leg's end, and from the last yaw to the heading as early. Each
+  // yaw is a key the trajectory keeps (aimed waypoints, and the views the curve is drawn through),
+  // so that space the path enters is in front of the camera when it is entered.
   const dynamics::RampLimits& l = options_.limits;
   const auto turn_distance = [&](double from, double to) {
     return l.v_max * dynamics::RampProfile(dynamics::angleDifference(to, from), 0.0, l.yaw_rate_max, l.yaw_accel_max).duration();
@@ -339,15 +394,16 @@ std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eig
     const Eigen::Vector3d a = points[k - 1], d = points[k] - a;
     const double length = d.norm();
     const double h = heading(d, yaw);
-    const bool last = k + 1 == points.size();
-    const double next = last ? end_yaw : heading(points[k + 1] - points[k], h);
+    const auto view = views.find(k);
+    const bool is_view = view != views.end();
+    const double next = is_view ? view->second : heading(points[std::min(k + 1, points.size() - 1)] - points[k], h);
     if (length > 1e-9) {
       const double early = std::min(0.5 * length, turn_distance(yaw, h));
       const double late = std::min(0.5 * length, turn_distance(h, next));
-      if (early > 1e-6 && early < length - late) out.push_back({a + d * (early / length), h, true});
-      if (late > 1e-6 && length - late > early + 1e-6) out.push_back({a + d * ((length - late) / length), h, true});
+      if (early > 1e-6 && early < length - late) out.push_back({a + d * (early / length), h, false, true});
+      if (late > 1e-6 && length - late > early + 1e-6) out.push_back({a + d * ((length - late) / length), h, false, true});
     }
-    out.push_back({points[k], next, true});
+    out.push_back({points[k], next, is_view, !is_view});
     yaw = next;
   }
   return out;
@@ -515,7 +571,18 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   target_cluster_ = chosen;
   target_ = vp;
   target_voxels_ = clusters_.at(chosen).voxels;
-  double end_yaw = vp.yaw;
+  // The motion flies on through the viewpoints of the next clusters of the tour (views_per_motion in
+  // all), so that it passes a viewpoint at speed instead of coming to rest there.
+  std::map<size_t, double> view_yaws{{points.size() - 1, vp.yaw}};  // point index -> the view's yaw
+  Viewpoint last = vp;
+  for (size_t k = 1; k < data_.tour.size() && static_cast<int>(k) < o_.views_per_motion; ++k) {
+    const Viewpoint& next_view = targetViewpoints(clusters_.at(data_.tour[k])).front();
+    const auto leg = tour_paths_.find(last.position, next_view.position);
+    if (!leg) break;
+    points.insert(points.end(), leg->begin() + 1, leg->end());
+    view_yaws[points.size() - 1] = next_view.yaw;
+    last = next_view;
+  }
   if (o_.horizon > 0.0) {
     // Receding horizon: the first `horizon` metres, facing the way on.
     double left = o_.horizon;
@@ -527,13 +594,16 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
       }
       points[k] = points[k - 1] + d * (left / d.norm());
       points.resize(k + 1);
-      end_yaw = heading(d, vp.yaw);
+      view_yaws.erase(view_yaws.lower_bound(k), view_yaws.end());
+      view_yaws[k] = heading(d, vp.yaw);
       break;
     }
   }
+  while (!view_yaws.empty() && view_yaws.rbegin()->first >= points.size()) view_yaws.erase(std::prev(view_yaws.end()));
+  const double end_yaw = view_yaws.count(points.size() - 1) ? view_yaws.at(points.size() - 1) : last.yaw;
   target.cost = robot_cost(points, end_yaw);
   target.utility = vp.coverage / std::max(target.cost, 1e-9);
-  target.path = waypoints(points, from.yaw, end_yaw);
+  target.path = waypoints(points, from.yaw, view_yaws);
   return target;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The `frontier` kind's back-end (the frontier definition, clusters, viewpoints, costs and ordering
 // are described with its options in frontier_options.h). State kept between steps, all derived from
-// the planning map: a frontier flag and a cluster label per voxel, the clusters with their kept
-// viewpoints, the queue of clusters whose candidates are still to be evaluated (the budget drains
-// it), and the cost cache between clusters with the box each cost's path search read.
+// the planning map: a frontier flag and a cluster label per voxel, each voxel's answer at the last
+// update (so that an update works on what changed only), the clusters with their kept viewpoints,
+// the queue of clusters whose candidates are still to be evaluated (the budget drains it), and the
+// cost cache between clusters with the box each cost's path search read.
 #include <deque>
 #include <map>
 #include <memory>
@@ -71,6 +72,8 @@ class FrontierPlanner final : public PlannerBackend {
   bool nearUnknown(const Eigen::Vector3d& p) const;
   void removeCluster(int id);
   void dropCosts(int id);  // the cached costs from and to a cluster
+  // Forgets the cached path cells and pair costs a change of these voxels can have altered.
+  void forgetPathsThrough(const std::vector<uint32_t>& dirty);
   // Splits a component and files its parts: parts equal to one of `replaced` keep that cluster.
   // `created` receives the ids of new clusters.
   void addClusters(std::vector<uint32_t> voxels, std::map<std::vector<uint32_t>, Cluster>& replaced,
@@ -81,8 +84,9 @@ class FrontierPlanner final : public PlannerBackend {
   bool inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
   double legCost(double length, double yaw_from, double yaw_to) const;
   double pathLength(const std::vector<Eigen::Vector3d>& points) const;
+  // The waypoints along `points` from start_yaw, the points of `views` (index -> yaw) views.
   std::vector<dynamics::Waypoint> waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
-                                            double end_yaw) const;
+                                            const std::map<size_t, double>& views) const;
   std::vector<int> order(const std::vector<int>& targets, const std::vector<double>& robot_costs);
   // The viewpoint of the tour's first cluster that the layered shortest path over the first
   // refine_clusters clusters' viewpoints starts with.
@@ -101,6 +105,9 @@ class FrontierPlanner final : public PlannerBackend {
   std::vector<uint8_t> frontier_;
   std::vector<int32_t> label_;
   std::vector<uint8_t> visits_;
+  // The answers each voxel had at the last update: what an update changed is what differs.
+  std::vector<VoxelCode> seen_code_;
+  std::vector<float> seen_distance_;
   std::map<int, Cluster> clusters_;
   std::deque<int> pending_;
   std::map<std::pair<int, int>, PairCost> pair_cost_;

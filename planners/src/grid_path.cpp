@@ -87,7 +87,7 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
   if (motionValid(from, to)) return std::vector<Eigen::Vector3d>{from, to};
   const int start = cellOf(from), goal = cellOf(to);
   struct Entry {
-    double f;
+    double f, g;
     int cell;
     bool operator>(const Entry& o) const { return f > o.f || (f == o.f && cell > o.cell); }
   };
@@ -116,7 +116,7 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
     stamp_[c] = search_;
     cost_[c] = cost;
     parent_[c] = from_cell;
-    queue.push({cost + (centre(cell) - to).norm(), cell});
+    queue.push({cost + (centre(cell) - to).norm(), cost, cell});
   };
   const auto seed = [&](int cell) {
     if (open(cell) && motionValid(from, centre(cell))) push(cell, (centre(cell) - from).norm(), -1);
@@ -128,14 +128,14 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
   while (!queue.empty() && expanded < max_expansions_) {
     const Entry e = queue.top();
     queue.pop();
-    if (e.f - (centre(e.cell) - to).norm() > g(e.cell) + 1e-9) continue;  // stale entry
+    if (e.g > g(e.cell)) continue;  // stale entry
     ++expanded;
     if ((e.cell == goal || (centre(e.cell) - to).norm() <= 1.5 * resolution_) &&
         motionValid(centre(e.cell), to)) {
       reached = e.cell;
       break;
     }
-    const double base = g(e.cell);
+    const double base = e.g;
     neighbours(e.cell, [&](int cell, double step) {
       if (open(cell)) push(cell, base + step, e.cell);
     });

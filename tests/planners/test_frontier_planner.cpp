@@ -309,7 +309,7 @@ TEST(Frontier, TheCameraFacesEachLegButNearItsEnds) {
       facing += d.norm();
     else
       turns += limits.v_max * std::abs(scx::dynamics::angleDifference(path[k].yaw, path[k - 1].yaw)) / limits.yaw_rate_max;
-    EXPECT_TRUE(path[k].view) << "every yaw is a key the trajectory keeps";
+    EXPECT_TRUE(k + 1 == path.size() ? path[k].view : path[k].aim) << "every yaw is a key the trajectory keeps";
   }
   EXPECT_GT(facing, 0.0);
   EXPECT_NEAR(facing + (length - facing), length, 1e-9);

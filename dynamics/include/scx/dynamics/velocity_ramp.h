@@ -53,6 +53,9 @@ struct Waypoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double yaw = 0.0;
   bool view = true;  // a viewpoint (the camera should face `yaw` there); false for a pass-through point
+  // A pass-through point where the camera should face `yaw` by the time the robot passes (a yaw key
+  // that, unlike a view, does not draw a refined curve through the point itself).
+  bool aim = false;
 };
 
 // Execution time of the straight segment from -> to (position and yaw concurrently).

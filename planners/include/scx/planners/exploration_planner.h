@@ -163,8 +163,10 @@ class ExplorationPlanner {
   void refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius);
   bool reached(const RobotState& state) const;
   bool plansAhead(const RobotState& state) const;
-  PlannedMotion motion(MotionKind kind, const dynamics::TrajectoryPoint& from, std::vector<dynamics::Waypoint> path,
-                       const MapView& view);
+  // The motion along `path` from `from`, made the current one; nothing (and nothing changed) where
+  // it is `optional` and the configured trajectory back-end could not make it.
+  std::optional<PlannedMotion> motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
+                                      std::vector<dynamics::Waypoint> path, const MapView& view, bool optional = false);
 
   ExplorationPlannerOptions options_;
   const PlannerEntry& entry_;

@@ -18,7 +18,7 @@
 // that cluster: it keeps its viewpoints and costs.
 // Viewpoints: candidates on viewpoint_rings rings (radii from viewpoint_radius_min to _max around the
 // centroid) of viewpoint_angles positions, at viewpoint_levels heights viewpoint_level_spacing apart
-// around the centroid's (within the bounds); a candidate sees the cluster's voxels (at most
+// around the centroid's (that height kept within the middle third of the bounds' height); a candidate sees the cluster's voxels (at most
 // coverage_samples of them, evenly picked) that lie within the sensor's range and vertical field of
 // view and in line of sight (the gains' ray-casting rule says what blocks), and the yaw window
 // (eq:yaw_optimization) that holds most of them is its yaw and coverage. A candidate within
@@ -31,9 +31,10 @@
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost; tour solves the open asymmetric
 // TSP from the robot over the tour_size clusters cheapest to reach (of the max_targets nearest, whose
 // paths from the robot are searched), then refines the viewpoints of the first refine_clusters
-// clusters of the tour together (a layered shortest path over their kept viewpoints). A motion
-// follows at most `horizon` metres of the path (0: all of it): flying ahead, the next plan starts
-// before it ends. A viewpoint no path reached max_unreachable times is dropped (the cluster's next best
+// clusters of the tour together (a layered shortest path over their kept viewpoints). A motion goes
+// on through the viewpoints of the tour's next clusters, views_per_motion in all, so that it passes
+// a viewpoint at speed, and follows at most `horizon` metres of that path (0: all of it): flying
+// ahead, the next plan starts before it ends. A viewpoint no path reached max_unreachable times is dropped (the cluster's next best
 // takes over); a cluster visited max_visits times without vanishing (its unknown side cannot be seen
 // from where the robot was) is ignored from then on.
 #include <string>
@@ -69,6 +70,7 @@ struct FrontierOptions {
   double path_resolution = 0.2;         // [m] of the A* grid
   int max_path_cells = 200000;          // A* expansions per path before it gives up
   int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches
+  int views_per_motion = 2;             // viewpoints of the tour one motion flies through (ordering: tour)
   double horizon = 5.0;                 // [m] of the path one motion follows; 0: the whole path
 
   // Each numeric option once: name, field, range (read(), validate() and the planner's parameters).
