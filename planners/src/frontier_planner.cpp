@@ -43,7 +43,7 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       caster_(c.map, c.options.gain.ray_casting, c.options.gain.yaw_sections),
       window_(c.options.gain.yaw_window),
       paths_(c.map, c.checker, o_.path_resolution, o_.max_path_cells),
-      tour_paths_(c.map, tour_checker_, o_.path_resolution, o_.max_path_cells),
+      tour_paths_(c.map, tour_checker_, o_.path_resolution, o_.max_path_cells, o_.max_detour),
       frontier_(c.map.size(), 0),
       label_(c.map.size(), -1),
       visits_(c.map.size(), 0),
@@ -130,6 +130,7 @@ void FrontierPlanner::addClusters(std::vector<uint32_t> voxels, std::map<std::ve
     replaced.erase(same);
   } else {
     c.id = next_id_++;
+    c.wait = o_.unreachable_wait;
     for (uint32_t i : voxels) c.box.extend(Eigen::Vector3i(map_.voxelAt(i)));
     for (uint32_t i : voxels) c.centroid += core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
     c.centroid /= static_cast<double>(voxels.size());
@@ -464,6 +465,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
         std::abs(dynamics::angleDifference(from.yaw, views.front().yaw)) > half_view)
       continue;
     visited.push_back(id);
+    if (id != target_cluster_) continue;  // passed by, not come to view: no visit counted
     bool used_up = false;
     for (uint32_t i : c.voxels) used_up |= ++visits_[i] >= o_.max_visits;
     if (used_up) exhausted.push_back(id);
@@ -472,6 +474,16 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     for (uint32_t i : clusters_.at(id).voxels) frontier_[i] = 0;
     removeCluster(id);
   }
+  // The cluster that now holds most of the last target's voxels goes on being the goal while it is
+  // not visited and can be reached: replanning refreshes the way there, it does not change the goal
+  // (a goal chosen anew at every replan swings between rooms as the robot moves).
+  std::map<int, int> holding;
+  for (uint32_t i : target_voxels_)
+    if (label_[i] >= 0) ++holding[label_[i]];
+  int kept = -1;
+  for (const auto& [id, n] : holding)
+    if (kept == -1 || n > holding.at(kept)) kept = id;
+  if (std::count(visited.begin(), visited.end(), kept)) kept = -1;
   target_cluster_ = -1;
 
   data_ = PlanningData();
@@ -482,7 +494,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     for (uint32_t i : c.voxels) cd.voxels.push_back(core::voxelCenter(map_.voxelAt(i), map_.voxelSize()));
     data_.clusters.push_back(std::move(cd));
     std::vector<Viewpoint>& views = ready(c) ? c.viewpoints : c.inherited;
-    if (views.empty()) continue;
+    if (views.empty() || state.time < c.retry_at) continue;
     // Viewpoints the map has since made unsafe are dropped; their pair costs go with the best one.
     const Viewpoint best = views.front();
     views.erase(std::remove_if(views.begin(), views.end(),
@@ -517,6 +529,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     const auto points = paths_.find(from.position, vp.position);
     PlanningCandidate candidate{id, -1, id, vp.position, vp.yaw, vp.coverage, 0.0, 0.0};
     if (points) {
+      clusters_.at(id).unreachable = 0;
       candidate.cost = robot_cost(*points, vp.yaw);
       candidate.utility = vp.coverage / std::max(candidate.cost, 1e-9);
       paths[id] = *points;
@@ -527,12 +540,11 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     }
     data_.candidates.push_back(candidate);
   }
-  for (int id : unreachable) {  // its best viewpoint is never retried forever: the next best takes over
+  for (int id : unreachable) {  // not retried at every step: after a wait that doubles each time
     Cluster& c = clusters_.at(id);
-    std::vector<Viewpoint>& views = ready(c) ? c.viewpoints : c.inherited;
-    views.erase(views.begin());
+    c.retry_at = state.time + c.wait;
+    c.wait *= 2.0;
     c.unreachable = 0;
-    dropCosts(id);
   }
   if (reachable.empty()) return std::nullopt;
 
@@ -553,6 +565,8 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
       robot_costs.push_back(costs[k]);
     }
     data_.tour = order(targets, robot_costs);
+    const auto goal = std::find(data_.tour.begin(), data_.tour.end(), kept);
+    if (goal != data_.tour.end()) std::rotate(data_.tour.begin(), goal, goal + 1);
     chosen = data_.tour.front();
     const std::vector<Viewpoint>& views = targetViewpoints(clusters_.at(chosen));
     std::vector<std::vector<double>> first_costs(1);
@@ -623,7 +637,7 @@ void FrontierPlanner::setParameter(const std::string& name, const std::string& v
   changed.validate("planner.frontier");
   o_ = changed;
   paths_.configure(o_.path_resolution, o_.max_path_cells);
-  tour_paths_.configure(o_.path_resolution, o_.max_path_cells);
+  tour_paths_.configure(o_.path_resolution, o_.max_path_cells, o_.max_detour);
   pair_cost_.clear();
 }
 

@@ -37,7 +37,9 @@ class FrontierPlanner final : public PlannerBackend {
     // Until its own candidates are all evaluated, a cluster that replaced others flies to the
     // viewpoints of the one it shares most voxels with (a frontier seen a little more stays a goal).
     std::vector<Viewpoint> inherited;
-    int unreachable = 0;           // path searches from the robot that failed
+    int unreachable = 0;           // path searches from the robot that failed in a row
+    double retry_at = 0.0;         // [s] simulated: not a target before (after max_unreachable failures)
+    double wait = 0.0;             // [s] the next such wait (doubles at each)
   };
   // A cached cost between the best viewpoints of two clusters, and what its path search read.
   struct PairCost {

@@ -17,15 +17,16 @@ const double kStep[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
 }  // namespace
 
 GridPathFinder::GridPathFinder(const PlanningMap& map, const CollisionChecker& checker, double resolution,
-                               int max_expansions)
+                               int max_expansions, double max_detour)
     : map_(map), checker_(checker) {
-  configure(resolution, max_expansions);
+  configure(resolution, max_expansions, max_detour);
 }
 
-void GridPathFinder::configure(double resolution, int max_expansions) {
+void GridPathFinder::configure(double resolution, int max_expansions, double max_detour) {
   core::require(resolution > 0.0, "planner.frontier.path_resolution", "must be positive");
   resolution_ = resolution;
   max_expansions_ = max_expansions;
+  max_detour_ = max_detour;
   const Eigen::Vector3d size = map_.bounds().max - map_.bounds().min;
   for (int k = 0; k < 3; ++k) dims_[k] = std::max(1, static_cast<int>(std::ceil(size[k] / resolution)));
   clear();
@@ -125,7 +126,8 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
   neighbours(start, [&](int cell, double) { seed(cell); });
   int reached = -1;
   int expanded = 0;
-  while (!queue.empty() && expanded < max_expansions_) {
+  const double longest = max_detour_ * (to - from).norm() + 2.0 * resolution_;
+  while (!queue.empty() && expanded < max_expansions_ && queue.top().f <= longest) {
     const Entry e = queue.top();
     queue.pop();
     if (e.g > g(e.cell)) continue;  // stale entry

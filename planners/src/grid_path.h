@@ -7,6 +7,7 @@
 // motion (CollisionChecker::isMotionValid), or there is no path. Each search also reports the box of
 // every point whose collision check it read, so that a caller can tell whether a map change can have
 // altered its answer.
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -19,7 +20,10 @@ namespace scx::planners {
 
 class GridPathFinder {
  public:
-  GridPathFinder(const PlanningMap& map, const CollisionChecker& checker, double resolution, int max_expansions);
+  // A search also gives up once every path left would be longer than max_detour times the straight
+  // distance (plus two cells): a goal that far round is not worth the search.
+  GridPathFinder(const PlanningMap& map, const CollisionChecker& checker, double resolution, int max_expansions,
+                 double max_detour = std::numeric_limits<double>::infinity());
 
   // From `from` to `to` (both included); nothing when `to` is not reached within max_expansions.
   // Open cells are cached until clear() (call it when the map or the robot moved) or forget().
@@ -30,7 +34,7 @@ class GridPathFinder {
   void clear();
   // Forgets the cached cells whose centres lie in `region` (where the map changed, grown by the radius).
   void forget(const Eigen::AlignedBox3d& region);
-  void configure(double resolution, int max_expansions);
+  void configure(double resolution, int max_expansions, double max_detour = std::numeric_limits<double>::infinity());
   size_t expansions() const { return expansions_; }  // over all searches since construction
 
  private:
@@ -44,6 +48,7 @@ class GridPathFinder {
   const CollisionChecker& checker_;
   double resolution_ = 0.0;
   int max_expansions_ = 0;
+  double max_detour_ = 0.0;
   Eigen::Vector3i dims_;
   std::vector<int8_t> open_;  // -1 unknown, 0 blocked, 1 open
   // The search's state per cell, valid where stamp_ is the current search's number.

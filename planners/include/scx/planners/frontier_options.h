@@ -25,18 +25,23 @@
 // viewpoint_clearance of unknown space is dropped (FUEL's isNearUnknown), as is one whose coverage is
 // under min_coverage; each cluster keeps its viewpoints_kept best. The budget unit is one candidate.
 // Costs (FUEL's): from viewpoint a to b, the larger of the A* path length over v_max and the yaw
-// change over the yaw rate; from the robot, the path term also grows by direction_weight times the
+// change over the yaw rate (a pair whose path would be longer than max_detour times their distance
+// counts as unconnected and comes last in the tour); from the robot, the path term also grows by direction_weight times the
 // angle between the robot's velocity and the path's first leg. Costs between clusters are cached and
 // recomputed only where a map update touched what their path search read.
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost; tour solves the open asymmetric
 // TSP from the robot over the tour_size clusters cheapest to reach (of the max_targets nearest, whose
 // paths from the robot are searched), then refines the viewpoints of the first refine_clusters
-// clusters of the tour together (a layered shortest path over their kept viewpoints). A motion goes
-// on through the viewpoints of the tour's next clusters, views_per_motion in all, so that it passes
-// a viewpoint at speed, and follows at most `horizon` metres of that path (0: all of it): flying
-// ahead, the next plan starts before it ends. A viewpoint no path reached max_unreachable times is dropped (the cluster's next best
-// takes over); a cluster visited max_visits times without vanishing (its unknown side cannot be seen
-// from where the robot was) is ignored from then on.
+// clusters of the tour together (a layered shortest path over their kept viewpoints). The goal, once
+// chosen, stays first while it is not visited and can be reached (the cluster that holds most of its
+// voxels after an update): replanning refreshes the way there. A motion goes on through the
+// viewpoints of the tour's next clusters, views_per_motion in all, so that it passes a viewpoint at
+// speed, and follows at most `horizon` metres of that path (0: all of it): flying ahead, the next
+// plan starts before it ends. A cluster whose viewpoint no path reached max_unreachable times in a
+// row is not a target for unreachable_wait seconds (simulated), a wait that doubles each time (a
+// door may be measured later, but an unreachable goal is not retried at every step); a cluster the
+// robot came to view max_visits times without it vanishing (its unknown side cannot be seen from
+// there) is ignored from then on.
 #include <string>
 #include <vector>
 
@@ -63,12 +68,14 @@ struct FrontierOptions {
   int viewpoints_kept = 5;              // per cluster, the best
   int max_visits = 2;                   // arrivals at one cluster before it is ignored
   double visit_distance = 1.0;          // [m] from its viewpoint (and facing it), where a replan counts as a visit
-  int max_unreachable = 3;              // failed path searches to a cluster's best viewpoint before it is dropped
+  int max_unreachable = 3;              // failed path searches in a row before a cluster waits
+  double unreachable_wait = 10.0;       // [s] the first wait
   int tour_size = 16;                   // clusters in the tour (ordering: tour)
   int refine_clusters = 3;              // first clusters of the tour whose viewpoints are refined together
   double direction_weight = 1.5;        // [s/rad] on the turn from the robot's velocity to its first leg
   double path_resolution = 0.2;         // [m] of the A* grid
   int max_path_cells = 200000;          // A* expansions per path before it gives up
+  double max_detour = 3.0;              // between viewpoints, A* gives up on paths longer than this times the straight distance
   int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches
   int views_per_motion = 2;             // viewpoints of the tour one motion flies through (ordering: tour)
   double horizon = 5.0;                 // [m] of the path one motion follows; 0: the whole path
