@@ -7,8 +7,8 @@ name: fast_exploration_tuning
 scenarios: [../configs/frontier_tsdf.yaml]
 variants:
   base: []
-  min_cluster_50: ["planner.frontier.min_cluster_size=50"]
-  no_period: ["planner.execution.replan_period=0"]
+  mincluster50: ["planner.frontier.min_cluster_size=50"]
+  noperiod: ["planner.execution.replan_period=0"]
   greedy: ["planner.frontier.ordering=greedy"]
 worlds:
   t10: ["world.generator.preset=paper_scale", "world.seed=10"]
@@ -20,8 +20,8 @@ seed_count: 1
 common: ["mission.budget_s=900", "mission.eval_period=5"]
 report:
   title: Tuning the FUEL-class frontier planner on paper-scale flats no comparison uses
-  labels: {frontier_tsdf/base: shipped, frontier_tsdf/min_cluster_50: min_cluster_size 50,
-           frontier_tsdf/no_period: no periodic replan, frontier_tsdf/greedy: greedy ordering}
+  labels: {frontier_tsdf/base: shipped, frontier_tsdf/mincluster50: min_cluster_size 50,
+           frontier_tsdf/noperiod: no periodic replan, frontier_tsdf/greedy: greedy ordering}
   tables:
     - {kind: planning, baseline: frontier_tsdf/base}
     - {kind: flight}

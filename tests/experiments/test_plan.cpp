@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_cli.h"
+#include "scx/planners/frontier_options.h"
 #include "test_util.h"
 
 using scx::test::runCliWith;
@@ -61,11 +62,12 @@ TEST(Plan, OnTheMapsARunSavedFromWhereItEnded) {
   EXPECT_EQ(plan["kind"], "frontier");
   EXPECT_EQ(plan["source"]["maps"], recordedRun());
   EXPECT_EQ(plan["budget"]["unit"], "viewpoint evaluations");
-  EXPECT_EQ(plan["budget"]["units"], 600);  // 3 s at the default 200 evaluations per second
-  EXPECT_LE(plan["budget"]["spent"].get<int>(), 600);
+  const int units = static_cast<int>(3 * scx::planners::FrontierOptions().evaluations_per_second);  // 3 s of budget
+  EXPECT_EQ(plan["budget"]["units"], units);
+  EXPECT_LE(plan["budget"]["spent"].get<int>(), units);
   const std::vector<double> end = lastTrajectoryRow(recordedRun());
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(plan["state"]["position"][i].get<double>(), end[1 + i], 1e-3);
-  EXPECT_EQ(plan["parameters"]["ordering"], "greedy");
+  EXPECT_EQ(plan["parameters"]["ordering"], "tour");  // frontier_tsdf.yaml's
   if (!plan["target"].is_null()) {
     const auto& path = plan["target"]["path"];
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(path[0][i].get<double>(), end[1 + i], 1e-3);
