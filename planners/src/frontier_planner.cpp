@@ -131,7 +131,6 @@ void FrontierPlanner::addClusters(std::vector<uint32_t> voxels, std::map<std::ve
   } else {
     c.id = next_id_++;
     c.wait = o_.unreachable_wait;
-    for (uint32_t i : voxels) c.box.extend(Eigen::Vector3i(map_.voxelAt(i)));
     for (uint32_t i : voxels) c.centroid += core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
     c.centroid /= static_cast<double>(voxels.size());
     c.voxels = std::move(voxels);
@@ -453,7 +452,6 @@ size_t FrontierPlanner::refine(const std::vector<int>& tour, const std::vector<s
 
 std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoint& state) {
   const dynamics::Waypoint from{state.position, state.yaw};
-  robot_ = from;
   // A cluster whose best viewpoint the robot is at (in position and in view) and that is still
   // there: its unknown side may not be visible from anywhere. It counts a visit, and this step goes
   // elsewhere if anywhere else is worth it.

@@ -31,7 +31,6 @@ class FrontierPlanner final : public PlannerBackend {
     int id = -1;
     std::vector<uint32_t> voxels;  // linear indices in the planning map, ascending
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    Eigen::AlignedBox3i box;       // of the voxel indices
     int evaluated = 0;             // candidates evaluated
     std::vector<Viewpoint> viewpoints;  // the best first, at most viewpoints_kept
     // Until its own candidates are all evaluated, a cluster that replaced others flies to the
@@ -49,7 +48,7 @@ class FrontierPlanner final : public PlannerBackend {
 
   explicit FrontierPlanner(const PlannerContext& context);
 
-  void start(const dynamics::Waypoint& root) override { robot_ = root; }
+  void start(const dynamics::Waypoint&) override {}  // everything it keeps derives from the map
   void spend(int budget) override;
   size_t spent() const override { return spent_; }
   void mapChanged(const Eigen::Vector3d& center, double radius) override;
@@ -115,7 +114,6 @@ class FrontierPlanner final : public PlannerBackend {
   std::map<std::pair<int, int>, PairCost> pair_cost_;
   int next_id_ = 0;
   size_t spent_ = 0;
-  dynamics::Waypoint robot_;
   int target_cluster_ = -1;      // the cluster the last motion went to view
   Viewpoint target_;             // its viewpoint
   std::vector<uint32_t> target_voxels_;  // its frontier voxels then
