@@ -35,11 +35,21 @@ PlanningMap::PlanningMap(const PlanningBounds& bounds, double voxel_size)
   block_dims_ = core::blockIndex(origin_ + dims_ - core::VoxelIndex::Ones(), maps::kBlockSize) - first_block_ +
                 Eigen::Vector3i::Ones();
   refreshed_.assign(static_cast<size_t>(block_dims_.prod()), Revisions{});
+  changes_ = MapChanges(first_block_, block_dims_);
 }
 
 PlanningMap::Revisions& PlanningMap::refreshed(const core::BlockIndex& b) {
   const core::BlockIndex l = b - first_block_;
   return refreshed_[static_cast<size_t>(l.x() + block_dims_.x() * (l.y() + block_dims_.y() * l.z()))];
+}
+
+void PlanningMap::write(const core::VoxelIndex& first, int count, const VoxelCode* codes, const float* probabilities,
+                        const float* distances) {
+  const size_t i = linear(first);
+  changes_.compare(first, count, &codes_[i], &probability_[i], &distance_[i], codes, probabilities, distances);
+  std::copy(codes, codes + count, &codes_[i]);
+  std::copy(probabilities, probabilities + count, &probability_[i]);
+  std::copy(distances, distances + count, &distance_[i]);
 }
 
 core::VoxelIndex PlanningMap::voxelAt(size_t i) const {
@@ -51,11 +61,10 @@ core::VoxelIndex PlanningMap::voxelAt(size_t i) const {
 
 void PlanningMap::set(const core::VoxelIndex& v, core::VoxelState state, core::Source source, float probability,
                       float distance) {
-  const size_t i = linear(v);
   refreshed(core::blockIndex(v, maps::kBlockSize)) = Revisions{};
-  codes_[i] = voxelCode(state, source);
-  probability_[i] = probability;
-  distance_[i] = distance;
+  const VoxelCode code = voxelCode(state, source);
+  write(v, 1, &code, &probability, &distance);
+  changes_.commit();
 }
 
 template <class RevisionsOf, class AnswerRow>
@@ -75,6 +84,9 @@ void PlanningMap::update(const Eigen::Vector3d& center, double radius, Revisions
     return everywhere || offset(core::VoxelIndex(x, y, z)).squaredNorm() <= r2;
   };
   const core::BlockIndex block_lo = core::blockIndex(lo, maps::kBlockSize), block_hi = core::blockIndex(hi, maps::kBlockSize);
+  // Rows are answered into scratch, to be compared with what the snapshot holds (write).
+  VoxelCode row_codes[maps::kBlockSize];
+  float row_probabilities[maps::kBlockSize], row_distances[maps::kBlockSize];
   for (int bz = block_lo.z(); bz <= block_hi.z(); ++bz)
     for (int by = block_lo.y(); by <= block_hi.y(); ++by)
       for (int bx = block_lo.x(); bx <= block_hi.x(); ++bx) {
@@ -97,10 +109,12 @@ void PlanningMap::update(const Eigen::Vector3d& center, double radius, Revisions
             while (x1 >= x0 && !inside(x1, y, z)) --x1;
             if (x0 > x1) continue;
             const core::VoxelIndex row(x0, y, z);
-            const size_t i = linear(row);
-            answer_row(row, x1 - x0 + 1, &codes_[i], &probability_[i], &distance_[i]);
+            const int count = x1 - x0 + 1;
+            answer_row(row, count, row_codes, row_probabilities, row_distances);
+            write(row, count, row_codes, row_probabilities, row_distances);
           }
       }
+  changes_.commit();
 }
 
 void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf,

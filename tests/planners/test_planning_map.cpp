@@ -1,6 +1,7 @@
 // The planning map's refresh skips the blocks it refreshed whole from layer blocks whose revisions
 // have not changed since: after every refresh, each voxel within the sphere must hold what a refresh
 // of a fresh snapshot writes there, whatever changed in the layers and wherever the sphere moved.
+// A refresh's content revision counts only the answers it changes.
 #include <gtest/gtest.h>
 
 #include "scx/core/pose.h"
@@ -8,6 +9,7 @@
 #include "scx/maps/tsdf_layer.h"
 #include "scx/planners/planning_map.h"
 #include "scx/sim/depth_camera.h"
+#include "scx/sim/ground_truth.h"
 #include "scx/sim/world_generator.h"
 
 namespace scx::planners {
@@ -61,6 +63,37 @@ TEST(PlanningMap, ARefreshThatSkipsUnchangedBlocksWritesWhatAFullRefreshWrites) 
     kept.set(core::voxelIndex(center, kVoxel), core::VoxelState::Occupied, core::Source::Measured, 1.0f);
     center += Eigen::Vector3d(0.45, 0.3, 0.0);
   }
+}
+
+TEST(PlanningMap, ARefreshCountsTheAnswersItChangesOnly) {
+  const sim::World world = sim::generateWorld(sim::GeneratorOptions{});
+  const core::GroundTruthGrid truth = sim::buildGroundTruth(world, kVoxel);
+  const sim::RayScene scene(world);
+  const sim::DepthCamera camera(scene, sim::DepthCameraOptions{});
+  maps::TsdfLayer measured(kVoxel, maps::TsdfLayerOptions{});
+  maps::ScLayer sc(kVoxel);
+  const maps::HierarchicalMap map(maps::MapVariant::Confidence, 0.1, &measured, &sc);
+  PlanningBounds bounds;
+  bounds.min = world.bounds().min();
+  bounds.max = world.bounds().max();
+  PlanningMap snapshot(bounds, kVoxel);
+  const MapChanges::Reads codes{snapshot.changes().track(transitionsBetween({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15})),
+                                false, false};
+  snapshot.updateFromGroundTruth(truth, map, world.start, kRadius);
+  const uint64_t first = snapshot.revision();
+  EXPECT_GT(first, 0u);
+  // The ground truth keeps no revisions: every voxel is rewritten, with the answers it holds.
+  snapshot.updateFromGroundTruth(truth, map, world.start, kRadius);
+  EXPECT_EQ(snapshot.revision(), first);
+  // A frame measures voxels in front of the camera (source Measured), none behind it.
+  measured.integrate(camera.render(core::cameraPose(world.start, 0.0), 0.1));
+  snapshot.updateFromGroundTruth(truth, map, world.start, kRadius);
+  EXPECT_EQ(snapshot.revision(), first + 1);
+  const core::VoxelIndex ahead = core::voxelIndex(world.start + Eigen::Vector3d(1.5, 0.0, 0.0), kVoxel);
+  const core::VoxelIndex behind = core::voxelIndex(world.start - Eigen::Vector3d(1.5, 0.0, 0.0), kVoxel);
+  const core::VoxelIndex half = core::VoxelIndex::Constant(8);
+  EXPECT_TRUE(snapshot.changes().changedSince(first, codes, ahead - half, ahead + half));
+  EXPECT_FALSE(snapshot.changes().changedSince(first, codes, behind - half, behind + half));
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 // skips the blocks (of the layers' 16^3 grid) that it refreshed whole last time and whose layer
 // blocks kept their revisions since (layer.h): they hold the answers it would write.
 //
+// Readers that cache what they computed from the snapshot ask changes() what changed since
+// (map_changes.h): each refresh compares the answers it writes with those the snapshot held.
+//
 // Two sources fill it:
 //   fromMap       the hierarchical map (every planner of the paper) and, optionally, the ESDF
 //   fromGroundTruth  the oracle (Sec. VI-G): occupancy from the GroundTruthGrid, source Measured
@@ -25,6 +28,7 @@
 #include "scx/core/voxel_state.h"
 #include "scx/maps/esdf.h"
 #include "scx/maps/hierarchical_map.h"
+#include "scx/planners/map_changes.h"
 
 namespace scx::planners {
 
@@ -39,10 +43,7 @@ struct PlanningBounds {
   Eigen::AlignedBox3d box() const { return {min, max}; }
 };
 
-// A voxel's answer packed in one byte: state in bits 0-1, source in bits 2-3 (16 codes, so that
-// gains, ray casting and collision modes are lookup tables over codes).
-using VoxelCode = uint8_t;
-constexpr int kVoxelCodes = 16;
+// A voxel's answer as a VoxelCode (map_changes.h).
 inline VoxelCode voxelCode(core::VoxelState state, core::Source source) {
   return static_cast<VoxelCode>(static_cast<uint8_t>(state) | (static_cast<uint8_t>(source) << 2));
 }
@@ -106,6 +107,10 @@ class PlanningMap {
   void set(const core::VoxelIndex& v, core::VoxelState state, core::Source source, float probability,
            float distance = kNoDistance);
 
+  // Where and when answers changed; its revision grows at each refresh or set() that changes one.
+  const MapChanges& changes() const { return changes_; }
+  uint64_t revision() const { return changes_.revision(); }
+
  private:
   // The revisions a block of the snapshot was refreshed from (untracked: it must be refreshed).
   struct Revisions {
@@ -120,6 +125,10 @@ class PlanningMap {
   template <class RevisionsOf, class AnswerRow>
   void update(const Eigen::Vector3d& center, double radius, RevisionsOf&& revisions_of, AnswerRow&& answer_row);
   Revisions& refreshed(const core::BlockIndex& b);
+  // Writes the new answers of the `count` voxels of a row from `first` (within one block), with
+  // their changes.
+  void write(const core::VoxelIndex& first, int count, const VoxelCode* codes, const float* probabilities,
+             const float* distances);
 
   PlanningBounds bounds_;
   double voxel_size_;
@@ -132,6 +141,7 @@ class PlanningMap {
   core::BlockIndex first_block_;  // the blocks the grid overlaps, [first_block_, + block_dims_)
   Eigen::Vector3i block_dims_;
   std::vector<Revisions> refreshed_;
+  MapChanges changes_;
 };
 
 }  // namespace scx::planners
