@@ -68,12 +68,25 @@ void GainOptions::fitToCamera(const CameraLimits& camera, const std::string& pat
 }
 
 GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
-    : options_(options),
+    : map_(map),
+      options_(options),
       values_(gainEntry(options.kind, "planner.gain.kind").values),
       caster_(map, options.ray_casting, options.yaw_sections),
       sums_(static_cast<size_t>(options.yaw_sections), 0.0) {
   options.validate("planner.gain");
   for (int c = 0; c < kVoxelCodes; ++c) table_[c] = voxelValue(values_, static_cast<VoxelCode>(c));
+  CodeTransitions changed{}, revealing{}, blocking{};
+  for (int a = 0; a < kVoxelCodes; ++a)
+    for (int b = 0; b < kVoxelCodes; ++b) {
+      const bool blocks_a = caster_.blocks(static_cast<VoxelCode>(a)), blocks_b = caster_.blocks(static_cast<VoxelCode>(b));
+      const uint16_t bit = static_cast<uint16_t>(1u << b);
+      if (table_[a] != table_[b] || blocks_a != blocks_b) changed[static_cast<size_t>(a)] |= bit;
+      if (table_[b] != 0.0f || (blocks_a && !blocks_b)) revealing[static_cast<size_t>(a)] |= bit;
+      if (!blocks_a && blocks_b) blocking[static_cast<size_t>(a)] |= bit;
+    }
+  changed_ = {map.changes().track(changed), values_.confidence, false};
+  revealing_ = {map.changes().track(revealing), values_.confidence, false};
+  blocking_ = {map.changes().track(blocking), false, false};
 }
 
 double windowYaw(int first_section, int window, int sections) {
@@ -96,6 +109,26 @@ ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_
   std::fill(sums_.begin(), sums_.end(), 0.0);
   caster_.cast(position, table_, values_.confidence, sums_.data(), &visible);
   return bestWindow(sums_, options_.yaw_window, travel_yaw);
+}
+
+void GainEvaluator::cast(const Eigen::Vector3d& position, ViewCast& cast) {
+  cast.position = position;
+  cast.revision = map_.revision();
+  cast.sums.assign(sums_.size(), 0.0);
+  caster_.cast(position, table_, values_.confidence, cast.sums.data(), nullptr, &cast.cells);
+}
+
+bool GainEvaluator::reuse(ViewCast& cast, const Eigen::Vector3d& position) const {
+  if (cast.position != position) return false;
+  const auto zero = [](double s) { return s == 0.0; };
+  const MapChanges& changes = map_.changes();
+  const bool same = !changes.changedSince(cast.revision, changed_, cast.cells.all) ||
+                    (std::all_of(cast.sums.begin(), cast.sums.end(), zero) &&
+                     !changes.changedSince(cast.revision, revealing_, cast.cells.all) &&
+                     !changes.changedSince(cast.revision, blocking_, cast.cells.coarse));
+  // The cells listed hold what a cast now reads (the finest rays may stop earlier).
+  if (same) cast.revision = map_.revision();
+  return same;
 }
 
 ViewGain bestWindow(const std::vector<double>& sums, int window, double travel_yaw) {

@@ -1,6 +1,7 @@
 #include "scx/planners/ray_caster.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -86,6 +87,16 @@ RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, i
     section_bounds_.emplace_back(std::cos(az), std::sin(az));
   }
   stamp_.assign(map.size(), 0);
+  for (auto& listed : listed_) listed.assign(map.changes().blockCount(), Listed{});
+  const core::VoxelIndex corner = core::blockIndex(map.origin(), maps::kBlockSize) * maps::kBlockSize;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int l = 0; l < map.dims()[axis]; ++l) {
+      // The shares of the voxel l along `axis` from the corner of the origin's block.
+      core::VoxelIndex v = corner;
+      v[axis] = map.origin()[axis] + l;
+      block_share_[axis].push_back(static_cast<uint32_t>(map.changes().blockLinear(core::blockIndex(v, maps::kBlockSize))));
+      cell_share_[axis].push_back(static_cast<uint32_t>(MapChanges::cellInBlock(v)));
+    }
 }
 
 int RayCaster::sectionOf(double dx, double dy, int j) const {
@@ -110,16 +121,22 @@ bool RayCaster::inView(const Eigen::Vector3d& d) const {
 }
 
 void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
-                     std::vector<VisibleVoxel>* visible) {
+                     std::vector<VisibleVoxel>* visible, CellsRead* cells) {
   if (visible) visible->clear();
+  if (cells) {
+    cells->all.clear();
+    cells->coarse.clear();
+  }
   if (!map_.containsPoint(origin)) return;
   if (++cast_id_ == 0) {  // wrapped: forget all stamps
     std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (auto& listed : listed_) std::fill(listed.begin(), listed.end(), Listed{});
     cast_id_ = 1;
   }
   const double v = map_.voxelSize();
   const double v2 = v * v, v3 = v2 * v;
   const Eigen::Vector3i dims = map_.dims();
+  const core::VoxelIndex grid_first = map_.origin();
   const Eigen::Vector3d grid_origin = map_.origin().cast<double>() * v;  // world corner of voxel 0
   const Eigen::Vector3d corner = grid_origin + Eigen::Vector3d::Constant(0.5 * v) - origin;  // voxel 0's centre, from the sensor
   const long stride[3] = {1, static_cast<long>(map_.strideY()), static_cast<long>(map_.strideZ())};
@@ -168,12 +185,59 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     // The walk's state in scalars (an array indexed by the axis would go through memory each step).
     int lx = l[0], ly = l[1], lz = l[2];
     double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+    // Listing the change cells of the voxels walked: the masks of the voxel's block in the lists
+    // (found when the walk enters the block, from its share of the block's linear index per axis),
+    // and its cell's bit there (from the shares on entering the block, then a step of one cell).
+    uint64_t* mask_all = nullptr;
+    uint64_t* mask_coarse = nullptr;
+    int cell = 0;
+    const auto enter_block = [&] {
+      const size_t x = static_cast<size_t>(lx), y = static_cast<size_t>(ly), z = static_cast<size_t>(lz);
+      const uint32_t block = block_share_[0][x] + block_share_[1][y] + block_share_[2][z];
+      const auto mask = [&](int list, std::vector<MapChanges::BlockCells>& read) {
+        Listed& listed = listed_[list][block];
+        if (listed.cast != cast_id_) {
+          listed = {cast_id_, static_cast<uint32_t>(read.size())};
+          read.push_back({block, {}});
+        }
+        return read[listed.at].cells.data();
+      };
+      mask_all = mask(0, cells->all);
+      if (refinable) mask_coarse = mask(1, cells->coarse);
+      cell = static_cast<int>(cell_share_[0][x] + cell_share_[1][y] + cell_share_[2][z]);
+    };
+    const auto mark_cell = [&] {
+      const uint64_t bit = uint64_t{1} << (cell % 64);
+      mask_all[cell / 64] |= bit;
+      if (refinable) mask_coarse[cell / 64] |= bit;
+    };
+    constexpr int kCellStride[3] = {1, MapChanges::kCellsPerSide, MapChanges::kCellsPerSide * MapChanges::kCellsPerSide};
+    if (cells) {
+      enter_block();
+      mark_cell();
+    }
+    // A step enters another cell (block) where the voxel's absolute coordinate is the cell's
+    // (block's) first along the step.
+    const auto first_along = [&](int size) {
+      return std::array<int, 3>{step[0] > 0 ? 0 : size - 1, step[1] > 0 ? 0 : size - 1, step[2] > 0 ? 0 : size - 1};
+    };
+    const std::array<int, 3> cell_entry = first_along(MapChanges::kCellSize), block_entry = first_along(maps::kBlockSize);
     // One step across the boundary of `axis`; false when it leaves the grid.
     const auto advance = [&](int axis, int& coordinate, double& boundary) {
       coordinate += step[axis];
       if (coordinate < 0 || coordinate >= dims[axis]) return false;
       idx += step[axis] * stride[axis];
       boundary += t_delta[axis];
+      if (cells) {
+        const int absolute = grid_first[axis] + coordinate;
+        if ((absolute & (maps::kBlockSize - 1)) == block_entry[static_cast<size_t>(axis)]) {
+          enter_block();
+          mark_cell();
+        } else if ((absolute & (MapChanges::kCellSize - 1)) == cell_entry[static_cast<size_t>(axis)]) {
+          cell += step[axis] * kCellStride[axis];
+          mark_cell();
+        }
+      }
       return true;
     };
     while (t < t1) {

@@ -60,6 +60,16 @@ struct GainOptions {
   void fitToCamera(const CameraLimits& camera, const std::string& path);
 };
 
+// A cast kept for reuse: its section sums before a yaw is chosen, and what they depend on: the
+// position, and the planning map's change cells its rays read (over all yaws) at the snapshot's
+// revision then.
+struct ViewCast {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  uint64_t revision = 0;
+  std::vector<double> sums;
+  CellsRead cells;
+};
+
 // The window of `window` consecutive sections of `sums` with the largest sum (yaw optimisation,
 // eq:yaw_optimization), ties facing travel_yaw; the sections start at azimuth 0 counter-clockwise.
 ViewGain bestWindow(const std::vector<double>& sums, int window, double travel_yaw);
@@ -79,12 +89,30 @@ class GainEvaluator {
   // The centre yaw of the window starting at `first_section`.
   double windowYaw(int first_section) const;
 
+  // Casts at `position` into `cast` (its storage reused); choose() then gives what evaluate() does.
+  void cast(const Eigen::Vector3d& position, ViewCast& cast);
+  ViewGain choose(const ViewCast& cast, double travel_yaw) const {
+    return bestWindow(cast.sums, options_.yaw_window, travel_yaw);
+  }
+  // Whether a cast at `position` now gives `cast`'s sums, bit for bit; if so, `cast` is brought to
+  // the snapshot's revision. It does where the position is the same and either
+  //   no voxel in a cell its rays read has changed its value or whether it blocks, or
+  //   the sums are all 0 and in those cells no voxel has become worth something or stopped
+  //   blocking, nor in the cells the coarse rays read started blocking: every ray then walks as
+  //   far as before (the finest may stop earlier) through voxels worth 0;
+  // for `conf` a probability change in those cells counts as a change of value.
+  bool reuse(ViewCast& cast, const Eigen::Vector3d& position) const;
+
   RayCaster& rayCaster() { return caster_; }
 
  private:
+  const PlanningMap& map_;
   GainOptions options_;
   VoxelValues values_;
   float table_[kVoxelCodes];
+  // Code changes (and for `conf`, probability changes) as reuse() tells them apart: of value or
+  // blocking; to a value or from blocking; to blocking.
+  MapChanges::Reads changed_, revealing_, blocking_;
   RayCaster caster_;
   std::vector<double> sums_;
 };

@@ -47,6 +47,13 @@ struct RayCastingOptions {
   void validate(const std::string& path) const;
 };
 
+// The planning map's change cells (map_changes.h) a cast's rays read: the cast depends on nothing
+// else of the map. `coarse` holds those the rays that hand over to finer ones read (every level but
+// the finest): their walks decide which finer rays follow and where.
+struct CellsRead {
+  std::vector<MapChanges::BlockCells> all, coarse;
+};
+
 // One visible voxel: its linear index in the planning map, its azimuth section and its weight.
 struct VisibleVoxel {
   uint32_t index;
@@ -70,9 +77,10 @@ class RayCaster {
   bool blocks(VoxelCode code) const { return blocks_[code]; }
 
   // Casts from `origin`, adding weight * value[code] (times |0.5 - p| where `confidence`) of every
-  // visible voxel to section_sums[section]; records the visible voxels in `visible` when non-null.
+  // visible voxel to section_sums[section]; records the visible voxels in `visible` and the cells
+  // the rays read in `cells` where they are non-null.
   void cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
-            std::vector<VisibleVoxel>* visible);
+            std::vector<VisibleVoxel>* visible, CellsRead* cells = nullptr);
 
   size_t raysCast() const { return rays_cast_; }
 
@@ -97,6 +105,15 @@ class RayCaster {
   std::vector<Level> levels_;
   std::vector<Eigen::Vector2d> section_bounds_;  // unit vectors at the section starts (one extra)
   std::vector<uint32_t> stamp_;                  // cast counter per voxel: dense rays count it once
+  // Per block, the cast that last listed it in CellsRead::all and ::coarse, and where.
+  struct Listed {
+    uint32_t cast = 0, at = 0;
+  };
+  std::vector<Listed> listed_[2];
+  // Per axis, a voxel's grid coordinate to its share of the linear index of its block
+  // (MapChanges::blockLinear) and of its cell in the block (MapChanges::cellInBlock): the three
+  // shares of each add up to it.
+  std::vector<uint32_t> block_share_[3], cell_share_[3];
   uint32_t cast_id_ = 0;
   std::vector<Ray> stack_;
   size_t rays_cast_ = 0;
