@@ -47,6 +47,12 @@ CollisionChecker::CollisionChecker(const PlanningMap& map, const CollisionOption
     else
       table_[c] = Traversal::FreeIfCleared;
   }
+  std::array<uint8_t, kVoxelCodes> classes{};
+  for (int c = 0; c < kVoxelCodes; ++c) {
+    const bool measured = centre_check_ && codeSource(static_cast<VoxelCode>(c)) == Source::Measured;
+    classes[static_cast<size_t>(c)] = static_cast<uint8_t>(2 * static_cast<int>(table_[c]) + (measured ? 1 : 0));
+  }
+  reads_ = {map.changes().track(transitionsBetween(classes)), false, true};
 }
 
 bool CollisionChecker::traversable(const core::VoxelIndex& v, const Eigen::Vector3d& robot) const {
@@ -133,6 +139,22 @@ bool CollisionChecker::isTrajectoryValid(const std::vector<dynamics::TrajectoryP
     if (!isBetweenValid(a, b, static_cast<int>(std::ceil((b - a).norm() / step)))) return false;
   }
   return true;
+}
+
+bool CollisionChecker::stillPasses(const MotionCheck& check, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  if (check.a != a || check.b != b) return false;
+  // Every sphere lies in the motion's bounding box grown by the radius; one voxel more covers the
+  // rounding of the check points and the voxels' centres.
+  const double v = voxelSize();
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(options_.radius + v);
+  const Eigen::AlignedBox3d reach(a.cwiseMin(b) - margin, a.cwiseMax(b) + margin);
+  const core::VoxelIndex last = map_.origin() + map_.dims() - core::VoxelIndex::Ones();
+  const core::VoxelIndex lo = map_.index(reach.min()).cwiseMax(map_.origin()), hi = map_.index(reach.max()).cwiseMin(last);
+  if ((lo.array() <= hi.array()).all() && map_.changes().changedSince(check.revision, reads_, lo, hi)) return false;
+  if (check.robot == robot_) return true;
+  // Unknown voxels pass within the clearing radius of the robot only.
+  const double clear2 = options_.clearing_radius * options_.clearing_radius;
+  return reach.squaredExteriorDistance(check.robot) > clear2 && reach.squaredExteriorDistance(robot_) > clear2;
 }
 
 std::optional<int> CollisionChecker::firstBlockedCheck(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {

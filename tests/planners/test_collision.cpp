@@ -1,6 +1,7 @@
 // Collision modes against a brute-force scan of the robot's sphere: conservative and optimistic
 // differ exactly on predicted free space; the clearing radius, the planning bounds and the ESDF;
-// Active3D's centre check; the first blocked point of a motion against its analytic place.
+// Active3D's centre check; the first blocked point of a motion against its analytic place; a
+// passed motion check that still passes (stillPasses) after map edits and robot moves is valid.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include "scx/core/error.h"
 #include "scx/core/rng.h"
 #include "scx/planners/collision_checker.h"
+#include "room_map.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;
@@ -233,4 +235,55 @@ TEST(Collision, BlockedAtIsTheFirstBlockedCheckPointOfTheMotion) {
   const auto at_start = checker.blockedAt({2.2, 1.48, 1.0}, a);
   ASSERT_TRUE(at_start.has_value());
   EXPECT_EQ(*at_start, 0.0);
+}
+
+TEST(Collision, AMotionThatStillPassesIsValid) {
+  scx::core::Rng rng(5);
+  PlanningMap map = scx::test::roomMap();
+  for (const std::string check : {"centre", "sphere"}) {
+    for (const std::string mode : {"conservative", "optimistic"}) {
+      CollisionChecker checker(map, options(mode, check));
+      // In the room and in the closet (where the conservative sphere finds no predicted voxels).
+      const auto point = [&] {
+        return Eigen::Vector3d(rng.bernoulli(0.5) ? rng.uniform(0.5, 1.6) : rng.uniform(2.6, 5.5), rng.uniform(0.5, 3.5),
+                               rng.uniform(0.5, 1.9));
+      };
+      struct Kept {
+        Eigen::Vector3d a, b;
+        scx::planners::MotionCheck check;
+      };
+      std::vector<Kept> kept;
+      int still = 0, not_still = 0;
+      for (int round = 0; round < 30; ++round) {
+        // The robot stays, moves a little, or far; the map changes in a few places or not at all.
+        if (round % 3 != 0) checker.setRobotPosition(round % 3 == 1 ? checker.robotPosition() + Eigen::Vector3d(0.05, 0, 0) : point());
+        if (round % 2 == 0) scx::test::editRandomly(map, rng, 3);
+        for (Kept& k : kept) {
+          if (!checker.stillPasses(k.check, k.a, k.b)) {
+            ++not_still;
+            continue;
+          }
+          ++still;
+          EXPECT_TRUE(checker.isMotionValid(k.a, k.b)) << mode << " " << check << " round " << round;
+          // Other ends are another motion.
+          EXPECT_FALSE(checker.stillPasses(k.check, k.b, k.a));
+        }
+        for (int m = 0; m < 20; ++m) {
+          const Eigen::Vector3d a = point(), b = a + Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-1, 1), rng.uniform(-0.3, 0.3));
+          if (checker.isMotionValid(a, b)) kept.push_back({a, b, checker.passed(a, b)});
+        }
+      }
+      EXPECT_GT(still, 20) << mode << " " << check;
+      EXPECT_GT(not_still, 20) << mode << " " << check;
+    }
+  }
+  // A distance alone changing: the ESDF now puts a surface on the way.
+  PlanningMap room = scx::test::roomMap();
+  CollisionChecker checker(room, options("optimistic", "centre"));
+  const Eigen::Vector3d a(3.0, 1.0, 1.2), b(3.0, 2.0, 1.2);
+  ASSERT_TRUE(checker.isMotionValid(a, b));
+  const scx::planners::MotionCheck passed = checker.passed(a, b);
+  room.set(room.index({3.0, 1.5, 1.2}), VoxelState::Free, Source::Measured, 0.0f, 0.0f);
+  EXPECT_FALSE(checker.isMotionValid(a, b));
+  EXPECT_FALSE(checker.stillPasses(passed, a, b));
 }

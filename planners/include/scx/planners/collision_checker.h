@@ -40,6 +40,13 @@ struct CollisionOptions {
   void validate(const std::string& path) const;
 };
 
+// A motion found valid, kept so that the check need not run again while nothing it read changed.
+struct MotionCheck {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d robot = Eigen::Vector3d::Zero();  // the clearing sphere's centre then
+  uint64_t revision = 0;                             // the planning map's then
+};
+
 // What a voxel code means for the robot in a mode.
 enum class Traversal : uint8_t { Free, Blocked, FreeIfCleared };
 
@@ -69,6 +76,16 @@ class CollisionChecker {
   // The distance from `a` of that check point.
   std::optional<double> blockedAt(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
+  // The record of a check of a -> b that isMotionValid has just passed.
+  MotionCheck passed(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    return {a, b, robot_, map_.revision()};
+  }
+  // Whether isMotionValid(a, b) now passes as `check` did: the same ends, no voxel's traversal (or,
+  // for the centre check, whether it is measured) nor distance changed since in the cells its
+  // spheres read, and the robot where it was or its clearing sphere far from those voxels, then and
+  // now.
+  bool stillPasses(const MotionCheck& check, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
  private:
   // The steps - 1 evenly spaced points strictly between a and b.
   bool isBetweenValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int steps) const;
@@ -77,6 +94,8 @@ class CollisionChecker {
   CollisionOptions options_;
   Traversal table_[kVoxelCodes];
   bool centre_check_;
+  MapChanges::Reads reads_;  // what a check reads: each code's traversal (and for the centre check
+                              // whether it is measured), and distances
   Eigen::Vector3d robot_ = Eigen::Vector3d::Zero();
 };
 
