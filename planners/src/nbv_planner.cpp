@@ -112,13 +112,23 @@ void NbvPlanner::clear() {
   ob::Planner::clear();
   nn_.clear();
   tree_ = NbvTree();
+  records_.clear();
 }
 
 void NbvPlanner::reset(const dynamics::Waypoint& root) {
   root_velocity_.setZero();
   nn_.clear();
-  tree_.reset(root.position, root.yaw);
+  records_.clear();
+  newRecord(tree_.reset(root.position, root.yaw));
   nn_.add(tree_.root());
+}
+
+NbvPlanner::NodeRecord& NbvPlanner::newRecord(int id) {
+  if (records_.size() <= static_cast<size_t>(id)) records_.resize(static_cast<size_t>(id) + 1);
+  NodeRecord& r = records_[static_cast<size_t>(id)];
+  r.viewed = false;
+  r.segment.reset();
+  return r;
 }
 
 ob::PlannerStatus NbvPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -178,7 +188,8 @@ bool NbvPlanner::expand() {
   if (!si_->isValid(to_) || !motionValid(from, p)) return false;
 
   const double travel_yaw = std::atan2(p.y() - from.y(), p.x() - from.x());
-  const ViewGain view = gain_.evaluate(p, travel_yaw);
+  gain_.cast(p, cast_);
+  const ViewGain view = gain_.choose(cast_, travel_yaw);
   const dynamics::Waypoint here{p, view.yaw};
 
   // Best parent: the candidates by the utility the new node would have under them.
@@ -206,13 +217,20 @@ bool NbvPlanner::expand() {
     }
   const int id = tree_.insert(parent, p, view.yaw, view.gain, parent_cost);
   nn_.add(id);
+  NodeRecord& record = newRecord(id);
+  std::swap(record.view, cast_);
+  record.viewed = true;
+  segmentPassed(id, tree_.node(parent).position);
 
   // Rewiring through the new node where it raises a neighbour's utility.
   for (int c : candidates) {
     if (c == parent || c == tree_.root() || tree_.isAncestor(c, id)) continue;
     const double cost = edgeCost(id, waypoint(c));
     const double u = tree_.utilityIfRewired(c, id, cost);
-    if (u > tree_.node(c).utility * (1.0 + 1e-12) && motionValid(p, tree_.node(c).position)) tree_.rewire(c, id, cost);
+    if (u > tree_.node(c).utility * (1.0 + 1e-12) && motionValid(p, tree_.node(c).position)) {
+      tree_.rewire(c, id, cost);
+      segmentPassed(c, p);
+    }
   }
   return true;
 }
@@ -243,8 +261,10 @@ double NbvPlanner::edgeCost(int parent, const dynamics::Waypoint& to) const {
   return segmentCost(at, to);
 }
 
-double NbvPlanner::attachCost(int root, int node, double cost) const {
-  return motionValid(tree_.node(root).position, tree_.node(node).position) ? cost : -1.0;
+double NbvPlanner::attachCost(int root, int node, double cost) {
+  if (!motionValid(tree_.node(root).position, tree_.node(node).position)) return -1.0;
+  segmentPassed(node, tree_.node(root).position);  // moveRoot hangs it from `root`
+  return cost;
 }
 
 int NbvPlanner::advanceRoot() {
@@ -270,6 +290,7 @@ void NbvPlanner::rootAt(const dynamics::TrajectoryPoint& at) {
   // The segments from the moving root cost what flying them from its velocity takes (edgeCost).
   const double back = segmentCost(at, waypoint(old_root));
   const int id = tree_.insert(old_root, at.position, at.yaw, 0.0, back);
+  newRecord(id);
   root_velocity_ = at.velocity;
   tree_.moveRoot(id, [&](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); }, back);
   rebuildNearestNeighbours();
@@ -285,14 +306,21 @@ void NbvPlanner::refresh(const Eigen::Vector3d& robot) {
     const int id = order[i];
     if (!tree_.node(id).alive) continue;
     if (id != tree_.root() && (tree_.node(id).position - robot).squaredNorm() <= range2) {
-      const TreeNode& parent = tree_.node(tree_.node(id).parent);
-      if (!motionValid(parent.position, tree_.node(id).position)) {
+      const Eigen::Vector3d& position = tree_.node(id).position;
+      const Eigen::Vector3d& from = tree_.node(tree_.node(id).parent).position;
+      NodeRecord& record = records_[static_cast<size_t>(id)];
+      if ((!record.segment || !checker_.stillPasses(*record.segment, from, position)) && !motionValid(from, position)) {
         tree_.removeSubtree(id);
         pruned = true;
         continue;
       }
-      const Eigen::Vector3d d = tree_.node(id).position - parent.position;
-      const ViewGain view = gain_.evaluate(tree_.node(id).position, std::atan2(d.y(), d.x()));
+      record.segment = checker_.passed(from, position);  // by now, whether checked or known to pass
+      if (!record.viewed || !gain_.reuse(record.view, position)) {
+        gain_.cast(position, record.view);
+        record.viewed = true;
+      }
+      const Eigen::Vector3d d = position - from;
+      const ViewGain view = gain_.choose(record.view, std::atan2(d.y(), d.x()));
       tree_.setView(id, view.yaw, view.gain);
     }
     const auto& children = tree_.node(id).children;

@@ -18,6 +18,15 @@
 // between nodes; refresh() re-evaluates the gains of the nodes near the robot and prunes the
 // subtrees whose segments the map now blocks.
 //
+// Each node keeps its last cast (section sums before the yaw is chosen, GainEvaluator::cast) and its
+// segment's last passed check (CollisionChecker::passed); refresh() redoes either only where what it
+// read may have changed (GainEvaluator::reuse, CollisionChecker::stillPasses): a change cell of the
+// planning map its rays or spheres read changed since (map_changes.h), the segment's ends changed
+// (a new parent), or the robot's clearing sphere reaches the segment now or did then. The yaw is
+// chosen anew from the kept sums each time (its tie-break faces the parent's direction, which
+// rewiring and root moves change), so the answers are the ones a full re-evaluation gives, bit for
+// bit.
+//
 // Every parameter of NbvPlannerOptions::parameters() is an OMPL parameter (declareParam), e.g.
 // planner.params().setParam("neighbours", "20"), and so is the sampling box ("sampling_bounds_min",
 // "sampling_bounds_max", each "x y z"; the planning bounds by default).
@@ -96,11 +105,23 @@ class NbvPlanner : public ompl::base::Planner {
   // rest). The costs of a rewired node's subtree follow its new parent at the next refresh().
   double edgeCost(int parent, const dynamics::Waypoint& to) const;
   // `cost` for hanging `node` from `root` by a straight segment, -1 where that segment is not valid.
-  double attachCost(int root, int node, double cost) const;
+  double attachCost(int root, int node, double cost);
   std::vector<int> neighboursOf(const Eigen::Vector3d& p);
   void rebuildNearestNeighbours();
   void removeSubtree(int id);
   dynamics::Waypoint waypoint(int id) const { return {tree_.node(id).position, tree_.node(id).yaw}; }
+
+  // What the tree last computed for a node from the map (see above).
+  struct NodeRecord {
+    bool viewed = false;
+    ViewCast view;
+    std::optional<MotionCheck> segment;  // from its parent
+  };
+  // The record of a node just inserted (ids are reused): empty.
+  NodeRecord& newRecord(int id);
+  void segmentPassed(int id, const Eigen::Vector3d& from) {
+    records_[static_cast<size_t>(id)].segment = checker_.passed(from, tree_.node(id).position);
+  }
 
   const CollisionChecker& checker_;
   NbvPlannerOptions options_;
@@ -119,6 +140,8 @@ class NbvPlanner : public ompl::base::Planner {
   mutable std::vector<ompl::base::State*> data_states_;
   size_t attempts_ = 0;
   Eigen::Vector3d root_velocity_ = Eigen::Vector3d::Zero();  // the robot's at the root (rootAt)
+  std::vector<NodeRecord> records_;  // by node id
+  ViewCast cast_;                    // a new node's, before it has an id
 };
 
 }  // namespace scx::planners
