@@ -118,14 +118,17 @@ void GainEvaluator::cast(const Eigen::Vector3d& position, ViewCast& cast) {
   caster_.cast(position, table_, values_.confidence, cast.sums.data(), nullptr, &cast.cells);
 }
 
-bool GainEvaluator::reuse(ViewCast& cast, const Eigen::Vector3d& position) const {
+bool GainEvaluator::reuse(ViewCast& cast, const Eigen::Vector3d& position) {
   if (cast.position != position) return false;
   const auto zero = [](double s) { return s == 0.0; };
   const MapChanges& changes = map_.changes();
+  const bool nothing = std::all_of(cast.sums.begin(), cast.sums.end(), zero);
   const bool same = !changes.changedSince(cast.revision, changed_, cast.cells.all) ||
-                    (std::all_of(cast.sums.begin(), cast.sums.end(), zero) &&
-                     !changes.changedSince(cast.revision, revealing_, cast.cells.all) &&
-                     !changes.changedSince(cast.revision, blocking_, cast.cells.coarse));
+                    (nothing && !changes.changedSince(cast.revision, revealing_, cast.cells.all) &&
+                     !changes.changedSince(cast.revision, blocking_, cast.cells.coarse)) ||
+                    (nothing && caster_.castsNothing(position, table_, values_.confidence,
+                                                     changes.cellsChangedSince(cast.revision, changed_, cast.cells.all),
+                                                     cast.cells));
   // The cells listed hold what a cast now reads (the finest rays may stop earlier).
   if (same) cast.revision = map_.revision();
   return same;

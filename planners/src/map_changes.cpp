@@ -62,6 +62,25 @@ bool MapChanges::changedSince(uint64_t since, const Reads& reads, const std::vec
   return false;
 }
 
+std::vector<MapChanges::BlockCells> MapChanges::cellsChangedSince(uint64_t since, const Reads& reads,
+                                                                  const std::vector<BlockCells>& cells) const {
+  std::vector<BlockCells> changed;
+  for (const BlockCells& b : cells) {
+    if (!blockChangedSince(since, reads, b.block)) continue;
+    BlockCells c{b.block, {}};
+    bool any = false;
+    for (size_t w = 0; w < b.cells.size(); ++w)
+      for (uint64_t bits = b.cells[w]; bits != 0; bits &= bits - 1) {
+        const int cell = static_cast<int>(64 * w) + __builtin_ctzll(bits);
+        if (!cellChangedSince(since, reads, b.block, cell)) continue;
+        c.cells[w] |= uint64_t{1} << (cell % 64);
+        any = true;
+      }
+    if (any) changed.push_back(c);
+  }
+  return changed;
+}
+
 bool MapChanges::changedSince(uint64_t since, const Reads& reads, const core::VoxelIndex& lo,
                               const core::VoxelIndex& hi) const {
   const core::BlockIndex first = core::blockIndex(lo, maps::kBlockSize), last = core::blockIndex(hi, maps::kBlockSize);

@@ -127,11 +127,90 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     cells->all.clear();
     cells->coarse.clear();
   }
-  if (!map_.containsPoint(origin)) return;
+  walkRays(origin, value, confidence, section_sums, visible, cells, nullptr);
+}
+
+void RayCaster::markNear(const Eigen::Vector3d& origin, const std::vector<MapChanges::BlockCells>& changed) {
+  const Level& finest = levels_.back();
+  std::vector<uint8_t>& near = walked_.near.back();
+  std::fill(near.begin(), near.end(), 0);
+  const double v = map_.voxelSize();
+  const double half_vfov = 0.5 * options_.vertical_fov_deg * M_PI / 180.0;
+  // A cell lies within the sphere of its half diagonal around its centre (with a margin for the
+  // rounding of the walks); a ray through it points within the sphere's cone of directions.
+  const double radius = (0.5 * std::sqrt(3.0) * MapChanges::kCellSize + 0.01) * v;
+  constexpr double kMargin = 1e-9;  // [rad]
+  for (const MapChanges::BlockCells& b : changed)
+    for (size_t w = 0; w < b.cells.size(); ++w)
+      for (uint64_t bits = b.cells[w]; bits != 0; bits &= bits - 1) {
+        const int cell = static_cast<int>(64 * w) + __builtin_ctzll(bits);
+        const Eigen::Vector3d centre =
+            (map_.changes().cellFirstVoxel(b.block, cell).cast<double>() + Eigen::Vector3d::Constant(0.5 * MapChanges::kCellSize)) * v;
+        const Eigen::Vector3d d = centre - origin;
+        const double distance = d.norm();
+        if (distance <= 2.0 * radius) {  // around the sensor: every direction
+          std::fill(near.begin(), near.end(), 1);
+          return;
+        }
+        const double cone = std::asin(radius / distance) + kMargin;
+        const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+        const int e0 = std::max(0, static_cast<int>(std::ceil((elevation - cone + half_vfov) / finest.d_elevation)));
+        const int e1 = std::min(finest.elevations - 1, static_cast<int>(std::floor((elevation + cone + half_vfov) / finest.d_elevation)));
+        if (e0 > e1) continue;
+        // The azimuths of the cone: sin(half width) = sin(cone) / cos(elevation), at the cone's steepest.
+        const double steepest = std::abs(elevation) + cone;
+        const bool around = steepest >= 0.5 * M_PI || std::sin(cone) >= std::cos(steepest);
+        const double width = around ? M_PI : std::asin(std::sin(cone) / std::cos(steepest)) + kMargin;
+        const double azimuth = std::atan2(d.y(), d.x());
+        const int a0 = static_cast<int>(std::ceil((azimuth - width) / finest.d_azimuth));
+        const int a1 = around ? a0 + finest.azimuths - 1 : static_cast<int>(std::floor((azimuth + width) / finest.d_azimuth));
+        for (int e = e0; e <= e1; ++e)
+          for (int a = a0; a <= a1; ++a)
+            near[static_cast<size_t>(e) * finest.azimuths + static_cast<size_t>(((a % finest.azimuths) + finest.azimuths) % finest.azimuths)] = 1;
+      }
+}
+
+bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, bool confidence,
+                             const std::vector<MapChanges::BlockCells>& changed, CellsRead& cells) {
+  if (walked_.near.empty()) {
+    for (const Level& level : levels_) walked_.near.emplace_back(static_cast<size_t>(level.azimuths) * level.elevations);
+    changed_stamp_.assign(map_.changes().blockCount() * MapChanges::kCellsPerBlock, 0);
+  }
+  if (++walked_.stamp == 0) {
+    std::fill(changed_stamp_.begin(), changed_stamp_.end(), 0);
+    walked_.stamp = 1;
+  }
+  for (const MapChanges::BlockCells& b : changed)
+    for (size_t w = 0; w < b.cells.size(); ++w)
+      for (uint64_t bits = b.cells[w]; bits != 0; bits &= bits - 1)
+        changed_stamp_[b.block * MapChanges::kCellsPerBlock + 64 * w + static_cast<size_t>(__builtin_ctzll(bits))] = walked_.stamp;
+  markNear(origin, changed);
+  // A coarser ray is near where one of its descendants on the finest level is.
+  const int finest = static_cast<int>(levels_.size()) - 1;
+  for (int k = finest - 1; k >= 0; --k) {
+    const Level& level = levels_[static_cast<size_t>(k)];
+    const Level& finer = levels_[static_cast<size_t>(k) + 1];
+    std::vector<uint8_t>& near = walked_.near[static_cast<size_t>(k)];
+    std::fill(near.begin(), near.end(), 0);
+    for (int e = 0; e < finer.elevations; ++e)
+      for (int a = 0; a < finer.azimuths; ++a)
+        near[static_cast<size_t>(e / 2) * level.azimuths + static_cast<size_t>(a / 2)] |=
+            walked_.near[static_cast<size_t>(k) + 1][static_cast<size_t>(e) * finer.azimuths + static_cast<size_t>(a)];
+  }
+  return walkRays(origin, value, confidence, nullptr, nullptr, &cells, &walked_);
+}
+
+bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+                         std::vector<VisibleVoxel>* visible, CellsRead* cells, const Walked* walked) {
+  if (!map_.containsPoint(origin)) return true;
   if (++cast_id_ == 0) {  // wrapped: forget all stamps
     std::fill(stamp_.begin(), stamp_.end(), 0);
     for (auto& listed : listed_) std::fill(listed.begin(), listed.end(), Listed{});
     cast_id_ = 1;
+  }
+  if (walked) {  // the cells listed already
+    for (size_t i = 0; i < cells->all.size(); ++i) listed_[0][cells->all[i].block] = {cast_id_, static_cast<uint32_t>(i)};
+    for (size_t i = 0; i < cells->coarse.size(); ++i) listed_[1][cells->coarse[i].block] = {cast_id_, static_cast<uint32_t>(i)};
   }
   const double v = map_.voxelSize();
   const double v2 = v * v, v3 = v2 * v;
@@ -151,9 +230,12 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
   while (!stack_.empty()) {
     const Ray ray = stack_.back();
     stack_.pop_back();
-    ++rays_cast_;
     const Level& level = levels_[static_cast<size_t>(ray.level)];
     const size_t dir = static_cast<size_t>(ray.elevation) * level.azimuths + ray.azimuth;
+    // Where neither the ray's start nor anything its descendants pass moved, they walk as before.
+    if (walked && !ray.moved && !walked->near[static_cast<size_t>(ray.level)][dir]) continue;
+    ++rays_cast_;
+    bool moves = ray.moved;  // whether the walk read a changed cell (castsNothing)
     const Eigen::Vector3d& d = level.directions[dir];
     const double solid_angle = level.solid_angle[dir];
     const double t0 = ray.t_begin, t1 = level.t_end;
@@ -190,10 +272,11 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
     // and its cell's bit there (from the shares on entering the block, then a step of one cell).
     uint64_t* mask_all = nullptr;
     uint64_t* mask_coarse = nullptr;
+    uint32_t block = 0;
     int cell = 0;
     const auto enter_block = [&] {
       const size_t x = static_cast<size_t>(lx), y = static_cast<size_t>(ly), z = static_cast<size_t>(lz);
-      const uint32_t block = block_share_[0][x] + block_share_[1][y] + block_share_[2][z];
+      block = block_share_[0][x] + block_share_[1][y] + block_share_[2][z];
       const auto mask = [&](int list, std::vector<MapChanges::BlockCells>& read) {
         Listed& listed = listed_[list][block];
         if (listed.cast != cast_id_) {
@@ -210,6 +293,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
       const uint64_t bit = uint64_t{1} << (cell % 64);
       mask_all[cell / 64] |= bit;
       if (refinable) mask_coarse[cell / 64] |= bit;
+      if (walked && changed_stamp_[block * MapChanges::kCellsPerBlock + static_cast<size_t>(cell)] == walked->stamp) moves = true;
     };
     constexpr int kCellStride[3] = {1, MapChanges::kCellsPerSide, MapChanges::kCellsPerSide * MapChanges::kCellsPerSide};
     if (cells) {
@@ -268,7 +352,11 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
           section = sectionOf(c.x(), c.y(), section);
           double contribution = weight * value[code];
           if (confidence) contribution *= std::abs(0.5 - static_cast<double>(probabilities[idx]));
-          section_sums[section] += contribution;
+          if (walked) {
+            if (contribution != 0.0) return false;
+          } else {
+            section_sums[section] += contribution;
+          }
           if (visible) visible->push_back({static_cast<uint32_t>(idx), static_cast<uint16_t>(section), static_cast<float>(weight)});
         }
       }
@@ -289,10 +377,11 @@ void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool con
       for (int de = 0; de < 2; ++de) {
         const int e = 2 * ray.elevation + de;
         if (e >= next.elevations) continue;
-        for (int da = 0; da < 2; ++da) stack_.push_back({ray.level + 1, 2 * ray.azimuth + da, e, start});
+        for (int da = 0; da < 2; ++da) stack_.push_back({ray.level + 1, 2 * ray.azimuth + da, e, start, moves});
       }
     }
   }
+  return true;
 }
 
 }  // namespace scx::planners

@@ -163,6 +163,44 @@ TEST(ViewReuse, ACastWorthNothingDoesNotHoldWhereAnObstacleOpens) {
   EXPECT_FALSE(gain.reuse(cast, p));
 }
 
+TEST(ViewReuse, ACastWorthNothingHoldsAsLongAsTheRaysNearTheChangesAddNothing) {
+  // Predicted voxels behind a measured slab across the closet, and random obstacles in front of it
+  // and holes through it: the sums are 0 until some ray gets through.
+  for (const auto& [kind, mode] : {std::pair<std::string, std::string>{"sc", "non_blocking"}, {"hybrid", "blocking"}}) {
+    PlanningMap map = scx::test::roomMap();
+    GainEvaluator gain(map, gainOptions(kind, mode));
+    GainEvaluator fresh(map, gainOptions(kind, mode));
+    const Eigen::Vector3d p(1.0, 0.5, 1.2);
+    scx::test::fill(map, {2, 32, 2}, {22, 37, 27}, VoxelState::Occupied, Source::Measured, 1.0f);
+    scx::test::fill(map, {2, 39, 2}, {22, 46, 27}, VoxelState::Free, Source::Predicted, 0.3f);
+    scx::core::Rng rng(23);
+    ViewCast cast;
+    gain.cast(p, cast);
+    int reused_nothing = 0, recast = 0;
+    VoxelIndex hole(2, 32, 2);
+    for (int round = 0; round < 60; ++round) {
+      // An obstacle in front of the slab; the last hole through it closed, sometimes another opened.
+      const VoxelIndex obstacle(rng.uniformInt(2, 20), rng.uniformInt(10, 29), rng.uniformInt(2, 25));
+      scx::test::fill(map, obstacle, obstacle + VoxelIndex(2, 2, 2), VoxelState::Occupied, Source::Measured, 1.0f);
+      scx::test::fill(map, hole, hole + VoxelIndex(2, 5, 2), VoxelState::Occupied, Source::Measured, 1.0f);
+      hole = VoxelIndex(rng.uniformInt(2, 20), 32, rng.uniformInt(2, 25));
+      if (rng.bernoulli(0.3)) scx::test::fill(map, hole, hole + VoxelIndex(2, 5, 2), VoxelState::Free, Source::Measured, 0.0f);
+      ViewCast now;
+      fresh.cast(p, now);
+      const bool nothing = std::all_of(cast.sums.begin(), cast.sums.end(), [](double s) { return s == 0.0; });
+      if (gain.reuse(cast, p)) {
+        reused_nothing += nothing;
+        EXPECT_EQ(cast.sums, now.sums) << kind << " round " << round;
+      } else {
+        ++recast;
+        gain.cast(p, cast);
+      }
+    }
+    EXPECT_GT(reused_nothing, 5) << kind;
+    EXPECT_GT(recast, 2) << kind;
+  }
+}
+
 TEST(ViewReuse, AConfidenceGainReadsProbabilities) {
   PlanningMap map = scx::test::roomMap();
   GainEvaluator gain(map, gainOptions("conf", "blocking"));

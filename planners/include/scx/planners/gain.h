@@ -99,9 +99,10 @@ class GainEvaluator {
   //   no voxel in a cell its rays read has changed its value or whether it blocks, or
   //   the sums are all 0 and in those cells no voxel has become worth something or stopped
   //   blocking, nor in the cells the coarse rays read started blocking: every ray then walks as
-  //   far as before (the finest may stop earlier) through voxels worth 0;
+  //   far as before (the finest may stop earlier) through voxels worth 0, or
+  //   the sums are all 0 and so is what the rays near the changed cells add (RayCaster::castsNothing);
   // for `conf` a probability change in those cells counts as a change of value.
-  bool reuse(ViewCast& cast, const Eigen::Vector3d& position) const;
+  bool reuse(ViewCast& cast, const Eigen::Vector3d& position);
 
   RayCaster& rayCaster() { return caster_; }
 

@@ -75,14 +75,26 @@ class MapChanges {
     return static_cast<size_t>(l.x()) +
            static_cast<size_t>(block_dims_.x()) * (static_cast<size_t>(l.y()) + static_cast<size_t>(block_dims_.y()) * static_cast<size_t>(l.z()));
   }
+  core::BlockIndex blockAt(size_t linear) const {
+    const int i = static_cast<int>(linear);
+    return first_block_ + core::BlockIndex(i % block_dims_.x(), (i / block_dims_.x()) % block_dims_.y(),
+                                           i / (block_dims_.x() * block_dims_.y()));
+  }
   // The cell of a voxel within its block, (x + side (y + side z)) of its coordinates in the block / kCellSize.
   static int cellInBlock(const core::VoxelIndex& v) {
     const core::VoxelIndex l = v - core::blockIndex(v, maps::kBlockSize) * maps::kBlockSize;
     return l.x() / kCellSize + kCellsPerSide * (l.y() / kCellSize + kCellsPerSide * (l.z() / kCellSize));
   }
+  // The first voxel of a cell of a block.
+  core::VoxelIndex cellFirstVoxel(size_t block, int cell) const {
+    return blockAt(block) * maps::kBlockSize +
+           kCellSize * core::VoxelIndex(cell % kCellsPerSide, (cell / kCellsPerSide) % kCellsPerSide, cell / (kCellsPerSide * kCellsPerSide));
+  }
 
   // Whether what `reads` names changed after revision `since` for some voxel of the cells.
   bool changedSince(uint64_t since, const Reads& reads, const std::vector<BlockCells>& cells) const;
+  // Those of the cells where it did.
+  std::vector<BlockCells> cellsChangedSince(uint64_t since, const Reads& reads, const std::vector<BlockCells>& cells) const;
   // The same for the voxels of the box [lo, hi] (within the blocks), by the cells they lie in.
   bool changedSince(uint64_t since, const Reads& reads, const core::VoxelIndex& lo, const core::VoxelIndex& hi) const;
 

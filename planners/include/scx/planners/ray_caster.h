@@ -81,6 +81,13 @@ class RayCaster {
   // the rays read in `cells` where they are non-null.
   void cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
             std::vector<VisibleVoxel>* visible, CellsRead* cells = nullptr);
+  // Whether a cast from `origin` adds nothing, given a cast from there that added nothing and read
+  // the cells `cells` lists, and the cells of those whose voxels changed since (`changed`): it walks
+  // only the rays whose directions a changed cell's cone of directions holds, with those of their
+  // ancestors and, where a walk read a changed cell, of their descendants; the others walk as they
+  // did, through voxels worth nothing. The cells the walks read are added to `cells`.
+  bool castsNothing(const Eigen::Vector3d& origin, const float* value, bool confidence,
+                    const std::vector<MapChanges::BlockCells>& changed, CellsRead& cells);
 
   size_t raysCast() const { return rays_cast_; }
 
@@ -95,7 +102,21 @@ class RayCaster {
   struct Ray {
     int level, azimuth, elevation;
     double t_begin;  // [m] where this ray starts: its level's start, or where its parent met an obstacle
+    bool moved = false;  // (castsNothing) its start may differ from the earlier cast's
   };
+  // What castsNothing() walks: per level, whether a ray's descendants on the finest level (and so
+  // the ray itself and every ray between) hold a direction near a changed cell (azimuth fastest);
+  // the changed cells, stamped per block and cell.
+  struct Walked {
+    std::vector<std::vector<uint8_t>> near;
+    uint32_t stamp = 0;
+  };
+  // Both casts: a full one where `walked` is null; else castsNothing's, false at the first voxel
+  // that adds something.
+  bool walkRays(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+                std::vector<VisibleVoxel>* visible, CellsRead* cells, const Walked* walked);
+  // Marks in walked_.near the directions of the changed cells, seen from `origin`.
+  void markNear(const Eigen::Vector3d& origin, const std::vector<MapChanges::BlockCells>& changed);
 
   const PlanningMap& map_;
   RayCastingOptions options_;
@@ -114,6 +135,8 @@ class RayCaster {
   // (MapChanges::blockLinear) and of its cell in the block (MapChanges::cellInBlock): the three
   // shares of each add up to it.
   std::vector<uint32_t> block_share_[3], cell_share_[3];
+  Walked walked_;
+  std::vector<uint32_t> changed_stamp_;  // per block and cell (MapChanges), the castsNothing() it was changed for
   uint32_t cast_id_ = 0;
   std::vector<Ray> stack_;
   size_t rays_cast_ = 0;
