@@ -150,6 +150,22 @@ bool ExplorationPlanner::plansAhead(const RobotState& state) const {
          (e.replan_period > 0.0 && state.time >= next_ask_ - 1e-9) || backend_->targetObsolete();
 }
 
+void ExplorationPlanner::recordFlown(const dynamics::TrajectoryPoint& from) {
+  const bool at_rest = from.velocity.norm() == 0.0;
+  const std::vector<dynamics::TrajectoryPoint>& samples = current_.samples();
+  for (const dynamics::Waypoint& w : unflown_) {
+    if (!at_rest) {  // passed when the trajectory's sample nearest to it is behind the robot
+      const auto nearest = std::min_element(samples.begin(), samples.end(), [&](const auto& a, const auto& b) {
+        return (a.position - w.position).squaredNorm() < (b.position - w.position).squaredNorm();
+      });
+      if (nearest == samples.end() || nearest->time > from.time) break;
+    }
+    executed_.push_back(w);
+  }
+  unflown_.clear();
+  while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
+}
+
 std::optional<PlannedMotion> ExplorationPlanner::motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
                                                         std::vector<dynamics::Waypoint> path, const MapView& view,
                                                         bool optional) {
@@ -158,6 +174,7 @@ std::optional<PlannedMotion> ExplorationPlanner::motion(MotionKind kind, const d
   m.path = std::move(path);
   TimedPath timed = trajectory_->plan(from, {m.path.begin() + 1, m.path.end()}, {checker_.get(), view.esdf});
   if (optional && timed.fallback != Fallback::None) return std::nullopt;
+  recordFlown(from);
   const bool fly_on = timed.fallback != Fallback::None && from.velocity.norm() > 0.0 &&
                       !checker_->isTrajectoryValid(timed.trajectory.samples());
   if (fly_on) {
@@ -221,8 +238,9 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     if (!planned) return std::nullopt;
     PlannedMotion& m = *planned;
     // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
-    executed_.insert(executed_.end(), m.path.begin(), m.path.end() - 1);
+    executed_.push_back(m.path.front());
     while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
+    unflown_.assign(m.path.begin() + 1, m.path.end() - 1);
     m.utility = next->utility;
     m.gain = next->gain;
     m.cost = next->cost;
@@ -234,6 +252,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   }
   if (ahead) return std::nullopt;  // fly the current motion to its end; recover there if need be
   // Recovery (from rest): turn in place, then back-track along the executed path.
+  recordFlown(dynamics::TrajectoryPoint::atRest(state.time, state.position, state.yaw));
   const dynamics::Waypoint from{state.position, state.yaw};
   dynamics::Waypoint target = from;
   MotionKind kind = MotionKind::Turn;

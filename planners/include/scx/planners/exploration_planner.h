@@ -165,6 +165,9 @@ class ExplorationPlanner {
   bool plansAhead(const RobotState& state) const;
   // The motion along `path` from `from`, made the current one; nothing (and nothing changed) where
   // it is `optional` and the configured trajectory back-end could not make it.
+  // Moves the current motion's waypoints that the robot, now at `from`, has flown through (all of
+  // them when it is at rest) to the executed path.
+  void recordFlown(const dynamics::TrajectoryPoint& from);
   std::optional<PlannedMotion> motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
                                       std::vector<dynamics::Waypoint> path, const MapView& view, bool optional = false);
 
@@ -186,7 +189,10 @@ class ExplorationPlanner {
   bool asked_ahead_ = false;      // at the horizon of the current motion
   double next_ask_ = 0.0;         // [s] when the replan period asks ahead next
   int turns_ = 0;
-  std::deque<dynamics::Waypoint> executed_;  // the last positions flown from, for back-tracking
+  std::deque<dynamics::Waypoint> executed_;  // the last positions flown through, for back-tracking
+  // The current explore motion's inner waypoints, not yet known flown: flying ahead, a motion is
+  // replaced before its end, and only the waypoints its trajectory had passed were flown through.
+  std::vector<dynamics::Waypoint> unflown_;
 };
 
 }  // namespace scx::planners
