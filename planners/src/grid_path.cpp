@@ -13,6 +13,14 @@ namespace {
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
 // Lengths of the steps to the 26 neighbours, by the number of axes they change, in cells.
 const double kStep[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
+// Where a cell's centre is not valid, the points tried next, in cells from the centre: with the
+// centre they make a horizontal lattice a third of a cell apart across cells, so that a passage
+// whose free band for the robot's centre is narrower than a cell (a door a little wider than the
+// robot) is still found.
+constexpr int kProbes = 9;
+const double kProbe[kProbes][2] = {{0, 0},         {-1.0 / 3, 0},        {1.0 / 3, 0},
+                                   {0, -1.0 / 3},  {0, 1.0 / 3},         {-1.0 / 3, -1.0 / 3},
+                                   {1.0 / 3, -1.0 / 3}, {-1.0 / 3, 1.0 / 3}, {1.0 / 3, 1.0 / 3}};
 
 }  // namespace
 
@@ -55,9 +63,12 @@ int GridPathFinder::cellOf(const Eigen::Vector3d& p) const {
   return c.x() + dims_.x() * (c.y() + dims_.y() * c.z());
 }
 
-void GridPathFinder::forget(const Eigen::AlignedBox3d& region) {
+void GridPathFinder::forget(const Eigen::AlignedBox3d& changed) {
   for (int k = 0; k < 3; ++k)
-    if (region.min()[k] > region.max()[k]) return;
+    if (changed.min()[k] > changed.max()[k]) return;
+  // The cells whose probes lie in the region.
+  const Eigen::Vector3d reach(resolution_ / 3.0, resolution_ / 3.0, 0.0);
+  const Eigen::AlignedBox3d region(changed.min() - reach, changed.max() + reach);
   const int lo = cellOf(region.min()), hi = cellOf(region.max());
   const Eigen::Vector3i a(lo % dims_.x(), lo / dims_.x() % dims_.y(), lo / (dims_.x() * dims_.y()));
   const Eigen::Vector3i b(hi % dims_.x(), hi / dims_.x() % dims_.y(), hi / (dims_.x() * dims_.y()));
@@ -75,11 +86,25 @@ bool GridPathFinder::motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d
   return checker_.isMotionValid(a, b);
 }
 
+Eigen::Vector3d GridPathFinder::probe(int cell, int k) const {
+  return centre(cell) + resolution_ * Eigen::Vector3d(kProbe[k][0], kProbe[k][1], 0.0);
+}
+
+Eigen::Vector3d GridPathFinder::point(int cell) const {
+  return probe(cell, std::max<int>(0, open_[static_cast<size_t>(cell)] - 1));
+}
+
 bool GridPathFinder::open(int cell) {
-  searched_.extend(centre(cell));
+  const Eigen::Vector3d reach(resolution_ / 3.0, resolution_ / 3.0, 0.0);  // of the probes from the centre
+  searched_.extend(centre(cell) - reach);
+  searched_.extend(centre(cell) + reach);
   int8_t& o = open_[static_cast<size_t>(cell)];
-  if (o < 0) o = checker_.isValid(centre(cell)) ? 1 : 0;
-  return o == 1;
+  if (o < 0) {
+    o = 0;
+    for (int k = 0; k < kProbes && o == 0; ++k)
+      if (checker_.isValid(probe(cell, k))) o = static_cast<int8_t>(k + 1);
+  }
+  return o > 0;
 }
 
 std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Vector3d& from,
@@ -117,10 +142,10 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
     stamp_[c] = search_;
     cost_[c] = cost;
     parent_[c] = from_cell;
-    queue.push({cost + (centre(cell) - to).norm(), cost, cell});
+    queue.push({cost + (point(cell) - to).norm(), cost, cell});
   };
   const auto seed = [&](int cell) {
-    if (open(cell) && motionValid(from, centre(cell))) push(cell, (centre(cell) - from).norm(), -1);
+    if (open(cell) && motionValid(from, point(cell))) push(cell, (point(cell) - from).norm(), -1);
   };
   seed(start);
   neighbours(start, [&](int cell, double) { seed(cell); });
@@ -132,20 +157,26 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
     queue.pop();
     if (e.g > g(e.cell)) continue;  // stale entry
     ++expanded;
-    if ((e.cell == goal || (centre(e.cell) - to).norm() <= 1.5 * resolution_) &&
-        motionValid(centre(e.cell), to)) {
+    if ((e.cell == goal || (point(e.cell) - to).norm() <= 1.5 * resolution_) && motionValid(point(e.cell), to)) {
       reached = e.cell;
       break;
     }
     const double base = e.g;
+    // Between two cells open at their centres a step is taken as valid (as ever); a step to or from a
+    // point off its centre (beside a wall) is checked.
+    const bool at_centre = open_[static_cast<size_t>(e.cell)] == 1;
     neighbours(e.cell, [&](int cell, double step) {
-      if (open(cell)) push(cell, base + step, e.cell);
+      if (!open(cell)) return;
+      if (at_centre && open_[static_cast<size_t>(cell)] == 1)
+        push(cell, base + step, e.cell);
+      else if (motionValid(point(e.cell), point(cell)))
+        push(cell, base + (point(cell) - point(e.cell)).norm(), e.cell);
     });
   }
   expansions_ += static_cast<size_t>(expanded);
   if (reached == -1) return std::nullopt;
   std::vector<Eigen::Vector3d> reversed{to};
-  for (int c = reached; c != -1; c = parent_[static_cast<size_t>(c)]) reversed.push_back(centre(c));
+  for (int c = reached; c != -1; c = parent_[static_cast<size_t>(c)]) reversed.push_back(point(c));
   reversed.push_back(from);
   const std::vector<Eigen::Vector3d> cells(reversed.rbegin(), reversed.rend());
   std::vector<Eigen::Vector3d> path = shorten(cells);

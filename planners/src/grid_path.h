@@ -2,7 +2,9 @@
 // Paths through the planning map's free space for targets out of line of sight: A* over the cells of
 // a grid of `resolution` spanning the planning bounds, 26-connected, Euclidean costs and heuristic.
 // A cell is open when the robot's sphere at its centre is valid for the collision checker (in the
-// scenario's collision mode). The cell path is then shortened greedily (each waypoint joined to the
+// scenario's collision mode), or else at one of the points a third of a cell from it horizontally
+// (the cell's point is then that one: a passage narrower than a cell for the robot's centre is
+// found). The cell path is then shortened greedily (each waypoint joined to the
 // farthest later one a valid straight motion reaches), and every segment of the result is a valid
 // motion (CollisionChecker::isMotionValid), or there is no path. Each search also reports the box of
 // every point whose collision check it read, so that a caller can tell whether a map change can have
@@ -41,6 +43,8 @@ class GridPathFinder {
   bool open(int cell);
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
   Eigen::Vector3d centre(int cell) const;
+  Eigen::Vector3d probe(int cell, int k) const;  // the k-th point tried in a cell, the centre first
+  Eigen::Vector3d point(int cell) const;         // the cell's open point (its centre if not open)
   int cellOf(const Eigen::Vector3d& p) const;
   std::vector<Eigen::Vector3d> shorten(const std::vector<Eigen::Vector3d>& path);
 
@@ -50,7 +54,7 @@ class GridPathFinder {
   int max_expansions_ = 0;
   double max_detour_ = 0.0;
   Eigen::Vector3i dims_;
-  std::vector<int8_t> open_;  // -1 unknown, 0 blocked, 1 open
+  std::vector<int8_t> open_;  // -1 unknown, 0 blocked, k + 1 open at probe k
   // The search's state per cell, valid where stamp_ is the current search's number.
   std::vector<uint32_t> stamp_;
   std::vector<double> cost_;
