@@ -1,8 +1,8 @@
 # Frontier + SC map: the FUEL-class frontier planner of frontier_tsdf.yaml on SC-Explorer's map
 # stack (the hierarchical map with tau_c = 0.1 and occupancy fusion of the shipped network's
 # completions), optimistic collision checking, so that paths may cross space the completion predicts
-# free; the camera faces the way it flies wherever it turns only near a leg's end, so space a path
-# enters is in view. Frontiers stay those of the measured layer (planner.frontier.definition:
+# free; where a leg enters space the sensor has not measured the camera faces the way it flies
+# (turning only near the leg's ends), so that space is in view when it is entered. Frontiers stay those of the measured layer (planner.frontier.definition:
 # measured; `predicted` would also drop the frontiers whose unknown side the completion filled in).
 # Rays stop at measured and predicted surfaces.
 seed: 0

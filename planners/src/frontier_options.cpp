@@ -22,6 +22,8 @@ const core::ParameterTable<FrontierOptions>& FrontierOptions::parameters() {
       {"viewpoints_kept", &O::viewpoints_kept, 1, 64, 1},
       {"max_visits", &O::max_visits, 1, 255, 1},
       {"visit_distance", &O::visit_distance, 0.0, 10.0, 0.1},
+      {"max_looks", &O::max_looks, 1, 255, 1},
+      {"look_range", &O::look_range, 0.0, 20.0, 0.1},
       {"max_unreachable", &O::max_unreachable, 1, 255, 1},
       {"unreachable_wait", &O::unreachable_wait, 0.0, 3600.0, 5.0},
       {"tour_size", &O::tour_size, 1, 64, 1},

@@ -47,6 +47,7 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       frontier_(c.map.size(), 0),
       label_(c.map.size(), -1),
       visits_(c.map.size(), 0),
+      looks_(c.map.size(), 0),
       seen_code_(c.map.size(), kNeverSeen),
       seen_distance_(c.map.size(), std::numeric_limits<float>::quiet_NaN()) {
   o_.validate("planner.frontier");
@@ -56,7 +57,7 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
 bool FrontierPlanner::isFrontier(size_t i) const {
   const VoxelCode c = map_.code(i);
   if (codeState(c) != VoxelState::Free || codeSource(c) != Source::Measured) return false;
-  if (visits_[i] >= o_.max_visits) return false;
+  if (visits_[i] >= o_.max_visits || looks_[i] >= o_.max_looks) return false;
   const core::VoxelIndex v = map_.voxelAt(i);
   for (int axis = 0; axis < 3; ++axis)
     for (int step : {-1, 1}) {
@@ -182,6 +183,10 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
         refresh(n);
       }
   }
+  rebuildAround(flipped);
+}
+
+void FrontierPlanner::rebuildAround(const std::vector<uint32_t>& flipped) {
   std::map<std::vector<uint32_t>, Cluster> replaced;
   const auto release = [&](int id) {
     const auto it = clusters_.find(id);
@@ -377,26 +382,51 @@ double FrontierPlanner::pairCost(int from, int to) {
   return it->second.cost;
 }
 
+bool FrontierPlanner::entersUnseen(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const CollisionOptions& c = checker_.options();
+  const int steps = std::max(1, checker_.motionSteps((b - a).norm()));
+  for (int s = 0; s <= steps; ++s) {
+    const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(s) / steps);
+    const bool seen = core::everyVoxelInSphere(p, c.radius, map_.voxelSize(), [&](const core::VoxelIndex& v, double) {
+      return !map_.contains(v) || codeSource(map_.code(map_.linear(v))) == Source::Measured ||
+             (core::voxelCenter(v, map_.voxelSize()) - checker_.robotPosition()).norm() <= c.clearing_radius;
+    });
+    if (!seen) return true;
+  }
+  return false;
+}
+
 std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
                                                            const std::map<size_t, double>& views) const {
-  // The camera looks where the robot goes: along each leg it faces the leg's heading, turning to the
-  // next heading (or to the view that ends the leg) only within the distance the turn (on its ramp)
-  // takes at full speed before the leg's end, and from the last yaw to the heading as early. Each
-  // yaw is a key the trajectory keeps (aimed waypoints, and the views the curve is drawn through),
-  // so that space the path enters is in front of the camera when it is entered.
+  // Where a leg takes the robot's sphere into space the sensor has not measured, the camera faces
+  // the leg's heading from before the leg begins, turning to the next heading (or to the view that
+  // ends the leg) only within the distance the turn (on its ramp) takes at full speed before the
+  // leg's end, and from the last yaw to the heading as early: those yaws are keys the trajectory
+  // keeps (aimed waypoints), so that unseen space is in front of the camera when it is entered.
+  // Through measured space the only keys are the views (and the heading of an unseen leg next): the
+  // yaw turns to the next key on its own ramp while the robot flies at speed.
   const dynamics::RampLimits& l = options_.limits;
   const auto turn_distance = [&](double from, double to) {
     return l.v_max * dynamics::RampProfile(dynamics::angleDifference(to, from), 0.0, l.yaw_rate_max, l.yaw_accel_max).duration();
   };
+  std::vector<bool> unseen(points.size(), false);  // leg k ends at points[k]
+  for (size_t k = 1; k < points.size(); ++k) unseen[k] = entersUnseen(points[k - 1], points[k]);
   std::vector<dynamics::Waypoint> out{{points.front(), start_yaw, false}};
   double yaw = start_yaw;
   for (size_t k = 1; k < points.size(); ++k) {
     const Eigen::Vector3d a = points[k - 1], d = points[k] - a;
-    const double length = d.norm();
     const double h = heading(d, yaw);
     const auto view = views.find(k);
     const bool is_view = view != views.end();
+    const bool onward_unseen = k + 1 < points.size() && unseen[k + 1];
     const double next = is_view ? view->second : heading(points[std::min(k + 1, points.size() - 1)] - points[k], h);
+    if (!unseen[k]) {
+      const bool key = is_view || onward_unseen;
+      out.push_back({points[k], key ? next : yaw, is_view, key && !is_view});
+      if (key) yaw = next;
+      continue;
+    }
+    const double length = d.norm();
     if (length > 1e-9) {
       const double early = std::min(0.5 * length, turn_distance(yaw, h));
       const double late = std::min(0.5 * length, turn_distance(h, next));
@@ -406,6 +436,9 @@ std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eig
     out.push_back({points[k], next, is_view, !is_view});
     yaw = next;
   }
+  // A pass-through point faces the next key (the yaw a rest-to-rest back-end turns to on the way).
+  for (size_t k = out.size() - 1; k-- > 1;)
+    if (!out[k].view && !out[k].aim) out[k].yaw = out[k + 1].yaw;
   return out;
 }
 
@@ -450,28 +483,32 @@ size_t FrontierPlanner::refine(const std::vector<int>& tour, const std::vector<s
   return origin[static_cast<size_t>(std::min_element(best.begin(), best.end()) - best.begin())];
 }
 
+void FrontierPlanner::countLooks(const dynamics::Waypoint& camera) {
+  // The frontier voxels in the camera's view now (in its field of view and within look_range, with
+  // nothing in between): one that stays frontier after max_looks of them borders unknown space the
+  // sensor does not resolve (behind an edge, inside furniture), and stops being frontier.
+  const double half_view = M_PI * window_ / caster_.sections();
+  const double reach = o_.look_range + o_.max_cluster_extent;
+  std::vector<uint32_t> dropped;
+  for (const auto& [id, c] : clusters_) {
+    if ((c.centroid - camera.position).norm() > reach) continue;
+    for (uint32_t i : c.voxels) {
+      const Eigen::Vector3d q = core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
+      const Eigen::Vector3d d = q - camera.position;
+      if (d.norm() > o_.look_range || !caster_.inView(d) ||
+          std::abs(dynamics::angleDifference(std::atan2(d.y(), d.x()), camera.yaw)) > half_view ||
+          !inLineOfSight(camera.position, q))
+        continue;
+      if (looks_[i] < o_.max_looks && ++looks_[i] == o_.max_looks) dropped.push_back(i);
+    }
+  }
+  for (uint32_t i : dropped) frontier_[i] = 0;
+  rebuildAround(dropped);
+}
+
 std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoint& state) {
   const dynamics::Waypoint from{state.position, state.yaw};
-  // A cluster whose best viewpoint the robot is at (in position and in view) and that is still
-  // there: its unknown side may not be visible from anywhere. It counts a visit, and this step goes
-  // elsewhere if anywhere else is worth it.
-  const double half_view = M_PI * window_ / caster_.sections();
-  std::vector<int> visited, exhausted;
-  for (auto& [id, c] : clusters_) {
-    const std::vector<Viewpoint>& views = targetViewpoints(c);
-    if (views.empty() || (from.position - views.front().position).norm() > o_.visit_distance ||
-        std::abs(dynamics::angleDifference(from.yaw, views.front().yaw)) > half_view)
-      continue;
-    visited.push_back(id);
-    if (id != target_cluster_) continue;  // passed by, not come to view: no visit counted
-    bool used_up = false;
-    for (uint32_t i : c.voxels) used_up |= ++visits_[i] >= o_.max_visits;
-    if (used_up) exhausted.push_back(id);
-  }
-  for (int id : exhausted) {
-    for (uint32_t i : clusters_.at(id).voxels) frontier_[i] = 0;
-    removeCluster(id);
-  }
+  countLooks(from);
   // The cluster that now holds most of the last target's voxels goes on being the goal while it is
   // not visited and can be reached: replanning refreshes the way there, it does not change the goal
   // (a goal chosen anew at every replan swings between rooms as the robot moves).
@@ -481,6 +518,27 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   int kept = -1;
   for (const auto& [id, n] : holding)
     if (kept == -1 || n > holding.at(kept)) kept = id;
+  // Clusters whose best viewpoint the robot is at (in position and in view) are passed by: this step
+  // goes elsewhere if anywhere else is worth it.
+  const double half_view = M_PI * window_ / caster_.sections();
+  const auto at = [&](const Viewpoint& v) {
+    return (from.position - v.position).norm() <= o_.visit_distance &&
+           std::abs(dynamics::angleDifference(from.yaw, v.yaw)) <= half_view;
+  };
+  std::vector<int> visited;
+  for (const auto& [id, c] : clusters_)
+    if (!targetViewpoints(c).empty() && at(targetViewpoints(c).front())) visited.push_back(id);
+  // At the viewpoint it was sent to, the robot visits the goal; a goal still there after max_visits
+  // visits has an unknown side no viewpoint shows, and its voxels are no frontier any more.
+  if (kept >= 0 && target_cluster_ >= 0 && at(target_)) {
+    visited.push_back(kept);
+    bool used_up = false;
+    for (uint32_t i : clusters_.at(kept).voxels) used_up |= ++visits_[i] >= o_.max_visits;
+    if (used_up) {
+      for (uint32_t i : clusters_.at(kept).voxels) frontier_[i] = 0;
+      removeCluster(kept);
+    }
+  }
   if (std::count(visited.begin(), visited.end(), kept)) kept = -1;
   target_cluster_ = -1;
 
@@ -505,7 +563,6 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   if (!std::all_of(nearest.begin(), nearest.end(), was_visited))
     nearest.erase(std::remove_if(nearest.begin(), nearest.end(), was_visited), nearest.end());
   std::sort(nearest.begin(), nearest.end());
-  if (static_cast<int>(nearest.size()) > o_.max_targets) nearest.resize(static_cast<size_t>(o_.max_targets));
 
   // Paths from the robot; the cache of open cells holds for this robot position only.
   paths_.clear();
@@ -522,7 +579,10 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   std::vector<double> costs;
   std::map<int, std::vector<Eigen::Vector3d>> paths;
   std::vector<int> unreachable;
-  for (const auto& [distance, id] : nearest) {
+  // The max_targets nearest, and the next ones as long as none of those tried can be reached (a room
+  // whose nearest frontiers lie behind its walls).
+  for (size_t k = 0; k < nearest.size() && (k < static_cast<size_t>(o_.max_targets) || reachable.empty()); ++k) {
+    const int id = nearest[k].second;
     const Viewpoint& vp = targetViewpoints(clusters_.at(id)).front();
     const auto points = paths_.find(from.position, vp.position);
     PlanningCandidate candidate{id, -1, id, vp.position, vp.yaw, vp.coverage, 0.0, 0.0};
@@ -604,10 +664,13 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
         left -= d.norm();
         continue;
       }
+      // The cut end faces the way on where that enters unseen space, else the view beyond it.
+      const auto beyond = view_yaws.lower_bound(k);
+      const double onward = beyond != view_yaws.end() ? beyond->second : last.yaw;
       points[k] = points[k - 1] + d * (left / d.norm());
       points.resize(k + 1);
-      view_yaws.erase(view_yaws.lower_bound(k), view_yaws.end());
-      view_yaws[k] = heading(d, vp.yaw);
+      view_yaws.erase(beyond, view_yaws.end());
+      view_yaws[k] = entersUnseen(points[k - 1], points[k]) ? heading(d, vp.yaw) : onward;
       break;
     }
   }

@@ -66,12 +66,21 @@ class FrontierPlanner final : public PlannerBackend {
   // The cost between two clusters' best viewpoints (cached, or searched and cached now).
   double pairCost(int from, int to);
   const std::map<std::pair<int, int>, PairCost>& pairCosts() const { return pair_cost_; }
+  // The waypoints along `points` from start_yaw, the points of `views` (index -> yaw) views, with
+  // heading keys where a leg enters unseen space.
+  std::vector<dynamics::Waypoint> waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
+                                            const std::map<size_t, double>& views) const;
 
  private:
   bool isFrontier(size_t voxel) const;
   // Whether a voxel whose centre lies within viewpoint_clearance of `p` is unknown in the view.
   bool nearUnknown(const Eigen::Vector3d& p) const;
   void removeCluster(int id);
+  // Rebuilds the clusters holding or touching these voxels (whose frontier flags changed) with the
+  // whole components they belong to.
+  void rebuildAround(const std::vector<uint32_t>& flipped);
+  // Counts a look at each frontier voxel in the camera's view from `camera` (see max_looks).
+  void countLooks(const dynamics::Waypoint& camera);
   void dropCosts(int id);  // the cached costs from and to a cluster
   // Forgets the cached path cells and pair costs a change of these voxels can have altered.
   void forgetPathsThrough(const std::vector<uint32_t>& dirty);
@@ -84,10 +93,10 @@ class FrontierPlanner final : public PlannerBackend {
   Viewpoint view(const Cluster& cluster, const Eigen::Vector3d& p) const;
   bool inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
   double legCost(double length, double yaw_from, double yaw_to) const;
+  // Whether the robot's sphere along a -> b takes in a voxel the sensor has not measured (unknown,
+  // or predicted only) outside the clearing sphere.
+  bool entersUnseen(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   double pathLength(const std::vector<Eigen::Vector3d>& points) const;
-  // The waypoints along `points` from start_yaw, the points of `views` (index -> yaw) views.
-  std::vector<dynamics::Waypoint> waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
-                                            const std::map<size_t, double>& views) const;
   std::vector<int> order(const std::vector<int>& targets, const std::vector<double>& robot_costs);
   // The viewpoint of the tour's first cluster that the layered shortest path over the first
   // refine_clusters clusters' viewpoints starts with.
@@ -106,6 +115,7 @@ class FrontierPlanner final : public PlannerBackend {
   std::vector<uint8_t> frontier_;
   std::vector<int32_t> label_;
   std::vector<uint8_t> visits_;
+  std::vector<uint8_t> looks_;
   // The answers each voxel had at the last update: what an update changed is what differs.
   std::vector<VoxelCode> seen_code_;
   std::vector<float> seen_distance_;

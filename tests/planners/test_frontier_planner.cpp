@@ -286,38 +286,86 @@ TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
 
 // Along every leg the camera faces the way it flies, but within the distance a turn takes at full
 // speed of the leg's ends: where the path enters unseen space (optimistic planning), it is in view.
-TEST(Frontier, TheCameraFacesEachLegButNearItsEnds) {
+TEST(Frontier, TheCameraFacesTheWayOnlyWhereThePathEntersUnseenSpace) {
+  // Measured free but for a band of predicted free space at 3 <= x < 4 m (traversable when optimistic).
+  PlanningMap map = box(VoxelState::Free, Source::Measured);
+  for (size_t i = 0; i < map.size(); ++i)
+    if (map.voxelAt(i).x() >= 30 && map.voxelAt(i).x() < 40) map.set(map.voxelAt(i), VoxelState::Free, Source::Predicted, 0.1f);
+  Rig rig(map, "measured", "tour", "optimistic");
+  const double z = 1.2, start_yaw = 2.5, view_yaw = 1.0;
+  rig.checker.setRobotPosition({1.0, 1.0, z});
+  // Two legs through measured space (the second ending where an unseen leg begins), two into the band.
+  const std::vector<Eigen::Vector3d> points{{1.0, 1.0, z}, {2.5, 1.0, z}, {2.5, 2.5, z}, {3.5, 2.5, z}, {3.5, 3.5, z}};
+  const auto path = rig.planner->waypoints(points, start_yaw, {{4, view_yaw}});
+  const scx::dynamics::RampLimits& limits = rig.options.limits;
+  const auto at = [&](const Eigen::Vector3d& p) {
+    const auto it = std::find_if(path.begin(), path.end(), [&](const auto& w) { return (w.position - p).norm() < 1e-12; });
+    EXPECT_NE(it, path.end());
+    return *it;
+  };
+  EXPECT_EQ(path.front().yaw, start_yaw);
+  // Through measured space no key but where the next leg enters the band: facing it from there.
+  const auto plain = at(points[1]);
+  EXPECT_FALSE(plain.view || plain.aim);
+  const auto before_band = at(points[2]);
+  EXPECT_TRUE(before_band.aim);
+  EXPECT_NEAR(before_band.yaw, 0.0, 1e-12);
+  // In the band every point is a key facing its leg, but where the camera turns to the next heading
+  // or the view within the distance the turn (on its ramp) takes at full speed.
+  for (size_t k = 1; k < path.size(); ++k) {
+    if (path[k].position.x() < 3.0 - 0.3) continue;  // the sphere keeps out of the band
+    EXPECT_TRUE(path[k].aim || k + 1 == path.size());
+    const Eigen::Vector3d d = path[k].position - path[k - 1].position;
+    const double heading = std::atan2(d.y(), d.x());
+    const double turn =
+        limits.v_max * scx::dynamics::RampProfile(scx::dynamics::angleDifference(path[k].yaw, path[k - 1].yaw), 0.0,
+                                                  limits.yaw_rate_max, limits.yaw_accel_max)
+                           .duration();
+    if (std::abs(scx::dynamics::angleDifference(path[k - 1].yaw, heading)) > 1e-9 ||
+        std::abs(scx::dynamics::angleDifference(path[k].yaw, heading)) > 1e-9) {
+      EXPECT_LE(d.norm(), turn + 1e-9) << "a stretch not facing its heading is a turn";
+    }
+  }
+  EXPECT_TRUE(path.back().view);
+  EXPECT_EQ(path.back().yaw, view_yaw);
+  // All in measured space: the view is the only key, and every other point faces it.
+  const auto measured = rig.planner->waypoints({points[0], points[1], points[2]}, start_yaw, {{2, view_yaw}});
+  for (size_t k = 1; k < measured.size(); ++k) {
+    EXPECT_FALSE(measured[k].aim);
+    EXPECT_EQ(measured[k].view, k + 1 == measured.size());
+    EXPECT_EQ(measured[k].yaw, view_yaw);
+  }
+}
+
+TEST(Frontier, AVoxelInViewAtMaxLooksStepsStopsBeingFrontier) {
   const PlanningMap map = twoPockets();
-  Rig rig(map, "measured", "greedy", "optimistic");
-  const Eigen::Vector3d robot(0.5, 2.0, 1.2);
+  Rig rig(map);
+  rig.planner->setParameter("max_visits", "255");  // looks alone
+  const int looks = std::stoi(rig.planner->parameters().at("max_looks"));
+  const Eigen::Vector3d robot(0.5, 2.0, 1.2);  // facing the near pocket, 0.85 m from its face
   rig.checker.setRobotPosition(robot);
   rig.planner->mapChanged(robot, INFINITY);
   rig.planner->spend(100000);
-  const double start_yaw = 2.5;  // facing away from both pockets
-  const auto target = rig.planner->next(scx::dynamics::TrajectoryPoint::atRest(0.0, robot, start_yaw));
-  ASSERT_TRUE(target.has_value());
-  const auto& path = target->path;
-  const scx::dynamics::RampLimits& limits = rig.options.limits;
-  double facing = 0.0, length = 0.0, turns = 0.0;
-  for (size_t k = 1; k < path.size(); ++k) {
-    const Eigen::Vector3d d = path[k].position - path[k - 1].position;
-    ASSERT_GT(d.head<2>().norm(), 1e-9) << "no turn in place";
-    const double heading = std::atan2(d.y(), d.x());
-    length += d.norm();
-    if (std::abs(scx::dynamics::angleDifference(path[k - 1].yaw, heading)) < 1e-9 &&
-        std::abs(scx::dynamics::angleDifference(path[k].yaw, heading)) < 1e-9)
-      facing += d.norm();
-    else
-      turns += limits.v_max * std::abs(scx::dynamics::angleDifference(path[k].yaw, path[k - 1].yaw)) / limits.yaw_rate_max;
-    EXPECT_TRUE(k + 1 == path.size() ? path[k].view : path[k].aim) << "every yaw is a key the trajectory keeps";
+  // The near pocket's face towards the robot (in view and in line of sight), and the far pocket's
+  // voxels beside it (beyond look_range).
+  std::vector<size_t> face, far;
+  for (int z = 10; z < 14; ++z)
+    for (int y = 18; y < 22; ++y) {
+      face.push_back(map.linear({13, y, z}));
+      far.push_back(map.linear({47, y, z}));
+    }
+  const auto frontier = [&](const std::vector<size_t>& voxels) {
+    return std::count_if(voxels.begin(), voxels.end(), [&](size_t i) { return rig.planner->frontier(i); });
+  };
+  ASSERT_EQ(frontier(face), 16);
+  ASSERT_EQ(frontier(far), 16);
+  for (int step = 1; step <= looks; ++step) {
+    rig.planner->next(scx::dynamics::TrajectoryPoint::atRest(step, robot, 0.0));
+    EXPECT_EQ(frontier(face), step < looks ? 16 : 0) << "after " << step << " looks";
+    EXPECT_EQ(frontier(far), 16);
   }
-  EXPECT_GT(facing, 0.0);
-  EXPECT_NEAR(facing + (length - facing), length, 1e-9);
-  EXPECT_LE(length - facing, turns + 1e-9);
-  EXPECT_EQ(path.front().yaw, start_yaw);
-  const auto& chosen = rig.planner->clusters().at(rig.planner->data().chosen);
-  ASSERT_FALSE(chosen.viewpoints.empty());
-  EXPECT_NEAR(scx::dynamics::angleDifference(path.back().yaw, chosen.viewpoints.front().yaw), 0.0, 1e-9);
+  for (const auto& [id, c] : rig.planner->clusters())
+    for (size_t i : face) EXPECT_FALSE(std::binary_search(c.voxels.begin(), c.voxels.end(), static_cast<uint32_t>(i)));
 }
 
 TEST(Frontier, ViewpointsKeepTheirClearanceFromUnknownSpace) {

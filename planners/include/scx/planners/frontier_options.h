@@ -31,7 +31,7 @@
 // recomputed only where a map update touched what their path search read.
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost; tour solves the open asymmetric
 // TSP from the robot over the tour_size clusters cheapest to reach (of the max_targets nearest, whose
-// paths from the robot are searched), then refines the viewpoints of the first refine_clusters
+// paths from the robot are searched, or of the nearest after them while none is reached), then refines the viewpoints of the first refine_clusters
 // clusters of the tour together (a layered shortest path over their kept viewpoints). The goal, once
 // chosen, stays first while it is not visited and can be reached (the cluster that holds most of its
 // voxels after an update): replanning refreshes the way there. A motion goes on through the
@@ -41,7 +41,9 @@
 // row is not a target for unreachable_wait seconds (simulated), a wait that doubles each time (a
 // door may be measured later, but an unreachable goal is not retried at every step); a cluster the
 // robot came to view max_visits times without it vanishing (its unknown side cannot be seen from
-// there) is ignored from then on.
+// there) is ignored from then on, and so is a frontier voxel in the camera's view (within
+// look_range, in line of sight) at max_looks planning steps: its unknown neighbour is one the
+// sensor does not resolve (behind an edge, inside furniture).
 #include <string>
 #include <vector>
 
@@ -68,6 +70,8 @@ struct FrontierOptions {
   int viewpoints_kept = 5;              // per cluster, the best
   int max_visits = 2;                   // arrivals at one cluster before it is ignored
   double visit_distance = 1.0;          // [m] from its viewpoint (and facing it), where a replan counts as a visit
+  int max_looks = 3;                    // planning steps a frontier voxel is in view at and stays frontier
+  double look_range = 3.0;              // [m] within which a voxel in view counts a look
   int max_unreachable = 3;              // failed path searches in a row before a cluster waits
   double unreachable_wait = 10.0;       // [s] the first wait
   int tour_size = 16;                   // clusters in the tour (ordering: tour)
@@ -76,7 +80,7 @@ struct FrontierOptions {
   double path_resolution = 0.2;         // [m] of the A* grid
   int max_path_cells = 200000;          // A* expansions per path before it gives up
   double max_detour = 3.0;              // between viewpoints, A* gives up on paths longer than this times the straight distance
-  int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches
+  int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches (more while none is reached)
   int views_per_motion = 2;             // viewpoints of the tour one motion flies through (ordering: tour)
   double horizon = 5.0;                 // [m] of the path one motion follows; 0: the whole path
 
