@@ -5,6 +5,7 @@
 // 4 m of those places for the voxels the sensor has not observed (occupied log-odds +2, free -2), so
 // that every voxel class of the gains occurs.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "scx/core/ground_truth_grid.h"
@@ -37,6 +38,13 @@ inline planners::CameraLimits defaultCamera() {
 inline planners::GainOptions fittedGain(planners::GainOptions o = {}) {
   o.fitToCamera(defaultCamera(), "planner.gain");
   return o;
+}
+// A gain of this kind and ray-casting mode, fitted to the default camera.
+inline planners::GainOptions fittedGain(const std::string& kind, const std::string& mode) {
+  planners::GainOptions o;
+  o.kind = kind;
+  o.ray_casting.mode = mode;
+  return fittedGain(o);
 }
 
 inline BenchmarkMap makeBenchmarkMap() {

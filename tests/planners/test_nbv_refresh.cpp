@@ -32,13 +32,6 @@ using scx::planners::TreeNode;
 
 namespace {
 
-GainOptions gainOptions(const std::string& kind, const std::string& mode) {
-  GainOptions o;
-  o.kind = kind;
-  o.ray_casting.mode = mode;
-  return scx::test::fittedGain(o);
-}
-
 CollisionOptions collisionOptions(const std::string& mode, const std::string& check) {
   CollisionOptions o;
   o.mode = mode;
@@ -186,7 +179,7 @@ TEST(NbvRefresh, ARefreshReusingWhatItCanIsARefreshFromScratch) {
     PlanningMap map = scx::test::roomMap();
     NbvPlannerOptions o;
     o.update_range = c.update_range;
-    Rig rig(map, gainOptions(c.gain, c.ray_casting), collisionOptions(c.collision, c.check), o);
+    Rig rig(map, scx::test::fittedGain(c.gain, c.ray_casting), collisionOptions(c.collision, c.check), o);
     scx::core::Rng rng(17);
     const auto freePoint = [&] {
       for (;;) {

@@ -16,19 +16,11 @@ using scx::core::Source;
 using scx::core::VoxelIndex;
 using scx::core::VoxelState;
 using scx::planners::GainEvaluator;
-using scx::planners::GainOptions;
 using scx::planners::MapChanges;
 using scx::planners::PlanningMap;
 using scx::planners::ViewCast;
 
 namespace {
-
-GainOptions gainOptions(const std::string& kind, const std::string& mode) {
-  GainOptions o;
-  o.kind = kind;
-  o.ray_casting.mode = mode;
-  return scx::test::fittedGain(o);
-}
 
 const std::vector<std::pair<std::string, std::string>> kGains{
     {"hybrid", "blocking"}, {"sc", "non_blocking"}, {"conf", "blocking"}, {"exp", "non_blocking"}};
@@ -49,7 +41,7 @@ bool listed(const ViewCast& cast, const PlanningMap& map, const VoxelIndex& v) {
 TEST(ViewReuse, EditsOutsideTheCellsACastListsChangeNothingOfIt) {
   for (const auto& [kind, mode] : kGains) {
     PlanningMap map = scx::test::roomMap();
-    GainEvaluator gain(map, gainOptions(kind, mode));
+    GainEvaluator gain(map, scx::test::fittedGain(kind, mode));
     scx::core::Rng rng(7);
     for (const Eigen::Vector3d& p : kPositions) {
       ViewCast before;
@@ -72,8 +64,8 @@ TEST(ViewReuse, EditsOutsideTheCellsACastListsChangeNothingOfIt) {
 TEST(ViewReuse, AReusedCastIsWhatAFreshCastGives) {
   for (const auto& [kind, mode] : kGains) {
     PlanningMap map = scx::test::roomMap();
-    GainEvaluator gain(map, gainOptions(kind, mode));
-    GainEvaluator fresh(map, gainOptions(kind, mode));
+    GainEvaluator gain(map, scx::test::fittedGain(kind, mode));
+    GainEvaluator fresh(map, scx::test::fittedGain(kind, mode));
     scx::core::Rng rng(11);
     std::vector<ViewCast> casts(kPositions.size());
     for (size_t i = 0; i < kPositions.size(); ++i) gain.cast(kPositions[i], casts[i]);
@@ -100,7 +92,7 @@ TEST(ViewReuse, AReusedCastIsWhatAFreshCastGives) {
 
 TEST(ViewReuse, ACastWorthNothingHoldsWhereItsFinestRaysNowStopEarlier) {
   PlanningMap map = scx::test::roomMap();
-  GainEvaluator gain(map, gainOptions("sc", "non_blocking"));
+  GainEvaluator gain(map, scx::test::fittedGain("sc", "non_blocking"));
   // In the closet nothing is predicted: the sums are 0.
   const Eigen::Vector3d p(1.0, 0.5, 1.2);
   ViewCast cast;
@@ -123,7 +115,7 @@ TEST(ViewReuse, ACastWorthNothingHoldsWhereItsFinestRaysNowStopEarlier) {
 
 TEST(ViewReuse, ACastWorthNothingDoesNotHoldWhereACoarseRayNowStopsEarlier) {
   PlanningMap map = scx::test::roomMap();
-  GainEvaluator gain(map, gainOptions("sc", "non_blocking"));
+  GainEvaluator gain(map, scx::test::fittedGain("sc", "non_blocking"));
   // From the closet's p, the coarse rays of 1.25-2.5 m run 9 deg apart in azimuth (40 of them, the
   // default camera's range and ray spacing), the horizontal ones along 90 and 99 deg among them.
   // A predicted voxel 2 m away at 94.5 deg lies between the two, and the finer rays start at 2.5 m:
@@ -147,7 +139,7 @@ TEST(ViewReuse, ACastWorthNothingDoesNotHoldWhereACoarseRayNowStopsEarlier) {
 
 TEST(ViewReuse, ACastWorthNothingDoesNotHoldWhereAnObstacleOpens) {
   PlanningMap map = scx::test::roomMap();
-  GainEvaluator gain(map, gainOptions("sc", "non_blocking"));
+  GainEvaluator gain(map, scx::test::fittedGain("sc", "non_blocking"));
   // Across the closet 2 m ahead of p, a measured slab 0.48 m thick; predicted voxels behind it.
   const Eigen::Vector3d p(1.0, 0.5, 1.2);
   scx::test::fill(map, {2, 32, 2}, {22, 37, 27}, VoxelState::Occupied, Source::Measured, 1.0f);
@@ -168,8 +160,8 @@ TEST(ViewReuse, ACastWorthNothingHoldsAsLongAsTheRaysNearTheChangesAddNothing) {
   // and holes through it: the sums are 0 until some ray gets through.
   for (const auto& [kind, mode] : {std::pair<std::string, std::string>{"sc", "non_blocking"}, {"hybrid", "blocking"}}) {
     PlanningMap map = scx::test::roomMap();
-    GainEvaluator gain(map, gainOptions(kind, mode));
-    GainEvaluator fresh(map, gainOptions(kind, mode));
+    GainEvaluator gain(map, scx::test::fittedGain(kind, mode));
+    GainEvaluator fresh(map, scx::test::fittedGain(kind, mode));
     const Eigen::Vector3d p(1.0, 0.5, 1.2);
     scx::test::fill(map, {2, 32, 2}, {22, 37, 27}, VoxelState::Occupied, Source::Measured, 1.0f);
     scx::test::fill(map, {2, 39, 2}, {22, 46, 27}, VoxelState::Free, Source::Predicted, 0.3f);
@@ -203,7 +195,7 @@ TEST(ViewReuse, ACastWorthNothingHoldsAsLongAsTheRaysNearTheChangesAddNothing) {
 
 TEST(ViewReuse, AConfidenceGainReadsProbabilities) {
   PlanningMap map = scx::test::roomMap();
-  GainEvaluator gain(map, gainOptions("conf", "blocking"));
+  GainEvaluator gain(map, scx::test::fittedGain("conf", "blocking"));
   const Eigen::Vector3d p = kPositions[0];
   ViewCast cast;
   gain.cast(p, cast);
