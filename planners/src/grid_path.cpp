@@ -67,8 +67,7 @@ void GridPathFinder::forget(const Eigen::AlignedBox3d& changed) {
   for (int k = 0; k < 3; ++k)
     if (changed.min()[k] > changed.max()[k]) return;
   // The cells whose probes lie in the region.
-  const Eigen::Vector3d reach(resolution_ / 3.0, resolution_ / 3.0, 0.0);
-  const Eigen::AlignedBox3d region(changed.min() - reach, changed.max() + reach);
+  const Eigen::AlignedBox3d region(changed.min() - probeReach(), changed.max() + probeReach());
   const int lo = cellOf(region.min()), hi = cellOf(region.max());
   const Eigen::Vector3i a(lo % dims_.x(), lo / dims_.x() % dims_.y(), lo / (dims_.x() * dims_.y()));
   const Eigen::Vector3i b(hi % dims_.x(), hi / dims_.x() % dims_.y(), hi / (dims_.x() * dims_.y()));
@@ -90,14 +89,15 @@ Eigen::Vector3d GridPathFinder::probe(int cell, int k) const {
   return centre(cell) + resolution_ * Eigen::Vector3d(kProbe[k][0], kProbe[k][1], 0.0);
 }
 
+Eigen::Vector3d GridPathFinder::probeReach() const { return {resolution_ / 3.0, resolution_ / 3.0, 0.0}; }
+
 Eigen::Vector3d GridPathFinder::point(int cell) const {
   return probe(cell, std::max<int>(0, open_[static_cast<size_t>(cell)] - 1));
 }
 
 bool GridPathFinder::open(int cell) {
-  const Eigen::Vector3d reach(resolution_ / 3.0, resolution_ / 3.0, 0.0);  // of the probes from the centre
-  searched_.extend(centre(cell) - reach);
-  searched_.extend(centre(cell) + reach);
+  searched_.extend(centre(cell) - probeReach());
+  searched_.extend(centre(cell) + probeReach());
   int8_t& o = open_[static_cast<size_t>(cell)];
   if (o < 0) {
     o = 0;

@@ -45,6 +45,7 @@ class GridPathFinder {
   Eigen::Vector3d centre(int cell) const;
   Eigen::Vector3d probe(int cell, int k) const;  // the k-th point tried in a cell, the centre first
   Eigen::Vector3d point(int cell) const;         // the cell's open point (its centre if not open)
+  Eigen::Vector3d probeReach() const;            // how far the probes lie from the centre, per axis
   int cellOf(const Eigen::Vector3d& p) const;
   std::vector<Eigen::Vector3d> shorten(const std::vector<Eigen::Vector3d>& path);
 

@@ -207,6 +207,31 @@ TEST(GridPath, GoesAroundAWallThroughItsGapOnly) {
   EXPECT_FALSE(closed.find(from, to).has_value());
 }
 
+TEST(GridPath, FindsADoorNarrowerForTheRobotsCentreThanACell) {
+  // A wall at x = 3 m with a gap of 6 voxels (y in [1.9, 2.5) m): the 0.3-m robot's centre passes
+  // only for y in (2.15, 2.25), a band between the 0.2-m grid's cell centres (2.1 and 2.3).
+  PlanningMap map = box(VoxelState::Free, Source::Measured);
+  for (size_t i = 0; i < map.size(); ++i) {
+    const auto v = map.voxelAt(i);
+    if (v.x() >= 29 && v.x() <= 31 && (v.y() < 19 || v.y() > 24)) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+  }
+  scx::planners::CollisionChecker checker(map, Rig::collision("conservative"));
+  const Eigen::Vector3d from(1.0, 0.8, 1.2), to(5.0, 0.8, 1.2);
+  checker.setRobotPosition(from);
+  for (double x : {2.9, 3.1})
+    for (double y : {2.1, 2.3}) ASSERT_FALSE(checker.isValid({x, y, 1.2})) << "no cell centre in the door is open";
+  ASSERT_TRUE(checker.isValid({3.1, 2.2, 1.2}));
+  scx::planners::GridPathFinder finder(map, checker, 0.2, 100000);
+  const auto path = finder.find(from, to);
+  ASSERT_TRUE(path.has_value());
+  bool through_door = false;
+  for (size_t k = 1; k < path->size(); ++k) {
+    EXPECT_TRUE(checker.isMotionValid((*path)[k - 1], (*path)[k]));
+    through_door |= (*path)[k].y() > 2.15 && (*path)[k].y() < 2.25;
+  }
+  EXPECT_TRUE(through_door);
+}
+
 TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
   // Measured free for x < 3 m, predicted free for 3 <= x < 3.5 m, unknown beyond.
   PlanningMap map = box(VoxelState::Unknown, Source::None);
