@@ -238,8 +238,8 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     if (!planned) return std::nullopt;
     PlannedMotion& m = *planned;
     // Back-tracking retraces the path itself: a straight line back to its start may cross walls.
+    // (recordFlown trims the executed path before recovery reads it)
     executed_.push_back(m.path.front());
-    while (executed_.size() > static_cast<size_t>(options_.execution.backtrack_depth)) executed_.pop_front();
     unflown_.assign(m.path.begin() + 1, m.path.end() - 1);
     m.utility = next->utility;
     m.gain = next->gain;

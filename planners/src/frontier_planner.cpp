@@ -487,7 +487,6 @@ void FrontierPlanner::countLooks(const dynamics::Waypoint& camera) {
   // The frontier voxels in the camera's view now (in its field of view and within look_range, with
   // nothing in between): one that stays frontier after max_looks of them borders unknown space the
   // sensor does not resolve (behind an edge, inside furniture), and stops being frontier.
-  const double half_view = M_PI * window_ / caster_.sections();
   const double reach = o_.look_range + o_.max_cluster_extent;
   std::vector<uint32_t> dropped;
   for (const auto& [id, c] : clusters_) {
@@ -496,7 +495,7 @@ void FrontierPlanner::countLooks(const dynamics::Waypoint& camera) {
       const Eigen::Vector3d q = core::voxelCenter(map_.voxelAt(i), map_.voxelSize());
       const Eigen::Vector3d d = q - camera.position;
       if (d.norm() > o_.look_range || !caster_.inView(d) ||
-          std::abs(dynamics::angleDifference(std::atan2(d.y(), d.x()), camera.yaw)) > half_view ||
+          std::abs(dynamics::angleDifference(std::atan2(d.y(), d.x()), camera.yaw)) > halfView() ||
           !inLineOfSight(camera.position, q))
         continue;
       if (looks_[i] < o_.max_looks && ++looks_[i] == o_.max_looks) dropped.push_back(i);
@@ -520,10 +519,9 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     if (kept == -1 || n > holding.at(kept)) kept = id;
   // Clusters whose best viewpoint the robot is at (in position and in view) are passed by: this step
   // goes elsewhere if anywhere else is worth it.
-  const double half_view = M_PI * window_ / caster_.sections();
   const auto at = [&](const Viewpoint& v) {
     return (from.position - v.position).norm() <= o_.visit_distance &&
-           std::abs(dynamics::angleDifference(from.yaw, v.yaw)) <= half_view;
+           std::abs(dynamics::angleDifference(from.yaw, v.yaw)) <= halfView();
   };
   std::vector<int> visited;
   for (const auto& [id, c] : clusters_)

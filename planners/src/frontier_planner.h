@@ -92,6 +92,8 @@ class FrontierPlanner final : public PlannerBackend {
   // Coverage and yaw of a candidate position for a cluster (coverage 0 where nothing is in view).
   Viewpoint view(const Cluster& cluster, const Eigen::Vector3d& p) const;
   bool inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  // Half the camera's horizontal view, the yaw window's (a pose within it of a view's yaw faces it).
+  double halfView() const { return M_PI * window_ / caster_.sections(); }
   double legCost(double length, double yaw_from, double yaw_to) const;
   // Whether the robot's sphere along a -> b takes in a voxel the sensor has not measured (unknown,
   // or predicted only) outside the clearing sphere.

@@ -163,11 +163,11 @@ class ExplorationPlanner {
   void refreshMap(const MapView& view, const Eigen::Vector3d& robot, double radius);
   bool reached(const RobotState& state) const;
   bool plansAhead(const RobotState& state) const;
+  // Moves the current motion's waypoints that the robot, now at `from`, has flown through (all of
+  // them when it is at rest) to the executed path, keeping its last backtrack_depth waypoints.
+  void recordFlown(const dynamics::TrajectoryPoint& from);
   // The motion along `path` from `from`, made the current one; nothing (and nothing changed) where
   // it is `optional` and the configured trajectory back-end could not make it.
-  // Moves the current motion's waypoints that the robot, now at `from`, has flown through (all of
-  // them when it is at rest) to the executed path.
-  void recordFlown(const dynamics::TrajectoryPoint& from);
   std::optional<PlannedMotion> motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
                                       std::vector<dynamics::Waypoint> path, const MapView& view, bool optional = false);
 
