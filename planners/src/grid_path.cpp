@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <set>
 
 #include "scx/core/error.h"
 
@@ -111,6 +112,36 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
                                                                  const Eigen::Vector3d& to) {
   searched_.setEmpty();
   if (motionValid(from, to)) return std::vector<Eigen::Vector3d>{from, to};
+  // Steps between cells open at their centres are taken unchecked; one the path's final check finds
+  // blocked (a diagonal cutting a corner) is barred and the search run again, a few times at most,
+  // so that one such step does not leave a robot beside it with no path at all.
+  untaken_.clear();
+  for (int attempt = 0; attempt < kSearches; ++attempt) {
+    const std::vector<int> chain = search(from, to);
+    if (chain.empty()) return std::nullopt;
+    std::vector<Eigen::Vector3d> points{from};
+    for (int c : chain) points.push_back(point(c));
+    points.push_back(to);
+    const std::vector<size_t> kept = shorten(points);
+    bool barred = false;
+    for (size_t k = 1; k < kept.size() && !barred; ++k) {
+      if (motionValid(points[kept[k - 1]], points[kept[k]])) continue;
+      // Only a single unchecked step can fail (every other leg was checked): points i and i + 1 are
+      // chain cells i - 1 and i.
+      const size_t i = kept[k - 1];
+      if (kept[k] != i + 1 || i == 0 || i + 1 >= points.size() - 1) return std::nullopt;
+      untaken_.insert({chain[i - 1], chain[i]});
+      barred = true;
+    }
+    if (barred) continue;
+    std::vector<Eigen::Vector3d> path;
+    for (size_t k : kept) path.push_back(points[k]);
+    return path;
+  }
+  return std::nullopt;
+}
+
+std::vector<int> GridPathFinder::search(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   const int start = cellOf(from), goal = cellOf(to);
   struct Entry {
     double f, g;
@@ -162,36 +193,32 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
       break;
     }
     const double base = e.g;
-    // Between two cells open at their centres a step is taken as valid (as ever); a step to or from a
-    // point off its centre (beside a wall) is checked.
+    // Between two cells open at their centres a step is taken as valid (unless barred); a step to or
+    // from a point off its centre (beside a wall) is checked.
     const bool at_centre = open_[static_cast<size_t>(e.cell)] == 1;
     neighbours(e.cell, [&](int cell, double step) {
       if (!open(cell)) return;
-      if (at_centre && open_[static_cast<size_t>(cell)] == 1)
-        push(cell, base + step, e.cell);
-      else if (motionValid(point(e.cell), point(cell)))
+      if (at_centre && open_[static_cast<size_t>(cell)] == 1) {
+        if (!untaken_.count({e.cell, cell})) push(cell, base + step, e.cell);
+      } else if (motionValid(point(e.cell), point(cell))) {
         push(cell, base + (point(cell) - point(e.cell)).norm(), e.cell);
+      }
     });
   }
   expansions_ += static_cast<size_t>(expanded);
-  if (reached == -1) return std::nullopt;
-  std::vector<Eigen::Vector3d> reversed{to};
-  for (int c = reached; c != -1; c = parent_[static_cast<size_t>(c)]) reversed.push_back(point(c));
-  reversed.push_back(from);
-  const std::vector<Eigen::Vector3d> cells(reversed.rbegin(), reversed.rend());
-  std::vector<Eigen::Vector3d> path = shorten(cells);
-  for (size_t k = 1; k < path.size(); ++k)
-    if (!motionValid(path[k - 1], path[k])) return std::nullopt;
-  return path;
+  std::vector<int> chain;
+  for (int c = reached; c != -1; c = parent_[static_cast<size_t>(c)]) chain.push_back(c);
+  std::reverse(chain.begin(), chain.end());
+  return chain;
 }
 
-std::vector<Eigen::Vector3d> GridPathFinder::shorten(const std::vector<Eigen::Vector3d>& path) {
-  std::vector<Eigen::Vector3d> out{path.front()};
+std::vector<size_t> GridPathFinder::shorten(const std::vector<Eigen::Vector3d>& path) {
+  std::vector<size_t> out{0};
   size_t i = 0;
   while (i + 1 < path.size()) {
     size_t j = i + 1;
     while (j + 1 < path.size() && motionValid(path[i], path[j + 1])) ++j;
-    out.push_back(path[j]);
+    out.push_back(j);
     i = j;
   }
   return out;

@@ -6,11 +6,15 @@
 // (the cell's point is then that one: a passage narrower than a cell for the robot's centre is
 // found). The cell path is then shortened greedily (each waypoint joined to the
 // farthest later one a valid straight motion reaches), and every segment of the result is a valid
-// motion (CollisionChecker::isMotionValid), or there is no path. Each search also reports the box of
+// motion (CollisionChecker::isMotionValid): a step between two cells open at their centres, taken
+// unchecked, that fails there (a diagonal cutting a corner) is barred and the search run again, up
+// to kSearches times, before there is no path. Each search also reports the box of
 // every point whose collision check it read, so that a caller can tell whether a map change can have
 // altered its answer.
 #include <limits>
 #include <optional>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -47,7 +51,10 @@ class GridPathFinder {
   Eigen::Vector3d point(int cell) const;         // the cell's open point (its centre if not open)
   Eigen::Vector3d probeReach() const;            // how far the probes lie from the centre, per axis
   int cellOf(const Eigen::Vector3d& p) const;
-  std::vector<Eigen::Vector3d> shorten(const std::vector<Eigen::Vector3d>& path);
+  // The cells from the start's to the one the goal was joined from (empty: not reached).
+  std::vector<int> search(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  // The indices of the points kept, each joined to the farthest later one a valid motion reaches.
+  std::vector<size_t> shorten(const std::vector<Eigen::Vector3d>& path);
 
   const PlanningMap& map_;
   const CollisionChecker& checker_;
@@ -56,6 +63,8 @@ class GridPathFinder {
   double max_detour_ = 0.0;
   Eigen::Vector3i dims_;
   std::vector<int8_t> open_;  // -1 unknown, 0 blocked, k + 1 open at probe k
+  static constexpr int kSearches = 4;       // per find(), with the steps barred so far
+  std::set<std::pair<int, int>> untaken_;   // unchecked steps (from cell, to cell) found blocked
   // The search's state per cell, valid where stamp_ is the current search's number.
   std::vector<uint32_t> stamp_;
   std::vector<double> cost_;

@@ -232,6 +232,33 @@ TEST(GridPath, FindsADoorNarrowerForTheRobotsCentreThanACell) {
   EXPECT_TRUE(through_door);
 }
 
+TEST(GridPath, BarsADiagonalStepThatCutsACornerAndGoesRoundIt) {
+  // An occupied voxel beside the diagonal between the 0.2-m grid's cell centres A and B (one cell
+  // apart along x, y and z): both centres are free for the robot, the straight step between them is
+  // not. The straight path from before A to beyond B runs along that diagonal, its cell chain takes
+  // the step A-B unchecked, and the path's final check finds it blocked.
+  const Eigen::Vector3d a(2.1, 2.1, 1.1), b(2.3, 2.3, 1.3), along = (b - a) * 2.0;
+  const scx::planners::CollisionOptions collision = Rig::collision("conservative");
+  std::optional<PlanningMap> map;
+  for (int vx = 17; vx <= 27 && !map; ++vx)
+    for (int vy = 17; vy <= 27 && !map; ++vy)
+      for (int vz = 7; vz <= 17 && !map; ++vz) {
+        PlanningMap m = box(VoxelState::Free, Source::Measured);
+        m.set({vx, vy, vz}, VoxelState::Occupied, Source::Measured, 1.0f);
+        const scx::planners::CollisionChecker c(m, collision);
+        if (c.isValid(a) && c.isValid(b) && !c.isMotionValid(a, b) && c.isMotionValid(a - along, a) &&
+            c.isMotionValid(b, b + along))
+          map = std::move(m);
+      }
+  ASSERT_TRUE(map.has_value()) << "no voxel gives a blocked step between free centres";
+  scx::planners::CollisionChecker checker(*map, collision);
+  checker.setRobotPosition(Eigen::Vector3d::Constant(1e9));
+  scx::planners::GridPathFinder finder(*map, checker, 0.2, 100000);
+  const auto path = finder.find(a - along, b + along);
+  ASSERT_TRUE(path.has_value());
+  for (size_t k = 1; k < path->size(); ++k) EXPECT_TRUE(checker.isMotionValid((*path)[k - 1], (*path)[k])) << k;
+}
+
 TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
   // Measured free for x < 3 m, predicted free for 3 <= x < 3.5 m, unknown beyond.
   PlanningMap map = box(VoxelState::Unknown, Source::None);
