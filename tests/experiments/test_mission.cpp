@@ -408,7 +408,12 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
           << "motion " << m << " sample " << i;
       EXPECT_LE(std::abs(samples[i].yaw_rate), limits.yaw_rate_max + kSlack);
     }
-    for (const auto& s : samples) EXPECT_FALSE(world.collides(s.position, sc.mission.body_radius)) << "motion " << m;
+    // What was flown of it: a motion replaced ahead ends where the next one starts.
+    const double flown_until = m + 1 < r.nbvs.size() ? r.nbvs[m + 1].time : samples.back().time;
+    for (const auto& s : samples)
+      if (s.time <= flown_until) {
+        EXPECT_FALSE(world.collides(s.position, sc.mission.body_radius)) << "motion " << m << " at " << s.time;
+      }
     if (m == 0) continue;
     const auto& before = r.nbvs[m - 1].trajectory;
     const double t = r.nbvs[m].time;
