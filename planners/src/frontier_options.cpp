@@ -30,6 +30,7 @@ const core::ParameterTable<FrontierOptions>& FrontierOptions::parameters() {
       {"refine_clusters", &O::refine_clusters, 1, 16, 1},
       {"direction_weight", &O::direction_weight, 0.0, 100.0, 0.5},
       {"path_resolution", &O::path_resolution, 0.05, 2.0, 0.05},
+      {"tour_path_resolution", &O::tour_path_resolution, 0.05, 2.0, 0.05},
       {"max_path_cells", &O::max_path_cells, 1, 10000000, 1000},
       {"max_detour", &O::max_detour, 1.0, 100.0, 0.5},
       {"max_targets", &O::max_targets, 1, 1000, 1},

@@ -1,6 +1,7 @@
 #include "frontier_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_set>
@@ -24,6 +25,13 @@ using core::VoxelState;
 constexpr double kNoPathCost = 1e6;
 // A code no voxel has (codes use 4 bits): every voxel counts as changed at the first update.
 constexpr VoxelCode kNeverSeen = 0xFF;
+constexpr uint64_t kNeverLooked = std::numeric_limits<uint64_t>::max();
+
+std::array<uint8_t, kVoxelCodes> everyCodeItsOwnClass() {
+  std::array<uint8_t, kVoxelCodes> classes{};
+  for (size_t c = 0; c < classes.size(); ++c) classes[c] = static_cast<uint8_t>(c);
+  return classes;
+}
 // Where the tour checker's clearing sphere lies: nowhere near the bounds.
 const Eigen::Vector3d kNowhere = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
 
@@ -43,13 +51,15 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       caster_(c.map, c.options.gain.ray_casting, c.options.gain.yaw_sections),
       window_(c.options.gain.yaw_window),
       paths_(c.map, c.checker, o_.path_resolution, o_.max_path_cells),
-      tour_paths_(c.map, tour_checker_, o_.path_resolution, o_.max_path_cells, o_.max_detour),
+      tour_paths_(c.map, tour_checker_, o_.tour_path_resolution, o_.max_path_cells, o_.max_detour),
       frontier_(c.map.size(), 0),
       label_(c.map.size(), -1),
       visits_(c.map.size(), 0),
       looks_(c.map.size(), 0),
       seen_code_(c.map.size(), kNeverSeen),
-      seen_distance_(c.map.size(), std::numeric_limits<float>::quiet_NaN()) {
+      seen_distance_(c.map.size(), std::numeric_limits<float>::quiet_NaN()),
+      all_changes_{c.map.changes().track(transitionsBetween(everyCodeItsOwnClass())), false, true},
+      block_seen_(c.map.changes().blockCount(), kNeverLooked) {
   o_.validate("planner.frontier");
   tour_checker_.setRobotPosition(kNowhere);
 }
@@ -143,24 +153,64 @@ void FrontierPlanner::addClusters(std::vector<uint32_t> voxels, std::map<std::ve
 }
 
 void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
-  core::VoxelIndex lo = map_.origin(), hi = map_.origin() + map_.dims() - core::VoxelIndex::Ones();
+  const core::VoxelIndex map_lo = map_.origin(), map_hi = map_.origin() + map_.dims() - core::VoxelIndex::Ones();
+  core::VoxelIndex lo = map_lo, hi = map_hi;
   if (std::isfinite(radius)) {
     lo = lo.cwiseMax(map_.index(center - Eigen::Vector3d::Constant(radius)));
     hi = hi.cwiseMin(map_.index(center + Eigen::Vector3d::Constant(radius)));
   }
-  // The voxels whose answer (code or ESDF distance) changed since the last update.
-  std::vector<uint32_t> dirty;
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const size_t i = map_.linear({x, y, z});
-        const float d = map_.distance(i);
-        if (seen_code_[i] == map_.code(i) && (seen_distance_[i] == d || (std::isnan(d) && std::isnan(seen_distance_[i]))))
-          continue;
-        seen_code_[i] = map_.code(i);
-        seen_distance_[i] = d;
-        dirty.push_back(static_cast<uint32_t>(i));
+  // The voxels whose code changed since the last update (frontier flags read codes alone), and
+  // those whose change can alter a collision check: a code, or an ESDF distance unless it stays above
+  // the robot's radius (and measured or not), which the checks compare it with only. Only the cells
+  // the map's change record has changed since a block was last looked at all through are compared.
+  std::vector<uint32_t> recoded, dirty;
+  const float robot_radius = static_cast<float>(checker_.options().radius);
+  const auto compare = [&](const core::VoxelIndex& v) {
+    const size_t i = map_.linear(v);
+    const float d = map_.distance(i), seen = seen_distance_[i];
+    const bool code_changed = seen_code_[i] != map_.code(i);
+    const bool distance_changed = !(seen == d || (std::isnan(d) && std::isnan(seen)));
+    if (!code_changed && !distance_changed) return;
+    seen_code_[i] = map_.code(i);
+    seen_distance_[i] = d;
+    if (code_changed) recoded.push_back(static_cast<uint32_t>(i));
+    if (code_changed || !(seen > robot_radius && d > robot_radius && std::isinf(seen) == std::isinf(d)))
+      dirty.push_back(static_cast<uint32_t>(i));
+  };
+  const MapChanges& changes = map_.changes();
+  MapChanges::CellMask every;
+  every.fill(~uint64_t{0});
+  const core::BlockIndex first = core::blockIndex(lo, maps::kBlockSize), last = core::blockIndex(hi, maps::kBlockSize);
+  for (int bz = first.z(); bz <= last.z(); ++bz)
+    for (int by = first.y(); by <= last.y(); ++by)
+      for (int bx = first.x(); bx <= last.x(); ++bx) {
+        const core::BlockIndex b(bx, by, bz);
+        const size_t block = changes.blockLinear(b);
+        const uint64_t since = block_seen_[block];
+        const std::vector<MapChanges::BlockCells> cells =
+            since == kNeverLooked ? std::vector<MapChanges::BlockCells>{{static_cast<uint32_t>(block), every}}
+                                  : changes.cellsChangedSince(since, all_changes_, {{static_cast<uint32_t>(block), every}});
+        const core::VoxelIndex from = lo.cwiseMax(b * maps::kBlockSize);
+        const core::VoxelIndex to = hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
+        for (const MapChanges::BlockCells& c : cells)
+          for (size_t w = 0; w < c.cells.size(); ++w)
+            for (uint64_t bits = c.cells[w]; bits != 0; bits &= bits - 1) {
+              const int cell = static_cast<int>(64 * w) + __builtin_ctzll(bits);
+              if (cell >= MapChanges::kCellsPerBlock) break;
+              const core::VoxelIndex v0 = changes.cellFirstVoxel(block, cell);
+              for (int z = std::max(v0.z(), from.z()); z <= std::min(v0.z() + MapChanges::kCellSize - 1, to.z()); ++z)
+                for (int y = std::max(v0.y(), from.y()); y <= std::min(v0.y() + MapChanges::kCellSize - 1, to.y()); ++y)
+                  for (int x = std::max(v0.x(), from.x()); x <= std::min(v0.x() + MapChanges::kCellSize - 1, to.x()); ++x)
+                    compare({x, y, z});
+            }
+        // Looked at all through when the box holds every voxel the block has in the map.
+        const core::VoxelIndex in_lo = map_lo.cwiseMax(b * maps::kBlockSize);
+        const core::VoxelIndex in_hi = map_hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
+        if ((from.array() <= in_lo.array()).all() && (to.array() >= in_hi.array()).all()) block_seen_[block] = changes.revision();
       }
+  // In the map's voxel order, whatever order the blocks were looked at in (cluster ids follow it).
+  std::sort(recoded.begin(), recoded.end());
+  std::sort(dirty.begin(), dirty.end());
   forgetPathsThrough(dirty);
   // Frontier flags can change at a changed voxel and its 6-neighbours; the clusters holding or
   // touching a voxel whose flag changed are rebuilt with the whole components they belong to.
@@ -173,7 +223,7 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
     frontier_[i] = now;
     flipped.push_back(static_cast<uint32_t>(i));
   };
-  for (uint32_t i : dirty) {
+  for (uint32_t i : recoded) {
     const core::VoxelIndex v = map_.voxelAt(i);
     refresh(v);
     for (int axis = 0; axis < 3; ++axis)
@@ -532,8 +582,11 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     visited.push_back(kept);
     bool used_up = false;
     for (uint32_t i : clusters_.at(kept).voxels) used_up |= ++visits_[i] >= o_.max_visits;
-    if (used_up) {
-      for (uint32_t i : clusters_.at(kept).voxels) frontier_[i] = 0;
+    if (used_up) {  // all its voxels, so that no later change of a neighbour flags one again
+      for (uint32_t i : clusters_.at(kept).voxels) {
+        visits_[i] = static_cast<uint8_t>(o_.max_visits);
+        frontier_[i] = 0;
+      }
       removeCluster(kept);
     }
   }
@@ -696,7 +749,7 @@ void FrontierPlanner::setParameter(const std::string& name, const std::string& v
   changed.validate("planner.frontier");
   o_ = changed;
   paths_.configure(o_.path_resolution, o_.max_path_cells);
-  tour_paths_.configure(o_.path_resolution, o_.max_path_cells, o_.max_detour);
+  tour_paths_.configure(o_.tour_path_resolution, o_.max_path_cells, o_.max_detour);
   pair_cost_.clear();
 }
 

@@ -66,6 +66,8 @@ class FrontierPlanner final : public PlannerBackend {
   // The cost between two clusters' best viewpoints (cached, or searched and cached now).
   double pairCost(int from, int to);
   const std::map<std::pair<int, int>, PairCost>& pairCosts() const { return pair_cost_; }
+  // A* expansions of its path searches (from the robot and between viewpoints) since construction.
+  size_t pathExpansions() const { return paths_.expansions() + tour_paths_.expansions(); }
   // The waypoints along `points` from start_yaw, the points of `views` (index -> yaw) views, with
   // heading keys where a leg enters unseen space.
   std::vector<dynamics::Waypoint> waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
@@ -121,6 +123,8 @@ class FrontierPlanner final : public PlannerBackend {
   // The answers each voxel had at the last update: what an update changed is what differs.
   std::vector<VoxelCode> seen_code_;
   std::vector<float> seen_distance_;
+  MapChanges::Reads all_changes_;     // every code change, and the distances
+  std::vector<uint64_t> block_seen_;  // per block of map_.changes(): the revision it was last looked at all through
   std::map<int, Cluster> clusters_;
   std::deque<int> pending_;
   std::map<std::pair<int, int>, PairCost> pair_cost_;

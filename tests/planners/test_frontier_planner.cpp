@@ -509,7 +509,7 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
   // Every cached cost is a fresh search's on the new map; some survived the update, some did not.
   scx::planners::CollisionChecker far(map, incremental.options.collision);
   far.setRobotPosition(Eigen::Vector3d::Constant(1e9));
-  scx::planners::GridPathFinder fresh(map, far, incremental.options.frontier.path_resolution,
+  scx::planners::GridPathFinder fresh(map, far, incremental.options.frontier.tour_path_resolution,
                                       incremental.options.frontier.max_path_cells);
   const scx::dynamics::RampLimits& l = incremental.options.limits;
   size_t compared = 0;

@@ -24,9 +24,11 @@
 // (eq:yaw_optimization) that holds most of them is its yaw and coverage. A candidate within
 // viewpoint_clearance of unknown space is dropped (FUEL's isNearUnknown), as is one whose coverage is
 // under min_coverage; each cluster keeps its viewpoints_kept best. The budget unit is one candidate.
-// Costs (FUEL's): from viewpoint a to b, the larger of the A* path length over v_max and the yaw
-// change over the yaw rate (a pair whose path would be longer than max_detour times their distance
-// counts as unconnected and comes last in the tour); from the robot, the path term also grows by direction_weight times the
+// Costs (FUEL's): from viewpoint a to b, the larger of the A* path length over v_max (on a grid of
+// tour_path_resolution, which may be coarser than the flown paths' path_resolution: these costs only
+// order the tour, and most of a step's searching goes to them) and the yaw change over the yaw rate
+// (a pair whose path would be longer than max_detour times their distance counts as unconnected and
+// comes last in the tour); from the robot, the path term also grows by direction_weight times the
 // angle between the robot's velocity and the path's first leg. Costs between clusters are cached and
 // recomputed only where a map update touched what their path search read.
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost; tour solves the open asymmetric
@@ -77,7 +79,8 @@ struct FrontierOptions {
   int tour_size = 16;                   // clusters in the tour (ordering: tour)
   int refine_clusters = 3;              // first clusters of the tour whose viewpoints are refined together
   double direction_weight = 1.5;        // [s/rad] on the turn from the robot's velocity to its first leg
-  double path_resolution = 0.2;         // [m] of the A* grid
+  double path_resolution = 0.2;         // [m] of the A* grid of paths from the robot (flown)
+  double tour_path_resolution = 0.2;    // [m] of the A* grid between viewpoints (the tour's costs and legs)
   int max_path_cells = 200000;          // A* expansions per path before it gives up
   double max_detour = 3.0;              // between viewpoints, A* gives up on paths longer than this times the straight distance
   int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches (more while none is reached)
