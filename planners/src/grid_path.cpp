@@ -113,31 +113,52 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
   searched_.setEmpty();
   if (motionValid(from, to)) return std::vector<Eigen::Vector3d>{from, to};
   // Steps between cells open at their centres are taken unchecked; one the path's final check finds
-  // blocked (a diagonal cutting a corner) is barred and the search run again, a few times at most,
-  // so that one such step does not leave a robot beside it with no path at all.
+  // blocked (a diagonal cutting a corner) is replaced by two checked steps through a cell beside both
+  // ends, or else barred and the search run again, a few times at most, so that one such step does
+  // not leave a robot beside it with no path at all.
   untaken_.clear();
-  for (int attempt = 0; attempt < kSearches; ++attempt) {
-    const std::vector<int> chain = search(from, to);
-    if (chain.empty()) return std::nullopt;
+  std::vector<int> chain = search(from, to);
+  for (int searches = 1; !chain.empty();) {
     std::vector<Eigen::Vector3d> points{from};
     for (int c : chain) points.push_back(point(c));
     points.push_back(to);
     const std::vector<size_t> kept = shorten(points);
-    bool barred = false;
-    for (size_t k = 1; k < kept.size() && !barred; ++k) {
-      if (motionValid(points[kept[k - 1]], points[kept[k]])) continue;
-      // Only a single unchecked step can fail (every other leg was checked): points i and i + 1 are
-      // chain cells i - 1 and i.
-      const size_t i = kept[k - 1];
-      if (kept[k] != i + 1 || i == 0 || i + 1 >= points.size() - 1) return std::nullopt;
-      untaken_.insert({chain[i - 1], chain[i]});
-      barred = true;
+    size_t failed = 0;
+    for (size_t k = 1; k < kept.size() && failed == 0; ++k)
+      if (!motionValid(points[kept[k - 1]], points[kept[k]])) failed = k;
+    if (failed == 0) {
+      std::vector<Eigen::Vector3d> path;
+      for (size_t k : kept) path.push_back(points[k]);
+      return path;
     }
-    if (barred) continue;
-    std::vector<Eigen::Vector3d> path;
-    for (size_t k : kept) path.push_back(points[k]);
-    return path;
+    // Only a single unchecked step can fail (every other leg was checked): points i and i + 1 are
+    // chain cells i - 1 and i.
+    const size_t i = kept[failed - 1];
+    if (kept[failed] != i + 1 || i == 0 || i + 1 >= points.size() - 1) return std::nullopt;
+    if (const std::optional<int> beside = detour(chain[i - 1], chain[i])) {
+      chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(i), *beside);
+      continue;
+    }
+    if (searches++ == kSearches) return std::nullopt;
+    untaken_.insert({chain[i - 1], chain[i]});
+    chain = search(from, to);
   }
+  return std::nullopt;
+}
+
+std::optional<int> GridPathFinder::detour(int a, int b) {
+  const Eigen::Vector3i d = dims_;
+  const auto coords = [&](int cell) { return Eigen::Vector3i(cell % d.x(), cell / d.x() % d.y(), cell / (d.x() * d.y())); };
+  const Eigen::Vector3i ca = coords(a), cb = coords(b);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Eigen::Vector3i c = ca + Eigen::Vector3i(dx, dy, dz);
+        if ((c.array() < 0).any() || (c.array() >= d.array()).any() || (c - cb).cwiseAbs().maxCoeff() > 1 || c == ca || c == cb)
+          continue;
+        const int cell = c.x() + d.x() * (c.y() + d.y() * c.z());
+        if (open(cell) && motionValid(point(a), point(cell)) && motionValid(point(cell), point(b))) return cell;
+      }
   return std::nullopt;
 }
 

@@ -7,8 +7,9 @@
 // found). The cell path is then shortened greedily (each waypoint joined to the
 // farthest later one a valid straight motion reaches), and every segment of the result is a valid
 // motion (CollisionChecker::isMotionValid): a step between two cells open at their centres, taken
-// unchecked, that fails there (a diagonal cutting a corner) is barred and the search run again, up
-// to kSearches times, before there is no path. Each search also reports the box of
+// unchecked, that fails there (a diagonal cutting a corner) is replaced by two checked steps through
+// a cell beside both, or else barred and the search run again, up to kSearches searches, before there
+// is no path. Each search also reports the box of
 // every point whose collision check it read, so that a caller can tell whether a map change can have
 // altered its answer.
 #include <limits>
@@ -53,6 +54,8 @@ class GridPathFinder {
   int cellOf(const Eigen::Vector3d& p) const;
   // The cells from the start's to the one the goal was joined from (empty: not reached).
   std::vector<int> search(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  // A cell beside both cells a and b (26-neighbourhood) joined to each by a valid motion, if any.
+  std::optional<int> detour(int a, int b);
   // The indices of the points kept, each joined to the farthest later one a valid motion reaches.
   std::vector<size_t> shorten(const std::vector<Eigen::Vector3d>& path);
 
