@@ -80,7 +80,7 @@ struct FrontierOptions {
   int refine_clusters = 3;              // first clusters of the tour whose viewpoints are refined together
   double direction_weight = 1.5;        // [s/rad] on the turn from the robot's velocity to its first leg
   double path_resolution = 0.2;         // [m] of the A* grid of paths from the robot (flown)
-  double tour_path_resolution = 0.2;    // [m] of the A* grid between viewpoints (the tour's costs and legs)
+  double tour_path_resolution = 0.4;    // [m] of the A* grid between viewpoints (the tour's costs and legs)
   int max_path_cells = 200000;          // A* expansions per path before it gives up
   double max_detour = 3.0;              // between viewpoints, A* gives up on paths longer than this times the straight distance
   int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches (more while none is reached)
