@@ -262,8 +262,12 @@ void FrontierPlanner::rebuildAround(const std::vector<uint32_t>& flipped) {
   std::vector<int> created;
   std::vector<uint32_t> stack;
   constexpr int32_t kVisited = -2;
+  // The voxels of the components rebuilt here: a part of one that addClusters ignored (split off
+  // below min_cluster_size) keeps no label, and seeding from it again would flood the component anew
+  // and release the clusters it has just made.
+  std::unordered_set<uint32_t> rebuilt;
   for (uint32_t seed : seeds) {
-    if (!frontier_[seed] || label_[seed] != -1) continue;
+    if (!frontier_[seed] || label_[seed] != -1 || rebuilt.count(seed)) continue;
     std::vector<uint32_t> component{seed};
     label_[seed] = kVisited;
     stack.assign(1, seed);
@@ -284,6 +288,7 @@ void FrontierPlanner::rebuildAround(const std::vector<uint32_t>& flipped) {
           }
     }
     for (uint32_t i : component) label_[i] = -1;
+    rebuilt.insert(component.begin(), component.end());
     addClusters(std::move(component), replaced, created);
   }
   // New clusters inherit the viewpoints of the replaced cluster they share most voxels with.

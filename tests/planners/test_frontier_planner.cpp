@@ -259,6 +259,29 @@ TEST(GridPath, BarsADiagonalStepThatCutsACornerAndGoesRoundIt) {
   for (size_t k = 1; k < path->size(); ++k) EXPECT_TRUE(checker.isMotionValid((*path)[k - 1], (*path)[k])) << k;
 }
 
+TEST(Frontier, ARebuildWhoseComponentLeavesASmallPartKeepsTheClustersItMade) {
+  // The unknown block's faces are one frontier component, split into parts of at most 0.3 m, some of
+  // them below min_cluster_size: those parts keep no cluster, and seeds inside them, met after the
+  // component was built, must not flood it anew (that released the clusters just made).
+  PlanningMap map = box(VoxelState::Free, Source::Measured);
+  for (int z = 8; z < 16; ++z)
+    for (int y = 10; y < 30; ++y)
+      for (int x = 20; x < 45; ++x) map.set({x, y, z}, VoxelState::Unknown, Source::None, 0.5f);
+  Rig rig(map);
+  rig.planner->setParameter("max_cluster_extent", "0.3");
+  rig.planner->setParameter("min_cluster_size", "12");
+  ASSERT_NO_THROW(rig.planner->mapChanged({1.0, 1.0, 1.2}, INFINITY));
+  size_t clustered = 0, frontier = 0;
+  for (size_t i = 0; i < map.size(); ++i) frontier += rig.planner->frontier(i);
+  for (const auto& [id, c] : rig.planner->clusters()) {
+    EXPECT_GE(c.voxels.size(), 12u);
+    for (uint32_t i : c.voxels) EXPECT_TRUE(rig.planner->frontier(i));
+    clustered += c.voxels.size();
+  }
+  EXPECT_GT(clustered, 0u);
+  EXPECT_LT(clustered, frontier);  // some parts were too small to keep
+}
+
 TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
   // Measured free for x < 3 m, predicted free for 3 <= x < 3.5 m, unknown beyond.
   PlanningMap map = box(VoxelState::Unknown, Source::None);
