@@ -52,9 +52,12 @@ void GridPathFinder::clear() {
   }
 }
 
+Eigen::Vector3i GridPathFinder::coords(int cell) const {
+  return {cell % dims_.x(), cell / dims_.x() % dims_.y(), cell / (dims_.x() * dims_.y())};
+}
+
 Eigen::Vector3d GridPathFinder::centre(int cell) const {
-  const int x = cell % dims_.x(), y = cell / dims_.x() % dims_.y(), z = cell / (dims_.x() * dims_.y());
-  return map_.bounds().min + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+  return map_.bounds().min + resolution_ * (coords(cell).cast<double>() + Eigen::Vector3d::Constant(0.5));
 }
 
 int GridPathFinder::cellOf(const Eigen::Vector3d& p) const {
@@ -70,8 +73,7 @@ void GridPathFinder::forget(const Eigen::AlignedBox3d& changed) {
   // The cells whose probes lie in the region.
   const Eigen::AlignedBox3d region(changed.min() - probeReach(), changed.max() + probeReach());
   const int lo = cellOf(region.min()), hi = cellOf(region.max());
-  const Eigen::Vector3i a(lo % dims_.x(), lo / dims_.x() % dims_.y(), lo / (dims_.x() * dims_.y()));
-  const Eigen::Vector3i b(hi % dims_.x(), hi / dims_.x() % dims_.y(), hi / (dims_.x() * dims_.y()));
+  const Eigen::Vector3i a = coords(lo), b = coords(hi);
   for (int z = a.z(); z <= b.z(); ++z)
     for (int y = a.y(); y <= b.y(); ++y)
       for (int x = a.x(); x <= b.x(); ++x) {
@@ -148,7 +150,6 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
 
 std::optional<int> GridPathFinder::detour(int a, int b) {
   const Eigen::Vector3i d = dims_;
-  const auto coords = [&](int cell) { return Eigen::Vector3i(cell % d.x(), cell / d.x() % d.y(), cell / (d.x() * d.y())); };
   const Eigen::Vector3i ca = coords(a), cb = coords(b);
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
@@ -178,7 +179,8 @@ std::vector<int> GridPathFinder::search(const Eigen::Vector3d& from, const Eigen
   // The start is the robot's position, joined to the cells around it by valid motions.
   const Eigen::Vector3i d = dims_;
   const auto neighbours = [&](int cell, auto&& visit) {
-    const int x = cell % d.x(), y = cell / d.x() % d.y(), z = cell / (d.x() * d.y());
+    const Eigen::Vector3i c = coords(cell);
+    const int x = c.x(), y = c.y(), z = c.z();
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
