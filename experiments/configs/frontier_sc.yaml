@@ -17,7 +17,7 @@ predictor:
   kind: network
 planner:
   kind: frontier
-  frontier: {definition: measured, ordering: tour}
+  frontier: {definition: measured, ordering: rate}
   gain: {ray_casting: {mode: blocking}}
   collision: {mode: optimistic}
   trajectory: {backend: ceres}

@@ -10,6 +10,7 @@ variants:
   mincluster50: ["planner.frontier.min_cluster_size=50"]
   noperiod: ["planner.execution.replan_period=0"]
   greedy: ["planner.frontier.ordering=greedy"]
+  tour: ["planner.frontier.ordering=tour"]
   looks2: ["planner.frontier.max_looks=2"]
   tour8: ["planner.frontier.tour_size=8", "planner.frontier.max_targets=8"]
   period3: ["planner.execution.replan_period=3"]
@@ -24,7 +25,7 @@ common: ["mission.budget_s=900", "mission.eval_period=5"]
 report:
   title: Tuning the FUEL-class frontier planner on paper-scale flats no comparison uses
   labels: {frontier_tsdf/base: shipped, frontier_tsdf/mincluster50: min_cluster_size 50,
-           frontier_tsdf/noperiod: no periodic replan, frontier_tsdf/greedy: greedy ordering,
+           frontier_tsdf/noperiod: no periodic replan, frontier_tsdf/greedy: greedy ordering, frontier_tsdf/tour: FUEL's tour ordering,
            frontier_tsdf/looks2: max_looks 2, frontier_tsdf/tour8: tour_size and max_targets 8,
            frontier_tsdf/period3: replan_period 3 s}
   tables:

@@ -46,7 +46,7 @@ const std::vector<std::string>& FrontierOptions::definitions() {
 }
 
 const std::vector<std::string>& FrontierOptions::orderings() {
-  static const std::vector<std::string> names{"greedy", "tour"};
+  static const std::vector<std::string> names{"greedy", "tour", "rate"};
   return names;
 }
 
@@ -65,7 +65,7 @@ void FrontierOptions::validate(const std::string& path) const {
     return false;
   };
   require(in(definitions(), definition), path + ".definition", "must be measured or predicted");
-  require(in(orderings(), ordering), path + ".ordering", "must be greedy or tour");
+  require(in(orderings(), ordering), path + ".ordering", "must be greedy, tour or rate");
   core::validateParameters(parameters(), *this, path);
   require(viewpoint_radius_max >= viewpoint_radius_min, path + ".viewpoint_radius_max", "must be at least viewpoint_radius_min");
 }

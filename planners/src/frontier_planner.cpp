@@ -632,7 +632,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     return c;
   };
   std::vector<int> reachable;
-  std::vector<double> costs;
+  std::vector<double> costs, rates;  // of the reachable: cost [s], frontier voxels seen per second
   std::map<int, std::vector<Eigen::Vector3d>> paths;
   std::vector<int> unreachable;
   // The max_targets nearest, and the next ones as long as none of those tried can be reached (a room
@@ -649,6 +649,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
       paths[id] = *points;
       reachable.push_back(id);
       costs.push_back(candidate.cost);
+      rates.push_back(candidate.utility);
     } else if (++clusters_.at(id).unreachable >= o_.max_unreachable) {
       unreachable.push_back(id);
     }
@@ -665,7 +666,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   int chosen = reachable[static_cast<size_t>(std::min_element(costs.begin(), costs.end()) - costs.begin())];
   std::vector<Eigen::Vector3d> points = paths.at(chosen);
   Viewpoint vp = targetViewpoints(clusters_.at(chosen)).front();
-  if (o_.ordering == "tour") {
+  if (o_.ordering != "greedy") {
     // The tour_size cheapest to reach, in FUEL's order; then the first cluster's viewpoint refined
     // with the next clusters'.
     std::vector<size_t> by_cost(reachable.size());
@@ -679,6 +680,12 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
       robot_costs.push_back(costs[k]);
     }
     data_.tour = order(targets, robot_costs);
+    // `rate`: with no goal kept, the tour starts at the cluster whose viewpoint sees most frontier
+    // per second of the way there, as an NBV planner's next view would.
+    if (kept < 0 && o_.ordering == "rate") {
+      kept = reachable[static_cast<size_t>(std::max_element(rates.begin(), rates.end()) - rates.begin())];
+      if (std::find(data_.tour.begin(), data_.tour.end(), kept) == data_.tour.end()) data_.tour.insert(data_.tour.begin(), kept);
+    }
     const auto goal = std::find(data_.tour.begin(), data_.tour.end(), kept);
     if (goal != data_.tour.end()) std::rotate(data_.tour.begin(), goal, goal + 1);
     chosen = data_.tour.front();

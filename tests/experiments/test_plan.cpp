@@ -67,7 +67,7 @@ TEST(Plan, OnTheMapsARunSavedFromWhereItEnded) {
   EXPECT_LE(plan["budget"]["spent"].get<int>(), units);
   const std::vector<double> end = lastTrajectoryRow(recordedRun());
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(plan["state"]["position"][i].get<double>(), end[1 + i], 1e-3);
-  EXPECT_EQ(plan["parameters"]["ordering"], "tour");  // frontier_tsdf.yaml's
+  EXPECT_EQ(plan["parameters"]["ordering"], "rate");  // frontier_tsdf.yaml's
   if (!plan["target"].is_null()) {
     const auto& path = plan["target"]["path"];
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(path[0][i].get<double>(), end[1 + i], 1e-3);

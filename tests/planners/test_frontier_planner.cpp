@@ -1,6 +1,6 @@
 // The frontier planner's parts against exact answers: the open ATSP solver against brute force, A*
 // paths around a wall, frontier voxels and clusters against their definition (both definitions),
-// incremental clustering against a rebuild, and greedy and tour ordering.
+// incremental clustering against a rebuild, and greedy, tour and rate ordering.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -71,19 +71,19 @@ struct Rig {
   std::unique_ptr<FrontierPlanner> planner;
 };
 
-// Measured free for x < 3 m; two unknown pockets in the free space, near and far; the walls of the
-// box measured occupied.
-PlanningMap twoPockets() {
+// Measured free; two unknown pockets in the free space, near and far, of `near` and `far` voxels a
+// side; the walls of the box measured occupied.
+PlanningMap twoPockets(int near = 4, int far = 4) {
   PlanningMap map = box(VoxelState::Unknown, Source::None);
   for (size_t i = 0; i < map.size(); ++i)
     if (map.voxelAt(i).x() < 60) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
-  const auto pocket = [&](int x0, int y0) {
-    for (int z = 10; z < 14; ++z)
-      for (int y = y0; y < y0 + 4; ++y)
-        for (int x = x0; x < x0 + 4; ++x) map.set({x, y, z}, VoxelState::Unknown, Source::None, 0.5f);
+  const auto pocket = [&](int x0, int side) {
+    for (int z = 12 - side / 2; z < 12 - side / 2 + side; ++z)
+      for (int y = 20 - side / 2; y < 20 - side / 2 + side; ++y)
+        for (int x = x0; x < x0 + side; ++x) map.set({x, y, z}, VoxelState::Unknown, Source::None, 0.5f);
   };
-  pocket(14, 18);  // 1.6 m from the robot
-  pocket(48, 18);  // 5 m from the robot
+  pocket(14, near);  // 1.6 m from the robot
+  pocket(48, far);   // 5 m from the robot
   for (size_t i = 0; i < map.size(); ++i) {
     const auto v = map.voxelAt(i);
     if (v.x() == 0 || v.y() == 0 || v.z() == 0 || v.x() == 59 || v.y() == 39 || v.z() == 23)
@@ -356,6 +356,30 @@ TEST(Frontier, GreedyGoesToTheCheapestViewpointAndTheTourStartsItsOrder) {
     }
     for (size_t k = 1; k < target->path.size(); ++k)
       EXPECT_TRUE(rig.checker.isMotionValid(target->path[k - 1].position, target->path[k].position));
+  }
+}
+
+// `rate` starts the tour where the viewpoint sees most frontier per second of the way there: past a
+// small pocket beside the robot, to a large one further on, which the tour leaves for later.
+TEST(Frontier, TheRateRuleStartsAtTheMostFrontierPerSecondWhereTheTourStartsNearest) {
+  const PlanningMap map = twoPockets(2, 10);
+  for (const std::string ordering : {"tour", "rate"}) {
+    Rig rig(map, "measured", ordering);
+    const Eigen::Vector3d robot(0.5, 2.0, 1.2);
+    rig.checker.setRobotPosition(robot);
+    rig.planner->mapChanged(robot, INFINITY);
+    rig.planner->spend(100000);
+    ASSERT_TRUE(rig.planner->next(scx::dynamics::TrajectoryPoint::atRest(0.0, robot, 0.0)).has_value()) << ordering;
+    const auto data = rig.planner->data();
+    ASSERT_FALSE(data.tour.empty());
+    EXPECT_EQ(data.tour.front(), data.chosen);
+    const auto best = std::max_element(data.candidates.begin(), data.candidates.end(),
+                                       [](const auto& a, const auto& b) { return a.utility < b.utility; });
+    if (ordering == "rate") {
+      EXPECT_EQ(data.chosen, best->cluster);
+    }
+    const double x = rig.planner->clusters().at(data.chosen).centroid.x();
+    EXPECT_EQ(x < 2.5, ordering == "tour") << ordering << " goes to the pocket at x = " << x;
   }
 }
 

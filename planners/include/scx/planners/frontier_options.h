@@ -33,8 +33,12 @@
 // recomputed only where a map update touched what their path search read.
 // Ordering (`ordering`): greedy goes to the viewpoint of least cost; tour solves the open asymmetric
 // TSP from the robot over the tour_size clusters cheapest to reach (of the max_targets nearest, whose
-// paths from the robot are searched, or of the nearest after them while none is reached), then refines the viewpoints of the first refine_clusters
-// clusters of the tour together (a layered shortest path over their kept viewpoints). The goal, once
+// paths from the robot are searched, or of the nearest after them while none is reached), then
+// refines the viewpoints of the first refine_clusters clusters of the tour together (a layered
+// shortest path over their kept viewpoints); rate is tour whose first cluster, while no goal is kept,
+// is the reachable one whose best viewpoint sees most frontier voxels per second of its cost (an NBV
+// planner's next view): the tour's least total time serves the small clusters near the way before
+// the large ones, which ends exploration soonest but measures most of the world later. The goal, once
 // chosen, stays first while it is not visited and can be reached (the cluster that holds most of its
 // voxels after an update): replanning refreshes the way there. A motion goes on through the
 // viewpoints of the tour's next clusters, views_per_motion in all, so that it passes a viewpoint at
@@ -56,7 +60,7 @@ namespace scx::planners {
 
 struct FrontierOptions {
   std::string definition = "measured";  // measured | predicted
-  std::string ordering = "tour";        // greedy | tour
+  std::string ordering = "tour";        // greedy | tour | rate
   double evaluations_per_second = 1000.0;  // the budget: viewpoint candidates evaluated per simulated second
   int min_cluster_size = 8;             // [voxels]
   double max_cluster_extent = 2.0;      // [m] spread of a cluster along its principal axis
