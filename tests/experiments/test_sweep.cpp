@@ -262,13 +262,16 @@ TEST(Sweep, StatusCountsFinishedFailedRunningAndMissing) {
 
 TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
   // SIGKILL of the sweep process alone (no signal handler runs) must not leave its missions going.
+  // Each wait below ends as soon as what it waits for happens; its bound (60 s in 20-ms steps) only
+  // has to outlast a machine busy with other missions.
+  constexpr int kWaitSteps = 3000;
   const std::string dir = test::tempPath("sweep_orphans");
   writeSweep(dir);
   core::writeTextAtomic(dir + "/long.yaml", "scenarios: [room.yaml]\nseeds: [0]\ncommon: [\"mission.budget_s=600\"]\n");
   const pid_t sweep = experiments::startChild(
       {SCX_BINARY, "sweep", "--config", dir + "/long.yaml", "--out", dir + "/out"}, {dir + "/sweep.log", false});
   const std::string log = dir + "/out/runs/room__base__default__seed0/explore.log";
-  for (int i = 0; i < 300 && !std::filesystem::exists(log); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < kWaitSteps && !std::filesystem::exists(log); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(std::filesystem::exists(log));
   // The mission's pid: the sweep's child.
   auto statOf = [](const std::string& pid) {
@@ -276,7 +279,7 @@ TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
   pid_t mission = 0;
-  for (int i = 0; i < 300 && mission == 0; ++i) {
+  for (int i = 0; i < kWaitSteps && mission == 0; ++i) {
     for (const auto& e : std::filesystem::directory_iterator("/proc")) {
       const std::string pid = e.path().filename().string();
       if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
@@ -297,7 +300,7 @@ TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
   ::kill(sweep, SIGKILL);
   ::waitpid(sweep, nullptr, 0);
   bool gone = false;
-  for (int i = 0; i < 100 && !gone; ++i) {
+  for (int i = 0; i < kWaitSteps && !gone; ++i) {
     gone = ::kill(mission, 0) != 0 || statOf(std::to_string(mission)).find(") Z") != std::string::npos;
     if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
