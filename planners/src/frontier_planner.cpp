@@ -682,12 +682,11 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
     data_.tour = order(targets, robot_costs);
     // `rate`: with no goal kept, the tour starts at the cluster whose viewpoint sees most frontier
     // per second of the way there, as an NBV planner's next view would.
-    if (kept < 0 && o_.ordering == "rate") {
-      kept = reachable[static_cast<size_t>(std::max_element(rates.begin(), rates.end()) - rates.begin())];
-      if (std::find(data_.tour.begin(), data_.tour.end(), kept) == data_.tour.end()) data_.tour.insert(data_.tour.begin(), kept);
-    }
-    const auto goal = std::find(data_.tour.begin(), data_.tour.end(), kept);
+    const bool by_rate = kept < 0 && o_.ordering == "rate";
+    const int first = by_rate ? reachable[static_cast<size_t>(std::max_element(rates.begin(), rates.end()) - rates.begin())] : kept;
+    const auto goal = std::find(data_.tour.begin(), data_.tour.end(), first);
     if (goal != data_.tour.end()) std::rotate(data_.tour.begin(), goal, goal + 1);
+    else if (by_rate) data_.tour.insert(data_.tour.begin(), first);
     chosen = data_.tour.front();
     const std::vector<Viewpoint>& views = targetViewpoints(clusters_.at(chosen));
     std::vector<std::vector<double>> first_costs(1);

@@ -56,6 +56,20 @@ Eigen::Vector3i GridPathFinder::coords(int cell) const {
   return {cell % dims_.x(), cell / dims_.x() % dims_.y(), cell / (dims_.x() * dims_.y())};
 }
 
+int GridPathFinder::cellAt(const Eigen::Vector3i& c) const { return c.x() + dims_.x() * (c.y() + dims_.y() * c.z()); }
+
+template <typename Visit>
+void GridPathFinder::forEachNeighbour(int cell, Visit&& visit) const {
+  const Eigen::Vector3i c = coords(cell);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Eigen::Vector3i offset(dx, dy, dz), n = c + offset;
+        if (offset.isZero() || (n.array() < 0).any() || (n.array() >= dims_.array()).any()) continue;
+        visit(cellAt(n), offset);
+      }
+}
+
 Eigen::Vector3d GridPathFinder::centre(int cell) const {
   return map_.bounds().min + resolution_ * (coords(cell).cast<double>() + Eigen::Vector3d::Constant(0.5));
 }
@@ -64,7 +78,7 @@ int GridPathFinder::cellOf(const Eigen::Vector3d& p) const {
   Eigen::Vector3i c;
   for (int k = 0; k < 3; ++k)
     c[k] = std::clamp(static_cast<int>(std::floor((p[k] - map_.bounds().min[k]) / resolution_)), 0, dims_[k] - 1);
-  return c.x() + dims_.x() * (c.y() + dims_.y() * c.z());
+  return cellAt(c);
 }
 
 void GridPathFinder::forget(const Eigen::AlignedBox3d& changed) {
@@ -77,7 +91,7 @@ void GridPathFinder::forget(const Eigen::AlignedBox3d& changed) {
   for (int z = a.z(); z <= b.z(); ++z)
     for (int y = a.y(); y <= b.y(); ++y)
       for (int x = a.x(); x <= b.x(); ++x) {
-        const int cell = x + dims_.x() * (y + dims_.y() * z);
+        const int cell = cellAt({x, y, z});
         if (region.contains(centre(cell))) open_[static_cast<size_t>(cell)] = -1;
       }
 }
@@ -149,18 +163,13 @@ std::optional<std::vector<Eigen::Vector3d>> GridPathFinder::find(const Eigen::Ve
 }
 
 std::optional<int> GridPathFinder::detour(int a, int b) {
-  const Eigen::Vector3i d = dims_;
-  const Eigen::Vector3i ca = coords(a), cb = coords(b);
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Eigen::Vector3i c = ca + Eigen::Vector3i(dx, dy, dz);
-        if ((c.array() < 0).any() || (c.array() >= d.array()).any() || (c - cb).cwiseAbs().maxCoeff() > 1 || c == ca || c == cb)
-          continue;
-        const int cell = c.x() + d.x() * (c.y() + d.y() * c.z());
-        if (open(cell) && motionValid(point(a), point(cell)) && motionValid(point(cell), point(b))) return cell;
-      }
-  return std::nullopt;
+  const Eigen::Vector3i cb = coords(b);
+  std::optional<int> found;
+  forEachNeighbour(a, [&](int cell, const Eigen::Vector3i&) {
+    if (found || cell == b || (coords(cell) - cb).cwiseAbs().maxCoeff() > 1) return;
+    if (open(cell) && motionValid(point(a), point(cell)) && motionValid(point(cell), point(b))) found = cell;
+  });
+  return found;
 }
 
 std::vector<int> GridPathFinder::search(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
@@ -177,18 +186,10 @@ std::vector<int> GridPathFinder::search(const Eigen::Vector3d& from, const Eigen
     return stamp_[static_cast<size_t>(cell)] == search_ ? cost_[static_cast<size_t>(cell)] : kUnreached;
   };
   // The start is the robot's position, joined to the cells around it by valid motions.
-  const Eigen::Vector3i d = dims_;
   const auto neighbours = [&](int cell, auto&& visit) {
-    const Eigen::Vector3i c = coords(cell);
-    const int x = c.x(), y = c.y(), z = c.z();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy, nz = z + dz;
-          if ((dx == 0 && dy == 0 && dz == 0) || nx < 0 || ny < 0 || nz < 0 || nx >= d.x() || ny >= d.y() || nz >= d.z())
-            continue;
-          visit(nx + d.x() * (ny + d.y() * nz), kStep[(dx != 0) + (dy != 0) + (dz != 0)] * resolution_);
-        }
+    forEachNeighbour(cell, [&](int n, const Eigen::Vector3i& offset) {
+      visit(n, kStep[(offset.array() != 0).count()] * resolution_);
+    });
   };
   const auto push = [&](int cell, double cost, int from_cell) {
     if (g(cell) <= cost) return;

@@ -48,6 +48,10 @@ class GridPathFinder {
   bool open(int cell);
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
   Eigen::Vector3i coords(int cell) const;  // the cell's (x, y, z) in the grid
+  int cellAt(const Eigen::Vector3i& c) const;  // the inverse of coords
+  // visit(neighbour, offset) for each of the up to 26 cells around `cell` inside the grid
+  template <typename Visit>
+  void forEachNeighbour(int cell, Visit&& visit) const;
   Eigen::Vector3d centre(int cell) const;
   Eigen::Vector3d probe(int cell, int k) const;  // the k-th point tried in a cell, the centre first
   Eigen::Vector3d point(int cell) const;         // the cell's open point (its centre if not open)
