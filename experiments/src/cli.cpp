@@ -64,6 +64,7 @@ int runCli(int argc, char** argv) {
   addCalibrateCommand(app);
   addViewCommand(app);
   addPlanCommand(app);
+  addConfigCommand(app);
   try {
     // CLI11 would report a mistyped subcommand as "A subcommand is required".
     if (argc > 1 && argv[1][0] != '-') {

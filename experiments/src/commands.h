@@ -22,6 +22,7 @@ void addEvalScCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
+void addConfigCommand(CLI::App& app);
 
 // A file option that must exist, found from any working directory as core::findDataFile finds the
 // files scx ships (the option's value becomes the path found).

@@ -170,6 +170,21 @@ TEST(Cli, WorldRefusesEveryUnknownKeyWithItsPath) {
   expectRefusal({"render", "--world", world, "--set", "camera.widht=3", "--out", out}, "camera.widht: unknown key");
 }
 
+// `scx config` prints the resolved configuration: what was given, and every default beside it.
+TEST(Cli, ConfigPrintsTheResolvedConfigurationWithDefaults) {
+  const std::string scenario = writeFile("config_cmd.yaml", "seed: 3\nplanner: {collision: {radius: 0.4}}\n");
+  testing::internal::CaptureStdout();
+  const int code = run({"config", "--config", scenario, "--set", "mission.budget_s=60"});
+  const std::string out = testing::internal::GetCapturedStdout();
+  ASSERT_EQ(code, 0);
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("seed"), 3);
+  EXPECT_EQ(j.at("planner").at("collision").at("radius"), 0.4);
+  EXPECT_EQ(j.at("mission").at("budget_s"), 60);
+  EXPECT_EQ(j.at("mission").at("eval_period"), 30);  // a default
+  expectRefusal({"config", "--config", scenario, "--set", "mission.budget=1"}, "mission.budget: unknown key");
+}
+
 TEST(Cli, NegativeSeedsAreRefused) {
   const std::string out = scx::test::tempPath("cli_seeds");
   const auto [code, err] = runCaptured({"world", "--seed", "-1", "--out", out});
@@ -187,7 +202,7 @@ TEST(Cli, DuplicateKeysInAConfigAreRefused) {
 
 TEST(Cli, UnknownSubcommandAndCameraSizeAreNamed) {
   expectRefusal({"wrold"}, "unknown subcommand 'wrold'; expected one of world, render, explore, sweep, report, "
-                           "dataset, train, eval-sc, calibrate, view, plan");
+                           "dataset, train, eval-sc, calibrate, view, plan, config");
   const std::string out = scx::test::tempPath("cli_camera");
   expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out}, "camera.height: image size must be in 1..8192");
 }
