@@ -212,6 +212,10 @@ void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out)
   if (v.size() != 2) throw Error(path + ": expected 2 numbers, got " + std::to_string(v.size()));
   out = {v[0], v[1]};
 }
+void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3i& out) {
+  if (!n.IsSequence() || n.size() != 3) throw Error(path + ": expected 3 integers, got " + describe(n));
+  for (int k = 0; k < 3; ++k) out[k] = scalarAs<int>(n[k], path + "[" + std::to_string(k) + "]", "an integer");
+}
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out) {
   std::vector<double> v;
   convert(n, path, v);
@@ -238,6 +242,8 @@ YAML::Node encodeList(const V& v) {
 
 }  // namespace
 
+std::string numberText(double v) { return shortest(v); }
+
 YAML::Node encode(double v) { return YAML::Node(shortest(v)); }
 YAML::Node encode(float v) { return YAML::Node(shortest(v)); }
 YAML::Node encode(int v) { return YAML::Node(std::to_string(v)); }
@@ -245,6 +251,7 @@ YAML::Node encode(uint64_t v) { return YAML::Node(std::to_string(v)); }
 YAML::Node encode(bool v) { return YAML::Node(v ? "true" : "false"); }
 YAML::Node encode(const std::string& v) { return YAML::Node(v); }
 YAML::Node encode(const Eigen::Vector2d& v) { return encodeList(std::vector<double>{v.x(), v.y()}); }
+YAML::Node encode(const Eigen::Vector3i& v) { return encodeList(std::vector<int>{v.x(), v.y(), v.z()}); }
 YAML::Node encode(const Eigen::Vector3d& v) { return encodeList(std::vector<double>{v.x(), v.y(), v.z()}); }
 YAML::Node encode(const std::vector<double>& v) { return encodeList(v); }
 YAML::Node encode(const std::vector<std::string>& v) { return encodeList(v); }

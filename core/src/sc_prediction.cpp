@@ -44,12 +44,9 @@ VoxelIndex ScVolumeOptions::origin(const Eigen::Isometry3d& T_W_C) const {
           static_cast<int>(std::lround(z_min / voxel_size))};
 }
 
-void ScVolumeOptions::validate(const std::string& path) const {
+void ScVolumeOptions::check(const std::string& path) const {
   require((dims.array() > 0).all() && (dims.array() <= 512).all(), path + ".dims", "must be in 1..512");
-  require(std::isfinite(voxel_size) && voxel_size > 0, path + ".voxel_size", "must be positive");
-  requireChoice(placement, placements(), path + ".placement");
-  require(std::isfinite(ahead), path + ".ahead", "must be finite");
-  require(std::isfinite(z_min), path + ".z_min", "must be finite");
+  require(std::isfinite(voxel_size) && voxel_size > 0, path, "the voxel size must be positive");
 }
 
 ScPrediction ScPrediction::empty(const ScVolumeOptions& options, const DepthFrame& frame) {

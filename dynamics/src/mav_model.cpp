@@ -57,31 +57,6 @@ struct MavSimulator::Solver {
   }
 };
 
-void MavOptions::read(core::ConfigNode node) {
-  node.get("max_thrust", max_thrust);
-  node.get("min_thrust_z", min_thrust_z);
-  node.get("drag", drag);
-  node.get("thrust_time_constant", thrust_time_constant);
-  node.get("yaw_time_constant", yaw_time_constant);
-  node.get("output_rate", output_rate);
-  node.get("relative_tolerance", relative_tolerance);
-  node.get("absolute_tolerance", absolute_tolerance);
-  gains.read(node.child("gains"));
-  node.finish();
-}
-
-void MavOptions::validate(const std::string& path) const {
-  using core::require;
-  require(max_thrust > kGravity, path + ".max_thrust", "must exceed gravity (9.81 m/s^2) to hover");
-  require(min_thrust_z >= 0 && min_thrust_z < kGravity, path + ".min_thrust_z", "must be in [0, 9.81)");
-  require(drag >= 0, path + ".drag", "must be >= 0");
-  require(thrust_time_constant > 0 && yaw_time_constant > 0, path + ".thrust_time_constant",
-          "time constants must be positive");
-  require(output_rate >= 1 && output_rate <= 10000, path + ".output_rate", "must be in [1, 10000] Hz");
-  require(relative_tolerance > 0 && absolute_tolerance > 0, path + ".relative_tolerance", "tolerances must be positive");
-  gains.validate(path + ".gains");
-}
-
 MavSimulator::MavSimulator(const MavOptions& options)
     : options_(options),
       controller_(options.gains, options.drag, options.max_thrust, options.min_thrust_z),

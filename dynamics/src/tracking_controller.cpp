@@ -5,19 +5,6 @@
 
 namespace scx::dynamics {
 
-void TrackingGains::read(core::ConfigNode node) {
-  node.get("position", position);
-  node.get("velocity", velocity);
-  node.get("yaw", yaw);
-  node.get("max_yaw_rate", max_yaw_rate);
-  node.finish();
-}
-
-void TrackingGains::validate(const std::string& path) const {
-  core::require(position > 0 && velocity > 0 && yaw > 0, path, "gains must be positive");
-  core::require(max_yaw_rate > 0, path + ".max_yaw_rate", "must be positive");
-}
-
 ControlCommand TrackingController::command(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                                            double yaw, const TrajectoryPoint& reference) const {
   const Eigen::Vector3d desired_accel = reference.acceleration + gains_.position * (reference.position - position) +

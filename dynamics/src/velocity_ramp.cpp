@@ -5,28 +5,6 @@
 
 namespace scx::dynamics {
 
-void RampLimits::read(core::ConfigNode node) {
-  node.get("v_max", v_max);
-  node.get("a_max", a_max);
-  double yaw_rate_deg = yaw_rate_max * 180.0 / M_PI, yaw_accel_deg = yaw_accel_max * 180.0 / M_PI;
-  node.get("yaw_rate_deg", yaw_rate_deg);
-  node.get("yaw_accel_deg", yaw_accel_deg);
-  yaw_rate_max = yaw_rate_deg * M_PI / 180.0;
-  yaw_accel_max = yaw_accel_deg * M_PI / 180.0;
-  node.get("sample_rate", sample_rate);
-  node.finish();
-}
-
-void RampLimits::validate(const std::string& path) const {
-  using core::require;
-  require(std::isfinite(v_max) && v_max > 0, path + ".v_max", "must be positive");
-  require(std::isfinite(a_max) && a_max > 0, path + ".a_max", "must be positive");
-  require(std::isfinite(yaw_rate_max) && yaw_rate_max > 0, path + ".yaw_rate_deg", "must be positive");
-  require(std::isfinite(yaw_accel_max) && yaw_accel_max > 0, path + ".yaw_accel_deg", "must be positive");
-  require(std::isfinite(sample_rate) && sample_rate >= 1 && sample_rate <= 1000, path + ".sample_rate",
-          "must be in [1, 1000] Hz");
-}
-
 double rampTime(double distance, double v_max, double a_max) {
   if (distance <= 0.0) return 0.0;
   if (distance >= v_max * v_max / a_max) return distance / v_max + v_max / a_max;

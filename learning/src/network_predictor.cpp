@@ -7,15 +7,8 @@
 
 namespace scx::learning {
 
-void NetworkOptions::read(core::ConfigNode node) {
-  node.get("model", model);
-  node.get("threads", threads);
-  node.finish();
-}
-
-void NetworkOptions::validate(const std::string& path) const {
+void NetworkOptions::check(const std::string& path) const {
   core::require(!model.empty(), path + ".model", "is required");
-  core::require(threads >= 1 && threads <= 256, path + ".threads", "must be in 1..256");
 }
 
 NetworkPredictor::NetworkPredictor(std::shared_ptr<ScNetwork> network) : network_(std::move(network)) {

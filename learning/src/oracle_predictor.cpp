@@ -4,20 +4,13 @@
 
 namespace scx::learning {
 
-void OracleOptions::read(core::ConfigNode node) {
-  node.get("bypass_fusion", bypass_fusion);
-  node.finish();
-}
-
-void OracleOptions::validate(const std::string&) const {}
-
 OraclePredictor::OraclePredictor(const core::GroundTruthGrid& ground_truth, const core::ScVolumeOptions& volume,
                                  const OracleOptions& options)
     : ground_truth_(ground_truth), volume_(volume), options_(options) {
   volume_.validate("predictor.volume");
   core::require(std::abs(ground_truth.voxelSize() - volume.voxel_size) < 1e-9 * volume.voxel_size,
-                "predictor.volume.voxel_size",
-                "must equal the ground truth's voxel size " + std::to_string(ground_truth.voxelSize()));
+                "predictor.volume",
+                "the voxel size must equal the ground truth's voxel size " + std::to_string(ground_truth.voxelSize()));
 }
 
 core::ScPrediction OraclePredictor::predict(const core::DepthFrame& frame) {

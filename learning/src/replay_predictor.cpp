@@ -4,12 +4,7 @@
 
 namespace scx::learning {
 
-void ReplayOptions::read(core::ConfigNode node) {
-  node.get("file", file);
-  node.finish();
-}
-
-void ReplayOptions::validate(const std::string& path) const {
+void ReplayOptions::check(const std::string& path) const {
   core::require(!file.empty(), path + ".file", "must name a recording");
 }
 

@@ -165,19 +165,8 @@ void dilateAlong(const std::vector<uint8_t>& in, std::vector<uint8_t>& out, ptrd
 
 }  // namespace
 
-void EsdfOptions::read(core::ConfigNode node) {
-  node.get("max_distance", max_distance);
-  node.get("sphere_radius", sphere_radius);
-  node.get("unknown_blocks", unknown_blocks);
-  node.finish();
-  validate(node.path());
-}
-
-void EsdfOptions::validate(const std::string& path) const {
-  const auto at = [&](const char* key) { return path.empty() ? std::string(key) : path + "." + key; };
-  core::require(std::isfinite(max_distance) && max_distance > 0.0, at("max_distance"), "must be positive");
-  core::require(std::isfinite(sphere_radius) && sphere_radius > 0.0 && sphere_radius < max_distance,
-                at("sphere_radius"), "must be positive and below max_distance");
+void EsdfOptions::check(const std::string& path) const {
+  core::require(sphere_radius < max_distance, path + ".sphere_radius", "must be positive and below max_distance");
 }
 
 Esdf::Esdf(double voxel_size, const EsdfOptions& options) : options_(options), layer_(voxel_size) {

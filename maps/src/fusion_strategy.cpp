@@ -143,32 +143,7 @@ void forEachPredictedRow(const core::ScPrediction& prediction, ScLayer& layer, V
 
 const std::vector<std::string>& fusionKinds() { return kFusionNames; }
 
-void FusionOptions::read(core::ConfigNode node) {
-  node.getChoice("kind", kind, kFusionNames);
-  node.get("free_probability", free_probability);
-  core::ConfigNode classes = node.child("class_confidence");
-  for (int c = 1; c < core::kNumClasses; ++c) classes.get(core::className(c), class_confidence[c]);
-  classes.finish();
-  node.get("scfusion_probability", scfusion_probability);
-  node.get("clamp", clamp);
-  node.finish();
-}
-
-void FusionOptions::validate(const std::string& path) const {
-  std::string names;
-  bool known = false;
-  for (const auto& n : kFusionNames) {
-    names += (names.empty() ? "" : ", ") + n;
-    known = known || n == kind;
-  }
-  core::require(known, path + ".kind", "unknown value '" + kind + "'; expected one of " + names);
-  core::require(free_probability > 0.0 && free_probability < 1.0, path + ".free_probability",
-                "must be in (0, 1)");
-  for (int c = 1; c < core::kNumClasses; ++c)
-    core::require(class_confidence[c] >= 0.0 && class_confidence[c] < 1.0,
-                  path + ".class_confidence." + core::className(c), "must be in [0, 1)");
-  core::require(scfusion_probability > 0.0 && scfusion_probability < 1.0, path + ".scfusion_probability",
-                "must be in (0, 1)");
+void FusionOptions::check(const std::string& path) const {
   core::require(clamp.x() > 0.0 && clamp.x() < 0.5 && clamp.y() > 0.5 && clamp.y() < 1.0, path + ".clamp",
                 "must be [min, max] with 0 < min < 0.5 < max < 1");
 }

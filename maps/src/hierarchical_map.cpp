@@ -13,11 +13,8 @@ const std::vector<std::string> kVariantNames = {"measured", "sc_layer", "hierarc
                                                 "scfusion"};
 
 MapVariant variantNamed(const std::string& name, const std::string& path) {
-  for (size_t i = 0; i < kVariantNames.size(); ++i)
-    if (kVariantNames[i] == name) return static_cast<MapVariant>(i);
-  std::string names;
-  for (const auto& n : kVariantNames) names += (names.empty() ? "" : ", ") + n;
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + names);
+  core::requireChoice(name, kVariantNames, path);
+  return static_cast<MapVariant>(std::find(kVariantNames.begin(), kVariantNames.end(), name) - kVariantNames.begin());
 }
 
 // eq:confidence; at tau_c = 1 only p = 1 (resp. 0) would qualify, which no clamped voxel reaches.
@@ -36,17 +33,6 @@ bool mapVariantNeedsOccupancy(const std::string& name) {
 
 bool mapVariantAnswersMeasured(const std::string& name) {
   return variantNamed(name, "map.view.kind") != MapVariant::ScLayerOnly;
-}
-
-void MapOptions::read(core::ConfigNode node) {
-  node.getChoice("kind", kind, kVariantNames);
-  node.get("tau_c", tau_c);
-  node.finish();
-}
-
-void MapOptions::validate(const std::string& path) const {
-  variantNamed(kind, path + ".kind");
-  core::require(tau_c >= 0.0 && tau_c <= 1.0, path + ".tau_c", "must be in [0, 1]");
 }
 
 HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const MeasuredLayer* measured,
@@ -70,8 +56,8 @@ HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const Measure
 
 HierarchicalMap::HierarchicalMap(const MapOptions& options, const MeasuredLayer* measured,
                                  const ScLayer* sc, const MeasuredOccupancy* measured_occupancy)
-    : HierarchicalMap(variantNamed(options.kind, "map.kind"),
-                      variantNamed(options.kind, "map.kind") == MapVariant::Confidence ? options.tau_c : 0.0,
+    : HierarchicalMap(variantNamed(options.kind, "map.view.kind"),
+                      variantNamed(options.kind, "map.view.kind") == MapVariant::Confidence ? options.tau_c : 0.0,
                       measured, sc, measured_occupancy) {}
 
 const std::string& HierarchicalMap::name() const { return kVariantNames[static_cast<size_t>(variant_)]; }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scx/core/error.h"
+#include "scx/core/registry.h"
 #include "scx/maps/layer_file.h"
 
 namespace scx::maps {
@@ -43,38 +44,11 @@ std::string kindList() {
 }  // namespace
 
 const std::vector<std::string>& measuredLayerKinds() {
-  static const std::vector<std::string> kinds = [] {
-    std::vector<std::string> out;
-    for (const auto& e : kLayers) out.emplace_back(e.name);
-    return out;
-  }();
+  static const std::vector<std::string> kinds = core::entryNames(kLayers);
   return kinds;
 }
 
-void MeasuredLayerOptions::read(core::ConfigNode node) {
-  node.getChoice("kind", kind, measuredLayerKinds());
-  node.get("voxel_size", voxel_size);
-  tsdf.read(node.child("tsdf"));
-  octomap.read(node.child("octomap"));
-  node.finish();
-  validate(node.path());
-}
-
-void MeasuredLayerOptions::validate(const std::string& path) const {
-  const auto at = [&](const char* key) { return path.empty() ? std::string(key) : path + "." + key; };
-  bool known = false;
-  for (const auto& e : kLayers) known |= kind == e.name;
-  core::require(known, at("kind"), "unknown value '" + kind + "'; expected one of " + kindList());
-  core::require(std::isfinite(voxel_size) && voxel_size > 0.0, at("voxel_size"), "must be positive");
-  tsdf.validate(at("tsdf"));
-  octomap.validate(at("octomap"));
-}
-
-bool keepsOccupancy(const std::string& kind) {
-  for (const auto& e : kLayers)
-    if (kind == e.name) return e.occupancy;
-  return false;
-}
+bool keepsOccupancy(const std::string& kind) { return core::findEntry(kLayers, kind, "measured.kind").occupancy; }
 
 void checkViewOnLayer(const MapOptions& view, const MeasuredLayerOptions& measured, const std::string& path) {
   if (mapVariantNeedsOccupancy(view.kind) && !keepsOccupancy(measured.kind)) {
@@ -88,9 +62,7 @@ void checkViewOnLayer(const MapOptions& view, const MeasuredLayerOptions& measur
 
 std::unique_ptr<MeasuredLayer> makeMeasuredLayer(const MeasuredLayerOptions& options) {
   options.validate("measured");
-  for (const auto& e : kLayers)
-    if (options.kind == e.name) return e.make(options);
-  return nullptr;  // unreachable: validate() refuses unknown kinds
+  return core::findEntry(kLayers, options.kind, "measured.kind").make(options);
 }
 
 std::unique_ptr<MeasuredLayer> loadMeasuredLayer(const std::string& path, const MeasuredLayerOptions& options) {

@@ -21,28 +21,9 @@ void configure(octomap::OcTree& tree, const OctomapLayerOptions& o) {
 
 }  // namespace
 
-void OctomapLayerOptions::read(core::ConfigNode node) {
-  node.get("prob_hit", prob_hit);
-  node.get("prob_miss", prob_miss);
-  node.get("clamping_min", clamping_min);
-  node.get("clamping_max", clamping_max);
-  node.get("occupancy_threshold", occupancy_threshold);
-  node.get("max_range", max_range);
-  node.finish();
-  validate(node.path());
-}
-
-void OctomapLayerOptions::validate(const std::string& path) const {
-  const auto at = [&](const char* key) { return path.empty() ? std::string(key) : path + "." + key; };
-  const auto probability = [](double p) { return std::isfinite(p) && p > 0.0 && p < 1.0; };
-  core::require(probability(prob_hit) && prob_hit > 0.5, at("prob_hit"), "must be in (0.5, 1)");
-  core::require(probability(prob_miss) && prob_miss < 0.5, at("prob_miss"), "must be in (0, 0.5)");
-  core::require(probability(clamping_min) && clamping_min < 0.5, at("clamping_min"), "must be in (0, 0.5)");
-  core::require(probability(clamping_max) && clamping_max > 0.5, at("clamping_max"), "must be in (0.5, 1)");
-  core::require(probability(occupancy_threshold) && occupancy_threshold > clamping_min &&
-                    occupancy_threshold < clamping_max,
-                at("occupancy_threshold"), "must lie between clamping_min and clamping_max");
-  core::require(std::isfinite(max_range) && max_range > 0.0, at("max_range"), "must be positive");
+void OctomapLayerOptions::check(const std::string& path) const {
+  core::require(occupancy_threshold > clamping_min && occupancy_threshold < clamping_max,
+                path + ".occupancy_threshold", "must lie between clamping_min and clamping_max");
 }
 
 OctomapLayer::OctomapLayer(double voxel_size, const OctomapLayerOptions& options)

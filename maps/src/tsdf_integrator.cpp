@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scx/core/registry.h"
 #include "tsdf_integration.h"
 
 namespace scx::maps {
@@ -21,54 +22,24 @@ constexpr IntegratorEntry kIntegrators[] = {
 }  // namespace
 
 const std::vector<std::string>& tsdfIntegratorKinds() {
-  static const std::vector<std::string> kinds = [] {
-    std::vector<std::string> out;
-    for (const auto& e : kIntegrators) out.emplace_back(e.name);
-    return out;
-  }();
+  static const std::vector<std::string> kinds = core::entryNames(kIntegrators);
   return kinds;
 }
 
 std::unique_ptr<TsdfIntegrator> makeTsdfIntegrator(const TsdfIntegratorOptions& options) {
   options.validate("tsdf.integrator");
-  for (const auto& e : kIntegrators)
-    if (options.kind == e.name) return e.make(options);
-  return nullptr;  // unreachable: validate() refuses unknown kinds
+  return core::findEntry(kIntegrators, options.kind, "tsdf.integrator.kind").make(options);
 }
 
-void TsdfIntegratorOptions::read(core::ConfigNode node) {
-  node.getChoice("kind", kind, tsdfIntegratorKinds());
-  node.get("truncation_voxels", truncation_voxels);
-  node.getChoice("weighting", weighting, {"constant", "depth"});
-  node.get("weight_dropoff", weight_dropoff);
-  node.get("max_weight", max_weight);
-  node.get("max_range", max_range);
-  node.get("carve_free_space", carve_free_space);
-  node.get("normal_correction", normal_correction);
-  node.get("threads", threads);
-  node.finish();
-  validate(node.path());
+const std::vector<std::string>& TsdfIntegratorOptions::weightings() {
+  static const std::vector<std::string> names{"constant", "depth"};
+  return names;
 }
 
-void TsdfIntegratorOptions::validate(const std::string& path) const {
-  const auto at = [&](const char* key) { return path.empty() ? std::string(key) : path + "." + key; };
-  bool known = false;
-  std::string list;
-  for (const auto& e : kIntegrators) {
-    known |= kind == e.name;
-    list += (list.empty() ? "" : ", ") + std::string(e.name);
-  }
-  core::require(known, at("kind"), "unknown value '" + kind + "'; expected one of " + list);
-  core::require(weighting == "constant" || weighting == "depth", at("weighting"),
-                "unknown value '" + weighting + "'; expected one of constant, depth");
-  core::require(std::isfinite(truncation_voxels) && truncation_voxels >= 1.0, at("truncation_voxels"),
-                "must be at least 1");
-  core::require(!weight_dropoff || truncation_voxels > 1.0, at("weight_dropoff"),
+void TsdfIntegratorOptions::check(const std::string& path) const {
+  core::require(!weight_dropoff || truncation_voxels > 1.0, path + ".weight_dropoff",
                 "needs truncation_voxels above 1 (weights fall from -1 voxel to -truncation)");
-  core::require(std::isfinite(max_weight) && max_weight > 0.0, at("max_weight"), "must be positive");
-  core::require(std::isfinite(max_range) && max_range > 0.0, at("max_range"), "must be positive");
-  core::require(threads >= 1 && threads <= 256, at("threads"), "must be in [1, 256]");
-  core::require(threads == 1 || kind == "projective", at("threads"),
+  core::require(threads == 1 || kind == "projective", path + ".threads",
                 "only the projective integrator runs on several threads");
 }
 

@@ -6,17 +6,6 @@
 
 namespace scx::maps {
 
-void TsdfLayerOptions::read(core::ConfigNode node) {
-  integrator.read(node.child("integrator"));
-  esdf.read(node.child("esdf"));
-  node.finish();
-}
-
-void TsdfLayerOptions::validate(const std::string& path) const {
-  integrator.validate(path.empty() ? "integrator" : path + ".integrator");
-  esdf.validate(path.empty() ? "esdf" : path + ".esdf");
-}
-
 core::VoxelState classifyTsdf(const TsdfVoxel& voxel, double voxel_size) {
   if (voxel.weight <= 0.0f) return core::VoxelState::Unknown;
   // In float, as the voxel stores it: 0.08f is below 0.08.

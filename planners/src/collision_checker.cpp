@@ -15,23 +15,6 @@ const std::vector<std::string>& CollisionOptions::checks() {
   return names;
 }
 
-void CollisionOptions::read(core::ConfigNode node) {
-  node.getChoice("mode", mode, collisionModes());
-  node.get("radius", radius);
-  node.get("clearing_radius", clearing_radius);
-  node.get("motion_resolution", motion_resolution);
-  node.getChoice("check", check, checks());
-  node.finish();
-}
-
-void CollisionOptions::validate(const std::string& path) const {
-  collisionModeEntry(mode, path + ".mode");
-  core::require(radius > 0.0, path + ".radius", "must be positive");
-  core::require(clearing_radius >= 0.0, path + ".clearing_radius", "must not be negative");
-  core::require(motion_resolution > 0.0, path + ".motion_resolution", "must be positive");
-  core::requireChoice(check, checks(), path + ".check");
-}
-
 CollisionChecker::CollisionChecker(const PlanningMap& map, const CollisionOptions& options)
     : map_(map), options_(options), centre_check_(options.check == "centre") {
   options.validate("planner.collision");

@@ -25,64 +25,13 @@ const std::vector<std::string>& ExecutionOptions::replanModes() {
   return names;
 }
 
-void ExecutionOptions::read(core::ConfigNode node) {
-  node.getChoice("replan", replan, replanModes());
-  node.get("horizon", horizon);
-  node.get("replan_period", replan_period);
-  node.get("reach_distance", reach_distance);
-  node.get("reach_yaw", reach_yaw);
-  node.get("reach_timeout", reach_timeout);
-  node.get("recovery_yaw", recovery_yaw);
-  node.get("recovery_turns", recovery_turns);
-  node.get("backtrack_depth", backtrack_depth);
-  node.get("map_update_radius", map_update_radius);
-  node.get("shortcut", shortcut);
-  node.finish();
-}
-
-void ExecutionOptions::validate(const std::string& path) const {
-  core::requireChoice(replan, replanModes(), path + ".replan");
-  core::require(horizon > 0.0 && horizon <= 60.0, path + ".horizon", "must be in (0, 60] s");
-  core::require(replan_period >= 0.0 && replan_period <= 60.0, path + ".replan_period", "must be in [0, 60] s");
-  core::require(reach_distance > 0.0, path + ".reach_distance", "must be positive");
-  core::require(reach_yaw > 0.0, path + ".reach_yaw", "must be positive");
-  core::require(reach_timeout >= 0.0, path + ".reach_timeout", "must not be negative");
-  core::require(recovery_yaw > 0.0 && recovery_yaw < M_PI, path + ".recovery_yaw", "must be in (0, pi)");
-  core::require(recovery_turns >= 0, path + ".recovery_turns", "must not be negative");
-  core::require(backtrack_depth >= 0, path + ".backtrack_depth", "must not be negative");
-  core::require(map_update_radius > 0.0, path + ".map_update_radius", "must be positive");
-}
-
 const std::vector<std::string>& ExplorationPlannerOptions::completionSources() {
   static const std::vector<std::string> names{"map", "ground_truth"};
   return names;
 }
 
-void ExplorationPlannerOptions::read(core::ConfigNode node) {
-  node.getChoice("kind", kind, plannerKinds());
-  node.getChoice("completions", completions, completionSources());
-  bounds.read(node.child("bounds"));
-  tree.read(node.child("tree"));
-  frontier.read(node.child("frontier"));
-  gain.read(node.child("gain"));
-  collision.read(node.child("collision"));
-  limits.read(node.child("limits"));
-  trajectory.read(node.child("trajectory"));
-  execution.read(node.child("execution"));
-  node.finish();
-}
-
-void ExplorationPlannerOptions::validate(const std::string& path) const {
+void ExplorationPlannerOptions::check(const std::string& path) const {
   const PlannerEntry& entry = plannerEntry(kind, path + ".kind");
-  core::requireChoice(completions, completionSources(), path + ".completions");
-  bounds.validate(path + ".bounds");
-  tree.validate(path + ".tree");
-  frontier.validate(path + ".frontier");
-  gain.validate(path + ".gain");
-  collision.validate(path + ".collision");
-  limits.validate(path + ".limits");
-  trajectory.validate(path + ".trajectory");
-  execution.validate(path + ".execution");
   core::require(execution.replan != "ahead" ||
                     trajectoryBackendEntry(trajectory.backend, path + ".trajectory.backend").starts_moving,
                 path + ".execution.replan",

@@ -744,21 +744,10 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   return target;
 }
 
-std::map<std::string, std::string> FrontierPlanner::parameters() const {
-  std::map<std::string, std::string> out = core::parameterValues(FrontierOptions::parameters(), o_);
-  out["definition"] = o_.definition;
-  out["ordering"] = o_.ordering;
-  return out;
-}
+std::map<std::string, std::string> FrontierPlanner::parameters() const { return core::optionValues(o_); }
 
 void FrontierPlanner::setParameter(const std::string& name, const std::string& value) {
-  FrontierOptions changed = o_;
-  if (name == "definition" || name == "ordering")
-    (name == "definition" ? changed.definition : changed.ordering) = value;
-  else if (!core::setParameter(FrontierOptions::parameters(), changed, name, value, "planner.frontier"))
-    throw Error("planner.frontier: no parameter '" + name + "'");
-  changed.validate("planner.frontier");
-  o_ = changed;
+  core::setOption(o_, name, value, "planner.frontier");
   paths_.configure(o_.path_resolution, o_.max_path_cells);
   tour_paths_.configure(o_.tour_path_resolution, o_.max_path_cells, o_.max_detour);
   pair_cost_.clear();

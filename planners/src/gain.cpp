@@ -21,21 +21,9 @@ float voxelValue(const VoxelValues& values, VoxelCode code) {
   return values.other;
 }
 
-void GainOptions::read(core::ConfigNode node) {
-  node.getChoice("kind", kind, gainKinds());
-  node.get("yaw_sections", yaw_sections);
-  node.get("yaw_window", yaw_window);
-  ray_casting.read(node.child("ray_casting"));
-  node.finish();
-}
-
-void GainOptions::validate(const std::string& path) const {
-  gainEntry(kind, path + ".kind");
-  core::require(yaw_sections >= 1, path + ".yaw_sections", "must be at least 1");
+void GainOptions::check(const std::string& path) const {
   core::require(yaw_window != 0, path + ".yaw_window", "is not set (a scenario takes it from camera.hfov_deg)");
-  core::require(yaw_window >= 1 && yaw_window <= yaw_sections, path + ".yaw_window",
-                "must be in [1, yaw_sections]");
-  ray_casting.validate(path + ".ray_casting");
+  core::require(yaw_window <= yaw_sections, path + ".yaw_window", "must be in [1, yaw_sections]");
 }
 
 void GainOptions::fitToCamera(const CameraLimits& camera, const std::string& path) {

@@ -67,25 +67,10 @@ class NbvBackend final : public PlannerBackend {
     return out;
   }
 
+  // Through OMPL's parameter set, whose setters refuse a value without changing anything.
   void setParameter(const std::string& name, const std::string& value) override {
-    if (!planner_->params().hasParam(name)) throw Error("planner.tree: no parameter '" + name + "'");
-    const NbvPlannerOptions before = planner_->options();
-    const std::string bad_value = "planner.tree." + name + ": cannot take the value '" + value + "'";
-    std::string problem;
-    try {
-      if (!planner_->params().setParam(name, value))
-        problem = bad_value;
-      else
-        planner_->options().validate("planner.tree");
-    } catch (const Error& e) {
-      problem = e.what();
-    } catch (const std::exception&) {  // OMPL's conversion of the text
-      problem = bad_value;
-    }
-    if (!problem.empty()) {
-      planner_->options() = before;  // a refused value changes nothing
-      throw Error(problem);
-    }
+    if (!planner_->params().hasParam(name)) throw Error("planner.tree." + name + ": unknown key");
+    planner_->params().setParam(name, value);
   }
 
  private:

@@ -11,38 +11,12 @@
 namespace scx::planners {
 namespace ob = ompl::base;
 
-const core::ParameterTable<NbvPlannerOptions>& NbvPlannerOptions::parameters() {
-  using O = NbvPlannerOptions;
-  static const core::ParameterTable<O> table{
-      {"extension_range", &O::extension_range, 0.1, 10.0, 0.1},
-      {"min_node_distance", &O::min_node_distance, 0.0, 5.0, 0.1},
-      {"neighbours", &O::neighbours, 1, 200, 1},
-      {"neighbour_radius", &O::neighbour_radius, 0.1, 20.0, 0.1},
-      {"sampling_attempts_per_second", &O::sampling_attempts_per_second, 1.0, 1e4, 1.0},
-      {"update_range", &O::update_range, 0.0, 100.0, 0.5},
-      {"path_segments", &O::path_segments, 1, 16, 1},
-      {"crop_margin", &O::crop_margin, 0.0, 5.0, 0.05},
-      {"crop_min_length", &O::crop_min_length, 0.0, 10.0, 0.05},
-  };
-  return table;
-}
-
 const std::vector<std::string>& NbvPlannerOptions::segmentCosts() {
   static const std::vector<std::string> names{"ramp", "continuous"};
   return names;
 }
 
-void NbvPlannerOptions::read(core::ConfigNode node) {
-  core::readParameters(parameters(), node, *this);
-  node.get("crop_segments", crop_segments);
-  node.get("execute_zero_utility", execute_zero_utility);
-  node.getChoice("segment_cost", segment_cost, segmentCosts());
-  node.finish();
-}
-
-void NbvPlannerOptions::validate(const std::string& path) const {
-  core::validateParameters(parameters(), *this, path);
-  core::requireChoice(segment_cost, segmentCosts(), path + ".segment_cost");
+void NbvPlannerOptions::check(const std::string& path) const {
   core::require(neighbour_radius >= extension_range, path + ".neighbour_radius",
                 "must be at least extension_range (the nearest node is always a candidate parent)");
 }
@@ -59,15 +33,13 @@ NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const CollisionChecker
     const Eigen::Vector3d& pb = b < 0 ? query_ : tree_.node(b).position;
     return (pa - pb).norm();
   });
-  for (const auto& p : NbvPlannerOptions::parameters()) {
-    std::visit(
-        [&](auto field) {
-          using T = std::remove_reference_t<decltype(options_.*field)>;
-          params_.declareParam<T>(
-              p.name, [this, field](T x) { options_.*field = x; }, [this, field] { return options_.*field; });
-        },
-        p.field);
-    params_[p.name].setRangeSuggestion(core::rangeSuggestion(p));
+  // Each option is a parameter; a refused value (setOption validates the whole struct) changes nothing.
+  for (const core::OptionInfo& info : core::describeOptions(options_)) {
+    const std::string key = info.key;
+    params_.declareParam<std::string>(
+        key, [this, key](const std::string& text) { core::setOption(options_, key, text, "planner.tree"); },
+        [this, key] { return core::optionValues(options_).at(key); });
+    if (!info.range.suggestion().empty()) params_[key].setRangeSuggestion(info.range.suggestion());
   }
   sampler_ = si_->allocStateSampler();
   rng_sampler_ = dynamic_cast<RngStateSampler*>(sampler_.get());

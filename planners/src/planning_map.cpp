@@ -7,13 +7,7 @@
 
 namespace scx::planners {
 
-void PlanningBounds::read(core::ConfigNode node) {
-  node.get("min", min);
-  node.get("max", max);
-  node.finish();
-}
-
-void PlanningBounds::validate(const std::string& path) const {
+void PlanningBounds::check(const std::string& path) const {
   core::require(min.allFinite() && max.allFinite(), path, "bounds must be finite");
   core::require((max.array() > min.array()).all(), path + ".max", "must exceed min on every axis");
 }

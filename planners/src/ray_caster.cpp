@@ -20,27 +20,6 @@ constexpr double kCoarsestSpacing = 0.25 * M_PI;
 
 }  // namespace
 
-void RayCastingOptions::read(core::ConfigNode node) {
-  node.getChoice("mode", mode, rayCastingModes());
-  node.get("range", range);
-  node.get("vertical_fov_deg", vertical_fov_deg);
-  node.get("ray_spacing", ray_spacing);
-  node.finish();
-}
-
-void RayCastingOptions::validate(const std::string& path) const {
-  rayCastingModeEntry(mode, path + ".mode");
-  core::require(!std::isnan(range), path + ".range", "is not set (a scenario takes it from camera.max_range)");
-  core::require(std::isfinite(range) && range > 0.0, path + ".range", "must be positive and finite");
-  core::require(!std::isnan(vertical_fov_deg), path + ".vertical_fov_deg",
-                "is not set (a scenario takes it from the camera's image size and hfov_deg)");
-  core::require(vertical_fov_deg > 0.0 && vertical_fov_deg < 180.0, path + ".vertical_fov_deg",
-                "must be in (0, 180)");
-  std::ostringstream least;
-  least << "must be at least " << kMinRaySpacing << " voxels";
-  core::require(std::isfinite(ray_spacing) && ray_spacing >= kMinRaySpacing, path + ".ray_spacing", least.str());
-}
-
 RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, int sections)
     : map_(map), options_(options), sections_(sections) {
   options.validate("planner.gain.ray_casting");

@@ -1,6 +1,7 @@
 #include "scx/planners/registry.h"
 
 #include "scx/core/error.h"
+#include "scx/core/registry.h"
 #include "ceres_backend.h"
 #include "scx/planners/exploration_planner.h"
 #include "ramp_backend.h"
@@ -58,61 +59,50 @@ void checkOracle(const ExplorationPlannerOptions& o, const std::string& path) {
 }
 
 const PlannerEntry kPlanners[] = {
-    {"nbv", "tree", "sampling attempts", false, true, treeBudget, makeNbvBackend, nullptr},
-    {"oracle", "tree", "sampling attempts", true, true, treeBudget, makeNbvBackend, checkOracle},
-    {"frontier", "frontier", "viewpoint evaluations", false, false, frontierBudget, makeFrontierBackend, nullptr},
+    {"nbv", "tree", "sampling attempts", false, treeBudget, makeNbvBackend, nullptr},
+    {"oracle", "tree", "sampling attempts", true, treeBudget, makeNbvBackend, checkOracle},
+    {"frontier", "frontier", "viewpoint evaluations", false, frontierBudget, makeFrontierBackend, nullptr},
 };
-
-template <class Entry, size_t N>
-std::vector<std::string> namesOf(const Entry (&table)[N]) {
-  std::vector<std::string> out;
-  for (const Entry& e : table) out.emplace_back(e.name);
-  return out;
-}
-
-template <class Entry, size_t N>
-const Entry& lookup(const Entry (&table)[N], const std::string& name, const std::string& path) {
-  for (const Entry& e : table)
-    if (name == e.name) return e;
-  std::string list;
-  for (const Entry& e : table) list += (list.empty() ? "" : ", ") + std::string(e.name);
-  throw Error(path + ": unknown value '" + name + "'; expected one of " + list);
-}
 
 }  // namespace
 
-const GainEntry& gainEntry(const std::string& name, const std::string& path) { return lookup(kGains, name, path); }
+const GainEntry& gainEntry(const std::string& name, const std::string& path) { return core::findEntry(kGains, name, path); }
 const RayCastingModeEntry& rayCastingModeEntry(const std::string& name, const std::string& path) {
-  return lookup(kRayCastingModes, name, path);
+  return core::findEntry(kRayCastingModes, name, path);
 }
 const CollisionModeEntry& collisionModeEntry(const std::string& name, const std::string& path) {
-  return lookup(kCollisionModes, name, path);
+  return core::findEntry(kCollisionModes, name, path);
 }
 const TrajectoryBackendEntry& trajectoryBackendEntry(const std::string& name, const std::string& path) {
-  return lookup(kTrajectoryBackends, name, path);
+  return core::findEntry(kTrajectoryBackends, name, path);
 }
 const PlannerEntry& plannerEntry(const std::string& name, const std::string& path) {
-  return lookup(kPlanners, name, path);
+  return core::findEntry(kPlanners, name, path);
+}
+const char* plannerSection(const std::string& kind) {
+  for (const PlannerEntry& e : kPlanners)
+    if (kind == e.name) return e.options;
+  return "";
 }
 
 const std::vector<std::string>& gainKinds() {
-  static const std::vector<std::string> names = namesOf(kGains);
+  static const std::vector<std::string> names = core::entryNames(kGains);
   return names;
 }
 const std::vector<std::string>& rayCastingModes() {
-  static const std::vector<std::string> names = namesOf(kRayCastingModes);
+  static const std::vector<std::string> names = core::entryNames(kRayCastingModes);
   return names;
 }
 const std::vector<std::string>& collisionModes() {
-  static const std::vector<std::string> names = namesOf(kCollisionModes);
+  static const std::vector<std::string> names = core::entryNames(kCollisionModes);
   return names;
 }
 const std::vector<std::string>& trajectoryBackends() {
-  static const std::vector<std::string> names = namesOf(kTrajectoryBackends);
+  static const std::vector<std::string> names = core::entryNames(kTrajectoryBackends);
   return names;
 }
 const std::vector<std::string>& plannerKinds() {
-  static const std::vector<std::string> names = namesOf(kPlanners);
+  static const std::vector<std::string> names = core::entryNames(kPlanners);
   return names;
 }
 

@@ -119,41 +119,12 @@ void RayScene::castPacket(const Eigen::Vector3f& origin, const Eigen::Vector3f* 
   }
 }
 
-void DepthNoiseOptions::read(core::ConfigNode node) {
-  node.get("enabled", enabled);
-  node.get("axial_base", axial_base);
-  node.get("axial_quadratic", axial_quadratic);
-  node.get("grazing_start_deg", grazing_start_deg);
-  node.get("grazing_full_deg", grazing_full_deg);
-  node.finish();
-}
-
-void DepthNoiseOptions::validate(const std::string& path) const {
-  core::require(axial_base >= 0 && std::isfinite(axial_base), path + ".axial_base", "must be >= 0");
-  core::require(axial_quadratic >= 0 && std::isfinite(axial_quadratic), path + ".axial_quadratic", "must be >= 0");
-  core::require(grazing_start_deg > 0 && grazing_start_deg < grazing_full_deg && grazing_full_deg <= 90,
-                path + ".grazing_start_deg", "needs 0 < grazing_start_deg < grazing_full_deg <= 90");
+void DepthNoiseOptions::check(const std::string& path) const {
+  core::require(grazing_start_deg < grazing_full_deg, path + ".grazing_start_deg", "must be below grazing_full_deg");
 }
 
 core::CameraIntrinsics DepthCameraOptions::intrinsics() const {
   return core::CameraIntrinsics::fromHorizontalFov(width, height, hfov_deg * M_PI / 180.0, max_range);
-}
-
-void DepthCameraOptions::read(core::ConfigNode node) {
-  node.get("width", width);
-  node.get("height", height);
-  node.get("hfov_deg", hfov_deg);
-  node.get("max_range", max_range);
-  noise.read(node.child("noise"));
-  node.finish();
-}
-
-void DepthCameraOptions::validate(const std::string& path) const {
-  core::require(width > 0 && width <= 8192, path + ".width", "image size must be in 1..8192");
-  core::require(height > 0 && height <= 8192, path + ".height", "image size must be in 1..8192");
-  core::require(hfov_deg > 1 && hfov_deg < 179, path + ".hfov_deg", "must be in (1, 179) degrees");
-  core::require(max_range > 0 && std::isfinite(max_range), path + ".max_range", "must be positive");
-  noise.validate(path + ".noise");
 }
 
 DepthCamera::DepthCamera(const RayScene& scene, const DepthCameraOptions& options)

@@ -61,31 +61,9 @@ void GeneratorOptions::applyPreset(const std::string& name, const std::string& p
   }
 }
 
-void GeneratorOptions::read(core::ConfigNode node) {
-  std::string named = preset;
-  node.getChoice("preset", named, presets());
-  applyPreset(named, node.pathOf("preset"));
-  node.get("seed", seed);
-  node.getChoice("style", style, styles());
-  node.get("size", size);
-  node.get("min_rooms", min_rooms);
-  node.get("max_rooms", max_rooms);
-  node.get("min_room_side", min_room_side);
-  node.get("max_room_side", max_room_side);
-  node.get("ceiling_height", ceiling_height);
-  node.get("wall_thickness", wall_thickness);
-  node.get("door_width", door_width);
-  node.get("door_height", door_height);
-  node.get("furniture_density", furniture_density);
-  node.get("window_probability", window_probability);
-  node.finish();
-}
-
-void GeneratorOptions::validate(const std::string& path) const {
+void GeneratorOptions::check(const std::string& path) const {
   using core::require;
-  core::requireChoice(style, styles(), path + ".style");
-  require(min_room_side >= 1.5 && max_room_side >= min_room_side, path + ".min_room_side",
-          "needs 1.5 <= min_room_side <= max_room_side");
+  require(max_room_side >= min_room_side, path + ".min_room_side", "needs 1.5 <= min_room_side <= max_room_side");
   require(size.x() >= min_room_side && size.y() >= min_room_side && size.x() <= 60 && size.y() <= 60,
           path + ".size", "each side must be in [min_room_side, 60] m");
   require(min_rooms >= 1 && max_rooms >= min_rooms && max_rooms <= 64, path + ".min_rooms",
@@ -99,8 +77,6 @@ void GeneratorOptions::validate(const std::string& path) const {
           "must be in [0.6, min_room_side - 0.4] m");
   require(door_height >= 1.8 && door_height <= ceiling_height.x() - 0.1, path + ".door_height",
           "must be in [1.8, lowest ceiling - 0.1] m");
-  require(furniture_density >= 0 && furniture_density <= 2, path + ".furniture_density", "must be in [0, 2]");
-  require(window_probability >= 0 && window_probability <= 1, path + ".window_probability", "must be in [0, 1]");
 }
 
 World generateWorld(const GeneratorOptions& options) {

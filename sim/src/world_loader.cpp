@@ -360,44 +360,12 @@ World loadWorldFile(const std::string& path, const WorldLimits& limits) {
   return world;
 }
 
-void WorldOptions::read(core::ConfigNode node) {
-  node.get("file", file);
-  limits.read(node.child("limits"));
-  generator.read(node.child("generator"));
-  node.get("seed", generator.seed);
-  if (node.has("start")) {
-    Eigen::Vector3d s;
-    node.get("start", s);
-    start = s;
-  }
-  if (node.has("bounds")) {
-    core::ConfigNode b = node.child("bounds");
-    if (!b.has("min") || !b.has("max")) throw Error(b.path() + ": needs 'min' and 'max'");
-    Eigen::Vector3d lo, hi;
-    b.get("min", lo);
-    b.get("max", hi);
-    b.finish();
-    bounds = Eigen::AlignedBox3d(lo, hi);
-  }
-  for (auto [key, value] : {std::pair{"floor_z", &floor_z}, std::pair{"ceiling_z", &ceiling_z}})
-    if (node.has(key)) {
-      double z = 0.0;
-      node.get(key, z);
-      *value = z;
-    }
-  node.finish();
+void WorldBounds::check(const std::string& path) const {
+  core::require(min && max, path, "needs 'min' and 'max'");
+  core::require((min->array() < max->array()).all(), path, "needs finite min < max in x, y and z");
 }
 
-void WorldOptions::validate(const std::string& path) const {
-  if (file.empty()) generator.validate(path + ".generator");
-  limits.validate(path + ".limits");
-  if (start) core::require(start->allFinite(), path + ".start", "must be finite");
-  if (bounds)
-    core::require(bounds->min().allFinite() && bounds->max().allFinite() &&
-                      (bounds->min().array() < bounds->max().array()).all(),
-                  path + ".bounds", "needs finite min < max in x, y and z");
-  if (floor_z) core::require(std::isfinite(*floor_z), path + ".floor_z", "must be finite");
-  if (ceiling_z) core::require(std::isfinite(*ceiling_z), path + ".ceiling_z", "must be finite");
+void WorldOptions::check(const std::string& path) const {
   if (floor_z && ceiling_z) core::require(*floor_z < *ceiling_z, path + ".ceiling_z", "must lie above floor_z");
 }
 
@@ -407,7 +375,7 @@ World loadWorld(const WorldOptions& options) {
   world.limits = options.limits;
   if (options.bounds) {
     const Eigen::AlignedBox3d geometry = world.bounds();
-    world.clip = *options.bounds;
+    world.clip = options.bounds->box();
     if (world.bounds().isEmpty() || (world.bounds().sizes().array() <= 0).any())
       throw Error("world.bounds: do not overlap the world's geometry " + boxText(geometry));
     if (!options.file.empty() && !options.start) world.start = automaticStart(world);

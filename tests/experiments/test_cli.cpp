@@ -142,8 +142,7 @@ TEST(Cli, WorldConfigTakesAScenarioOrAWorldFileByContent) {
   const std::string world = writeFile("kinds_room.yaml", kRoomWorld);
   const std::string cloud = writeFile("kinds_cloud.pcd", "# .PCD v0.7\nFIELDS x y z\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n");
   const std::string scenario =
-      writeFile("kinds_scenario.yaml", "world: {file: " + world + "}\nmap: {measured: {voxel_size: 0.1}}\n"
-                "predictor: {volume: {voxel_size: 0.1}}\n");
+      writeFile("kinds_scenario.yaml", "world: {file: " + world + "}\nmap: {measured: {voxel_size: 0.1}}\n");
   for (const std::string& config : {world, cloud, scenario}) {
     ASSERT_EQ(run({"world", "--config", config, "--out", out}), 0) << config;
     EXPECT_TRUE(std::filesystem::exists(out + "/ground_truth.bin"));
@@ -204,7 +203,7 @@ TEST(Cli, UnknownSubcommandAndCameraSizeAreNamed) {
   expectRefusal({"wrold"}, "unknown subcommand 'wrold'; expected one of world, render, explore, sweep, report, "
                            "dataset, train, eval-sc, calibrate, view, plan, config");
   const std::string out = scx::test::tempPath("cli_camera");
-  expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out}, "camera.height: image size must be in 1..8192");
+  expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out}, "camera.height: must be in [1, 8192] px, got 0");
 }
 
 TEST(Cli, HostileWorldFilesGiveOneLineAndExitTwo) {

@@ -170,8 +170,10 @@ mission: {budget_s: 30, predict_rate: 0}
 TEST(Mission, BadScenariosAreRefusedByPath) {
   EXPECT_EQ(error("missio: {budget_s: 10}"), "missio: unknown key");
   EXPECT_EQ(error("planner: {gain: {kind: sc_gian}}").find("planner.gain.kind: unknown value 'sc_gian'"), 0u);
-  EXPECT_NE(error("map: {measured: {voxel_size: 0.1}}").find("differs from map.measured.voxel_size"),
-            std::string::npos);
+  // The SC volume lies on the map's grid: its voxel size is the measured layer's, not an option.
+  EXPECT_EQ(error("predictor: {volume: {voxel_size: 0.1}}"),
+            "predictor.volume.voxel_size: is map.measured.voxel_size now (the SC volume lies on the map's grid)");
+  EXPECT_EQ(scenario("map: {measured: {voxel_size: 0.1}}").predictor.volume.voxel_size, 0.1);
   EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
   EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind 'tsdf' does not keep (one that does: octomap)"),
             std::string::npos);
@@ -204,7 +206,7 @@ TEST(Mission, ThePlannersSensorModelIsTheCamerasUnlessSmaller) {
   EXPECT_NE(error("planner: {gain: {ray_casting: {range: .inf}}}").find("planner.gain.ray_casting.range"),
             std::string::npos);
   EXPECT_EQ(error("planner: {gain: {ray_casting: {ray_spacing: 1e-9}}}"),
-            "planner.gain.ray_casting.ray_spacing: must be at least 0.25 voxels");
+            "planner.gain.ray_casting.ray_spacing: must be at least 0.25 voxels, got 1e-09");
 }
 
 TEST(Mission, NoKindChangesAnotherPartsSettings) {

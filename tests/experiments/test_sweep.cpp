@@ -244,7 +244,7 @@ TEST(Sweep, StatusCountsFinishedFailedRunningAndMissing) {
   EXPECT_EQ(status.runs[0].state, experiments::RunState::Finished);
   EXPECT_EQ(status.runs[1].state, experiments::RunState::Missing);
   EXPECT_EQ(status.runs[2].state, experiments::RunState::Failed);
-  EXPECT_EQ(status.runs[2].error, "scx: error: mission.budget_s: must be in (0, 86400] s");
+  EXPECT_EQ(status.runs[2].error, "scx: error: mission.budget_s: must be in (0, 86400] s, got -1");
   // A run whose log has no ending line, in a shard whose holder runs, is running.
   core::makeDirectories(dir + "/out/runs/room__base__default__seed1");
   core::writeTextAtomic(dir + "/out/runs/room__base__default__seed1/explore.log", "");

@@ -31,7 +31,8 @@ TEST(PredictorRegistry, ReadsOptions) {
   EXPECT_FALSE(o.oracle.bypass_fusion);
   EXPECT_EQ(errorOf([] { read("kind: oracel"); }),
             "predictor.kind: unknown value 'oracel'; expected one of oracle, replay, network");
-  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20.5, 10]}"); }), "predictor.volume.dims: expected 3 integers");
+  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20.5, 10]}"); }), "predictor.volume.dims[1]: expected an integer, got '20.5'");
+  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20]}"); }), "predictor.volume.dims: expected 3 integers, got a list");
   EXPECT_EQ(errorOf([] { read("oracle: {bypass: true}"); }), "predictor.oracle.bypass: unknown key");
 }
 

@@ -219,7 +219,7 @@ TEST(FusionStrategy, OptionsAreValidatedByName) {
     o.validate("fusion");
     FAIL();
   } catch (const scx::Error& e) {
-    EXPECT_EQ(std::string(e.what()), "fusion.class_confidence.sofa: must be in [0, 1)");
+    EXPECT_EQ(std::string(e.what()), "fusion.class_confidence.sofa: must be in [0, 1), got 1");
   }
   o = FusionOptions();
   o.clamp = {0.6, 0.97};

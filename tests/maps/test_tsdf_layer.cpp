@@ -121,6 +121,7 @@ TEST(Registry, OptionsFromYaml) {
     return errorOf([&] {
       MeasuredLayerOptions o;
       o.read(core::ConfigNode(YAML::Load(yaml), "measured"));
+      o.validate("measured");
     });
   };
   EXPECT_EQ(parse("kind: voxblox"), "measured.kind: unknown value 'voxblox'; expected one of tsdf, octomap");
@@ -131,8 +132,9 @@ TEST(Registry, OptionsFromYaml) {
             "measured.tsdf.integrator.threads: only the projective integrator runs on several threads");
   EXPECT_EQ(parse("tsdf: {esdf: {sphere_radius: 3}}"),
             "measured.tsdf.esdf.sphere_radius: must be positive and below max_distance");
-  EXPECT_EQ(parse("octomap: {prob_miss: 0.6}"), "measured.octomap.prob_miss: must be in (0, 0.5)");
-  EXPECT_EQ(parse("voxel_size: 0"), "measured.voxel_size: must be positive");
+  EXPECT_EQ(parse("kind: octomap\noctomap: {prob_miss: 0.6}"), "measured.octomap.prob_miss: must be in (0, 0.5), got 0.6");
+  EXPECT_EQ(parse("octomap: {prob_miss: 0.6}"), "");  // the octomap section is not in use with a tsdf layer
+  EXPECT_EQ(parse("voxel_size: 0"), "measured.voxel_size: must be positive, got 0");
 }
 
 // The row query that fusion uses answers as observed() does, voxel by voxel, across block borders,

@@ -60,7 +60,14 @@ struct Rig {
     si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
     planner = std::make_unique<FrontierPlanner>(scx::planners::PlannerContext{options, map, checker, *gain, rng, si});
   }
-  static scx::planners::CollisionOptions collision(const std::string& mode) { return {mode, 0.3, 0.5, 0.1}; }
+  static scx::planners::CollisionOptions collision(const std::string& mode) {
+    scx::planners::CollisionOptions o;
+    o.mode = mode;
+    o.radius = 0.3;
+    o.clearing_radius = 0.5;
+    o.motion_resolution = 0.1;
+    return o;
+  }
 
   const PlanningMap& map;
   scx::planners::ExplorationPlannerOptions options;

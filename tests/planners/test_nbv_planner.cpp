@@ -43,7 +43,7 @@ PlanningMap wallMap(bool wall) {
 
 struct Planner {
   Planner(const PlanningMap& map, const NbvPlannerOptions& options)
-      : checker(map, {"conservative", 0.35, 1.0, 0.1}),
+      : checker(map, {{}, "conservative", 0.35, 1.0, 0.1}),
         gain(map, scx::test::fittedGain()),
         rng(3),
         si(scx::planners::makeSpaceInformation(map.bounds(), rng, checker)),

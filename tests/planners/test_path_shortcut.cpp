@@ -15,7 +15,7 @@ constexpr double kVoxel = 0.08;
 
 // Measured free space over 4 x 4 x 2 m with a wall across x = 2 from y = 0 to y = 2.5.
 PlanningMap walledMap() {
-  PlanningMap map(PlanningBounds{{0.0, 0.0, 0.0}, {4.0, 4.0, 2.0}}, kVoxel);
+  PlanningMap map(PlanningBounds{{}, {0.0, 0.0, 0.0}, {4.0, 4.0, 2.0}}, kVoxel);
   for (size_t i = 0; i < map.size(); ++i) {
     const auto v = map.voxelAt(i);
     const Eigen::Vector3d c = scx::core::voxelCenter(v, kVoxel);

@@ -26,7 +26,7 @@ struct MappedWorld {
   maps::TsdfLayer measured{kVoxel, maps::TsdfLayerOptions{}};
   maps::ScLayer sc{kVoxel};
   const maps::HierarchicalMap map{maps::MapVariant::Confidence, 0.1, &measured, &sc};
-  const PlanningBounds bounds{world.bounds().min(), world.bounds().max()};
+  const PlanningBounds bounds{{}, world.bounds().min(), world.bounds().max()};
 };
 
 // The voxels within the sphere where the two snapshots differ.

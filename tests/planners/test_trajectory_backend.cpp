@@ -79,7 +79,7 @@ TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
   // Measured free half: gains differ, so yaws (and yaw-bound costs) vary.
   for (size_t i = 0; i < map.size(); ++i)
     if (map.voxelAt(i).x() < 30) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
-  const scx::planners::CollisionOptions collision{"optimistic", 0.35, 10.0, 0.1};
+  const scx::planners::CollisionOptions collision{{}, "optimistic", 0.35, 10.0, 0.1};
   scx::planners::CollisionChecker checker(map, collision);
   checker.setRobotPosition({3, 3, 1.2});
   scx::planners::GainOptions gain_options;

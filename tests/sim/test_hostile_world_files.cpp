@@ -259,7 +259,7 @@ TEST(HostileWorldFiles, LimitsAreOptionsOfTheWorldSection) {
   EXPECT_EQ(test::errorOf([] { sim::WorldOptions().read(core::ConfigNode(YAML::Load("limits: {max_pionts: 1}"), "world")); }),
             "world.limits.max_pionts: unknown key");
   o.limits.max_inflation = -1;
-  EXPECT_EQ(test::errorOf([&] { o.validate("world"); }), "world.limits.max_inflation: must be a finite length >= 0 m");
+  EXPECT_EQ(test::errorOf([&] { o.validate("world"); }), "world.limits.max_inflation: must not be negative, got -1");
 }
 
 TEST(HostileWorldFiles, ACloudWithoutInflationGetsTheOneClosingItsSpacing) {

@@ -1,7 +1,10 @@
 #pragma once
 // Pinhole intrinsics of the depth camera (optical frame: x right, y down, z forward).
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
+
+#include "scx/core/shared_defaults.h"
 
 namespace scx::core {
 
@@ -12,7 +15,7 @@ struct CameraIntrinsics {
   double fy = 80.0;
   double cx = 80.0;
   double cy = 60.0;
-  double max_range = 5.0;  // [m] along the ray
+  double max_range = kSensorRange;  // [m] along the ray
 
   // Square pixels, principal point at the image centre, horizontal field of view in radians.
   static CameraIntrinsics fromHorizontalFov(int width, int height, double hfov_rad, double max_range);

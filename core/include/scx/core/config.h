@@ -66,9 +66,12 @@ void convert(const YAML::Node& n, const std::string& path, uint64_t& out);
 void convert(const YAML::Node& n, const std::string& path, bool& out);
 void convert(const YAML::Node& n, const std::string& path, std::string& out);
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out);
+void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3i& out);
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<double>& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out);
+// The shortest text that reads back as `v` ("2.5", "30", "1e+06").
+std::string numberText(double v);
 // The inverse, for resolved(): numbers in their shortest exact decimal form.
 YAML::Node encode(double v);
 YAML::Node encode(float v);
@@ -77,6 +80,7 @@ YAML::Node encode(uint64_t v);
 YAML::Node encode(bool v);
 YAML::Node encode(const std::string& v);
 YAML::Node encode(const Eigen::Vector2d& v);
+YAML::Node encode(const Eigen::Vector3i& v);
 YAML::Node encode(const Eigen::Vector3d& v);
 YAML::Node encode(const std::vector<double>& v);
 YAML::Node encode(const std::vector<std::string>& v);

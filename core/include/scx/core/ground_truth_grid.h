@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "scx/core/shared_defaults.h"
 #include "scx/core/voxel_index.h"
 
 namespace scx::core {
@@ -61,7 +62,7 @@ class GroundTruthGrid {
   bool operator==(const GroundTruthGrid& o) const;
 
  private:
-  double voxel_size_ = 0.08;
+  double voxel_size_ = kVoxelSize;
   VoxelIndex origin_ = VoxelIndex::Zero();
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();

@@ -9,7 +9,9 @@
 #include <Eigen/Geometry>
 
 #include "scx/core/depth_frame.h"
+#include "scx/core/options.h"
 #include "scx/core/semantic_class.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/core/voxel_index.h"
 
 namespace scx::core {
@@ -22,28 +24,37 @@ namespace scx::core {
 //   points_min  the release's: its minimum corner at the minimum corner of the frame's back-projected
 //               returns (ssc_network's get_origin_from_depth_image), so that the volume extends from
 //               the seen points away from the world's minimum corner
-// Both snap the minimum corner to the map grid.
-struct ScVolumeOptions {
+// Both snap the minimum corner to the map grid. The volume lies on the map's grid: its voxel size is
+// the measured layer's (a scenario sets it from map.measured.voxel_size), not an option of its own.
+struct ScVolumeOptions : Options<ScVolumeOptions> {
   Eigen::Vector3i dims{60, 60, 36};
-  double voxel_size = 0.08;
-  std::string placement = "ahead";  // one of placements()
-  double ahead = 2.4;     // [m] (ahead) horizontal distance of the volume's centre ahead of the camera
-  double z_min = -0.05;   // [m] nominal bottom, snapped to the grid (floor at z = 0)
+  double voxel_size = kVoxelSize;
+  std::string placement = "ahead";
+  double ahead = 2.4;
+  double z_min = -0.05;
 
   static const std::vector<std::string>& placements();
+  template <class V>
+  void fields(V& v) {
+    v.value("dims", dims, "voxels", "[x, y, z], each in 1..512");
+    v.removed("voxel_size", "is map.measured.voxel_size now (the SC volume lies on the map's grid)");
+    v.choice("placement", placement, placements(), "where the volume sits for a frame");
+    v.number("ahead", ahead, Range::any(), "m", "(ahead) horizontal distance of its centre ahead of the camera");
+    v.number("z_min", z_min, Range::any(), "m", "nominal bottom, snapped to the grid (floor at z = 0)");
+  }
+  void check(const std::string& path) const;
   // Origin (minimum voxel index) of the volume for a frame.
   VoxelIndex origin(const DepthFrame& frame) const;
   // The same from the camera pose alone: placement `ahead` only (scx::Error naming
   // predictor.volume.placement otherwise).
   VoxelIndex origin(const Eigen::Isometry3d& T_W_C) const;
   size_t voxelCount() const { return static_cast<size_t>(dims.x()) * dims.y() * dims.z(); }
-  void validate(const std::string& path) const;
 };
 
 struct ScPrediction {
   double time = 0.0;
   Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();
-  double voxel_size = 0.08;
+  double voxel_size = kVoxelSize;
   VoxelIndex origin = VoxelIndex::Zero();
   Eigen::Vector3i dims{60, 60, 36};
   std::vector<float> probs;     // voxelCount() x kNumClasses

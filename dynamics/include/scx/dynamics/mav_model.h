@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/dynamics/tracking_controller.h"
 #include "scx/dynamics/trajectory.h"
 
@@ -24,19 +24,32 @@ struct MavState {
   double yaw_rate = 0.0;
 };
 
-struct MavOptions {
-  double max_thrust = 2.0 * kGravity;     // [m/s^2] specific thrust (thrust-to-weight 2)
-  double min_thrust_z = 0.1 * kGravity;   // [m/s^2] rotors cannot pull down
-  double drag = 0.3;                      // [1/s] linear drag per unit mass
-  double thrust_time_constant = 0.05;     // [s]
-  double yaw_time_constant = 0.1;         // [s]
-  double output_rate = 100.0;             // [Hz] of the returned states
+struct MavOptions : core::Options<MavOptions> {
+  double max_thrust = 2.0 * kGravity;  // thrust-to-weight 2
+  double min_thrust_z = 0.1 * kGravity;
+  double drag = 0.3;
+  double thrust_time_constant = 0.05;
+  double yaw_time_constant = 0.1;
+  double output_rate = 100.0;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
   TrackingGains gains;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("max_thrust", max_thrust, Range{kGravity, Range::kInf, true}, "m/s^2",
+             "specific thrust limit (above gravity, to hover)");
+    v.number("min_thrust_z", min_thrust_z, Range::closedOpen(0, kGravity), "m/s^2",
+             "least vertical thrust (rotors cannot pull down)");
+    v.number("drag", drag, Range::nonNegative(), "1/s", "linear drag per unit mass");
+    v.number("thrust_time_constant", thrust_time_constant, Range::positive(), "s", "lag of the thrust");
+    v.number("yaw_time_constant", yaw_time_constant, Range::positive(), "s", "lag of the yaw rate");
+    v.number("output_rate", output_rate, Range::closed(1, 10000), "Hz", "of the returned states");
+    v.number("relative_tolerance", relative_tolerance, Range::positive(), "", "CVODE's");
+    v.number("absolute_tolerance", absolute_tolerance, Range::positive(), "", "CVODE's");
+    v.section("gains", gains);
+  }
 };
 
 class MavSimulator {

@@ -6,21 +6,27 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/dynamics/trajectory.h"
 
 namespace scx::dynamics {
 
 constexpr double kGravity = 9.81;  // [m/s^2]
 
-struct TrackingGains {
-  double position = 6.0;       // [1/s^2]
-  double velocity = 4.5;       // [1/s]
-  double yaw = 4.0;            // [1/s]
-  double max_yaw_rate = 2.0;   // [rad/s]
+struct TrackingGains : core::Options<TrackingGains> {
+  double position = 6.0;
+  double velocity = 4.5;
+  double yaw = 4.0;
+  double max_yaw_rate = 2.0;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("position", position, Range::positive(), "1/s^2", "feedback gain on the position error");
+    v.number("velocity", velocity, Range::positive(), "1/s", "feedback gain on the velocity error");
+    v.number("yaw", yaw, Range::positive(), "1/s", "feedback gain on the yaw error");
+    v.number("max_yaw_rate", max_yaw_rate, Range::positive(), "rad/s", "commanded yaw rate limit");
+  }
 };
 
 struct ControlCommand {

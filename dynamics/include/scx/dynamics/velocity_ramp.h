@@ -7,20 +7,27 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/dynamics/trajectory.h"
 
 namespace scx::dynamics {
 
-struct RampLimits {
+struct RampLimits : core::Options<RampLimits> {
   double v_max = 1.0;                  // [m/s]
   double a_max = 1.0;                  // [m/s^2]
   double yaw_rate_max = 0.5 * M_PI;    // [rad/s] (90 deg/s)
   double yaw_accel_max = 0.5 * M_PI;   // [rad/s^2]
   double sample_rate = 20.0;           // [Hz] of the sampled trajectory
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("v_max", v_max, Range::positive(), "m/s", "speed limit");
+    v.number("a_max", a_max, Range::positive(), "m/s^2", "acceleration limit");
+    v.degrees("yaw_rate_deg", yaw_rate_max, Range::positive(), "yaw rate limit [deg/s]");
+    v.degrees("yaw_accel_deg", yaw_accel_max, Range::positive(), "yaw acceleration limit [deg/s^2]");
+    v.number("sample_rate", sample_rate, Range::closed(1, 1000), "Hz", "of the sampled trajectory");
+  }
 };
 
 // Time to travel `distance` from rest to rest with speed limit v and acceleration limit a:

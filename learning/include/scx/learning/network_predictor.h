@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/learning/sc_network.h"
 #include "scx/learning/sc_predictor.h"
@@ -15,12 +15,16 @@
 namespace scx::learning {
 
 // The `predictor.network` section of a scenario file.
-struct NetworkOptions {
-  std::string model = "learning/models/scx_sc_net.scxnet";  // the shipped default (relative to the run's directory)
-  int threads = 1;                                           // LibTorch intra-op threads (2 is slower on a shared 2-core machine)
+struct NetworkOptions : core::Options<NetworkOptions> {
+  std::string model = "learning/models/scx_sc_net.scxnet";  // the shipped network
+  int threads = 1;  // 2 is slower on a shared 2-core machine
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.text("model", model, "the network's file (found as scx finds its data files)");
+    v.number("threads", threads, core::Range::closed(1, 256), "", "LibTorch intra-op threads");
+  }
+  void check(const std::string& path) const;
 };
 
 class NetworkPredictor : public ScPredictor {

@@ -3,20 +3,21 @@
 // outside the ground-truth grid's bounds carry no prediction (masked invalid).
 #include <string>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/ground_truth_grid.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/learning/sc_predictor.h"
 
 namespace scx::learning {
 
-struct OracleOptions {
-  // Write the predictions into the SC layer at the clamp bounds instead of fusing them (Sec. VI-F,
-  // oracle.yaml and the oracle-gain runs).
+struct OracleOptions : core::Options<OracleOptions> {
   bool bypass_fusion = true;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.flag("bypass_fusion", bypass_fusion,
+           "write the predictions into the SC layer at the clamp bounds instead of fusing them (Sec. VI-F)");
+  }
 };
 
 class OraclePredictor : public ScPredictor {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/ground_truth_grid.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/learning/network_predictor.h"
@@ -18,15 +18,24 @@
 namespace scx::learning {
 
 // The `predictor:` section of a scenario file.
-struct PredictorOptions {
+const std::vector<std::string>& predictorKinds();
+
+// Each kind's options lie in the section of its name (predictor.network, ...).
+struct PredictorOptions : core::Options<PredictorOptions> {
   std::string kind = "oracle";
-  core::ScVolumeOptions volume;  // keys dims, voxel_size, ahead, z_min
+  core::ScVolumeOptions volume;
   OracleOptions oracle;
   ReplayOptions replay;
   NetworkOptions network;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.choice("kind", kind, predictorKinds(), "the scene completion");
+    v.section("volume", volume);
+    v.section("oracle", oracle, kind == "oracle");
+    v.section("replay", replay, kind == "replay");
+    v.section("network", network, kind == "network");
+  }
 };
 
 // What a predictor may need from the run.
@@ -34,7 +43,6 @@ struct PredictorInputs {
   const core::GroundTruthGrid* ground_truth = nullptr;  // the oracle's; must outlive the predictor
 };
 
-const std::vector<std::string>& predictorKinds();
 // Validates the options and builds the predictor named by options.kind (throws scx::Error naming what
 // is wrong or missing).
 std::unique_ptr<ScPredictor> makePredictor(const PredictorOptions& options, const PredictorInputs& inputs);

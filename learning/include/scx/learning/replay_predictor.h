@@ -4,17 +4,20 @@
 #include <memory>
 #include <string>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/learning/recording.h"
 #include "scx/learning/sc_predictor.h"
 
 namespace scx::learning {
 
-struct ReplayOptions {
-  std::string file;  // the recording
+struct ReplayOptions : core::Options<ReplayOptions> {
+  std::string file;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.text("file", file, "the recording (scx explore --record)");
+  }
+  void check(const std::string& path) const;
 };
 
 class ReplayPredictor : public ScPredictor {

@@ -39,7 +39,8 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/maps/layer.h"
 #include "scx/maps/tsdf_voxel.h"
 
@@ -52,13 +53,19 @@ struct EsdfVoxel {
 };
 static_assert(sizeof(EsdfVoxel) == 8, "EsdfVoxel must stay at 8 bytes");
 
-struct EsdfOptions {
-  double max_distance = 2.0;    // [m] distances are capped here
-  double sphere_radius = 0.35;  // [m] default radius of isSphereFree (the paper's collision radius)
-  bool unknown_blocks = true;   // default of isSphereFree: unknown space blocks (conservative)
+struct EsdfOptions : core::Options<EsdfOptions> {
+  double max_distance = 2.0;
+  double sphere_radius = core::kCollisionRadius;
+  bool unknown_blocks = true;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.number("max_distance", max_distance, core::Range::positive(), "m", "distances are capped here");
+    v.number("sphere_radius", sphere_radius, core::Range::positive(), "m",
+             "default radius of isSphereFree (below max_distance)");
+    v.flag("unknown_blocks", unknown_blocks, "default of isSphereFree: unknown space blocks (conservative)");
+  }
+  void check(const std::string& path) const;
 };
 
 class Esdf {

@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/core/semantic_class.h"
 #include "scx/maps/measured_layer.h"
@@ -32,19 +32,32 @@ enum class FusionKind : uint8_t { Occupancy, Probabilistic, Counting, ScFusion, 
 // The names of the strategies, in the order of FusionKind.
 const std::vector<std::string>& fusionKinds();
 
-struct FusionOptions {
+struct FusionOptions : core::Options<FusionOptions> {
   std::string kind = "occupancy";
-  double free_probability = 0.49;      // p_f of eq:fusion_occupancy
+  double free_probability = 0.49;
   // p(c) of eq:fusion_occupancy per class (index 0, empty, is unused): the calibration table of the
   // paper's release, with the paper's own values for floor (0.41), sofa (0.56) and furniture (0.30).
   // Read from YAML as a mapping by class name, e.g. {sofa: 0.6, wall: 0.35}.
   std::array<double, core::kNumClasses> class_confidence{
       0.0, 0.2248, 0.41, 0.3609, 0.0, 0.3199, 0.4557, 0.56, 0.3123, 0.0, 0.30, 0.33};
-  double scfusion_probability = 0.51;  // added once per marked voxel by `scfusion`
-  Eigen::Vector2d clamp{0.12, 0.97};   // probability bounds of the fused log-odds
+  double scfusion_probability = 0.51;
+  Eigen::Vector2d clamp{0.12, 0.97};
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("kind", kind, fusionKinds(), "how completions are fused into the SC layer");
+    v.number("free_probability", free_probability, Range::open(0, 1), "", "p_f of eq:fusion_occupancy");
+    v.section("class_confidence", [this](auto& classes) {
+      for (int c = 1; c < core::kNumClasses; ++c)
+        classes.number(core::className(c).c_str(), class_confidence[c], Range::closedOpen(0, 1), "",
+                       "p(c) of eq:fusion_occupancy");
+    });
+    v.number("scfusion_probability", scfusion_probability, Range::open(0, 1), "",
+             "added once per marked voxel by `scfusion`");
+    v.value("clamp", clamp, "", "probability bounds [min, max] of the fused log-odds, 0 < min < 0.5 < max < 1");
+  }
+  void check(const std::string& path) const;
 };
 
 class FusionStrategy {

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/voxel_index.h"
 #include "scx/core/voxel_state.h"
 #include "scx/maps/measured_layer.h"
@@ -44,12 +44,15 @@ class MeasuredOccupancy {
   virtual bool probability(const core::VoxelIndex& v, double& p) const = 0;
 };
 
-struct MapOptions {
+struct MapOptions : core::Options<MapOptions> {
   std::string kind = "confidence";
-  double tau_c = 0.1;  // the `confidence` variant's threshold, in [0, 1]
+  double tau_c = 0.1;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.choice("kind", kind, mapVariants(), "the map view the planner reads");
+    v.number("tau_c", tau_c, core::Range::closed(0, 1), "", "the `confidence` view's threshold (eq:confidence)");
+  }
 };
 
 struct MapAnswer {

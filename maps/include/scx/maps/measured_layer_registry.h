@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/maps/hierarchical_map.h"
 #include "scx/maps/measured_layer.h"
 #include "scx/maps/octomap_layer.h"
@@ -12,17 +13,23 @@
 
 namespace scx::maps {
 
-struct MeasuredLayerOptions {
-  std::string kind = "tsdf";   // one of measuredLayerKinds()
-  double voxel_size = 0.08;    // [m]
+const std::vector<std::string>& measuredLayerKinds();
+
+// Each kind's options lie in the section of its name (measured.tsdf, measured.octomap).
+struct MeasuredLayerOptions : core::Options<MeasuredLayerOptions> {
+  std::string kind = "tsdf";
+  double voxel_size = core::kVoxelSize;
   TsdfLayerOptions tsdf;
   OctomapLayerOptions octomap;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.choice("kind", kind, measuredLayerKinds(), "the measured layer");
+    v.number("voxel_size", voxel_size, core::Range::positive(), "m", "of the measured and SC layers");
+    v.section("tsdf", tsdf, kind == "tsdf");
+    v.section("octomap", octomap, kind == "octomap");
+  }
 };
-
-const std::vector<std::string>& measuredLayerKinds();
 std::unique_ptr<MeasuredLayer> makeMeasuredLayer(const MeasuredLayerOptions& options);
 // Refuses (scx::Error naming <path>.view.kind and <path>.measured.kind) a map view that needs what
 // the measured layer kind does not keep (the `scfusion` view merges occupancy probabilities).

@@ -5,7 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/maps/hierarchical_map.h"
 #include "scx/maps/measured_layer.h"
 
@@ -16,16 +17,27 @@ class OcTreeNode;
 
 namespace scx::maps {
 
-struct OctomapLayerOptions {
+struct OctomapLayerOptions : core::Options<OctomapLayerOptions> {
   double prob_hit = 0.7;
   double prob_miss = 0.4;
   double clamping_min = 0.1192;
   double clamping_max = 0.971;
   double occupancy_threshold = 0.5;
-  double max_range = 5.0;  // [m] along the ray; longer rays and rays without return only free space
+  double max_range = core::kSensorRange;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("prob_hit", prob_hit, Range::open(0.5, 1), "", "occupancy probability of a hit");
+    v.number("prob_miss", prob_miss, Range::open(0, 0.5), "", "occupancy probability of a pass");
+    v.number("clamping_min", clamping_min, Range::open(0, 0.5), "", "lowest occupancy probability");
+    v.number("clamping_max", clamping_max, Range::open(0.5, 1), "", "highest occupancy probability");
+    v.number("occupancy_threshold", occupancy_threshold, Range::open(0, 1), "",
+             "occupied above it (between clamping_min and clamping_max)");
+    v.number("max_range", max_range, Range::positive(), "m",
+             "along the ray; longer rays and rays without return only free space");
+  }
+  void check(const std::string& path) const;
 };
 
 class OctomapLayer final : public MeasuredLayer, public MeasuredOccupancy {

@@ -15,28 +15,45 @@
 #include <string>
 #include <vector>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/core/depth_frame.h"
 #include "scx/maps/layer.h"
 #include "scx/maps/tsdf_voxel.h"
 
 namespace scx::maps {
 
-struct TsdfIntegratorOptions {
-  std::string kind = "projective";   // one of tsdfIntegratorKinds()
-  double truncation_voxels = 3.0;    // truncation distance in voxels
-  std::string weighting = "depth";   // constant (1 per measurement) | depth (1 / z^2, as voxblox)
-  bool weight_dropoff = true;        // weights fall quadratically from -1 voxel to -truncation
+// The names of the integrators' registration table, in table order.
+const std::vector<std::string>& tsdfIntegratorKinds();
+
+struct TsdfIntegratorOptions : core::Options<TsdfIntegratorOptions> {
+  std::string kind = "projective";
+  double truncation_voxels = 3.0;
+  std::string weighting = "depth";
+  bool weight_dropoff = true;
   double max_weight = 10000.0;
-  double max_range = 5.0;            // [m] along the ray; longer rays only carve free space up to it
-  bool carve_free_space = true;      // update the voxels between the camera and the truncation band
+  double max_range = core::kSensorRange;
+  bool carve_free_space = true;
   // The distance along a ray over-estimates the distance to a surface seen at an angle by
   // 1 / cos(incidence); the surface normal from neighbouring pixels removes that factor.
   bool normal_correction = true;
   int threads = 1;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  static const std::vector<std::string>& weightings();
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("kind", kind, tsdfIntegratorKinds(), "the integrator");
+    v.number("truncation_voxels", truncation_voxels, Range::atLeast(1), "voxels", "truncation distance");
+    v.choice("weighting", weighting, weightings(), "constant (1 per measurement) or depth (1 / z^2, as voxblox)");
+    v.flag("weight_dropoff", weight_dropoff, "weights fall quadratically from -1 voxel to -truncation");
+    v.number("max_weight", max_weight, Range::positive(), "", "a voxel's weight is capped here");
+    v.number("max_range", max_range, Range::positive(), "m", "along the ray; longer rays only carve free space up to it");
+    v.flag("carve_free_space", carve_free_space, "update the voxels between the camera and the truncation band");
+    v.flag("normal_correction", normal_correction, "divide out 1 / cos(incidence) with the pixels' normals");
+    v.number("threads", threads, Range::closed(1, 256), "", "of the integration");
+  }
+  void check(const std::string& path) const;
 };
 
 class TsdfIntegrator {
@@ -46,8 +63,7 @@ class TsdfIntegrator {
   virtual void integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>& layer) = 0;
 };
 
-// The registration table of integrators: names in a fixed order, and construction by name.
-const std::vector<std::string>& tsdfIntegratorKinds();
+// Construction by name from the registration table (tsdf_integrator.cpp).
 std::unique_ptr<TsdfIntegrator> makeTsdfIntegrator(const TsdfIntegratorOptions& options);
 
 }  // namespace scx::maps

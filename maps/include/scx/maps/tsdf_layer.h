@@ -15,12 +15,15 @@
 
 namespace scx::maps {
 
-struct TsdfLayerOptions {
+struct TsdfLayerOptions : core::Options<TsdfLayerOptions> {
   TsdfIntegratorOptions integrator;
   EsdfOptions esdf;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.section("integrator", integrator);
+    v.section("esdf", esdf);
+  }
 };
 
 class TsdfLayer final : public MeasuredLayer {

@@ -21,23 +21,31 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/dynamics/trajectory.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"
 
 namespace scx::planners {
 
-struct CollisionOptions {
-  std::string mode = "conservative";  // one of collisionModes()
-  double radius = 0.35;               // [m] the paper's collision radius
-  double clearing_radius = 1.0;       // [m] around the robot, unknown counts as free (Active3D)
-  double motion_resolution = 0.1;     // [m] spacing of the sphere checks along a motion
-  std::string check = "centre";       // one of checks()
+struct CollisionOptions : core::Options<CollisionOptions> {
+  std::string mode = "conservative";
+  double radius = core::kCollisionRadius;
+  double clearing_radius = 1.0;  // Active3D's
+  double motion_resolution = 0.1;
+  std::string check = "centre";
 
   static const std::vector<std::string>& checks();
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("mode", mode, collisionModes(), "what the robot may fly through");
+    v.number("radius", radius, Range::positive(), "m", "the robot's sphere");
+    v.number("clearing_radius", clearing_radius, Range::nonNegative(), "m", "around the robot, unknown counts as free");
+    v.number("motion_resolution", motion_resolution, Range::positive(), "m", "spacing of the sphere checks along a motion");
+    v.choice("check", check, checks(), "how much of the sphere is looked at");
+  }
 };
 
 // A motion found valid, kept so that the check need not run again while nothing it read changed.

@@ -44,7 +44,7 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/rng.h"
 #include "scx/dynamics/trajectory.h"
 #include "scx/dynamics/velocity_ramp.h"
@@ -59,37 +59,51 @@
 
 namespace scx::planners {
 
-struct ExecutionOptions {
+struct ExecutionOptions : core::Options<ExecutionOptions> {
   // When the next target is chosen: on_arrival (the paper's: once the current one is reached) or
   // ahead (once the current trajectory has `horizon` seconds left; the next one starts from the
   // state the robot will then have, so the robot flies on without stopping).
   std::string replan = "on_arrival";
-  double horizon = 2.0;          // [s] (ahead) experiments/results/replan_horizon/
+  double horizon = 2.0;  // experiments/results/replan_horizon/
   // Flying ahead, also ask for a new target every replan_period seconds of a motion (0: never) and
   // whenever the back-end finds its target obsolete (FUEL replans while flying, so a target the map
   // has since changed is given up before the robot gets there).
-  double replan_period = 0.0;    // [s]
-  double reach_distance = 0.1;   // [m] Active3D's replanning tolerance
-  double reach_yaw = 0.15;       // [rad]
-  double reach_timeout = 2.0;    // [s] after the trajectory's end the target counts as reached
+  double replan_period = 0.0;
+  double reach_distance = 0.1;  // Active3D's replanning tolerance
+  double reach_yaw = 0.15;
+  double reach_timeout = 2.0;
   // Recovery, when the back-end has no target: turn in place by recovery_yaw up to recovery_turns
   // times (the release: 0; scx before issue 16: 3), then back-track along the last backtrack_depth
   // executed waypoints (the release's stack: 10), turning in place once they are used up.
-  double recovery_yaw = 0.5 * M_PI;  // [rad] per turn in place
+  double recovery_yaw = 0.5 * M_PI;
   int recovery_turns = 0;
   int backtrack_depth = 10;
-  double map_update_radius = 7.0;  // [m] snapshot refresh around the robot (sensor and SC reach)
+  double map_update_radius = 7.0;  // sensor and SC reach
   // Explore paths are shortcut before they are timed: a waypoint is dropped where a valid straight
   // motion passes it by (the paper flies through every node: false). See path_shortcut.h.
   bool shortcut = false;
 
   static const std::vector<std::string>& replanModes();
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("replan", replan, replanModes(), "when the next target is chosen");
+    v.number("horizon", horizon, Range::openClosed(0, 60), "s", "(ahead) trajectory time left when the next plan starts");
+    v.number("replan_period", replan_period, Range::closed(0, 60), "s", "(ahead) replanning period of a motion (0: never)");
+    v.number("reach_distance", reach_distance, Range::positive(), "m", "a target is reached within it");
+    v.number("reach_yaw", reach_yaw, Range::positive(), "rad", "and within this yaw");
+    v.number("reach_timeout", reach_timeout, Range::nonNegative(), "s",
+             "after the trajectory's end the target counts as reached");
+    v.number("recovery_yaw", recovery_yaw, Range::open(0, M_PI), "rad", "per turn in place");
+    v.number("recovery_turns", recovery_turns, Range::nonNegative(), "", "turns in place before back-tracking");
+    v.number("backtrack_depth", backtrack_depth, Range::nonNegative(), "", "executed waypoints kept for back-tracking");
+    v.number("map_update_radius", map_update_radius, Range::positive(), "m", "snapshot refresh around the robot");
+    v.flag("shortcut", shortcut, "drop waypoints a valid straight motion passes by");
+  }
 };
 
-struct ExplorationPlannerOptions {
-  std::string kind = "nbv";  // one of plannerKinds()
+struct ExplorationPlannerOptions : core::Options<ExplorationPlannerOptions> {
+  std::string kind = "nbv";
   // What the planner takes for the space not measured yet: `map`, the completions fused into the
   // mission's hierarchical map (the paper's systems), or `ground_truth`, the whole ground truth of
   // observable space from t = 0 (the release's oracle map, SSCVoxbloxOracleMap: the oracle of
@@ -107,8 +121,20 @@ struct ExplorationPlannerOptions {
   TrajectoryOptions trajectory;
   ExecutionOptions execution;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.choice("kind", kind, plannerKinds(), "the planner kind (its back-end)");
+    v.choice("completions", completions, completionSources(), "what the planner takes for unmeasured space");
+    v.section("bounds", bounds);
+    v.section("tree", tree, plannerSection(kind) == std::string("tree"));
+    v.section("frontier", frontier, plannerSection(kind) == std::string("frontier"));
+    v.section("gain", gain);
+    v.section("collision", collision);
+    v.section("limits", limits);
+    v.section("trajectory", trajectory);
+    v.section("execution", execution);
+  }
+  void check(const std::string& path) const;
 };
 
 struct RobotState {

@@ -53,50 +53,82 @@
 #include <string>
 #include <vector>
 
-#include "scx/core/config.h"
-#include "scx/core/parameter_table.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 
 namespace scx::planners {
 
-struct FrontierOptions {
-  std::string definition = "measured";  // measured | predicted
-  std::string ordering = "tour";        // greedy | tour | rate
-  double evaluations_per_second = 1000.0;  // the budget: viewpoint candidates evaluated per simulated second
-  int min_cluster_size = 8;             // [voxels]
-  double max_cluster_extent = 2.0;      // [m] spread of a cluster along its principal axis
-  double viewpoint_radius_min = 1.5;    // [m] from the centroid, horizontally
-  double viewpoint_radius_max = 2.5;    // [m]
+struct FrontierOptions : core::Options<FrontierOptions> {
+  std::string definition = "measured";
+  std::string ordering = "tour";
+  double evaluations_per_second = 1000.0;
+  int min_cluster_size = 8;
+  double max_cluster_extent = 2.0;
+  double viewpoint_radius_min = 1.5;
+  double viewpoint_radius_max = 2.5;
   int viewpoint_rings = 3;
-  int viewpoint_angles = 12;            // per ring
-  int viewpoint_levels = 2;             // heights per ring position
-  double viewpoint_level_spacing = 0.4; // [m]
-  double viewpoint_clearance = 0.35;    // [m] free of unknown space around a viewpoint (0: not checked)
-  int coverage_samples = 64;            // cluster voxels whose visibility a candidate tests
-  int min_coverage = 8;                 // [voxels] seen for a viewpoint to be kept
-  int viewpoints_kept = 5;              // per cluster, the best
-  int max_visits = 2;                   // arrivals at one cluster before it is ignored
-  double visit_distance = 1.0;          // [m] from its viewpoint (and facing it), where a replan counts as a visit
-  int max_looks = 3;                    // planning steps a frontier voxel is in view at and stays frontier
-  double look_range = 3.0;              // [m] within which a voxel in view counts a look
-  int max_unreachable = 3;              // failed path searches in a row before a cluster waits
-  double unreachable_wait = 10.0;       // [s] the first wait
-  int tour_size = 16;                   // clusters in the tour (ordering: tour)
-  int refine_clusters = 3;              // first clusters of the tour whose viewpoints are refined together
-  double direction_weight = 1.5;        // [s/rad] on the turn from the robot's velocity to its first leg
-  double path_resolution = 0.2;         // [m] of the A* grid of paths from the robot (flown)
-  double tour_path_resolution = 0.4;    // [m] of the A* grid between viewpoints (the tour's costs and legs)
-  int max_path_cells = 200000;          // A* expansions per path before it gives up
-  double max_detour = 3.0;              // between viewpoints, A* gives up on paths longer than this times the straight distance
-  int max_targets = 12;                 // nearest clusters whose paths from the robot next() searches (more while none is reached)
-  int views_per_motion = 2;             // viewpoints of the tour one motion flies through (ordering: tour)
-  double horizon = 5.0;                 // [m] of the path one motion follows; 0: the whole path
+  int viewpoint_angles = 12;
+  int viewpoint_levels = 2;
+  double viewpoint_level_spacing = 0.4;
+  double viewpoint_clearance = core::kCollisionRadius;
+  int coverage_samples = 64;
+  int min_coverage = 8;
+  int viewpoints_kept = 5;
+  int max_visits = 2;
+  double visit_distance = 1.0;
+  int max_looks = 3;
+  double look_range = 3.0;
+  int max_unreachable = 3;
+  double unreachable_wait = 10.0;
+  int tour_size = 16;
+  int refine_clusters = 3;
+  double direction_weight = 1.5;
+  double path_resolution = 0.2;
+  double tour_path_resolution = 0.4;
+  int max_path_cells = 200000;
+  double max_detour = 3.0;
+  int max_targets = 12;
+  int views_per_motion = 2;
+  double horizon = 5.0;
 
-  // Each numeric option once: name, field, range (read(), validate() and the planner's parameters).
-  static const core::ParameterTable<FrontierOptions>& parameters();
   static const std::vector<std::string>& definitions();
   static const std::vector<std::string>& orderings();
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("definition", definition, definitions(), "what unknown means for a frontier");
+    v.choice("ordering", ordering, orderings(), "how the next cluster is chosen");
+    v.number("evaluations_per_second", evaluations_per_second, Range::closed(1, 100000).by(1), "1/s", "the budget: viewpoint candidates evaluated per simulated second");
+    v.number("min_cluster_size", min_cluster_size, Range::closed(1, 10000).by(1), "voxels", "smaller components are ignored");
+    v.number("max_cluster_extent", max_cluster_extent, Range::closed(0.1, 100).by(0.1), "m", "spread of a cluster along its principal axis");
+    v.number("viewpoint_radius_min", viewpoint_radius_min, Range::closed(0, 20).by(0.1), "m", "of the innermost ring, from the centroid");
+    v.number("viewpoint_radius_max", viewpoint_radius_max, Range::closed(0, 20).by(0.1), "m", "of the outermost ring (at least _min)");
+    v.number("viewpoint_rings", viewpoint_rings, Range::closed(1, 32).by(1), "", "rings of candidates around a cluster");
+    v.number("viewpoint_angles", viewpoint_angles, Range::closed(1, 256).by(1), "", "per ring");
+    v.number("viewpoint_levels", viewpoint_levels, Range::closed(1, 16).by(1), "", "heights per ring position");
+    v.number("viewpoint_level_spacing", viewpoint_level_spacing, Range::closed(0, 5).by(0.1), "m", "between the heights");
+    v.number("viewpoint_clearance", viewpoint_clearance, Range::closed(0, 5).by(0.05), "m", "free of unknown space around a viewpoint (0: not checked)");
+    v.number("coverage_samples", coverage_samples, Range::closed(1, 100000).by(8), "", "cluster voxels whose visibility a candidate tests");
+    v.number("min_coverage", min_coverage, Range::closed(1, 100000).by(1), "voxels", "seen for a viewpoint to be kept");
+    v.number("viewpoints_kept", viewpoints_kept, Range::closed(1, 64).by(1), "", "per cluster, the best");
+    v.number("max_visits", max_visits, Range::closed(1, 255).by(1), "", "arrivals at one cluster before it is ignored");
+    v.number("visit_distance", visit_distance, Range::closed(0, 10).by(0.1), "m", "from its viewpoint (and facing it), where a replan counts as a visit");
+    v.number("max_looks", max_looks, Range::closed(1, 255).by(1), "", "planning steps a frontier voxel is in view at and stays frontier");
+    v.number("look_range", look_range, Range::closed(0, 20).by(0.1), "m", "within which a voxel in view counts a look");
+    v.number("max_unreachable", max_unreachable, Range::closed(1, 255).by(1), "", "failed path searches in a row before a cluster waits");
+    v.number("unreachable_wait", unreachable_wait, Range::closed(0, 3600).by(5), "s", "the first wait");
+    v.number("tour_size", tour_size, Range::closed(1, 64).by(1), "", "clusters in the tour (ordering: tour)");
+    v.number("refine_clusters", refine_clusters, Range::closed(1, 16).by(1), "", "first clusters of the tour whose viewpoints are refined together");
+    v.number("direction_weight", direction_weight, Range::closed(0, 100).by(0.5), "s/rad", "on the turn from the robot's velocity to its first leg");
+    v.number("path_resolution", path_resolution, Range::closed(0.05, 2).by(0.05), "m", "of the A* grid of paths from the robot (flown)");
+    v.number("tour_path_resolution", tour_path_resolution, Range::closed(0.05, 2).by(0.05), "m", "of the A* grid between viewpoints (the tour's costs and legs)");
+    v.number("max_path_cells", max_path_cells, Range::closed(1, 10000000).by(1000), "", "A* expansions per path before it gives up");
+    v.number("max_detour", max_detour, Range::closed(1, 100).by(0.5), "", "between viewpoints, A* gives up on paths longer than this times the straight distance");
+    v.number("max_targets", max_targets, Range::closed(1, 1000).by(1), "", "nearest clusters whose paths from the robot next() searches (more while none is reached)");
+    v.number("views_per_motion", views_per_motion, Range::closed(1, 16).by(1), "", "viewpoints of the tour one motion flies through (ordering: tour)");
+    v.number("horizon", horizon, Range::closed(0, 100).by(0.5), "m", "of the path one motion follows; 0: the whole path");
+  }
+  void check(const std::string& path) const;
   int candidates() const { return viewpoint_rings * viewpoint_angles * viewpoint_levels; }
 };
 

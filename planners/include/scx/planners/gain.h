@@ -23,7 +23,7 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/ray_caster.h"
 #include "scx/planners/registry.h"
@@ -46,14 +46,22 @@ struct CameraLimits {
   double horizontal_fov_deg = 0.0;  // camera.hfov_deg
 };
 
-struct GainOptions {
-  std::string kind = "hybrid";  // one of gainKinds()
+struct GainOptions : core::Options<GainOptions> {
+  std::string kind = "hybrid";
   int yaw_sections = 12;
-  int yaw_window = 0;           // sections of the horizontal FoV; 0 until fitted to the camera
+  int yaw_window = 0;  // 0 until fitted to the camera
   RayCastingOptions ray_casting;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("kind", kind, gainKinds(), "the information gain");
+    v.number("yaw_sections", yaw_sections, Range::atLeast(1), "", "sections of the full turn a view is scored in");
+    v.number("yaw_window", yaw_window, Range::nonNegative(), "",
+             "sections of the horizontal FoV (unset, 0: from camera.hfov_deg)");
+    v.section("ray_casting", ray_casting);
+  }
+  void check(const std::string& path) const;
   // Sets the unset range, vertical FoV and window from the camera (the window: the whole sections
   // its horizontal FoV spans, at least 1); an explicit one beyond the camera's is an scx::Error
   // naming both keys. `path` names this section.

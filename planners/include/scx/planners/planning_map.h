@@ -22,7 +22,7 @@
 
 #include <Eigen/Geometry>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/ground_truth_grid.h"
 #include "scx/core/voxel_index.h"
 #include "scx/core/voxel_state.h"
@@ -34,12 +34,16 @@ namespace scx::planners {
 
 // The axis-aligned box the planner samples in and sees in; everything outside is blocked and counts
 // no gain.
-struct PlanningBounds {
-  Eigen::Vector3d min{-1.0, -1.0, 0.0};  // [m]
-  Eigen::Vector3d max{13.0, 11.0, 3.0};  // [m]
+struct PlanningBounds : core::Options<PlanningBounds> {
+  Eigen::Vector3d min{-1.0, -1.0, 0.0};
+  Eigen::Vector3d max{13.0, 11.0, 3.0};
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.value("min", min, "m", "lowest corner of the planned volume (absent: the world's bounds)");
+    v.value("max", max, "m", "highest corner, above min on every axis");
+  }
+  void check(const std::string& path) const;
   Eigen::AlignedBox3d box() const { return {min, max}; }
 };
 

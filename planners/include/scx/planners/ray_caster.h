@@ -26,25 +26,32 @@
 
 #include <Eigen/Core>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"
 
 namespace scx::planners {
 
-struct RayCastingOptions {
+struct RayCastingOptions : core::Options<RayCastingOptions> {
   // Below this many voxels apart, rays would only multiply the work (a voxel is counted once anyway).
   static constexpr double kMinRaySpacing = 0.25;
 
-  std::string mode = "blocking";  // one of rayCastingModes()
+  std::string mode = "blocking";
   // The sensor model; unset (NaN) until fitted to the camera (GainOptions::fitToCamera).
-  double range = std::numeric_limits<double>::quiet_NaN();             // [m]
-  double vertical_fov_deg = std::numeric_limits<double>::quiet_NaN();  // [deg]
-  // [voxels] largest distance between neighbouring rays (Active3D's downsampling of 5 at the range)
-  double ray_spacing = 5.0;
+  double range = std::numeric_limits<double>::quiet_NaN();
+  double vertical_fov_deg = std::numeric_limits<double>::quiet_NaN();
+  double ray_spacing = 5.0;  // Active3D's downsampling of 5 at the range
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("mode", mode, rayCastingModes(), "what stops a ray");
+    v.number("range", range, Range::positive(), "m", "of the sensor model (unset: camera.max_range)");
+    v.number("vertical_fov_deg", vertical_fov_deg, Range::open(0, 180), "deg",
+             "of the sensor model (unset: the camera's)");
+    v.number("ray_spacing", ray_spacing, Range::atLeast(kMinRaySpacing), "voxels",
+             "largest distance between neighbouring rays at the range");
+  }
 };
 
 // The planning map's change cells (map_changes.h) a cast's rays read: the cast depends on nothing

@@ -53,7 +53,6 @@ struct PlannerEntry {
   const char* options;      // its options section under `planner` (ExplorationPlannerOptions)
   const char* budget_unit;  // what PlannerBackend::spend counts
   bool ground_truth;        // plans on MapView::ground_truth instead of the hierarchical map
-  bool scores_with_gain;    // its views are scored by planner.gain.kind
   // Units of budget per simulated second.
   double (*budget_rate)(const ExplorationPlannerOptions&);
   std::unique_ptr<PlannerBackend> (*make)(const PlannerContext&);
@@ -67,6 +66,8 @@ const RayCastingModeEntry& rayCastingModeEntry(const std::string& name, const st
 const CollisionModeEntry& collisionModeEntry(const std::string& name, const std::string& path);
 const TrajectoryBackendEntry& trajectoryBackendEntry(const std::string& name, const std::string& path);
 const PlannerEntry& plannerEntry(const std::string& name, const std::string& path);
+// The options section of a planner kind ("" for an unknown kind: validation names it).
+const char* plannerSection(const std::string& kind);
 
 // The names of each table, in table order.
 const std::vector<std::string>& gainKinds();

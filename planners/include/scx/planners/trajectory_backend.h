@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/dynamics/trajectory.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/maps/esdf.h"
@@ -23,29 +23,48 @@
 
 namespace scx::planners {
 
-struct CeresBackendOptions {
-  double control_spacing = 0.3;    // [m] between B-spline control points along the path
-  double smoothness_weight = 1.0;  // on second differences of the control points (acceleration)
-  double clearance_weight = 4.0;   // on (clearance - ESDF distance) where the distance is smaller
-  double clearance = 0.7;          // [m] desired ESDF distance of the control points
-  double path_weight = 0.5;        // on the distance of a control point from its start on the path
-  double viewpoint_weight = 4.0;   // on the distance of the curve from the path's viewpoints
+struct CeresBackendOptions : core::Options<CeresBackendOptions> {
+  double control_spacing = 0.3;
+  double smoothness_weight = 1.0;
+  double clearance_weight = 4.0;
+  double clearance = 0.7;
+  double path_weight = 0.5;
+  double viewpoint_weight = 4.0;
   int max_iterations = 50;
   // Share of a_max the centripetal acceleration v^2 kappa may take; speeding up and slowing down take
   // what a_max leaves beside it, sqrt(a_max^2 - (v^2 kappa)^2) (experiments/results/trajectory_backends/).
   double curvature_share = 0.8;
-  double sample_spacing = 0.04;    // [m] of the timed samples along the curve
+  double sample_spacing = 0.04;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("control_spacing", control_spacing, Range::positive(), "m", "between B-spline control points along the path");
+    v.number("smoothness_weight", smoothness_weight, Range::nonNegative(), "",
+             "on second differences of the control points (acceleration)");
+    v.number("clearance_weight", clearance_weight, Range::nonNegative(), "",
+             "on (clearance - ESDF distance) where the distance is smaller");
+    v.number("clearance", clearance, Range::nonNegative(), "m", "desired ESDF distance of the control points");
+    v.number("path_weight", path_weight, Range::positive(), "",
+             "on the distance of a control point from its start on the path");
+    v.number("viewpoint_weight", viewpoint_weight, Range::nonNegative(), "",
+             "on the distance of the curve from the path's viewpoints");
+    v.number("max_iterations", max_iterations, Range::atLeast(1), "", "of the Ceres solve");
+    v.number("curvature_share", curvature_share, Range::open(0, 1), "",
+             "share of a_max the centripetal acceleration may take");
+    v.number("sample_spacing", sample_spacing, Range::positive(), "m", "of the timed samples along the curve");
+  }
 };
 
-struct TrajectoryOptions {
-  std::string backend = "ramp";    // one of trajectoryBackends()
+struct TrajectoryOptions : core::Options<TrajectoryOptions> {
+  std::string backend = "ramp";
   CeresBackendOptions ceres;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.choice("backend", backend, trajectoryBackends(), "the trajectory back-end");
+    v.section("ceres", ceres, backend == "ceres");
+  }
 };
 
 // What a back-end may consult: the planner's collision checker (for the final check) and the

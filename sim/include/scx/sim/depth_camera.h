@@ -7,7 +7,8 @@
 
 #include <Eigen/Geometry>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/core/depth_frame.h"
 #include "scx/core/rng.h"
 #include "scx/sim/world.h"
@@ -16,27 +17,43 @@ namespace scx::sim {
 
 // Axial noise sigma = axial_base + axial_quadratic * z^2, and dropouts (depth 0) with probability
 // growing as the incidence angle passes grazing_start.
-struct DepthNoiseOptions {
+struct DepthNoiseOptions : core::Options<DepthNoiseOptions> {
   bool enabled = false;
-  double axial_base = 0.0012;        // [m]
-  double axial_quadratic = 0.0019;   // [1/m]
-  double grazing_start_deg = 70.0;   // incidence angle where dropouts begin
-  double grazing_full_deg = 88.0;    // incidence angle where every pixel drops out
+  double axial_base = 0.0012;
+  double axial_quadratic = 0.0019;
+  double grazing_start_deg = 70.0;
+  double grazing_full_deg = 88.0;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.flag("enabled", enabled, "noise and dropouts on");
+    v.number("axial_base", axial_base, Range::nonNegative(), "m", "constant part of the axial sigma");
+    v.number("axial_quadratic", axial_quadratic, Range::nonNegative(), "1/m", "part of the axial sigma growing with z^2");
+    v.number("grazing_start_deg", grazing_start_deg, Range::open(0, 90), "deg", "incidence angle where dropouts begin");
+    v.number("grazing_full_deg", grazing_full_deg, Range::openClosed(0, 90), "deg",
+             "incidence angle where every pixel drops out");
+  }
+  void check(const std::string& path) const;
 };
 
-struct DepthCameraOptions {
+struct DepthCameraOptions : core::Options<DepthCameraOptions> {
   int width = 160;
   int height = 120;
-  double hfov_deg = 90.0;   // 90 x 73.7 deg at 4:3 (the paper's Table I)
-  double max_range = 5.0;   // [m] along the ray
+  double hfov_deg = 90.0;  // 90 x 73.7 deg at 4:3 (the paper's Table I)
+  double max_range = core::kSensorRange;
   DepthNoiseOptions noise;
 
   core::CameraIntrinsics intrinsics() const;
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("width", width, Range::closed(1, 8192), "px", "image width");
+    v.number("height", height, Range::closed(1, 8192), "px", "image height");
+    v.number("hfov_deg", hfov_deg, Range::open(1, 179), "deg", "horizontal field of view");
+    v.number("max_range", max_range, Range::positive(), "m", "along the ray");
+    v.section("noise", noise);
+  }
 };
 
 // The world's triangles in an Embree scene. Thread-safe for concurrent casts once built.

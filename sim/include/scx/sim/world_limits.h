@@ -7,19 +7,27 @@
 #include <cstdint>
 #include <string>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 
 namespace scx::sim {
 
-struct WorldLimits {
-  uint64_t max_file_bytes = uint64_t{2} << 30;  // a world file, and a PCD's decompressed data
-  uint64_t max_points = 50'000'000;             // points of a cloud, vertices of a mesh
-  uint64_t max_faces = 20'000'000;              // faces of a mesh
-  uint64_t max_grid_voxels = 2'000'000'000;     // voxels of the ground-truth grid
-  double max_inflation = 0.5;                   // [m] of a point cloud (its ground truth costs r^3 per point)
+struct WorldLimits : core::Options<WorldLimits> {
+  uint64_t max_file_bytes = uint64_t{2} << 30;
+  uint64_t max_points = 50'000'000;
+  uint64_t max_faces = 20'000'000;
+  uint64_t max_grid_voxels = 2'000'000'000;
+  double max_inflation = 0.5;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("max_file_bytes", max_file_bytes, Range::positive(), "B", "a world file, and a PCD's decompressed data");
+    v.number("max_points", max_points, Range::positive(), "", "points of a cloud, vertices of a mesh");
+    v.number("max_faces", max_faces, Range::positive(), "", "faces of a mesh");
+    v.number("max_grid_voxels", max_grid_voxels, Range::positive(), "", "voxels of the ground-truth grid");
+    v.number("max_inflation", max_inflation, Range::nonNegative(), "m",
+             "of a point cloud (its ground truth costs r^3 per point)");
+  }
 };
 
 // The key of a limit in refusals: "world.limits.max_points".

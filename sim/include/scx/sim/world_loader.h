@@ -13,7 +13,7 @@
 
 #include <Eigen/Geometry>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/sim/world.h"
 #include "scx/sim/world_generator.h"
 #include "scx/sim/world_limits.h"
@@ -32,16 +32,39 @@ World loadWorldFile(const std::string& path, const WorldLimits& limits = {});
 //                                             ceiling): a slab of class floor below Z, of class
 //                                             ceiling above Z, over the world's (clipped) box,
 //                                             which then bounds the world (no free rim round it)
-struct WorldOptions {
-  std::string file;                        // empty: generate
-  GeneratorOptions generator;              // `seed` is world.seed
-  std::optional<Eigen::Vector3d> start;    // overrides the world's own start
-  std::optional<Eigen::AlignedBox3d> bounds;
+struct WorldBounds : core::Options<WorldBounds> {
+  std::optional<Eigen::Vector3d> min, max;
+
+  Eigen::AlignedBox3d box() const { return {*min, *max}; }
+  template <class V>
+  void fields(V& v) {
+    v.optional("min", min, core::Range::any(), "m", "lowest corner");
+    v.optional("max", max, core::Range::any(), "m", "highest corner");
+  }
+  void check(const std::string& path) const;
+};
+
+struct WorldOptions : core::Options<WorldOptions> {
+  std::string file;
+  GeneratorOptions generator;
+  std::optional<Eigen::Vector3d> start;
+  std::optional<WorldBounds> bounds;
   std::optional<double> floor_z, ceiling_z;
   WorldLimits limits;
 
-  void read(core::ConfigNode node);
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.text("file", file, "a world file (empty: generate)");
+    v.section("limits", limits);
+    v.section("generator", generator, file.empty());
+    v.number("seed", generator.seed, Range::nonNegative(), "", "the generator's seed (world.generator.seed)");
+    v.optional("start", start, Range::any(), "m", "overrides the world's own start");
+    v.optionalSection("bounds", bounds, "clips the evaluated and flown volume");
+    v.optional("floor_z", floor_z, Range::any(), "m", "a floor slab below this height closes an open map");
+    v.optional("ceiling_z", ceiling_z, Range::any(), "m", "a ceiling slab above this height");
+  }
+  void check(const std::string& path) const;
 };
 
 // A start (the file's or the override) more than 2 m outside the world's bounds is refused; with
