@@ -5,8 +5,8 @@
 //   - no target once a closed room is fully measured
 //   - the budget is respected (the back-end spends at most what it is given, in its own unit)
 //   - a target is reachable by the trajectory back-end (the trajectory ends there, every sample valid)
-//   - its parameters are listed, each can be set to its own value, and a bad value is refused by
-//     name without changing anything
+//   - its parameters are listed (every key of its options section), each can be set to its own
+//     value, and a bad value is refused by name without changing anything
 // Each kind runs with the first settings of gain, ray casting and collision mode its registry entry
 // accepts, conservative first.
 #include <cmath>
@@ -203,6 +203,12 @@ TEST_P(PlannerContract, ParametersAreListedSetAndRefusedByName) {
   auto& backend = *planner.backend();
   const auto listed = backend.parameters();
   ASSERT_FALSE(listed.empty()) << GetParam();
+  // Every key of the kind's options section is a parameter.
+  const std::string section = std::string(scx::planners::plannerSection(GetParam())) + ".";
+  for (const auto& info : scx::core::describeOptions(options())) {
+    if (info.key.rfind(section, 0) != 0) continue;
+    EXPECT_TRUE(listed.count(info.key.substr(section.size()))) << GetParam() << " does not list " << info.key;
+  }
   for (const auto& [name, value] : listed) {
     EXPECT_NO_THROW(backend.setParameter(name, value)) << GetParam() << " " << name << "=" << value;
     try {
