@@ -178,31 +178,42 @@ set_tests_properties(install_runs_anywhere PROPERTIES LABELS experiments)
 # (`npm ci`; no internet at run time) into share/scx/viewer, beside bin/ in the build tree and in an
 # installed tree alike, where `scx view` finds it. Tests: the page's unit tests (node's test runner)
 # and a browser test of `scx view` on short missions in headless Chromium (viewer/browser_test/).
-find_program(NODE_PROGRAM node REQUIRED)
-find_program(NPM_PROGRAM npm REQUIRED)
-execute_process(COMMAND ${NODE_PROGRAM} -p "process.versions.node" OUTPUT_VARIABLE node_version
-                OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(node_version VERSION_LESS 20.19)
-  message(FATAL_ERROR "viewer/: ${NODE_PROGRAM} is node ${node_version}; its bundler (vite 8) needs >= 20.19")
+# The viewer is optional: without node >= 20.19 (vite 8) and npm, the C++ build and its tests go on
+# and `scx view` says the bundle is missing.
+find_program(NODE_PROGRAM node)
+find_program(NPM_PROGRAM npm)
+set(viewer_missing "")
+if(NOT NODE_PROGRAM OR NOT NPM_PROGRAM)
+  set(viewer_missing "node and npm not found")
+else()
+  execute_process(COMMAND ${NODE_PROGRAM} -p "process.versions.node" OUTPUT_VARIABLE node_version
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(node_version VERSION_LESS 20.19)
+    set(viewer_missing "${NODE_PROGRAM} is node ${node_version}; its bundler (vite 8) needs >= 20.19")
+  endif()
 endif()
-set(viewer_dir ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
-set(viewer_bundle ${CMAKE_BINARY_DIR}/share/scx/viewer)
-file(GLOB viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/* ${viewer_dir}/index.html ${viewer_dir}/vite.config.js)
-add_custom_command(OUTPUT ${viewer_dir}/node_modules/.package-lock.json
-  COMMAND ${NPM_PROGRAM} ci --no-audit --no-fund --loglevel=error
-  DEPENDS ${viewer_dir}/package.json ${viewer_dir}/package-lock.json
-  WORKING_DIRECTORY ${viewer_dir} COMMENT "viewer: npm ci")
-add_custom_command(OUTPUT ${viewer_bundle}/index.html
-  COMMAND ${NPM_PROGRAM} exec --offline -- vite build --logLevel warn --outDir ${viewer_bundle} --emptyOutDir
-  DEPENDS ${viewer_dir}/node_modules/.package-lock.json ${viewer_sources}
-  WORKING_DIRECTORY ${viewer_dir} COMMENT "viewer: vite build")
-add_custom_target(scx_viewer ALL DEPENDS ${viewer_bundle}/index.html)
-install(DIRECTORY ${viewer_bundle}/ DESTINATION share/scx/viewer)
-add_test(NAME viewer_unit COMMAND ${NODE_PROGRAM} --test test/ WORKING_DIRECTORY ${viewer_dir})
-add_test(NAME viewer_browser
-  COMMAND ${NODE_PROGRAM} ${viewer_dir}/browser_test/view_missions.mjs $<TARGET_FILE:scx> ${CMAKE_BINARY_DIR}/viewer_test
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(viewer_unit viewer_browser PROPERTIES LABELS viewer)
+if(viewer_missing)
+  message(STATUS "viewer/: not built (${viewer_missing}); `scx view` needs it, the rest of scx does not")
+else()
+  set(viewer_dir ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+  set(viewer_bundle ${CMAKE_BINARY_DIR}/share/scx/viewer)
+  file(GLOB viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/* ${viewer_dir}/index.html ${viewer_dir}/vite.config.js)
+  add_custom_command(OUTPUT ${viewer_dir}/node_modules/.package-lock.json
+    COMMAND ${NPM_PROGRAM} ci --no-audit --no-fund --loglevel=error
+    DEPENDS ${viewer_dir}/package.json ${viewer_dir}/package-lock.json
+    WORKING_DIRECTORY ${viewer_dir} COMMENT "viewer: npm ci")
+  add_custom_command(OUTPUT ${viewer_bundle}/index.html
+    COMMAND ${NPM_PROGRAM} exec --offline -- vite build --logLevel warn --outDir ${viewer_bundle} --emptyOutDir
+    DEPENDS ${viewer_dir}/node_modules/.package-lock.json ${viewer_sources}
+    WORKING_DIRECTORY ${viewer_dir} COMMENT "viewer: vite build")
+  add_custom_target(scx_viewer ALL DEPENDS ${viewer_bundle}/index.html)
+  install(DIRECTORY ${viewer_bundle}/ DESTINATION share/scx/viewer)
+  add_test(NAME viewer_unit COMMAND ${NODE_PROGRAM} --test test/ WORKING_DIRECTORY ${viewer_dir})
+  add_test(NAME viewer_browser
+    COMMAND ${NODE_PROGRAM} ${viewer_dir}/browser_test/view_missions.mjs $<TARGET_FILE:scx> ${CMAKE_BINARY_DIR}/viewer_test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(viewer_unit viewer_browser PROPERTIES LABELS viewer)
+endif()
 # Hardening (issue 21). `cmake --preset asan` (CMakePresets.json) builds everything with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer, and with SCX_FUZZ the libFuzzer targets.
 # Target `sanitizer_tests`: the test suites that do not link LibTorch (scripts/test.sh runs them).

@@ -36,8 +36,8 @@ done
 
 node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
 if command -v node >/dev/null 2>&1 && [ "$node_major" -lt 20 ]; then
-  echo "install-deps: node $(node --version) is older than 20, which the viewer's bundler (vite 8) needs" >&2
-  exit 1
+  echo "install-deps: node $(node --version) is older than 20, which the viewer's bundler (vite 8) needs:" \
+       "scx builds and tests without the viewer (scx view)" >&2
 fi
 
 if [ ${#missing[@]} -eq 0 ]; then
