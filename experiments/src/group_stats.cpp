@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "scx/core/error.h"
+#include "scx/experiments/metric_series.h"
 
 namespace scx::experiments {
 namespace {

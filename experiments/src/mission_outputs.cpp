@@ -26,8 +26,6 @@
 namespace scx::experiments {
 namespace {
 
-std::string number(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.6f}", v); }
-
 nlohmann::json jsonNumber(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
 nlohmann::json metricsJson(const MapMetrics& m) {
@@ -147,20 +145,6 @@ nlohmann::json yamlToJson(const YAML::Node& node) {
   const double v = std::strtod(s.c_str(), &end);
   if (!s.empty() && *end == '\0' && std::isfinite(v)) return v;
   return s;
-}
-
-void writeMetricsCsv(const std::vector<MetricsSample>& metrics, const std::string& path) {
-  std::ostringstream csv;
-  const char* names = "E,C,M,P,P_f,P_o,R_f,R_o";
-  csv << "time_s," << names << ",unobserved_E,unobserved_C,unobserved_M,unobserved_P,unobserved_P_f,"
-      << "unobserved_P_o,unobserved_R_f,unobserved_R_o\n";
-  for (const auto& s : metrics) {
-    csv << fmt::format("{:.3f}", s.time);
-    for (const MapMetrics* m : {&s.all, &s.unobserved})
-      for (const double v : {m->E, m->C, m->M, m->P, m->P_f, m->P_o, m->R_f, m->R_o}) csv << "," << number(v);
-    csv << "\n";
-  }
-  core::writeTextAtomic(path, csv.str());
 }
 
 nlohmann::json missionSummary(const Mission& mission, const MissionResult& result) {

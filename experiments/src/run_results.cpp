@@ -67,77 +67,12 @@ std::vector<std::string> split(const std::string& s, const std::string& separato
   return out;
 }
 
-// "nan" is a ratio with an empty denominator (mission_outputs.cpp); anything else must be a number.
-double parseValue(const std::string& text, const std::string& where) {
-  if (text == "nan") return std::nan("");
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(where + ": '" + text + "' is not a number");
-  return v;
-}
-
 }  // namespace
-
-const std::vector<MetricInfo>& metricInfos() {
-  static const std::vector<MetricInfo> infos = {
-      {"E", "exploration", &MapMetrics::E},           {"C", "coverage", &MapMetrics::C},
-      {"M", "measured volume", &MapMetrics::M},       {"P", "precision", &MapMetrics::P},
-      {"P_f", "free precision", &MapMetrics::P_f},    {"P_o", "occupied precision", &MapMetrics::P_o},
-      {"R_f", "free recall", &MapMetrics::R_f},       {"R_o", "occupied recall", &MapMetrics::R_o}};
-  return infos;
-}
-
-const MetricInfo& metricInfo(const std::string& name, const std::string& path) {
-  std::string names;
-  for (const auto& m : metricInfos()) {
-    if (m.name == name) return m;
-    names += (names.empty() ? "" : ", ") + m.name;
-  }
-  throw Error(path + ": unknown metric '" + name + "'; expected one of " + names);
-}
 
 std::vector<const RunResult*> SweepResults::runsOf(const std::string& group) const {
   std::vector<const RunResult*> out;
   for (const auto& r : runs)
     if (r.group == group) out.push_back(&r);
-  return out;
-}
-
-std::vector<MetricsSample> readMetricsCsv(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": missing");
-  std::istringstream in(core::readText(path));
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split(line, ",");
-  std::map<std::string, size_t> column;
-  for (size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
-  auto columnOf = [&](const std::string& name) {
-    if (!column.count(name)) throw Error(path + ": no column '" + name + "' in the header");
-    return column[name];
-  };
-  const size_t time_column = columnOf("time_s");
-  std::vector<std::pair<double MapMetrics::*, size_t>> all, unobserved;
-  for (const auto& m : metricInfos()) {
-    all.push_back({m.field, columnOf(m.name)});
-    unobserved.push_back({m.field, columnOf("unobserved_" + m.name)});
-  }
-  std::vector<MetricsSample> out;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    const std::string where = path + ":" + std::to_string(number);
-    const std::vector<std::string> cells = split(line, ",");
-    if (cells.size() != header.size())
-      throw Error(where + ": " + std::to_string(cells.size()) + " values, the header has " +
-                  std::to_string(header.size()));
-    MetricsSample s;
-    s.time = parseValue(cells[time_column], where);
-    if (!out.empty() && s.time <= out.back().time)
-      throw Error(where + ": time " + cells[time_column] + " does not follow the previous row's");
-    for (const auto& [field, c] : all) s.all.*field = parseValue(cells[c], where);
-    for (const auto& [field, c] : unobserved) s.unobserved.*field = parseValue(cells[c], where);
-    out.push_back(s);
-  }
-  if (out.empty()) throw Error(path + ": no evaluation rows");
   return out;
 }
 

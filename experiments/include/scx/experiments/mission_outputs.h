@@ -17,11 +17,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scx/experiments/metrics_file.h"
 #include "scx/experiments/mission.h"
 
 namespace scx::experiments {
 
-void writeMetricsCsv(const std::vector<MetricsSample>& metrics, const std::string& path);
 nlohmann::json missionSummary(const Mission& mission, const MissionResult& result);
 // trajectory.csv (time_s, x, y, z, yaw_rad, vx, vy, vz) and the same poses in TUM format
 // (`timestamp tx ty tz qx qy qz qw`, the body frame in the world frame: a yaw about z), as evo and

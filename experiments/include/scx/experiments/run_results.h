@@ -9,19 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scx/experiments/metrics.h"
+#include "scx/experiments/metrics_file.h"
 
 namespace scx::experiments {
-
-// The metrics of MapMetrics by their names in metrics.csv and summary.json.
-struct MetricInfo {
-  std::string name;         // "C"
-  std::string description;  // "coverage"
-  double MapMetrics::*field;
-};
-const std::vector<MetricInfo>& metricInfos();
-// The metric named `name`; scx::Error "<path>: unknown metric ..." otherwise.
-const MetricInfo& metricInfo(const std::string& name, const std::string& path);
 
 // How a run flew (summary.json's "flight"; mission_outputs.h).
 struct FlightSummary {
@@ -61,8 +51,6 @@ struct SweepResults {
   std::vector<const RunResult*> runsOf(const std::string& group) const;
 };
 
-// metrics.csv as writeMetricsCsv writes it (scx::Error "<path>[:line]: problem").
-std::vector<MetricsSample> readMetricsCsv(const std::string& path);
 RunResult loadRun(const std::string& run_dir, const std::string& id);
 
 // Every run of DIR/sweep.json. A run without its completion marker (experiments/run_folder.h) is an
