@@ -117,8 +117,9 @@ nlohmann::json worldSummary(const core::GroundTruthGrid& truth) {
 
 // The network's model file and its SHA-256, where a network predicts (null otherwise).
 nlohmann::json modelSummary(const Scenario& sc) {
-  if (sc.predictor.kind != "network") return nullptr;
-  const std::string file = core::findDataFile(sc.predictor.network.model);
+  const std::optional<std::string> model = learning::predictorModel(sc.predictor);
+  if (!model) return nullptr;
+  const std::string file = core::findDataFile(*model);
   return {{"file", std::filesystem::absolute(file).lexically_normal().string()}, {"sha256", sha256OfFile(file)}};
 }
 

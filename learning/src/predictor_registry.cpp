@@ -21,16 +21,20 @@ std::unique_ptr<ScPredictor> makeNetwork(const PredictorOptions& options, const 
   return NetworkPredictor::fromOptions(options.network, options.volume);
 }
 
+const std::string* networkModel(const PredictorOptions& options) { return &options.network.model; }
+
 struct PredictorEntry {
   const char* name;
   std::unique_ptr<ScPredictor> (*make)(const PredictorOptions&, const PredictorInputs&);
+  // The file of the trained model it runs (null: none), which a run's summary names and hashes.
+  const std::string* (*model)(const PredictorOptions&);
 };
 
 // The one registration table.
 const PredictorEntry kPredictors[] = {
-    {"oracle", makeOracle},
-    {"replay", makeReplay},
-    {"network", makeNetwork},
+    {"oracle", makeOracle, nullptr},
+    {"replay", makeReplay, nullptr},
+    {"network", makeNetwork, networkModel},
 };
 
 }  // namespace
@@ -38,6 +42,12 @@ const PredictorEntry kPredictors[] = {
 const std::vector<std::string>& predictorKinds() {
   static const std::vector<std::string> names = core::entryNames(kPredictors);
   return names;
+}
+
+std::optional<std::string> predictorModel(const PredictorOptions& options) {
+  const PredictorEntry& entry = core::findEntry(kPredictors, options.kind, "predictor.kind");
+  if (!entry.model) return std::nullopt;
+  return *entry.model(options);
 }
 
 std::unique_ptr<ScPredictor> makePredictor(const PredictorOptions& options, const PredictorInputs& inputs) {

@@ -59,3 +59,10 @@ TEST(PredictorRegistry, MakesReplayFromAFile) {
   EXPECT_EQ(predictor->kind(), "replay");
   EXPECT_TRUE(predictor->bypassesFusion());
 }
+
+// A run names and hashes the model its predictor runs; the registry says which kinds run one.
+TEST(PredictorRegistry, SaysWhichKindsRunATrainedModel) {
+  EXPECT_FALSE(scx::learning::predictorModel(read("kind: oracle")));
+  EXPECT_FALSE(scx::learning::predictorModel(read("kind: replay")));
+  EXPECT_EQ(scx::learning::predictorModel(read("kind: network\nnetwork: {model: m.scxnet}")), "m.scxnet");
+}

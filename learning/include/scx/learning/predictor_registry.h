@@ -4,6 +4,7 @@
 //   replay   a recording of an earlier run (learning/replay_predictor.h)
 //   network  the trained scene-completion network (learning/network_predictor.h)
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct PredictorInputs {
   const core::GroundTruthGrid* ground_truth = nullptr;  // the oracle's; must outlive the predictor
 };
 
+// The file of the trained model the predictor kind runs (as configured), or nothing for a kind that
+// runs none.
+std::optional<std::string> predictorModel(const PredictorOptions& options);
 // Validates the options and builds the predictor named by options.kind (throws scx::Error naming what
 // is wrong or missing).
 std::unique_ptr<ScPredictor> makePredictor(const PredictorOptions& options, const PredictorInputs& inputs);
