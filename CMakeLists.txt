@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(scx VERSION 0.4.0 LANGUAGES CXX C)
 
-# One library target per folder (see ../shared/DESIGN.md); the `scx` CLI; one GoogleTest executable
+# One library target per folder (README, Architecture); the `scx` CLI; one GoogleTest executable
 # per test file (run by ctest); one Google Benchmark executable `scx_bench` (built, not run by ctest).
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -35,7 +35,7 @@ find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
-# LibTorch (Debian's, CPU) is used only inside learning/src (see ../shared/DESIGN.md).
+# LibTorch (Debian's, CPU) is used only inside learning/src (each translation unit that includes it costs ~20 s and 1 GB).
 find_package(Torch REQUIRED)
 find_package(SUNDIALS REQUIRED)
 find_package(ompl REQUIRED)      # lowercase in OMPL 1.5.2; no imported target, plain variables
@@ -173,6 +173,10 @@ add_test(NAME install_runs_anywhere
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DVERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_runs_anywhere.cmake)
 set_tests_properties(install_runs_anywhere PROPERTIES LABELS experiments)
+# docs/equations.md states every equation label the code cites.
+add_test(NAME equations_documented
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/equations_documented.cmake)
+set_tests_properties(equations_documented PROPERTIES LABELS core)
 
 # viewer/: the browser viewer of runs (three.js), bundled by vite from the committed package-lock.json
 # (`npm ci`; no internet at run time) into share/scx/viewer, beside bin/ in the build tree and in an
@@ -214,7 +218,7 @@ else()
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(viewer_unit viewer_browser PROPERTIES LABELS viewer)
 endif()
-# Hardening (issue 21). `cmake --preset asan` (CMakePresets.json) builds everything with clang,
+# Hardening. `cmake --preset asan` (CMakePresets.json) builds everything with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer, and with SCX_FUZZ the libFuzzer targets.
 # Target `sanitizer_tests`: the test suites that do not link LibTorch (scripts/test.sh runs them).
 # Target `fuzz_targets`: one executable fuzz_<reader> per tests/fuzz/fuzz_<reader>.cpp, run by

@@ -1,4 +1,4 @@
-// # Under which conditions does SC-aware planning explore faster, and why (issue 16)
+// # Under which conditions does SC-aware planning explore faster, and why
 //
 // The paper's headline (tab:full, Sec. VI-G): SC-Explorer reaches a measured volume of M = 80 %
 // about 35 % sooner than Active3D + voxblox (T_M80 8.0 against 10.8 min), which does not reach a
@@ -13,7 +13,7 @@
 //   (a) the gain on SC-Explorer's own stack (exp, sc, hybrid, occ, conf) against Active3D + TSDF;
 //   (b) the oracle: the ground truth inside each prediction volume, or the release's whole oracle
 //       map from t = 0, under the `sc` gain;
-//   (d) the release's recovery and collision checking (the defaults) or scx's own before issue 16,
+//   (d) the release's recovery and collision checking (the defaults) or scx's own earlier choices,
 //       for all three systems;
 //   (c) where the prediction volume sits, with oracle completions (conditions_placement.yaml);
 //   (e) worlds of the paper's scale (conditions_paper_scale.yaml), tab:full's rows;
@@ -44,9 +44,9 @@ struct Comparison {
 
 const std::vector<Comparison> kComparisons = {
     {"(d) recovery, collision checking", "the release's (default)", "sc_explorer/release", "active3d_tsdf/release"},
-    {"(d) recovery, collision checking", "scx's own before issue 16", "sc_explorer/scx", "active3d_tsdf/scx"},
+    {"(d) recovery, collision checking", "scx's own earlier choices", "sc_explorer/scx", "active3d_tsdf/scx"},
     {"(d) against Active3D + SCFusion", "the release's (default)", "sc_explorer/release", "active3d_scfusion/release"},
-    {"(d) against Active3D + SCFusion", "scx's own before issue 16", "sc_explorer/scx", "active3d_scfusion/scx"},
+    {"(d) against Active3D + SCFusion", "scx's own earlier choices", "sc_explorer/scx", "active3d_scfusion/scx"},
     {"(d) within a system", "SC-Explorer: the release's against scx's own", "sc_explorer/release", "sc_explorer/scx", "", ""},
     {"(d) within a system", "Active3D + TSDF: the release's against scx's own", "active3d_tsdf/release", "active3d_tsdf/scx",
      "", ""},
@@ -158,7 +158,7 @@ void howTheyFlew(const SweepResults& r, const std::vector<std::string>& groups, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "conditions", "Under which conditions SC-Explorer explores faster (issue 16)",
+  return runNotebook(argc, argv, "conditions", "Under which conditions SC-Explorer explores faster",
                      [](const SweepResults& r, Notebook& nb) {
     nb.paragraph("Paired by (world, seed): speed-up T_baseline / T_SC-Explorer - 1 per pair, mean ± sample std "
                  "over the pairs (positive: SC-Explorer faster; unreached targets count at the budget), and the "

@@ -98,7 +98,7 @@ void claims(const SweepResults& r, Notebook& nb) {
     const Parts measure = fasterThan(r, kOursContinuous, {kTsdfContinuous}, &MapMetrics::M);
     nb.claim({"faster_in_continuous_flight",
               "The first two claims (SC-Explorer covers and measures sooner than Active3D + TSDF, Sec. VI-G, tab:full) "
-              "with both systems flying continuously (scx's extra rows, issue 14: Ceres-refined 5-segment trajectories, "
+              "with both systems flying continuously (scx's extra rows: Ceres-refined 5-segment trajectories, "
               "replanning ahead)",
               "T_C80 " + cover.text() + "; T_M80 " + measure.text(), allOf({cover.verdict(), measure.verdict()}),
               "T_C80 " + minutesTo(r, kOursContinuous, &MapMetrics::C, 0.8) + " against " +

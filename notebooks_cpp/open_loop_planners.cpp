@@ -1,4 +1,4 @@
-// # Planners compared on identical maps (issue 13)
+// # Planners compared on identical maps
 //
 // Question: closed loop, each run makes its own map, and the seed-to-seed spread of T_C80 drowns the
 // difference between planning formulations. Which planner chooses the better next view when all of

@@ -1,4 +1,4 @@
-// # The planner's sampling budget (issues 6 and 7)
+// # The planner's sampling budget
 //
 // Question: how many sampling attempts per simulated second does the NBV planner need? The
 // missions issue fixes the default as the lowest rate at which doubling it changes the mean T_C80
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
                               : picked && *picked == default_rate                     ? Verdict::Partly
                                                                                       : Verdict::DoesNotHold;
       nb.claim({"default_budget_holds",
-                "Not the paper's (scx's rule, issue 7): the planner's default budget of " + fixed(default_rate, 0) +
+                "Not the paper's (scx's rule): the planner's default budget of " + fixed(default_rate, 0) +
                     " sampling attempts per simulated second is the lowest at which doubling changes the mean T_C80 "
                     "of SC-Explorer by under 5 %",
                 by_doubling ? "the doubling rule picks " + fixed(*by_doubling, 0) + " attempts/s"

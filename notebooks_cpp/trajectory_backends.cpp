@@ -1,4 +1,4 @@
-// # Rest-to-rest against continuous flight (issue 14)
+// # Rest-to-rest against continuous flight
 //
 // Question: how much faster do SC-Explorer and Active3D + TSDF explore when the MAV flies through
 // its viewpoints without stopping (the `ceres` back-end refining several tree segments at once and
@@ -82,7 +82,7 @@ void checkOnWorld(const SweepResults& r, const std::string& world, Notebook& nb)
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "trajectory_backends", "Rest-to-rest and continuous flight (issue 14)",
+  return runNotebook(argc, argv, "trajectory_backends", "Rest-to-rest and continuous flight",
                      [](const SweepResults& r, Notebook& nb) {
     nb.section("Speed-up of each execution over the paper's, paired by world and seed");
     std::vector<std::vector<std::string>> rows;

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake pkg-config ccache git
-  # libraries of the fixed stack (see ../shared/DESIGN.md)
+  # libraries of the fixed stack (README, Architecture)
   libeigen3-dev liboctomap-dev libfcl-dev libompl-dev libceres-dev libsundials-dev
   libtorch-dev libembree-dev libassimp-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libstb-dev zlib1g-dev libssl-dev

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds everything (tests, benchmarks, CLI) and runs the whole test suite,
-# then the hardening stages of issue 21 (SCX_HARDENING=0 skips them): the LibTorch-free test suites
+# then the hardening stages (SCX_HARDENING=0 skips them): the LibTorch-free test suites
 # under AddressSanitizer + UndefinedBehaviorSanitizer (`cmake --preset asan`, build-asan/), and
 # every libFuzzer target of tests/fuzz for FUZZ_SECONDS each (default 60) from its seed corpus with
 # libFuzzer's seed FUZZ_SEED (default 1, so that a finding reproduces; scripts/fuzz.sh). Any

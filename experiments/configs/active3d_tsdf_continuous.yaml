@@ -1,4 +1,4 @@
-# Active3D + TSDF (active3d_tsdf.yaml) flying continuously (issue 14): each motion is the first 5
+# Active3D + TSDF (active3d_tsdf.yaml) flying continuously: each motion is the first 5
 # segments of the tree's best branch, less the waypoints a free straight line passes by
 # (planner.execution.shortcut), refined into one trajectory by the `ceres` back-end, and the next
 # motion is planned while the current one still has planner.execution.horizon seconds to fly, from

@@ -1,4 +1,4 @@
-# SC-Explorer (sc_explorer.yaml) flying continuously (issue 14): each motion is the first 5
+# SC-Explorer (sc_explorer.yaml) flying continuously: each motion is the first 5
 # segments of the tree's best branch, less the waypoints a free straight line passes by
 # (planner.execution.shortcut), refined into one trajectory by the `ceres` back-end, and the next
 # motion is planned while the current one still has planner.execution.horizon seconds to fly, from

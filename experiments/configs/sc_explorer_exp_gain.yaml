@@ -1,6 +1,6 @@
 # SC-Explorer's map and flight with Active3D's volumetric gain (eq:gain_exploration) in place of
 # the SC-aware one: not the paper's system (that is sc_explorer.yaml), but the configuration of the
-# conditions study (issue 16, factor a: experiments/results/conditions/) that reached C = 80 %
+# conditions study (factor a: experiments/results/conditions/) that reached C = 80 %
 # sooner than Active3D + TSDF in most pairs and M = 80 % as soon. Everything but the gain is
 # sc_explorer.yaml's: the hierarchical map with tau_c = 0.1, occupancy fusion of the shipped
 # network's completions, optimistic collision checking, non-blocking ray casting.

@@ -1,4 +1,4 @@
-# The headline's conditions (issue 16), on the default worlds: under which conditions does
+# The headline's conditions, on the default worlds: under which conditions does
 # SC-Explorer explore faster than Active3D + TSDF? Every run of one (world, seed) is paired with the
 # baseline's of the same (world, seed) and variant; notebooks_cpp/conditions.cpp reports the paired
 # speed-ups per factor:
@@ -8,7 +8,7 @@
 #       prediction volume (oraclevolume) and the release's oracle map, the whole ground truth of
 #       observable space from t = 0 (oraclemap, planner.completions: ground_truth);
 #   (d) Active3D-faithful recovery and collision checking (release: the defaults) against scx's
-#       own choices before issue 16 (scx), for all three systems.
+#       own earlier choices (variant scx), for all three systems.
 # The default worlds are explored within about 3 minutes: 8-minute missions, evaluated every 10 s.
 #   full:  build/bin/notebook_conditions --run --jobs 2 --in out/conditions --out experiments/results/conditions
 #   smoke: ... --run --smoke (the first world and seed, 10-second missions in a small world)
@@ -35,7 +35,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=480", "mission.eval_period=10"]
 report:
-  title: Under which conditions SC-Explorer explores faster (issue 16), default worlds
+  title: Under which conditions SC-Explorer explores faster, default worlds
   labels: {sc_explorer/release: SC-Explorer, active3d_tsdf/release: Active3D + TSDF,
            active3d_scfusion/release: Active3D + SCFusion, sc_explorer/scx: SC-Explorer (scx recovery),
            active3d_tsdf/scx: Active3D + TSDF (scx recovery), active3d_scfusion/scx: Active3D + SCFusion (scx recovery),

@@ -1,4 +1,4 @@
-# The headline's conditions (issue 16, factor f): domain shift. The shipped network was trained on
+# The headline's conditions (factor f): domain shift. The shipped network was trained on
 # noise-free depth of generated apartments (training seeds 1000-1999, learning/README.md); here it
 # completes noisy depth (camera.noise.enabled) of office floors, a world family it never saw:
 # two generated offices and the office mesh world (experiments/worlds/office_mesh, read through
@@ -21,7 +21,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=480", "mission.eval_period=10"]
 report:
-  title: A network deployed on another world family, with depth noise (issue 16, factor f)
+  title: A network deployed on another world family, with depth noise (factor f)
   labels: {sc_explorer/shift: SC-Explorer, active3d_tsdf/shift: Active3D + TSDF, active3d_scfusion/shift: Active3D + SCFusion}
   tables:
     - {kind: planning, baseline: active3d_tsdf/shift}

@@ -1,4 +1,4 @@
-# The headline's conditions (issue 16, factor f's control): depth noise alone. The worlds, seeds,
+# The headline's conditions (factor f's control): depth noise alone. The worlds, seeds,
 # budget and grid of conditions.yaml (generated apartments, the shipped network's training family)
 # with camera.noise.enabled, SC-Explorer against Active3D + TSDF and Active3D + SCFusion: beside
 # conditions_domain_shift.yaml (offices and noise), it separates what the noise does from what the
@@ -19,7 +19,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=480", "mission.eval_period=10"]
 report:
-  title: Depth noise on the training family's worlds (issue 16, factor f's control)
+  title: Depth noise on the training family's worlds (factor f's control)
   labels: {sc_explorer/noisy: SC-Explorer, active3d_tsdf/noisy: Active3D + TSDF, active3d_scfusion/noisy: Active3D + SCFusion}
   tables:
     - {kind: planning, baseline: active3d_tsdf/noisy}

@@ -1,4 +1,4 @@
-# The headline on worlds of the paper's scale (issue 16, factor e): tab:full's four systems on two
+# The headline on worlds of the paper's scale (factor e): tab:full's four systems on two
 # paper_scale worlds (world.generator.preset: paper_scale, a 24 x 16 m flat of 12-18 rooms along a
 # corridor), 5 seeds each, the paper's 15-minute budget, evaluated every 10 s. The default world's
 # network, whose training worlds (seeds >= 1000, 12 x 10 m apartments) are smaller than these.
@@ -16,7 +16,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=900", "mission.eval_period=10"]
 report:
-  title: Complete systems on paper-scale worlds (issue 16, tab:full's rows)
+  title: Complete systems on paper-scale worlds (tab:full's rows)
   labels: {sc_explorer/base: SC-Explorer (Ours), active3d_tsdf/base: Active3D + TSDF, active3d_scfusion/base: Active3D + SCFusion,
            oracle/base: Oracle}
   tables:

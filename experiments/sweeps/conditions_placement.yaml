@@ -1,4 +1,4 @@
-# The headline's conditions (issue 16, factor c): where the prediction volume sits. With oracle
+# The headline's conditions (factor c): where the prediction volume sits. With oracle
 # completions first (the ground truth inside each volume), so that no network has to be retrained
 # before the effect is known: scx's placement centred 2.4 m ahead of the camera (the shipped
 # network's), 3.4 m ahead (the NYU convention's distance) and the release's, from the minimum corner
@@ -19,7 +19,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=480", "mission.eval_period=10"]
 report:
-  title: Where the prediction volume sits (issue 16, factor c), oracle completions
+  title: Where the prediction volume sits (factor c), oracle completions
   tables:
     - {kind: planning}
   figures:

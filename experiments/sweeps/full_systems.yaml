@@ -1,6 +1,6 @@
 # The full-system study (Sec. VI-G, Table VI, fig:full): SC-Explorer, Active3D + TSDF, Active3D +
 # SCFusion and the Oracle, with the frontier baseline on the TSDF and on the SC map stack and both NBV
-# systems in continuous flight (issue 14), on generated worlds that no training data came from (the
+# systems in continuous flight, on generated worlds that no training data came from (the
 # network's data uses world seeds >= 1000), 5 seeds each. The paper's budget is 15 minutes on its
 # larger scenes; these 12 x 10 m worlds are explored within 4 (full_systems_paper_scale.yaml: the
 # paper's scale and budget).

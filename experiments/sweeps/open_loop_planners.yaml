@@ -1,4 +1,4 @@
-# The open-loop comparison of planners (issue 13; notebooks_cpp/open_loop_planners.cpp): SC-Explorer
+# The open-loop comparison of planners (notebooks_cpp/open_loop_planners.cpp): SC-Explorer
 # is recorded once per world and seed (the record stage); the notebook then replays each recording,
 # pausing at its replanning times, and lets every planner variant choose from exactly that map and
 # state. The followers (sc_explorer replaying its own recording) only check that the recording

@@ -20,7 +20,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
-  title: The planner's sampling budget (issue 7's doubling rule)
+  title: The planner's sampling budget (scx's doubling rule)
   labels: {sc_explorer/r12: 12 attempts/s, sc_explorer/r25: 25 attempts/s, sc_explorer/r50: 50 attempts/s,
            sc_explorer/r100: 100 attempts/s, sc_explorer/r200: 200 attempts/s, sc_explorer/r400: 400 attempts/s,
            sc_explorer/r800: 800 attempts/s}

@@ -1,4 +1,4 @@
-# Fixes planner.execution.horizon and the segments per motion of the continuous configs (issue 14):
+# Fixes planner.execution.horizon and the segments per motion of the continuous configs:
 # SC-Explorer with the `ceres` back-end planning ahead, on the default world, 3 seeds, 300-s
 # missions evaluated every 10 s (the default world is explored within about 3 minutes).
 #   build/bin/scx sweep --config experiments/sweeps/replan_horizon.yaml --jobs 2 --out out/replan_horizon
@@ -13,7 +13,7 @@ variants:
 seed_count: 3
 common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
-  title: Segments per motion and replanning horizon of continuous flight (issue 14)
+  title: Segments per motion and replanning horizon of continuous flight
   labels: {sc_explorer_continuous/s1h1: 1 segment / 1 s, sc_explorer_continuous/s1h2: 1 segment / 2 s,
            sc_explorer_continuous/s3h1: 3 segments / 1 s, sc_explorer_continuous/s3h2: 3 segments / 2 s,
            sc_explorer_continuous/s3h3: 3 segments / 3 s}

@@ -1,4 +1,4 @@
-# Rest-to-rest against continuous flight (issue 14): SC-Explorer and Active3D + TSDF, each with the
+# Rest-to-rest against continuous flight: SC-Explorer and Active3D + TSDF, each with the
 # paper's execution (ramp back-end, one tree segment per motion, replanning on arrival), the ceres
 # back-end on arrival (one segment), and continuous flight (the *_continuous.yaml configs as they
 # are: ceres, 5 segments shortcut, continuous segment costs, replanning ahead). The variants undo
@@ -22,7 +22,7 @@ worlds:
 seed_count: 5
 common: ["mission.budget_s=300", "mission.eval_period=10"]
 report:
-  title: Rest-to-rest and continuous flight (issue 14)
+  title: Rest-to-rest and continuous flight
   labels: {sc_explorer_continuous/ramp: SC-Explorer ramp / on arrival (paper),
            sc_explorer_continuous/ceres: SC-Explorer ceres / on arrival,
            sc_explorer_continuous/continuous: SC-Explorer ceres / ahead,

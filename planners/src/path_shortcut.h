@@ -1,6 +1,6 @@
 #pragma once
 // Greedy shortcutting of a waypoint path (planner.execution.shortcut): a tree's branch turns at
-// almost every node, and each turn slows a continuous trajectory down (issue 14).
+// almost every node, and each turn slows a continuous trajectory down.
 #include <vector>
 
 #include "scx/dynamics/velocity_ramp.h"

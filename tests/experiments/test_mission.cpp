@@ -202,7 +202,7 @@ TEST(Mission, ThePlannersSensorModelIsTheCamerasUnlessSmaller) {
   EXPECT_NE(error("planner: {gain: {ray_casting: {vertical_fov_deg: 90}}}").find("camera.hfov_deg"), std::string::npos);
   EXPECT_EQ(error("planner: {gain: {yaw_window: 4}}"),
             "planner.gain.yaw_window: 4 sections of 30 deg exceed camera.hfov_deg 90 (at most 3)");
-  // Regressions of issue 21: a non-finite range and rays denser than a quarter voxel.
+  // Regressions: a non-finite range and rays denser than a quarter voxel.
   EXPECT_NE(error("planner: {gain: {ray_casting: {range: .inf}}}").find("planner.gain.ray_casting.range"),
             std::string::npos);
   EXPECT_EQ(error("planner: {gain: {ray_casting: {ray_spacing: 1e-9}}}"),

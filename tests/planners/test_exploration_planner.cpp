@@ -298,7 +298,7 @@ TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
   // finds nothing worth visiting any more.
   ExplorationPlannerOptions o = benchOptions();
   o.gain.kind = "sc";
-  o.tree.execute_zero_utility = false;  // scx's recovery before issue 16
+  o.tree.execute_zero_utility = false;  // scx's earlier recovery
   o.execution.recovery_turns = 2;
   o.execution.map_update_radius = 100.0;
   o.tree.update_range = 100.0;

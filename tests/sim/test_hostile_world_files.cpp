@@ -1,4 +1,4 @@
-// The crafted world files of issue 21's probe, each refused with one line naming the file (or key)
+// Crafted hostile world files, each refused with one line naming the file (or key)
 // and the problem, and the limits of sim::WorldLimits.
 #include <cstring>
 #include <functional>

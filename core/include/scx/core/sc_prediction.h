@@ -1,6 +1,6 @@
 #pragma once
 // One scene completion: a world-axis-aligned, floor-anchored box of voxels on the map grid holding 12
-// class probabilities each (../shared/DESIGN.md). Memory order x fastest, then y, then z; the class
+// class probabilities each (README, Architecture). Memory order x fastest, then y, then z; the class
 // index is innermost: probs[linear * kNumClasses + c].
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The NYU semantic classes of the paper's network (../shared/DESIGN.md).
+// The NYU semantic classes of the paper's network (README, Architecture).
 #include <array>
 #include <cstdint>
 #include <string>

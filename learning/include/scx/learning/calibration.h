@@ -1,5 +1,5 @@
 #pragma once
-// Class-wise confidences p(c) of eq:fusion_occupancy (issue 5): over the validation voxels the
+// Class-wise confidences p(c) of eq:fusion_occupancy: over the validation voxels the
 // network is asked about (target not 255, observable, not seen free by the frame), p(c) is the
 // fraction of the voxels predicted as class c that are truly occupied. A class never predicted gets 0.
 // Before that, the network's empty-logit bias (learning/sc_network.h) is chosen on the same data: the

@@ -1,5 +1,5 @@
 #pragma once
-// Synthetic scene-completion data (issue 5, Sec. IV-A): depth frames rendered from procedural worlds
+// Synthetic scene-completion data (Sec. IV-A): depth frames rendered from procedural worlds
 // at poses a MAV would fly, with the ground truth of the SC volume placed as core::ScVolumeOptions
 // places it for the pose. Deterministic by seed.
 //
@@ -32,7 +32,7 @@ struct SplitSeeds {
 };
 SplitSeeds splitSeeds(const std::string& split);  // train | val | test (throws scx::Error otherwise)
 
-// How the camera is placed: as a MAV flies (issue 5 section 1).
+// How the camera is placed: as a MAV flies.
 struct ViewSamplingOptions {
   double min_height = 0.8;      // [m] above the floor
   double max_height = 2.0;      // [m]

@@ -2,7 +2,7 @@
 // Scene-completion metrics (Table II, SSCNet protocol): binary occupancy precision P_o, recall R_o and
 // IoU on the occluded voxels within the frustum, the same on the voxels outside the frustum (the
 // extrapolation exploration relies on), and per-class IoU on the occluded in-frustum voxels. Only
-// voxels whose target is not 255 and that the ground truth marks observable count (DESIGN.md: every
+// voxels whose target is not 255 and that the ground truth marks observable count (README, Architecture: every
 // metric counts observable voxels only). A voxel is predicted occupied when it holds a prediction and
 // its argmax class is not empty. The *_in_room counts repeat the binary figures on the voxels of the
 // camera's room only (learning/camera_room.h): SSCNet's protocol on NYU, whose labels are 255 outside

@@ -1,5 +1,5 @@
 #pragma once
-// The geometric baseline of issue 5: the observed floor, ceiling and wall planes extended into the
+// A geometric baseline: the observed floor, ceiling and wall planes extended into the
 // unseen volume, with no learning. Indoor worlds are gravity-aligned and (in scx's generator)
 // Manhattan, so the planes are searched as axis-aligned voxel slabs of the world-aligned volume:
 //   floor    the z layer below max_floor_height holding the most observed surface voxels (at least

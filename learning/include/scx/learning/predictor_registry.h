@@ -1,5 +1,5 @@
 #pragma once
-// Scene-completion predictors chosen by name from one table (../shared/DESIGN.md):
+// Scene-completion predictors chosen by name from one table (README, Architecture):
 //   oracle   the ground truth (learning/oracle_predictor.h)
 //   replay   a recording of an earlier run (learning/replay_predictor.h)
 //   network  the trained scene-completion network (learning/network_predictor.h)

@@ -50,7 +50,7 @@ struct InputConventions {
   double depth_scale = 5.0;      // [m] the depth input is depth / depth_scale
 };
 
-// Class-weighted cross-entropy of issue 5: weight 0.05 for empty, 1 for the others; label 255 ignored;
+// Class-weighted cross-entropy: weight 0.05 for empty, 1 for the others; label 255 ignored;
 // voxels observed free weigh 0; every other voxel carries PALNet's position-aware weight.
 constexpr float kEmptyClassWeight = 0.05f;
 

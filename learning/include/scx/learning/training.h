@@ -1,5 +1,5 @@
 #pragma once
-// Training of the scene-completion network (issue 5): Adam on the class-weighted, position-aware
+// Training of the scene-completion network: Adam on the class-weighted, position-aware
 // cross-entropy of learning/sc_network.h, a fixed seed, an explicit thread count, a checkpoint after
 // every epoch (the model file plus MODEL.state with the optimizer and the epoch count, so that
 // --resume continues exactly where the last finished epoch left off) and validation every epoch.

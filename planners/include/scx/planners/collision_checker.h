@@ -13,7 +13,7 @@
 //           own voxel is measured and has an ESDF distance, the position is free when that distance
 //           exceeds the radius, and nothing else of the sphere is looked at (unknown voxels in it
 //           pass); elsewhere, and on layers without an ESDF, as `sphere`
-//   sphere  every voxel of the sphere by the rules above (scx before issue 16: in the conservative
+//   sphere  every voxel of the sphere by the rules above (scx's earlier default: in the conservative
 //           mode the whole sphere must be measured free outside the clearing radius)
 #include <optional>
 #include <string>

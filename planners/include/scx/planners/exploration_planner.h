@@ -73,7 +73,7 @@ struct ExecutionOptions : core::Options<ExecutionOptions> {
   double reach_yaw = 0.15;
   double reach_timeout = 2.0;
   // Recovery, when the back-end has no target: turn in place by recovery_yaw up to recovery_turns
-  // times (the release: 0; scx before issue 16: 3), then back-track along the last backtrack_depth
+  // times (the release: 0; scx's earlier default: 3), then back-track along the last backtrack_depth
   // executed waypoints (the release's stack: 10), turning in place once they are used up.
   double recovery_yaw = 0.5 * M_PI;
   int recovery_turns = 0;

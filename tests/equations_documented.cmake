@@ -1,0 +1,22 @@
+# Every equation label the code cites (eq:<name>) has a heading "### eq:<name>" in docs/equations.md.
+file(GLOB_RECURSE sources ${SOURCE_DIR}/core/* ${SOURCE_DIR}/sim/* ${SOURCE_DIR}/maps/* ${SOURCE_DIR}/learning/*.h
+     ${SOURCE_DIR}/learning/*.cpp ${SOURCE_DIR}/dynamics/* ${SOURCE_DIR}/planners/* ${SOURCE_DIR}/experiments/src/*
+     ${SOURCE_DIR}/experiments/include/* ${SOURCE_DIR}/notebooks_cpp/*)
+file(READ ${SOURCE_DIR}/docs/equations.md doc)
+set(missing "")
+foreach(source ${sources})
+  file(STRINGS ${source} lines REGEX "eq:[a-z_]+")
+  foreach(line ${lines})
+    string(REGEX MATCHALL "eq:[a-z_]+" labels "${line}")
+    foreach(label ${labels})
+      string(FIND "${doc}" "### ${label}\n" at)
+      if(at EQUAL -1)
+        list(APPEND missing "${label} (${source})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(missing)
+  list(REMOVE_DUPLICATES missing)
+  message(FATAL_ERROR "docs/equations.md does not state: ${missing}")
+endif()
