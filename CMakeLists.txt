@@ -99,13 +99,28 @@ scx_add_tests(learning DEPS scx_learning)
 scx_add_tests(dynamics DEPS scx_dynamics)
 scx_add_tests(planners DEPS scx_planners scx_sim)
 
-# The CLI and the benchmarks live in experiments/.
-file(GLOB experiments_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/src/*.cpp)
-add_library(scx_experiments STATIC ${experiments_sources})
-target_include_directories(scx_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
-target_compile_options(scx_experiments PRIVATE ${SCX_WARNINGS})
-target_link_libraries(scx_experiments PUBLIC scx_core scx_sim scx_maps scx_learning scx_dynamics scx_planners fcl
-  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads ZLIB::ZLIB OpenSSL::Crypto)
+# experiments/ in libraries by layer (each experiments/<layer>/{include,src}); the arrows are the only
+# dependencies: common (run folders, child processes, logs, YAML/JSON, plots, metrics.csv and the
+# series figures) <- mission (scenario, mission loop, metrics, outputs, viewer recording; the
+# robotics libraries) and <- analysis (run results, statistics, reports, figures) <- batch (sweeps,
+# Slurm, shard locks, status; no robotics library) <- cli (the `scx` commands, over all of them).
+function(scx_add_experiments_layer layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/${layer}/src/*.cpp)
+  add_library(scx_experiments_${layer} STATIC ${sources})
+  target_include_directories(scx_experiments_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/${layer}/include)
+  target_compile_options(scx_experiments_${layer} PRIVATE ${SCX_WARNINGS})
+  target_link_libraries(scx_experiments_${layer} PUBLIC ${ARGN})
+endfunction()
+scx_add_experiments_layer(common scx_core nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads
+  OpenSSL::Crypto)
+scx_add_experiments_layer(mission scx_experiments_common scx_sim scx_maps scx_learning scx_dynamics scx_planners fcl
+  ZLIB::ZLIB)
+scx_add_experiments_layer(analysis scx_experiments_common)
+scx_add_experiments_layer(batch scx_experiments_analysis)
+scx_add_experiments_layer(cli scx_experiments_mission scx_experiments_batch CLI11::CLI11)
+# Every layer, for the tests, the benchmarks and the fuzz targets.
+add_library(scx_experiments INTERFACE)
+target_link_libraries(scx_experiments INTERFACE scx_experiments_cli)
 
 # The version and git commit `scx --version` and summary.json report (build_info.h): regenerated at
 # every build, rewritten only when the commit changes, and linked into `scx` alone.
@@ -117,7 +132,7 @@ add_custom_target(scx_build_info
 add_executable(scx experiments/app/main.cpp ${build_info_source})
 add_dependencies(scx scx_build_info)
 target_compile_options(scx PRIVATE ${SCX_WARNINGS})
-target_link_libraries(scx PRIVATE scx_experiments)
+target_link_libraries(scx PRIVATE scx_experiments_cli)
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/bench/*.cpp)
 if(bench_sources)
@@ -136,7 +151,8 @@ set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 180 LABELS experiments)
 add_library(scx_notebook STATIC notebooks_cpp/notebook.cpp notebooks_cpp/claim.cpp)
 target_include_directories(scx_notebook PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp)
 target_compile_options(scx_notebook PRIVATE ${SCX_WARNINGS})
-target_link_libraries(scx_notebook PUBLIC scx_experiments)
+# The notebooks run sweeps and read their results (and one replans on recorded maps): not the CLI.
+target_link_libraries(scx_notebook PUBLIC scx_experiments_batch scx_experiments_mission)
 scx_add_tests(notebooks DEPS scx_notebook)
 file(GLOB notebook_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp/*.cpp)
 list(FILTER notebook_sources EXCLUDE REGEX "/(notebook|claim)\\.cpp$")

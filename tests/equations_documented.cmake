@@ -1,7 +1,7 @@
 # Every equation label the code cites (eq:<name>) has a heading "### eq:<name>" in docs/equations.md.
 file(GLOB_RECURSE sources ${SOURCE_DIR}/core/* ${SOURCE_DIR}/sim/* ${SOURCE_DIR}/maps/* ${SOURCE_DIR}/learning/*.h
-     ${SOURCE_DIR}/learning/*.cpp ${SOURCE_DIR}/dynamics/* ${SOURCE_DIR}/planners/* ${SOURCE_DIR}/experiments/src/*
-     ${SOURCE_DIR}/experiments/include/* ${SOURCE_DIR}/notebooks_cpp/*)
+     ${SOURCE_DIR}/learning/*.cpp ${SOURCE_DIR}/dynamics/* ${SOURCE_DIR}/planners/* ${SOURCE_DIR}/experiments/*.h
+     ${SOURCE_DIR}/experiments/*.cpp ${SOURCE_DIR}/notebooks_cpp/*)
 file(READ ${SOURCE_DIR}/docs/equations.md doc)
 set(missing "")
 foreach(source ${sources})

@@ -21,7 +21,7 @@
 #include "scx/core/config.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
-#include "scx/experiments/mission_outputs.h"
+#include "scx/experiments/yaml_json.h"
 #include "scx/experiments/report_spec.h"
 #include "scx/experiments/run_folder.h"
 #include "scx/experiments/shard_lock.h"

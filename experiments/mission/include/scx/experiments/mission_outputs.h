@@ -19,6 +19,7 @@
 
 #include "scx/experiments/metrics_file.h"
 #include "scx/experiments/mission.h"
+#include "scx/experiments/yaml_json.h"
 
 namespace scx::experiments {
 
@@ -30,7 +31,5 @@ void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std:
 void writeTumTrajectory(const std::vector<dynamics::MavState>& flown, const std::string& path);
 void writeMissionOutputs(const Mission& mission, const MissionResult& result, const std::string& dir);
 
-// A YAML tree as JSON (scalars become numbers or booleans where they parse as such).
-nlohmann::json yamlToJson(const YAML::Node& node);
 
 }  // namespace scx::experiments
