@@ -49,6 +49,13 @@ void ConfigNode::getChoice(const std::string& key, std::string& value,
   value = v;
 }
 
+YAML::Node ConfigNode::raw(const std::string& key) {
+  read_.insert(key);
+  if (!has(key)) return YAML::Node();
+  resolved_[key] = YAML::Clone(node_[key]);
+  return node_[key];
+}
+
 ConfigNode ConfigNode::child(const std::string& key) {
   read_.insert(key);
   YAML::Node resolved(YAML::NodeType::Map);

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/error.h"
 #include "scx/experiments/run_results.h"
 
@@ -21,148 +21,210 @@ void requireGroupName(const std::string& group, const std::string& path) {
     throw Error(path + ": '" + group + "' is not a group; expected <scenario>/<variant>");
 }
 
-std::vector<std::string> readGroups(core::ConfigNode& node, const std::string& key) {
+void requireGroups(const std::vector<std::string>& groups, const std::string& path) {
+  for (size_t i = 0; i < groups.size(); ++i) requireGroupName(groups[i], path + "[" + std::to_string(i) + "]");
+}
+
+void requireMetrics(const std::vector<std::string>& metrics, const std::string& path) {
+  if (metrics.empty()) throw Error(path + ": a non-empty list of metrics is required");
+  for (size_t i = 0; i < metrics.size(); ++i) metricInfo(metrics[i], path + "[" + std::to_string(i) + "]");
+}
+
+// A mapping of group: value (labels, x), checked key by key.
+template <class T>
+std::map<std::string, T> groupMapping(const YAML::Node& map, const std::string& path) {
+  std::map<std::string, T> out;
+  if (!map || map.IsNull()) return out;
+  if (!map.IsMap()) throw Error(path + ": expected a mapping of group: value");
+  for (const auto& kv : map) {
+    const std::string where = path + "." + kv.first.Scalar();
+    requireGroupName(kv.first.Scalar(), where);
+    core::convert(kv.second, where, out[kv.first.Scalar()]);
+  }
+  return out;
+}
+
+const std::vector<std::string> kTableKinds = {"planning", "map_types", "gains", "ablation", "flight"};
+const std::vector<std::string> kFigureKinds = {"curves", "at_times"};
+const std::vector<std::string> kVoxelSets = {"all", "unobserved"};
+
+struct GainsRow : core::Options<GainsRow> {
+  std::string label;
   std::vector<std::string> groups;
-  node.get(key, groups);
-  for (size_t i = 0; i < groups.size(); ++i) requireGroupName(groups[i], node.pathOf(key) + "[" + std::to_string(i) + "]");
-  return groups;
-}
 
-std::string readGroup(core::ConfigNode& node, const std::string& key, bool required) {
-  std::string group;
-  node.get(key, group);
-  if (group.empty()) {
-    if (required) throw Error(node.pathOf(key) + ": required (a group <scenario>/<variant>)");
-    return group;
+  template <class V>
+  void fields(V& v) {
+    v.text("label", label, "the row's title");
+    v.value("groups", groups, "", "one group per column");
   }
-  requireGroupName(group, node.pathOf(key));
-  return group;
-}
+  void check(const std::string& path) const {
+    core::require(!label.empty(), path + ".label", "required");
+    requireGroups(groups, path + ".groups");
+  }
+};
 
-VoxelSet readSet(core::ConfigNode& node) {
-  std::string set = "all";
-  node.getChoice("set", set, {"all", "unobserved"});
-  return set == "all" ? VoxelSet::All : VoxelSet::Unobserved;
-}
+// A table's keys depend on its kind.
+struct TableOptions : core::Options<TableOptions> {
+  std::string kind, title, caption, set = "all";
+  std::vector<std::string> rows, columns;  // rows: groups, except for gains
+  std::vector<GainsRow> gains_rows;
+  std::string baseline, bound, reference;
 
-std::vector<std::string> readMetrics(core::ConfigNode& node) {
-  std::vector<std::string> metrics;
-  node.get("metrics", metrics);
-  if (metrics.empty()) throw Error(node.pathOf("metrics") + ": a non-empty list of metrics is required");
-  for (size_t i = 0; i < metrics.size(); ++i) metricInfo(metrics[i], node.pathOf("metrics") + "[" + std::to_string(i) + "]");
-  return metrics;
-}
-
-// A mapping whose keys are the user's (group names): read by hand, marked as read in `node`.
-YAML::Node freeMapping(core::ConfigNode& node, const std::string& key) {
-  node.child(key);
-  const YAML::Node map = node.yaml().IsMap() ? node.yaml()[key] : YAML::Node();
-  if (map && !map.IsMap()) throw Error(node.pathOf(key) + ": expected a mapping of group: value");
-  return map;
-}
-
-TableSpec readTable(core::ConfigNode node) {
-  TableSpec t;
-  t.path = node.path();
-  std::string kind;
-  node.getChoice("kind", kind, {"planning", "map_types", "gains", "ablation", "flight"});
-  node.get("title", t.title);
-  node.get("caption", t.caption);
-  t.set = readSet(node);
-  if (kind == "gains") {
-    t.kind = TableSpec::Kind::Gains;
-    node.get("columns", t.columns);
-    if (t.columns.empty()) throw Error(node.pathOf("columns") + ": a non-empty list of column-group titles is required");
-    for (core::ConfigNode row : node.children("rows")) {
-      TableRow r;
-      row.get("label", r.label);
-      if (r.label.empty()) throw Error(row.pathOf("label") + ": required");
-      r.groups = readGroups(row, "groups");
-      if (r.groups.size() != t.columns.size())
-        throw Error(fmt::format("{}: {} groups for {} columns", row.pathOf("groups"), r.groups.size(), t.columns.size()));
-      row.finish();
-      t.rows.push_back(r);
+  template <class V>
+  void fields(V& v) {
+    v.choice("kind", kind, kTableKinds, "what the table shows");
+    v.text("title", title, "");
+    v.text("caption", caption, "");
+    v.choice("set", set, kVoxelSets, "the voxels the metrics count");
+    if (kind == "gains") {
+      v.value("columns", columns, "", "the column groups' titles");
+      v.list("rows", gains_rows, "{label, groups}: one group per column");
+      return;
     }
-    if (t.rows.empty()) throw Error(node.pathOf("rows") + ": a gains table needs rows {label, groups}");
-  } else {
-    for (const auto& g : readGroups(node, "rows")) t.rows.push_back({"", {g}});
+    v.value("rows", rows, "", "the groups, in order (default: every group)");
     if (kind == "planning") {
-      t.kind = TableSpec::Kind::Planning;
-      t.baseline = readGroup(node, "baseline", false);
-      t.bound = readGroup(node, "bound", false);
-    } else if (kind == "map_types") {
-      t.kind = TableSpec::Kind::MapTypes;
-    } else if (kind == "flight") {
-      t.kind = TableSpec::Kind::Flight;
-    } else {
-      t.kind = TableSpec::Kind::Ablation;
-      t.reference = readGroup(node, "reference", true);
+      v.text("baseline", baseline, "speed-ups against this group");
+      v.text("bound", bound, "the upper-bound row (italic, not bold)");
+    }
+    if (kind == "ablation") v.text("reference", reference, "the reference row");
+  }
+  void check(const std::string& path) const {
+    if (kind == "gains") {
+      core::require(!columns.empty(), path + ".columns", "a non-empty list of column-group titles is required");
+      core::require(!gains_rows.empty(), path + ".rows", "a gains table needs rows {label, groups}");
+      for (size_t i = 0; i < gains_rows.size(); ++i)
+        if (gains_rows[i].groups.size() != columns.size())
+          throw Error(fmt::format("{}.rows[{}].groups: {} groups for {} columns", path, i, gains_rows[i].groups.size(),
+                                  columns.size()));
+      return;
+    }
+    requireGroups(rows, path + ".rows");
+    if (!baseline.empty()) requireGroupName(baseline, path + ".baseline");
+    if (!bound.empty()) requireGroupName(bound, path + ".bound");
+    if (kind == "ablation") {
+      core::require(!reference.empty(), path + ".reference", "required (a group <scenario>/<variant>)");
+      requireGroupName(reference, path + ".reference");
     }
   }
-  node.finish();
-  return t;
-}
+};
 
-FigureSpec readFigure(core::ConfigNode node) {
-  FigureSpec f;
-  f.path = node.path();
-  std::string kind;
-  node.getChoice("kind", kind, {"curves", "at_times"});
-  node.get("name", f.name);
-  if (f.name.empty() || f.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
-                            std::string::npos)
-    throw Error(node.pathOf("name") + ": required, letters, digits, '_' and '-' only (it names the PNG files)");
-  node.get("title", f.title);
-  node.get("caption", f.caption);
-  f.set = readSet(node);
-  f.metrics = readMetrics(node);
-  if (kind == "curves") {
-    f.kind = FigureSpec::Kind::Curves;
-    f.groups = readGroups(node, "groups");
-    f.dashed = readGroups(node, "dashed");
-    if (!f.dashed.empty() && f.dashed.size() != f.groups.size())
-      throw Error(fmt::format("{}: {} dashed groups for {} groups (they pair position by position)",
-                              node.pathOf("dashed"), f.dashed.size(), f.groups.size()));
-    node.get("secondary", f.secondary);
-    if (!f.secondary.empty()) metricInfo(f.secondary, node.pathOf("secondary"));
-  } else {
-    f.kind = FigureSpec::Kind::AtTimes;
-    node.get("times", f.times);
-    if (f.times.empty()) throw Error(node.pathOf("times") + ": a non-empty list of times [s] is required");
-    for (const double t : f.times)
-      if (!(t >= 0)) throw Error(node.pathOf("times") + ": times are non-negative seconds");
-    node.get("x_label", f.x_label);
-    const YAML::Node x = freeMapping(node, "x");
-    if (!x || x.size() == 0) throw Error(node.pathOf("x") + ": a mapping of group: parameter value is required");
-    for (const auto& kv : x) {
-      const std::string path = node.pathOf("x") + "." + kv.first.Scalar();
-      requireGroupName(kv.first.Scalar(), path);
-      core::convert(kv.second, path, f.x[kv.first.Scalar()]);
+// A figure's keys depend on its kind.
+struct FigureOptions : core::Options<FigureOptions> {
+  std::string kind, name, title, caption, set = "all", secondary, x_label = "parameter";
+  std::vector<std::string> metrics, groups, dashed;
+  std::vector<double> times;
+  YAML::Node x;
+
+  template <class V>
+  void fields(V& v) {
+    v.choice("kind", kind, kFigureKinds, "what the figure shows");
+    v.text("name", name, "the PNG files' stem");
+    v.text("title", title, "");
+    v.text("caption", caption, "");
+    v.choice("set", set, kVoxelSets, "the voxels the metrics count");
+    v.value("metrics", metrics, "", "one PNG per metric (or per time)");
+    if (kind == "curves") {
+      v.value("groups", groups, "", "the groups (default: every group)");
+      v.value("dashed", dashed, "", "a second group per group, dashed");
+      v.text("secondary", secondary, "a metric on the right axis");
+      return;
     }
+    v.value("times", times, "s", "the times the metrics are taken at");
+    v.text("x_label", x_label, "the parameter's name");
+    v.yaml("x", x, "group: the parameter's value");
   }
-  node.finish();
-  return f;
-}
+  void check(const std::string& path) const {
+    if (name.empty() ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+      throw Error(path + ".name: required, letters, digits, '_' and '-' only (it names the PNG files)");
+    requireMetrics(metrics, path + ".metrics");
+    if (kind == "curves") {
+      requireGroups(groups, path + ".groups");
+      requireGroups(dashed, path + ".dashed");
+      if (!dashed.empty() && dashed.size() != groups.size())
+        throw Error(fmt::format("{}.dashed: {} dashed groups for {} groups (they pair position by position)", path,
+                                dashed.size(), groups.size()));
+      if (!secondary.empty()) metricInfo(secondary, path + ".secondary");
+      return;
+    }
+    core::require(!times.empty(), path + ".times", "a non-empty list of times [s] is required");
+    for (const double t : times) core::require(t >= 0, path + ".times", "times are non-negative seconds");
+    core::require(x && x.IsMap() && x.size() > 0, path + ".x", "a mapping of group: parameter value is required");
+    groupMapping<double>(x, path + ".x");
+  }
+};
 
-ReportSpec readSpec(core::ConfigNode node) {
+struct ReportOptions : core::Options<ReportOptions> {
+  std::string title;
+  YAML::Node labels;
+  std::vector<std::string> order;
+  std::vector<TableOptions> tables;
+  std::vector<FigureOptions> figures;
+
+  template <class V>
+  void fields(V& v) {
+    v.text("title", title, "the report's title (default: the sweep's name)");
+    v.yaml("labels", labels, "group: display name");
+    v.value("order", order, "", "these groups first, then the others in sweep order");
+    v.list("tables", tables, "the tables");
+    v.list("figures", figures, "the figures");
+  }
+  void check(const std::string& path) const {
+    groupMapping<std::string>(labels, path + ".labels");
+    requireGroups(order, path + ".order");
+    std::set<std::string> names;
+    for (size_t i = 0; i < figures.size(); ++i)
+      if (!names.insert(figures[i].name).second)
+        throw Error(fmt::format("{}.figures[{}].name: '{}' names another figure too", path, i, figures[i].name));
+  }
+};
+
+VoxelSet voxelSet(const std::string& name) { return name == "all" ? VoxelSet::All : VoxelSet::Unobserved; }
+
+ReportSpec readSpec(const YAML::Node& node, const std::string& path) {
+  ReportOptions o;
+  o.read(core::ConfigNode(node, path));
+  o.validate(path);
   ReportSpec spec;
-  spec.path = node.path();
-  node.get("title", spec.title);
-  if (const YAML::Node labels = freeMapping(node, "labels"))
-    for (const auto& kv : labels) {
-      const std::string path = node.pathOf("labels") + "." + kv.first.Scalar();
-      requireGroupName(kv.first.Scalar(), path);
-      core::convert(kv.second, path, spec.labels[kv.first.Scalar()]);
-    }
-  spec.order = readGroups(node, "order");
-  for (const auto& t : node.children("tables")) spec.tables.push_back(readTable(t));
-  std::set<std::string> names;
-  for (const auto& f : node.children("figures")) {
-    spec.figures.push_back(readFigure(f));
-    if (!names.insert(spec.figures.back().name).second)
-      throw Error(f.pathOf("name") + ": '" + spec.figures.back().name + "' names another figure too");
+  spec.path = path;
+  spec.title = o.title;
+  spec.labels = groupMapping<std::string>(o.labels, path + ".labels");
+  spec.order = o.order;
+  for (size_t i = 0; i < o.tables.size(); ++i) {
+    const TableOptions& t = o.tables[i];
+    TableSpec table;
+    table.path = fmt::format("{}.tables[{}]", path, i);
+    table.kind = static_cast<TableSpec::Kind>(
+        std::find(kTableKinds.begin(), kTableKinds.end(), t.kind) - kTableKinds.begin());
+    table.title = t.title;
+    table.caption = t.caption;
+    table.set = voxelSet(t.set);
+    table.columns = t.columns;
+    for (const auto& r : t.gains_rows) table.rows.push_back({r.label, r.groups});
+    for (const auto& g : t.rows) table.rows.push_back({"", {g}});
+    table.baseline = t.baseline;
+    table.bound = t.bound;
+    table.reference = t.reference;
+    spec.tables.push_back(table);
   }
-  node.finish();
+  for (size_t i = 0; i < o.figures.size(); ++i) {
+    const FigureOptions& f = o.figures[i];
+    FigureSpec figure;
+    figure.path = fmt::format("{}.figures[{}]", path, i);
+    figure.kind = f.kind == "curves" ? FigureSpec::Kind::Curves : FigureSpec::Kind::AtTimes;
+    figure.name = f.name;
+    figure.title = f.title;
+    figure.caption = f.caption;
+    figure.set = voxelSet(f.set);
+    figure.metrics = f.metrics;
+    figure.groups = f.groups;
+    figure.dashed = f.dashed;
+    figure.secondary = f.secondary;
+    figure.times = f.times;
+    figure.x = groupMapping<double>(f.x, figure.path + ".x");
+    figure.x_label = f.x_label;
+    spec.figures.push_back(figure);
+  }
   return spec;
 }
 
@@ -201,7 +263,7 @@ std::vector<std::string> ReportSpec::ordered(const std::vector<std::string>& gro
 
 ReportSpec readReportSpec(const YAML::Node& node, const std::string& path) {
   if (!node || node.IsNull()) return defaultReportSpec();
-  return readSpec(core::ConfigNode(node, path));
+  return readSpec(node, path);
 }
 
 ReportSpec readReportSpec(const nlohmann::json& section, const std::string& path) {

@@ -13,12 +13,13 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include "scx/core/config.h"
+#include "scx/core/options.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/experiments/yaml_json.h"
@@ -58,30 +59,86 @@ std::vector<std::string> readAssignments(const YAML::Node& list, const std::stri
   return out;
 }
 
+// `record:` of a sweep file.
+struct RecordSection : core::Options<RecordSection> {
+  std::string scenario;
+  std::vector<std::string> overrides;
+
+  template <class V>
+  void fields(V& v) {
+    v.text("scenario", scenario, "the scenario flown with --record, relative to the sweep file");
+    v.value("overrides", overrides, "", "--set assignments of the recording runs");
+  }
+  void check(const std::string& path) const {
+    core::require(!scenario.empty(), path + ".scenario", "the scenario flown with --record is required");
+    requireAssignments(overrides, path + ".overrides");
+  }
+};
+
+// A variant restricted to some scenarios: {scenarios: [names], set: [key=value, ...]}.
+struct RestrictedVariant : core::Options<RestrictedVariant> {
+  std::vector<std::string> scenarios, set;
+
+  template <class V>
+  void fields(V& v) {
+    v.value("scenarios", scenarios, "", "the scenario names (file stems) it applies to");
+    v.value("set", set, "", "its --set assignments");
+  }
+  void check(const std::string& path) const {
+    core::require(!scenarios.empty(), path + ".scenarios", "expected a non-empty list of scenario names");
+    requireAssignments(set, path + ".set");
+  }
+};
+
+// A sweep file (sweep.h); `variants`, `worlds` and `report` are mappings of the user's names.
+struct SweepFile : core::Options<SweepFile> {
+  std::string name;
+  std::vector<std::string> scenarios;
+  std::optional<RecordSection> record;
+  YAML::Node report, variants, worlds;
+  std::vector<double> seeds;
+  int seed_count = 0;
+  std::vector<std::string> common;
+
+  template <class V>
+  void fields(V& v) {
+    v.text("name", name, "the sweep's name (default: the file's stem)");
+    v.value("scenarios", scenarios, "", "scenario files, relative to the sweep file");
+    v.optionalSection("record", record, "a recording stage the other runs follow");
+    v.yaml("report", report, "the layout of scx report (report_spec.h)");
+    v.yaml("variants", variants, "named override sets");
+    v.yaml("worlds", worlds, "named world overrides");
+    v.value("seeds", seeds, "", "the seeds (or seed_count)");
+    v.number("seed_count", seed_count, core::Range::nonNegative(), "", "seeds 0 .. seed_count - 1");
+    v.value("common", common, "", "--set assignments of every run, before the variant's and the world's");
+  }
+  void check(const std::string& path) const {
+    core::require(!scenarios.empty(), path + "scenarios", "a sweep needs a non-empty list of scenario files");
+    core::require(!seeds.empty() || seed_count >= 1, path + "seeds",
+                  "give 'seeds' (a list) or 'seed_count' (>= 1)");
+    for (const double seed : seeds)
+      core::require(seed >= 0 && seed == std::floor(seed), path + "seeds", "seeds are non-negative integers");
+    requireAssignments(common, path + "common");
+  }
+};
+
 // A mapping of names to lists of --set assignments, in file order; its keys are free names. Where
-// `restrictable`, an entry may instead be {scenarios: [names], set: [key=value, ...]}.
-Named readNamedOverrides(core::ConfigNode& node, const std::string& key, const std::string& fallback,
+// `restrictable`, an entry may instead be a RestrictedVariant.
+Named readNamedOverrides(const YAML::Node& map, const std::string& key, const std::string& fallback,
                          bool restrictable) {
-  const YAML::Node map = node.yaml()[key];
-  node.child(key);  // marks the key as read; the names inside are the user's
-  if (!map) return {{fallback, {}, {}}};
-  if (!map.IsMap() || map.size() == 0)
-    throw Error(node.pathOf(key) + ": expected a non-empty mapping of name: [key=value, ...]");
+  if (!map || map.IsNull()) return {{fallback, {}, {}}};
+  if (!map.IsMap() || map.size() == 0) throw Error(key + ": expected a non-empty mapping of name: [key=value, ...]");
   Named out;
   for (const auto& kv : map) {
     const std::string name = kv.first.Scalar();
-    const std::string path = node.pathOf(key) + "." + name;
+    const std::string path = key + "." + name;
     if (name.empty() || name.find_first_of("/ _") != std::string::npos)
       throw Error(path + ": names may not contain '/', ' ' or '_'");
     if (restrictable && kv.second.IsMap()) {
-      core::ConfigNode entry(kv.second, path);
-      NamedOverrides named{name, {}, {}};
-      entry.get("scenarios", named.scenarios);
-      if (named.scenarios.empty()) throw Error(path + ".scenarios: expected a non-empty list of scenario names");
-      entry.get("set", named.sets);
-      requireAssignments(named.sets, path + ".set");
-      entry.finish();
-      out.push_back(named);
+      RestrictedVariant entry;
+      entry.read(core::ConfigNode(kv.second, path));
+      entry.validate(path);
+      out.push_back({name, entry.set, entry.scenarios});
     } else {
       out.push_back({name, readAssignments(kv.second, path), {}});
     }
@@ -114,10 +171,12 @@ namespace {
 SweepSpec readSweep(const std::string& path) {
   const YAML::Node root = core::loadYamlFile(path);
   if (!root || !root.IsMap()) throw Error(path + ": a sweep file must be a YAML mapping");
-  core::ConfigNode node(root, "");
+  SweepFile file;
+  file.name = stemOf(path);
+  file.read(core::ConfigNode(root, ""));
+  file.validate("");
   SweepSpec spec;
-  spec.name = stemOf(path);
-  node.get("name", spec.name);
+  spec.name = file.name;
   spec.file = path;
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   // Scenario files are named relative to the sweep file.
@@ -126,42 +185,18 @@ SweepSpec readSweep(const std::string& path) {
     if (!std::filesystem::exists(p)) throw Error(key + ": " + p.string() + " does not exist");
     return p.lexically_normal().string();
   };
-  std::vector<std::string> scenarios, files;
-  node.get("scenarios", files);
-  if (files.empty()) throw Error(node.pathOf("scenarios") + ": a sweep needs a non-empty list of scenario files");
-  for (const auto& f : files) scenarios.push_back(scenarioFile(f, node.pathOf("scenarios")));
-  std::string record_scenario;
-  std::vector<std::string> record_overrides;
-  if (node.has("record")) {
-    core::ConfigNode record = node.child("record");
-    record.get("scenario", record_scenario);
-    if (record_scenario.empty()) throw Error(record.pathOf("scenario") + ": the scenario flown with --record is required");
-    record_scenario = scenarioFile(record_scenario, record.pathOf("scenario"));
-    record.get("overrides", record_overrides);
-    requireAssignments(record_overrides, record.pathOf("overrides"));
-    record.finish();
-  }
-  if (node.has("report")) {
-    spec.report = YAML::Clone(node.yaml()["report"]);
-    node.child("report");  // checked below, once the groups are known
-  }
-  const Named variants = readNamedOverrides(node, "variants", "base", true);
-  const Named worlds = readNamedOverrides(node, "worlds", "default", false);
-  std::vector<double> seeds;
-  int seed_count = 0;
-  node.get("seeds", seeds);
-  node.get("seed_count", seed_count);
-  if (seeds.empty()) {
-    if (seed_count < 1) throw Error(path + ": give 'seeds' (a list) or 'seed_count' (>= 1)");
-    for (int k = 0; k < seed_count; ++k) seeds.push_back(k);
-  }
-  std::vector<std::string> common;
-  node.get("common", common);
-  requireAssignments(common, node.pathOf("common"));
-  node.finish();
+  std::vector<std::string> scenarios;
+  for (const auto& f : file.scenarios) scenarios.push_back(scenarioFile(f, "scenarios"));
+  const std::string record_scenario = file.record ? scenarioFile(file.record->scenario, "record.scenario") : "";
+  const std::vector<std::string> record_overrides = file.record ? file.record->overrides : std::vector<std::string>{};
+  spec.report = file.report;
+  const Named variants = readNamedOverrides(file.variants, "variants", "base", true);
+  const Named worlds = readNamedOverrides(file.worlds, "worlds", "default", false);
+  std::vector<double> seeds = file.seeds;
+  if (seeds.empty())
+    for (int k = 0; k < file.seed_count; ++k) seeds.push_back(k);
+  const std::vector<std::string>& common = file.common;
 
-  for (const double seed : seeds)
-    if (seed < 0 || seed != std::floor(seed)) throw Error(node.pathOf("seeds") + ": seeds are non-negative integers");
   auto makeRun = [&](const std::string& scenario, const std::string& variant, const std::vector<std::string>& variant_sets,
                      const std::string& world, const std::vector<std::string>& world_sets, double seed) {
     SweepRun run;
@@ -179,11 +214,11 @@ SweepSpec readSweep(const std::string& path) {
   };
   if (!record_scenario.empty())
     for (const auto& v : variants)
-      if (v.name == "record") throw Error(node.pathOf("variants") + ".record: the name is taken by the recording runs");
+      if (v.name == "record") throw Error("variants.record: the name is taken by the recording runs");
   for (const auto& v : variants)
     for (const auto& name : v.scenarios)
       if (std::none_of(scenarios.begin(), scenarios.end(), [&](const std::string& f) { return stemOf(f) == name; }))
-        throw Error(node.pathOf("variants") + "." + v.name + ".scenarios: no scenario '" + name + "' in this sweep");
+        throw Error("variants." + v.name + ".scenarios: no scenario '" + name + "' in this sweep");
   // With a recording stage, one recording per world and seed; its followers share its shard.
   std::map<std::pair<std::string, double>, const SweepRun*> recordings;
   if (!record_scenario.empty()) {

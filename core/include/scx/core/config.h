@@ -30,6 +30,9 @@ class ConfigNode {
   void getChoice(const std::string& key, std::string& value, const std::vector<std::string>& allowed);
   // The mapping under `key` (an empty one when absent).
   ConfigNode child(const std::string& key);
+  // The YAML under `key` as given (null when absent), marked as read: for a section whose keys are
+  // the user's own names, which the code that interprets it checks.
+  YAML::Node raw(const std::string& key);
   // A sequence of mappings under `key`, one ConfigNode per element.
   std::vector<ConfigNode> children(const std::string& key);
   // Throws scx::Error naming the first key that was not read.

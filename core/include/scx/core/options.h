@@ -30,8 +30,12 @@
 //   value(name, field, unit, doc)               a vector or list, checked (if at all) in check()
 //   optional(name, field, range, unit, doc)     a std::optional number or vector, absent unless given
 //   optionalSection(name, field, doc)           a std::optional options struct, absent unless given
+//   yaml(name, field, doc)                      a YAML subtree as given (keys that are the user's names),
+//                                               checked by the code that interprets it
 //   removed(name, why)                          a key no longer read: given, it is refused with `why`
 //                                               (where its value comes from now)
+//   list(name, field, doc)                      a std::vector of options structs (a YAML list of
+//                                               mappings), each read and validated as its own
 //   section(name, sub[, in_use])                a nested options struct, or a callable taking the
 //                                               visitor (for computed keys); validated only while in use
 #include <cmath>
@@ -104,6 +108,9 @@ struct HasCheck : std::false_type {};
 template <class T>
 struct HasCheck<T, std::void_t<decltype(std::declval<const T&>().check(std::string()))>> : std::true_type {};
 
+// A field list may depend on a field read before it (a table's `kind` decides its other keys):
+// fields() is code, and the keys it declares for one value are the only ones read.
+//
 // fields() is one non-const template for every visitor; the visitors that only look (validation,
 // listing) call it on a const object through this cast and never write.
 template <class O, class V>
@@ -168,8 +175,26 @@ struct Reader {
     node.get(name, v);
     field = v;
   }
+  void yaml(const char* name, YAML::Node& field, const char*) {
+    const YAML::Node given = node.raw(name);
+    if (given) field = YAML::Clone(given);
+  }
   void removed(const char* name, const char* why) {
     if (node.has(name)) throw Error(node.pathOf(name) + ": " + why);
+  }
+  template <class S>
+  void list(const char* name, std::vector<S>& field, const char*) {
+    if (!node.has(name)) {
+      node.children(name);
+      return;
+    }
+    field.clear();
+    for (ConfigNode element : node.children(name)) {
+      field.emplace_back();
+      Reader r{element};
+      field.back().fields(r);
+      element.finish();
+    }
   }
   template <class S>
   void optionalSection(const char* name, std::optional<S>& field, const char*) {
@@ -220,7 +245,10 @@ struct Validator {
         require(range.contains((*field)[k]), join(path, name), range.problem(unit) + " in every component");
     }
   }
+  void yaml(const char*, const YAML::Node&, const char*) {}
   void removed(const char*, const char*) {}
+  template <class S>
+  void list(const char* name, const std::vector<S>& field, const char*);
   template <class S>
   void optionalSection(const char* name, const std::optional<S>& field, const char*) {
     if (field) section(name, *field);
@@ -264,7 +292,16 @@ struct Lister {
                 const char* doc) {
     out.push_back({prefix + name, "optional", field ? yamlText(*field) : "", range.text(), unit, doc, range});
   }
+  void yaml(const char* name, const YAML::Node& field, const char* doc) {
+    out.push_back({prefix + name, "yaml", field ? YAML::Dump(field) : "", "", "", doc, {}});
+  }
   void removed(const char*, const char*) {}
+  template <class S>
+  void list(const char* name, const std::vector<S>& field, const char* doc) {
+    out.push_back({prefix + name, "list", std::to_string(field.size()) + " entries", "", "", doc, {}});
+    Lister l{prefix + name + "[].", out};
+    visitFields(S{}, l);
+  }
   template <class S>
   void optionalSection(const char* name, const std::optional<S>& field, const char* doc) {
     std::vector<OptionInfo> inner;
@@ -301,6 +338,11 @@ void validateOptions(const O& o, const std::string& path) {
   detail::Validator v{path};
   detail::visitFields(o, v);
   if constexpr (detail::HasCheck<O>::value) o.check(path);
+}
+
+template <class S>
+void detail::Validator::list(const char* name, const std::vector<S>& field, const char*) {
+  for (size_t i = 0; i < field.size(); ++i) validateOptions(field[i], join(path, name) + "[" + std::to_string(i) + "]");
 }
 
 template <class S>
