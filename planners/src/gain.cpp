@@ -12,15 +12,6 @@ namespace scx::planners {
 using core::Source;
 using core::VoxelState;
 
-float voxelValue(const VoxelValues& values, VoxelCode code) {
-  const Source source = codeSource(code);
-  const VoxelState state = codeState(code);
-  if (source == Source::Measured) return values.measured;
-  if (source == Source::Predicted && state == VoxelState::Occupied) return values.predicted_occupied;
-  if (source == Source::Predicted && state == VoxelState::Free) return values.predicted_free;
-  return values.other;
-}
-
 void GainOptions::check(const std::string& path) const {
   core::require(yaw_window != 0, path + ".yaw_window", "is not set (a scenario takes it from camera.hfov_deg)");
   core::require(yaw_window <= yaw_sections, path + ".yaw_window", "must be in [1, yaw_sections]");
@@ -58,11 +49,11 @@ void GainOptions::fitToCamera(const CameraLimits& camera, const std::string& pat
 GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
     : map_(map),
       options_(options),
-      values_(gainEntry(options.kind, "planner.gain.kind").values),
+      entry_(gainEntry(options.kind, "planner.gain.kind")),
       caster_(map, options.ray_casting, options.yaw_sections),
       sums_(static_cast<size_t>(options.yaw_sections), 0.0) {
   options.validate("planner.gain");
-  for (int c = 0; c < kVoxelCodes; ++c) table_[c] = voxelValue(values_, static_cast<VoxelCode>(c));
+  for (int c = 0; c < kVoxelCodes; ++c) table_[c] = entry_.value(static_cast<VoxelCode>(c));
   CodeTransitions changed{}, revealing{}, blocking{};
   for (int a = 0; a < kVoxelCodes; ++a)
     for (int b = 0; b < kVoxelCodes; ++b) {
@@ -72,8 +63,8 @@ GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
       if (table_[b] != 0.0f || (blocks_a && !blocks_b)) revealing[static_cast<size_t>(a)] |= bit;
       if (!blocks_a && blocks_b) blocking[static_cast<size_t>(a)] |= bit;
     }
-  changed_ = {map.changes().track(changed), values_.confidence, false};
-  revealing_ = {map.changes().track(revealing), values_.confidence, false};
+  changed_ = {map.changes().track(changed), entry_.weight != nullptr, false};
+  revealing_ = {map.changes().track(revealing), entry_.weight != nullptr, false};
   blocking_ = {map.changes().track(blocking), false, false};
 }
 
@@ -88,14 +79,14 @@ double GainEvaluator::windowYaw(int first_section) const {
 
 ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_yaw) {
   std::fill(sums_.begin(), sums_.end(), 0.0);
-  caster_.cast(position, table_, values_.confidence, sums_.data(), nullptr);
+  caster_.cast(position, table_, entry_.weight, sums_.data(), nullptr);
   return bestWindow(sums_, options_.yaw_window, travel_yaw);
 }
 
 ViewGain GainEvaluator::evaluate(const Eigen::Vector3d& position, double travel_yaw,
                                  std::vector<VisibleVoxel>& visible) {
   std::fill(sums_.begin(), sums_.end(), 0.0);
-  caster_.cast(position, table_, values_.confidence, sums_.data(), &visible);
+  caster_.cast(position, table_, entry_.weight, sums_.data(), &visible);
   return bestWindow(sums_, options_.yaw_window, travel_yaw);
 }
 
@@ -103,7 +94,7 @@ void GainEvaluator::cast(const Eigen::Vector3d& position, ViewCast& cast) {
   cast.position = position;
   cast.revision = map_.revision();
   cast.sums.assign(sums_.size(), 0.0);
-  caster_.cast(position, table_, values_.confidence, cast.sums.data(), nullptr, &cast.cells);
+  caster_.cast(position, table_, entry_.weight, cast.sums.data(), nullptr, &cast.cells);
 }
 
 bool GainEvaluator::reuse(ViewCast& cast, const Eigen::Vector3d& position) {
@@ -114,7 +105,7 @@ bool GainEvaluator::reuse(ViewCast& cast, const Eigen::Vector3d& position) {
   const bool same = !changes.changedSince(cast.revision, changed_, cast.cells.all) ||
                     (nothing && !changes.changedSince(cast.revision, revealing_, cast.cells.all) &&
                      !changes.changedSince(cast.revision, blocking_, cast.cells.coarse)) ||
-                    (nothing && caster_.castsNothing(position, table_, values_.confidence,
+                    (nothing && caster_.castsNothing(position, table_, entry_.weight,
                                                      changes.cellsChangedSince(cast.revision, changed_, cast.cells.all),
                                                      cast.cells));
   // The cells listed hold what a cast now reads (the finest rays may stop earlier).

@@ -99,14 +99,14 @@ bool RayCaster::inView(const Eigen::Vector3d& d) const {
          d.z() * d.z() <= tan_half_vfov_ * tan_half_vfov_ * (d.x() * d.x() + d.y() * d.y());
 }
 
-void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+void RayCaster::cast(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight, double* section_sums,
                      std::vector<VisibleVoxel>* visible, CellsRead* cells) {
   if (visible) visible->clear();
   if (cells) {
     cells->all.clear();
     cells->coarse.clear();
   }
-  walkRays(origin, value, confidence, section_sums, visible, cells, nullptr);
+  walkRays(origin, value, gain_weight, section_sums, visible, cells, nullptr);
 }
 
 void RayCaster::markNear(const Eigen::Vector3d& origin, const std::vector<MapChanges::BlockCells>& changed) {
@@ -149,7 +149,7 @@ void RayCaster::markNear(const Eigen::Vector3d& origin, const std::vector<MapCha
       }
 }
 
-bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, bool confidence,
+bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight,
                              const std::vector<MapChanges::BlockCells>& changed, CellsRead& cells) {
   if (walked_.near.empty()) {
     for (const Level& level : levels_) walked_.near.emplace_back(static_cast<size_t>(level.azimuths) * level.elevations);
@@ -176,10 +176,10 @@ bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, 
         near[static_cast<size_t>(e / 2) * level.azimuths + static_cast<size_t>(a / 2)] |=
             walked_.near[static_cast<size_t>(k) + 1][static_cast<size_t>(e) * finer.azimuths + static_cast<size_t>(a)];
   }
-  return walkRays(origin, value, confidence, nullptr, nullptr, &cells, &walked_);
+  return walkRays(origin, value, gain_weight, nullptr, nullptr, &cells, &walked_);
 }
 
-bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight, double* section_sums,
                          std::vector<VisibleVoxel>* visible, CellsRead* cells, const Walked* walked) {
   if (!map_.containsPoint(origin)) return true;
   if (++cast_id_ == 0) {  // wrapped: forget all stamps
@@ -330,7 +330,7 @@ bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, bool
           const double weight = dense ? 1.0 : area * (t_next - t) / v3;
           section = sectionOf(c.x(), c.y(), section);
           double contribution = weight * value[code];
-          if (confidence) contribution *= std::abs(0.5 - static_cast<double>(probabilities[idx]));
+          if (gain_weight) contribution *= gain_weight(probabilities[idx]);
           if (walked) {
             if (contribution != 0.0) return false;
           } else {

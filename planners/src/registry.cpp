@@ -1,5 +1,7 @@
 #include "scx/planners/registry.h"
 
+#include <cmath>
+
 #include "scx/core/error.h"
 #include "scx/core/registry.h"
 #include "ceres_backend.h"
@@ -11,13 +13,27 @@
 namespace scx::planners {
 namespace {
 
-// Gains of Sec. IV-F: values on (S, P occupied, P free, elsewhere), confidence weighting.
+// The voxel sets of Sec. IV-F: S, measured by the sensor; P, predicted (occupied or free above the
+// confidence cut-offs) and not measured; the rest is unknown in both layers.
+bool measured(uint8_t code) { return codeSource(code) == core::Source::Measured; }
+bool predicted(uint8_t code) {
+  return codeSource(code) == core::Source::Predicted && codeState(code) != core::VoxelState::Unknown;
+}
+
+float explorationValue(uint8_t code) { return measured(code) ? 0.0f : 1.0f; }
+float predictedValue(uint8_t code) { return predicted(code) ? 1.0f : 0.0f; }
+float hybridValue(uint8_t code) { return predicted(code) ? 2.0f : measured(code) ? 0.0f : 1.0f; }
+float predictedOccupiedValue(uint8_t code) {
+  return predicted(code) && codeState(code) == core::VoxelState::Occupied ? 1.0f : 0.0f;
+}
+double confidenceWeight(float probability) { return std::abs(0.5 - static_cast<double>(probability)); }
+
 const GainEntry kGains[] = {
-    {"exp", {0.0f, 1.0f, 1.0f, 1.0f, false}},     // eq:gain_exploration
-    {"sc", {0.0f, 1.0f, 1.0f, 0.0f, false}},      // eq:gain_sc
-    {"hybrid", {0.0f, 2.0f, 2.0f, 1.0f, false}},  // eq:gain_hybrid
-    {"occ", {0.0f, 1.0f, 0.0f, 0.0f, false}},     // eq:gain_occ
-    {"conf", {0.0f, 1.0f, 1.0f, 0.0f, true}},     // eq:gain_conf
+    {"exp", explorationValue, nullptr},           // eq:gain_exploration
+    {"sc", predictedValue, nullptr},              // eq:gain_sc
+    {"hybrid", hybridValue, nullptr},             // eq:gain_hybrid
+    {"occ", predictedOccupiedValue, nullptr},     // eq:gain_occ
+    {"conf", predictedValue, confidenceWeight},   // eq:gain_conf
 };
 
 const RayCastingModeEntry kRayCastingModes[] = {

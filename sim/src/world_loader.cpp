@@ -18,6 +18,7 @@
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
 #include "scx/sim/building.h"
+#include "world_file.h"
 
 namespace scx::sim {
 namespace {
@@ -27,14 +28,7 @@ constexpr double kAutoStartHeight = 1.2;  // [m] above the lowest geometry
 // out, the ground-truth grid would grow to include it and the mission would fly nowhere.
 constexpr double kStartMargin = 2.0;
 
-uint8_t classOf(core::ConfigNode& node, const std::string& fallback) {
-  std::string name = fallback;
-  node.get("class", name);
-  const auto label = core::classFromName(name, node.pathOf("class"));
-  if (label == core::SemanticClass::Empty)
-    throw Error(node.pathOf("class") + ": 'empty' is free space, not a class of geometry");
-  return static_cast<uint8_t>(label);
-}
+uint8_t classOf(const std::string& name) { return static_cast<uint8_t>(core::classFromName(name, "class")); }
 
 // The file's bytes, refused beyond limits.max_file_bytes before they are read.
 std::vector<uint8_t> readWorldBytes(const std::string& path, const WorldLimits& limits) {
@@ -153,60 +147,32 @@ void requireStartInside(const World& world, const std::string& key) {
                 std::to_string(world.bounds().max().z()) + "] m (grown by " + std::to_string(kStartMargin) + " m)");
 }
 
-double unitScale(core::ConfigNode& node, const std::string& path) {
-  if (!node.has("units")) throw Error(path + ": world file has no 'units' (one of m, cm, mm)");
-  std::string units;
-  node.getChoice("units", units, {"m", "cm", "mm"});
-  return units == "m" ? 1.0 : units == "cm" ? 0.01 : 0.001;
-}
-
-Opening::Kind openingKind(core::ConfigNode& node) {
-  std::string kind = "doorway";
-  node.getChoice("kind", kind, {"doorway", "closed_door", "window"});
-  return kind == "doorway" ? Opening::Kind::Doorway
-                           : kind == "window" ? Opening::Kind::Window : Opening::Kind::ClosedDoor;
-}
-
-Opening readOpening(core::ConfigNode node, double s) {
+Opening openingOf(const world_file::Opening& e, double s) {
   Opening o;
-  o.kind = openingKind(node);
-  if (!node.has("from") || !node.has("to")) throw Error(node.path() + ": an opening needs 'from' and 'to'");
-  node.get("from", o.from);
-  node.get("to", o.to);
-  o.top = o.kind == Opening::Kind::Window ? 2.0 / s : 2.1 / s;
-  o.bottom = o.kind == Opening::Kind::Window ? 0.9 / s : 0.0;
-  node.get("bottom", o.bottom);
-  node.get("top", o.top);
-  node.finish();
-  o.from *= s;
-  o.to *= s;
-  o.bottom *= s;
-  o.top *= s;
+  o.kind = e.kind == "doorway" ? Opening::Kind::Doorway : e.kind == "window" ? Opening::Kind::Window
+                                                                             : Opening::Kind::ClosedDoor;
+  const bool window = o.kind == Opening::Kind::Window;
+  o.from = *e.from * s;
+  o.to = *e.to * s;
+  o.bottom = e.bottom.value_or(window ? 0.9 / s : 0.0) * s;
+  o.top = e.top.value_or(window ? 2.0 / s : 2.1 / s) * s;
   return o;
 }
 
 // A room: floor slab below z = 0, ceiling slab above its height, four walls on its rectangle (wall
 // centre lines on the rectangle), openings given per side.
-void readRoom(core::ConfigNode node, double s, World& world) {
-  Eigen::Vector2d lo, hi;
-  if (!node.has("min") || !node.has("max")) throw Error(node.path() + ": a room needs 'min' and 'max'");
-  node.get("min", lo);
-  node.get("max", hi);
-  lo *= s;
-  hi *= s;
-  if (!(hi.array() > lo.array()).all()) throw Error(node.path() + ": max must exceed min");
-  double height = 2.6 / s, thickness = 0.15 / s;
-  node.get("height", height);
-  node.get("wall_thickness", thickness);
-  height *= s;
-  thickness *= s;
+void addRoom(const world_file::Room& room, double s, const std::string& path, World& world) {
+  const Eigen::Vector2d lo = *room.min * s, hi = *room.max * s;
+  if (!(hi.array() > lo.array()).all()) throw Error(path + ": max must exceed min");
+  const double height = room.height.value_or(2.6 / s) * s;
+  const double thickness = room.wall_thickness.value_or(0.15 / s) * s;
   const double m = 0.5 * thickness;
   world.boxes.push_back({Eigen::Vector3d(lo.x() - m, lo.y() - m, -0.1), Eigen::Vector3d(hi.x() + m, hi.y() + m, 0.0),
                          static_cast<uint8_t>(core::SemanticClass::Floor)});
   world.boxes.push_back({Eigen::Vector3d(lo.x() - m, lo.y() - m, height),
                          Eigen::Vector3d(hi.x() + m, hi.y() + m, height + 0.1),
                          static_cast<uint8_t>(core::SemanticClass::Ceiling)});
-  const char* sides[4] = {"south", "east", "north", "west"};
+  const std::vector<std::string>& sides = world_file::RoomOpening::sides();  // south, east, north, west
   Wall walls[4];
   walls[0].start = lo, walls[0].end = {hi.x(), lo.y()};
   walls[1].start = {hi.x(), lo.y()}, walls[1].end = hi;
@@ -216,114 +182,75 @@ void readRoom(core::ConfigNode node, double s, World& world) {
     w.thickness = thickness;
     w.height = height;
   }
-  for (core::ConfigNode o : node.children("openings")) {
-    std::string side = "south";
-    o.getChoice("side", side, {"south", "east", "north", "west"});
-    const int k = side == "south" ? 0 : side == "east" ? 1 : side == "north" ? 2 : 3;
-    walls[k].openings.push_back(readOpening(o, s));
+  for (const auto& o : room.openings) {
+    const size_t k = static_cast<size_t>(std::find(sides.begin(), sides.end(), o.side) - sides.begin());
+    walls[k].openings.push_back(openingOf(o.opening, s));
   }
-  node.finish();
-  for (int k = 0; k < 4; ++k) addWall(world, walls[k], node.path() + "." + sides[k] + " wall");
+  for (size_t k = 0; k < 4; ++k) addWall(world, walls[k], path + "." + sides[k] + " wall");
 }
 
 World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
   const std::vector<uint8_t> bytes = readWorldBytes(path, limits);
   const YAML::Node root = core::parseYaml(std::string(bytes.begin(), bytes.end()), path);
   if (!root || root.IsNull()) throw Error(path + ": world file is empty");
-  core::ConfigNode node(root, "");
-  const double s = unitScale(node, path);
+  world_file::File file;
+  file.name = std::filesystem::path(path).stem().string();
+  file.read(core::ConfigNode(root, ""));
+  file.validate("");
+  const double s = file.scale();
   const std::string dir = std::filesystem::path(path).parent_path().string();
   auto resolve = [&](const std::string& f) {
     return std::filesystem::path(f).is_absolute() || dir.empty() ? f : dir + "/" + f;
   };
+  const auto element = [](const char* list, size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; };
   World world;
   world.limits = limits;
-  world.name = std::filesystem::path(path).stem().string();
-  node.get("name", world.name);
-  for (core::ConfigNode r : node.children("rooms")) readRoom(r, s, world);
-  for (core::ConfigNode w : node.children("walls")) {
+  world.name = file.name;
+  for (size_t i = 0; i < file.rooms.size(); ++i) addRoom(file.rooms[i], s, element("rooms", i), world);
+  for (size_t i = 0; i < file.walls.size(); ++i) {
+    const world_file::Wall& w = file.walls[i];
     Wall wall;
-    if (!w.has("from") || !w.has("to")) throw Error(w.path() + ": a wall needs 'from' and 'to'");
-    w.get("from", wall.start);
-    w.get("to", wall.end);
-    wall.thickness = 0.15 / s;
-    wall.height = 2.6 / s;
-    w.get("thickness", wall.thickness);
-    w.get("height", wall.height);
-    w.get("z_min", wall.z_min);
-    wall.start *= s;
-    wall.end *= s;
-    wall.thickness *= s;
-    wall.height *= s;
-    wall.z_min *= s;
-    for (core::ConfigNode o : w.children("openings")) wall.openings.push_back(readOpening(o, s));
-    w.finish();
-    addWall(world, wall, w.path());
+    wall.start = *w.from * s;
+    wall.end = *w.to * s;
+    wall.thickness = w.thickness.value_or(0.15 / s) * s;
+    wall.height = w.height.value_or(2.6 / s) * s;
+    wall.z_min = w.z_min * s;
+    for (const auto& o : w.openings) wall.openings.push_back(openingOf(o, s));
+    addWall(world, wall, element("walls", i));
   }
-  for (core::ConfigNode b : node.children("boxes")) {
-    Box box;
-    if (!b.has("min") || !b.has("max")) throw Error(b.path() + ": a box needs 'min' and 'max'");
-    b.get("min", box.min);
-    b.get("max", box.max);
-    box.min *= s;
-    box.max *= s;
-    box.label = classOf(b, "furniture");
-    b.finish();
-    if (!(box.max.array() > box.min.array()).all()) throw Error(b.path() + ": max must exceed min");
+  for (size_t i = 0; i < file.boxes.size(); ++i) {
+    const world_file::Box& b = file.boxes[i];
+    const Box box{*b.min * s, *b.max * s, classOf(b.class_name)};
+    if (!(box.max.array() > box.min.array()).all()) throw Error(element("boxes", i) + ": max must exceed min");
     world.boxes.push_back(box);
   }
-  for (core::ConfigNode c : node.children("cylinders")) {
+  for (const auto& c : file.cylinders) {
     Cylinder cyl;
-    Eigen::Vector2d z;
-    if (!c.has("center") || !c.has("radius") || !c.has("z"))
-      throw Error(c.path() + ": a cylinder needs 'center', 'radius' and 'z' [bottom, top]");
-    c.get("center", cyl.center);
-    c.get("radius", cyl.radius);
-    c.get("z", z);
-    cyl.center *= s;
-    cyl.radius *= s;
-    cyl.z_min = z.x() * s;
-    cyl.z_max = z.y() * s;
-    cyl.label = classOf(c, "objects");
-    c.finish();
-    if (!(cyl.radius > 0) || !(cyl.z_max > cyl.z_min)) throw Error(c.path() + ": needs radius > 0 and z top > bottom");
+    cyl.center = *c.center * s;
+    cyl.radius = *c.radius * s;
+    cyl.z_min = c.z->x() * s;
+    cyl.z_max = c.z->y() * s;
+    cyl.label = classOf(c.class_name);
     world.cylinders.push_back(cyl);
   }
-  for (core::ConfigNode m : node.children("meshes")) {
-    std::string file;
-    m.get("file", file);
-    if (file.empty()) throw Error(m.path() + ": a mesh needs 'file'");
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    m.get("offset", offset);
-    const uint8_t label = classOf(m, "objects");
-    m.finish();
-    world.meshes.push_back(loadMesh(resolve(file), s, offset * s, label, limits));
-  }
-  for (core::ConfigNode c : node.children("point_clouds")) {
-    std::string file;
-    double inflation = 0.0, resolution = 0.1 / s;
-    c.get("file", file);
-    if (file.empty()) throw Error(c.path() + ": a point cloud needs 'file'");
-    const bool given = c.has("inflation");
-    c.get("inflation", inflation);
-    c.get("resolution", resolution);
-    const uint8_t label = classOf(c, "objects");
-    c.finish();
-    if (!(inflation >= 0) || !(resolution > 0) || !std::isfinite(resolution))
-      throw Error(c.path() + ": needs inflation >= 0 and a finite resolution > 0");
-    if (inflation * s > limits.max_inflation)
-      throw Error(c.pathOf("inflation") + ": " + std::to_string(inflation * s) + " m exceeds " +
+  for (const auto& m : file.meshes)
+    world.meshes.push_back(loadMesh(resolve(m.file), s, m.offset * s, classOf(m.class_name), limits));
+  for (size_t i = 0; i < file.point_clouds.size(); ++i) {
+    const world_file::PointCloud& c = file.point_clouds[i];
+    const double inflation = c.inflation.value_or(0.0) * s;
+    if (inflation > limits.max_inflation)
+      throw Error(element("point_clouds", i) + ".inflation: " + std::to_string(inflation) + " m exceeds " +
                   limitKey("max_inflation") + " = " + std::to_string(limits.max_inflation) + " m");
-    world.clouds.push_back(loadCloud(resolve(file), s, given ? std::optional<double>(inflation * s) : std::nullopt,
-                                     resolution * s, label, limits));
+    world.clouds.push_back(loadCloud(resolve(c.file), s, c.inflation ? std::optional<double>(inflation) : std::nullopt,
+                                     c.resolution.value_or(0.1 / s) * s, classOf(c.class_name), limits));
   }
-  const bool has_start = node.has("start");
-  node.get("start", world.start);
-  world.start *= s;
-  node.finish();
   if (world.empty()) throw Error(path + ": world has no geometry");
-  if (has_start) requireStartInside(world, path + ": start");
-  else world.start = automaticStart(world);
+  if (file.start) {
+    world.start = *file.start * s;
+    requireStartInside(world, path + ": start");
+  } else {
+    world.start = automaticStart(world);
+  }
   return world;
 }
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "benchmark_map.h"
+#include "trajectory_checks.h"
 #include "scx/core/rng.h"
 #include "../../planners/src/ceres_backend.h"
 #include "scx/planners/ompl_space.h"
@@ -24,6 +25,11 @@ using scx::planners::PlanningMap;
 
 namespace {
 
+using scx::test::after;
+using scx::test::atRest;
+using scx::test::expectWithinLimits;
+using scx::test::openMap;
+
 constexpr double kVoxel = 0.08;
 
 // Rest to rest over d with speed v and acceleration a.
@@ -32,34 +38,6 @@ double trapezoid(double d, double v, double a) { return d >= v * v / a ? d / v +
 double closedForm(const Waypoint& from, const Waypoint& to, const scx::dynamics::RampLimits& l) {
   return std::max(trapezoid((to.position - from.position).norm(), l.v_max, l.a_max),
                   trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), l.yaw_rate_max, l.yaw_accel_max));
-}
-
-TrajectoryPoint atRest(const Waypoint& w, double time) { return TrajectoryPoint::atRest(time, w.position, w.yaw); }
-
-// The path after its first waypoint (the start).
-std::vector<Waypoint> after(const std::vector<Waypoint>& path) { return {path.begin() + 1, path.end()}; }
-
-// The limits from the samples alone: speeds, and accelerations as finite differences.
-void expectWithinLimits(const std::vector<TrajectoryPoint>& s, const scx::dynamics::RampLimits& l) {
-  for (size_t i = 1; i < s.size(); ++i) {
-    const double dt = s[i].time - s[i - 1].time;
-    ASSERT_GT(dt, 0.0);
-    EXPECT_LE(s[i].velocity.norm(), l.v_max + 1e-9);
-    EXPECT_LE((s[i].velocity - s[i - 1].velocity).norm(), l.a_max * dt + 1e-6) << i;
-    EXPECT_LE(s[i - 1].acceleration.norm(), l.a_max + 1e-9) << i;
-    EXPECT_LE((s[i].position - s[i - 1].position).norm() / dt, l.v_max + 1e-9);
-    EXPECT_LE(std::abs(s[i].yaw_rate), l.yaw_rate_max + 1e-9);
-    EXPECT_LE(std::abs(s[i].yaw_rate - s[i - 1].yaw_rate), l.yaw_accel_max * dt + 1e-6) << i;
-  }
-}
-
-PlanningMap openMap(VoxelState state = VoxelState::Free, Source source = Source::Measured) {
-  scx::planners::PlanningBounds b;
-  b.min = {0.0, 0.0, 0.0};
-  b.max = {6.0, 6.0, 2.4};
-  PlanningMap map(b, kVoxel);
-  for (size_t i = 0; i < map.size(); ++i) map.set(map.voxelAt(i), state, source, 0.5f);
-  return map;
 }
 
 // The ceres back-end with the default options and limits, and a collision checker on an open map.

@@ -44,7 +44,7 @@ double trueViewGain(const Mission& mission, const planners::MapView& view, const
   double sum = 0.0;
   for (const auto& v : visible)
     if (((v.section - first) % n + n) % n < options.yaw_window)
-      sum += v.weight * planners::voxelValue(gain.values(), truth.code(v.index));
+      sum += v.weight * gain.entry().value(truth.code(v.index));
   return sum;
 }
 

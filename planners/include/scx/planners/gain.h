@@ -30,8 +30,6 @@
 
 namespace scx::planners {
 
-// The class of a voxel code in a VoxelValues, e.g. for brute-force checks.
-float voxelValue(const VoxelValues& values, VoxelCode code);
 
 struct ViewGain {
   double gain = 0.0;
@@ -89,7 +87,7 @@ class GainEvaluator {
   GainEvaluator(const PlanningMap& map, const GainOptions& options);
 
   const GainOptions& options() const { return options_; }
-  const VoxelValues& values() const { return values_; }
+  const GainEntry& entry() const { return entry_; }
   // The yaw-optimised gain at `position`; travel_yaw breaks ties between equal windows.
   ViewGain evaluate(const Eigen::Vector3d& position, double travel_yaw);
   // The same, recording the visible voxels of the whole circle.
@@ -117,7 +115,7 @@ class GainEvaluator {
  private:
   const PlanningMap& map_;
   GainOptions options_;
-  VoxelValues values_;
+  const GainEntry& entry_;
   float table_[kVoxelCodes];
   // Code changes (and for `conf`, probability changes) as reuse() tells them apart: of value or
   // blocking; to a value or from blocking; to blocking.

@@ -32,6 +32,9 @@
 
 namespace scx::planners {
 
+// A gain's weight of a voxel by its fused occupancy probability (GainEntry::weight); null: none.
+using GainWeight = double (*)(float probability);
+
 struct RayCastingOptions : core::Options<RayCastingOptions> {
   // Below this many voxels apart, rays would only multiply the work (a voxel is counted once anyway).
   static constexpr double kMinRaySpacing = 0.25;
@@ -83,17 +86,17 @@ class RayCaster {
   // Whether a voxel of this code stops a ray (and is itself the last voxel it sees).
   bool blocks(VoxelCode code) const { return blocks_[code]; }
 
-  // Casts from `origin`, adding weight * value[code] (times |0.5 - p| where `confidence`) of every
+  // Casts from `origin`, adding weight * value[code] (times gain_weight(p) where one is given) of every
   // visible voxel to section_sums[section]; records the visible voxels in `visible` and the cells
   // the rays read in `cells` where they are non-null.
-  void cast(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+  void cast(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight, double* section_sums,
             std::vector<VisibleVoxel>* visible, CellsRead* cells = nullptr);
   // Whether a cast from `origin` adds nothing, given a cast from there that added nothing and read
   // the cells `cells` lists, and the cells of those whose voxels changed since (`changed`): it walks
   // only the rays whose directions a changed cell's cone of directions holds, with those of their
   // ancestors and, where a walk read a changed cell, of their descendants; the others walk as they
   // did, through voxels worth nothing. The cells the walks read are added to `cells`.
-  bool castsNothing(const Eigen::Vector3d& origin, const float* value, bool confidence,
+  bool castsNothing(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight,
                     const std::vector<MapChanges::BlockCells>& changed, CellsRead& cells);
 
   size_t raysCast() const { return rays_cast_; }
@@ -120,7 +123,7 @@ class RayCaster {
   };
   // Both casts: a full one where `walked` is null; else castsNothing's, false at the first voxel
   // that adds something.
-  bool walkRays(const Eigen::Vector3d& origin, const float* value, bool confidence, double* section_sums,
+  bool walkRays(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight, double* section_sums,
                 std::vector<VisibleVoxel>* visible, CellsRead* cells, const Walked* walked);
   // Marks in walked_.near the directions of the changed cells, seen from `origin`.
   void markNear(const Eigen::Vector3d& origin, const std::vector<MapChanges::BlockCells>& changed);

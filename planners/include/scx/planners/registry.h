@@ -3,6 +3,7 @@
 // ray casting or collision mode, a trajectory back-end or a planner kind is one line there. Plain
 // constant arrays looked up by name (no static-initialiser registration); an unknown name is an
 // scx::Error naming the config path and the names that exist.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,19 +20,12 @@ struct ExplorationPlannerOptions;
 struct PlannerContext;
 class PlannerBackend;
 
-// The value of a voxel for a gain, by its class (gain.h); confidence-weighted gains multiply it by
-// |0.5 - p(v)|.
-struct VoxelValues {
-  float measured = 0.0f;
-  float predicted_occupied = 0.0f;
-  float predicted_free = 0.0f;
-  float other = 0.0f;  // unknown in both layers, or predicted below the confidence cut-offs
-  bool confidence = false;
-};
-
+// A gain (gain.h): a voxel's value I(v) as a function of its state and source (its VoxelCode,
+// map_changes.h), times a function of its fused occupancy probability where `weight` is set.
 struct GainEntry {
   const char* name;
-  VoxelValues values;
+  float (*value)(uint8_t code);
+  double (*weight)(float probability);  // null: the value alone
 };
 struct RayCastingModeEntry {
   const char* name;
