@@ -53,7 +53,7 @@ struct Planner {
     checker.setRobotPosition(r.robot.position);
     si = scx::planners::makeSpaceInformation(options.bounds, rng, checker);
     frontier = std::make_unique<scx::planners::FrontierPlanner>(
-        scx::planners::PlannerContext{options, *r.map, checker, gain, rng, si});
+        scx::planners::PlannerContext{options, *r.map, checker, gain, rng, si, "planner.frontier"});
     frontier->mapChanged(r.robot.position, INFINITY);
     frontier->spend(1 << 30);
   }

@@ -69,7 +69,7 @@ void BM_PlannerIteration(benchmark::State& state) {
   scx::planners::GainEvaluator gain(map, options.gain);
   scx::core::Rng rng(11);
   auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
-  scx::planners::NbvPlanner planner(si, checker, options.tree, gain, options.limits, rng);
+  scx::planners::NbvPlanner planner(si, checker, options.tree, gain, options.limits, rng, "planner.tree");
   planner.setup();
   constexpr size_t kNodes = 60;
   size_t expansions = 0, attempts = 0;

@@ -80,7 +80,7 @@ void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
   checker_->setRobotPosition(state.position);
   gain_ = std::make_unique<GainEvaluator>(*map_, options_.gain);
   si_ = makeSpaceInformation(options_.bounds, rng_, *checker_);
-  backend_ = entry_.make({options_, *map_, *checker_, *gain_, rng_, si_});
+  backend_ = entry_.make({options_, *map_, *checker_, *gain_, rng_, si_, std::string("planner.") + entry_.options});
   backend_->mapChanged(state.position, std::numeric_limits<double>::infinity());
   backend_->start({state.position, state.yaw});
 }

@@ -43,6 +43,7 @@ double heading(const Eigen::Vector3d& d, double otherwise) {
 
 FrontierPlanner::FrontierPlanner(const PlannerContext& c)
     : options_(c.options),
+      section_(c.section),
       o_(c.options.frontier),
       map_(c.map),
       checker_(c.checker),
@@ -60,7 +61,7 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
       seen_distance_(c.map.size(), std::numeric_limits<float>::quiet_NaN()),
       all_changes_{c.map.changes().track(transitionsBetween(everyCodeItsOwnClass())), false, true},
       block_seen_(c.map.changes().blockCount(), kNeverLooked) {
-  o_.validate("planner.frontier");
+  o_.validate(section_);
   tour_checker_.setRobotPosition(kNowhere);
 }
 
@@ -747,7 +748,7 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
 std::map<std::string, std::string> FrontierPlanner::parameters() const { return core::optionValues(o_); }
 
 void FrontierPlanner::setParameter(const std::string& name, const std::string& value) {
-  core::setOption(o_, name, value, "planner.frontier");
+  core::setOption(o_, name, value, section_);
   paths_.configure(o_.path_resolution, o_.max_path_cells);
   tour_paths_.configure(o_.tour_path_resolution, o_.max_path_cells, o_.max_detour);
   pair_cost_.clear();

@@ -107,6 +107,7 @@ class FrontierPlanner final : public PlannerBackend {
   size_t refine(const std::vector<int>& tour, const std::vector<std::vector<double>>& first_costs) const;
 
   const ExplorationPlannerOptions& options_;
+  std::string section_;  // where o_ comes from ("planner.frontier"), for errors
   FrontierOptions o_;
   const PlanningMap& map_;
   const CollisionChecker& checker_;

@@ -32,7 +32,7 @@ GridPathFinder::GridPathFinder(const PlanningMap& map, const CollisionChecker& c
 }
 
 void GridPathFinder::configure(double resolution, int max_expansions, double max_detour) {
-  core::require(resolution > 0.0, "planner.frontier.path_resolution", "must be positive");
+  core::require(resolution > 0.0, "grid path finder", "the resolution must be positive");
   resolution_ = resolution;
   max_expansions_ = max_expansions;
   max_detour_ = max_detour;

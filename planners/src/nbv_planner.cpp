@@ -23,9 +23,9 @@ void NbvPlannerOptions::check(const std::string& path) const {
 
 NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
                        const NbvPlannerOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
-                       core::Rng& rng)
-    : ob::Planner(si, "NbvTree"), checker_(checker), options_(options), gain_(gain), limits_(limits), rng_(rng) {
-  options.validate("planner.tree");
+                       core::Rng& rng, const std::string& section)
+    : ob::Planner(si, "NbvTree"), checker_(checker), options_(options), section_(section), gain_(gain), limits_(limits), rng_(rng) {
+  options.validate(section);
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
   nn_.setDistanceFunction([this](const int& a, const int& b) {
@@ -37,7 +37,7 @@ NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const CollisionChecker
   for (const core::OptionInfo& info : core::describeOptions(options_)) {
     const std::string key = info.key;
     params_.declareParam<std::string>(
-        key, [this, key](const std::string& text) { core::setOption(options_, key, text, "planner.tree"); },
+        key, [this, key](const std::string& text) { core::setOption(options_, key, text, section_); },
         [this, key] { return core::optionValues(options_).at(key); });
     if (!info.range.suggestion().empty()) params_[key].setRangeSuggestion(info.range.suggestion());
   }

@@ -53,7 +53,7 @@ class NbvPlanner : public ompl::base::Planner {
   // map) must outlive the planner; the checker crops extensions (crop_segments).
   NbvPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionChecker& checker,
              const NbvPlannerOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
-             core::Rng& rng);
+             core::Rng& rng, const std::string& section);
   ~NbvPlanner() override;
 
   // Expands until ptc says stop (each check of ptc is one sampling attempt away from the last).
@@ -125,6 +125,7 @@ class NbvPlanner : public ompl::base::Planner {
 
   const CollisionChecker& checker_;
   NbvPlannerOptions options_;
+  std::string section_;  // where the options come from ("planner.tree"), for errors
   GainEvaluator& gain_;
   dynamics::RampLimits limits_;
   core::Rng& rng_;

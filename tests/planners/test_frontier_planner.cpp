@@ -58,7 +58,7 @@ struct Rig {
     options.gain.ray_casting.ray_spacing = 1.0;
     gain = std::make_unique<scx::planners::GainEvaluator>(map, options.gain);
     si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
-    planner = std::make_unique<FrontierPlanner>(scx::planners::PlannerContext{options, map, checker, *gain, rng, si});
+    planner = std::make_unique<FrontierPlanner>(scx::planners::PlannerContext{options, map, checker, *gain, rng, si, "planner.frontier"});
   }
   static scx::planners::CollisionOptions collision(const std::string& mode) {
     scx::planners::CollisionOptions o;

@@ -47,7 +47,7 @@ struct Planner {
         gain(map, scx::test::fittedGain()),
         rng(3),
         si(scx::planners::makeSpaceInformation(map.bounds(), rng, checker)),
-        nbv(si, checker, options, gain, limits, rng) {
+        nbv(si, checker, options, gain, limits, rng, "planner.tree") {
     nbv.setup();
   }
   // A tree planted at `start` after `attempts` sampling attempts.

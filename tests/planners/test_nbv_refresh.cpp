@@ -48,7 +48,7 @@ struct Rig {
         reference_gain(map, g),
         rng(3),
         si(scx::planners::makeSpaceInformation(map.bounds(), rng, checker)),
-        nbv(si, checker, o, gain, limits, rng) {
+        nbv(si, checker, o, gain, limits, rng, "planner.tree") {
     nbv.setup();
   }
   void moveRobot(const Eigen::Vector3d& p) {

@@ -66,7 +66,7 @@ TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
   scx::core::Rng rng(5);
   auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
   const scx::dynamics::RampLimits limits;
-  scx::planners::NbvPlanner planner(si, checker, scx::planners::NbvPlannerOptions{}, gain, limits, rng);
+  scx::planners::NbvPlanner planner(si, checker, scx::planners::NbvPlannerOptions{}, gain, limits, rng, "planner.tree");
   planner.setup();
   planner.reset({{3, 3, 1.2}, 0.0});
   planner.expand(300);

@@ -47,6 +47,7 @@ struct PlannerContext {
   GainEvaluator& gain;
   core::Rng& rng;
   ompl::base::SpaceInformationPtr si;  // R^3 x SO(2) on the checker (ompl_space.h)
+  std::string section;                 // the kind's options section ("planner.tree"), for errors
 };
 
 struct PlannerTarget {
