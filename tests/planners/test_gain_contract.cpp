@@ -3,7 +3,7 @@
 // weight by the fused probability) is covered without editing this file.
 //   - a voxel the sensor measured is worth nothing (every gain of Sec. IV-F counts what is not yet
 //     measured), and no voxel is worth less than nothing
-//   - a view over a measured map gains nothing; a view over predicted, unmeasured space gains
+//   - a view over a map of one voxel state gains exactly where the gain values that state
 //   - the gain is a pure function of the map and the position (the same view twice: the same gain)
 #include <gtest/gtest.h>
 
@@ -49,15 +49,25 @@ TEST_P(GainContract, MeasuredVoxelsAreWorthNothingAndNoVoxelLessThanNothing) {
   for (const float p : {0.0f, 0.2f, 0.5f, 0.9f, 1.0f}) EXPECT_GE(entry.weight(p), 0.0) << GetParam() << " p " << p;
 }
 
-TEST_P(GainContract, AMeasuredMapGainsNothingAndPredictedSpaceGains) {
+// A view over a map of one voxel state gains exactly where the gain values that state.
+TEST_P(GainContract, AViewGainsWhereItsVoxelsAreWorthSomething) {
+  const auto& entry = scx::planners::gainEntry(GetParam(), "gain");
   const Eigen::Vector3d position(3.0, 3.0, 1.2);
-  const PlanningMap measured = uniformMap(VoxelState::Free, Source::Measured, 0.5f);
-  EXPECT_EQ(evaluator(measured).evaluate(position, 0.0).gain, 0.0) << GetParam();
-  const PlanningMap predicted = uniformMap(VoxelState::Occupied, Source::Predicted, 0.9f);
-  GainEvaluator gain = evaluator(predicted);
-  const double g = gain.evaluate(position, 0.0).gain;
-  EXPECT_GT(g, 0.0) << GetParam();
-  EXPECT_EQ(gain.evaluate(position, 0.0).gain, g) << GetParam() << ": the same view gained differently";
+  const float probability = 0.9f;
+  // The answers a map gives: occupied or free, measured or predicted, or unknown in both layers.
+  const std::pair<VoxelState, Source> answers[] = {
+      {VoxelState::Occupied, Source::Measured},  {VoxelState::Free, Source::Measured},
+      {VoxelState::Occupied, Source::Predicted}, {VoxelState::Free, Source::Predicted},
+      {VoxelState::Unknown, Source::None}};
+  for (const auto& [state, source] : answers) {
+    const PlanningMap map = uniformMap(state, source, probability);
+    const double value =
+        entry.value(scx::planners::voxelCode(state, source)) * (entry.weight ? entry.weight(probability) : 1.0);
+    GainEvaluator gain = evaluator(map);
+    const double g = gain.evaluate(position, 0.0).gain;
+    EXPECT_EQ(g > 0.0, value > 0.0) << GetParam() << " state " << int(state) << " source " << int(source);
+    EXPECT_EQ(gain.evaluate(position, 0.0).gain, g) << GetParam() << ": the same view gained differently";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, GainContract, testing::ValuesIn(scx::planners::gainKinds()),
