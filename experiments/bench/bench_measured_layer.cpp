@@ -18,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include "scx/core/pose.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/maps/esdf.h"
 #include "scx/maps/octomap_layer.h"
 #include "scx/maps/tsdf_integrator.h"
@@ -28,7 +29,7 @@ namespace {
 
 using scx::core::DepthFrame;
 
-constexpr double kVoxel = 0.08;
+constexpr double kVoxel = scx::core::kVoxelSize;
 constexpr int kFrames = 16;
 
 // Rendered once per width and kept for every benchmark of the run.
@@ -42,7 +43,7 @@ const std::vector<DepthFrame>& recordedFrames(int width) {
     options.width = width;
     options.height = width * 3 / 4;
     options.hfov_deg = 90.0;
-    options.max_range = 5.0;
+    options.max_range = scx::core::kSensorRange;
     const scx::sim::DepthCamera camera(scene, options);
     for (int i = 0; i < kFrames; ++i)
       frames.push_back(camera.render(scx::core::cameraPose(world.start, i * 2.0 * M_PI / kFrames), 0.1 * i));

@@ -19,6 +19,7 @@
 #include "scx/core/depth_frame.h"
 #include "scx/core/ground_truth_grid.h"
 #include "scx/core/sc_prediction.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/learning/network_input.h"
 #include "scx/sim/depth_camera.h"
 #include "scx/sim/world_generator.h"
@@ -38,7 +39,7 @@ struct ViewSamplingOptions {
   double max_height = 2.0;      // [m]
   double min_pitch_deg = -5.0;  // [deg] positive looks down
   double max_pitch_deg = 15.0;  // [deg]
-  double clearance = 0.35;      // [m] free space around the camera (the collision radius)
+  double clearance = core::kCollisionRadius;  // [m] free space around the camera
   int max_tries = 2000;         // pose draws per view before the world is given up
 
   void validate(const std::string& path) const;
