@@ -75,7 +75,7 @@ std::vector<ConfigNode> ConfigNode::children(const std::string& key) {
   for (size_t i = 0; i < seq.size(); ++i) {
     YAML::Node element(YAML::NodeType::Map);
     resolved.push_back(element);
-    out.push_back(ConfigNode(seq[i], pathOf(key) + "[" + std::to_string(i) + "]", element));
+    out.push_back(ConfigNode(seq[i], elementPath(pathOf(key), i), element));
   }
   return out;
 }
@@ -104,12 +104,12 @@ void refuseDuplicateKeys(const YAML::Node& node, const std::string& file, const 
                 std::to_string(kMaxYamlDepth) + " levels");
   if (node.IsSequence())
     for (size_t i = 0; i < node.size(); ++i)
-      refuseDuplicateKeys(node[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+      refuseDuplicateKeys(node[i], file, elementPath(path, i), depth + 1);
   if (!node.IsMap()) return;
   std::set<std::string> seen;
   for (const auto& kv : node) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
-    const std::string at = path.empty() ? key : path + "." + key;
+    const std::string at = keyPath(path, key);
     if (!kv.first.IsScalar())
       throw Error(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + (path.empty() ? "a" : path + ": a") +
                   " key must be a plain scalar");
@@ -145,9 +145,9 @@ YAML::Node parseValue(const std::string& text, const std::string& assignment) {
 }
 
 void setPath(YAML::Node node, const std::vector<std::string>& keys, size_t i, const YAML::Node& value,
-             const std::string& assignment) {
+             const std::string& context) {
   if (node.IsDefined() && !node.IsNull() && !node.IsMap())
-    throw Error("--set " + assignment + ": '" + keys[i - 1] + "' is not a mapping");
+    throw Error(context + ": '" + keys[i - 1] + "' is not a mapping");
   if (i + 1 == keys.size()) {
     node[keys[i]] = value;
     return;
@@ -157,30 +157,38 @@ void setPath(YAML::Node node, const std::vector<std::string>& keys, size_t i, co
     node[keys[i]] = YAML::Node(YAML::NodeType::Map);
     next = node[keys[i]];
   }
-  setPath(next, keys, i + 1, value, assignment);
+  setPath(next, keys, i + 1, value, context);
 }
 
 }  // namespace
+
+std::string keyPath(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string elementPath(const std::string& list, size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+void setKeyPath(YAML::Node& root, const std::string& key, const YAML::Node& value, const std::string& context) {
+  std::vector<std::string> keys;
+  size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    keys.push_back(key.substr(start, dot - start));
+    if (keys.back().empty()) throw Error(context + ": empty key in '" + key + "'");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  setPath(root, keys, 0, value, context);
+}
 
 void applyOverride(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw Error("--set " + assignment + ": expected key.path=value");
-  std::vector<std::string> keys;
   const std::string path = assignment.substr(0, eq);
-  size_t start = 0;
-  while (true) {
-    const auto dot = path.find('.', start);
-    keys.push_back(path.substr(start, dot - start));
-    if (keys.back().empty()) throw Error("--set " + assignment + ": empty key in '" + path + "'");
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   std::string text = assignment.substr(eq + 1);
   // "x,y,z" without brackets is a list, for --set world.start=1,2,1.2 ({...} stays a mapping)
   if (text.find(',') != std::string::npos && text.front() != '[' && text.front() != '{') text = "[" + text + "]";
-  setPath(root, keys, 0, parseValue(text, assignment), assignment);
+  setKeyPath(root, path, parseValue(text, assignment), "--set " + assignment);
 }
 
 void convert(const YAML::Node& n, const std::string& path, double& out) {
@@ -205,13 +213,13 @@ void convert(const YAML::Node& n, const std::string& path, std::vector<double>& 
   if (!n.IsSequence()) throw Error(path + ": expected a list of numbers, got " + describe(n));
   out.clear();
   for (size_t i = 0; i < n.size(); ++i)
-    out.push_back(scalarAs<double>(n[i], path + "[" + std::to_string(i) + "]", "a number"));
+    out.push_back(scalarAs<double>(n[i], elementPath(path, i), "a number"));
 }
 void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out) {
   if (!n.IsSequence()) throw Error(path + ": expected a list of strings, got " + describe(n));
   out.clear();
   for (size_t i = 0; i < n.size(); ++i)
-    out.push_back(scalarAs<std::string>(n[i], path + "[" + std::to_string(i) + "]", "a string"));
+    out.push_back(scalarAs<std::string>(n[i], elementPath(path, i), "a string"));
 }
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out) {
   std::vector<double> v;
@@ -221,7 +229,7 @@ void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out)
 }
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3i& out) {
   if (!n.IsSequence() || n.size() != 3) throw Error(path + ": expected 3 integers, got " + describe(n));
-  for (int k = 0; k < 3; ++k) out[k] = scalarAs<int>(n[k], path + "[" + std::to_string(k) + "]", "an integer");
+  for (int k = 0; k < 3; ++k) out[k] = scalarAs<int>(n[k], elementPath(path, static_cast<size_t>(k)), "an integer");
 }
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out) {
   std::vector<double> v;

@@ -31,31 +31,16 @@ std::string choiceText(const std::vector<std::string>& choices) {
   return out;
 }
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-
 YAML::Node keyedValue(const std::string& key, const std::string& text, const std::string& path) {
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception&) {
-    throw Error(join(path, key) + ": cannot take the value '" + text + "'");
+    throw Error(keyPath(path, key) + ": cannot take the value '" + text + "'");
   }
   YAML::Node root(YAML::NodeType::Map);
-  YAML::Node node = root;
-  size_t begin = 0;
-  while (true) {
-    const size_t dot = key.find('.', begin);
-    const std::string part = key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
-    if (part.empty()) throw Error(join(path, key) + ": empty key");
-    if (dot == std::string::npos) {
-      node[part] = value;
-      return root;
-    }
-    YAML::Node next(YAML::NodeType::Map);
-    node[part] = next;
-    node.reset(next);
-    begin = dot + 1;
-  }
+  setKeyPath(root, key, value, keyPath(path, key));
+  return root;
 }
 
 }  // namespace detail

@@ -202,11 +202,10 @@ World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
   auto resolve = [&](const std::string& f) {
     return std::filesystem::path(f).is_absolute() || dir.empty() ? f : dir + "/" + f;
   };
-  const auto element = [](const char* list, size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; };
   World world;
   world.limits = limits;
   world.name = file.name;
-  for (size_t i = 0; i < file.rooms.size(); ++i) addRoom(file.rooms[i], s, element("rooms", i), world);
+  for (size_t i = 0; i < file.rooms.size(); ++i) addRoom(file.rooms[i], s, core::elementPath("rooms", i), world);
   for (size_t i = 0; i < file.walls.size(); ++i) {
     const world_file::Wall& w = file.walls[i];
     Wall wall;
@@ -216,12 +215,12 @@ World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
     wall.height = w.height.value_or(2.6 / s) * s;
     wall.z_min = w.z_min * s;
     for (const auto& o : w.openings) wall.openings.push_back(openingOf(o, s));
-    addWall(world, wall, element("walls", i));
+    addWall(world, wall, core::elementPath("walls", i));
   }
   for (size_t i = 0; i < file.boxes.size(); ++i) {
     const world_file::Box& b = file.boxes[i];
     const Box box{*b.min * s, *b.max * s, classOf(b.class_name)};
-    if (!(box.max.array() > box.min.array()).all()) throw Error(element("boxes", i) + ": max must exceed min");
+    if (!(box.max.array() > box.min.array()).all()) throw Error(core::elementPath("boxes", i) + ": max must exceed min");
     world.boxes.push_back(box);
   }
   for (const auto& c : file.cylinders) {
@@ -239,7 +238,7 @@ World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
     const world_file::PointCloud& c = file.point_clouds[i];
     const double inflation = c.inflation.value_or(0.0) * s;
     if (inflation > limits.max_inflation)
-      throw Error(element("point_clouds", i) + ".inflation: " + std::to_string(inflation) + " m exceeds " +
+      throw Error(core::elementPath("point_clouds", i) + ".inflation: " + std::to_string(inflation) + " m exceeds " +
                   limitKey("max_inflation") + " = " + std::to_string(limits.max_inflation) + " m");
     world.clouds.push_back(loadCloud(resolve(c.file), s, c.inflation ? std::optional<double>(inflation) : std::nullopt,
                                      c.resolution.value_or(0.1 / s) * s, classOf(c.class_name), limits));

@@ -22,12 +22,12 @@ void requireGroupName(const std::string& group, const std::string& path) {
 }
 
 void requireGroups(const std::vector<std::string>& groups, const std::string& path) {
-  for (size_t i = 0; i < groups.size(); ++i) requireGroupName(groups[i], path + "[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < groups.size(); ++i) requireGroupName(groups[i], core::elementPath(path, i));
 }
 
 void requireMetrics(const std::vector<std::string>& metrics, const std::string& path) {
   if (metrics.empty()) throw Error(path + ": a non-empty list of metrics is required");
-  for (size_t i = 0; i < metrics.size(); ++i) metricInfo(metrics[i], path + "[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < metrics.size(); ++i) metricInfo(metrics[i], core::elementPath(path, i));
 }
 
 // A mapping of group: value (labels, x), checked key by key.
@@ -193,7 +193,7 @@ ReportSpec readSpec(const YAML::Node& node, const std::string& path) {
   for (size_t i = 0; i < o.tables.size(); ++i) {
     const TableOptions& t = o.tables[i];
     TableSpec table;
-    table.path = fmt::format("{}.tables[{}]", path, i);
+    table.path = core::elementPath(core::keyPath(path, "tables"), i);
     table.kind = static_cast<TableSpec::Kind>(
         std::find(kTableKinds.begin(), kTableKinds.end(), t.kind) - kTableKinds.begin());
     table.title = t.title;
@@ -210,7 +210,7 @@ ReportSpec readSpec(const YAML::Node& node, const std::string& path) {
   for (size_t i = 0; i < o.figures.size(); ++i) {
     const FigureOptions& f = o.figures[i];
     FigureSpec figure;
-    figure.path = fmt::format("{}.figures[{}]", path, i);
+    figure.path = core::elementPath(core::keyPath(path, "figures"), i);
     figure.kind = f.kind == "curves" ? FigureSpec::Kind::Curves : FigureSpec::Kind::AtTimes;
     figure.name = f.name;
     figure.title = f.title;

@@ -47,7 +47,7 @@ std::string stemOf(const std::string& file) { return std::filesystem::path(file)
 // Every entry of a list of --set assignments is key=value.
 void requireAssignments(const std::vector<std::string>& list, const std::string& path) {
   for (size_t i = 0; i < list.size(); ++i)
-    if (list[i].find('=') == std::string::npos) throw Error(path + "[" + std::to_string(i) + "]: expected key=value");
+    if (list[i].find('=') == std::string::npos) throw Error(core::elementPath(path, i) + ": expected key=value");
 }
 
 // A list of --set assignments.
@@ -113,12 +113,12 @@ struct SweepFile : core::Options<SweepFile> {
     v.value("common", common, "", "--set assignments of every run, before the variant's and the world's");
   }
   void check(const std::string& path) const {
-    core::require(!scenarios.empty(), path + "scenarios", "a sweep needs a non-empty list of scenario files");
-    core::require(!seeds.empty() || seed_count >= 1, path + "seeds",
+    core::require(!scenarios.empty(), core::keyPath(path, "scenarios"), "a sweep needs a non-empty list of scenario files");
+    core::require(!seeds.empty() || seed_count >= 1, core::keyPath(path, "seeds"),
                   "give 'seeds' (a list) or 'seed_count' (>= 1)");
     for (const double seed : seeds)
-      core::require(seed >= 0 && seed == std::floor(seed), path + "seeds", "seeds are non-negative integers");
-    requireAssignments(common, path + "common");
+      core::require(seed >= 0 && seed == std::floor(seed), core::keyPath(path, "seeds"), "seeds are non-negative integers");
+    requireAssignments(common, core::keyPath(path, "common"));
   }
 };
 

@@ -18,6 +18,10 @@
 
 namespace scx::core {
 
+// The paths errors name: "<path>.<key>" ("<key>" at the root) and "<list>[<i>]".
+std::string keyPath(const std::string& path, const std::string& key);
+std::string elementPath(const std::string& list, size_t i);
+
 class ConfigNode {
  public:
   ConfigNode(YAML::Node node, std::string path);
@@ -41,7 +45,7 @@ class ConfigNode {
   // read otherwise (through yaml()) are copied as given.
   const YAML::Node& resolved() const { return resolved_; }
 
-  std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string pathOf(const std::string& key) const { return keyPath(path_, key); }
   const std::string& path() const { return path_; }
   const YAML::Node& yaml() const { return node_; }
 
@@ -60,6 +64,9 @@ YAML::Node parseYaml(const std::string& text, const std::string& file);
 YAML::Node loadYamlFile(const std::string& path);
 // Applies "a.b.c=value" (value parsed as YAML) to root, creating mappings as needed.
 void applyOverride(YAML::Node& root, const std::string& assignment);
+// Sets root[a][b][c] = value for the dotted key "a.b.c", creating mappings as needed; scx::Error
+// "<context>: ..." for an empty key or a key below a value that is no mapping.
+void setKeyPath(YAML::Node& root, const std::string& key, const YAML::Node& value, const std::string& context);
 
 // Conversions used by ConfigNode::get; declared here so every Options type shares them.
 void convert(const YAML::Node& n, const std::string& path, double& out);

@@ -15,7 +15,7 @@
 //
 // Reading from YAML (read), validation (validate: each field's range or choices, then check), the
 // resolved configuration (ConfigNode::resolved, summary.json's `config`), the listing of every key
-// with its default, range, unit and description (describeOptions, `scx options`), setting one field
+// with its default, range, unit and description (describeOptions, `scx config --keys`), setting one field
 // by name (setOption: a planner's setParameter) and OMPL's declareParam all walk that one list, so a
 // new option is one line and its default is its member initialiser.
 //
@@ -93,7 +93,7 @@ struct Range {
 // One key of an options struct, as the listing and the tests see it.
 struct OptionInfo {
   std::string key;      // dotted, relative to the struct ("ray_casting.range")
-  std::string type;     // number, integer, flag, text, choice, value, optional
+  std::string type;     // number, integer, flag, text, choice, value, optional, yaml, list
   std::string value;    // the current value as YAML (empty: an optional not given)
   std::string allowed;  // the interval or "a | b | c"; empty where anything of the type goes
   std::string unit;
@@ -133,9 +133,11 @@ std::string yamlText(const T& value) {
 }
 
 std::string choiceText(const std::vector<std::string>& choices);
-std::string join(const std::string& path, const std::string& key);
 // {a: {b: <text parsed as YAML>}} for the key "a.b"; scx::Error naming <path>.<key> when text is no YAML.
 YAML::Node keyedValue(const std::string& key, const std::string& text, const std::string& path);
+
+// A degrees field's value as written (the inverse is `deg * M_PI / 180.0`, as the reader applies).
+inline double degreesOf(double radians) { return radians * 180.0 / M_PI; }
 
 // A defined start value for an optional read (Eigen leaves T{} uninitialised).
 template <class T>
@@ -150,7 +152,7 @@ struct Reader {
   template <class T>
   void number(const char* name, T& field, const Range&, const char*, const char*) { node.get(name, field); }
   void degrees(const char* name, double& field, const Range&, const char*) {
-    double deg = field * 180.0 / M_PI;
+    double deg = degreesOf(field);
     node.get(name, deg);
     field = deg * M_PI / 180.0;
   }
@@ -218,15 +220,15 @@ struct Validator {
   template <class T>
   void number(const char* name, const T& field, const Range& range, const char* unit, const char*) {
     const double v = static_cast<double>(field);
-    require(range.contains(v), join(path, name), range.problem(unit) + ", got " + numberText(v));
+    require(range.contains(v), keyPath(path, name), range.problem(unit) + ", got " + numberText(v));
   }
   void degrees(const char* name, const double& field, const Range& range, const char* doc) {
-    number(name, field * 180.0 / M_PI, range, "deg", doc);
+    number(name, degreesOf(field), range, "deg", doc);
   }
   void flag(const char*, const bool&, const char*) {}
   void text(const char*, const std::string&, const char*) {}
   void choice(const char* name, const std::string& field, const std::vector<std::string>& choices, const char*) {
-    requireChoice(field, choices, join(path, name));
+    requireChoice(field, choices, keyPath(path, name));
   }
   template <class Apply>
   void preset(const char* name, const std::string& field, const std::vector<std::string>& choices, Apply,
@@ -242,7 +244,7 @@ struct Validator {
       number(name, *field, range, unit, "");
     } else {
       for (Eigen::Index k = 0; k < field->size(); ++k)
-        require(range.contains((*field)[k]), join(path, name), range.problem(unit) + " in every component");
+        require(range.contains((*field)[k]), keyPath(path, name), range.problem(unit) + " in every component");
     }
   }
   void yaml(const char*, const YAML::Node&, const char*) {}
@@ -267,7 +269,7 @@ struct Lister {
                    doc, range});
   }
   void degrees(const char* name, const double& field, const Range& range, const char* doc) {
-    number(name, field * 180.0 / M_PI, range, "deg", doc);
+    number(name, degreesOf(field), range, "deg", doc);
   }
   void flag(const char* name, const bool& field, const char* doc) {
     out.push_back({prefix + name, "flag", yamlText(field), "", "", doc, {}});
@@ -342,17 +344,17 @@ void validateOptions(const O& o, const std::string& path) {
 
 template <class S>
 void detail::Validator::list(const char* name, const std::vector<S>& field, const char*) {
-  for (size_t i = 0; i < field.size(); ++i) validateOptions(field[i], join(path, name) + "[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < field.size(); ++i) validateOptions(field[i], elementPath(keyPath(path, name), i));
 }
 
 template <class S>
 void detail::Validator::section(const char* name, S&& sub, bool in_use) {
   if (!in_use) return;
   if constexpr (std::is_invocable_v<std::remove_reference_t<S>&, Validator&>) {
-    Validator v{join(path, name)};
+    Validator v{keyPath(path, name)};
     sub(v);
   } else {
-    validateOptions(sub, join(path, name));
+    validateOptions(sub, keyPath(path, name));
   }
 }
 
