@@ -16,7 +16,7 @@ namespace {
 
 std::string cellText(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.6f}", v); }
 
-// "nan" is a ratio with an empty denominator (mission_outputs.cpp); anything else must be a number.
+// "nan" is a ratio with an empty denominator (cellText); anything else must be a number.
 double parseValue(const std::string& text, const std::string& where) {
   if (text == "nan") return std::nan("");
   char* end = nullptr;

@@ -29,9 +29,9 @@ namespace {
 nlohmann::json jsonNumber(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
 nlohmann::json metricsJson(const MapMetrics& m) {
-  return {{"E", jsonNumber(m.E)},     {"C", jsonNumber(m.C)},     {"M", jsonNumber(m.M)},
-          {"P", jsonNumber(m.P)},     {"P_f", jsonNumber(m.P_f)}, {"P_o", jsonNumber(m.P_o)},
-          {"R_f", jsonNumber(m.R_f)}, {"R_o", jsonNumber(m.R_o)}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricInfo& info : metricInfos()) j[info.name] = jsonNumber(m.*info.field);
+  return j;
 }
 
 // One metric over the evaluation times.
