@@ -13,8 +13,7 @@ class NbvBackend final : public PlannerBackend {
  public:
   explicit NbvBackend(const PlannerContext& c)
       : kind_(c.options.kind),
-        planner_(std::make_shared<NbvPlanner>(c.si, c.checker, c.options.tree, c.gain, c.options.limits, c.rng, c.section)),
-        section_(c.section) {
+        planner_(std::make_shared<NbvPlanner>(c.si, c.checker, c.options.tree, c.gain, c.options.limits, c.rng, c.section)) {
     planner_->setup();
   }
 
@@ -70,7 +69,7 @@ class NbvBackend final : public PlannerBackend {
 
   // Through OMPL's parameter set, whose setters refuse a value without changing anything.
   void setParameter(const std::string& name, const std::string& value) override {
-    if (!planner_->params().hasParam(name)) throw Error(section_ + "." + name + ": unknown key");
+    if (!planner_->params().hasParam(name)) throw Error(planner_->section() + "." + name + ": unknown key");
     planner_->params().setParam(name, value);
   }
 
@@ -89,7 +88,6 @@ class NbvBackend final : public PlannerBackend {
 
   std::string kind_;
   std::shared_ptr<NbvPlanner> planner_;
-  std::string section_;
   int chosen_ = -1;
 };
 

@@ -90,6 +90,7 @@ class NbvPlanner : public ompl::base::Planner {
   const NbvTree& tree() const { return tree_; }
   const NbvPlannerOptions& options() const { return options_; }
   NbvPlannerOptions& options() { return options_; }
+  const std::string& section() const { return section_; }
   double segmentCost(const dynamics::Waypoint& from, const dynamics::Waypoint& to) const {
     return dynamics::segmentTime(from, to, limits_);
   }
