@@ -27,6 +27,7 @@
 #include <sstream>
 
 #include "scx/core/error.h"
+#include "scx/experiments/run_folder.h"
 #include "notebook.h"
 
 using namespace scx::notebook;
@@ -97,7 +98,7 @@ std::string ordering(const PairedSpeedUp& p) {
   return "mixed";
 }
 
-// What a run's planner chose until M reached 80 % (its nbv.csv): exploring motions, the share of
+// What a run's planner chose until M reached 80 % (its motions.csv): exploring motions, the share of
 // them aimed at a target of zero utility, and recoveries (turns in place and back-tracks).
 struct Choices {
   double explore = 0, zero_utility = 0, recoveries = 0;
@@ -105,7 +106,7 @@ struct Choices {
 
 Choices choicesUntilM80(const RunResult& run) {
   const double until = timeTo(run, &MapMetrics::M, 0.8);
-  const std::string path = run.dir + "/nbv.csv";
+  const std::string path = scx::experiments::motionRecordsPath(run.dir);
   std::ifstream in(path);
   if (!in) throw scx::Error(path + ": missing");
   std::string line;
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
              rows);
     nb.section("How each group flew until M = 80 %");
     nb.paragraph("Means ± std over a group's runs, until its M reached 80 % (the budget where it never did): the path "
-                 "flown, its mean speed, the exploring motions the planner chose (nbv.csv), the share of them aimed at "
+                 "flown, its mean speed, the exploring motions the planner chose (motions.csv), the share of them aimed at "
                  "a target worth nothing (the NBV tree flying its best child at utility 0, as Active3D does), the "
                  "recoveries, and the runs that collided (a mission ends at its first collision; its metrics stay "
                  "frozen until the budget).");

@@ -7,7 +7,7 @@
 // Protocol: SC-Explorer is recorded on each world and seed of experiments/sweeps/open_loop_planners.yaml
 // (the record stage; the scenario comes back from the recording's own header). Each recording is
 // replayed once (mission.replay: its frames and completions re-fused in order), pausing at every
-// replanning time of the recorded mission (its explore motions in nbv.csv; with kStride > 1 every
+// replanning time of the recorded mission (its explore motions in motions.csv; with kStride > 1 every
 // kStride-th). At each pause every variant below plans once, fresh, from the robot's state then
 // (experiments/plan_once.h), with the budget it would have accrued since the previous replanning of
 // the recording, in its own unit: sampling attempts (NBV, oracle) or viewpoint evaluations (frontier)
@@ -31,6 +31,7 @@
 #include "scx/core/config.h"
 #include "scx/core/error.h"
 #include "scx/experiments/plan_once.h"
+#include "scx/experiments/run_folder.h"
 #include "scx/learning/recording.h"
 
 using namespace scx::notebook;
@@ -61,7 +62,7 @@ const std::vector<Variant>& variants() {
   return v;
 }
 
-// The times of the explore motions in a run's nbv.csv.
+// The times of the explore motions in a run's motion records.
 std::vector<double> replanningTimes(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw scx::Error(path + ": cannot be read");
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
       const std::string dir = r.dir + "/runs/" + run.id;
       const std::string recording = dir + "/recording.screc";
       YAML::Node root = scx::core::parseYaml(scx::learning::Recording::load(recording).header().scenario, recording);
-      const std::vector<double> all = replanningTimes(dir + "/nbv.csv");
+      const std::vector<double> all = replanningTimes(scx::experiments::motionRecordsPath(dir));
       std::vector<double> times, budgets;
       for (size_t k = 0; k < all.size(); k += kStride) {
         times.push_back(all[k]);

@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "notebook.h"
-#include "scx/planners/nbv_options.h"
+#include "scx/planners/nbv_tree_options.h"
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     nb.table({"attempts / s", "runs", "T_C80 [s]", "standard error [s]", "std [s]", "T_C80(2r) / T_C80(r) - 1",
               "mean T_C80(> r) / T_C80(r) - 1"},
              rows);
-    const double default_rate = scx::planners::NbvPlannerOptions{}.sampling_attempts_per_second;
+    const double default_rate = scx::planners::NbvTreeOptions{}.sampling_attempts_per_second;
     if (!rates.empty()) {
       const std::optional<double> picked = by_doubling ? by_doubling : by_plateau;
       // Whether the sweep resolves a 5 % change: every mean's standard error under 5 % of T_C80.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Kills a sweep with SIGKILL again and again and resumes it, then checks that nothing of it lies:
-# every run complete, metrics.csv, trajectory.csv and nbv.csv byte-identical to an uninterrupted
+# every run complete, metrics.csv, trajectory.csv and motions.csv byte-identical to an uninterrupted
 # sweep's, summary.json equal apart from its wall-time fields, `scx report`'s tables and figure data
 # identical. Odd kills hit the whole process group, even ones the sweep process alone (its missions
 # must die with it: none may be left running). The delays come from a seeded RNG and are recorded
@@ -86,7 +86,7 @@ for run in "$out"/reference/runs/*/; do
   id=$(basename "$run")
   k="$out/killed/runs/$id"
   [ -f "$k/complete.json" ] || { differ "$id: not complete"; continue; }
-  for f in metrics.csv trajectory.csv nbv.csv; do cmp -s "$run/$f" "$k/$f" || differ "$id/$f differs"; done
+  for f in metrics.csv trajectory.csv motions.csv; do cmp -s "$run/$f" "$k/$f" || differ "$id/$f differs"; done
   wallless='del(.wall_time_s, .speed_up, .stage_wall_time_s)'
   [ "$(jq -S "$wallless" "$run/summary.json")" = "$(jq -S "$wallless" "$k/summary.json")" ] || differ "$id/summary.json differs"
   for f in measured.map sc_layer.map sc_voxels.ply coverage.png quality.png; do

@@ -1,4 +1,4 @@
-// BM_FrontierReplan/<cached>: one replanning step of the frontier planner (FrontierPlanner::next) on
+// BM_FrontierReplan/<cached>: one replanning step of the frontier planner (FrontierStrategy::next) on
 // a recorded paper-scale map: the map of experiments/configs/frontier_tsdf.yaml on the paper-scale
 // world of seed 10 (a tuning world) after 120 s of its mission, the robot where it then is.
 //   cached:0  the step of a planner that has just taken in the whole map (every cluster's viewpoints
@@ -11,7 +11,7 @@
 
 #include <memory>
 
-#include "../../planners/src/frontier_planner.h"
+#include "../../planners/src/frontier_strategy.h"
 #include "scx/core/config.h"
 #include "scx/experiments/mission.h"
 #include "scx/planners/ompl_space.h"
@@ -52,8 +52,8 @@ struct Planner {
       : options(r.scenario.planner), checker(*r.map, options.collision), gain(*r.map, options.gain), rng(r.scenario.seed) {
     checker.setRobotPosition(r.robot.position);
     si = scx::planners::makeSpaceInformation(options.bounds, rng, checker);
-    frontier = std::make_unique<scx::planners::FrontierPlanner>(
-        scx::planners::PlannerContext{options, *r.map, checker, gain, rng, si, "planner.frontier"});
+    frontier = std::make_unique<scx::planners::FrontierStrategy>(
+        scx::planners::StrategyContext{options, options.kindOptions(), *r.map, checker, gain, rng, si, "planner.frontier"});
     frontier->mapChanged(r.robot.position, INFINITY);
     frontier->spend(1 << 30);
   }
@@ -62,7 +62,7 @@ struct Planner {
   scx::planners::GainEvaluator gain;
   scx::core::Rng rng;
   ompl::base::SpaceInformationPtr si;
-  std::unique_ptr<scx::planners::FrontierPlanner> frontier;
+  std::unique_ptr<scx::planners::FrontierStrategy> frontier;
 };
 
 void BM_FrontierReplan(benchmark::State& state) {

@@ -15,7 +15,7 @@
 
 #include "../../tests/planners/benchmark_map.h"
 #include "scx/planners/exploration_planner.h"
-#include "../../planners/src/nbv_planner.h"
+#include "../../planners/src/nbv_tree_search.h"
 #include "scx/planners/ompl_space.h"
 
 namespace {
@@ -69,7 +69,7 @@ void BM_PlannerIteration(benchmark::State& state) {
   scx::planners::GainEvaluator gain(map, options.gain);
   scx::core::Rng rng(11);
   auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
-  scx::planners::NbvPlanner planner(si, checker, options.tree, gain, options.limits, rng, "planner.tree");
+  scx::planners::NbvTreeSearch planner(si, checker, options.kindOptions<scx::planners::NbvTreeOptions>(), gain, options.limits, rng, "planner.tree");
   planner.setup();
   constexpr size_t kNodes = 60;
   size_t expansions = 0, attempts = 0;

@@ -40,6 +40,13 @@ void ExplorationPlannerOptions::check(const std::string& path) const {
   if (entry.check) entry.check(*this, path);
 }
 
+const core::AnyOptions& ExplorationPlannerOptions::kindOptions() const {
+  const std::string section = plannerEntry(kind, "planner.kind").options;
+  for (const PlannerSection& s : kind_sections)
+    if (s.name == section) return s.options;
+  throw Error("planner." + section + ": no such options section");
+}
+
 ExplorationPlanner::ExplorationPlanner(const ExplorationPlannerOptions& options, uint64_t seed)
     : options_(options), entry_(plannerEntry(options.kind, "planner.kind")), rng_(seed) {
   options_.validate("planner");
@@ -49,7 +56,7 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationPlannerOptions& options,
 ExplorationPlanner::~ExplorationPlanner() = default;
 
 int ExplorationPlanner::budget(double dt) {
-  budget_credit_ += entry_.budget_rate(options_) * dt;
+  budget_credit_ += entry_.budget_rate(options_.kindOptions()) * dt;
   const double whole = std::floor(budget_credit_);
   budget_credit_ -= whole;
   return static_cast<int>(whole);
@@ -66,7 +73,7 @@ void ExplorationPlanner::refreshMap(const MapView& view, const Eigen::Vector3d& 
     map_->updateFromMap(*view.map, view.esdf, robot, radius);
   }
   revision_ = view.revision;
-  if (backend_) backend_->mapChanged(robot, radius);
+  if (strategy_) strategy_->mapChanged(robot, radius);
 }
 
 void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
@@ -80,9 +87,10 @@ void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
   checker_->setRobotPosition(state.position);
   gain_ = std::make_unique<GainEvaluator>(*map_, options_.gain);
   si_ = makeSpaceInformation(options_.bounds, rng_, *checker_);
-  backend_ = entry_.make({options_, *map_, *checker_, *gain_, rng_, si_, std::string("planner.") + entry_.options});
-  backend_->mapChanged(state.position, std::numeric_limits<double>::infinity());
-  backend_->start({state.position, state.yaw});
+  strategy_ = entry_.make(
+      {options_, options_.kindOptions(), *map_, *checker_, *gain_, rng_, si_, std::string("planner.") + entry_.options});
+  strategy_->mapChanged(state.position, std::numeric_limits<double>::infinity());
+  strategy_->start({state.position, state.yaw});
 }
 
 bool ExplorationPlanner::reached(const RobotState& state) const {
@@ -96,7 +104,7 @@ bool ExplorationPlanner::plansAhead(const RobotState& state) const {
   const ExecutionOptions& e = options_.execution;
   if (e.replan != "ahead" || !has_target_ || current_kind_ != MotionKind::Explore) return false;
   return (!asked_ahead_ && current_.endTime() - state.time <= e.horizon) ||
-         (e.replan_period > 0.0 && state.time >= next_ask_ - 1e-9) || backend_->targetObsolete();
+         (e.replan_period > 0.0 && state.time >= next_ask_ - 1e-9) || strategy_->targetObsolete();
 }
 
 void ExplorationPlanner::recordFlown(const dynamics::TrajectoryPoint& from) {
@@ -130,17 +138,17 @@ std::optional<PlannedMotion> ExplorationPlanner::motion(MotionKind kind, const d
     // A fallback from a moving state brakes straight ahead and flies straight on from where it
     // stops, through space no check has seen. The current trajectory ends at rest at its target:
     // where the map still leaves it free, the robot flies on along it to plan there on arrival,
-    // else it brakes; the back-end starts anew where the robot will stop.
+    // else it brakes; the strategy starts anew where the robot will stop.
     const dynamics::Trajectory rest = current_.after(from.time);
     const bool free = checker_->isTrajectoryValid(rest.samples());
     timed.trajectory = free ? rest : dynamics::brakingTrajectory(from, options_.limits);
     timed.backend = free ? kCurrentTrajectory : kBraking;
     const dynamics::TrajectoryPoint& stop = timed.trajectory.samples().back();
     m.path = {m.path.front(), free ? target_ : dynamics::Waypoint{stop.position, stop.yaw}};
-    backend_->start(m.path.back());
+    strategy_->start(m.path.back());
   }
   m.trajectory = std::move(timed.trajectory);
-  m.backend = std::move(timed.backend);
+  m.trajectory_backend = std::move(timed.backend);
   m.fallback = timed.fallback;
   has_target_ = true;
   target_ = m.path.back();
@@ -152,14 +160,14 @@ std::optional<PlannedMotion> ExplorationPlanner::motion(MotionKind kind, const d
 }
 
 std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const RobotState& state, int budget) {
-  const bool map_changed = backend_ && view.revision != revision_;
-  if (!backend_)
+  const bool map_changed = strategy_ && view.revision != revision_;
+  if (!strategy_)
     start(view, state);
   else if (map_changed)
     refreshMap(view, state.position, options_.execution.map_update_radius);
   checker_->setRobotPosition(state.position);
 
-  backend_->spend(std::max(0, budget));
+  strategy_->spend(std::max(0, budget));
   const bool arrived = reached(state);
   // Flying ahead commits to trajectories of several segments through space the map has since seen
   // more of: one the updated map blocks is replaced at once, from the robot's state on it.
@@ -180,7 +188,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
   // obsolete target), a target whose trajectory only the fallback can time is not worth a stop: the
   // current trajectory is flown on.
   const bool optional = ahead && !blocked && current_.endTime() - state.time > options_.execution.horizon;
-  if (auto next = backend_->next(start)) {
+  if (auto next = strategy_->next(start)) {
     turns_ = 0;
     if (options_.execution.shortcut) next->path = shortcutPath(next->path, *checker_);
     std::optional<PlannedMotion> planned = motion(MotionKind::Explore, start, std::move(next->path), view, optional);
@@ -196,7 +204,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     return planned;
   }
   if (blocked) {  // no next target: the current one anew from here (or flying on, or braking)
-    backend_->start(target_);
+    strategy_->start(target_);
     return motion(current_kind_, start, {{start.position, start.yaw}, target_}, view);
   }
   if (ahead) return std::nullopt;  // fly the current motion to its end; recover there if need be
@@ -214,7 +222,7 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
     kind = MotionKind::Backtrack;
     turns_ = 0;
   }
-  backend_->start(target);
+  strategy_->start(target);
   return motion(kind, rest, {from, target}, view);
 }
 

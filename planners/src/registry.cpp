@@ -1,5 +1,6 @@
 #include "scx/planners/registry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scx/core/error.h"
@@ -7,8 +8,9 @@
 #include "ceres_backend.h"
 #include "scx/planners/exploration_planner.h"
 #include "ramp_backend.h"
-#include "frontier_planner.h"
-#include "nbv_backend.h"
+#include "frontier_strategy.h"
+#include "nbv_strategy.h"
+#include "scx/planners/nbv_tree_options.h"
 
 namespace scx::planners {
 namespace {
@@ -57,8 +59,10 @@ const TrajectoryBackendEntry kTrajectoryBackends[] = {
      }},
 };
 
-double treeBudget(const ExplorationPlannerOptions& o) { return o.tree.sampling_attempts_per_second; }
-double frontierBudget(const ExplorationPlannerOptions& o) { return o.frontier.evaluations_per_second; }
+core::AnyOptions treeDefaults() { return core::AnyOptions(NbvTreeOptions{}); }
+core::AnyOptions frontierDefaults() { return core::AnyOptions(FrontierOptions{}); }
+double treeBudget(const core::AnyOptions& o) { return o.as<NbvTreeOptions>().sampling_attempts_per_second; }
+double frontierBudget(const core::AnyOptions& o) { return o.as<FrontierOptions>().evaluations_per_second; }
 
 // The oracle plans with full knowledge (Sec. VI-G): on the ground truth, `sc` counts the observable
 // voxels not measured yet (PlanningMap::updateFromGroundTruth), rays stop at true occupancy and the
@@ -75,9 +79,10 @@ void checkOracle(const ExplorationPlannerOptions& o, const std::string& path) {
 }
 
 const PlannerEntry kPlanners[] = {
-    {"nbv", "tree", "sampling attempts", false, treeBudget, makeNbvBackend, nullptr},
-    {"oracle", "tree", "sampling attempts", true, treeBudget, makeNbvBackend, checkOracle},
-    {"frontier", "frontier", "viewpoint evaluations", false, frontierBudget, makeFrontierBackend, nullptr},
+    {"nbv", "tree", treeDefaults, "sampling attempts", false, treeBudget, makeNbvStrategy, nullptr},
+    {"oracle", "tree", treeDefaults, "sampling attempts", true, treeBudget, makeNbvStrategy, checkOracle},
+    {"frontier", "frontier", frontierDefaults, "viewpoint evaluations", false, frontierBudget, makeFrontierStrategy,
+     nullptr},
 };
 
 }  // namespace
@@ -99,6 +104,15 @@ const char* plannerSection(const std::string& kind) {
   for (const PlannerEntry& e : kPlanners)
     if (kind == e.name) return e.options;
   return "";
+}
+
+std::vector<PlannerSection> plannerSectionDefaults() {
+  std::vector<PlannerSection> sections;
+  for (const PlannerEntry& e : kPlanners) {
+    const bool listed = std::any_of(sections.begin(), sections.end(), [&](const auto& s) { return s.name == e.options; });
+    if (!listed) sections.push_back({e.options, e.defaults()});
+  }
+  return sections;
 }
 
 const std::vector<std::string>& gainKinds() {

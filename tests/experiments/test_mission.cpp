@@ -65,7 +65,7 @@ TEST(Mission, SingleClosedRoomIsCoveredWithinItsBudget) {
   EXPECT_DOUBLE_EQ(r.metrics.back().time, 30.0);
   EXPECT_GT(r.metrics.back().all.C, 0.8);
   EXPECT_EQ(r.frames, 151u);  // 5 Hz over 30 s, plus the first frame
-  EXPECT_GT(r.nbvs.size(), 2u);
+  EXPECT_GT(r.motions.size(), 2u);
 }
 
 TEST(Mission, TheSummaryNamesTheEvaluatedVolume) {
@@ -222,7 +222,7 @@ TEST(Mission, TheFrontierPlannerCoversAClosedRoom) {
   const auto r = mission.run();
   EXPECT_FALSE(r.collision_time.has_value());
   EXPECT_GT(r.metrics.back().all.C, 0.8);
-  EXPECT_GT(r.nbvs.size(), 2u);
+  EXPECT_GT(r.motions.size(), 2u);
 }
 
 // The planning data of a step: ids are unique, every parent is a candidate of the step.
@@ -237,20 +237,20 @@ TEST(Mission, RecordsWhatThePlannerChoseAtEachMotion) {
   for (const std::string kind : {"nbv", "frontier"}) {
     SCOPED_TRACE(kind);
     const auto r = Mission(scenario(kRoomScenario, {"mission.budget_s=15", "planner.kind=" + kind})).run();
-    ASSERT_EQ(r.planner_steps.size(), r.nbvs.size());
+    ASSERT_EQ(r.planner_steps.size(), r.motions.size());
     size_t explored = 0;
-    for (size_t i = 0; i < r.nbvs.size(); ++i) {
+    for (size_t i = 0; i < r.motions.size(); ++i) {
       const planners::PlanningData& d = r.planner_steps[i].data;
-      EXPECT_EQ(r.planner_steps[i].time, r.nbvs[i].time);
+      EXPECT_EQ(r.planner_steps[i].time, r.motions[i].time);
       EXPECT_EQ(d.kind, kind);
       expectConsistentTree(d);
-      if (r.nbvs[i].kind != planners::MotionKind::Explore) continue;
+      if (r.motions[i].kind != planners::MotionKind::Explore) continue;
       ++explored;
       const auto chosen = std::find_if(d.candidates.begin(), d.candidates.end(),
                                        [&](const planners::PlanningCandidate& c) { return c.id == d.chosen; });
       ASSERT_NE(chosen, d.candidates.end()) << "the chosen candidate " << d.chosen << " is not among the step's";
       if (kind == "nbv") {  // the tree flies to the chosen node itself (the frontier planner a horizon of the way)
-        EXPECT_LT((chosen->position - r.nbvs[i].target.position).norm(), 1e-9);
+        EXPECT_LT((chosen->position - r.motions[i].target.position).norm(), 1e-9);
         EXPECT_EQ(chosen->parent, -1);  // the tree is re-rooted at its choice
       } else {
         EXPECT_FALSE(d.clusters.empty());
@@ -332,7 +332,7 @@ TEST(Mission, ReplayFollowsTheRecordedFramesAndReproducesTheRun) {
   EXPECT_EQ(f.predictions, r.predictions);
   ASSERT_EQ(f.flown.size(), r.flown.size());
   for (size_t i = 0; i < f.flown.size(); ++i) EXPECT_LT((f.flown[i].position - r.flown[i].position).norm(), 1e-12);
-  EXPECT_TRUE(f.nbvs.empty());
+  EXPECT_TRUE(f.motions.empty());
 
   // A longer budget than the recording: the metrics stay frozen after its last frame.
   follow.push_back("mission.budget_s=30");
@@ -399,9 +399,9 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
   const experiments::WorldCollision world(sim::loadWorld(sc.world));
   constexpr double kSlack = 1e-6;
   int switches = 0, refined = 0;
-  for (size_t m = 0; m < r.nbvs.size(); ++m) {
-    const auto& samples = r.nbvs[m].trajectory.samples();
-    refined += r.nbvs[m].backend == "ceres";
+  for (size_t m = 0; m < r.motions.size(); ++m) {
+    const auto& samples = r.motions[m].trajectory.samples();
+    refined += r.motions[m].trajectory_backend == "ceres";
     for (size_t i = 1; i < samples.size(); ++i) {
       const double dt = samples[i].time - samples[i - 1].time;
       ASSERT_GT(dt, 0.0);
@@ -411,19 +411,19 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
       EXPECT_LE(std::abs(samples[i].yaw_rate), limits.yaw_rate_max + kSlack);
     }
     // What was flown of it: a motion replaced ahead ends where the next one starts.
-    const double flown_until = m + 1 < r.nbvs.size() ? r.nbvs[m + 1].time : samples.back().time;
+    const double flown_until = m + 1 < r.motions.size() ? r.motions[m + 1].time : samples.back().time;
     for (const auto& s : samples)
       if (s.time <= flown_until) {
         EXPECT_FALSE(world.collides(s.position, sc.mission.body_radius)) << "motion " << m << " at " << s.time;
       }
     if (m == 0) continue;
-    const auto& before = r.nbvs[m - 1].trajectory;
-    const double t = r.nbvs[m].time;
+    const auto& before = r.motions[m - 1].trajectory;
+    const double t = r.motions[m].time;
     if (t >= before.endTime()) continue;  // the last motion was flown to its end: no switch
     ++switches;
     const std::string what = fmt::format("switch at {} to a {} motion by {} (fallback {})", t,
-                                         planners::toString(r.nbvs[m].kind), r.nbvs[m].backend,
-                                         planners::toString(r.nbvs[m].fallback));
+                                         planners::toString(r.motions[m].kind), r.motions[m].trajectory_backend,
+                                         planners::toString(r.motions[m].fallback));
     EXPECT_TRUE(samples.front().position.isApprox(before.sample(t).position, 1e-9)) << what;
     // The last sample of the old trajectory before t and the first of the new one after it.
     const auto& old_samples = before.samples();

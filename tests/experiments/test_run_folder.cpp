@@ -52,6 +52,18 @@ TEST(RunFolder, NonEmptyFolderIsRefusedUnlessForcedAndForceKeepsForeignFiles) {
   EXPECT_EQ(namesIn(dir), (std::set<std::string>{"notes.txt"}));
 }
 
+TEST(RunFolder, MotionRecordsAreMotionsCsvOrAnOlderRunsNbvCsv) {
+  const std::string dir = test::tempPath("run_folder_motions");
+  prepareRunFolder(dir, true);
+  EXPECT_EQ(motionRecordsPath(dir), dir + "/motions.csv");  // a new run, nothing written yet
+  core::writeTextAtomic(dir + "/nbv.csv", "time_s,kind\n");
+  EXPECT_EQ(motionRecordsPath(dir), dir + "/nbv.csv");
+  core::writeTextAtomic(dir + "/motions.csv", "time_s,kind\n");
+  EXPECT_EQ(motionRecordsPath(dir), dir + "/motions.csv");
+  prepareRunFolder(dir, true);  // both are scx's own names
+  EXPECT_TRUE(namesIn(dir).empty());
+}
+
 TEST(RunFolder, UnwritableFolderIsFoundBeforeFlying) {
   // /proc/self exists and takes no new file, also for root.
   EXPECT_NE(test::errorOf([] { prepareRunFolder("/proc/self", true); }).find("/proc/self: the output folder is not writable"),

@@ -11,10 +11,14 @@
 #include "benchmark_map.h"
 #include "scx/core/error.h"
 #include "scx/planners/exploration_planner.h"
+#include "scx/planners/frontier_options.h"
+#include "scx/planners/nbv_tree_options.h"
 #include "scx/sim/depth_camera.h"
 
 using scx::planners::ExplorationPlanner;
 using scx::planners::ExplorationPlannerOptions;
+using scx::planners::FrontierOptions;
+using scx::planners::NbvTreeOptions;
 using scx::planners::MapView;
 using scx::planners::MotionKind;
 
@@ -32,7 +36,7 @@ ExplorationPlannerOptions benchOptions() {
 // Continuous flight: 3 segments a motion, refined by `ceres`, planned 1 s before the end.
 ExplorationPlannerOptions aheadOptions() {
   ExplorationPlannerOptions o = benchOptions();
-  o.tree.path_segments = 3;
+  o.kindOptions<NbvTreeOptions>().path_segments = 3;
   o.trajectory.backend = "ceres";
   o.execution.replan = "ahead";
   o.execution.horizon = 1.0;
@@ -67,16 +71,16 @@ execution: {recovery_turns: 1, backtrack_depth: 4}
                                  "planner"));
   EXPECT_EQ(o.kind, "frontier");
   EXPECT_EQ(o.completions, "ground_truth");
-  EXPECT_FALSE(o.tree.crop_segments);
-  EXPECT_EQ(o.tree.crop_margin, 0.2);
-  EXPECT_FALSE(o.tree.execute_zero_utility);
+  EXPECT_FALSE(o.kindOptions<NbvTreeOptions>().crop_segments);
+  EXPECT_EQ(o.kindOptions<NbvTreeOptions>().crop_margin, 0.2);
+  EXPECT_FALSE(o.kindOptions<NbvTreeOptions>().execute_zero_utility);
   EXPECT_EQ(o.collision.check, "sphere");
   EXPECT_EQ(o.execution.backtrack_depth, 4);
-  EXPECT_EQ(o.frontier.ordering, "tour");
-  EXPECT_EQ(o.frontier.horizon, 2.0);
+  EXPECT_EQ(o.kindOptions<FrontierOptions>().ordering, "tour");
+  EXPECT_EQ(o.kindOptions<FrontierOptions>().horizon, 2.0);
   EXPECT_EQ(o.bounds.max, Eigen::Vector3d(5, 6, 3));
-  EXPECT_EQ(o.tree.neighbours, 20);
-  EXPECT_EQ(o.tree.sampling_attempts_per_second, 250.0);
+  EXPECT_EQ(o.kindOptions<NbvTreeOptions>().neighbours, 20);
+  EXPECT_EQ(o.kindOptions<NbvTreeOptions>().sampling_attempts_per_second, 250.0);
   EXPECT_EQ(o.gain.kind, "conf");
   EXPECT_EQ(o.gain.ray_casting.mode, "non_blocking");
   EXPECT_EQ(o.collision.radius, 0.4);
@@ -99,7 +103,7 @@ execution: {recovery_turns: 1, backtrack_depth: 4}
 TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
   ExplorationPlanner planner(benchOptions(), 1);
   planner.step(view(), {bench().world.start, 0.0, 0.0}, 0);
-  scx::planners::PlannerBackend& tree = *planner.backend();
+  scx::planners::ExplorationStrategy& tree = *planner.strategy();
   for (const char* name : {"extension_range", "min_node_distance", "neighbours", "neighbour_radius",
                            "sampling_attempts_per_second", "update_range", "crop_margin", "crop_min_length"})
     EXPECT_TRUE(tree.parameters().count(name)) << name;
@@ -135,7 +139,7 @@ TEST(ExplorationPlanner, TheTreeIsConfigurableThroughItsOmplParameters) {
 
 TEST(ExplorationPlanner, SamplingBudgetIsACountPerSimulatedSecond) {
   ExplorationPlannerOptions o = benchOptions();
-  o.tree.sampling_attempts_per_second = 25.0;
+  o.kindOptions<NbvTreeOptions>().sampling_attempts_per_second = 25.0;
   ExplorationPlanner planner(o, 1);
   int total = 0;
   for (int i = 0; i < 100; ++i) total += planner.budget(0.07);
@@ -171,7 +175,7 @@ TEST(ExplorationPlanner, StepsExploreAndArePureFunctionsOfTheSeed) {
       EXPECT_DOUBLE_EQ(motion->trajectory.startTime(), state.time);
       EXPECT_TRUE(motion->path.front().position.isApprox(state.position));
       // The executed node is the chosen candidate, and a valid place for the robot.
-      const auto data = planner.backend()->data();
+      const auto data = planner.strategy()->data();
       ASSERT_NE(data.chosen, -1);
       for (const auto& c : data.candidates)
         if (c.id == data.chosen) {
@@ -228,7 +232,7 @@ TEST(ExplorationPlanner, PlansBranchesAheadFromTheMovingState) {
     longest = std::max(longest, path.size());
     for (size_t i = 1; i < path.size(); ++i)
       EXPECT_TRUE(planner.collisionChecker()->isMotionValid(path[i - 1].position, path[i].position));
-    const auto data = planner.backend()->data();
+    const auto data = planner.strategy()->data();
     for (const auto& c : data.candidates)
       if (c.id == data.chosen) {
         EXPECT_TRUE(c.position.isApprox(path.back().position));
@@ -289,8 +293,8 @@ TEST(ExplorationPlanner, FlyingAheadReplansAtOnceWhereTheMapBlocksTheTrajectory)
   EXPECT_DOUBLE_EQ(first.time, t);
   EXPECT_TRUE(first.position.isApprox(at.position, 1e-12));
   EXPECT_TRUE(first.velocity.isApprox(at.velocity, 1e-12));
-  EXPECT_TRUE(next->backend == scx::planners::kBraking || checker.isTrajectoryValid(next->trajectory.samples()))
-      << next->backend;
+  EXPECT_TRUE(next->trajectory_backend == scx::planners::kBraking || checker.isTrajectoryValid(next->trajectory.samples()))
+      << next->trajectory_backend;
 }
 
 TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
@@ -298,10 +302,10 @@ TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
   // finds nothing worth visiting any more.
   ExplorationPlannerOptions o = benchOptions();
   o.gain.kind = "sc";
-  o.tree.execute_zero_utility = false;  // scx's earlier recovery
+  o.kindOptions<NbvTreeOptions>().execute_zero_utility = false;  // scx's earlier recovery
   o.execution.recovery_turns = 2;
   o.execution.map_update_radius = 100.0;
-  o.tree.update_range = 100.0;
+  o.kindOptions<NbvTreeOptions>().update_range = 100.0;
   ExplorationPlanner planner(o, 3);
   const Eigen::Vector3d start = bench().world.start;
   scx::planners::RobotState state{start, 0.0, 0.0};
@@ -332,8 +336,8 @@ TEST(ExplorationPlanner, Active3dFliesZeroUtilityChildrenAndBacktracksAlongABoun
   ExplorationPlannerOptions o = benchOptions();
   o.gain.kind = "sc";
   o.execution.map_update_radius = 100.0;
-  o.tree.update_range = 100.0;
-  o.tree.path_segments = 2;
+  o.kindOptions<NbvTreeOptions>().update_range = 100.0;
+  o.kindOptions<NbvTreeOptions>().path_segments = 2;
   const scx::maps::HierarchicalMap measured_only(scx::maps::MapVariant::Measured, 0.0, bench().measured.get(), nullptr);
   MapView without = view(2);
   without.map = &measured_only;
@@ -354,7 +358,7 @@ TEST(ExplorationPlanner, Active3dFliesZeroUtilityChildrenAndBacktracksAlongABoun
   }
   // Recovering at once, without turns, from a stack of one waypoint: the branch's first two
   // segments were flown, so the stack holds the node between them; then it is empty, and the robot turns.
-  o.tree.execute_zero_utility = false;
+  o.kindOptions<NbvTreeOptions>().execute_zero_utility = false;
   o.execution.backtrack_depth = 1;
   ExplorationPlanner planner(o, 3);
   auto motion = after_first(planner);

@@ -1,5 +1,5 @@
 // The NBV tree's refresh reuses a node's cast and segment check while nothing they read changed
-// (nbv_planner.h): a change no node's rays or spheres reach leaves the tree unevaluated, one in a
+// (nbv_tree_search.h): a change no node's rays or spheres reach leaves the tree unevaluated, one in a
 // node's view re-evaluates it, the robot's clearing sphere re-checks the segments it reaches; and
 // after random map edits, robot moves, expansions and root moves every refresh leaves the tree as
 // refreshing every node within update_range from scratch does (same nodes pruned, gains and yaws
@@ -19,14 +19,14 @@
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/ompl_space.h"
-#include "../../planners/src/nbv_planner.h"
+#include "../../planners/src/nbv_tree_search.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;
 using scx::core::VoxelState;
 using scx::planners::CollisionOptions;
 using scx::planners::GainOptions;
-using scx::planners::NbvPlannerOptions;
+using scx::planners::NbvTreeOptions;
 using scx::planners::PlanningMap;
 using scx::planners::TreeNode;
 
@@ -41,7 +41,7 @@ CollisionOptions collisionOptions(const std::string& mode, const std::string& ch
 
 // A planner on the map, and a checker and a gain evaluator of the same options for the reference.
 struct Rig {
-  Rig(const PlanningMap& map, const GainOptions& g, const CollisionOptions& c, const NbvPlannerOptions& o)
+  Rig(const PlanningMap& map, const GainOptions& g, const CollisionOptions& c, const NbvTreeOptions& o)
       : checker(map, c),
         gain(map, g),
         reference_checker(map, c),
@@ -65,7 +65,7 @@ struct Rig {
   scx::core::Rng rng;
   ompl::base::SpaceInformationPtr si;
   scx::dynamics::RampLimits limits;
-  scx::planners::NbvPlanner nbv;
+  scx::planners::NbvTreeSearch nbv;
 };
 
 // Refreshes the rig's tree at `robot` and expects it to be what refreshing every node within
@@ -120,7 +120,7 @@ TEST(NbvRefresh, OnlyTheNodesWhoseViewOrSegmentChangedAreEvaluatedAgain) {
   // Seeing 2 m far, the nodes (x > 3.6) see nothing of the closet.
   GainOptions g;
   g.ray_casting.range = 2.0;
-  Rig rig(map, scx::test::fittedGain(g), collisionOptions("optimistic", "centre"), NbvPlannerOptions{});
+  Rig rig(map, scx::test::fittedGain(g), collisionOptions("optimistic", "centre"), NbvTreeOptions{});
   rig.nbv.params().setParam("sampling_bounds_min", "3.6 0.4 0.4");
   rig.nbv.params().setParam("sampling_bounds_max", "5.6 3.6 2.0");
   const Eigen::Vector3d robot(4.0, 2.0, 1.2);
@@ -177,7 +177,7 @@ TEST(NbvRefresh, ARefreshReusingWhatItCanIsARefreshFromScratch) {
                         Case{"occ", "blocking", "optimistic", "centre", 10.0}}) {
     const std::string what = std::string(c.gain) + "/" + c.ray_casting + "/" + c.collision + "/" + c.check;
     PlanningMap map = scx::test::roomMap();
-    NbvPlannerOptions o;
+    NbvTreeOptions o;
     o.update_range = c.update_range;
     Rig rig(map, scx::test::fittedGain(c.gain, c.ray_casting), collisionOptions(c.collision, c.check), o);
     scx::core::Rng rng(17);

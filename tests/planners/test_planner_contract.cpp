@@ -3,7 +3,7 @@
 //   - the same (map, state, seed, budget) gives the same result
 //   - never a path in collision under conservative checking (or the kind's only mode)
 //   - no target once a closed room is fully measured
-//   - the budget is respected (the back-end spends at most what it is given, in its own unit)
+//   - the budget is respected (the strategy spends at most what it is given, in its own unit)
 //   - a target is reachable by the trajectory back-end (the trajectory ends there, every sample valid)
 //   - its parameters are listed (every key of its options section), each can be set to its own
 //     value, and a bad value is refused by name without changing anything
@@ -93,7 +93,7 @@ TEST_P(PlannerContract, SameResultForTheSameMapStateSeedAndBudget) {
       const auto end = motion->trajectory.samples().back();
       state = {end.position, end.yaw, end.time};
     }
-    return std::make_pair(targets, planner.backend()->data().candidates.size());
+    return std::make_pair(targets, planner.strategy()->data().candidates.size());
   };
   const auto a = run(), b = run();
   ASSERT_EQ(a.first.size(), b.first.size());
@@ -167,12 +167,12 @@ TEST_P(PlannerContract, TheBudgetIsRespected) {
   // The grant is the rate of the kind's unit, fractions carried over.
   int granted = 0;
   for (int i = 0; i < 50; ++i) granted += planner.budget(0.1);
-  EXPECT_NEAR(granted, 5.0 * planner.entry().budget_rate(planner.options()), 1.0);
+  EXPECT_NEAR(granted, 5.0 * planner.entry().budget_rate(planner.options().kindOptions()), 1.0);
   scx::planners::RobotState state{bench().world.start, 0.0, 0.0};
   size_t before = 0;
   for (int budget : {0, 7, 30, 1}) {
     planner.step(benchView(), state, budget);
-    const size_t spent = planner.backend()->spent();
+    const size_t spent = planner.strategy()->spent();
     EXPECT_LE(spent - before, static_cast<size_t>(budget)) << GetParam();
     before = spent;
     state.time += 0.2;
@@ -200,8 +200,8 @@ TEST_P(PlannerContract, ATargetIsReachableByTheTrajectoryBackend) {
 TEST_P(PlannerContract, ParametersAreListedSetAndRefusedByName) {
   ExplorationPlanner planner(options(), 5);
   planner.step(benchView(), {bench().world.start, 0.0, 0.0}, 0);
-  auto& backend = *planner.backend();
-  const auto listed = backend.parameters();
+  auto& strategy = *planner.strategy();
+  const auto listed = strategy.parameters();
   ASSERT_FALSE(listed.empty()) << GetParam();
   // Every key of the kind's options section is a parameter.
   const std::string section = std::string(scx::planners::plannerSection(GetParam())) + ".";
@@ -210,16 +210,16 @@ TEST_P(PlannerContract, ParametersAreListedSetAndRefusedByName) {
     EXPECT_TRUE(listed.count(info.key.substr(section.size()))) << GetParam() << " does not list " << info.key;
   }
   for (const auto& [name, value] : listed) {
-    EXPECT_NO_THROW(backend.setParameter(name, value)) << GetParam() << " " << name << "=" << value;
+    EXPECT_NO_THROW(strategy.setParameter(name, value)) << GetParam() << " " << name << "=" << value;
     try {
-      backend.setParameter(name, ".nan");
+      strategy.setParameter(name, ".nan");
       ADD_FAILURE() << GetParam() << " accepted " << name << "=.nan";
     } catch (const scx::Error& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
-    EXPECT_EQ(backend.parameters(), listed) << GetParam() << ": a refused " << name << " changed the parameters";
+    EXPECT_EQ(strategy.parameters(), listed) << GetParam() << ": a refused " << name << " changed the parameters";
   }
-  EXPECT_THROW(backend.setParameter("no_such_parameter", "1"), scx::Error);
+  EXPECT_THROW(strategy.setParameter("no_such_parameter", "1"), scx::Error);
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, PlannerContract, testing::ValuesIn(scx::planners::plannerKinds()),

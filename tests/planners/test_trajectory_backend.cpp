@@ -14,7 +14,7 @@
 #include "scx/core/rng.h"
 #include "../../planners/src/ceres_backend.h"
 #include "scx/planners/ompl_space.h"
-#include "../../planners/src/nbv_planner.h"
+#include "../../planners/src/nbv_tree_search.h"
 #include "../../planners/src/ramp_backend.h"
 
 using scx::core::Source;
@@ -66,7 +66,7 @@ TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
   scx::core::Rng rng(5);
   auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
   const scx::dynamics::RampLimits limits;
-  scx::planners::NbvPlanner planner(si, checker, scx::planners::NbvPlannerOptions{}, gain, limits, rng, "planner.tree");
+  scx::planners::NbvTreeSearch planner(si, checker, scx::planners::NbvTreeOptions{}, gain, limits, rng, "planner.tree");
   planner.setup();
   planner.reset({{3, 3, 1.2}, 0.0});
   planner.expand(300);

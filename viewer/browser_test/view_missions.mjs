@@ -3,7 +3,7 @@
 //   - the page logs no console error and renders through WebGL;
 //   - with the SC filter set to what sc_voxels.ply holds, the scene holds as many SC voxels as the
 //     mission's sc_voxels.ply at T, and as the T / 2 mission's sc_voxels.ply at t = T / 2;
-//   - it holds as many trajectory points as trajectory.csv and as many next-best views as nbv.csv;
+//   - it holds as many trajectory points as trajectory.csv and as many motion targets as motions.csv;
 //   - at T and at T / 2 it draws the replanning step in force then as viewer_planner.bin.gz holds it:
 //     as many tree nodes, and as many edges as candidates whose parent is in the step;
 //   - its screenshot is not blank (luminance deviation above a threshold): saved in OUT_DIR, with
@@ -43,7 +43,7 @@ const expected = {
   scFull: plyVertexCount(readFileSync(join(full, 'sc_voxels.ply'))),
   scMiddle: plyVertexCount(readFileSync(join(middle, 'sc_voxels.ply'))),
   trajectory: parseCsv(readFileSync(join(full, 'trajectory.csv'), 'utf8')).rows,
-  nbvs: parseCsv(readFileSync(join(full, 'nbv.csv'), 'utf8')).rows,
+  targets: parseCsv(readFileSync(join(full, 'motions.csv'), 'utf8')).rows,
 };
 const plannerSteps = parsePlanner(gunzipSync(readFileSync(join(full, 'viewer_planner.bin.gz'))));
 // The step in force at t as the file holds it, counted here rather than by the page's code.
@@ -80,7 +80,7 @@ try {
   assert.equal(atEnd.runs[0].scVoxels, expected.scFull, `SC voxels at t = ${T} vs sc_voxels.ply`);
   assert.equal(atEnd.runs[0].trajectoryPoints, expected.trajectory, 'trajectory points vs trajectory.csv');
   assert.equal(atEnd.runs[0].trajectoryPointsShown, expected.trajectory, 'trajectory points shown at the end');
-  assert.equal(atEnd.runs[0].nbvsShown, expected.nbvs, 'next-best views vs nbv.csv');
+  assert.equal(atEnd.runs[0].targetsShown, expected.targets, 'motion targets vs motions.csv');
   assert.deepEqual(plannerDrawn(atEnd.runs[0]), plannerExpected.end, `planner step drawn at t = ${T}`);
   const screenshot = await page.screenshot({ path: join(out, 'viewer_one_run.png') });
   const std = await pngLuminanceStd(page, screenshot);

@@ -57,7 +57,7 @@ async function main() {
     world: $('show-world').checked,
     measured: $('show-measured').checked,
     sc: $('show-sc').checked,
-    nbvs: $('show-nbvs').checked,
+    targets: $('show-targets').checked,
     planner: $('show-planner').checked,
     completion: $('show-completion').checked,
   });
@@ -90,11 +90,11 @@ async function main() {
     $('z-cut-value').textContent = cut.constant.toFixed(2);
     $('info').textContent = runs.map((r) => {
       const st = r.stats();
-      const nbv = st.latestNbv ? `latest NBV at ${st.latestNbv.time.toFixed(1)} s (${st.latestNbv.kind}), utility ${st.latestNbv.utility}` : 'no NBV yet';
+      const latest = st.latestTarget ? `latest target at ${st.latestTarget.time.toFixed(1)} s (${st.latestTarget.kind}), utility ${st.latestTarget.utility}` : 'no target yet';
       const p = st.plannerStep;
       const rec = st.completion ? `; completion at ${st.completion.time.toFixed(1)} s: ${st.completion.voxels} occupied voxels` : '';
       const plan = p ? `planner step at ${p.time.toFixed(1)} s: ${p.nodes} candidates, ${p.edges} tree edges, chosen branch of ${p.branch}, utility colour 0..${p.umax.toPrecision(3)}` : 'no planner step';
-      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.nbvsShown} NBVs (utility colour 0..${r.nbvUtilityMax.toPrecision(3)}); ${nbv}; ${plan}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s${rec}`;
+      return `${r.name}: ${st.scVoxels} SC voxels, ${st.measuredTriangles} measured triangles, ${st.trajectoryPointsShown}/${st.trajectoryPoints} trajectory points, ${st.targetsShown} targets (utility colour 0..${r.targetUtilityMax.toPrecision(3)}); ${latest}; ${plan}; speed colour 0..${r.maxSpeed.toFixed(2)} m/s${rec}`;
     }).join('\n');
     const plot = $('metrics');
     plot.width = plot.clientWidth;
@@ -102,7 +102,7 @@ async function main() {
     render();
   }
 
-  for (const id of ['time', 'sc-filter', 'confidence', 'z-cut', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-nbvs', 'show-planner', 'show-completion'])
+  for (const id of ['time', 'sc-filter', 'confidence', 'z-cut', 'color-by', 'show-world', 'show-measured', 'show-sc', 'show-targets', 'show-planner', 'show-completion'])
     $(id).addEventListener('input', update);
   controls.addEventListener('change', render);
   window.addEventListener('resize', update);

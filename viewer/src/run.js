@@ -25,10 +25,12 @@ export async function loadRun(entry) {
   // mission.record_planner or in a replay; frames and completions only in a recording's folder):
   // asked for only when the run's listing has them.
   const optional = (name, parse) => (entry.files.includes(name) ? fetchBytes(base + name).then(gunzip).then(parse) : null);
-  const [summary, trajectory, nbv, metrics, sc, world, mesh, planner, frames, completions] = await Promise.all([
+  // The motion records; runs written before their rename hold nbv.csv.
+  const motionsFile = entry.files.includes('motions.csv') || !entry.files.includes('nbv.csv') ? 'motions.csv' : 'nbv.csv';
+  const [summary, trajectory, motionRows, metrics, sc, world, mesh, planner, frames, completions] = await Promise.all([
     fetchText(base + 'summary.json').then(JSON.parse),
     fetchText(base + 'trajectory.csv').then(parseCsv),
-    fetchText(base + 'nbv.csv').then(parseCsv),
+    fetchText(base + motionsFile).then(parseCsv),
     fetchText(base + 'metrics.csv').then(parseCsv),
     fetchBytes(base + 'viewer_sc.bin.gz').then(gunzip).then((b) => parseScTimeline(b)),
     fetchBytes(base + 'viewer_world.bin.gz').then(gunzip).then((b) => parseMesh(b, 'viewer_world.bin.gz')),
@@ -37,7 +39,7 @@ export async function loadRun(entry) {
     optional('viewer_frames.bin.gz', (b) => parseFrames(b)),
     optional('viewer_completions.bin.gz', (b) => parseCompletions(b)),
   ]);
-  return { name: entry.name, summary, trajectory, nbv, metrics, sc, world, mesh, planner, frames, completions };
+  return { name: entry.name, summary, trajectory, motions: motionRows, metrics, sc, world, mesh, planner, frames, completions };
 }
 
 // A triangle mesh whose triangles are ordered by their attribute, so that a draw range shows those up to a value.
@@ -91,7 +93,7 @@ export class RunView {
     this.buildMeasured();
     this.buildSc();
     this.buildTrajectory();
-    this.buildNbvs();
+    this.buildTargets();
     this.buildPose();
     this.buildPlanner();
     this.buildRecording();
@@ -149,26 +151,26 @@ export class RunView {
     this.scene.add(this.trajectoryLine);
   }
 
-  buildNbvs() {
-    const c = this.data.nbv.columns;
-    this.nbvTimes = c.time_s ?? [];
-    const n = this.nbvTimes.length;
+  buildTargets() {
+    const c = this.data.motions.columns;
+    this.targetTimes = c.time_s ?? [];
+    const n = this.targetTimes.length;
     const utilities = c.utility ?? [];
     const umax = Math.max(1e-12, ...utilities.filter(Number.isFinite));
-    this.nbvUtilityMax = umax;
-    this.nbvs = new THREE.InstancedMesh(new THREE.ConeGeometry(0.12, 0.35, 12), new THREE.MeshLambertMaterial(),
+    this.targetUtilityMax = umax;
+    this.targets = new THREE.InstancedMesh(new THREE.ConeGeometry(0.12, 0.35, 12), new THREE.MeshLambertMaterial(),
       Math.max(1, n));
     const m = new THREE.Matrix4(), q = new THREE.Quaternion();
     for (let i = 0; i < n; ++i) {
       // The cone points along the view's heading (three's cone points along +y).
       q.setFromAxisAngle(new THREE.Vector3(0, 0, 1), (c.yaw_rad ?? c.yaw)[i] - Math.PI / 2);
       m.compose(new THREE.Vector3(c.x[i], c.y[i], c.z[i]), q, new THREE.Vector3(1, 1, 1));
-      this.nbvs.setMatrixAt(i, m);
-      this.nbvs.setColorAt(i, new THREE.Color(...colorMap(utilities[i] / umax)));
+      this.targets.setMatrixAt(i, m);
+      this.targets.setColorAt(i, new THREE.Color(...colorMap(utilities[i] / umax)));
     }
-    this.nbvs.count = 0;
-    this.nbvs.frustumCulled = false;
-    this.scene.add(this.nbvs);
+    this.targets.count = 0;
+    this.targets.frustumCulled = false;
+    this.scene.add(this.targets);
   }
 
   buildPose() {
@@ -281,10 +283,10 @@ export class RunView {
       this.measured.geometry.setDrawRange(0, 3 * countAtOrBefore(this.measuredTimes, t));
     }
     this.trajectoryLine.geometry.setDrawRange(0, this.trajectory.countUpTo(t));
-    const nbvCount = countAtOrBefore(this.nbvTimes, t);
-    this.nbvs.count = nbvCount;
-    this.nbvs.visible = settings.nbvs;
-    this.latestNbv = nbvCount > 0 ? nbvCount - 1 : null;
+    const targetCount = countAtOrBefore(this.targetTimes, t);
+    this.targets.count = targetCount;
+    this.targets.visible = settings.targets;
+    this.latestTarget = targetCount > 0 ? targetCount - 1 : null;
     const pose = this.trajectory.poseAt(t);
     if (pose) {
       this.pose.position.set(pose.x, pose.y, pose.z);
@@ -329,8 +331,8 @@ export class RunView {
 
   // What the scene holds, for the info line and the browser test.
   stats() {
-    const nbv = this.latestNbv;
-    const c = this.data.nbv.columns;
+    const latest = this.latestTarget;
+    const c = this.data.motions.columns;
     return {
       name: this.name,
       sample: this.sample,
@@ -338,8 +340,8 @@ export class RunView {
       scVoxels: this.scVoxels.visible ? this.scVoxels.count : 0,
       trajectoryPoints: this.trajectoryLine.geometry.getAttribute('position').count,
       trajectoryPointsShown: this.trajectoryLine.geometry.drawRange.count,
-      nbvsShown: this.nbvs.count,
-      latestNbv: nbv === null ? null : { time: c.time_s[nbv], kind: c.kind[nbv], utility: c.utility[nbv] },
+      targetsShown: this.targets.count,
+      latestTarget: latest === null ? null : { time: c.time_s[latest], kind: c.kind[latest], utility: c.utility[latest] },
       measuredTriangles: this.measured ? this.measured.geometry.drawRange.count / 3 : 0,
       plannerStep: this.plannerStep === null ? null : {
         index: this.plannerStep, time: this.data.planner[this.plannerStep].time,

@@ -66,7 +66,7 @@ void runExplore(const ExploreArgs& args) {
   markRunFinished(args.out, {args.config, args.overrides, args.record});
   const MapMetrics& f = result.metrics.back().all;
   std::cout << fmt::format("mission: {:.0f} s simulated in {:.1f} s wall ({:.1f}x), {} collision(s); final C {:.3f}, "
-                           "M {:.3f}, P {:.3f}\nwrote {}/{{metrics.csv, summary.json, trajectory.csv, nbv.csv, "
+                           "M {:.3f}, P {:.3f}\nwrote {}/{{metrics.csv, summary.json, trajectory.csv, motions.csv, "
                            "maps, plots}}\n",
                            result.sim_time_s, result.wall_time_s, result.sim_time_s / std::max(1e-9, result.wall_time_s),
                            result.collision_time ? 1 : 0, f.C, f.M, f.P, args.out);

@@ -26,7 +26,7 @@ bool isTemporaryOf(const std::string& name, const std::string& file) { return na
 
 const std::vector<std::string>& runFileNames() {
   static const std::vector<std::string> names = {
-      "metrics.csv",   "summary.json",      "trajectory.csv", "trajectory.tum", "measured.bt", "nbv.csv",      "measured.map",
+      "metrics.csv",   "summary.json",      "trajectory.csv", "trajectory.tum", "measured.bt", kMotionRecordsFile, kOldMotionRecordsFile, "measured.map",
       "sc_layer.map",  "measured_mesh.ply", "sc_voxels.ply",  "coverage.dat", "coverage.gp",
       "coverage.png",  "coverage.pdf",      "quality.dat",    "quality.gp",   "quality.png", "quality.pdf",
       "path.dat",      "path.gp",           "path.png",       "path.pdf",     "path_image.png",
@@ -34,6 +34,13 @@ const std::vector<std::string>& runFileNames() {
       "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", "viewer_planner.bin.gz",
       "viewer_frames.bin.gz", "viewer_completions.bin.gz", kCompletionMarker};
   return names;
+}
+
+std::string motionRecordsPath(const std::string& dir) {
+  const std::string path = dir + "/" + kMotionRecordsFile;
+  const std::string old = dir + "/" + kOldMotionRecordsFile;
+  std::error_code ec;
+  return !fs::exists(path, ec) && fs::exists(old, ec) ? old : path;
 }
 
 void prepareRunFolder(const std::string& dir, bool force) {

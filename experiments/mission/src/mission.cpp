@@ -287,9 +287,9 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed, const Stop
                                    s.planner->plansOnGroundTruth() ? &s.truth : nullptr, planner_revision};
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
-        result.nbvs.push_back(
-            {t, motion->kind, motion->path.back(), motion->utility, motion->backend, motion->fallback, current});
-        if (o.record_planner) result.planner_steps.push_back({t, s.planner->backend()->data()});
+        result.motions.push_back(
+            {t, motion->kind, motion->path.back(), motion->utility, motion->trajectory_backend, motion->fallback, current});
+        if (o.record_planner) result.planner_steps.push_back({t, s.planner->strategy()->data()});
       }
     }
     std::vector<dynamics::MavState> flown;

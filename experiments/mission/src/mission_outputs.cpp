@@ -13,6 +13,7 @@
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
 #include "scx/experiments/build_info.h"
+#include "scx/experiments/run_folder.h"
 #include "scx/experiments/file_digest.h"
 #include "scx/experiments/plot.h"
 #include "scx/experiments/top_view.h"
@@ -88,11 +89,11 @@ nlohmann::json flightSummary(const MissionResult& result, double budget_s) {
   for (const auto& s : result.metrics) times.push_back(s.time);
   const std::vector<double> measured = series(result.metrics, &MapMetrics::M);
   const std::optional<double> t_m80 = timeToReach(times, measured, 0.8);
-  const auto moves = [](const NbvRecord& n) { return n.kind != planners::MotionKind::Turn; };
+  const auto moves = [](const MotionRecord& n) { return n.kind != planners::MotionKind::Turn; };
   nlohmann::json fallbacks = nlohmann::json::object();
   for (const planners::Fallback f : {planners::Fallback::Solver, planners::Fallback::Collision, planners::Fallback::Limits})
-    fallbacks[planners::toString(f)] = std::count_if(result.nbvs.begin(), result.nbvs.end(),
-                                                     [&](const NbvRecord& n) { return moves(n) && n.fallback == f; });
+    fallbacks[planners::toString(f)] = std::count_if(result.motions.begin(), result.motions.end(),
+                                                     [&](const MotionRecord& n) { return moves(n) && n.fallback == f; });
   const double flown_time = result.flown.empty() ? 0.0 : result.flown.back().time;
   const double length = pathLength(result.flown, flown_time);
   return {{"path_length_m", length},
@@ -102,7 +103,7 @@ nlohmann::json flightSummary(const MissionResult& result, double budget_s) {
           {"path_to_m80_m", t_m80 ? nlohmann::json(pathLength(result.flown, *t_m80)) : nlohmann::json(nullptr)},
           {"stalls", stallCount(times, measured, t_m80 ? *t_m80 : budget_s)},
           {"tracking_error_m", {{"mean", result.tracking.mean()}, {"max", result.tracking.max}}},
-          {"trajectories", std::count_if(result.nbvs.begin(), result.nbvs.end(), moves)},
+          {"trajectories", std::count_if(result.motions.begin(), result.motions.end(), moves)},
           {"fallbacks", fallbacks}};
 }
 
@@ -151,7 +152,7 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
           {"stage_wall_time_s", stages},
           {"frames", result.frames},
           {"predictions", result.predictions},
-          {"motions", result.nbvs.size()},
+          {"motions", result.motions.size()},
           {"flight", flightSummary(result, sc.mission.budget_s)},
           {"collisions", result.collision_time ? 1 : 0},
           {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
@@ -195,11 +196,11 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   writeTumTrajectory(result.flown, dir + "/trajectory.tum");
   std::ostringstream motions;
   motions << "time_s,kind,x,y,z,yaw_rad,utility,backend,fallback\n";
-  for (const auto& n : result.nbvs)
+  for (const auto& n : result.motions)
     motions << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{},{}\n", n.time, planners::toString(n.kind),
                            n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw,
-                           n.utility, n.backend, planners::toString(n.fallback));
-  core::writeTextAtomic(dir + "/nbv.csv", motions.str());
+                           n.utility, n.trajectory_backend, planners::toString(n.fallback));
+  core::writeTextAtomic(dir + "/" + kMotionRecordsFile, motions.str());
 
   mission.measured().save(dir + "/measured.map");
   const core::GroundTruthGrid& truth = mission.groundTruth();

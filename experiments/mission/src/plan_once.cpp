@@ -20,9 +20,9 @@ PlanOutcome planOnce(const Mission& mission, const planners::MapView& view,
   v.ground_truth = planner.plansOnGroundTruth() ? &mission.groundTruth() : nullptr;
   out.motion = planner.step(v, state, out.budget);
   out.plan_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.data = planner.backend()->data();
-  out.parameters = planner.backend()->parameters();
-  out.spent = planner.backend()->spent();
+  out.data = planner.strategy()->data();
+  out.parameters = planner.strategy()->parameters();
+  out.spent = planner.strategy()->spent();
   if (out.motion) out.true_gain = trueViewGain(mission, view, out.motion->path.back());
   return out;
 }
@@ -66,7 +66,7 @@ nlohmann::json planJson(const PlanOutcome& o, const planners::RobotState& state,
                    {"predicted_gain", o.motion->gain},
                    {"cost_s", o.motion->cost},
                    {"duration_s", o.motion->trajectory.endTime() - state.time},
-                   {"backend", o.motion->backend},
+                   {"backend", o.motion->trajectory_backend},
                    {"true_gain", o.true_gain}};
   }
   nlohmann::json candidates = nlohmann::json::array();

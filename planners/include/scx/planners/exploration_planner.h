@@ -1,10 +1,10 @@
 #pragma once
-// The planner the mission flies with: a planner kind's back-end (planner_backend.h, chosen by
+// The planner the mission flies with: a planner kind's strategy (exploration_strategy.h, chosen by
 // planner.kind from registry.h) on a planning map snapshot (planning_map.h), with the collision
 // checker, gain evaluator and trajectory back-end all kinds share.
 //
 // Planner kinds (registry.h):
-//   nbv       the paper's NBV tree (planners/src/nbv_planner.h) on the hierarchical map; options planner.tree (nbv_options.h)
+//   nbv       the paper's NBV tree (planners/src/nbv_tree_search.h) on the hierarchical map; options planner.tree (nbv_tree_options.h)
 //   oracle    the same tree with full knowledge (Sec. VI-G): its map view is the GroundTruthGrid
 //             (MapView::ground_truth); it needs gain.kind sc, ray_casting.mode blocking and
 //             collision.mode optimistic and refuses others
@@ -16,16 +16,16 @@
 //     fly(motion->trajectory);                                   // starts at time
 // step() refreshes the snapshot when view.revision changed, spends the budget, and, when the robot
 // has reached the current target (within reach_distance and reach_yaw, or once the last trajectory
-// is over by reach_timeout), returns the next motion from rest at the robot's pose: the back-end's
+// is over by reach_timeout), returns the next motion from rest at the robot's pose: the strategy's
 // next target, or a recovery motion (turn in place by recovery_yaw, up to recovery_turns times,
 // then back-track one waypoint along the executed path, at most backtrack_depth waypoints back). With execution.replan: ahead it also asks
-// the back-end once per exploring motion, when that motion's trajectory has at most `horizon`
+// the strategy once per exploring motion, when that motion's trajectory has at most `horizon`
 // seconds left, for a target from the trajectory's own state at the step's time: the motion it
 // returns then starts there, continuous in position and velocity, and replaces the rest of the
-// current one (where the back-end has none, the current motion is flown to its end). It asks so
-// also every replan_period seconds and when the back-end calls its target obsolete. Flying ahead,
+// current one (where the strategy has none, the current motion is flown to its end). It asks so
+// also every replan_period seconds and when the strategy calls its target obsolete. Flying ahead,
 // it also re-checks the rest of the current trajectory at each map update, and where the map now
-// blocks it, plans the next motion at once from the robot's state on it (where the back-end has
+// blocks it, plans the next motion at once from the robot's state on it (where the strategy has
 // none, the current target anew; a moving fallback that is not free brakes). Otherwise it returns
 // nothing: the current trajectory is still being flown.
 //
@@ -49,10 +49,8 @@
 #include "scx/dynamics/trajectory.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/collision_checker.h"
-#include "scx/planners/frontier_options.h"
 #include "scx/planners/gain.h"
-#include "scx/planners/nbv_options.h"
-#include "scx/planners/planner_backend.h"
+#include "scx/planners/exploration_strategy.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"
 #include "scx/planners/trajectory_backend.h"
@@ -66,13 +64,13 @@ struct ExecutionOptions : core::Options<ExecutionOptions> {
   std::string replan = "on_arrival";
   double horizon = 2.0;  // experiments/results/replan_horizon/
   // Flying ahead, also ask for a new target every replan_period seconds of a motion (0: never) and
-  // whenever the back-end finds its target obsolete (FUEL replans while flying, so a target the map
+  // whenever the strategy finds its target obsolete (FUEL replans while flying, so a target the map
   // has since changed is given up before the robot gets there).
   double replan_period = 0.0;
   double reach_distance = 0.1;  // Active3D's replanning tolerance
   double reach_yaw = 0.15;
   double reach_timeout = 2.0;
-  // Recovery, when the back-end has no target: turn in place by recovery_yaw up to recovery_turns
+  // Recovery, when the strategy has no target: turn in place by recovery_yaw up to recovery_turns
   // times (the release: 0; scx's earlier default: 3), then back-track along the last backtrack_depth
   // executed waypoints (the release's stack: 10), turning in place once they are used up.
   double recovery_yaw = 0.5 * M_PI;
@@ -113,8 +111,10 @@ struct ExplorationPlannerOptions : core::Options<ExplorationPlannerOptions> {
 
   static const std::vector<std::string>& completionSources();
   PlanningBounds bounds;
-  NbvPlannerOptions tree;          // kinds nbv and oracle
-  FrontierOptions frontier;        // kind frontier
+  // Each planner kind's own options section (planner.tree, planner.frontier), as its registry entry
+  // declares it: the planner does not know their types. Only the section of the kind in use is
+  // validated.
+  std::vector<PlannerSection> kind_sections = plannerSectionDefaults();
   GainOptions gain;
   CollisionOptions collision;
   dynamics::RampLimits limits;   // segment costs and trajectory timing
@@ -123,11 +123,10 @@ struct ExplorationPlannerOptions : core::Options<ExplorationPlannerOptions> {
 
   template <class V>
   void fields(V& v) {
-    v.choice("kind", kind, plannerKinds(), "the planner kind (its back-end)");
+    v.choice("kind", kind, plannerKinds(), "the planner kind (its strategy)");
     v.choice("completions", completions, completionSources(), "what the planner takes for unmeasured space");
     v.section("bounds", bounds);
-    v.section("tree", tree, plannerSection(kind) == std::string("tree"));
-    v.section("frontier", frontier, plannerSection(kind) == std::string("frontier"));
+    for (PlannerSection& s : kind_sections) v.section(s.name.c_str(), s.options, s.name == plannerSection(kind));
     v.section("gain", gain);
     v.section("collision", collision);
     v.section("limits", limits);
@@ -135,6 +134,20 @@ struct ExplorationPlannerOptions : core::Options<ExplorationPlannerOptions> {
     v.section("execution", execution);
   }
   void check(const std::string& path) const;
+
+  // The options section of the kind in use.
+  const core::AnyOptions& kindOptions() const;
+  // The section holding options of type O (scx::Error when no kind has one).
+  template <class O>
+  O& kindOptions() {
+    for (PlannerSection& s : kind_sections)
+      if (O* o = s.options.get<O>()) return *o;
+    throw Error(std::string("planner: no planner kind has options of type ") + typeid(O).name());
+  }
+  template <class O>
+  const O& kindOptions() const {
+    return const_cast<ExplorationPlannerOptions*>(this)->kindOptions<O>();
+  }
 };
 
 struct RobotState {
@@ -146,7 +159,7 @@ struct RobotState {
 enum class MotionKind : uint8_t { Explore, Turn, Backtrack };
 const char* toString(MotionKind kind);
 
-// The `backend` of a motion that flies on along the current trajectory (a fallback from a moving
+// The `trajectory_backend` of a motion that flies on along the current trajectory (a fallback from a moving
 // state that its own check refused), and of one that brakes to rest straight ahead (the same where
 // the map has since blocked the current trajectory too).
 inline constexpr const char* kCurrentTrajectory = "current";
@@ -156,9 +169,9 @@ struct PlannedMotion {
   MotionKind kind = MotionKind::Explore;
   std::vector<dynamics::Waypoint> path;  // from the robot's pose to the target
   dynamics::Trajectory trajectory;       // starts at the robot's state's time
-  std::string backend;                   // the back-end that timed it, or kCurrentTrajectory
-  Fallback fallback = Fallback::None;    // why the configured back-end's trajectory was replaced
-  double utility = 0.0;                  // the back-end's utility of the target (Explore)
+  std::string trajectory_backend;        // the trajectory back-end that timed it, or kCurrentTrajectory
+  Fallback fallback = Fallback::None;    // why the configured trajectory back-end's trajectory was replaced
+  double utility = 0.0;                  // the strategy's utility of the target (Explore)
   double gain = 0.0;                     // its score of the target's view (Explore)
   double cost = 0.0;                     // [s] its estimate of the time to the target (Explore)
 };
@@ -179,7 +192,7 @@ class ExplorationPlanner {
   bool plansOnGroundTruth() const { return entry_.ground_truth || options_.completions == "ground_truth"; }
   // Available after the first step.
   const PlanningMap* planningMap() const { return map_.get(); }
-  PlannerBackend* backend() { return backend_.get(); }
+  ExplorationStrategy* strategy() { return strategy_.get(); }
   const CollisionChecker* collisionChecker() const { return checker_.get(); }
   GainEvaluator* gain() { return gain_.get(); }
   const TrajectoryBackend& trajectoryBackend() const { return *trajectory_; }
@@ -206,7 +219,7 @@ class ExplorationPlanner {
   std::unique_ptr<GainEvaluator> gain_;
   std::unique_ptr<TrajectoryBackend> trajectory_;
   ompl::base::SpaceInformationPtr si_;
-  std::unique_ptr<PlannerBackend> backend_;
+  std::unique_ptr<ExplorationStrategy> strategy_;
   uint64_t revision_ = 0;
   bool has_target_ = false;
   dynamics::Waypoint target_;

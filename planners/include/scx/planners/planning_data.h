@@ -1,6 +1,6 @@
 #pragma once
 // What a planner weighed at one replanning step, as plain data for `scx plan`, reports and a viewer
-// (PlannerBackend::data()). The NBV tree gives its nodes (candidates with parent links); the frontier
+// (ExplorationStrategy::data()). The NBV tree gives its nodes (candidates with parent links); the frontier
 // planner its clusters, their viewpoints (candidates with their cluster) and the tour over them.
 #include <string>
 #include <vector>

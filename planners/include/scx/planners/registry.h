@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "scx/core/any_options.h"
+
 namespace scx::dynamics {
 struct RampLimits;
 }
@@ -17,8 +19,8 @@ namespace scx::planners {
 struct TrajectoryOptions;
 class TrajectoryBackend;
 struct ExplorationPlannerOptions;
-struct PlannerContext;
-class PlannerBackend;
+struct StrategyContext;
+class ExplorationStrategy;
 
 // A gain (gain.h): a voxel's value I(v) as a function of its state and source (its VoxelCode,
 // map_changes.h), times a function of its fused occupancy probability where `weight` is set.
@@ -40,16 +42,17 @@ struct TrajectoryBackendEntry {
   bool starts_moving;  // continues from a moving state (planner.execution.replan: ahead needs it)
   std::unique_ptr<TrajectoryBackend> (*make)(const TrajectoryOptions&, const dynamics::RampLimits&);
 };
-// A planner kind (planner_backend.h). Nothing here changes other settings: a kind that needs some
+// A planner kind (exploration_strategy.h). Nothing here changes other settings: a kind that needs some
 // refuses the others (check), naming both keys.
 struct PlannerEntry {
   const char* name;
-  const char* options;      // its options section under `planner` (ExplorationPlannerOptions)
-  const char* budget_unit;  // what PlannerBackend::spend counts
-  bool ground_truth;        // plans on MapView::ground_truth instead of the hierarchical map
-  // Units of budget per simulated second.
-  double (*budget_rate)(const ExplorationPlannerOptions&);
-  std::unique_ptr<PlannerBackend> (*make)(const PlannerContext&);
+  const char* options;              // its options section under `planner` (kinds may share one)
+  core::AnyOptions (*defaults)();   // that section's options struct, with its defaults
+  const char* budget_unit;          // what ExplorationStrategy::spend counts
+  bool ground_truth;                // plans on MapView::ground_truth instead of the hierarchical map
+  // Units of budget per simulated second, from the kind's options section.
+  double (*budget_rate)(const core::AnyOptions&);
+  std::unique_ptr<ExplorationStrategy> (*make)(const StrategyContext&);
   // Throws scx::Error naming both keys of a combination the kind cannot plan with; may be null.
   void (*check)(const ExplorationPlannerOptions&, const std::string& path);
 };
@@ -62,6 +65,12 @@ const TrajectoryBackendEntry& trajectoryBackendEntry(const std::string& name, co
 const PlannerEntry& plannerEntry(const std::string& name, const std::string& path);
 // The options section of a planner kind ("" for an unknown kind: validation names it).
 const char* plannerSection(const std::string& kind);
+// One options section per section name of the table, in table order, with its defaults.
+struct PlannerSection {
+  std::string name;
+  core::AnyOptions options;
+};
+std::vector<PlannerSection> plannerSectionDefaults();
 
 // The names of each table, in table order.
 const std::vector<std::string>& gainKinds();

@@ -26,7 +26,7 @@ struct FlightSummary {
 
 struct RunResult {
   std::string id;       // <scenario>__<variant>__<world>__seed<k>
-  std::string dir;      // its run folder (nbv.csv, trajectory.csv, ... beside the files read here)
+  std::string dir;      // its run folder (motions.csv, trajectory.csv, ... beside the files read here)
   std::string group;    // <scenario>/<variant>
   std::string world;
   unsigned long long seed = 0;

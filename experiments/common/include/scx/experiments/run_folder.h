@@ -10,6 +10,13 @@
 namespace scx::experiments {
 
 inline constexpr const char* kCompletionMarker = "complete.json";
+// The motions the planner returned, one row each (mission_outputs.h); runs written before its
+// rename hold nbv.csv.
+inline constexpr const char* kMotionRecordsFile = "motions.csv";
+inline constexpr const char* kOldMotionRecordsFile = "nbv.csv";
+
+// A run folder's motion records: motions.csv, or an older run's nbv.csv where only that exists.
+std::string motionRecordsPath(const std::string& dir);
 
 // What a run was made with, as scx explore was given it; recorded in the marker.
 struct RunSettings {

@@ -29,12 +29,13 @@ namespace scx::experiments {
 enum class Stage { Render, Integrate, Predict, Fuse, Plan, Dynamics, Metrics, Count };
 const char* toString(Stage stage);
 
-struct NbvRecord {
+// A motion the planner returned (motions.csv), whatever its kind chose it by.
+struct MotionRecord {
   double time = 0.0;
   planners::MotionKind kind = planners::MotionKind::Explore;
   dynamics::Waypoint target;
   double utility = 0.0;
-  std::string backend;
+  std::string trajectory_backend;
   planners::Fallback fallback = planners::Fallback::None;
   dynamics::Trajectory trajectory;  // as planned; flown from `time` until the next record's
 };
@@ -50,14 +51,14 @@ struct TrackingError {
 // What the planner weighed when it chose at one replanning step (mission.record_planner).
 struct PlannerStepRecord {
   double time = 0.0;              // [s] of the step
-  planners::PlanningData data;    // PlannerBackend::data() right after the step's choice
+  planners::PlanningData data;    // ExplorationStrategy::data() right after the step's choice
 };
 
 struct MissionResult {
   std::vector<MetricsSample> metrics;       // every eval_period from 0 to the budget
   std::vector<dynamics::MavState> flown;    // at the render rate
   TrackingError tracking;
-  std::vector<NbvRecord> nbvs;
+  std::vector<MotionRecord> motions;
   std::vector<PlannerStepRecord> planner_steps;  // one per motion, where mission.record_planner
   double sim_time_s = 0.0;                  // simulated time flown (the collision time if any)
   std::optional<double> collision_time;

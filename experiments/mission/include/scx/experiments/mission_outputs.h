@@ -5,7 +5,7 @@
 //                    wall time, wall time per stage, collisions,
 //                    final metrics, time_to {C50, C80, M50, M80} (null where not reached),
 //                    expected {E_E, E_P, E_C, E_M}
-//   trajectory.csv   the flown states (render rate); nbv.csv the planned motions
+//   trajectory.csv   the flown states (render rate); motions.csv the motions the planner returned
 //   measured_mesh.ply (TSDF layers: the zero level; OctoMap: the occupied voxels' faces), sc_voxels.ply
 //                    (occupied predicted, unmeasured voxels within the world coloured by class, the
 //                    voxel size in a header comment), measured.map and sc_layer.map (maps/layer_file.h)

@@ -2,7 +2,7 @@
 // What a planner kind implements (registry.h picks it by planner.kind): the smallest interface a
 // receding-horizon exploration planner needs. ExplorationPlanner keeps what all kinds share (the
 // planning-map snapshot, the collision checker, the gain evaluator, reaching a target, recovery and
-// back-tracking, the trajectory back-end) and drives a back-end so:
+// back-tracking, the trajectory back-end) and drives a kind's strategy so:
 //   start(root)            plant at the robot's state, forgetting earlier plans (also after recovery)
 //   spend(budget)          do `budget` units of work in the kind's own unit (PlannerEntry::budget_unit:
 //                          sampling attempts, candidate evaluations); never wall-clock time
@@ -27,6 +27,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include "scx/core/any_options.h"
 #include "scx/core/rng.h"
 #include "scx/dynamics/trajectory.h"
 #include "scx/dynamics/velocity_ramp.h"
@@ -39,9 +40,10 @@ namespace scx::planners {
 
 struct ExplorationPlannerOptions;
 
-// What the planner shares with its back-end; everything outlives the back-end.
-struct PlannerContext {
+// What the planner shares with its strategy; everything outlives the strategy.
+struct StrategyContext {
   const ExplorationPlannerOptions& options;
+  const core::AnyOptions& kind_options;  // the kind's options section (its registry entry's type)
   const PlanningMap& map;
   const CollisionChecker& checker;
   GainEvaluator& gain;
@@ -57,9 +59,9 @@ struct PlannerTarget {
   double cost = 0.0;                     // [s] the planner's estimate of the time to get there
 };
 
-class PlannerBackend {
+class ExplorationStrategy {
  public:
-  virtual ~PlannerBackend() = default;
+  virtual ~ExplorationStrategy() = default;
   virtual void start(const dynamics::Waypoint& root) = 0;
   virtual void spend(int budget) = 0;
   virtual size_t spent() const = 0;  // budget units spent since construction

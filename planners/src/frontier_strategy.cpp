@@ -1,4 +1,4 @@
-#include "frontier_planner.h"
+#include "frontier_strategy.h"
 
 #include <algorithm>
 #include <array>
@@ -41,10 +41,10 @@ double heading(const Eigen::Vector3d& d, double otherwise) {
 
 }  // namespace
 
-FrontierPlanner::FrontierPlanner(const PlannerContext& c)
+FrontierStrategy::FrontierStrategy(const StrategyContext& c)
     : options_(c.options),
       section_(c.section),
-      o_(c.options.frontier),
+      o_(c.kind_options.as<FrontierOptions>()),
       map_(c.map),
       checker_(c.checker),
       tour_checker_(c.map, c.checker.options()),
@@ -65,7 +65,7 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& c)
   tour_checker_.setRobotPosition(kNowhere);
 }
 
-bool FrontierPlanner::isFrontier(size_t i) const {
+bool FrontierStrategy::isFrontier(size_t i) const {
   const VoxelCode c = map_.code(i);
   if (codeState(c) != VoxelState::Free || codeSource(c) != Source::Measured) return false;
   if (visits_[i] >= o_.max_visits || looks_[i] >= o_.max_looks) return false;
@@ -82,14 +82,14 @@ bool FrontierPlanner::isFrontier(size_t i) const {
   return false;
 }
 
-bool FrontierPlanner::nearUnknown(const Eigen::Vector3d& p) const {
+bool FrontierStrategy::nearUnknown(const Eigen::Vector3d& p) const {
   if (o_.viewpoint_clearance <= 0.0) return false;
   return !core::everyVoxelInSphere(p, o_.viewpoint_clearance, map_.voxelSize(), [&](const core::VoxelIndex& v, double) {
     return !map_.contains(v) || codeState(map_.code(map_.linear(v))) != VoxelState::Unknown;
   });
 }
 
-void FrontierPlanner::removeCluster(int id) {
+void FrontierStrategy::removeCluster(int id) {
   const auto it = clusters_.find(id);
   if (it == clusters_.end()) return;
   for (uint32_t i : it->second.voxels) label_[i] = -1;
@@ -97,12 +97,12 @@ void FrontierPlanner::removeCluster(int id) {
   dropCosts(id);
 }
 
-void FrontierPlanner::dropCosts(int id) {
+void FrontierStrategy::dropCosts(int id) {
   for (auto p = pair_cost_.begin(); p != pair_cost_.end();)
     p = p->first.first == id || p->first.second == id ? pair_cost_.erase(p) : std::next(p);
 }
 
-void FrontierPlanner::addClusters(std::vector<uint32_t> voxels, std::map<std::vector<uint32_t>, Cluster>& replaced,
+void FrontierStrategy::addClusters(std::vector<uint32_t> voxels, std::map<std::vector<uint32_t>, Cluster>& replaced,
                                   std::vector<int>& created) {
   // Split across the principal axis where the spread along it is too wide (FUEL's splitting).
   if (voxels.size() >= 2) {
@@ -153,7 +153,7 @@ void FrontierPlanner::addClusters(std::vector<uint32_t> voxels, std::map<std::ve
   clusters_.emplace(c.id, std::move(c));
 }
 
-void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
+void FrontierStrategy::mapChanged(const Eigen::Vector3d& center, double radius) {
   const core::VoxelIndex map_lo = map_.origin(), map_hi = map_.origin() + map_.dims() - core::VoxelIndex::Ones();
   core::VoxelIndex lo = map_lo, hi = map_hi;
   if (std::isfinite(radius)) {
@@ -237,7 +237,7 @@ void FrontierPlanner::mapChanged(const Eigen::Vector3d& center, double radius) {
   rebuildAround(flipped);
 }
 
-void FrontierPlanner::rebuildAround(const std::vector<uint32_t>& flipped) {
+void FrontierStrategy::rebuildAround(const std::vector<uint32_t>& flipped) {
   std::map<std::vector<uint32_t>, Cluster> replaced;
   const auto release = [&](int id) {
     const auto it = clusters_.find(id);
@@ -312,7 +312,7 @@ void FrontierPlanner::rebuildAround(const std::vector<uint32_t>& flipped) {
   }
 }
 
-void FrontierPlanner::forgetPathsThrough(const std::vector<uint32_t>& dirty) {
+void FrontierStrategy::forgetPathsThrough(const std::vector<uint32_t>& dirty) {
   // The changed blocks of the layers' grid, each grown by what a collision check at a point reads.
   std::unordered_set<core::BlockIndex, core::IndexHash> blocks;
   for (uint32_t i : dirty) blocks.insert(core::blockIndex(map_.voxelAt(i), maps::kBlockSize));
@@ -331,7 +331,7 @@ void FrontierPlanner::forgetPathsThrough(const std::vector<uint32_t>& dirty) {
   }
 }
 
-bool FrontierPlanner::targetObsolete() const {
+bool FrontierStrategy::targetObsolete() const {
   // FUEL's "mostly covered": under half of the target's frontier voxels are still frontier.
   if (target_cluster_ < 0 || clusters_.count(target_cluster_)) return false;
   size_t left = 0;
@@ -339,7 +339,7 @@ bool FrontierPlanner::targetObsolete() const {
   return 2 * left < target_voxels_.size();
 }
 
-bool FrontierPlanner::inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+bool FrontierStrategy::inLineOfSight(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   const core::VoxelIndex end = map_.index(to);
   bool clear = true;
   core::walkVoxels(from, to, map_.voxelSize(), [&](const core::VoxelIndex& v) {
@@ -350,7 +350,7 @@ bool FrontierPlanner::inLineOfSight(const Eigen::Vector3d& from, const Eigen::Ve
   return clear;
 }
 
-FrontierPlanner::Viewpoint FrontierPlanner::view(const Cluster& c, const Eigen::Vector3d& p) const {
+FrontierStrategy::Viewpoint FrontierStrategy::view(const Cluster& c, const Eigen::Vector3d& p) const {
   const size_t n = c.voxels.size();
   const size_t stride = std::max<size_t>(1, (n + static_cast<size_t>(o_.coverage_samples) - 1) / static_cast<size_t>(o_.coverage_samples));
   std::vector<double> sums(static_cast<size_t>(caster_.sections()), 0.0);
@@ -368,7 +368,7 @@ FrontierPlanner::Viewpoint FrontierPlanner::view(const Cluster& c, const Eigen::
   return {p, best.yaw, best.gain * static_cast<double>(n) / static_cast<double>(std::max<size_t>(sampled, 1))};
 }
 
-void FrontierPlanner::evaluate(Cluster& c) {
+void FrontierStrategy::evaluate(Cluster& c) {
   // Candidate k: ring, angle and level, the rings staggered by half an angle step.
   const int k = c.evaluated++;
   const int level = k % o_.viewpoint_levels;
@@ -396,7 +396,7 @@ void FrontierPlanner::evaluate(Cluster& c) {
   if (static_cast<int>(c.viewpoints.size()) > o_.viewpoints_kept) c.viewpoints.pop_back();
 }
 
-void FrontierPlanner::spend(int budget) {
+void FrontierStrategy::spend(int budget) {
   for (int k = 0; k < budget && !pending_.empty();) {
     const auto it = clusters_.find(pending_.front());
     if (it == clusters_.end() || ready(it->second)) {  // a removed or finished cluster costs nothing
@@ -413,18 +413,18 @@ void FrontierPlanner::spend(int budget) {
   }
 }
 
-double FrontierPlanner::legCost(double length, double yaw_from, double yaw_to) const {
+double FrontierStrategy::legCost(double length, double yaw_from, double yaw_to) const {
   return std::max(length / options_.limits.v_max,
                   std::abs(dynamics::angleDifference(yaw_to, yaw_from)) / options_.limits.yaw_rate_max);
 }
 
-double FrontierPlanner::pathLength(const std::vector<Eigen::Vector3d>& points) const {
+double FrontierStrategy::pathLength(const std::vector<Eigen::Vector3d>& points) const {
   double length = 0.0;
   for (size_t k = 1; k < points.size(); ++k) length += (points[k] - points[k - 1]).norm();
   return length;
 }
 
-double FrontierPlanner::pairCost(int from, int to) {
+double FrontierStrategy::pairCost(int from, int to) {
   const std::pair<int, int> key{from, to};
   auto it = pair_cost_.find(key);
   if (it == pair_cost_.end()) {
@@ -438,7 +438,7 @@ double FrontierPlanner::pairCost(int from, int to) {
   return it->second.cost;
 }
 
-bool FrontierPlanner::entersUnseen(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+bool FrontierStrategy::entersUnseen(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   const CollisionOptions& c = checker_.options();
   const int steps = std::max(1, checker_.motionSteps((b - a).norm()));
   for (int s = 0; s <= steps; ++s) {
@@ -452,7 +452,7 @@ bool FrontierPlanner::entersUnseen(const Eigen::Vector3d& a, const Eigen::Vector
   return false;
 }
 
-std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
+std::vector<dynamics::Waypoint> FrontierStrategy::waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
                                                            const std::map<size_t, double>& views) const {
   // Where a leg takes the robot's sphere into space the sensor has not measured, the camera faces
   // the leg's heading from before the leg begins, turning to the next heading (or to the view that
@@ -498,7 +498,7 @@ std::vector<dynamics::Waypoint> FrontierPlanner::waypoints(const std::vector<Eig
   return out;
 }
 
-std::vector<int> FrontierPlanner::order(const std::vector<int>& targets, const std::vector<double>& robot_costs) {
+std::vector<int> FrontierStrategy::order(const std::vector<int>& targets, const std::vector<double>& robot_costs) {
   const size_t n = targets.size() + 1;
   std::vector<std::vector<double>> cost(n, std::vector<double>(n, 0.0));
   for (size_t j = 1; j < n; ++j) cost[0][j] = robot_costs[j - 1];
@@ -511,7 +511,7 @@ std::vector<int> FrontierPlanner::order(const std::vector<int>& targets, const s
   return out;
 }
 
-size_t FrontierPlanner::refine(const std::vector<int>& tour, const std::vector<std::vector<double>>& first_costs) const {
+size_t FrontierStrategy::refine(const std::vector<int>& tour, const std::vector<std::vector<double>>& first_costs) const {
   // Layered shortest path: layer 0 the first cluster's viewpoints (costs from the robot along their
   // paths), then each next cluster's viewpoints with straight-line leg costs (a lower bound).
   const size_t layers = std::min(tour.size(), static_cast<size_t>(o_.refine_clusters));
@@ -539,7 +539,7 @@ size_t FrontierPlanner::refine(const std::vector<int>& tour, const std::vector<s
   return origin[static_cast<size_t>(std::min_element(best.begin(), best.end()) - best.begin())];
 }
 
-void FrontierPlanner::countLooks(const dynamics::Waypoint& camera) {
+void FrontierStrategy::countLooks(const dynamics::Waypoint& camera) {
   // The frontier voxels in the camera's view now (in its field of view and within look_range, with
   // nothing in between): one that stays frontier after max_looks of them borders unknown space the
   // sensor does not resolve (behind an edge, inside furniture), and stops being frontier.
@@ -561,7 +561,7 @@ void FrontierPlanner::countLooks(const dynamics::Waypoint& camera) {
   rebuildAround(dropped);
 }
 
-std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoint& state) {
+std::optional<PlannerTarget> FrontierStrategy::next(const dynamics::TrajectoryPoint& state) {
   const dynamics::Waypoint from{state.position, state.yaw};
   countLooks(from);
   // The cluster that now holds most of the last target's voxels goes on being the goal while it is
@@ -745,17 +745,17 @@ std::optional<PlannerTarget> FrontierPlanner::next(const dynamics::TrajectoryPoi
   return target;
 }
 
-std::map<std::string, std::string> FrontierPlanner::parameters() const { return core::optionValues(o_); }
+std::map<std::string, std::string> FrontierStrategy::parameters() const { return core::optionValues(o_); }
 
-void FrontierPlanner::setParameter(const std::string& name, const std::string& value) {
+void FrontierStrategy::setParameter(const std::string& name, const std::string& value) {
   core::setOption(o_, name, value, section_);
   paths_.configure(o_.path_resolution, o_.max_path_cells);
   tour_paths_.configure(o_.tour_path_resolution, o_.max_path_cells, o_.max_detour);
   pair_cost_.clear();
 }
 
-std::unique_ptr<PlannerBackend> makeFrontierBackend(const PlannerContext& context) {
-  return std::make_unique<FrontierPlanner>(context);
+std::unique_ptr<ExplorationStrategy> makeFrontierStrategy(const StrategyContext& context) {
+  return std::make_unique<FrontierStrategy>(context);
 }
 
 }  // namespace scx::planners

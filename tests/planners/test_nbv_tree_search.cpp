@@ -14,12 +14,12 @@
 #include "scx/planners/gain.h"
 #include "scx/planners/ompl_space.h"
 #include "benchmark_map.h"
-#include "../../planners/src/nbv_planner.h"
+#include "../../planners/src/nbv_tree_search.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;
 using scx::core::VoxelState;
-using scx::planners::NbvPlannerOptions;
+using scx::planners::NbvTreeOptions;
 using scx::planners::PlanningMap;
 
 namespace {
@@ -42,7 +42,7 @@ PlanningMap wallMap(bool wall) {
 }
 
 struct Planner {
-  Planner(const PlanningMap& map, const NbvPlannerOptions& options)
+  Planner(const PlanningMap& map, const NbvTreeOptions& options)
       : checker(map, {{}, "conservative", 0.35, 1.0, 0.1}),
         gain(map, scx::test::fittedGain()),
         rng(3),
@@ -61,14 +61,14 @@ struct Planner {
   scx::core::Rng rng;
   ompl::base::SpaceInformationPtr si;
   scx::dynamics::RampLimits limits;
-  scx::planners::NbvPlanner nbv;
+  scx::planners::NbvTreeSearch nbv;
 };
 
 }  // namespace
 
-TEST(NbvPlanner, CroppingCutsABlockedExtensionBackByTheMarginBeforeTheFirstBlockedPoint) {
+TEST(NbvTreeSearch, CroppingCutsABlockedExtensionBackByTheMarginBeforeTheFirstBlockedPoint) {
   const PlanningMap map = wallMap(true);
-  NbvPlannerOptions o;
+  NbvTreeOptions o;
   Planner p(map, o);
   // On y = 1.48, z = 1.0 (voxel centres) the 0.35-m sphere is blocked from x = 3.69 on. From
   // x = 1.5 to 4.5, 30 check points 0.1 m apart: the first blocked one is x = 3.7, 2.2 m along.
@@ -83,7 +83,7 @@ TEST(NbvPlanner, CroppingCutsABlockedExtensionBackByTheMarginBeforeTheFirstBlock
   // the same draws, none of them beyond the wall.
   o.crop_segments = false;
   Planner uncropped(map, o);
-  Planner cropping(map, NbvPlannerOptions{});
+  Planner cropping(map, NbvTreeOptions{});
   for (Planner* q : {&uncropped, &cropping}) {
     q->grow(from, 100);
     for (int id : q->nbv.tree().ids()) EXPECT_LT(q->nbv.tree().node(id).position.x(), 3.69);
@@ -91,11 +91,11 @@ TEST(NbvPlanner, CroppingCutsABlockedExtensionBackByTheMarginBeforeTheFirstBlock
   EXPECT_GT(cropping.nbv.tree().size(), uncropped.nbv.tree().size());
 }
 
-TEST(NbvPlanner, TheBestChildIsFlownAtZeroUtilityOnlyWhenAsked) {
+TEST(NbvTreeSearch, TheBestChildIsFlownAtZeroUtilityOnlyWhenAsked) {
   // Everything is measured: every gain, so every utility, is 0.
   const PlanningMap map = wallMap(false);
   for (const bool execute : {true, false}) {
-    NbvPlannerOptions o;
+    NbvTreeOptions o;
     o.execute_zero_utility = execute;
     Planner p(map, o);
     p.grow({1.5, 1.48, 1.0}, 200);
@@ -113,10 +113,10 @@ TEST(NbvPlanner, TheBestChildIsFlownAtZeroUtilityOnlyWhenAsked) {
   }
 }
 
-TEST(NbvPlanner, TheSpacesMotionValidatorReportsTheLastValidCheckPoint) {
+TEST(NbvTreeSearch, TheSpacesMotionValidatorReportsTheLastValidCheckPoint) {
   // The wall above: from x = 1.5 to 4.5, check point 22 of 30 (x = 3.7) is the first blocked one.
   const PlanningMap map = wallMap(true);
-  Planner p(map, NbvPlannerOptions{});
+  Planner p(map, NbvTreeOptions{});
   ompl::base::ScopedState<> from(p.si), to(p.si), last(p.si);
   scx::planners::setState(from.get(), {1.5, 1.48, 1.0}, 0.0);
   scx::planners::setState(to.get(), {4.5, 1.48, 1.0}, 0.0);
@@ -133,7 +133,7 @@ TEST(NbvPlanner, TheSpacesMotionValidatorReportsTheLastValidCheckPoint) {
   EXPECT_TRUE(p.si->getMotionValidator()->checkMotion(from.get(), to.get(), last_valid));
 }
 
-TEST(NbvPlanner, SegmentCostsAreFlightTimesFromRestOrFromTheSegmentBefore) {
+TEST(NbvTreeSearch, SegmentCostsAreFlightTimesFromRestOrFromTheSegmentBefore) {
   // Going on at v_max costs less than turning, and turning back most (1.5 m, yaw unchanged):
   // 1 s cruising and 1 s braking; the 2.5-s ramp, the velocity across braked meanwhile; 1 s
   // braking (0.5 m beyond), then the 2-m ramp back.
@@ -152,7 +152,7 @@ TEST(NbvPlanner, SegmentCostsAreFlightTimesFromRestOrFromTheSegmentBefore) {
   // its parent's segment, from rest for the root's.
   const PlanningMap map = wallMap(false);
   for (const char* model : {"ramp", "continuous"}) {
-    NbvPlannerOptions o;
+    NbvTreeOptions o;
     o.segment_cost = model;
     Planner p(map, o);
     const Eigen::Vector3d start(1.5, 1.48, 1.0);

@@ -1,5 +1,5 @@
 #pragma once
-// The options of the NBV tree (planner.tree), the `nbv` and `oracle` kinds' back-end (Active3D's
+// The options of the NBV tree (planner.tree), the `nbv` and `oracle` kinds' strategy (Active3D's
 // planner as configured by SC-Explorer). Every option is an OMPL parameter of the planner too
 // (declareParam, from the field list). Where the paper says nothing, the defaults are the paper's
 // release (ssc_exploration's planners/baseline.yaml on Active3D); each comment says whose they are.
@@ -10,7 +10,7 @@
 
 namespace scx::planners {
 
-struct NbvPlannerOptions : core::Options<NbvPlannerOptions> {
+struct NbvTreeOptions : core::Options<NbvTreeOptions> {
   double extension_range = 2.5;    // SC-Explorer's configuration of Active3D
   double min_node_distance = 0.8;  // Active3D's density range
   int neighbours = 30;

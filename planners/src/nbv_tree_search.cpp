@@ -1,4 +1,4 @@
-#include "nbv_planner.h"
+#include "nbv_tree_search.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,18 +11,18 @@
 namespace scx::planners {
 namespace ob = ompl::base;
 
-const std::vector<std::string>& NbvPlannerOptions::segmentCosts() {
+const std::vector<std::string>& NbvTreeOptions::segmentCosts() {
   static const std::vector<std::string> names{"ramp", "continuous"};
   return names;
 }
 
-void NbvPlannerOptions::check(const std::string& path) const {
+void NbvTreeOptions::check(const std::string& path) const {
   core::require(neighbour_radius >= extension_range, path + ".neighbour_radius",
                 "must be at least extension_range (the nearest node is always a candidate parent)");
 }
 
-NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
-                       const NbvPlannerOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
+NbvTreeSearch::NbvTreeSearch(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
+                       const NbvTreeOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
                        core::Rng& rng, const std::string& section)
     : ob::Planner(si, "NbvTree"), checker_(checker), options_(options), section_(section), gain_(gain), limits_(limits), rng_(rng) {
   options.validate(section);
@@ -73,21 +73,21 @@ NbvPlanner::NbvPlanner(const ob::SpaceInformationPtr& si, const CollisionChecker
   to_ = si_->allocState();
 }
 
-NbvPlanner::~NbvPlanner() {
+NbvTreeSearch::~NbvTreeSearch() {
   si_->freeState(sample_);
   si_->freeState(from_);
   si_->freeState(to_);
   for (ob::State* s : data_states_) si_->freeState(s);
 }
 
-void NbvPlanner::clear() {
+void NbvTreeSearch::clear() {
   ob::Planner::clear();
   nn_.clear();
   tree_ = NbvTree();
   records_.clear();
 }
 
-void NbvPlanner::reset(const dynamics::Waypoint& root) {
+void NbvTreeSearch::reset(const dynamics::Waypoint& root) {
   root_velocity_.setZero();
   nn_.clear();
   records_.clear();
@@ -95,7 +95,7 @@ void NbvPlanner::reset(const dynamics::Waypoint& root) {
   nn_.add(tree_.root());
 }
 
-NbvPlanner::NodeRecord& NbvPlanner::newRecord(int id) {
+NbvTreeSearch::NodeRecord& NbvTreeSearch::newRecord(int id) {
   if (records_.size() <= static_cast<size_t>(id)) records_.resize(static_cast<size_t>(id) + 1);
   NodeRecord& r = records_[static_cast<size_t>(id)];
   r.viewed = false;
@@ -103,25 +103,25 @@ NbvPlanner::NodeRecord& NbvPlanner::newRecord(int id) {
   return r;
 }
 
-ob::PlannerStatus NbvPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+ob::PlannerStatus NbvTreeSearch::solve(const ob::PlannerTerminationCondition& ptc) {
   if (tree_.size() == 0) return ob::PlannerStatus::INVALID_START;
   while (!ptc) expand();
   return tree_.node(tree_.root()).utility > 0.0 ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
 }
 
-int NbvPlanner::expand(int attempts) {
+int NbvTreeSearch::expand(int attempts) {
   int added = 0;
   for (int i = 0; i < attempts; ++i) added += expand() ? 1 : 0;
   return added;
 }
 
-bool NbvPlanner::motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+bool NbvTreeSearch::motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   setState(from_, a, 0.0);
   setState(to_, b, 0.0);
   return si_->checkMotion(from_, to_);
 }
 
-std::optional<Eigen::Vector3d> NbvPlanner::cropped(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+std::optional<Eigen::Vector3d> NbvTreeSearch::cropped(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   const std::optional<double> blocked = checker_.blockedAt(from, to);
   if (!blocked) return to;
   const double length = *blocked - options_.crop_margin;
@@ -129,7 +129,7 @@ std::optional<Eigen::Vector3d> NbvPlanner::cropped(const Eigen::Vector3d& from, 
   return from + (to - from) * (length / (to - from).norm());
 }
 
-std::vector<int> NbvPlanner::neighboursOf(const Eigen::Vector3d& p) {
+std::vector<int> NbvTreeSearch::neighboursOf(const Eigen::Vector3d& p) {
   query_ = p;
   std::vector<int> near;
   nn_.nearestK(-1, static_cast<size_t>(options_.neighbours), near);
@@ -139,7 +139,7 @@ std::vector<int> NbvPlanner::neighboursOf(const Eigen::Vector3d& p) {
   return near;
 }
 
-bool NbvPlanner::expand() {
+bool NbvTreeSearch::expand() {
   ++attempts_;
   sampler_->sampleUniform(sample_);
   const Eigen::Vector3d goal = statePosition(sample_);
@@ -207,18 +207,18 @@ bool NbvPlanner::expand() {
   return true;
 }
 
-void NbvPlanner::rebuildNearestNeighbours() {
+void NbvTreeSearch::rebuildNearestNeighbours() {
   nn_.clear();
   const std::vector<int> ids = tree_.ids();
   nn_.add(ids);
 }
 
-void NbvPlanner::removeSubtree(int id) {
+void NbvTreeSearch::removeSubtree(int id) {
   tree_.removeSubtree(id);
   rebuildNearestNeighbours();
 }
 
-double NbvPlanner::edgeCost(int parent, const dynamics::Waypoint& to) const {
+double NbvTreeSearch::edgeCost(int parent, const dynamics::Waypoint& to) const {
   const TreeNode& p = tree_.node(parent);
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   if (parent == tree_.root()) {
@@ -233,13 +233,13 @@ double NbvPlanner::edgeCost(int parent, const dynamics::Waypoint& to) const {
   return segmentCost(at, to);
 }
 
-double NbvPlanner::attachCost(int root, int node, double cost) {
+double NbvTreeSearch::attachCost(int root, int node, double cost) {
   if (!motionValid(tree_.node(root).position, tree_.node(node).position)) return -1.0;
   segmentPassed(node, tree_.node(root).position);  // moveRoot hangs it from `root`
   return cost;
 }
 
-int NbvPlanner::advanceRoot() {
+int NbvTreeSearch::advanceRoot() {
   for (;;) {
     const int best = tree_.bestChild(rng_);
     if (best == -1 || (!options_.execute_zero_utility && tree_.node(best).utility <= 0.0)) return -1;
@@ -257,7 +257,7 @@ int NbvPlanner::advanceRoot() {
   }
 }
 
-void NbvPlanner::rootAt(const dynamics::TrajectoryPoint& at) {
+void NbvTreeSearch::rootAt(const dynamics::TrajectoryPoint& at) {
   const int old_root = tree_.root();
   // The segments from the moving root cost what flying them from its velocity takes (edgeCost).
   const double back = segmentCost(at, waypoint(old_root));
@@ -268,7 +268,7 @@ void NbvPlanner::rootAt(const dynamics::TrajectoryPoint& at) {
   rebuildNearestNeighbours();
 }
 
-void NbvPlanner::refresh(const Eigen::Vector3d& robot) {
+void NbvTreeSearch::refresh(const Eigen::Vector3d& robot) {
   root_velocity_.setZero();
   const double range2 = options_.update_range * options_.update_range;
   bool pruned = false;
@@ -305,7 +305,7 @@ void NbvPlanner::refresh(const Eigen::Vector3d& robot) {
   if (pruned) rebuildNearestNeighbours();
 }
 
-void NbvPlanner::getPlannerData(ob::PlannerData& data) const {
+void NbvTreeSearch::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   // PlannerData keeps pointers to the states: they live until the next call.
   for (ob::State* s : data_states_) si_->freeState(s);

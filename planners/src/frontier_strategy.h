@@ -1,5 +1,5 @@
 #pragma once
-// The `frontier` kind's back-end (the frontier definition, clusters, viewpoints, costs and ordering
+// The `frontier` kind's strategy (the frontier definition, clusters, viewpoints, costs and ordering
 // are described with its options in frontier_options.h). State kept between steps, all derived from
 // the planning map: a frontier flag and a cluster label per voxel, each voxel's answer at the last
 // update (so that an update works on what changed only), the clusters with their kept viewpoints,
@@ -15,12 +15,12 @@
 
 #include "grid_path.h"
 #include "scx/planners/frontier_options.h"
-#include "scx/planners/planner_backend.h"
+#include "scx/planners/exploration_strategy.h"
 #include "scx/planners/ray_caster.h"
 
 namespace scx::planners {
 
-class FrontierPlanner final : public PlannerBackend {
+class FrontierStrategy final : public ExplorationStrategy {
  public:
   struct Viewpoint {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -46,7 +46,7 @@ class FrontierPlanner final : public PlannerBackend {
     Eigen::AlignedBox3d searched;
   };
 
-  explicit FrontierPlanner(const PlannerContext& context);
+  explicit FrontierStrategy(const StrategyContext& context);
 
   void start(const dynamics::Waypoint&) override {}  // everything it keeps derives from the map
   void spend(int budget) override;
@@ -137,6 +137,6 @@ class FrontierPlanner final : public PlannerBackend {
   PlanningData data_;
 };
 
-std::unique_ptr<PlannerBackend> makeFrontierBackend(const PlannerContext& context);
+std::unique_ptr<ExplorationStrategy> makeFrontierStrategy(const StrategyContext& context);
 
 }  // namespace scx::planners

@@ -1,19 +1,19 @@
-#include "nbv_backend.h"
+#include "nbv_strategy.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
 #include "scx/core/error.h"
 #include "scx/planners/exploration_planner.h"
-#include "nbv_planner.h"
+#include "nbv_tree_search.h"
 
 namespace scx::planners {
 namespace {
 
-class NbvBackend final : public PlannerBackend {
+class NbvStrategy final : public ExplorationStrategy {
  public:
-  explicit NbvBackend(const PlannerContext& c)
+  explicit NbvStrategy(const StrategyContext& c)
       : kind_(c.options.kind),
-        planner_(std::make_shared<NbvPlanner>(c.si, c.checker, c.options.tree, c.gain, c.options.limits, c.rng, c.section)) {
+        planner_(std::make_shared<NbvTreeSearch>(c.si, c.checker, c.kind_options.as<NbvTreeOptions>(), c.gain, c.options.limits, c.rng, c.section)) {
     planner_->setup();
   }
 
@@ -87,14 +87,14 @@ class NbvBackend final : public PlannerBackend {
   }
 
   std::string kind_;
-  std::shared_ptr<NbvPlanner> planner_;
+  std::shared_ptr<NbvTreeSearch> planner_;
   int chosen_ = -1;
 };
 
 }  // namespace
 
-std::unique_ptr<PlannerBackend> makeNbvBackend(const PlannerContext& context) {
-  return std::make_unique<NbvBackend>(context);
+std::unique_ptr<ExplorationStrategy> makeNbvStrategy(const StrategyContext& context) {
+  return std::make_unique<NbvStrategy>(context);
 }
 
 }  // namespace scx::planners

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "../../planners/src/atsp.h"
-#include "../../planners/src/frontier_planner.h"
+#include "../../planners/src/frontier_strategy.h"
 #include "../../planners/src/grid_path.h"
 #include "benchmark_map.h"
 #include "scx/planners/exploration_planner.h"
@@ -18,7 +18,7 @@
 
 using scx::core::Source;
 using scx::core::VoxelState;
-using scx::planners::FrontierPlanner;
+using scx::planners::FrontierStrategy;
 using scx::planners::PlanningMap;
 
 namespace {
@@ -44,7 +44,7 @@ std::vector<std::vector<double>> randomMatrix(int n, scx::core::Rng& rng) {
   return c;
 }
 
-// Everything a FrontierPlanner needs, on one map.
+// Everything a FrontierStrategy needs, on one map.
 struct Rig {
   explicit Rig(const PlanningMap& m, const std::string& definition = "measured", const std::string& ordering = "greedy",
                const std::string& collision_mode = "conservative")
@@ -52,13 +52,13 @@ struct Rig {
     options.bounds = map.bounds();
     options.collision = collision(collision_mode);
     options.kind = "frontier";
-    options.frontier.definition = definition;
-    options.frontier.ordering = ordering;
+    options.kindOptions<scx::planners::FrontierOptions>().definition = definition;
+    options.kindOptions<scx::planners::FrontierOptions>().ordering = ordering;
     options.gain = scx::test::fittedGain(options.gain);
     options.gain.ray_casting.ray_spacing = 1.0;
     gain = std::make_unique<scx::planners::GainEvaluator>(map, options.gain);
     si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
-    planner = std::make_unique<FrontierPlanner>(scx::planners::PlannerContext{options, map, checker, *gain, rng, si, "planner.frontier"});
+    planner = std::make_unique<FrontierStrategy>(scx::planners::StrategyContext{options, options.kindOptions(), map, checker, *gain, rng, si, "planner.frontier"});
   }
   static scx::planners::CollisionOptions collision(const std::string& mode) {
     scx::planners::CollisionOptions o;
@@ -75,7 +75,7 @@ struct Rig {
   scx::core::Rng rng;
   std::unique_ptr<scx::planners::GainEvaluator> gain;
   ompl::base::SpaceInformationPtr si;
-  std::unique_ptr<FrontierPlanner> planner;
+  std::unique_ptr<FrontierStrategy> planner;
 };
 
 // Measured free; two unknown pockets in the free space, near and far, of `near` and `far` voxels a
@@ -309,7 +309,7 @@ TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
     size_t clustered = 0;
     for (const auto& [id, c] : rig.planner->clusters()) {
       clustered += c.voxels.size();
-      EXPECT_LE(principalSpread(map, c.voxels), rig.options.frontier.max_cluster_extent + 1e-9);
+      EXPECT_LE(principalSpread(map, c.voxels), rig.options.kindOptions<scx::planners::FrontierOptions>().max_cluster_extent + 1e-9);
     }
     EXPECT_EQ(clustered, frontier) << definition;  // every cluster is larger than min_cluster_size here
   }
@@ -325,7 +325,7 @@ TEST(Frontier, IncrementalClustersCoverTheSameVoxelsAsARebuild) {
   incremental.planner->mapChanged(bench.world.start + Eigen::Vector3d(0.5, 0.3, 0.0), 2.0);
   Rig whole(map);
   whole.planner->mapChanged(bench.world.start, INFINITY);
-  const auto voxels = [](const FrontierPlanner& p) {
+  const auto voxels = [](const FrontierStrategy& p) {
     std::set<uint32_t> out;
     for (const auto& [id, c] : p.clusters()) out.insert(c.voxels.begin(), c.voxels.end());
     return out;
@@ -513,7 +513,7 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
   PlanningMap map(bench.bounds, 0.08);
   map.updateFromMap(*bench.map, &bench.measured->esdf(), bench.world.start);
   Rig incremental(map);
-  FrontierPlanner& planner = *incremental.planner;
+  FrontierStrategy& planner = *incremental.planner;
   planner.mapChanged(bench.world.start, INFINITY);
   planner.spend(1000000);
   std::vector<int> ready;
@@ -540,7 +540,7 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
   planner.spend(1000000);
   Rig scratch(map);
   scratch.planner->mapChanged(bench.world.start, INFINITY);
-  const auto sets = [](const FrontierPlanner& p) {
+  const auto sets = [](const FrontierStrategy& p) {
     std::set<std::vector<uint32_t>> out;
     for (const auto& [id, c] : p.clusters()) out.insert(c.voxels);
     return out;
@@ -563,8 +563,8 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
   // Every cached cost is a fresh search's on the new map; some survived the update, some did not.
   scx::planners::CollisionChecker far(map, incremental.options.collision);
   far.setRobotPosition(Eigen::Vector3d::Constant(1e9));
-  scx::planners::GridPathFinder fresh(map, far, incremental.options.frontier.tour_path_resolution,
-                                      incremental.options.frontier.max_path_cells);
+  scx::planners::GridPathFinder fresh(map, far, incremental.options.kindOptions<scx::planners::FrontierOptions>().tour_path_resolution,
+                                      incremental.options.kindOptions<scx::planners::FrontierOptions>().max_path_cells);
   const scx::dynamics::RampLimits& l = incremental.options.limits;
   size_t compared = 0;
   for (const auto& [key, cost] : planner.pairCosts()) {

@@ -1,6 +1,7 @@
 #pragma once
-// The sampling-based next-best-view planner of Sec. IV-D (Active3D's) as an OMPL planner: solve()
-// expands the NbvTree one sampling attempt at a time until the termination condition holds.
+// The NBV tree search: the sampling-based next-best-view planner of Sec. IV-D (Active3D's) as an
+// OMPL planner. solve() expands the NbvTree one sampling attempt at a time until the termination
+// condition holds.
 //
 // One expansion: sample a position uniformly in the bounds (the space's sampler, on the run's
 // core::Rng); extend from the nearest node by at most extension_range, cut back where the way is
@@ -27,7 +28,7 @@
 // rewiring and root moves change), so the answers are the ones a full re-evaluation gives, bit for
 // bit.
 //
-// Every parameter of NbvPlannerOptions::parameters() is an OMPL parameter (declareParam), e.g.
+// Every option of NbvTreeOptions is an OMPL parameter (declareParam), e.g.
 // planner.params().setParam("neighbours", "20"), and so is the sampling box ("sampling_bounds_min",
 // "sampling_bounds_max", each "x y z"; the planning bounds by default).
 #include <optional>
@@ -41,20 +42,20 @@
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/gain.h"
-#include "scx/planners/nbv_options.h"
+#include "scx/planners/nbv_tree_options.h"
 #include "nbv_tree.h"
 #include "scx/planners/ompl_space.h"
 
 namespace scx::planners {
 
-class NbvPlanner : public ompl::base::Planner {
+class NbvTreeSearch : public ompl::base::Planner {
  public:
   // The checker (the one the space's validity checkers use) and the gain evaluator (on its planning
   // map) must outlive the planner; the checker crops extensions (crop_segments).
-  NbvPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionChecker& checker,
-             const NbvPlannerOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
+  NbvTreeSearch(const ompl::base::SpaceInformationPtr& si, const CollisionChecker& checker,
+             const NbvTreeOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
              core::Rng& rng, const std::string& section);
-  ~NbvPlanner() override;
+  ~NbvTreeSearch() override;
 
   // Expands until ptc says stop (each check of ptc is one sampling attempt away from the last).
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -88,8 +89,8 @@ class NbvPlanner : public ompl::base::Planner {
   std::optional<Eigen::Vector3d> cropped(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
   const NbvTree& tree() const { return tree_; }
-  const NbvPlannerOptions& options() const { return options_; }
-  NbvPlannerOptions& options() { return options_; }
+  const NbvTreeOptions& options() const { return options_; }
+  NbvTreeOptions& options() { return options_; }
   const std::string& section() const { return section_; }
   double segmentCost(const dynamics::Waypoint& from, const dynamics::Waypoint& to) const {
     return dynamics::segmentTime(from, to, limits_);
@@ -125,7 +126,7 @@ class NbvPlanner : public ompl::base::Planner {
   }
 
   const CollisionChecker& checker_;
-  NbvPlannerOptions options_;
+  NbvTreeOptions options_;
   std::string section_;  // where the options come from ("planner.tree"), for errors
   GainEvaluator& gain_;
   dynamics::RampLimits limits_;
