@@ -56,6 +56,11 @@ bool admissiblePosition(const core::GroundTruthGrid& gt, const Eigen::Vector3d& 
 
 }  // namespace
 
+const std::vector<std::string>& splitNames() {
+  static const std::vector<std::string> names{"train", "val", "test"};
+  return names;
+}
+
 SplitSeeds splitSeeds(const std::string& split) {
   if (split == "train") return {1000, 1000};
   if (split == "val") return {2000, 100};
@@ -63,25 +68,17 @@ SplitSeeds splitSeeds(const std::string& split) {
   throw Error("--split: unknown split '" + split + "'; expected one of train, val, test");
 }
 
-void ViewSamplingOptions::validate(const std::string& path) const {
-  core::require(min_height > 0 && max_height >= min_height, path + ".max_height", "needs 0 < min_height <= max_height");
-  core::require(max_pitch_deg >= min_pitch_deg && std::abs(min_pitch_deg) < 90 && std::abs(max_pitch_deg) < 90,
-                path + ".max_pitch_deg", "needs -90 < min_pitch_deg <= max_pitch_deg < 90");
-  core::require(clearance >= 0, path + ".clearance", "must be non-negative");
-  core::require(max_tries > 0, path + ".max_tries", "must be positive");
+void ViewSamplingOptions::check(const std::string& path) const {
+  core::require(max_height >= min_height, path + ".max_height", "needs min_height <= max_height");
+  core::require(max_pitch_deg >= min_pitch_deg, path + ".max_pitch_deg", "needs min_pitch_deg <= max_pitch_deg");
 }
 
-void DatasetOptions::validate(const std::string& path) const {
+void DatasetOptions::check(const std::string& path) const {
   const SplitSeeds seeds = splitSeeds(split);
-  core::require(worlds > 0 && static_cast<uint64_t>(worlds) <= seeds.capacity, path + ".worlds",
+  core::require(static_cast<uint64_t>(worlds) <= seeds.capacity, path + ".worlds",
                 "must be in 1.." + std::to_string(seeds.capacity) + " for split '" + split + "'");
-  core::require(views > 0, path + ".views", "must be positive");
-  world.validate(path + ".world");
-  camera.validate(path + ".camera");
-  volume.validate(path + ".volume");
   core::require(volume.placement == "ahead", path + ".volume.placement",
                 "datasets record the 'ahead' placement only, not '" + volume.placement + "'");
-  sampling.validate(path + ".sampling");
 }
 
 std::vector<uint8_t> volumeTarget(const core::GroundTruthGrid& ground_truth, const core::ScVolumeOptions& volume,

@@ -8,9 +8,7 @@
 
 namespace scx::learning {
 
-void GeometricOptions::validate(const std::string& path) const {
-  core::require(min_plane_voxels >= 1, path + ".min_plane_voxels", "must be at least 1");
-  core::require(min_wall_height > 0, path + ".min_wall_height", "must be positive");
+void GeometricOptions::check(const std::string& path) const {
   core::require(min_ceiling_height > max_floor_height, path + ".min_ceiling_height", "must exceed max_floor_height");
 }
 

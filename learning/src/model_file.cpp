@@ -14,10 +14,8 @@ constexpr uint32_t kModelVersion = 1;
 
 }  // namespace
 
-void NetworkConfig::validate(const std::string& path) const {
-  core::require(depth_channels > 0 && depth_channels <= 256, path + ".depth_channels", "must be in 1..256");
-  core::require(trunk_channels >= 2 && trunk_channels <= 256 && trunk_channels % 2 == 0, path + ".trunk_channels",
-                "must be even and in 2..256");
+void NetworkConfig::check(const std::string& path) const {
+  core::require(trunk_channels % 2 == 0, path + ".trunk_channels", "must be even");
   core::require(!dilations.empty() && dilations.size() <= 16, path + ".dilations", "needs 1..16 blocks");
   for (int d : dilations) core::require(d >= 1 && d <= 8, path + ".dilations", "every dilation must be in 1..8");
 }

@@ -44,11 +44,6 @@ TargetBatch makeTargets(const std::vector<const ScSample*>& batch, const core::S
 
 }  // namespace
 
-void TrainerOptions::validate(const std::string& path) const {
-  core::require(learning_rate > 0 && learning_rate < 1, path + ".learning_rate", "must be in (0, 1)");
-  core::require(weight_decay >= 0, path + ".weight_decay", "must be non-negative");
-}
-
 struct Trainer::Impl {
   ScNetwork& network;
   torch::optim::Adam optimizer;
@@ -134,19 +129,15 @@ int Trainer::loadState(const std::string& path) {
   return epochs;
 }
 
-void TrainOptions::validate(const std::string& path) const {
+const std::vector<std::string>& TrainOptions::lrSchedules() {
+  static const std::vector<std::string> names{"constant", "cosine"};
+  return names;
+}
+
+void TrainOptions::check(const std::string& path) const {
   core::require(!data.empty(), path + ".data", "is required");
   core::require(!val.empty(), path + ".val", "is required");
   core::require(!out.empty(), path + ".out", "is required");
-  core::require(epochs >= 1, path + ".epochs", "must be at least 1");
-  core::require(batch >= 1 && batch <= 64, path + ".batch", "must be in 1..64");
-  core::require(threads >= 1 && threads <= 256, path + ".threads", "must be in 1..256");
-  core::require(depth_scale > 0, path + ".depth_scale", "must be positive");
-  core::require(lr_schedule == "constant" || lr_schedule == "cosine", path + ".lr_schedule",
-                "must be constant or cosine, not '" + lr_schedule + "'");
-  core::require(lr_final_fraction > 0 && lr_final_fraction <= 1, path + ".lr_final_fraction", "must be in (0, 1]");
-  network.validate(path + ".network");
-  trainer.validate(path + ".trainer");
 }
 
 double TrainOptions::learningRate(int epoch, size_t step, size_t steps) const {

@@ -68,7 +68,9 @@ TEST_F(TinyData, DatasetHasTheRequestedViews) { ASSERT_EQ(samples_->size(), 3u);
 TEST_F(TinyData, AFewStepsLowerTheLoss) {
   scx::learning::setTorchThreads(1);
   ScNetwork net = tinyNetwork();
-  scx::learning::Trainer trainer(net, {1e-2, 0.0});
+  scx::learning::TrainerOptions fast;
+  fast.learning_rate = 1e-2;
+  scx::learning::Trainer trainer(net, fast);
   const double before = trainer.loss(batch());
   for (int step = 0; step < 15; ++step) trainer.step(batch());
   const double after = trainer.loss(batch());
@@ -78,7 +80,9 @@ TEST_F(TinyData, AFewStepsLowerTheLoss) {
 TEST_F(TinyData, SavedAndLoadedModelPredictsIdentically) {
   scx::learning::setTorchThreads(1);
   ScNetwork net = tinyNetwork();
-  scx::learning::Trainer trainer(net, {1e-2, 0.0});
+  scx::learning::TrainerOptions fast;
+  fast.learning_rate = 1e-2;
+  scx::learning::Trainer trainer(net, fast);
   for (int step = 0; step < 2; ++step) trainer.step(batch());
   std::array<double, scx::core::kNumClasses> confidence{};
   for (int c = 0; c < scx::core::kNumClasses; ++c) confidence[c] = 0.05 * c;

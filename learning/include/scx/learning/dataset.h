@@ -18,6 +18,7 @@
 
 #include "scx/core/depth_frame.h"
 #include "scx/core/ground_truth_grid.h"
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/core/shared_defaults.h"
 #include "scx/learning/network_input.h"
@@ -31,30 +32,52 @@ struct SplitSeeds {
   uint64_t first = 0;
   uint64_t capacity = 0;  // seeds available to the split
 };
-SplitSeeds splitSeeds(const std::string& split);  // train | val | test (throws scx::Error otherwise)
+SplitSeeds splitSeeds(const std::string& split);  // one of splitNames() (throws scx::Error otherwise)
+const std::vector<std::string>& splitNames();      // train, val, test
 
 // How the camera is placed: as a MAV flies.
-struct ViewSamplingOptions {
-  double min_height = 0.8;      // [m] above the floor
-  double max_height = 2.0;      // [m]
-  double min_pitch_deg = -5.0;  // [deg] positive looks down
-  double max_pitch_deg = 15.0;  // [deg]
-  double clearance = core::kCollisionRadius;  // [m] free space around the camera
-  int max_tries = 2000;         // pose draws per view before the world is given up
+struct ViewSamplingOptions : core::Options<ViewSamplingOptions> {
+  double min_height = 0.8;
+  double max_height = 2.0;
+  double min_pitch_deg = -5.0;
+  double max_pitch_deg = 15.0;
+  double clearance = core::kCollisionRadius;
+  int max_tries = 2000;
 
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("min_height", min_height, Range::positive(), "m", "lowest camera height above the floor");
+    v.number("max_height", max_height, Range::positive(), "m", "highest (at least min_height)");
+    v.number("min_pitch_deg", min_pitch_deg, Range::open(-90, 90), "deg", "lowest pitch (positive looks down)");
+    v.number("max_pitch_deg", max_pitch_deg, Range::open(-90, 90), "deg", "highest (at least min_pitch_deg)");
+    v.number("clearance", clearance, Range::nonNegative(), "m", "free space around the camera");
+    v.number("max_tries", max_tries, Range::atLeast(1), "", "pose draws per view before the world is given up");
+  }
+  void check(const std::string& path) const;
 };
 
-struct DatasetOptions {
+struct DatasetOptions : core::Options<DatasetOptions> {
   std::string split = "train";
   int worlds = 10;
-  int views = 10;               // per world
+  int views = 10;
   sim::GeneratorOptions world;  // its seed is replaced by the split's seed of each world
   sim::DepthCameraOptions camera;
   core::ScVolumeOptions volume;
   ViewSamplingOptions sampling;
 
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.choice("split", split, splitNames(), "the world seeds' range");
+    v.number("worlds", worlds, Range::atLeast(1), "", "worlds (at most the split's seeds)");
+    v.number("views", views, Range::atLeast(1), "", "views per world");
+    v.section("world", world);
+    v.section("camera", camera);
+    v.section("volume", volume);
+    v.section("sampling", sampling);
+  }
+  void check(const std::string& path) const;
 };
 
 // Bits of ScSample::mask.

@@ -11,18 +11,27 @@
 // Voxels the frame saw free stay free; other observed surface voxels are objects; the rest is empty.
 #include <string>
 
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/learning/sc_predictor.h"
 
 namespace scx::learning {
 
-struct GeometricOptions {
+struct GeometricOptions : core::Options<GeometricOptions> {
   int min_plane_voxels = 30;
-  double min_wall_height = 1.2;      // [m]
-  double max_floor_height = 0.3;     // [m] the floor is searched below
-  double min_ceiling_height = 1.8;   // [m] the ceiling is searched above
+  double min_wall_height = 1.2;
+  double max_floor_height = 0.3;
+  double min_ceiling_height = 1.8;
 
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("min_plane_voxels", min_plane_voxels, Range::atLeast(1), "", "observed voxels that make a plane");
+    v.number("min_wall_height", min_wall_height, Range::positive(), "m", "a wall is at least this high");
+    v.number("max_floor_height", max_floor_height, Range::any(), "m", "the floor is searched below");
+    v.number("min_ceiling_height", min_ceiling_height, Range::any(), "m", "the ceiling is searched above (above the floor's)");
+  }
+  void check(const std::string& path) const;
 };
 
 class GeometricPredictor : public ScPredictor {

@@ -26,20 +26,30 @@
 
 #include "scx/core/camera.h"
 #include "scx/core/depth_frame.h"
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/core/semantic_class.h"
 #include "scx/learning/network_input.h"
 
 namespace scx::learning {
 
-struct NetworkConfig {
+struct NetworkConfig : core::Options<NetworkConfig> {
   int depth_channels = 4;        // c2
   int trunk_channels = 16;       // C
   std::vector<int> dilations{1, 2, 2};
-  bool view_channels = true;     // feed the flipped TSDF and visibility planes
-  uint64_t seed = 0;             // initial weights
+  bool view_channels = true;
+  uint64_t seed = 0;
 
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.number("depth_channels", depth_channels, Range::closed(1, 256), "", "channels of the depth branch (c2)");
+    v.number("trunk_channels", trunk_channels, Range::closed(2, 256), "", "channels of the trunk (C, even)");
+    v.value("dilations", dilations, "", "one residual block per dilation, 1..16 blocks of 1..8");
+    v.flag("view_channels", view_channels, "feed the flipped TSDF and visibility planes");
+    v.number("seed", seed, Range::nonNegative(), "", "initial weights");
+  }
+  void check(const std::string& path) const;
   bool operator==(const NetworkConfig& o) const;
 };
 

@@ -14,11 +14,15 @@
 
 namespace scx::learning {
 
-struct TrainerOptions {
+struct TrainerOptions : core::Options<TrainerOptions> {
   double learning_rate = 1e-3;
   double weight_decay = 0.0;
 
-  void validate(const std::string& path) const;
+  template <class V>
+  void fields(V& v) {
+    v.number("learning_rate", learning_rate, core::Range::open(0, 1), "", "Adam's step size");
+    v.number("weight_decay", weight_decay, core::Range::nonNegative(), "", "Adam's L2 penalty");
+  }
 };
 
 // Optimisation steps of one network on batches of samples.
@@ -43,17 +47,17 @@ class Trainer {
   std::unique_ptr<Impl> impl_;
 };
 
-struct TrainOptions {
-  std::string data;              // training shards
-  std::string val;               // validation shards
-  std::string out;               // the model file
+struct TrainOptions : core::Options<TrainOptions> {
+  std::string data;
+  std::string val;
+  std::string out;
   bool resume = false;
   int epochs = 10;
   int batch = 4;
   int threads = 1;
-  uint64_t seed = 0;             // initial weights and the shuffling of every epoch
-  size_t max_train_samples = 0;  // 0 = all
-  size_t val_samples = 200;      // validation samples evaluated every epoch (0 = all)
+  uint64_t seed = 0;
+  size_t max_train_samples = 0;
+  size_t val_samples = 200;
   // "constant", or "cosine": from trainer.learning_rate at step 0 of epoch 0 down to
   // lr_final_fraction x that at the end of the last epoch, a function of (epoch, step) only, so that
   // a resumed run follows the same curve.
@@ -63,7 +67,27 @@ struct TrainOptions {
   NetworkConfig network;
   TrainerOptions trainer;
 
-  void validate(const std::string& path) const;
+  static const std::vector<std::string>& lrSchedules();  // constant, cosine
+  template <class V>
+  void fields(V& v) {
+    using core::Range;
+    v.text("data", data, "the training shards' folder (required)");
+    v.text("val", val, "the validation shards' folder (required)");
+    v.text("out", out, "the model file (required)");
+    v.flag("resume", resume, "continue from out's checkpoint");
+    v.number("epochs", epochs, Range::atLeast(1), "", "epochs in all");
+    v.number("batch", batch, Range::closed(1, 64), "", "samples per step");
+    v.number("threads", threads, Range::closed(1, 256), "", "LibTorch threads");
+    v.number("seed", seed, Range::nonNegative(), "", "initial weights and the shuffling of every epoch");
+    v.number("max_train_samples", max_train_samples, Range::nonNegative(), "", "training samples used (0: all)");
+    v.number("val_samples", val_samples, Range::nonNegative(), "", "validation samples per epoch (0: all)");
+    v.choice("lr_schedule", lr_schedule, lrSchedules(), "the learning rate over the epochs");
+    v.number("lr_final_fraction", lr_final_fraction, Range::openClosed(0, 1), "", "(cosine) the last rate's fraction");
+    v.number("depth_scale", depth_scale, Range::positive(), "m", "the depth input is depth / depth_scale");
+    v.section("network", network);
+    v.section("trainer", trainer);
+  }
+  void check(const std::string& path) const;
   // The learning rate of step `step` (0-based) of `epoch` (0-based), with `steps` steps per epoch.
   double learningRate(int epoch, size_t step, size_t steps) const;
 };
