@@ -196,6 +196,9 @@ set_tests_properties(equations_documented PROPERTIES LABELS core)
 add_test(NAME shared_defaults_once
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/shared_defaults_once.cmake)
 set_tests_properties(shared_defaults_once PROPERTIES LABELS core)
+add_test(NAME code_formatted
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/code_formatted.cmake)
+set_tests_properties(code_formatted PROPERTIES LABELS core)
 
 # viewer/: the browser viewer of runs (three.js), bundled by vite from the committed package-lock.json
 # (`npm ci`; no internet at run time) into share/scx/viewer, beside bin/ in the build tree and in an

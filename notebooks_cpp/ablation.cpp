@@ -12,10 +12,11 @@ using scx::experiments::MapMetrics;
 namespace {
 
 const std::string kFull = "sc_explorer/full";
-const std::vector<std::pair<std::string, std::string>> kRemoved = {{"sc_explorer/nogain", "w/o information gain"},
-                                                                   {"sc_explorer/nooptimistic", "w/o optimistic planning"},
-                                                                   {"sc_explorer/noconfidence", "w/o confidence"},
-                                                                   {"sc_explorer/scblocking", "w/ SC-blocking"}};
+const std::vector<std::pair<std::string, std::string>> kRemoved = {
+    {"sc_explorer/nogain", "w/o information gain"},
+    {"sc_explorer/nooptimistic", "w/o optimistic planning"},
+    {"sc_explorer/noconfidence", "w/o confidence"},
+    {"sc_explorer/scblocking", "w/ SC-blocking"}};
 
 void claims(const SweepResults& r, Notebook& nb) {
   std::vector<std::string> groups = {kFull, "sc_explorer/perfectnetwork"};
@@ -56,13 +57,15 @@ void claims(const SweepResults& r, Notebook& nb) {
   nb.claim({"gain_matters_most",
             "The information gain has the strongest effect on the time to C = 80 %, SC-blocking the second (Sec. VI-H, "
             "tab:ablation: dT_C80 -20.6 and -14.1 against -6.6 and -2.3 %)",
-            "paired T_C80 speed-ups: " + order.text(), order.verdict(), "T_other / T - 1 per world and seed; negative: slower."});
+            "paired T_C80 speed-ups: " + order.text(), order.verdict(),
+            "T_other / T - 1 per world and seed; negative: slower."});
   const PairedSpeedUp c = pairedSpeedUp(r, kFull, "sc_explorer/perfectnetwork", &MapMetrics::C, 0.8);
   const PairedSpeedUp m = pairedSpeedUp(r, kFull, "sc_explorer/perfectnetwork", &MapMetrics::M, 0.8);
-  const auto more_on_c = scx::experiments::meanStd(perPair(r, kFull, "sc_explorer/perfectnetwork", [](const auto& full, const auto& run) {
-    return scx::experiments::speedUp(timeTo(full, &MapMetrics::C, 0.8), timeTo(run, &MapMetrics::C, 0.8)) -
-           scx::experiments::speedUp(timeTo(full, &MapMetrics::M, 0.8), timeTo(run, &MapMetrics::M, 0.8));
-  }));
+  const auto more_on_c =
+      scx::experiments::meanStd(perPair(r, kFull, "sc_explorer/perfectnetwork", [](const auto& full, const auto& run) {
+        return scx::experiments::speedUp(timeTo(full, &MapMetrics::C, 0.8), timeTo(run, &MapMetrics::C, 0.8)) -
+               scx::experiments::speedUp(timeTo(full, &MapMetrics::M, 0.8), timeTo(run, &MapMetrics::M, 0.8));
+      }));
   nb.claim({"perfect_network_covers_not_measures",
             "A perfect network would let SC-Explorer cover C = 80 % much sooner (+49 %) but measure M = 80 % only a "
             "little sooner (+5 %) (Sec. VI-H, tab:ablation)",
@@ -74,24 +77,27 @@ void claims(const SweepResults& r, Notebook& nb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "ablation", "Ablation of SC-Explorer (Sec. VI-H)", [](const SweepResults& r, Notebook& nb) {
-    claims(r, nb);
-    auto delta = [](MetricField field) {
-      return Column{"", [field](const SweepResults& res, const std::string& g) {
-                      const double ref = meanMinutesTo(res, kFull, field, 0.8);
-                      return fixed(100.0 * scx::experiments::speedUp(ref, meanMinutesTo(res, g, field, 0.8)));
-                    }};
-    };
-    Column dc = delta(&MapMetrics::C), dm = delta(&MapMetrics::M);
-    dc.title = "dT_C80 [%]";
-    dm.title = "dT_M80 [%]";
-    nb.section("scx against the paper's Table VII");
-    compareWithPaper(nb, r, {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), dc, timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), dm},
-                     {{"SC-Explorer", kFull, {"8.5", "-", "8", "-"}},
-                      {"w/o Information Gain", "sc_explorer/nogain", {"10.7", "-20.6", "10.4", "-23.1"}},
-                      {"w/o Optimistic Planning", "sc_explorer/nooptimistic", {"9.1", "-6.6", "8.6", "-7.0"}},
-                      {"w/o Confidence", "sc_explorer/noconfidence", {"8.7", "-2.3", "8.5", "-5.9"}},
-                      {"w/ SC-blocking", "sc_explorer/scblocking", {"9.9", "-14.1", "9.8", "-18.4"}},
-                      {"w/ Perfect Network", "sc_explorer/perfectnetwork", {"5.7", "49.1", "7.6", "5.3"}}});
-  });
+  return runNotebook(
+      argc, argv, "ablation", "Ablation of SC-Explorer (Sec. VI-H)", [](const SweepResults& r, Notebook& nb) {
+        claims(r, nb);
+        auto delta = [](MetricField field) {
+          return Column{"", [field](const SweepResults& res, const std::string& g) {
+                          const double ref = meanMinutesTo(res, kFull, field, 0.8);
+                          return fixed(100.0 * scx::experiments::speedUp(ref, meanMinutesTo(res, g, field, 0.8)));
+                        }};
+        };
+        Column dc = delta(&MapMetrics::C), dm = delta(&MapMetrics::M);
+        dc.title = "dT_C80 [%]";
+        dm.title = "dT_M80 [%]";
+        nb.section("scx against the paper's Table VII");
+        compareWithPaper(nb, r,
+                         {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), dc,
+                          timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), dm},
+                         {{"SC-Explorer", kFull, {"8.5", "-", "8", "-"}},
+                          {"w/o Information Gain", "sc_explorer/nogain", {"10.7", "-20.6", "10.4", "-23.1"}},
+                          {"w/o Optimistic Planning", "sc_explorer/nooptimistic", {"9.1", "-6.6", "8.6", "-7.0"}},
+                          {"w/o Confidence", "sc_explorer/noconfidence", {"8.7", "-2.3", "8.5", "-5.9"}},
+                          {"w/ SC-blocking", "sc_explorer/scblocking", {"9.9", "-14.1", "9.8", "-18.4"}},
+                          {"w/ Perfect Network", "sc_explorer/perfectnetwork", {"5.7", "49.1", "7.6", "5.3"}}});
+      });
 }

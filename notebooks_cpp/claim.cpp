@@ -9,14 +9,18 @@ const char* const kVerdictRule =
     "A difference the paper reports is compared over runs paired by world and seed: it **holds** where its "
     "mean lies in the paper's direction by more than two standard errors (std / sqrt(pairs)), **partly** where "
     "it lies in the paper's direction within two, and **does not hold** at zero or in the other direction; "
-    "\"on par\" holds within two standard errors, \"at least as\" unless the other direction is beyond two. A claim of several parts holds where every part holds, does "
+    "\"on par\" holds within two standard errors, \"at least as\" unless the other direction is beyond two. A claim of "
+    "several parts holds where every part holds, does "
     "not hold where none holds even partly, and partly otherwise.";
 
 const char* verdictName(Verdict verdict) {
   switch (verdict) {
-    case Verdict::Holds: return "holds";
-    case Verdict::Partly: return "partly";
-    case Verdict::DoesNotHold: return "does not hold";
+    case Verdict::Holds:
+      return "holds";
+    case Verdict::Partly:
+      return "partly";
+    case Verdict::DoesNotHold:
+      return "does not hold";
   }
   return "";
 }

@@ -16,9 +16,9 @@ enum class Verdict { Holds, Partly, DoesNotHold };
 const char* verdictName(Verdict verdict);  // "holds", "partly", "does not hold"
 
 struct Claim {
-  std::string id;        // unique within its notebook: claims.json's key
-  std::string paper;     // the paper's claim in one sentence, naming the quantity, section and label
-  std::string scx;       // scx's answer in one sentence, with its numbers
+  std::string id;     // unique within its notebook: claims.json's key
+  std::string paper;  // the paper's claim in one sentence, naming the quantity, section and label
+  std::string scx;    // scx's answer in one sentence, with its numbers
   Verdict verdict = Verdict::DoesNotHold;
   std::string evidence;  // the runs behind the answer; where it does not hold, the cause as far as they show it
 };

@@ -26,9 +26,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "notebook.h"
 #include "scx/core/error.h"
 #include "scx/experiments/run_folder.h"
-#include "notebook.h"
 
 using namespace scx::notebook;
 using scx::experiments::MapMetrics;
@@ -48,9 +48,10 @@ const std::vector<Comparison> kComparisons = {
     {"(d) recovery, collision checking", "scx's own earlier choices", "sc_explorer/scx", "active3d_tsdf/scx"},
     {"(d) against Active3D + SCFusion", "the release's (default)", "sc_explorer/release", "active3d_scfusion/release"},
     {"(d) against Active3D + SCFusion", "scx's own earlier choices", "sc_explorer/scx", "active3d_scfusion/scx"},
-    {"(d) within a system", "SC-Explorer: the release's against scx's own", "sc_explorer/release", "sc_explorer/scx", "", ""},
-    {"(d) within a system", "Active3D + TSDF: the release's against scx's own", "active3d_tsdf/release", "active3d_tsdf/scx",
+    {"(d) within a system", "SC-Explorer: the release's against scx's own", "sc_explorer/release", "sc_explorer/scx",
      "", ""},
+    {"(d) within a system", "Active3D + TSDF: the release's against scx's own", "active3d_tsdf/release",
+     "active3d_tsdf/scx", "", ""},
     {"(d) within a system", "Active3D + SCFusion: the release's against scx's own", "active3d_scfusion/release",
      "active3d_scfusion/scx", "", ""},
     {"(a) gain on SC-Explorer's stack", "sc (eq:gain_sc, the paper's)", "sc_explorer/release", "active3d_tsdf/release"},
@@ -64,7 +65,8 @@ const std::vector<Comparison> kComparisons = {
      "active3d_tsdf/release"},
     {"(c) prediction volume placement, oracle", "centred 2.4 m ahead (scx's)", "sc_explorer/oraclevolume",
      "active3d_tsdf/release"},
-    {"(c) prediction volume placement, oracle", "centred 3.4 m ahead", "sc_explorer/oracleahead34", "active3d_tsdf/release"},
+    {"(c) prediction volume placement, oracle", "centred 3.4 m ahead", "sc_explorer/oracleahead34",
+     "active3d_tsdf/release"},
     {"(c) prediction volume placement, oracle", "from the returns' minimum corner (the release's)",
      "sc_explorer/oraclepointsmin", "active3d_tsdf/release"},
     {"(c) within SC-Explorer, oracle", "3.4 m ahead against 2.4 m ahead", "sc_explorer/oracleahead34",
@@ -82,8 +84,8 @@ const std::vector<Comparison> kComparisons = {
     {"(f) noise alone", "apartments (the training family), noisy depth", "sc_explorer/noisy", "active3d_tsdf/noisy"},
     {"(f) noise alone, against SCFusion", "apartments (the training family), noisy depth", "sc_explorer/noisy",
      "active3d_scfusion/noisy"},
-    {"(f) noise, within a system", "SC-Explorer: noisy against noise-free depth", "sc_explorer/noisy", "sc_explorer/release",
-     "", ""},
+    {"(f) noise, within a system", "SC-Explorer: noisy against noise-free depth", "sc_explorer/noisy",
+     "sc_explorer/release", "", ""},
     {"(f) noise, within a system", "Active3D + TSDF: noisy against noise-free depth", "active3d_tsdf/noisy",
      "active3d_tsdf/release", "", ""},
 };
@@ -147,61 +149,68 @@ void howTheyFlew(const SweepResults& r, const std::vector<std::string>& groups, 
       }
     }
     using scx::experiments::meanStd;
-    rows.push_back({g, std::to_string(r.runsOf(g).size()), plusMinus(meanStd(path), 1, 0), plusMinus(meanStd(speed), 1, 2),
-                    plusMinus(meanStd(explore), 1, 0), plusMinus(meanStd(zero), 100, 0), plusMinus(meanStd(recoveries), 1, 1),
-                    std::to_string(collided)});
+    rows.push_back({g, std::to_string(r.runsOf(g).size()), plusMinus(meanStd(path), 1, 0),
+                    plusMinus(meanStd(speed), 1, 2), plusMinus(meanStd(explore), 1, 0),
+                    plusMinus(meanStd(zero), 100, 0), plusMinus(meanStd(recoveries), 1, 1), std::to_string(collided)});
   }
-  nb.table({"group", "runs", "path until T_M80 [m]", "speed until T_M80 [m/s]", "explore motions", "zero-utility targets [%]",
-            "turns + back-tracks", "runs that collided"},
+  nb.table({"group", "runs", "path until T_M80 [m]", "speed until T_M80 [m/s]", "explore motions",
+            "zero-utility targets [%]", "turns + back-tracks", "runs that collided"},
            rows);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "conditions", "Under which conditions SC-Explorer explores faster",
-                     [](const SweepResults& r, Notebook& nb) {
-    nb.paragraph("Paired by (world, seed): speed-up T_baseline / T_SC-Explorer - 1 per pair, mean ± sample std "
-                 "over the pairs (positive: SC-Explorer faster; unreached targets count at the budget), and the "
-                 "pairs in which SC-Explorer reached the target first. Times are means over the runs [min], `*` "
-                 "where a run never reached the target.");
-    nb.section("Each factor");
-    std::vector<std::vector<std::string>> rows, verdicts;
-    for (const Comparison& c : kComparisons) {
-      if (r.runsOf(c.ours).empty() || r.runsOf(c.baseline).empty()) continue;
-      const PairedSpeedUp up_c = pairedSpeedUp(r, c.baseline, c.ours, &MapMetrics::C, 0.8);
-      const PairedSpeedUp up_m = pairedSpeedUp(r, c.baseline, c.ours, &MapMetrics::M, 0.8);
-      rows.push_back({c.factor, c.condition, c.ours + " vs " + c.baseline,
-                      minutesTo(r, c.ours, &MapMetrics::C, 0.8) + " / " + minutesTo(r, c.baseline, &MapMetrics::C, 0.8),
-                      minutesTo(r, c.ours, &MapMetrics::M, 0.8) + " / " + minutesTo(r, c.baseline, &MapMetrics::M, 0.8),
-                      plusMinus(up_c.speed_up, 100, 1), count(up_c), plusMinus(up_m.speed_up, 100, 1), count(up_m)});
-      const bool holds = (c.paper_c.empty() || ordering(up_c) == c.paper_c) && (c.paper_m.empty() || ordering(up_m) == c.paper_m);
-      const bool claimed = !c.paper_c.empty() || !c.paper_m.empty();
-      verdicts.push_back({c.factor + ": " + c.condition, c.baseline, ordering(up_c), ordering(up_m),
-                          claimed ? (holds ? "yes" : "no") : "(no claim)",
-                          "T_M80 " + plusMinus(up_m.speed_up, 100, 1) + " % (" + count(up_m) + " pairs faster), T_C80 " +
-                              plusMinus(up_c.speed_up, 100, 1) + " % (" + count(up_c) + ")"});
-    }
-    nb.table({"factor", "condition", "group vs baseline", "T_C80 [min]", "T_M80 [min]", "T_C80 speed-up [%]",
-              "faster to C80", "T_M80 speed-up [%]", "faster to M80"},
-             rows);
-    nb.section("How each group flew until M = 80 %");
-    nb.paragraph("Means ± std over a group's runs, until its M reached 80 % (the budget where it never did): the path "
-                 "flown, its mean speed, the exploring motions the planner chose (motions.csv), the share of them aimed at "
-                 "a target worth nothing (the NBV tree flying its best child at utility 0, as Active3D does), the "
-                 "recoveries, and the runs that collided (a mission ends at its first collision; its metrics stay "
-                 "frozen until the budget).");
-    std::vector<std::string> groups;
-    for (const std::string& g : r.groups)
-      if (std::any_of(kComparisons.begin(), kComparisons.end(),
-                      [&](const Comparison& c) { return c.ours == g || c.baseline == g; }))
-        groups.push_back(g);
-    howTheyFlew(r, groups, nb);
-    nb.section("Where scx reproduces tab:full's ordering");
-    nb.paragraph("Each group against its baseline: faster or slower where the mean speed-up and most pairs agree, "
-                 "mixed otherwise. tab:full's ordering: SC-Explorer faster than Active3D + voxblox and than Active3D + "
-                 "SCFusion to C = 80 % and to M = 80 %, slower than the Oracle to C = 80 % (and within 3 % of it to "
-                 "M = 80 %, no claim). `reproduces`: scx's ordering is the paper's on every target it claims.");
-    nb.table({"condition", "baseline", "to C = 80 %", "to M = 80 %", "reproduces", "evidence"}, verdicts);
-  });
+  return runNotebook(
+      argc, argv, "conditions", "Under which conditions SC-Explorer explores faster",
+      [](const SweepResults& r, Notebook& nb) {
+        nb.paragraph(
+            "Paired by (world, seed): speed-up T_baseline / T_SC-Explorer - 1 per pair, mean ± sample std "
+            "over the pairs (positive: SC-Explorer faster; unreached targets count at the budget), and the "
+            "pairs in which SC-Explorer reached the target first. Times are means over the runs [min], `*` "
+            "where a run never reached the target.");
+        nb.section("Each factor");
+        std::vector<std::vector<std::string>> rows, verdicts;
+        for (const Comparison& c : kComparisons) {
+          if (r.runsOf(c.ours).empty() || r.runsOf(c.baseline).empty()) continue;
+          const PairedSpeedUp up_c = pairedSpeedUp(r, c.baseline, c.ours, &MapMetrics::C, 0.8);
+          const PairedSpeedUp up_m = pairedSpeedUp(r, c.baseline, c.ours, &MapMetrics::M, 0.8);
+          rows.push_back(
+              {c.factor, c.condition, c.ours + " vs " + c.baseline,
+               minutesTo(r, c.ours, &MapMetrics::C, 0.8) + " / " + minutesTo(r, c.baseline, &MapMetrics::C, 0.8),
+               minutesTo(r, c.ours, &MapMetrics::M, 0.8) + " / " + minutesTo(r, c.baseline, &MapMetrics::M, 0.8),
+               plusMinus(up_c.speed_up, 100, 1), count(up_c), plusMinus(up_m.speed_up, 100, 1), count(up_m)});
+          const bool holds =
+              (c.paper_c.empty() || ordering(up_c) == c.paper_c) && (c.paper_m.empty() || ordering(up_m) == c.paper_m);
+          const bool claimed = !c.paper_c.empty() || !c.paper_m.empty();
+          verdicts.push_back({c.factor + ": " + c.condition, c.baseline, ordering(up_c), ordering(up_m),
+                              claimed ? (holds ? "yes" : "no") : "(no claim)",
+                              "T_M80 " + plusMinus(up_m.speed_up, 100, 1) + " % (" + count(up_m) +
+                                  " pairs faster), T_C80 " + plusMinus(up_c.speed_up, 100, 1) + " % (" + count(up_c) +
+                                  ")"});
+        }
+        nb.table({"factor", "condition", "group vs baseline", "T_C80 [min]", "T_M80 [min]", "T_C80 speed-up [%]",
+                  "faster to C80", "T_M80 speed-up [%]", "faster to M80"},
+                 rows);
+        nb.section("How each group flew until M = 80 %");
+        nb.paragraph(
+            "Means ± std over a group's runs, until its M reached 80 % (the budget where it never did): the path "
+            "flown, its mean speed, the exploring motions the planner chose (motions.csv), the share of them aimed at "
+            "a target worth nothing (the NBV tree flying its best child at utility 0, as Active3D does), the "
+            "recoveries, and the runs that collided (a mission ends at its first collision; its metrics stay "
+            "frozen until the budget).");
+        std::vector<std::string> groups;
+        for (const std::string& g : r.groups)
+          if (std::any_of(kComparisons.begin(), kComparisons.end(),
+                          [&](const Comparison& c) { return c.ours == g || c.baseline == g; }))
+            groups.push_back(g);
+        howTheyFlew(r, groups, nb);
+        nb.section("Where scx reproduces tab:full's ordering");
+        nb.paragraph(
+            "Each group against its baseline: faster or slower where the mean speed-up and most pairs agree, "
+            "mixed otherwise. tab:full's ordering: SC-Explorer faster than Active3D + voxblox and than Active3D + "
+            "SCFusion to C = 80 % and to M = 80 %, slower than the Oracle to C = 80 % (and within 3 % of it to "
+            "M = 80 %, no claim). `reproduces`: scx's ordering is the paper's on every target it claims.");
+        nb.table({"condition", "baseline", "to C = 80 %", "to M = 80 %", "reproduces", "evidence"}, verdicts);
+      });
 }

@@ -17,8 +17,8 @@ using scx::experiments::RunResult;
 
 namespace {
 
-const std::vector<std::pair<std::string, double>> kTaus = {{"tau0", 0.0},  {"tau10", 0.1}, {"tau20", 0.2}, {"tau30", 0.3},
-                                                           {"tau50", 0.5}, {"tau70", 0.7}, {"tau90", 0.9}};
+const std::vector<std::pair<std::string, double>> kTaus = {
+    {"tau0", 0.0}, {"tau10", 0.1}, {"tau20", 0.2}, {"tau30", 0.3}, {"tau50", 0.5}, {"tau70", 0.7}, {"tau90", 0.9}};
 // The claims compare the unthresholded map with a moderate threshold, where voxels are left to score.
 const std::string kLow = "sc_explorer/tau0", kHigh = "sc_explorer/tau50";
 
@@ -43,7 +43,8 @@ void claims(const SweepResults& r, Notebook& nb) {
             "unobserved voxels, early (1 min) and later in the mission (Sec. VI-C, fig:confidence)",
             "tau_c = 0.5 against 0: " + trade.text(), trade.verdict(),
             "Paired by recording (identical frames and completions, occupancy fusion), on the voxels the sensor has "
-            "not observed; " + std::to_string(r.runsOf(kLow).size()) + " recordings."});
+            "not observed; " +
+                std::to_string(r.runsOf(kLow).size()) + " recordings."});
   // The share of C the threshold discards, early minus late: the paper finds it smaller later.
   const auto drop = scx::experiments::meanStd(perPair(r, kLow, kHigh, [](const RunResult& low, const RunResult& high) {
     auto share = [&](bool late) { return 1.0 - at(&MapMetrics::C, late)(high) / at(&MapMetrics::C, late)(low); };
@@ -54,7 +55,8 @@ void claims(const SweepResults& r, Notebook& nb) {
             "have grown (Sec. VI-C, fig:confidence)",
             "share of C that tau_c = 0.5 discards, early minus at the end: " + plusMinus(drop, 100, 1) + " points",
             directionVerdict(drop, +1),
-            "Per recording, 1 - C(tau_c = 0.5) / C(tau_c = 0) of the unobserved voxels at 1 min minus the same at the end."});
+            "Per recording, 1 - C(tau_c = 0.5) / C(tau_c = 0) of the unobserved voxels at 1 min minus the same at the "
+            "end."});
 }
 
 }  // namespace
@@ -62,25 +64,26 @@ void claims(const SweepResults& r, Notebook& nb) {
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "confidence_threshold", "Impact of the confidence threshold (Sec. VI-C)",
                      [](const SweepResults& r, Notebook& nb) {
-    claims(r, nb);
-    const std::vector<std::pair<std::string, MetricField>> metrics = {
-        {"R_o", &MapMetrics::R_o}, {"P", &MapMetrics::P}, {"P_o", &MapMetrics::P_o},
-        {"P_f", &MapMetrics::P_f}, {"E", &MapMetrics::E}, {"C", &MapMetrics::C}};
-    for (const bool late : {false, true}) {
-      std::vector<std::vector<std::string>> rows;
-      for (const auto& [tau, value] : kTaus) {
-        const auto runs = r.runsOf("sc_explorer/" + tau);
-        if (runs.empty()) continue;
-        std::vector<std::string> row = {fixed(value, 1)};
-        for (const auto& [name, field] : metrics) {
-          std::vector<double> values;
-          for (const auto* run : runs) values.push_back(at(field, late)(*run));
-          row.push_back(fixed(100.0 * scx::experiments::meanStd(values).mean));
-        }
-        rows.push_back(row);
-      }
-      nb.section(std::string("Unobserved voxels ") + (late ? "at the end of the mission" : "early (1 min)") + " [%]");
-      nb.table({"tau_c", "R_o", "P", "P_o", "P_f", "E", "C"}, rows);
-    }
-  });
+                       claims(r, nb);
+                       const std::vector<std::pair<std::string, MetricField>> metrics = {
+                           {"R_o", &MapMetrics::R_o}, {"P", &MapMetrics::P}, {"P_o", &MapMetrics::P_o},
+                           {"P_f", &MapMetrics::P_f}, {"E", &MapMetrics::E}, {"C", &MapMetrics::C}};
+                       for (const bool late : {false, true}) {
+                         std::vector<std::vector<std::string>> rows;
+                         for (const auto& [tau, value] : kTaus) {
+                           const auto runs = r.runsOf("sc_explorer/" + tau);
+                           if (runs.empty()) continue;
+                           std::vector<std::string> row = {fixed(value, 1)};
+                           for (const auto& [name, field] : metrics) {
+                             std::vector<double> values;
+                             for (const auto* run : runs) values.push_back(at(field, late)(*run));
+                             row.push_back(fixed(100.0 * scx::experiments::meanStd(values).mean));
+                           }
+                           rows.push_back(row);
+                         }
+                         nb.section(std::string("Unobserved voxels ") +
+                                    (late ? "at the end of the mission" : "early (1 min)") + " [%]");
+                         nb.table({"tau_c", "R_o", "P", "P_o", "P_f", "E", "C"}, rows);
+                       }
+                     });
 }

@@ -35,8 +35,8 @@ const std::string kFrontier = "frontier_tsdf/base", kFrontierSc = "frontier_sc/b
 const std::vector<std::string> kSystems = {kFrontier, kFrontierSc, kTsdf, kTsdfContinuous, kOurs, kOursContinuous};
 
 // The targets the frontier planner is held to.
-constexpr double kMaxRatio = 0.6;          // mean paired T_M80 ratio to Active3D + TSDF, paper scale
-constexpr size_t kMinShorterPairs = 12;    // of 15
+constexpr double kMaxRatio = 0.6;            // mean paired T_M80 ratio to Active3D + TSDF, paper scale
+constexpr size_t kMinShorterPairs = 12;      // of 15
 constexpr double kMinExploringSpeed = 0.85;  // [m/s]
 constexpr double kMaxPlanMsPerS = 15.0;
 
@@ -64,7 +64,8 @@ struct Ratio {
   experiments::MeanStd ratio;
   size_t pairs = 0, shorter = 0;
   std::string text() const {
-    return plusMinus(ratio, 1.0, 2) + " (" + std::to_string(shorter) + " of " + std::to_string(pairs) + " pairs shorter)";
+    return plusMinus(ratio, 1.0, 2) + " (" + std::to_string(shorter) + " of " + std::to_string(pairs) +
+           " pairs shorter)";
   }
 };
 Ratio ratioTo(const SweepResults& r, const std::string& baseline, const std::string& group) {
@@ -81,9 +82,10 @@ struct Conduct {
   size_t runs = 0, reached = 0, stalled = 0, collided = 0;
   experiments::MeanStd exploring_speed, plan_ms_per_s;
   std::string text() const {
-    return std::to_string(reached) + " of " + std::to_string(runs) + " runs reach C and M = 80 %, " + std::to_string(stalled) +
-           " stall, " + std::to_string(collided) + " collide; exploring speed " + plusMinus(exploring_speed, 1.0, 2) +
-           " m/s; plan stage " + plusMinus(plan_ms_per_s, 1.0, 1) + " ms per simulated second";
+    return std::to_string(reached) + " of " + std::to_string(runs) + " runs reach C and M = 80 %, " +
+           std::to_string(stalled) + " stall, " + std::to_string(collided) + " collide; exploring speed " +
+           plusMinus(exploring_speed, 1.0, 2) + " m/s; plan stage " + plusMinus(plan_ms_per_s, 1.0, 1) +
+           " ms per simulated second";
   }
 };
 Conduct conductOf(const SweepResults& r, const std::string& group) {
@@ -91,7 +93,8 @@ Conduct conductOf(const SweepResults& r, const std::string& group) {
   std::vector<double> speeds, plans;
   for (const RunResult* run : r.runsOf(group)) {
     ++c.runs;
-    const bool reached = timeTo(*run, &MapMetrics::C, 0.8) < run->budget_s && timeTo(*run, &MapMetrics::M, 0.8) < run->budget_s;
+    const bool reached =
+        timeTo(*run, &MapMetrics::C, 0.8) < run->budget_s && timeTo(*run, &MapMetrics::M, 0.8) < run->budget_s;
     c.reached += reached;
     c.collided += run->collided;
     c.stalled += run->flight && run->flight->stalls > 0;
@@ -113,29 +116,33 @@ void paperScaleClaims(const SweepResults& all, Notebook& nb) {
   if (!hasRuns(r, {kFrontier, kTsdf, kTsdfContinuous})) return;
   const Ratio rest = ratioTo(r, kTsdf, kFrontier), continuous = ratioTo(r, kTsdfContinuous, kFrontier);
   const bool faster = rest.ratio.mean < 1.0 && continuous.ratio.mean < 1.0;
-  nb.claim({"frontier_faster_paper_scale",
-            "A FUEL-class frontier planner explores several times faster than NBV planners (FUEL, RA-L 2021: 3-8x); "
-            "scx's target on the paper-scale flats: mean paired T_M80 ratio of Frontier + TSDF to Active3D + TSDF at "
-            "most 0.6, shorter in at least 12 of 15 pairs, and below 1 against Active3D + TSDF continuous",
-            "T_M80 ratio of Frontier + TSDF to Active3D + TSDF " + rest.text() + ", to Active3D + TSDF continuous " +
-                continuous.text(),
-            targetVerdict(rest.ratio.mean <= kMaxRatio && rest.shorter >= kMinShorterPairs && continuous.ratio.mean < 1.0,
-                          faster),
-            "T_M80 " + minutesTo(r, kFrontier, &MapMetrics::M, 0.8) + " min against " +
-                minutesTo(r, kTsdf, &MapMetrics::M, 0.8) + " (Active3D + TSDF) and " +
-                minutesTo(r, kTsdfContinuous, &MapMetrics::M, 0.8) + " min (continuous); until M = 80 % Frontier + TSDF flies " +
-                flightUntilM80(r, kFrontier).text() + ", Active3D + TSDF " + flightUntilM80(r, kTsdf).text() + ": " +
-                pathOrSpeed(flightUntilM80(r, kFrontier), flightUntilM80(r, kTsdf)) + "."});
+  nb.claim(
+      {"frontier_faster_paper_scale",
+       "A FUEL-class frontier planner explores several times faster than NBV planners (FUEL, RA-L 2021: 3-8x); "
+       "scx's target on the paper-scale flats: mean paired T_M80 ratio of Frontier + TSDF to Active3D + TSDF at "
+       "most 0.6, shorter in at least 12 of 15 pairs, and below 1 against Active3D + TSDF continuous",
+       "T_M80 ratio of Frontier + TSDF to Active3D + TSDF " + rest.text() + ", to Active3D + TSDF continuous " +
+           continuous.text(),
+       targetVerdict(rest.ratio.mean <= kMaxRatio && rest.shorter >= kMinShorterPairs && continuous.ratio.mean < 1.0,
+                     faster),
+       "T_M80 " + minutesTo(r, kFrontier, &MapMetrics::M, 0.8) + " min against " +
+           minutesTo(r, kTsdf, &MapMetrics::M, 0.8) + " (Active3D + TSDF) and " +
+           minutesTo(r, kTsdfContinuous, &MapMetrics::M, 0.8) +
+           " min (continuous); until M = 80 % Frontier + TSDF flies " + flightUntilM80(r, kFrontier).text() +
+           ", Active3D + TSDF " + flightUntilM80(r, kTsdf).text() + ": " +
+           pathOrSpeed(flightUntilM80(r, kFrontier), flightUntilM80(r, kTsdf)) + "."});
   const Conduct c = conductOf(r, kFrontier);
-  nb.claim({"frontier_flies_fast_and_safe",
-            "FUEL flies at about 0.8 of v_max without stopping; scx's target on the paper-scale flats: an exploring speed "
-            "of at least 0.85 m/s, every run reaching C and M = 80 %, no stall (30 s with M growing under 0.1 point "
-            "before T_M80), no collision, a plan stage of at most 15 ms per simulated second",
-            "Frontier + TSDF: " + c.text(),
-            targetVerdict(c.exploring_speed.mean >= kMinExploringSpeed && c.reached == c.runs && c.stalled == 0 &&
-                              c.collided == 0 && c.plan_ms_per_s.mean <= kMaxPlanMsPerS,
-                          c.collided == 0 && c.reached == c.runs),
-            "Frontier + SC map: " + conductOf(r, kFrontierSc).text() + "; Active3D + TSDF: " + conductOf(r, kTsdf).text() + "."});
+  nb.claim(
+      {"frontier_flies_fast_and_safe",
+       "FUEL flies at about 0.8 of v_max without stopping; scx's target on the paper-scale flats: an exploring speed "
+       "of at least 0.85 m/s, every run reaching C and M = 80 %, no stall (30 s with M growing under 0.1 point "
+       "before T_M80), no collision, a plan stage of at most 15 ms per simulated second",
+       "Frontier + TSDF: " + c.text(),
+       targetVerdict(c.exploring_speed.mean >= kMinExploringSpeed && c.reached == c.runs && c.stalled == 0 &&
+                         c.collided == 0 && c.plan_ms_per_s.mean <= kMaxPlanMsPerS,
+                     c.collided == 0 && c.reached == c.runs),
+       "Frontier + SC map: " + conductOf(r, kFrontierSc).text() + "; Active3D + TSDF: " + conductOf(r, kTsdf).text() +
+           "."});
 }
 
 void defaultWorldClaims(const SweepResults& all, Notebook& nb) {
@@ -149,8 +156,9 @@ void defaultWorldClaims(const SweepResults& all, Notebook& nb) {
             "rule), without stalls or collisions",
             "paired T_M80 speed-up of Frontier + TSDF over Active3D + TSDF " + describe(up) + "; " + c.text(),
             c.stalled == 0 && c.collided == 0 ? sooner : allOf({sooner, Verdict::Partly}),
-            "T_M80 " + minutesTo(r, kFrontier, &MapMetrics::M, 0.8) + " min against " + minutesTo(r, kTsdf, &MapMetrics::M, 0.8) +
-                " min; Frontier + SC map " + minutesTo(r, kFrontierSc, &MapMetrics::M, 0.8) + " min."});
+            "T_M80 " + minutesTo(r, kFrontier, &MapMetrics::M, 0.8) + " min against " +
+                minutesTo(r, kTsdf, &MapMetrics::M, 0.8) + " min; Frontier + SC map " +
+                minutesTo(r, kFrontierSc, &MapMetrics::M, 0.8) + " min."});
 }
 
 // Per world set, each system's times, flight and conduct.
@@ -166,19 +174,22 @@ void systemsTable(const SweepResults& all, Notebook& nb, const std::string& pref
   }
   if (rows.empty()) return;
   nb.section(title);
-  nb.table({"system", "T_C80 [min]", "T_M80 [min]", "until M = 80 %", "runs that stall", "collisions", "plan [ms/s]"}, rows);
+  nb.table({"system", "T_C80 [min]", "T_M80 [min]", "until M = 80 %", "runs that stall", "collisions", "plan [ms/s]"},
+           rows);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "fast_exploration", "Fast exploration: the FUEL-class frontier planner",
-                     [](const SweepResults& r, Notebook& nb) {
-    paperScaleClaims(r, nb);
-    defaultWorldClaims(r, nb);
-    systemsTable(r, nb, "p", "The paper-scale flats (p0-p2, 900 s)");
-    systemsTable(r, nb, "w", "The default worlds (w0-w2, 300 s)");
-    nb.paragraph("`*`: not every run reached the target; such runs count at the budget. Tuning runs (worlds no "
-                 "comparison uses): experiments/sweeps/fast_exploration_tuning.yaml.");
-  });
+  return runNotebook(
+      argc, argv, "fast_exploration", "Fast exploration: the FUEL-class frontier planner",
+      [](const SweepResults& r, Notebook& nb) {
+        paperScaleClaims(r, nb);
+        defaultWorldClaims(r, nb);
+        systemsTable(r, nb, "p", "The paper-scale flats (p0-p2, 900 s)");
+        systemsTable(r, nb, "w", "The default worlds (w0-w2, 300 s)");
+        nb.paragraph(
+            "`*`: not every run reached the target; such runs count at the budget. Tuning runs (worlds no "
+            "comparison uses): experiments/sweeps/fast_exploration_tuning.yaml.");
+      });
 }

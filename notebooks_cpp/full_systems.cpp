@@ -57,20 +57,21 @@ void claims(const SweepResults& r, Notebook& nb) {
               "SC-Explorer reaches coverage C = 80 % sooner than Active3D + voxblox (TSDF) and Active3D + SCFusion, "
               "73 % sooner than Active3D (Sec. VI-G, tab:full, fig:full: T_C80 8.5 against 14.6* min)",
               "paired T_C80 speed-up of SC-Explorer " + cover.text(), cover.verdict(),
-              "T_C80 per run (" + runs + "), T_baseline / T - 1 per world and seed; T_C80 " + minutesTo(r, kOurs, &MapMetrics::C, 0.8) +
-                  " min against " + minutesTo(r, kTsdf, &MapMetrics::C, 0.8) + " and " +
-                  minutesTo(r, kScFusion, &MapMetrics::C, 0.8) + " min."});
+              "T_C80 per run (" + runs + "), T_baseline / T - 1 per world and seed; T_C80 " +
+                  minutesTo(r, kOurs, &MapMetrics::C, 0.8) + " min against " +
+                  minutesTo(r, kTsdf, &MapMetrics::C, 0.8) + " and " + minutesTo(r, kScFusion, &MapMetrics::C, 0.8) +
+                  " min."});
     const Parts measure = fasterThan(r, kOurs, {kTsdf, kScFusion}, &MapMetrics::M);
     const FlightUntilM80 ours = flightUntilM80(r, kOurs), tsdf = flightUntilM80(r, kTsdf);
     nb.claim({"measures_faster",
               "SC-Explorer measures M = 80 % of the world 35 % sooner than Active3D + voxblox (TSDF) and 65 % sooner "
               "than Active3D + SCFusion (Sec. VI-G, tab:full: T_M80 8.0 against 10.8 and 13.2* min)",
               "paired T_M80 speed-up of SC-Explorer " + measure.text(), measure.verdict(),
-              "T_M80 " + minutesTo(r, kOurs, &MapMetrics::M, 0.8) + " min against " + minutesTo(r, kTsdf, &MapMetrics::M, 0.8) +
-                  " (TSDF) and " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) +
-                  " min (SCFusion). Until M = 80 % SC-Explorer flies " + ours.text() + ", Active3D + TSDF " +
-                  tsdf.text() + ", Active3D + SCFusion " + flightUntilM80(r, kScFusion).text() +
-                  ": against Active3D + TSDF " + pathOrSpeed(ours, tsdf) +
+              "T_M80 " + minutesTo(r, kOurs, &MapMetrics::M, 0.8) + " min against " +
+                  minutesTo(r, kTsdf, &MapMetrics::M, 0.8) + " (TSDF) and " +
+                  minutesTo(r, kScFusion, &MapMetrics::M, 0.8) + " min (SCFusion). Until M = 80 % SC-Explorer flies " +
+                  ours.text() + ", Active3D + TSDF " + tsdf.text() + ", Active3D + SCFusion " +
+                  flightUntilM80(r, kScFusion).text() + ": against Active3D + TSDF " + pathOrSpeed(ours, tsdf) +
                   ". Which component makes the path is separated by the gain study (information_gains: the gain alone "
                   "varied) and the ablation (SC-Explorer without its gain)."});
     const PairedSpeedUp scf = pairedSpeedUp(r, kTsdf, kScFusion, &MapMetrics::M, 0.8);
@@ -79,7 +80,8 @@ void claims(const SweepResults& r, Notebook& nb) {
               "T_M80 13.2* against 10.8 min for voxblox)",
               "paired T_M80 speed-up of Active3D + SCFusion over Active3D + TSDF " + describe(scf),
               directionVerdict(scf.speed_up, -1),
-              "T_M80 " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) + " against " + minutesTo(r, kTsdf, &MapMetrics::M, 0.8) +
+              "T_M80 " + minutesTo(r, kScFusion, &MapMetrics::M, 0.8) + " against " +
+                  minutesTo(r, kTsdf, &MapMetrics::M, 0.8) +
                   " min. The shipped network was trained on worlds of the same generator, so the occupied completions "
                   "SCFusion adds are mostly right here (`scx eval-sc`, learning/models/scx_sc_net.eval_test.json); the "
                   "paper's NYU-trained network in a simulator made wrong ones, which block views."});
@@ -90,8 +92,8 @@ void claims(const SweepResults& r, Notebook& nb) {
               "SC-Explorer's time to measure M = 80 % is on par with the Oracle's, which plans on the ground truth "
               "(Sec. VI-G, tab:full: T_M80 8.0 against 8.2 min)",
               "paired T_M80 speed-up of SC-Explorer over the Oracle " + describe(up), parityVerdict(up.speed_up),
-              "T_M80 " + minutesTo(r, kOurs, &MapMetrics::M, 0.8) + " against " + minutesTo(r, kOracle, &MapMetrics::M, 0.8) +
-                  " min (Oracle)."});
+              "T_M80 " + minutesTo(r, kOurs, &MapMetrics::M, 0.8) + " against " +
+                  minutesTo(r, kOracle, &MapMetrics::M, 0.8) + " min (Oracle)."});
   }
   if (hasRuns(r, {kOursContinuous, kTsdfContinuous})) {
     const Parts cover = fasterThan(r, kOursContinuous, {kTsdfContinuous}, &MapMetrics::C);
@@ -111,27 +113,31 @@ void claims(const SweepResults& r, Notebook& nb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "full_systems", "Complete SC-aware mapping and planning systems (Sec. VI-G)",
-                     [](const SweepResults& r, Notebook& nb) {
-    claims(r, nb);
-    nb.section("scx against the paper's Table VI");
-    compareWithPaper(nb, r,
-                     {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), timeToColumn("T_C50 [min]", &MapMetrics::C, 0.5),
-                      timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
-                      expectedColumn("E_C [%]", &MapMetrics::C), expectedColumn("E_M [%]", &MapMetrics::M)},
-                     {{"SC-Explorer", kOurs, {"8.5", "3.4", "8.0", "5.1", "67.5", "66.4"}},
-                      {"Active3D + TSDF", kTsdf, {"-*", "8.2", "10.8", "7.6", "50.3", "56.4"}},
-                      {"Active3D + SCFusion", kScFusion, {"14.6*", "8.4*", "13.2*", "8.2*", "51.6", "53.2"}},
-                      {"Oracle", kOracle, {"4.7", "1.2", "8.2", "3.6", "79.4", "69.1"}},
-                      {"SC-Explorer, continuous flight (scx)", kOursContinuous, {}},
-                      {"Active3D + TSDF, continuous flight (scx)", kTsdfContinuous, {}},
-                      {"Frontier + TSDF (scx)", "frontier_tsdf/base", {}},
-                      {"Frontier + SC map (scx)", "frontier_sc/base", {}}});
-    nb.paragraph("`*`: not every run reached the target; such runs count at the budget, so the mean is a lower bound. "
-                 "n/a: not in the paper. E_C and E_M average over budgets up to this sweep's, not the paper's 15 min.");
-    if (hasRuns(r, {kOurs}))
-      nb.paragraph("**Scale.** SC-Explorer reaches C = 80 % after " + minutesTo(r, kOurs, &MapMetrics::C, 0.8) +
-                   " min here (paper: 8.5 min on its three combined scenes, Sec. V-B, fig:simulation); the evaluation grid "
-                   "of 10 s is the time resolution of every figure.");
-  });
+  return runNotebook(
+      argc, argv, "full_systems", "Complete SC-aware mapping and planning systems (Sec. VI-G)",
+      [](const SweepResults& r, Notebook& nb) {
+        claims(r, nb);
+        nb.section("scx against the paper's Table VI");
+        compareWithPaper(
+            nb, r,
+            {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), timeToColumn("T_C50 [min]", &MapMetrics::C, 0.5),
+             timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
+             expectedColumn("E_C [%]", &MapMetrics::C), expectedColumn("E_M [%]", &MapMetrics::M)},
+            {{"SC-Explorer", kOurs, {"8.5", "3.4", "8.0", "5.1", "67.5", "66.4"}},
+             {"Active3D + TSDF", kTsdf, {"-*", "8.2", "10.8", "7.6", "50.3", "56.4"}},
+             {"Active3D + SCFusion", kScFusion, {"14.6*", "8.4*", "13.2*", "8.2*", "51.6", "53.2"}},
+             {"Oracle", kOracle, {"4.7", "1.2", "8.2", "3.6", "79.4", "69.1"}},
+             {"SC-Explorer, continuous flight (scx)", kOursContinuous, {}},
+             {"Active3D + TSDF, continuous flight (scx)", kTsdfContinuous, {}},
+             {"Frontier + TSDF (scx)", "frontier_tsdf/base", {}},
+             {"Frontier + SC map (scx)", "frontier_sc/base", {}}});
+        nb.paragraph(
+            "`*`: not every run reached the target; such runs count at the budget, so the mean is a lower bound. "
+            "n/a: not in the paper. E_C and E_M average over budgets up to this sweep's, not the paper's 15 min.");
+        if (hasRuns(r, {kOurs}))
+          nb.paragraph(
+              "**Scale.** SC-Explorer reaches C = 80 % after " + minutesTo(r, kOurs, &MapMetrics::C, 0.8) +
+              " min here (paper: 8.5 min on its three combined scenes, Sec. V-B, fig:simulation); the evaluation grid "
+              "of 10 s is the time resolution of every figure.");
+      });
 }

@@ -52,7 +52,8 @@ void claims(const SweepResults& r, Notebook& nb) {
   const size_t runs = r.runsOf(group("occupancy")).size();
   const auto occupancy = slopes(r, "occupancy");
   Parts recall(", ");
-  recall.add("R_o slope of occupancy fusion " + plusMinus(occupancy, 100, 2) + " %/min", {directionVerdict(occupancy, +1)});
+  recall.add("R_o slope of occupancy fusion " + plusMinus(occupancy, 100, 2) + " %/min",
+             {directionVerdict(occupancy, +1)});
   for (const auto& s : kOthers) {
     const auto other = slopes(r, s);
     recall.add(s + " " + plusMinus(other, 100, 2), {directionVerdict(other, -1)});
@@ -62,8 +63,10 @@ void claims(const SweepResults& r, Notebook& nb) {
             "mission; probabilistic fusion, counting and no fusion fall (Sec. VI-B, fig:fusion_quality)",
             recall.text() + " %/min (mean ± std over runs)", recall.verdict(),
             "Least-squares slope of each run's R_o on the voxels the sensor has not observed, from 1 min to the end, "
-            "over " + std::to_string(runs) + " recordings per strategy (identical frames and completions); SCFusion's "
-            "R_o is 100 % by construction and is left out."});
+            "over " +
+                std::to_string(runs) +
+                " recordings per strategy (identical frames and completions); SCFusion's "
+                "R_o is 100 % by construction and is left out."});
 
   auto meanP = [](const RunResult& run) { return expectedOf(run, VoxelSet::Unobserved, &MapMetrics::P); };
   Parts precision(", ");
@@ -95,23 +98,25 @@ void claims(const SweepResults& r, Notebook& nb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "fusion_strategies", "Incremental fusion of scene completions (Sec. VI-B)",
-                     [](const SweepResults& r, Notebook& nb) {
-    claims(r, nb);
-    nb.section("Occupied recall R_o of the unobserved voxels over time (mean curve)");
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& strategy : kStrategies) {
-      const auto runs = r.runsOf(group(strategy));
-      if (runs.empty()) continue;
-      const auto curve = scx::experiments::meanCurve(runs, VoxelSet::Unobserved, &MapMetrics::R_o);
-      const double early = earlyTime(*runs.front());
-      const auto first = std::find_if(curve.time.begin(), curve.time.end(), [&](double t) { return t >= early - 1e-9; });
-      if (first == curve.time.end()) continue;
-      const size_t i = static_cast<size_t>(first - curve.time.begin());
-      rows.push_back({strategy, fixed(100.0 * curve.mean[i]) + " % at " + fixed(curve.time[i] / 60.0) + " min",
-                      fixed(100.0 * curve.mean.back()) + " % at " + fixed(curve.time.back() / 60.0) + " min",
-                      plusMinus(slopes(r, strategy), 100, 2) + " %/min"});
-    }
-    nb.table({"strategy", "R_o early", "R_o final", "slope per run (mean ± std)"}, rows);
-  });
+  return runNotebook(
+      argc, argv, "fusion_strategies", "Incremental fusion of scene completions (Sec. VI-B)",
+      [](const SweepResults& r, Notebook& nb) {
+        claims(r, nb);
+        nb.section("Occupied recall R_o of the unobserved voxels over time (mean curve)");
+        std::vector<std::vector<std::string>> rows;
+        for (const auto& strategy : kStrategies) {
+          const auto runs = r.runsOf(group(strategy));
+          if (runs.empty()) continue;
+          const auto curve = scx::experiments::meanCurve(runs, VoxelSet::Unobserved, &MapMetrics::R_o);
+          const double early = earlyTime(*runs.front());
+          const auto first =
+              std::find_if(curve.time.begin(), curve.time.end(), [&](double t) { return t >= early - 1e-9; });
+          if (first == curve.time.end()) continue;
+          const size_t i = static_cast<size_t>(first - curve.time.begin());
+          rows.push_back({strategy, fixed(100.0 * curve.mean[i]) + " % at " + fixed(curve.time[i] / 60.0) + " min",
+                          fixed(100.0 * curve.mean.back()) + " % at " + fixed(curve.time.back() / 60.0) + " min",
+                          plusMinus(slopes(r, strategy), 100, 2) + " %/min"});
+        }
+        nb.table({"strategy", "R_o early", "R_o final", "slope per run (mean ± std)"}, rows);
+      });
 }

@@ -29,7 +29,8 @@ const std::vector<Gain> kGains = {{"SC-Gain", "sc", {"9.0", "6.0", "63.8"}, {"7.
                                   {"Confidence", "conf", {"9.2", "5.9", "63.2"}, {"7.6", "4.8", "67.2"}},
                                   {"Exp. Gain", "exp", {"10.8", "6.9", "59.0"}, {"10.8", "6.9", "59.0"}}};
 const std::vector<std::string> kScOnly = {"sc", "occ", "conf"};
-const std::vector<std::pair<std::string, std::string>> kOracles = {{"oracle", "oracle volumes"}, {"oraclemap", "oracle map"}};
+const std::vector<std::pair<std::string, std::string>> kOracles = {{"oracle", "oracle volumes"},
+                                                                   {"oraclemap", "oracle map"}};
 
 std::string group(const std::string& gain, const std::string& source) { return "sc_explorer/" + gain + "-" + source; }
 
@@ -57,8 +58,10 @@ void claims(const SweepResults& r, Notebook& nb) {
     const FlightUntilM80 flight = flightUntilM80(r, group(gain, "network"));
     flights += "; " + gain + " " + flight.text() + ", " + pathOrSpeed(flight, exp_flight);
   }
-  const PairedSpeedUp hybrid = pairedSpeedUp(r, group("exp", "network"), group("hybrid", "network"), &MapMetrics::M, 0.8);
-  const PairedSpeedUp sc_over_hybrid = pairedSpeedUp(r, group("hybrid", "network"), group("sc", "network"), &MapMetrics::M, 0.8);
+  const PairedSpeedUp hybrid =
+      pairedSpeedUp(r, group("exp", "network"), group("hybrid", "network"), &MapMetrics::M, 0.8);
+  const PairedSpeedUp sc_over_hybrid =
+      pairedSpeedUp(r, group("hybrid", "network"), group("sc", "network"), &MapMetrics::M, 0.8);
   beat.add("", {directionVerdict(hybrid.speed_up, +1), directionVerdict(sc_over_hybrid.speed_up, +1)});
   nb.claim({"sc_gains_beat_exploration_gain",
             "With the network's completions the SC-only gains (SC-Gain, Occupied, Confidence) measure M = 80 % sooner "
@@ -80,15 +83,18 @@ void claims(const SweepResults& r, Notebook& nb) {
     const PairedSpeedUp up = pairedSpeedUp(r, group("exp", oracle), group("sc", oracle), &MapMetrics::M, 0.8);
     potential.add(label + " " + describe(up), {directionVerdict(up.speed_up, +1)});
   }
-  nb.claim({"oracle_potential",
-            "With perfect completions SC-Gain measures M = 80 % up to 30 % sooner than the exploration gain (Sec. VI-F, "
-            "tab:ig: 7.6 against 10.8 min)",
-            "T_M80 speed-up of SC-Gain over the exploration gain, each with the oracle's completions: " + potential.text(),
-            potential.verdict(),
-            how + " Both oracle definitions; the paper's is the ground truth as the SC layer (the oracle map). Runs "
-                  "with the oracle volumes identical to the network's (the same E_M): " + alike +
-                  "; eq:gain_sc and eq:gain_hybrid count the voxels a prediction reached, which the oracle volumes "
-                  "share with the network, and only eq:gain_occ and eq:gain_conf read the predicted labels."});
+  nb.claim(
+      {"oracle_potential",
+       "With perfect completions SC-Gain measures M = 80 % up to 30 % sooner than the exploration gain (Sec. VI-F, "
+       "tab:ig: 7.6 against 10.8 min)",
+       "T_M80 speed-up of SC-Gain over the exploration gain, each with the oracle's completions: " + potential.text(),
+       potential.verdict(),
+       how +
+           " Both oracle definitions; the paper's is the ground truth as the SC layer (the oracle map). Runs "
+           "with the oracle volumes identical to the network's (the same E_M): " +
+           alike +
+           "; eq:gain_sc and eq:gain_hybrid count the voxels a prediction reached, which the oracle volumes "
+           "share with the network, and only eq:gain_occ and eq:gain_conf read the predicted labels."});
   // (3) The network realises over half of each SC-only gain's potential; SC-Gain 17 % over Exploration.
   Parts realised(", ");
   for (const auto& gain : kScOnly)
@@ -100,12 +106,13 @@ void claims(const SweepResults& r, Notebook& nb) {
       realised.add(gain + " " + fixed(100.0 * share, 0) + " % (" + label + (has_potential ? ")" : ", no potential)"),
                    {has_potential && share > 0.5 ? Verdict::Holds : Verdict::DoesNotHold});
     }
-  nb.claim({"network_realises_half",
-            "With the network, SC-Gain, Occupied and Confidence realise over 50 % of their improvement potential over "
-            "the exploration gain, (T_exp - T_network) / (T_exp - T_oracle) of T_M80 (Sec. VI-F, tab:ig)",
-            "share realised: " + realised.text(), realised.verdict(),
-            "Shares of the group means; a share counts only where the gain with the oracle is faster than the exploration "
-            "gain beyond two standard errors (otherwise there is no potential to realise)."});
+  nb.claim(
+      {"network_realises_half",
+       "With the network, SC-Gain, Occupied and Confidence realise over 50 % of their improvement potential over "
+       "the exploration gain, (T_exp - T_network) / (T_exp - T_oracle) of T_M80 (Sec. VI-F, tab:ig)",
+       "share realised: " + realised.text(), realised.verdict(),
+       "Shares of the group means; a share counts only where the gain with the oracle is faster than the exploration "
+       "gain beyond two standard errors (otherwise there is no potential to realise)."});
 }
 
 }  // namespace
@@ -113,16 +120,17 @@ void claims(const SweepResults& r, Notebook& nb) {
 int main(int argc, char** argv) {
   return runNotebook(argc, argv, "information_gains", "Impact of information gains (Sec. VI-F)",
                      [](const SweepResults& r, Notebook& nb) {
-    claims(r, nb);
-    const std::vector<Column> columns = {timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8),
-                                         timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
-                                         expectedColumn("E_M [%]", &MapMetrics::M)};
-    for (const char* source : {"network", "oracle", "oraclemap"}) {
-      nb.section(std::string("With the ") + source + "'s completions, against the paper's Table V");
-      std::vector<PaperRow> rows;
-      for (const auto& g : kGains)
-        rows.push_back({g.label, group(g.name, source), std::string(source) == "network" ? g.paper_network : g.paper_oracle});
-      compareWithPaper(nb, r, columns, rows);
-    }
-  });
+                       claims(r, nb);
+                       const std::vector<Column> columns = {timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8),
+                                                            timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
+                                                            expectedColumn("E_M [%]", &MapMetrics::M)};
+                       for (const char* source : {"network", "oracle", "oraclemap"}) {
+                         nb.section(std::string("With the ") + source + "'s completions, against the paper's Table V");
+                         std::vector<PaperRow> rows;
+                         for (const auto& g : kGains)
+                           rows.push_back({g.label, group(g.name, source),
+                                           std::string(source) == "network" ? g.paper_network : g.paper_oracle});
+                         compareWithPaper(nb, r, columns, rows);
+                       }
+                     });
 }

@@ -27,7 +27,8 @@ void runSweepOf(const Args& args, const std::string& study) {
   experiments::SweepSpec spec = experiments::selectRuns(experiments::loadSweep(file), args.worlds, args.seeds);
   experiments::SweepOptions options;
   options.jobs = args.jobs;
-  options.scx_binary = (std::filesystem::path(std::filesystem::read_symlink("/proc/self/exe")).parent_path() / "scx").string();
+  options.scx_binary =
+      (std::filesystem::path(std::filesystem::read_symlink("/proc/self/exe")).parent_path() / "scx").string();
   options.command = "notebook_" + study + " --run --jobs " + std::to_string(args.jobs);
   if (!args.worlds.empty()) options.command += " --worlds " + fmt::format("{}", fmt::join(args.worlds, ","));
   if (!args.seeds.empty()) options.command += " --seeds " + fmt::format("{}", fmt::join(args.seeds, ","));
@@ -38,8 +39,8 @@ void runSweepOf(const Args& args, const std::string& study) {
   }
   const auto outcome = experiments::runSweep(spec, options, args.in);
   if (!outcome.failed.empty())
-    throw Error(std::to_string(outcome.failed.size()) + " run(s) of " + file + " failed, e.g. " + outcome.failed.front() +
-                " (see " + args.in + "/runs/<id>/explore.log)");
+    throw Error(std::to_string(outcome.failed.size()) + " run(s) of " + file + " failed, e.g. " +
+                outcome.failed.front() + " (see " + args.in + "/runs/<id>/explore.log)");
 }
 
 // Adds the runs and groups of `more` to `into`; a group in both would mix two sweeps' runs.
@@ -84,8 +85,9 @@ std::string budgetCheck(const SweepResults& results) {
     }
   }
   if (checked == 0) return "";
-  return fmt::format("Budget: in {} of {} runs the coverage C grew by under one point over the mission's last minute{}.\n",
-                     checked - growing, checked, growing > 0 ? example : "");
+  return fmt::format(
+      "Budget: in {} of {} runs the coverage C grew by under one point over the mission's last minute{}.\n",
+      checked - growing, checked, growing > 0 ? example : "");
 }
 
 // The claims first: a table of the paper's claim, scx's answer and the verdict, then the evidence.
@@ -94,7 +96,8 @@ std::string claimsMarkdown(const std::vector<Claim>& claims) {
   std::string md = "\n## The paper's claims and scx's answers\n\n" + std::string(kVerdictRule) + "\n\n";
   md += "| | the paper | scx | verdict |\n|---|---|---|---|\n";
   for (size_t k = 0; k < claims.size(); ++k)
-    md += fmt::format("| {} | {} | {} | **{}** |\n", k + 1, claims[k].paper, claims[k].scx, verdictName(claims[k].verdict));
+    md += fmt::format("| {} | {} | {} | **{}** |\n", k + 1, claims[k].paper, claims[k].scx,
+                      verdictName(claims[k].verdict));
   md += "\n";
   for (size_t k = 0; k < claims.size(); ++k) md += fmt::format("{}. {}\n", k + 1, claims[k].evidence);
   return md;
@@ -114,8 +117,11 @@ nlohmann::json claimsJson(const std::string& study, const std::string& title, co
                         {"notebook_command", notebook_command},
                         {"claims", nlohmann::json::array()}};
   for (const auto& c : claims)
-    out["claims"].push_back(
-        {{"id", c.id}, {"paper", c.paper}, {"scx", c.scx}, {"verdict", verdictName(c.verdict)}, {"evidence", c.evidence}});
+    out["claims"].push_back({{"id", c.id},
+                             {"paper", c.paper},
+                             {"scx", c.scx},
+                             {"verdict", verdictName(c.verdict)},
+                             {"evidence", c.evidence}});
   return out;
 }
 
@@ -163,8 +169,9 @@ double expectedOf(const experiments::RunResult& run, VoxelSet set, MetricField f
   return experiments::expectedValue({&run}, set, field).mean;
 }
 
-std::vector<double> perPair(const SweepResults& results, const std::string& baseline, const std::string& group,
-                            const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f) {
+std::vector<double> perPair(
+    const SweepResults& results, const std::string& baseline, const std::string& group,
+    const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f) {
   std::map<std::pair<std::string, unsigned long long>, const experiments::RunResult*> base;
   for (const auto* run : results.runsOf(baseline)) base[{run->world, run->seed}] = run;
   std::vector<double> out;
@@ -182,11 +189,11 @@ std::string pairsAlike(const SweepResults& results, const std::string& baseline,
          std::to_string(same.size());
 }
 
-experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
+experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline,
+                                      const std::string& group,
                                       const std::function<double(const experiments::RunResult&)>& value) {
-  return experiments::meanStd(perPair(results, baseline, group, [&](const auto& base, const auto& run) {
-    return value(run) - value(base);
-  }));
+  return experiments::meanStd(
+      perPair(results, baseline, group, [&](const auto& base, const auto& run) { return value(run) - value(base); }));
 }
 
 PairedSpeedUp pairedSpeedUp(const SweepResults& results, const std::string& baseline, const std::string& group,
@@ -214,7 +221,8 @@ FlightUntilM80 flightUntilM80(const SweepResults& results, const std::string& gr
 }
 
 std::string pathOrSpeed(const FlightUntilM80& group, const FlightUntilM80& baseline) {
-  const double path = std::abs(std::log(group.path / baseline.path)), speed = std::abs(std::log(group.speed / baseline.speed));
+  const double path = std::abs(std::log(group.path / baseline.path)),
+               speed = std::abs(std::log(group.speed / baseline.speed));
   if (!std::isfinite(path) || !std::isfinite(speed)) return "path and speed not recorded";
   return std::string("the ") + (path >= speed ? "path length" : "speed") + " differs more (path x" +
          fixed(group.path / baseline.path, 2) + ", speed x" + fixed(group.speed / baseline.speed, 2) + ")";
@@ -283,7 +291,8 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
   app.add_option("--worlds", args.worlds, "with --run: only these of the sweep's worlds")->delimiter(',');
   app.add_option("--seeds", args.seeds, "with --run: only these of the sweep's seeds")->delimiter(',');
   app.add_flag("--smoke", args.smoke, "with --run: first world and seed, 10-second missions in a small world");
-  app.add_flag("--skip-missing", args.skip_missing, "read a sweep still running: leave out its unfinished runs (noted)");
+  app.add_flag("--skip-missing", args.skip_missing,
+               "read a sweep still running: leave out its unfinished runs (noted)");
   app.add_option("--in", args.in, "the sweep's output directory")->required();
   app.add_option("--also", args.also, "further finished sweep outputs to read beside --in (repeatable)");
   app.add_option("--out", args.out, "report directory")->required();
@@ -323,7 +332,8 @@ int runNotebook(int argc, char** argv, const std::string& study, const std::stri
     }
     const auto commits = commitCounts(results);
     const std::string made = fmt::format("\n{} runs of sweep `{}`, made at commit {}.\n", results.runs.size(),
-                                         results.name, commitsText(commits)) + budgetCheck(results);
+                                         results.name, commitsText(commits)) +
+                             budgetCheck(results);
     const std::string path = args.out + "/notebook.md";
     core::writeTextAtomic(path, "# " + title + "\n" + made + claimsMarkdown(nb.claims()) + nb.markdown() + reports);
     core::writeTextAtomic(args.out + "/claims.json",

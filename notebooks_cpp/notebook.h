@@ -27,7 +27,7 @@ using experiments::VoxelSet;
 
 struct Args {
   std::string in, out;
-  std::vector<std::string> also;          // further sweep outputs read beside `in`
+  std::vector<std::string> also;  // further sweep outputs read beside `in`
   bool run = false, smoke = false, skip_missing = false;
   int jobs = 1;
   std::vector<std::string> worlds;        // --run: only these of the sweep's worlds
@@ -71,14 +71,16 @@ double finalOf(const experiments::RunResult& run, VoxelSet set, MetricField fiel
 double expectedOf(const experiments::RunResult& run, VoxelSet set, MetricField field);
 
 // f(baseline's run, group's run) for each run of `group` whose world and seed `baseline` also ran.
-std::vector<double> perPair(const SweepResults& results, const std::string& baseline, const std::string& group,
-                            const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f);
+std::vector<double> perPair(
+    const SweepResults& results, const std::string& baseline, const std::string& group,
+    const std::function<double(const experiments::RunResult&, const experiments::RunResult&)>& f);
 // "k of n": of the n runs of `group` paired with `baseline`'s, the k whose `value` is exactly the
 // baseline run's (identical runs, where the value sums a whole curve such as E_M).
 std::string pairsAlike(const SweepResults& results, const std::string& baseline, const std::string& group,
                        const std::function<double(const experiments::RunResult&)>& value);
 // The mean and sample std over the pairs of a per-run value's difference, group minus baseline.
-experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline, const std::string& group,
+experiments::MeanStd pairedDifference(const SweepResults& results, const std::string& baseline,
+                                      const std::string& group,
                                       const std::function<double(const experiments::RunResult&)>& value);
 
 // How a group flew until M = 80 %: mean path length [m] and speed [m/s] over its runs that reached
@@ -111,7 +113,7 @@ struct Column {
   std::string title;
   std::function<std::string(const SweepResults&, const std::string& group)> ours;
 };
-Column timeToColumn(const std::string& title, MetricField field, double target);             // [min], `*`
+Column timeToColumn(const std::string& title, MetricField field, double target);                   // [min], `*`
 Column expectedColumn(const std::string& title, MetricField field, VoxelSet set = VoxelSet::All);  // [%]
 Column finalColumn(const std::string& title, MetricField field, VoxelSet set = VoxelSet::All);     // [%]
 

@@ -95,65 +95,70 @@ std::string meanStd(const std::vector<double>& v, int digits) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "open_loop_planners", "Planners compared on identical maps (open loop)",
-                     [](const SweepResults& r, Notebook& nb) {
-    std::map<std::string, Score> scores;
-    int pauses = 0, recordings = 0;
-    for (const auto& run : r.runs) {
-      if (run.id.find("__record__") == std::string::npos) continue;
-      const std::string dir = r.dir + "/runs/" + run.id;
-      const std::string recording = dir + "/recording.screc";
-      YAML::Node root = scx::core::parseYaml(scx::learning::Recording::load(recording).header().scenario, recording);
-      const std::vector<double> all = replanningTimes(scx::experiments::motionRecordsPath(dir));
-      std::vector<double> times, budgets;
-      for (size_t k = 0; k < all.size(); k += kStride) {
-        times.push_back(all[k]);
-        budgets.push_back(all[k] - (k > 0 ? all[k - 1] : 0.0));
-      }
-      if (times.empty()) continue;
-      ++recordings;
-      root["mission"]["replay"] = recording;
-      root["mission"]["budget_s"] = times.back();
-      ex::Mission mission(ex::Scenario::fromYaml(root));
-      std::vector<scx::planners::ExplorationPlannerOptions> options;
-      for (const Variant& v : variants()) {
-        YAML::Node variant = YAML::Clone(root);
-        for (const auto& o : v.overrides) scx::core::applyOverride(variant, o);
-        options.push_back(ex::Scenario::fromYaml(variant).planner);
-      }
-      size_t next = 0;
-      ex::MissionPauses plan_at{times, [&](double, const scx::dynamics::MavState& flown) {
-        const scx::planners::RobotState state{flown.position, flown.yaw, flown.time};
-        const scx::planners::MapView view = mission.plannerView();
-        scx::dynamics::Waypoint oracle;
-        for (size_t i = 0; i < variants().size(); ++i) {
-          const ex::PlanOutcome out = ex::planOnce(mission, view, options[i], run.seed, state, budgets[next]);
-          Score& s = scores[variants()[i].name];
-          const double cost = out.motion ? out.motion->trajectory.endTime() - state.time : 0.0;
-          s.gain.push_back(out.true_gain);
-          s.cost.push_back(cost);
-          s.ratio.push_back(cost > 0 ? out.true_gain / cost : 0.0);
-          const scx::dynamics::Waypoint target =
-              out.motion ? out.motion->path.back() : scx::dynamics::Waypoint{state.position, state.yaw};
-          if (i == 0) oracle = target;
-          s.agree += (target.position - oracle.position).norm() <= kAgreeDistance &&
-                     std::abs(scx::dynamics::angleDifference(target.yaw, oracle.yaw)) <= kAgreeYaw;
+  return runNotebook(
+      argc, argv, "open_loop_planners", "Planners compared on identical maps (open loop)",
+      [](const SweepResults& r, Notebook& nb) {
+        std::map<std::string, Score> scores;
+        int pauses = 0, recordings = 0;
+        for (const auto& run : r.runs) {
+          if (run.id.find("__record__") == std::string::npos) continue;
+          const std::string dir = r.dir + "/runs/" + run.id;
+          const std::string recording = dir + "/recording.screc";
+          YAML::Node root =
+              scx::core::parseYaml(scx::learning::Recording::load(recording).header().scenario, recording);
+          const std::vector<double> all = replanningTimes(scx::experiments::motionRecordsPath(dir));
+          std::vector<double> times, budgets;
+          for (size_t k = 0; k < all.size(); k += kStride) {
+            times.push_back(all[k]);
+            budgets.push_back(all[k] - (k > 0 ? all[k - 1] : 0.0));
+          }
+          if (times.empty()) continue;
+          ++recordings;
+          root["mission"]["replay"] = recording;
+          root["mission"]["budget_s"] = times.back();
+          ex::Mission mission(ex::Scenario::fromYaml(root));
+          std::vector<scx::planners::ExplorationPlannerOptions> options;
+          for (const Variant& v : variants()) {
+            YAML::Node variant = YAML::Clone(root);
+            for (const auto& o : v.overrides) scx::core::applyOverride(variant, o);
+            options.push_back(ex::Scenario::fromYaml(variant).planner);
+          }
+          size_t next = 0;
+          ex::MissionPauses plan_at{
+              times, [&](double, const scx::dynamics::MavState& flown) {
+                const scx::planners::RobotState state{flown.position, flown.yaw, flown.time};
+                const scx::planners::MapView view = mission.plannerView();
+                scx::dynamics::Waypoint oracle;
+                for (size_t i = 0; i < variants().size(); ++i) {
+                  const ex::PlanOutcome out = ex::planOnce(mission, view, options[i], run.seed, state, budgets[next]);
+                  Score& s = scores[variants()[i].name];
+                  const double cost = out.motion ? out.motion->trajectory.endTime() - state.time : 0.0;
+                  s.gain.push_back(out.true_gain);
+                  s.cost.push_back(cost);
+                  s.ratio.push_back(cost > 0 ? out.true_gain / cost : 0.0);
+                  const scx::dynamics::Waypoint target =
+                      out.motion ? out.motion->path.back() : scx::dynamics::Waypoint{state.position, state.yaw};
+                  if (i == 0) oracle = target;
+                  s.agree += (target.position - oracle.position).norm() <= kAgreeDistance &&
+                             std::abs(scx::dynamics::angleDifference(target.yaw, oracle.yaw)) <= kAgreeYaw;
+                }
+                ++next;
+                ++pauses;
+              }};
+          mission.run({}, plan_at);
         }
-        ++next;
-        ++pauses;
-      }};
-      mission.run({}, plan_at);
-    }
-    nb.section("Choices on identical maps");
-    const std::string which = kStride == 1 ? "every replanning" : fmt::format("every {}-th replanning", kStride);
-    nb.paragraph(fmt::format("{} recordings, {} pauses ({} of each), {} variants; mean ± std over the pauses.",
-                             recordings, pauses, which, variants().size()));
-    std::vector<std::vector<std::string>> rows;
-    for (const Variant& v : variants()) {
-      const Score& s = scores[v.name];
-      rows.push_back({v.name, std::to_string(s.gain.size()), meanStd(s.gain, 0), meanStd(s.cost, 1),
-                      meanStd(s.ratio, 1), s.gain.empty() ? "-" : fixed(100.0 * s.agree / s.gain.size(), 0) + " %"});
-    }
-    nb.table({"planner", "choices", "true gain [voxels]", "cost [s]", "true gain / s", "agrees with the oracle"}, rows);
-  });
+        nb.section("Choices on identical maps");
+        const std::string which = kStride == 1 ? "every replanning" : fmt::format("every {}-th replanning", kStride);
+        nb.paragraph(fmt::format("{} recordings, {} pauses ({} of each), {} variants; mean ± std over the pauses.",
+                                 recordings, pauses, which, variants().size()));
+        std::vector<std::vector<std::string>> rows;
+        for (const Variant& v : variants()) {
+          const Score& s = scores[v.name];
+          rows.push_back({v.name, std::to_string(s.gain.size()), meanStd(s.gain, 0), meanStd(s.cost, 1),
+                          meanStd(s.ratio, 1),
+                          s.gain.empty() ? "-" : fixed(100.0 * s.agree / s.gain.size(), 0) + " %"});
+        }
+        nb.table({"planner", "choices", "true gain [voxels]", "cost [s]", "true gain / s", "agrees with the oracle"},
+                 rows);
+      });
 }

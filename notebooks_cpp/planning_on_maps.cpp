@@ -14,13 +14,15 @@ using scx::experiments::RunResult;
 namespace {
 
 const std::string kExploration = "sc_explorer/exploration";
-const std::vector<std::pair<std::string, std::string>> kOurs = {
-    {"sc_explorer/optimistic", "Optimistic"}, {"sc_explorer/confidence", "Confidence"}, {"sc_explorer/scblocking", "SC-Blocking"}};
+const std::vector<std::pair<std::string, std::string>> kOurs = {{"sc_explorer/optimistic", "Optimistic"},
+                                                                {"sc_explorer/confidence", "Confidence"},
+                                                                {"sc_explorer/scblocking", "SC-Blocking"}};
 const std::vector<std::pair<std::string, std::string>> kScMaps = {{"sc_explorer/sclayer", "SC Layer"},
                                                                   {"sc_explorer/scfusion", "SCFusion"}};
 
 // The groups of `maps`, then Exploration's.
-std::vector<std::pair<std::string, std::string>> withExploration(std::vector<std::pair<std::string, std::string>> maps) {
+std::vector<std::pair<std::string, std::string>> withExploration(
+    std::vector<std::pair<std::string, std::string>> maps) {
   maps.push_back({kExploration, "Exploration"});
   return maps;
 }
@@ -42,15 +44,17 @@ void claims(const SweepResults& r, Notebook& nb) {
   for (const auto& [group, label] : kScMaps) groups.push_back(group);
   if (!hasRuns(r, groups)) return;
   const std::string how = "T_X80 per run, T_Exploration / T - 1 per world and seed, " +
-                          std::to_string(r.runsOf(kExploration).size()) + " pairs per map; unreached targets count at the budget.";
+                          std::to_string(r.runsOf(kExploration).size()) +
+                          " pairs per map; unreached targets count at the budget.";
   auto faster = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, +1); };
   auto slower = [](const scx::experiments::MeanStd& m) { return directionVerdict(m, -1); };
   auto notSlower = [](const scx::experiments::MeanStd& m) { return notWorseVerdict(m, +1); };
   const Parts cover = againstExploration(r, kOurs, &MapMetrics::C, faster);
-  nb.claim({"multilayer_covers_faster",
-            "The exploration gain covers C = 80 % sooner on scx's multi-layer map (Optimistic, Confidence, SC-Blocking) "
-            "than on the measured map alone, the Exploration pipeline (Sec. VI-E, tab:map_exp, fig:map_exp)",
-            "T_C80 speed-up over Exploration: " + cover.text(), cover.verdict(), how});
+  nb.claim(
+      {"multilayer_covers_faster",
+       "The exploration gain covers C = 80 % sooner on scx's multi-layer map (Optimistic, Confidence, SC-Blocking) "
+       "than on the measured map alone, the Exploration pipeline (Sec. VI-E, tab:map_exp, fig:map_exp)",
+       "T_C80 speed-up over Exploration: " + cover.text(), cover.verdict(), how});
   const Parts measure = againstExploration(r, kOurs, &MapMetrics::M, notSlower);
   // The exploration gain counts what is not measured yet, so a map changes the planner's choices only
   // through ray blocking and collision checking: pairs that measure exactly alike show where it does not.
@@ -58,13 +62,16 @@ void claims(const SweepResults& r, Notebook& nb) {
   for (const auto& [group, label] : kOurs)
     alike += (alike.empty() ? "" : ", ") + label + " " +
              pairsAlike(r, kExploration, group, [](const RunResult& run) { return timeTo(run, &MapMetrics::M, 0.8); });
-  nb.claim({"multilayer_measures_at_least_as_fast",
-            "On the multi-layer map the exploration gain measures M = 80 % at least as fast as on the measured map alone "
-            "(Sec. VI-E, tab:map_exp, fig:map_exp)",
-            "T_M80 speed-up over Exploration: " + measure.text(), measure.verdict(),
-            how + " The exploration gain counts the voxels not measured yet on every map, so the map changes the "
-            "planner's choices only through ray blocking and collision checking; pairs with the very same T_M80 as "
-            "Exploration: " + alike + "."});
+  nb.claim(
+      {"multilayer_measures_at_least_as_fast",
+       "On the multi-layer map the exploration gain measures M = 80 % at least as fast as on the measured map alone "
+       "(Sec. VI-E, tab:map_exp, fig:map_exp)",
+       "T_M80 speed-up over Exploration: " + measure.text(), measure.verdict(),
+       how +
+           " The exploration gain counts the voxels not measured yet on every map, so the map changes the "
+           "planner's choices only through ray blocking and collision checking; pairs with the very same T_M80 as "
+           "Exploration: " +
+           alike + "."});
   // How far each map let the planner fly: a planner that cannot leave its start measures nothing more.
   std::string flown;
   bool sc_layer_never_flew = false, sc_layer_measured_nothing = true;
@@ -83,39 +90,46 @@ void claims(const SweepResults& r, Notebook& nb) {
   // sensor's observations whatever the view, test something else than the paper: say what.
   std::string cause;
   if (sc_layer_never_flew)
-    cause += " At the runs' commit the SC Layer runs checked collisions conservatively, which admits measured free "
-             "space only, and every answer of the SC-layer view is a prediction, so no motion left the start: the SC "
-             "Layer part tests that, not the paper's planner on an SC-only map (which traverses the map's own free "
-             "space); scx now refuses conservative checking on that view.";
+    cause +=
+        " At the runs' commit the SC Layer runs checked collisions conservatively, which admits measured free "
+        "space only, and every answer of the SC-layer view is a prediction, so no motion left the start: the SC "
+        "Layer part tests that, not the paper's planner on an SC-only map (which traverses the map's own free "
+        "space); scx now refuses conservative checking on that view.";
   if (sc_layer_measured_nothing)
-    cause += " M counted the voxels whose answer in the view came from the measured layer, 0 on the SC-layer view by "
-             "construction; it now counts what the sensor observed whatever the view (experiments/metrics.h).";
+    cause +=
+        " M counted the voxels whose answer in the view came from the measured layer, 0 on the SC-layer view by "
+        "construction; it now counts what the sensor observed whatever the view (experiments/metrics.h).";
   const Parts hurt = againstExploration(r, kScMaps, &MapMetrics::M, slower);
-  nb.claim({"sc_maps_slow_planning",
-            "Planning on the SC layer alone or on SCFusion's map is slower than on the measured map alone: wrong "
-            "predicted occupied voxels block views and paths (Sec. VI-E, tab:map_exp: T_M80 -* and 13.2* against 10.8* min)",
-            "T_M80 speed-up over Exploration: " + hurt.text(), hurt.verdict(), how + " Path flown per run: " + flown + "." + cause});
+  nb.claim(
+      {"sc_maps_slow_planning",
+       "Planning on the SC layer alone or on SCFusion's map is slower than on the measured map alone: wrong "
+       "predicted occupied voxels block views and paths (Sec. VI-E, tab:map_exp: T_M80 -* and 13.2* against 10.8* min)",
+       "T_M80 speed-up over Exploration: " + hurt.text(), hurt.verdict(),
+       how + " Path flown per run: " + flown + "." + cause});
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "planning_on_maps", "Exploration on scene-completed maps (Sec. VI-E)",
-                     [](const SweepResults& r, Notebook& nb) {
-    claims(r, nb);
-    nb.section("scx against the paper's Table IV");
-    compareWithPaper(nb, r,
-                     {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), timeToColumn("T_C50 [min]", &MapMetrics::C, 0.5),
-                      timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
-                      expectedColumn("E_C [%]", &MapMetrics::C), expectedColumn("E_M [%]", &MapMetrics::M)},
-                     {{"Optimistic", "sc_explorer/optimistic", {"9.5", "3.7", "10.0", "6.8", "65.5", "60.8"}},
-                      {"Confidence", "sc_explorer/confidence", {"10.1", "3.6", "10.4", "7.0", "63.9", "58.7"}},
-                      {"SC-Blocking", "sc_explorer/scblocking", {"10.9", "3.2", "10.8", "6.9", "64.4", "59.0"}},
-                      {"SC Layer", "sc_explorer/sclayer", {"-*", "3.4", "-*", "9.2*", "55.7", "44.8"}},
-                      {"SCFusion", "sc_explorer/scfusion", {"-*", "8.6", "13.2*", "8.2*", "49.6", "53.2"}},
-                      {"Exploration", kExploration, {"-*", "8.2", "10.8*", "7.6", "50.3", "56.4"}}});
-    nb.paragraph("`*`: not every run reached the target (counted at the budget). The report below adds the "
-                 "speed-ups against Exploration and the collision rate of each map: optimistic planning on "
-                 "completed maps trades safety for speed (the paper saw one collision of Confidence).");
-  });
+  return runNotebook(
+      argc, argv, "planning_on_maps", "Exploration on scene-completed maps (Sec. VI-E)",
+      [](const SweepResults& r, Notebook& nb) {
+        claims(r, nb);
+        nb.section("scx against the paper's Table IV");
+        compareWithPaper(
+            nb, r,
+            {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8), timeToColumn("T_C50 [min]", &MapMetrics::C, 0.5),
+             timeToColumn("T_M80 [min]", &MapMetrics::M, 0.8), timeToColumn("T_M50 [min]", &MapMetrics::M, 0.5),
+             expectedColumn("E_C [%]", &MapMetrics::C), expectedColumn("E_M [%]", &MapMetrics::M)},
+            {{"Optimistic", "sc_explorer/optimistic", {"9.5", "3.7", "10.0", "6.8", "65.5", "60.8"}},
+             {"Confidence", "sc_explorer/confidence", {"10.1", "3.6", "10.4", "7.0", "63.9", "58.7"}},
+             {"SC-Blocking", "sc_explorer/scblocking", {"10.9", "3.2", "10.8", "6.9", "64.4", "59.0"}},
+             {"SC Layer", "sc_explorer/sclayer", {"-*", "3.4", "-*", "9.2*", "55.7", "44.8"}},
+             {"SCFusion", "sc_explorer/scfusion", {"-*", "8.6", "13.2*", "8.2*", "49.6", "53.2"}},
+             {"Exploration", kExploration, {"-*", "8.2", "10.8*", "7.6", "50.3", "56.4"}}});
+        nb.paragraph(
+            "`*`: not every run reached the target (counted at the budget). The report below adds the "
+            "speed-ups against Exploration and the collision rate of each map: optimistic planning on "
+            "completed maps trades safety for speed (the paper saw one collision of Confidence).");
+      });
 }

@@ -36,7 +36,8 @@ std::map<std::pair<std::string, unsigned long long>, const RunResult*> byPair(co
 }
 
 // Mean and std of a flight figure over a group's runs (NaN values left out).
-scx::experiments::MeanStd flightStat(const std::vector<const RunResult*>& runs, double (*of)(const scx::experiments::FlightSummary&)) {
+scx::experiments::MeanStd flightStat(const std::vector<const RunResult*>& runs,
+                                     double (*of)(const scx::experiments::FlightSummary&)) {
   std::vector<double> values;
   for (const RunResult* run : runs)
     if (run->flight) values.push_back(of(*run->flight));
@@ -69,38 +70,42 @@ void checkOnWorld(const SweepResults& r, const std::string& world, Notebook& nb)
   const auto speed = flightStat(runs, [](const scx::experiments::FlightSummary& f) { return f.exploring_speed_mps; });
   const auto share = flightStat(runs, fallbackShare);
   nb.section("The issue's check: sc_explorer_continuous.yaml on world " + world);
-  nb.table({"condition", "scx", "holds"},
-           {{"mean speed until T_M80 >= 0.85 m/s", plusMinus(speed, 1, 2) + " m/s", speed.mean >= 0.85 ? "yes" : "no"},
-            {"T_C80 not worse than the paper's execution, same seeds", std::to_string(slower_c) + " of " + std::to_string(paired) + " runs slower",
-             slower_c == 0 ? "yes" : "no"},
-            {"T_M80 not worse than the paper's execution, same seeds", std::to_string(slower_m) + " of " + std::to_string(paired) + " runs slower",
-             slower_m == 0 ? "yes" : "no"},
-            {"no collision", std::to_string(collisions) + " of " + std::to_string(runs.size()), collisions == 0 ? "yes" : "no"},
-            {"fallbacks under 5 % of the trajectories", plusMinus(share, 100, 1) + " %", share.mean < 0.05 ? "yes" : "no"}});
+  nb.table(
+      {"condition", "scx", "holds"},
+      {{"mean speed until T_M80 >= 0.85 m/s", plusMinus(speed, 1, 2) + " m/s", speed.mean >= 0.85 ? "yes" : "no"},
+       {"T_C80 not worse than the paper's execution, same seeds",
+        std::to_string(slower_c) + " of " + std::to_string(paired) + " runs slower", slower_c == 0 ? "yes" : "no"},
+       {"T_M80 not worse than the paper's execution, same seeds",
+        std::to_string(slower_m) + " of " + std::to_string(paired) + " runs slower", slower_m == 0 ? "yes" : "no"},
+       {"no collision", std::to_string(collisions) + " of " + std::to_string(runs.size()),
+        collisions == 0 ? "yes" : "no"},
+       {"fallbacks under 5 % of the trajectories", plusMinus(share, 100, 1) + " %", share.mean < 0.05 ? "yes" : "no"}});
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runNotebook(argc, argv, "trajectory_backends", "Rest-to-rest and continuous flight",
-                     [](const SweepResults& r, Notebook& nb) {
-    nb.section("Speed-up of each execution over the paper's, paired by world and seed");
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& [system, system_label] : kSystems)
-      for (const auto& [execution, label] : kExecutions) {
-        const std::string group = system + "/" + execution, paper = system + "/ramp";
-        if (execution == "ramp" || r.runsOf(group).empty() || r.runsOf(paper).empty()) continue;
-        const auto speed = flightStat(r.runsOf(group), [](const scx::experiments::FlightSummary& f) { return f.mean_speed_mps; });
-        const auto paper_speed =
-            flightStat(r.runsOf(paper), [](const scx::experiments::FlightSummary& f) { return f.mean_speed_mps; });
-        rows.push_back({system_label + ", " + label,
-                        plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::C, 0.8).speed_up, 100, 1),
-                        plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::M, 0.8).speed_up, 100, 1),
-                        plusMinus(speed, 1, 2) + " (paper's: " + plusMinus(paper_speed, 1, 2) + ")"});
-      }
-    nb.table({"system, execution", "T_C80 speed-up [%]", "T_M80 speed-up [%]", "mean speed [m/s]"}, rows);
-    nb.paragraph("Speed-up T_paper / T - 1 per (world, seed), mean ± sample std over the pairs; positive is faster. "
-                 "Mean speed: path length over the mission's time, from the flown states.");
-    checkOnWorld(r, "w0", nb);
-  });
+  return runNotebook(
+      argc, argv, "trajectory_backends", "Rest-to-rest and continuous flight", [](const SweepResults& r, Notebook& nb) {
+        nb.section("Speed-up of each execution over the paper's, paired by world and seed");
+        std::vector<std::vector<std::string>> rows;
+        for (const auto& [system, system_label] : kSystems)
+          for (const auto& [execution, label] : kExecutions) {
+            const std::string group = system + "/" + execution, paper = system + "/ramp";
+            if (execution == "ramp" || r.runsOf(group).empty() || r.runsOf(paper).empty()) continue;
+            const auto speed =
+                flightStat(r.runsOf(group), [](const scx::experiments::FlightSummary& f) { return f.mean_speed_mps; });
+            const auto paper_speed =
+                flightStat(r.runsOf(paper), [](const scx::experiments::FlightSummary& f) { return f.mean_speed_mps; });
+            rows.push_back({system_label + ", " + label,
+                            plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::C, 0.8).speed_up, 100, 1),
+                            plusMinus(pairedSpeedUp(r, paper, group, &MapMetrics::M, 0.8).speed_up, 100, 1),
+                            plusMinus(speed, 1, 2) + " (paper's: " + plusMinus(paper_speed, 1, 2) + ")"});
+          }
+        nb.table({"system, execution", "T_C80 speed-up [%]", "T_M80 speed-up [%]", "mean speed [m/s]"}, rows);
+        nb.paragraph(
+            "Speed-up T_paper / T - 1 per (world, seed), mean ± sample std over the pairs; positive is faster. "
+            "Mean speed: path length over the mission's time, from the flown states.");
+        checkOnWorld(r, "w0", nb);
+      });
 }

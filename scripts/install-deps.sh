@@ -22,6 +22,8 @@ packages=(
   # the sanitizer build and the libFuzzer targets (`cmake --preset asan`, scripts/fuzz.sh): clang,
   # its ASan/UBSan/libFuzzer runtimes, llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm-14
+  # the code's layout (.clang-format), checked by the code_formatted ctest
+  clang-format-14
 )
 # The viewer (viewer/) is bundled with node >= 20 and npm: the machine's own where present (Debian's
 # npm package conflicts with a node installed outside Debian's packages), Debian's only where none is.

@@ -47,8 +47,7 @@ BinaryReader::BinaryReader(const std::string& path, const std::string& magic, ui
     : path_(path), buffer_(readFileBytes(path)) {
   if (buffer_.empty()) fail("file is empty");
   if (buffer_.size() < 8 + 4 + 4) fail("file is truncated (" + std::to_string(buffer_.size()) + " bytes)");
-  if (std::memcmp(buffer_.data(), magic.data(), 8) != 0)
-    fail("not a '" + magic + "' file (wrong magic)");
+  if (std::memcmp(buffer_.data(), magic.data(), 8) != 0) fail("not a '" + magic + "' file (wrong magic)");
   end_ = buffer_.size() - 4;
   uint32_t stored;
   std::memcpy(&stored, buffer_.data() + end_, 4);

@@ -6,8 +6,7 @@
 
 namespace scx::core {
 
-CameraIntrinsics CameraIntrinsics::fromHorizontalFov(int width, int height, double hfov_rad,
-                                                     double max_range) {
+CameraIntrinsics CameraIntrinsics::fromHorizontalFov(int width, int height, double hfov_rad, double max_range) {
   CameraIntrinsics k;
   k.width = width;
   k.height = height;

@@ -35,14 +35,12 @@ ConfigNode::ConfigNode(YAML::Node node, std::string path)
 ConfigNode::ConfigNode(YAML::Node node, std::string path, YAML::Node resolved)
     : node_(node), path_(std::move(path)), resolved_(resolved) {
   if (node_ && !node_.IsNull() && !node_.IsMap())
-    throw Error((path_.empty() ? std::string("config") : path_) + ": expected a mapping, got " +
-                describe(node_));
+    throw Error((path_.empty() ? std::string("config") : path_) + ": expected a mapping, got " + describe(node_));
 }
 
 bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
 
-void ConfigNode::getChoice(const std::string& key, std::string& value,
-                           const std::vector<std::string>& allowed) {
+void ConfigNode::getChoice(const std::string& key, std::string& value, const std::vector<std::string>& allowed) {
   std::string v = value;
   get(key, v);
   requireChoice(v, allowed, pathOf(key));
@@ -103,8 +101,7 @@ void refuseDuplicateKeys(const YAML::Node& node, const std::string& file, const 
     throw Error(file + ":" + std::to_string(node.Mark().line + 1) + ": nested deeper than " +
                 std::to_string(kMaxYamlDepth) + " levels");
   if (node.IsSequence())
-    for (size_t i = 0; i < node.size(); ++i)
-      refuseDuplicateKeys(node[i], file, elementPath(path, i), depth + 1);
+    for (size_t i = 0; i < node.size(); ++i) refuseDuplicateKeys(node[i], file, elementPath(path, i), depth + 1);
   if (!node.IsMap()) return;
   std::set<std::string> seen;
   for (const auto& kv : node) {
@@ -182,8 +179,7 @@ void setKeyPath(YAML::Node& root, const std::string& key, const YAML::Node& valu
 
 void applyOverride(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw Error("--set " + assignment + ": expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw Error("--set " + assignment + ": expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   std::string text = assignment.substr(eq + 1);
   // "x,y,z" without brackets is a list, for --set world.start=1,2,1.2 ({...} stays a mapping)
@@ -191,15 +187,9 @@ void applyOverride(YAML::Node& root, const std::string& assignment) {
   setKeyPath(root, path, parseValue(text, assignment), "--set " + assignment);
 }
 
-void convert(const YAML::Node& n, const std::string& path, double& out) {
-  out = scalarAs<double>(n, path, "a number");
-}
-void convert(const YAML::Node& n, const std::string& path, float& out) {
-  out = scalarAs<float>(n, path, "a number");
-}
-void convert(const YAML::Node& n, const std::string& path, int& out) {
-  out = scalarAs<int>(n, path, "an integer");
-}
+void convert(const YAML::Node& n, const std::string& path, double& out) { out = scalarAs<double>(n, path, "a number"); }
+void convert(const YAML::Node& n, const std::string& path, float& out) { out = scalarAs<float>(n, path, "a number"); }
+void convert(const YAML::Node& n, const std::string& path, int& out) { out = scalarAs<int>(n, path, "an integer"); }
 void convert(const YAML::Node& n, const std::string& path, uint64_t& out) {
   out = scalarAs<uint64_t>(n, path, "a non-negative integer");
 }
@@ -212,14 +202,12 @@ void convert(const YAML::Node& n, const std::string& path, std::string& out) {
 void convert(const YAML::Node& n, const std::string& path, std::vector<double>& out) {
   if (!n.IsSequence()) throw Error(path + ": expected a list of numbers, got " + describe(n));
   out.clear();
-  for (size_t i = 0; i < n.size(); ++i)
-    out.push_back(scalarAs<double>(n[i], elementPath(path, i), "a number"));
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(scalarAs<double>(n[i], elementPath(path, i), "a number"));
 }
 void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out) {
   if (!n.IsSequence()) throw Error(path + ": expected a list of strings, got " + describe(n));
   out.clear();
-  for (size_t i = 0; i < n.size(); ++i)
-    out.push_back(scalarAs<std::string>(n[i], elementPath(path, i), "a string"));
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(scalarAs<std::string>(n[i], elementPath(path, i), "a string"));
 }
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out) {
   std::vector<double> v;

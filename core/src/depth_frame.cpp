@@ -13,8 +13,7 @@ void DepthFrame::validate(const std::string& context) const {
     throw Error(context + ": depth has " + std::to_string(depth.size()) + " pixels, intrinsics say " +
                 std::to_string(n));
   if (!labels.empty() && labels.size() != n)
-    throw Error(context + ": labels have " + std::to_string(labels.size()) + " pixels, expected " +
-                std::to_string(n));
+    throw Error(context + ": labels have " + std::to_string(labels.size()) + " pixels, expected " + std::to_string(n));
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(depth[i]) || depth[i] < 0.0f)
       throw Error(context + ": invalid depth " + std::to_string(depth[i]) + " at pixel (" +

@@ -32,19 +32,18 @@ void GroundTruthGrid::computeObservable(const Eigen::Vector3d& start) {
   start_ = start;
   const VoxelIndex s = voxelIndex(start, voxel_size_);
   if (!contains(s))
-    throw Error("ground truth: start (" + std::to_string(start.x()) + ", " + std::to_string(start.y()) +
-                ", " + std::to_string(start.z()) + ") is outside the world");
+    throw Error("ground truth: start (" + std::to_string(start.x()) + ", " + std::to_string(start.y()) + ", " +
+                std::to_string(start.z()) + ") is outside the world");
   if (occupied(s))
-    throw Error("ground truth: start (" + std::to_string(start.x()) + ", " + std::to_string(start.y()) +
-                ", " + std::to_string(start.z()) + ") is inside geometry (class " +
-                std::to_string(label(s)) + ")");
+    throw Error("ground truth: start (" + std::to_string(start.x()) + ", " + std::to_string(start.y()) + ", " +
+                std::to_string(start.z()) + ") is inside geometry (class " + std::to_string(label(s)) + ")");
   std::fill(observable_.begin(), observable_.end(), 0);
 
   // Free space: 6-connected flood fill from the start.
   std::vector<size_t> stack{linear(s)};
   observable_[linear(s)] = 1;
-  const std::array<VoxelIndex, 6> faces = {VoxelIndex(1, 0, 0), VoxelIndex(-1, 0, 0), VoxelIndex(0, 1, 0),
-                                           VoxelIndex(0, -1, 0), VoxelIndex(0, 0, 1), VoxelIndex(0, 0, -1)};
+  const std::array<VoxelIndex, 6> faces = {VoxelIndex(1, 0, 0),  VoxelIndex(-1, 0, 0), VoxelIndex(0, 1, 0),
+                                           VoxelIndex(0, -1, 0), VoxelIndex(0, 0, 1),  VoxelIndex(0, 0, -1)};
   std::vector<size_t> free_voxels;
   while (!stack.empty()) {
     const size_t i = stack.back();

@@ -27,8 +27,7 @@ void appendChunk(std::vector<uint8_t>& out, const char* type, const std::vector<
 
 void checkSize(const std::string& path, int width, int height, size_t have, size_t channels) {
   if (width <= 0 || height <= 0 || have != static_cast<size_t>(width) * height * channels)
-    throw Error(path + ": image buffer does not match " + std::to_string(width) + "x" +
-                std::to_string(height));
+    throw Error(path + ": image buffer does not match " + std::to_string(width) + "x" + std::to_string(height));
 }
 
 }  // namespace
@@ -102,8 +101,7 @@ void writePfm(const std::string& path, int width, int height, const std::vector<
 Gray16Image readPngGray16(const std::string& path) {
   const auto bytes = readFileBytes(path);
   int w = 0, h = 0, channels = 0;
-  stbi_us* data = stbi_load_16_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h,
-                                           &channels, 1);
+  stbi_us* data = stbi_load_16_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &channels, 1);
   if (!data) throw Error(path + ": not a readable PNG: " + stbi_failure_reason());
   Gray16Image image{w, h, std::vector<uint16_t>(data, data + static_cast<size_t>(w) * h)};
   stbi_image_free(data);

@@ -14,9 +14,7 @@ Eigen::Isometry3d bodyPose(const Eigen::Vector3d& p, double yaw) {
 Eigen::Isometry3d cameraPose(const Eigen::Vector3d& p, double yaw, double pitch) {
   // Columns: the optical frame's axes in the body frame (x_C = -y_B, y_C = -z_B, z_C = x_B).
   Eigen::Matrix3d R_B_C;
-  R_B_C << 0, 0, 1,
-          -1, 0, 0,
-           0, -1, 0;
+  R_B_C << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   const Eigen::Matrix3d R_pitch = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
   Eigen::Isometry3d T = bodyPose(p, yaw);
   T.linear() = T.linear() * R_pitch * R_B_C;

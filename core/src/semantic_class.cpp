@@ -5,23 +5,22 @@
 namespace scx::core {
 namespace {
 
-const std::array<std::string, kNumClasses> kNames = {
-    "empty", "ceiling", "floor", "wall", "window", "chair",
-    "bed",   "sofa",    "table", "tvs",  "furniture", "objects"};
+const std::array<std::string, kNumClasses> kNames = {"empty", "ceiling", "floor", "wall", "window",    "chair",
+                                                     "bed",   "sofa",    "table", "tvs",  "furniture", "objects"};
 
 // The SSCNet / NYU palette.
 const std::array<std::array<uint8_t, 3>, kNumClasses> kColors = {{{22, 191, 206},
-                                                                   {214, 38, 40},
-                                                                   {43, 160, 4},
-                                                                   {158, 216, 229},
-                                                                   {114, 158, 206},
-                                                                   {204, 204, 91},
-                                                                   {255, 186, 119},
-                                                                   {147, 102, 188},
-                                                                   {30, 119, 181},
-                                                                   {188, 188, 33},
-                                                                   {255, 127, 12},
-                                                                   {196, 175, 214}}};
+                                                                  {214, 38, 40},
+                                                                  {43, 160, 4},
+                                                                  {158, 216, 229},
+                                                                  {114, 158, 206},
+                                                                  {204, 204, 91},
+                                                                  {255, 186, 119},
+                                                                  {147, 102, 188},
+                                                                  {30, 119, 181},
+                                                                  {188, 188, 33},
+                                                                  {255, 127, 12},
+                                                                  {196, 175, 214}}};
 
 }  // namespace
 

@@ -117,8 +117,8 @@ std::vector<MavState> MavSimulator::fly(const Trajectory& reference, double t_en
     const double target = std::min(t_end, t0 + k * dt);
     double reached = 0.0;
     const int flag = CVode(s.cvode, target, s.y, &reached, CV_NORMAL);
-    if (flag < 0) throw Error("dynamics: CVODE failed with flag " + std::to_string(flag) + " at t = " +
-                              std::to_string(reached));
+    if (flag < 0)
+      throw Error("dynamics: CVODE failed with flag " + std::to_string(flag) + " at t = " + std::to_string(reached));
     out.push_back(unpack(target, y));
     if (target >= t_end) break;
   }

@@ -14,7 +14,8 @@ std::vector<double> curveSpeeds(const std::vector<double>& ds, const std::vector
   v[n - 1] = 0.0;
   for (size_t i = 1; i < n; ++i) {
     const double w = v[i - 1] * v[i - 1], centripetal = w * std::max(kappa[i - 1], kappa[i]);
-    v[i] = std::min(v[i], std::sqrt(w + 2.0 * ds[i] * std::sqrt(std::max(0.0, a_max * a_max - centripetal * centripetal))));
+    v[i] = std::min(v[i],
+                    std::sqrt(w + 2.0 * ds[i] * std::sqrt(std::max(0.0, a_max * a_max - centripetal * centripetal))));
   }
   // x = v[i]^2 solves x - w = 2 ds sqrt(a_max^2 - kappa^2 x^2), w = v[i + 1]^2: the tangential
   // deceleration takes what the centripetal acceleration at the speed of sample i leaves.

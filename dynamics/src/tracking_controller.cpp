@@ -5,8 +5,8 @@
 
 namespace scx::dynamics {
 
-ControlCommand TrackingController::command(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
-                                           double yaw, const TrajectoryPoint& reference) const {
+ControlCommand TrackingController::command(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, double yaw,
+                                           const TrajectoryPoint& reference) const {
   const Eigen::Vector3d desired_accel = reference.acceleration + gains_.position * (reference.position - position) +
                                         gains_.velocity * (reference.velocity - velocity);
   Eigen::Vector3d thrust = desired_accel + drag_ * velocity + Eigen::Vector3d(0, 0, kGravity);

@@ -96,9 +96,9 @@ double segmentTime(const TrajectoryPoint& from, const Waypoint& to, const RampLi
   const double across = (from.velocity - along * u).norm();
   const double translation =
       std::max(RampProfile(distance, along, limits.v_max, limits.a_max).duration(), across / limits.a_max);
-  const double rotation = RampProfile(angleDifference(to.yaw, from.yaw), from.yaw_rate, limits.yaw_rate_max,
-                                      limits.yaw_accel_max)
-                              .duration();
+  const double rotation =
+      RampProfile(angleDifference(to.yaw, from.yaw), from.yaw_rate, limits.yaw_rate_max, limits.yaw_accel_max)
+          .duration();
   return std::max(translation, rotation);
 }
 

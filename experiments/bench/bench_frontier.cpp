@@ -49,11 +49,14 @@ const Recorded& recorded() {
 // A frontier planner on the recorded map, the whole map taken in and every viewpoint evaluated.
 struct Planner {
   explicit Planner(const Recorded& r)
-      : options(r.scenario.planner), checker(*r.map, options.collision), gain(*r.map, options.gain), rng(r.scenario.seed) {
+      : options(r.scenario.planner),
+        checker(*r.map, options.collision),
+        gain(*r.map, options.gain),
+        rng(r.scenario.seed) {
     checker.setRobotPosition(r.robot.position);
     si = scx::planners::makeSpaceInformation(options.bounds, rng, checker);
-    frontier = std::make_unique<scx::planners::FrontierStrategy>(
-        scx::planners::StrategyContext{options, options.kindOptions(), *r.map, checker, gain, rng, si, "planner.frontier"});
+    frontier = std::make_unique<scx::planners::FrontierStrategy>(scx::planners::StrategyContext{
+        options, options.kindOptions(), *r.map, checker, gain, rng, si, "planner.frontier"});
     frontier->mapChanged(r.robot.position, INFINITY);
     frontier->spend(1 << 30);
   }

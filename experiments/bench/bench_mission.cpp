@@ -4,9 +4,9 @@
 // repository root (the config and the model are named relative to it) in the same run as
 // BM_TsdfIntegrate and BM_OctomapInsert, so that its ratio to them compares across machines:
 //   build/bin/scx_bench --benchmark_filter='BM_(Mission15|TsdfIntegrate/integrator:0/width:160|OctomapInsert/width:160)'
-#include <benchmark/benchmark.h>
 #include "scx/core/config.h"
 #include "scx/experiments/mission.h"
+#include <benchmark/benchmark.h>
 
 namespace {
 

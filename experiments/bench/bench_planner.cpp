@@ -13,9 +13,9 @@
 
 #include <memory>
 
+#include "../../planners/src/nbv_tree_search.h"
 #include "../../tests/planners/benchmark_map.h"
 #include "scx/planners/exploration_planner.h"
-#include "../../planners/src/nbv_tree_search.h"
 #include "scx/planners/ompl_space.h"
 
 namespace {
@@ -46,7 +46,8 @@ void BM_GainEvaluation(benchmark::State& state) {
     const Eigen::Vector3d p = start + Eigen::Vector3d(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-0.5, 0.5));
     if (!map.containsPoint(p)) continue;
     const auto code = map.code(map.linear(map.index(p)));
-    if (code == scx::planners::voxelCode(scx::core::VoxelState::Free, scx::core::Source::Measured)) positions.push_back(p);
+    if (code == scx::planners::voxelCode(scx::core::VoxelState::Free, scx::core::Source::Measured))
+      positions.push_back(p);
   }
   size_t i = 0;
   double total = 0.0;
@@ -69,7 +70,8 @@ void BM_PlannerIteration(benchmark::State& state) {
   scx::planners::GainEvaluator gain(map, options.gain);
   scx::core::Rng rng(11);
   auto si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
-  scx::planners::NbvTreeSearch planner(si, checker, options.kindOptions<scx::planners::NbvTreeOptions>(), gain, options.limits, rng, "planner.tree");
+  scx::planners::NbvTreeSearch planner(si, checker, options.kindOptions<scx::planners::NbvTreeOptions>(), gain,
+                                       options.limits, rng, "planner.tree");
   planner.setup();
   constexpr size_t kNodes = 60;
   size_t expansions = 0, attempts = 0;

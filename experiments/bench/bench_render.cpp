@@ -24,9 +24,8 @@ void BM_RenderDepth(benchmark::State& state) {
     for (const float d : frame.depth) hits += d > 0;
     benchmark::DoNotOptimize(frame.depth.data());
   }
-  state.counters["rays_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * options.width * options.height,
-                         benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * options.width * options.height, benchmark::Counter::kIsRate);
   state.counters["hit_fraction"] =
       static_cast<double>(hits) / (static_cast<double>(state.iterations()) * options.width * options.height);
 }

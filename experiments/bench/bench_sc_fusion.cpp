@@ -61,7 +61,8 @@ scx::core::ScPrediction networkLikePrediction() {
     float* c = p.classProbs(i);
     const int top = rng.bernoulli(2.0 / 3.0) ? 0 : rng.uniformInt(1, scx::core::kNumClasses - 1);
     float sum = 0.0f;
-    for (int k = 0; k < scx::core::kNumClasses; ++k) sum += (c[k] = static_cast<float>(rng.uniform()) + (k == top ? 6.0f : 0.0f));
+    for (int k = 0; k < scx::core::kNumClasses; ++k)
+      sum += (c[k] = static_cast<float>(rng.uniform()) + (k == top ? 6.0f : 0.0f));
     for (int k = 0; k < scx::core::kNumClasses; ++k) c[k] /= sum;
   }
   return p;
@@ -115,9 +116,19 @@ double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ScFuse, occupancy, std::string("occupancy"))->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", fastest);
-BENCHMARK_CAPTURE(BM_ScFuse, probabilistic, std::string("probabilistic"))->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", fastest);
-BENCHMARK_CAPTURE(BM_ScFuse, counting, std::string("counting"))->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", fastest);
-BENCHMARK_CAPTURE(BM_ScFuse, scfusion, std::string("scfusion"))->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", fastest);
-BENCHMARK_CAPTURE(BM_ScFuse, none, std::string("none"))->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_ScFuse, occupancy, std::string("occupancy"))
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_ScFuse, probabilistic, std::string("probabilistic"))
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_ScFuse, counting, std::string("counting"))
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_ScFuse, scfusion, std::string("scfusion"))
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_ScFuse, none, std::string("none"))
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", fastest);
 BENCHMARK(BM_ScWriteAtClampBounds)->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", fastest);

@@ -14,7 +14,9 @@ std::vector<uint8_t> cameraRoomMask(const core::GroundTruthGrid& gt, const core:
   auto cell = [&](int x, int y) { return core::VoxelIndex(x, y, layer); };
   // Room cells over the grid's footprint, indexed x + dims.x * y (grid-relative).
   std::vector<uint8_t> room(static_cast<size_t>(dims.x()) * dims.y(), 0);
-  auto slot = [&](int x, int y) { return static_cast<size_t>(x - o.x()) + static_cast<size_t>(dims.x()) * (y - o.y()); };
+  auto slot = [&](int x, int y) {
+    return static_cast<size_t>(x - o.x()) + static_cast<size_t>(dims.x()) * (y - o.y());
+  };
   auto inside = [&](int x, int y) { return gt.contains(cell(x, y)); };
 
   std::vector<uint8_t> mask(volume.voxelCount(), 1);

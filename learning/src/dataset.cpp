@@ -31,8 +31,7 @@ std::vector<uint8_t> compressVector(const std::vector<T>& values) {
 
 template <class T>
 std::vector<T> decompressVector(core::BinaryReader& in, size_t count, const std::string& what) {
-  const std::vector<uint8_t> raw =
-      decompressBlob(in.readVector<uint8_t>(), count * sizeof(T), in.path() + ": " + what);
+  const std::vector<uint8_t> raw = decompressBlob(in.readVector<uint8_t>(), count * sizeof(T), in.path() + ": " + what);
   std::vector<T> values(count);
   std::memcpy(values.data(), raw.data(), raw.size());
   return values;
@@ -48,7 +47,8 @@ bool admissiblePosition(const core::GroundTruthGrid& gt, const Eigen::Vector3d& 
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
         const core::VoxelIndex n = c + core::VoxelIndex(dx, dy, dz);
-        const Eigen::Vector3d nearest = p.cwiseMax(n.cast<double>() * v).cwiseMin((n.cast<double>().array() + 1.0).matrix() * v);
+        const Eigen::Vector3d nearest =
+            p.cwiseMax(n.cast<double>() * v).cwiseMin((n.cast<double>().array() + 1.0).matrix() * v);
         if ((nearest - p).norm() <= clearance && gt.occupied(n)) return false;
       }
   return true;
@@ -138,8 +138,9 @@ std::vector<ScSample> synthesizeWorld(const DatasetOptions& options, uint64_t wo
       for (int y = 0; y < dims.y(); ++y)
         for (int x = 0; x < dims.x(); ++x, ++i) {
           const bool observable = gt.observable(origin + core::VoxelIndex(x, y, z));
-          sample.mask[i] = static_cast<uint8_t>(static_cast<uint8_t>(input.view[i]) | (observable ? kMaskObservableBit : 0) |
-                                                (room[i] ? kMaskCameraRoomBit : 0));
+          sample.mask[i] =
+              static_cast<uint8_t>(static_cast<uint8_t>(input.view[i]) | (observable ? kMaskObservableBit : 0) |
+                                   (room[i] ? kMaskCameraRoomBit : 0));
         }
     samples.push_back(std::move(sample));
   }

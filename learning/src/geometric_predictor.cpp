@@ -23,7 +23,9 @@ core::ScPrediction GeometricPredictor::predict(const core::DepthFrame& frame) {
   const Eigen::Vector3i d = volume_.dims;
   const double v = volume_.voxel_size;
   const int z0 = volume_.origin(frame).z();
-  auto index = [&](int x, int y, int z) { return static_cast<size_t>(x) + static_cast<size_t>(d.x()) * (y + static_cast<size_t>(d.y()) * z); };
+  auto index = [&](int x, int y, int z) {
+    return static_cast<size_t>(x) + static_cast<size_t>(d.x()) * (y + static_cast<size_t>(d.y()) * z);
+  };
   auto surface = [&](int x, int y, int z) { return in.view[index(x, y, z)] == ViewClass::ObservedSurface; };
   auto layerBottom = [&](int z) { return (z0 + z) * v; };
 
@@ -35,8 +37,10 @@ core::ScPrediction GeometricPredictor::predict(const core::DepthFrame& frame) {
   int floor_z = -1, ceiling_z = d.z();
   for (int z = 0; z < d.z(); ++z) {
     if (layer_count[z] < options_.min_plane_voxels) continue;
-    if (layerBottom(z) + v <= options_.max_floor_height && (floor_z < 0 || layer_count[z] > layer_count[floor_z])) floor_z = z;
-    if (layerBottom(z) >= options_.min_ceiling_height && (ceiling_z == d.z() || layer_count[z] > layer_count[ceiling_z]))
+    if (layerBottom(z) + v <= options_.max_floor_height && (floor_z < 0 || layer_count[z] > layer_count[floor_z]))
+      floor_z = z;
+    if (layerBottom(z) >= options_.min_ceiling_height &&
+        (ceiling_z == d.z() || layer_count[z] > layer_count[ceiling_z]))
       ceiling_z = z;
   }
 

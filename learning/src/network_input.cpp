@@ -102,7 +102,8 @@ core::ScPrediction predictionFromClassPlanes(const std::vector<float>& planes, c
   core::ScPrediction p = core::ScPrediction::empty(volume, frame);
   const size_t n = p.voxelCount();
   if (planes.size() != n * core::kNumClasses) throw Error("predictionFromClassPlanes: planes do not match the volume");
-  if (!valid.empty() && valid.size() != n) throw Error("predictionFromClassPlanes: valid mask does not match the volume");
+  if (!valid.empty() && valid.size() != n)
+    throw Error("predictionFromClassPlanes: valid mask does not match the volume");
   for (size_t i = 0; i < n; ++i) {
     if (!valid.empty() && !valid[i]) continue;
     p.valid[i] = 1;

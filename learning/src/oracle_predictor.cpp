@@ -8,8 +8,7 @@ OraclePredictor::OraclePredictor(const core::GroundTruthGrid& ground_truth, cons
                                  const OracleOptions& options)
     : ground_truth_(ground_truth), volume_(volume), options_(options) {
   volume_.validate("predictor.volume");
-  core::require(std::abs(ground_truth.voxelSize() - volume.voxel_size) < 1e-9 * volume.voxel_size,
-                "predictor.volume",
+  core::require(std::abs(ground_truth.voxelSize() - volume.voxel_size) < 1e-9 * volume.voxel_size, "predictor.volume",
                 "the voxel size must equal the ground truth's voxel size " + std::to_string(ground_truth.voxelSize()));
 }
 

@@ -44,8 +44,8 @@ core::CameraIntrinsics readIntrinsics(core::BinaryReader& r) {
 }
 
 bool sameIntrinsics(const core::CameraIntrinsics& a, const core::CameraIntrinsics& b) {
-  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
-         a.cy == b.cy && a.max_range == b.max_range;
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx && a.cy == b.cy &&
+         a.max_range == b.max_range;
 }
 
 size_t pixelCount(const core::CameraIntrinsics& k) { return static_cast<size_t>(k.width) * k.height; }
@@ -58,8 +58,8 @@ size_t predictionBytes(size_t voxels) { return voxels * (1 + kOccupancyBytes); }
 }  // namespace
 
 bool RecordingHeader::operator==(const RecordingHeader& o) const {
-  return predictor == o.predictor && bypass_fusion == o.bypass_fusion && seed == o.seed &&
-         scenario == o.scenario && depth_stored == o.depth_stored;
+  return predictor == o.predictor && bypass_fusion == o.bypass_fusion && seed == o.seed && scenario == o.scenario &&
+         depth_stored == o.depth_stored;
 }
 
 core::DepthFrame renderFrame(const sim::DepthCamera& camera, const Eigen::Isometry3d& T_W_C, double time,
@@ -91,8 +91,7 @@ void Recording::addFrame(const core::DepthFrame& frame, uint64_t noise_seed) {
 
 void Recording::addPrediction(const core::ScPrediction& prediction) {
   if (!predictions_.empty() && prediction.time < predictions_.back().time)
-    throw Error("recording: prediction at t = " + std::to_string(prediction.time) +
-                " s precedes the previous one");
+    throw Error("recording: prediction at t = " + std::to_string(prediction.time) + " s precedes the previous one");
   const size_t n = prediction.voxelCount();
   if (prediction.valid.size() != n || prediction.probs.size() != n * core::kNumClasses)
     throw Error("recording: prediction at t = " + std::to_string(prediction.time) + " s has inconsistent sizes");
@@ -145,7 +144,8 @@ core::ScPrediction Recording::prediction(size_t i) const {
   p.origin = s.origin;
   p.dims = s.dims;
   const size_t n = p.voxelCount();
-  const std::vector<uint8_t> raw = decompressBlob(s.voxels, predictionBytes(n), source_ + ": prediction " + std::to_string(i));
+  const std::vector<uint8_t> raw =
+      decompressBlob(s.voxels, predictionBytes(n), source_ + ": prediction " + std::to_string(i));
   p.probs.assign(n * core::kNumClasses, 0.0f);
   p.valid.assign(n, 0);
   for (size_t v = 0; v < n; ++v) {

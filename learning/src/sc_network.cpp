@@ -79,7 +79,8 @@ ScNetModuleImpl::ScNetModuleImpl(const NetworkConfig& config, const core::ScVolu
   for (size_t b = 0; b < config.dilations.size(); ++b)
     blocks_.push_back(register_module("block" + std::to_string(b), BottleneckBlock(c, config.dilations[b])));
   fuse_ = register_module("fuse", torch::nn::Conv3d(conv3(c * static_cast<int>(1 + blocks_.size()), c, 1)));
-  up_ = register_module("up", torch::nn::ConvTranspose3d(torch::nn::ConvTranspose3dOptions(c, core::kNumClasses, 2).stride(2)));
+  up_ = register_module(
+      "up", torch::nn::ConvTranspose3d(torch::nn::ConvTranspose3dOptions(c, core::kNumClasses, 2).stride(2)));
   skip_ = register_module("skip", torch::nn::Linear(torch::nn::LinearOptions(in3, core::kNumClasses).bias(false)));
 }
 
@@ -96,7 +97,8 @@ torch::Tensor ScNetModuleImpl::forward(const InputBatch& input) {
                            .scatter_add(2, index.expand({batch, c2, index.size(2)}), f.flatten(2));
   torch::Tensor counts = torch::zeros({batch, 1, voxels + 1}, f.options())
                              .scatter_add(2, index, torch::ones({batch, 1, index.size(2)}, f.options()));
-  torch::Tensor volume = (sums / counts.clamp_min(1.0)).narrow(2, 0, voxels).view({batch, c2, dims_.z(), dims_.y(), dims_.x()});
+  torch::Tensor volume =
+      (sums / counts.clamp_min(1.0)).narrow(2, 0, voxels).view({batch, c2, dims_.z(), dims_.y(), dims_.x()});
   if (config_.view_channels) volume = torch::cat({volume, input.volume}, 1);
 
   torch::Tensor x = torch::relu(reduce_->forward(volume));
@@ -152,20 +154,23 @@ InputBatch makeInputBatch(const std::vector<const NetworkInput*>& inputs, const 
   InputBatch batch;
   batch.depth = torch::empty({b, 1, k.height, k.width});
   batch.pixel_voxel = torch::empty({b, pixels}, torch::kInt64);
-  if (net.config.view_channels) batch.volume = torch::empty({b, NetworkInput::kVolumeChannels, dims.z(), dims.y(), dims.x()});
+  if (net.config.view_channels)
+    batch.volume = torch::empty({b, NetworkInput::kVolumeChannels, dims.z(), dims.y(), dims.x()});
   for (int64_t i = 0; i < b; ++i) {
     const NetworkInput& in = *inputs[i];
     std::memcpy(batch.depth[i].data_ptr<float>(), in.depth.data(), sizeof(float) * pixels);
     std::memcpy(batch.pixel_voxel[i].data_ptr<int64_t>(), in.pixel_voxel.data(), sizeof(int64_t) * pixels);
     if (net.config.view_channels)
-      std::memcpy(batch.volume[i].data_ptr<float>(), in.channels.data(), sizeof(float) * NetworkInput::kVolumeChannels * voxels);
+      std::memcpy(batch.volume[i].data_ptr<float>(), in.channels.data(),
+                  sizeof(float) * NetworkInput::kVolumeChannels * voxels);
   }
   return batch;
 }
 
 ScNetwork::ScNetwork(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
-ScNetwork::ScNetwork(const NetworkConfig& config, const InputConventions& conventions) : impl_(std::make_unique<Impl>()) {
+ScNetwork::ScNetwork(const NetworkConfig& config, const InputConventions& conventions)
+    : impl_(std::make_unique<Impl>()) {
   config.validate("network");
   conventions.intrinsics.validate("network.intrinsics");
   conventions.volume.validate("network.volume");

@@ -62,7 +62,8 @@ struct Slice {  // a run of channels of a grid
 template <class V, int kOut, int kVoxels>
 SCX_FORWARD_INLINE void convolveVoxels(const float* in, ptrdiff_t step, const std::vector<ptrdiff_t>& taps,
                                        const float* weight, const float* bias, int cin, int cout, float* out,
-                                       ptrdiff_t out_step, const float* residual, ptrdiff_t residual_step, bool relu_out) {
+                                       ptrdiff_t out_step, const float* residual, ptrdiff_t residual_step,
+                                       bool relu_out) {
   constexpr int lanes = kLanes<V>;
   constexpr int kVectors = kOut ? kOut / lanes : kMaxChannels;
   const int vectors = kOut ? kVectors : cout;
@@ -90,15 +91,17 @@ SCX_FORWARD_INLINE void convolveVoxels(const float* in, ptrdiff_t step, const st
 }
 
 template <class V, int kOut>
-SCX_FORWARD_INLINE void convolveGrid(const ForwardConv& c, const ScNetworkForward::Grid& in, Slice from, ScNetworkForward::Grid& out,
-                  int out_offset, const ScNetworkForward::Grid* residual, int residual_offset, bool relu) {
+SCX_FORWARD_INLINE void convolveGrid(const ForwardConv& c, const ScNetworkForward::Grid& in, Slice from,
+                                     ScNetworkForward::Grid& out, int out_offset,
+                                     const ScNetworkForward::Grid* residual, int residual_offset, bool relu) {
   const Eigen::Vector3i pad = (c.kernel / 2) * c.dilation;
   const Eigen::Vector3i s = in.strides();
   std::vector<ptrdiff_t> taps;
   for (int kz = 0; kz < c.kernel.z(); ++kz)
     for (int ky = 0; ky < c.kernel.y(); ++ky)
       for (int kx = 0; kx < c.kernel.x(); ++kx)
-        taps.push_back(c.dilation * (static_cast<ptrdiff_t>(kz) * s.z() + static_cast<ptrdiff_t>(ky) * s.y() + kx * s.x()));
+        taps.push_back(c.dilation *
+                       (static_cast<ptrdiff_t>(kz) * s.z() + static_cast<ptrdiff_t>(ky) * s.y() + kx * s.x()));
   const ptrdiff_t step = static_cast<ptrdiff_t>(c.stride) * s.x();
   const ptrdiff_t out_step = out.strides().x(), residual_step = residual ? residual->strides().x() : 0;
   for (int z = 0; z < out.dims.z(); ++z)
@@ -108,13 +111,13 @@ SCX_FORWARD_INLINE void convolveGrid(const ForwardConv& c, const ScNetworkForwar
       const float* row_res = residual ? residual->at(0, y, z) + residual_offset : nullptr;
       int x = 0;
       for (; x + kBlock <= out.dims.x(); x += kBlock)
-        convolveVoxels<V, kOut, kBlock>(row_in + x * step, step, taps, c.weight.data(), c.bias.data(), from.count, c.out,
-                                     row_out + x * out_step, out_step, row_res ? row_res + x * residual_step : nullptr,
-                                     residual_step, relu);
+        convolveVoxels<V, kOut, kBlock>(row_in + x * step, step, taps, c.weight.data(), c.bias.data(), from.count,
+                                        c.out, row_out + x * out_step, out_step,
+                                        row_res ? row_res + x * residual_step : nullptr, residual_step, relu);
       for (; x < out.dims.x(); ++x)
         convolveVoxels<V, kOut, 1>(row_in + x * step, step, taps, c.weight.data(), c.bias.data(), from.count, c.out,
-                                row_out + x * out_step, out_step, row_res ? row_res + x * residual_step : nullptr,
-                                     residual_step, relu);
+                                   row_out + x * out_step, out_step, row_res ? row_res + x * residual_step : nullptr,
+                                   residual_step, relu);
     }
 }
 
@@ -123,11 +126,16 @@ SCX_FORWARD_CLONES void convolve(const ForwardConv& c, const ScNetworkForward::G
                                  ScNetworkForward::Grid& out, int out_offset, const ScNetworkForward::Grid* residual,
                                  int residual_offset, bool relu) {
   switch (c.out) {
-    case 4: return convolveGrid<Float4, 4>(c, in, from, out, out_offset, residual, residual_offset, relu);
-    case 8: return convolveGrid<Float8, 8>(c, in, from, out, out_offset, residual, residual_offset, relu);
-    case 16: return convolveGrid<Float8, 16>(c, in, from, out, out_offset, residual, residual_offset, relu);
-    case 32: return convolveGrid<Float8, 32>(c, in, from, out, out_offset, residual, residual_offset, relu);
-    default: return convolveGrid<float, 0>(c, in, from, out, out_offset, residual, residual_offset, relu);
+    case 4:
+      return convolveGrid<Float4, 4>(c, in, from, out, out_offset, residual, residual_offset, relu);
+    case 8:
+      return convolveGrid<Float8, 8>(c, in, from, out, out_offset, residual, residual_offset, relu);
+    case 16:
+      return convolveGrid<Float8, 16>(c, in, from, out, out_offset, residual, residual_offset, relu);
+    case 32:
+      return convolveGrid<Float8, 32>(c, in, from, out, out_offset, residual, residual_offset, relu);
+    default:
+      return convolveGrid<float, 0>(c, in, from, out, out_offset, residual, residual_offset, relu);
   }
 }
 
@@ -138,9 +146,12 @@ SCX_FORWARD_INLINE Float8 expNonPositive(Float8 x) {
   x = x < lowest ? lowest : x;
   const Float8 n = (x * 1.44269504f + 12582912.0f) - 12582912.0f;  // round(x / ln 2)
   const Float8 r = (x - n * 0.693359375f) + n * 2.12194440e-4f;
-  const Float8 p =
-      ((((((1.9875691500e-4f * r + 1.3981999507e-3f) * r + 8.3334519073e-3f) * r + 4.1665795894e-2f) * r +
-         1.6666665459e-1f) * r + 5.0000001201e-1f) * r * r) + r + 1.0f;
+  const Float8 p = ((((((1.9875691500e-4f * r + 1.3981999507e-3f) * r + 8.3334519073e-3f) * r + 4.1665795894e-2f) * r +
+                      1.6666665459e-1f) *
+                         r +
+                     5.0000001201e-1f) *
+                    r * r) +
+                   r + 1.0f;
   const Int8 bits = (__builtin_convertvector(n, Int8) + 127) << 23;
   return p * (Float8)bits;  // the bits reinterpreted: 2^n
 }
@@ -287,7 +298,8 @@ void ScNetworkForward::run(const ForwardWeights& w, const NetworkInput& input, i
   ensure(fused_, trunk_dims, none, c);
 
   // The 2D branch.
-  for (int v = 0; v < height; ++v) std::copy_n(input.depth.data() + static_cast<size_t>(v) * width, width, depth_.at(0, v, 0));
+  for (int v = 0; v < height; ++v)
+    std::copy_n(input.depth.data() + static_cast<size_t>(v) * width, width, depth_.at(0, v, 0));
   convolve(w.depth_in, depth_, {0, 1}, image_a_, 0, nullptr, 0, true);
   convolve(w.depth_a, image_a_, {0, c2}, image_b_, 0, nullptr, 0, true);
   convolve(w.depth_b, image_b_, {0, c2}, image_, 0, &image_a_, 0, true);
@@ -296,8 +308,10 @@ void ScNetworkForward::run(const ForwardWeights& w, const NetworkInput& input, i
   for (int z = 0; z < dims.z(); ++z)
     for (int y = 0; y < dims.y(); ++y) std::fill_n(volume_.at(0, y, z), static_cast<size_t>(dims.x()) * in3, 0.0f);
   counts_.assign(voxels, 0.0f);
-  const auto voxelOf = [&](size_t i) { return volume_.at(static_cast<int>(i % dims.x()), static_cast<int>(i / dims.x() % dims.y()),
-                                                         static_cast<int>(i / (static_cast<size_t>(dims.x()) * dims.y()))); };
+  const auto voxelOf = [&](size_t i) {
+    return volume_.at(static_cast<int>(i % dims.x()), static_cast<int>(i / dims.x() % dims.y()),
+                      static_cast<int>(i / (static_cast<size_t>(dims.x()) * dims.y())));
+  };
   for (size_t p = 0; p < pixels; ++p) {
     const auto i = static_cast<size_t>(input.pixel_voxel[p]);
     if (i >= voxels) continue;

@@ -34,9 +34,9 @@ struct ForwardWeights {
     ForwardConv reduce, conv, expand;
   };
   std::vector<Block> blocks;
-  ForwardConv fuse;              // 1 x 1 x 1 over the concatenated stages
-  ForwardConv up;                // transposed 2 x 2 x 2, stride 2, to the class logits
-  std::vector<float> skip;       // [in][class]: the 1 x 1 x 1 skip of the input planes
+  ForwardConv fuse;         // 1 x 1 x 1 over the concatenated stages
+  ForwardConv up;           // transposed 2 x 2 x 2, stride 2, to the class logits
+  std::vector<float> skip;  // [in][class]: the 1 x 1 x 1 skip of the input planes
 };
 
 class ScNetworkForward {

@@ -69,7 +69,8 @@ struct Trainer::Impl {
     namespace F = torch::nn::functional;
     // Per voxel: class weight x negative log-likelihood (0 where ignored).
     const torch::Tensor ce = F::cross_entropy(
-        logits, t.labels, F::CrossEntropyFuncOptions().weight(class_weights).ignore_index(core::kIgnoreLabel).reduction(torch::kNone));
+        logits, t.labels,
+        F::CrossEntropyFuncOptions().weight(class_weights).ignore_index(core::kIgnoreLabel).reduction(torch::kNone));
     const torch::Tensor voxel_class_weight =
         class_weights.index({t.labels.clamp_max(core::kNumClasses - 1)}) * (t.labels != core::kIgnoreLabel);
     return (ce * t.weights).sum() / (voxel_class_weight * t.weights).sum().clamp_min(1e-6);
@@ -162,7 +163,8 @@ std::vector<EpochReport> trainNetwork(const TrainOptions& o, const TrainCallback
 
   const std::string state_path = o.out + ".state";
   auto network = std::make_shared<ScNetwork>(
-      o.resume ? ScNetwork::load(o.out) : ScNetwork(o.network, InputConventions{intrinsics, train.volume, o.depth_scale}));
+      o.resume ? ScNetwork::load(o.out)
+               : ScNetwork(o.network, InputConventions{intrinsics, train.volume, o.depth_scale}));
   Trainer trainer(*network, o.trainer);
   int first_epoch = 0;
   if (o.resume) {
@@ -178,13 +180,15 @@ std::vector<EpochReport> trainNetwork(const TrainOptions& o, const TrainCallback
     // The shuffle of an epoch depends on (seed, epoch) only, so a resumed run sees the same order.
     core::Rng rng(o.seed * 1000003ull + static_cast<uint64_t>(epoch));
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(i - 1)))]);
+    for (size_t i = order.size(); i > 1; --i)
+      std::swap(order[i - 1], order[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(i - 1)))]);
     EpochReport report;
     report.epoch = epoch + 1;
     double sum = 0.0;
     for (size_t s = 0; s < steps; ++s) {
       std::vector<const ScSample*> batch;
-      for (size_t i = s * o.batch; i < std::min(order.size(), (s + 1) * o.batch); ++i) batch.push_back(&train.samples[order[i]]);
+      for (size_t i = s * o.batch; i < std::min(order.size(), (s + 1) * o.batch); ++i)
+        batch.push_back(&train.samples[order[i]]);
       trainer.setLearningRate(o.learningRate(epoch, s, steps));
       sum += trainer.step(batch);
       if (cb.step) cb.step(epoch + 1, s + 1, steps, sum / static_cast<double>(s + 1));

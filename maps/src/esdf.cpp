@@ -72,9 +72,8 @@ class PaddedBlock {
           const Block<TsdfVoxel>* block = tsdf.block(index + core::BlockIndex(dx, dy, dz));
           if (!block) continue;
           const core::VoxelIndex lo = block->firstVoxel().cwiseMax(first_);
-          const core::VoxelIndex hi =
-              (block->firstVoxel() + core::VoxelIndex::Constant(kBlockSize - 1))
-                  .cwiseMin(first_ + core::VoxelIndex::Constant(kPadded - 1));
+          const core::VoxelIndex hi = (block->firstVoxel() + core::VoxelIndex::Constant(kBlockSize - 1))
+                                          .cwiseMin(first_ + core::VoxelIndex::Constant(kPadded - 1));
           for (int z = lo.z(); z <= hi.z(); ++z)
             for (int y = lo.y(); y <= hi.y(); ++y) {
               const core::VoxelIndex row(lo.x(), y, z);
@@ -105,10 +104,14 @@ Eigen::Vector3f tsdfNormal(const PaddedBlock& tsdf, const core::VoxelIndex& g) {
     const TsdfVoxel& l = tsdf.at(lo);
     const TsdfVoxel& h = tsdf.at(hi);
     const bool has_l = l.weight > 0.0f, has_h = h.weight > 0.0f;
-    if (has_l && has_h) n[axis] = 0.5f * (h.distance - l.distance);
-    else if (has_h) n[axis] = h.distance - distance;
-    else if (has_l) n[axis] = distance - l.distance;
-    else n[axis] = 0.0f;
+    if (has_l && has_h)
+      n[axis] = 0.5f * (h.distance - l.distance);
+    else if (has_h)
+      n[axis] = h.distance - distance;
+    else if (has_l)
+      n[axis] = distance - l.distance;
+    else
+      n[axis] = 0.0f;
   }
   const float norm = n.norm();
   return norm > 0.0f ? Eigen::Vector3f(n / norm) : Eigen::Vector3f::Zero();
@@ -139,8 +142,7 @@ bool siteOffset(const PaddedBlock& tsdf, const core::VoxelIndex& g, double v, do
 }
 
 // out = in | in shifted by -1 and +1 along the axis of `stride` (n cells), over all cells.
-void dilateAlong(const std::vector<uint8_t>& in, std::vector<uint8_t>& out, ptrdiff_t stride, int n,
-                 ptrdiff_t period) {
+void dilateAlong(const std::vector<uint8_t>& in, std::vector<uint8_t>& out, ptrdiff_t stride, int n, ptrdiff_t period) {
   const ptrdiff_t cells = static_cast<ptrdiff_t>(in.size());
   if (stride == 1) {  // along rows
     for (ptrdiff_t row = 0; row < cells; row += n) {
@@ -243,7 +245,8 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
     const int columns_x = n.x() / kBlockSize, columns_y = n.y() / kBlockSize;
     std::vector<uint8_t>& columns = lines_[0];  // reused: the x lines are done
     std::fill(columns.begin(), columns.end(), uint8_t{0});
-    const int reach_blocks = (R + 1 + kBlockSize - 1) / kBlockSize;  // moved sites lie within one voxel of a changed block
+    // Moved sites lie within one voxel of a changed block.
+    const int reach_blocks = (R + 1 + kBlockSize - 1) / kBlockSize;
     for (const core::BlockIndex& b : changed) {
       const core::BlockIndex c = b - grid_lo_ / kBlockSize;
       for (int by = std::max(0, c.y() - reach_blocks); by <= std::min(columns_y - 1, c.y() + reach_blocks); ++by)
@@ -301,8 +304,8 @@ void Esdf::update(Layer<TsdfVoxel>& tsdf) {
       const TsdfVoxel& t = block.voxel(i);
       const EsdfVoxel& e = out.voxel(i);
       const bool observed = t.weight > 0.0f;
-      const bool same = observed ? e.observed && (t.distance < 0.0f ? e.distance == t.distance : e.distance >= 0.0f)
-                                 : !e.observed;
+      const bool same =
+          observed ? e.observed && (t.distance < 0.0f ? e.distance == t.distance : e.distance >= 0.0f) : !e.observed;
       if (!same) {
         computeVoxel(block, block.firstVoxel() + Block<TsdfVoxel>::local(i), out);
         out.revision = revision;
@@ -408,8 +411,10 @@ void Esdf::transformLine(int pass, ptrdiff_t first, bool flag) {
     Eigen::Vector3i l = l0;
     l[pass] += q;
     int32_t s;
-    if (pass == 0) s = site_[c] & kSite ? pack(l.x(), l.y(), l.z()) : -1;
-    else s = nearest_[pass - 1][c];
+    if (pass == 0)
+      s = site_[c] & kSite ? pack(l.x(), l.y(), l.z()) : -1;
+    else
+      s = nearest_[pass - 1][c];
     in_site[q] = s;
     if (s < 0) {
       line_[static_cast<size_t>(q)] = kInf;
@@ -497,10 +502,14 @@ bool Esdf::gradient(const Eigen::Vector3d& p, Eigen::Vector3d& g) const {
     ++hi[axis];
     double dl = 0.0, dh = 0.0;
     const bool has_lo = distanceAt(lo, dl), has_hi = distanceAt(hi, dh);
-    if (has_lo && has_hi) g[axis] = (dh - dl) / (2.0 * layer_.voxelSize());
-    else if (has_hi) g[axis] = (dh - dc) / layer_.voxelSize();
-    else if (has_lo) g[axis] = (dc - dl) / layer_.voxelSize();
-    else g[axis] = 0.0;
+    if (has_lo && has_hi)
+      g[axis] = (dh - dl) / (2.0 * layer_.voxelSize());
+    else if (has_hi)
+      g[axis] = (dh - dc) / layer_.voxelSize();
+    else if (has_lo)
+      g[axis] = (dc - dl) / layer_.voxelSize();
+    else
+      g[axis] = 0.0;
   }
   return true;
 }

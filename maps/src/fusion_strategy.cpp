@@ -56,7 +56,8 @@ __m128 logOdds4(__m128 p) {
   const __m128 s = _mm_div_ps(_mm_sub_ps(m, one), _mm_add_ps(m, one));
   const __m128 s2 = _mm_mul_ps(s, s);
   __m128 series = _mm_set1_ps(1.0f / 9);
-  for (const float c : {1.0f / 7, 1.0f / 5, 1.0f / 3, 1.0f}) series = _mm_add_ps(_mm_set1_ps(c), _mm_mul_ps(s2, series));
+  for (const float c : {1.0f / 7, 1.0f / 5, 1.0f / 3, 1.0f})
+    series = _mm_add_ps(_mm_set1_ps(c), _mm_mul_ps(s2, series));
   return _mm_add_ps(_mm_mul_ps(e, _mm_set1_ps(0.69314718f)), _mm_mul_ps(_mm_add_ps(s, s), series));
 }
 
@@ -71,11 +72,16 @@ template <class F>
 void withKind(FusionKind kind, F&& f) {
   using K = FusionKind;
   switch (kind) {
-    case K::Occupancy: return f(std::integral_constant<K, K::Occupancy>{});
-    case K::Probabilistic: return f(std::integral_constant<K, K::Probabilistic>{});
-    case K::Counting: return f(std::integral_constant<K, K::Counting>{});
-    case K::ScFusion: return f(std::integral_constant<K, K::ScFusion>{});
-    case K::None: return f(std::integral_constant<K, K::None>{});
+    case K::Occupancy:
+      return f(std::integral_constant<K, K::Occupancy>{});
+    case K::Probabilistic:
+      return f(std::integral_constant<K, K::Probabilistic>{});
+    case K::Counting:
+      return f(std::integral_constant<K, K::Counting>{});
+    case K::ScFusion:
+      return f(std::integral_constant<K, K::ScFusion>{});
+    case K::None:
+      return f(std::integral_constant<K, K::None>{});
   }
 }
 
@@ -87,7 +93,7 @@ struct FusionStrategy::VoxelRow {
   int count = 0;
   ScVoxel* voxels[kBlockSize];  // nullptr where the prediction holds none
   int labels[kBlockSize];
-  float values[kBlockSize];     // occupancy probabilities, then per strategy
+  float values[kBlockSize];      // occupancy probabilities, then per strategy
   uint8_t observed[kBlockSize];  // observed by the sensor (filled for, and read by, scfusion only)
 
   // Gives the lanes past `count` in the last group of four a harmless value.
@@ -215,16 +221,17 @@ void FusionStrategy::update(ScVoxel& voxel, int label, float occupancy, bool obs
   withKind(kind_, [&](auto kind) { updateRow<decltype(kind)::value>(row); });
 }
 
-void FusionStrategy::fuse(const core::ScPrediction& prediction, ScLayer& layer,
-                          const MeasuredLayer* measured) const {
+void FusionStrategy::fuse(const core::ScPrediction& prediction, ScLayer& layer, const MeasuredLayer* measured) const {
   withKind(kind_, [&](auto kind) {
     constexpr FusionKind kKind = decltype(kind)::value;
     forEachPredictedRow<VoxelRow>(prediction, layer, [&](VoxelRow& row, const core::VoxelIndex& start) {
       // Only scfusion asks the sensor, a row at a time: the row lies inside one block of the
       // measured layer, so that is one virtual call and one block look-up instead of one per voxel.
       if constexpr (kKind == FusionKind::ScFusion) {
-        if (measured) measured->observedRow(start, row.count, row.observed);
-        else std::fill(row.observed, row.observed + row.count, uint8_t{0});
+        if (measured)
+          measured->observedRow(start, row.count, row.observed);
+        else
+          std::fill(row.observed, row.observed + row.count, uint8_t{0});
       }
       updateRow<kKind>(row);
     });

@@ -9,8 +9,7 @@
 namespace scx::maps {
 namespace {
 
-const std::vector<std::string> kVariantNames = {"measured", "sc_layer", "hierarchical", "confidence",
-                                                "scfusion"};
+const std::vector<std::string> kVariantNames = {"measured", "sc_layer", "hierarchical", "confidence", "scfusion"};
 
 MapVariant variantNamed(const std::string& name, const std::string& path) {
   core::requireChoice(name, kVariantNames, path);
@@ -35,8 +34,8 @@ bool mapVariantAnswersMeasured(const std::string& name) {
   return variantNamed(name, "map.view.kind") != MapVariant::ScLayerOnly;
 }
 
-HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const MeasuredLayer* measured,
-                                 const ScLayer* sc, const MeasuredOccupancy* measured_occupancy)
+HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const MeasuredLayer* measured, const ScLayer* sc,
+                                 const MeasuredOccupancy* measured_occupancy)
     : variant_(variant),
       tau_c_(tau_c),
       occupied_log_odds_(confidenceCutoff(tau_c)),
@@ -54,8 +53,8 @@ HierarchicalMap::HierarchicalMap(MapVariant variant, double tau_c, const Measure
                 "the measured and SC layers must share one voxel size");
 }
 
-HierarchicalMap::HierarchicalMap(const MapOptions& options, const MeasuredLayer* measured,
-                                 const ScLayer* sc, const MeasuredOccupancy* measured_occupancy)
+HierarchicalMap::HierarchicalMap(const MapOptions& options, const MeasuredLayer* measured, const ScLayer* sc,
+                                 const MeasuredOccupancy* measured_occupancy)
     : HierarchicalMap(variantNamed(options.kind, "map.view.kind"),
                       variantNamed(options.kind, "map.view.kind") == MapVariant::Confidence ? options.tau_c : 0.0,
                       measured, sc, measured_occupancy) {}
@@ -90,14 +89,14 @@ BlockRevisions HierarchicalMap::blockRevisions(const core::BlockIndex& b) const 
   BlockRevisions r;
   r.sc = variant_ == MapVariant::Measured ? 0 : sc_->blockRevision(b);
   r.measured = variant_ == MapVariant::ScLayerOnly ? 0
-               : measured_occupancy_            ? kUntrackedRevision
-                                                : measured_->blockRevision(b);
+               : measured_occupancy_               ? kUntrackedRevision
+                                                   : measured_->blockRevision(b);
   return r;
 }
 
 void HierarchicalMap::queryRow(const core::VoxelIndex& first, int count, MapAnswer* out) const {
-  const bool layered = variant_ == MapVariant::ScLayerOnly || variant_ == MapVariant::Hierarchical ||
-                       variant_ == MapVariant::Confidence;
+  const bool layered =
+      variant_ == MapVariant::ScLayerOnly || variant_ == MapVariant::Hierarchical || variant_ == MapVariant::Confidence;
   if (!layered) {
     core::VoxelIndex v = first;
     for (int k = 0; k < count; ++k, ++v.x()) out[k] = query(v);
@@ -107,8 +106,10 @@ void HierarchicalMap::queryRow(const core::VoxelIndex& first, int count, MapAnsw
   core::VoxelState states[kBlockSize];
   sc_->visitRow(first, count, [&](const ScVoxel* voxels, int k, int n) {
     const core::VoxelIndex v = first + core::VoxelIndex(k, 0, 0);
-    if (variant_ == MapVariant::ScLayerOnly) std::fill(states, states + n, core::VoxelState::Unknown);
-    else measured_->stateRow(v, n, states);
+    if (variant_ == MapVariant::ScLayerOnly)
+      std::fill(states, states + n, core::VoxelState::Unknown);
+    else
+      measured_->stateRow(v, n, states);
     for (int i = 0; i < n; ++i)
       out[k + i] = states[i] != core::VoxelState::Unknown ? measuredAnswer(v + core::VoxelIndex(i, 0, 0), states[i])
                                                           : predictedAnswer(voxels ? voxels + i : nullptr);
@@ -132,8 +133,7 @@ MapAnswer HierarchicalMap::scfusionAnswer(const core::VoxelIndex& v, core::Voxel
     return measuredAnswer(v, measured_state);
   // One grid: the measurements add to the log-odds the prediction left there.
   const float l = logOdds(p) + voxel->log_odds;
-  return {l >= 0.0f ? core::VoxelState::Occupied : core::VoxelState::Free, core::Source::Measured,
-          probabilityOf(l)};
+  return {l >= 0.0f ? core::VoxelState::Occupied : core::VoxelState::Free, core::Source::Measured, probabilityOf(l)};
 }
 
 }  // namespace scx::maps

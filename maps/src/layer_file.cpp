@@ -22,16 +22,14 @@ core::BinaryReader openMapFile(const std::string& path, MapFileHeader& header) {
   return r;
 }
 
-void expectMapFileHeader(const core::BinaryReader& reader, const MapFileHeader& found,
-                         const MapFileHeader& expected) {
+void expectMapFileHeader(const core::BinaryReader& reader, const MapFileHeader& found, const MapFileHeader& expected) {
   if (found.voxel_type != expected.voxel_type)
     reader.fail("voxel type '" + found.voxel_type + "', expected '" + expected.voxel_type + "'");
   if (found.voxel_bytes != expected.voxel_bytes)
     reader.fail("voxels of " + std::to_string(found.voxel_bytes) + " bytes, expected " +
                 std::to_string(expected.voxel_bytes));
   if (found.block_size != expected.block_size)
-    reader.fail("block size " + std::to_string(found.block_size) + ", expected " +
-                std::to_string(expected.block_size));
+    reader.fail("block size " + std::to_string(found.block_size) + ", expected " + std::to_string(expected.block_size));
   // Voxel sizes come from the same configs, so they agree to the last bit or are different grids.
   if (!(std::abs(found.voxel_size - expected.voxel_size) <= 1e-12 * expected.voxel_size))
     reader.fail("voxel size " + std::to_string(found.voxel_size) + " m, expected " +

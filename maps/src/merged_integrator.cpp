@@ -8,8 +8,8 @@
 
 #include <Eigen/Geometry>
 
-#include "tsdf_integration.h"
 #include "scx/core/voxel_walk.h"
+#include "tsdf_integration.h"
 
 namespace scx::maps::internal {
 namespace {
@@ -22,7 +22,7 @@ class MergedIntegrator final : public TsdfIntegrator {
 
  private:
   struct Point {
-    uint64_t key;      // voxel of the point, with the carving flag in the top bit
+    uint64_t key;  // voxel of the point, with the carving flag in the top bit
     uint32_t pixel;
   };
   struct Merged {
@@ -34,8 +34,8 @@ class MergedIntegrator final : public TsdfIntegrator {
 
   bool occluded(const Eigen::Vector3d& center, const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W) const;
   // Changed blocks are stamped with `revision` (one per frame).
-  void castRay(const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W, const Merged& m,
-               const TsdfUpdate& update, uint64_t revision, Layer<TsdfVoxel>& layer) const;
+  void castRay(const core::DepthFrame& frame, const Eigen::Isometry3d& T_C_W, const Merged& m, const TsdfUpdate& update,
+               uint64_t revision, Layer<TsdfVoxel>& layer) const;
 
   TsdfIntegratorOptions options_;
   PixelImage image_;
@@ -105,8 +105,8 @@ void MergedIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVoxel>
       const Eigen::Vector3d ray = k.pixelRay(u, row);
       const bool carve = depth == 0.0f;
       if (carve && !update.carve) continue;
-      const Eigen::Vector3d p_C = carve ? Eigen::Vector3d(ray.normalized() * update.carveRange())
-                                        : Eigen::Vector3d(ray * depth);
+      const Eigen::Vector3d p_C =
+          carve ? Eigen::Vector3d(ray.normalized() * update.carveRange()) : Eigen::Vector3d(ray * depth);
       world_points_[i] = frame.T_W_C * p_C;
       points_.push_back({packVoxel(core::voxelIndex(world_points_[i], v)) | (uint64_t(carve) << 63), i});
     }

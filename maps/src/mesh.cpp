@@ -167,11 +167,9 @@ Mesh extractMesh(const Layer<TsdfVoxel>& tsdf) {
 }
 
 void writeMeshPly(const Mesh& mesh, const std::string& path) {
-  std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " +
-                    std::to_string(mesh.vertices.size()) +
+  std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(mesh.vertices.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(mesh.triangles.size()) +
-                    "\nproperty list uchar int vertex_indices\nend_header\n";
+                    std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   const size_t header = out.size();
   out.resize(header + mesh.vertices.size() * 12 + mesh.triangles.size() * 13);
   char* p = out.data() + header;

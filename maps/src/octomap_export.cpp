@@ -20,8 +20,9 @@ void writeOctomapBinary(const MeasuredLayer& layer, const core::VoxelIndex& firs
         const core::VoxelState state = layer.state(v);
         if (state == core::VoxelState::Unknown) continue;
         const Eigen::Vector3d c = core::voxelCenter(v, voxel);
-        tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
-                        state == core::VoxelState::Occupied, true);
+        tree.updateNode(
+            octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
+            state == core::VoxelState::Occupied, true);
       }
   tree.updateInnerOccupancy();
   std::ostringstream out;

@@ -22,8 +22,8 @@ void configure(octomap::OcTree& tree, const OctomapLayerOptions& o) {
 }  // namespace
 
 void OctomapLayerOptions::check(const std::string& path) const {
-  core::require(occupancy_threshold > clamping_min && occupancy_threshold < clamping_max,
-                path + ".occupancy_threshold", "must lie between clamping_min and clamping_max");
+  core::require(occupancy_threshold > clamping_min && occupancy_threshold < clamping_max, path + ".occupancy_threshold",
+                "must lie between clamping_min and clamping_max");
 }
 
 OctomapLayer::OctomapLayer(double voxel_size, const OctomapLayerOptions& options)
@@ -62,8 +62,8 @@ void OctomapLayer::integrate(const core::DepthFrame& frame) {
       const float z = frame.at(u, v);
       const Eigen::Vector3d ray = k.pixelRay(u, v);
       // Without a return, a point beyond the max range: OctoMap then frees the ray up to the range.
-      const Eigen::Vector3d p_C = z > 0.0f ? Eigen::Vector3d(ray * z)
-                                           : Eigen::Vector3d(ray.normalized() * (2.0 * options_.max_range));
+      const Eigen::Vector3d p_C =
+          z > 0.0f ? Eigen::Vector3d(ray * z) : Eigen::Vector3d(ray.normalized() * (2.0 * options_.max_range));
       const Eigen::Vector3d p = frame.T_W_C * p_C;
       cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
     }

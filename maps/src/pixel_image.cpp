@@ -53,7 +53,8 @@ void PixelImage::prepareNeighbourhoods() {
   }
   const size_t w = static_cast<size_t>(width_);
   for (size_t i = 0; i < count; ++i)
-    nearest_depth_[i] = std::min({row_nearest_[i >= w ? i - w : i], row_nearest_[i], row_nearest_[i + w < count ? i + w : i]});
+    nearest_depth_[i] =
+        std::min({row_nearest_[i >= w ? i - w : i], row_nearest_[i], row_nearest_[i + w < count ? i + w : i]});
   buildDepthLevels();
 }
 
@@ -125,7 +126,8 @@ float PixelImage::farthestDepthIn(float u, float v, float radius) const {
   const CellWindow w = window(u, v, radius);
   float farthest = 0.0f;
   for (int y = w.y0; y <= w.y1; ++y)
-    for (int x = w.x0; x <= w.x1; ++x) farthest = std::max(farthest, w.level->farthest[static_cast<size_t>(y) * w.level->width + x]);
+    for (int x = w.x0; x <= w.x1; ++x)
+      farthest = std::max(farthest, w.level->farthest[static_cast<size_t>(y) * w.level->width + x]);
   return farthest;
 }
 

@@ -57,10 +57,8 @@ void ProjectiveIntegrator::collectCandidates(const core::DepthFrame& frame, cons
   // Side planes of the frustum through the optical centre, inward unit normals.
   const double xl = -k.cx / k.fx, xr = (k.width - k.cx) / k.fx;
   const double yt = -k.cy / k.fy, yb = (k.height - k.cy) / k.fy;
-  const Eigen::Vector3d planes[4] = {Eigen::Vector3d(1, 0, -xl).normalized(),
-                                     Eigen::Vector3d(-1, 0, xr).normalized(),
-                                     Eigen::Vector3d(0, 1, -yt).normalized(),
-                                     Eigen::Vector3d(0, -1, yb).normalized()};
+  const Eigen::Vector3d planes[4] = {Eigen::Vector3d(1, 0, -xl).normalized(), Eigen::Vector3d(-1, 0, xr).normalized(),
+                                     Eigen::Vector3d(0, 1, -yt).normalized(), Eigen::Vector3d(0, -1, yb).normalized()};
   // The pyramid cut at z = range holds every point of the frustum within the range.
   Eigen::AlignedBox3d box;
   box.extend(frame.T_W_C.translation());
@@ -88,8 +86,8 @@ void ProjectiveIntegrator::collectCandidates(const core::DepthFrame& frame, cons
 // far from the point. So the plane is checked where that foot projects: the surface measured there
 // gives the distance to its own tangent plane (near the nearest surface point, so nearly exact), and
 // no estimate exceeds the distance to a measured point (a point of the surface).
-float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel,
-                                            const View& view, const TsdfUpdate& update) {
+float ProjectiveIntegrator::surfaceDistance(const Eigen::Vector3f& p, float ray_sdf, uint32_t pixel, const View& view,
+                                            const TsdfUpdate& update) {
   if (ray_sdf <= 0.0f) return ray_sdf * image_.incidenceScale(pixel);
   // Beyond this even the smallest trusted cosine leaves the voxel outside the band.
   if (ray_sdf * kMinIncidenceCosine >= update.truncation) return ray_sdf;
@@ -130,8 +128,8 @@ bool ProjectiveIntegrator::occluded(const core::BlockIndex& index, const View& v
   return near > image_.farthestDepthIn(u, v, std::max(view.fx, view.fy) * spread) + update.truncation;
 }
 
-bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view,
-                                          const TsdfUpdate& update, double voxel_size) {
+bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& view, const TsdfUpdate& update,
+                                          double voxel_size) {
   const float v = static_cast<float>(voxel_size);
   const Eigen::Vector3f first = core::voxelCenter(block.firstVoxel(), voxel_size).cast<float>();
   const Eigen::Vector3f p0 = view.R_C_W * first + view.t_C_W;
@@ -190,9 +188,8 @@ bool ProjectiveIntegrator::integrateBlock(Block<TsdfVoxel>& block, const View& v
   return touched;
 }
 
-void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& view,
-                                     const TsdfUpdate& update, uint64_t revision, Layer<TsdfVoxel>& layer,
-                                     Worker& worker) {
+void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& view, const TsdfUpdate& update,
+                                     uint64_t revision, Layer<TsdfVoxel>& layer, Worker& worker) {
   for (size_t i = first; i < candidates_.size(); i += stride) {
     const core::BlockIndex& index = candidates_[i];
     if (occluded(index, view, update, layer.blockSize())) continue;
@@ -201,8 +198,10 @@ void ProjectiveIntegrator::runWorker(size_t first, size_t stride, const View& vi
       continue;
     }
     // A block is allocated only when one of its voxels is updated; an untouched one is reused.
-    if (!worker.spare) worker.spare = std::make_unique<Block<TsdfVoxel>>(index);
-    else worker.spare->reset(index);
+    if (!worker.spare)
+      worker.spare = std::make_unique<Block<TsdfVoxel>>(index);
+    else
+      worker.spare->reset(index);
     if (integrateBlock(*worker.spare, view, update, layer.voxelSize())) {
       worker.spare->updated = true;
       worker.created.push_back(std::move(worker.spare));
@@ -216,9 +215,14 @@ void ProjectiveIntegrator::integrate(const core::DepthFrame& frame, Layer<TsdfVo
   collectCandidates(frame, layer);
   const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
   const core::CameraIntrinsics& k = frame.intrinsics;
-  const View view{T_C_W.linear().cast<float>(), T_C_W.translation().cast<float>(),
-                  static_cast<float>(k.fx), static_cast<float>(k.fy), static_cast<float>(k.cx),
-                  static_cast<float>(k.cy), k.width, k.height};
+  const View view{T_C_W.linear().cast<float>(),
+                  T_C_W.translation().cast<float>(),
+                  static_cast<float>(k.fx),
+                  static_cast<float>(k.fy),
+                  static_cast<float>(k.cx),
+                  static_cast<float>(k.cy),
+                  k.width,
+                  k.height};
   const TsdfUpdate update(options_, layer.voxelSize());
   const size_t threads = static_cast<size_t>(options_.threads);
   const uint64_t revision = nextBlockRevision();

@@ -11,10 +11,10 @@ namespace scx::maps::internal {
 
 // The numbers of the per-voxel update for one frame.
 struct TsdfUpdate {
-  float truncation;   // [m]
-  float voxel_size;   // [m]
+  float truncation;  // [m]
+  float voxel_size;  // [m]
   float max_weight;
-  float max_range;    // [m]
+  float max_range;  // [m]
   bool constant_weight;
   bool dropoff;
   bool carve;

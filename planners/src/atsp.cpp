@@ -55,7 +55,8 @@ std::vector<int> nearestNeighbourFrom(const std::vector<std::vector<double>>& c,
   for (size_t k = 2; k < n; ++k) {
     int best = -1;
     for (size_t j = 0; j < n; ++j)
-      if (!used[j] && (best == -1 || c[static_cast<size_t>(order.back())][j] < c[static_cast<size_t>(order.back())][static_cast<size_t>(best)]))
+      if (!used[j] && (best == -1 || c[static_cast<size_t>(order.back())][j] <
+                                         c[static_cast<size_t>(order.back())][static_cast<size_t>(best)]))
         best = static_cast<int>(j);
     used[static_cast<size_t>(best)] = true;
     order.push_back(best);

@@ -147,7 +147,8 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   const double speed = start.velocity.norm();
   const Eigen::Vector3d along = speed > 0.0 ? Eigen::Vector3d(start.velocity / speed) : Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> points{start.position};
-  for (int k = 1; speed > 0.0 && k <= straight; ++k) points.push_back(start.position + along * (k * options_.control_spacing));
+  for (int k = 1; speed > 0.0 && k <= straight; ++k)
+    points.push_back(start.position + along * (k * options_.control_spacing));
   std::vector<size_t> views;
   const std::vector<Eigen::Vector3d> rest = resample(points.back(), path, options_.control_spacing, views);
   for (size_t& v : views) v += points.size() - 1;
@@ -161,14 +162,14 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   c.push_back(points.back());  // tripled end: at rest at the target
   c.push_back(points.back());
   const size_t fixed_start = 3 + (points.size() - rest.size());  // c[0..2] and the straight stretch
-  if (c.size() < fixed_start + 4) return c;  // no free control point
+  if (c.size() < fixed_start + 4) return c;                      // no free control point
 
   ceres::Problem problem;
   for (auto& p : c) problem.AddParameterBlock(p.data(), 3);
   for (size_t i = 1; i + 1 < c.size(); ++i)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SecondDifference, 3, 3, 3, 3>(
-                                 new SecondDifference(options_.smoothness_weight)),
-                             nullptr, c[i - 1].data(), c[i].data(), c[i + 1].data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<SecondDifference, 3, 3, 3, 3>(new SecondDifference(options_.smoothness_weight)),
+        nullptr, c[i - 1].data(), c[i].data(), c[i + 1].data());
   for (size_t i = fixed_start; i + 3 < c.size(); ++i) {
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<PathDistance, 3, 3>(new PathDistance(options_.path_weight, c[i])), nullptr,
@@ -179,7 +180,7 @@ std::vector<Eigen::Vector3d> CeresBackend::refine(const dynamics::TrajectoryPoin
   }
   if (options_.viewpoint_weight > 0.0)
     for (size_t r : views) {
-      const size_t j = r + 2;  // points[r] is control point r + 2
+      const size_t j = r + 2;                              // points[r] is control point r + 2
       if (j < fixed_start || j + 3 >= c.size()) continue;  // the fixed start, or the exact end
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KnotDistance, 3, 3, 3, 3>(
                                    new KnotDistance(options_.viewpoint_weight, points[r])),
@@ -273,7 +274,7 @@ TimedPath CeresBackend::timeCurve(const dynamics::TrajectoryPoint& start, const 
       for (size_t i = best; i < n; ++i)
         if ((p[i] - path[w].position).squaredNorm() < (p[best] - path[w].position).squaredNorm()) best = i;
     }
-    if (best == 0) continue;  // passed at the start: the current yaw stands
+    if (best == 0) continue;                                             // passed at the start: the current yaw stands
     if (best == keys.back().sample && keys.size() > 1) keys.pop_back();  // the later view wins
     keys.push_back({best, path[w].yaw});
   }

@@ -35,8 +35,9 @@ class CeresBackend final : public TrajectoryBackend {
 
   // The refined B-spline's control points after `straight` control spacings along the current
   // velocity (the geometry alone; empty when the solver fails), for tests.
-  std::vector<Eigen::Vector3d> refine(const dynamics::TrajectoryPoint& start, const std::vector<dynamics::Waypoint>& path,
-                                      const maps::Esdf* esdf, int straight) const;
+  std::vector<Eigen::Vector3d> refine(const dynamics::TrajectoryPoint& start,
+                                      const std::vector<dynamics::Waypoint>& path, const maps::Esdf* esdf,
+                                      int straight) const;
 
  private:
   // The most control spacings a robot at `speed` flies straight before the curve turns.

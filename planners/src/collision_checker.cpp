@@ -132,7 +132,8 @@ bool CollisionChecker::stillPasses(const MotionCheck& check, const Eigen::Vector
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(options_.radius + v);
   const Eigen::AlignedBox3d reach(a.cwiseMin(b) - margin, a.cwiseMax(b) + margin);
   const core::VoxelIndex last = map_.origin() + map_.dims() - core::VoxelIndex::Ones();
-  const core::VoxelIndex lo = map_.index(reach.min()).cwiseMax(map_.origin()), hi = map_.index(reach.max()).cwiseMin(last);
+  const core::VoxelIndex lo = map_.index(reach.min()).cwiseMax(map_.origin()),
+                         hi = map_.index(reach.max()).cwiseMin(last);
   if ((lo.array() <= hi.array()).all() && map_.changes().changedSince(check.revision, reads_, lo, hi)) return false;
   if (check.robot == robot_) return true;
   // Unknown voxels pass within the clearing radius of the robot only.

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "path_shortcut.h"
 #include "scx/core/error.h"
 #include "scx/planners/ompl_space.h"
-#include "path_shortcut.h"
 
 namespace scx::planners {
 const char* toString(MotionKind kind) {
@@ -79,16 +79,17 @@ void ExplorationPlanner::refreshMap(const MapView& view, const Eigen::Vector3d& 
 void ExplorationPlanner::start(const MapView& view, const RobotState& state) {
   core::require(view.map != nullptr, "planner", "the map view holds no hierarchical map");
   core::require(view.esdf != nullptr || !trajectory_->needsEsdf(), "planner.trajectory.backend",
-                "'" + trajectory_->name() + "' needs an ESDF for its clearance term and the measured layer (map.measured.kind) "
-                "has none; set planner.trajectory.ceres.clearance_weight: 0 or use a tsdf layer");
+                "'" + trajectory_->name() +
+                    "' needs an ESDF for its clearance term and the measured layer (map.measured.kind) "
+                    "has none; set planner.trajectory.ceres.clearance_weight: 0 or use a tsdf layer");
   map_ = std::make_unique<PlanningMap>(options_.bounds, view.map->voxelSize());
   refreshMap(view, state.position, std::numeric_limits<double>::infinity());
   checker_ = std::make_unique<CollisionChecker>(*map_, options_.collision);
   checker_->setRobotPosition(state.position);
   gain_ = std::make_unique<GainEvaluator>(*map_, options_.gain);
   si_ = makeSpaceInformation(options_.bounds, rng_, *checker_);
-  strategy_ = entry_.make(
-      {options_, options_.kindOptions(), *map_, *checker_, *gain_, rng_, si_, std::string("planner.") + entry_.options});
+  strategy_ = entry_.make({options_, options_.kindOptions(), *map_, *checker_, *gain_, rng_, si_,
+                           std::string("planner.") + entry_.options});
   strategy_->mapChanged(state.position, std::numeric_limits<double>::infinity());
   strategy_->start({state.position, state.yaw});
 }

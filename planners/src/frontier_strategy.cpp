@@ -76,7 +76,8 @@ bool FrontierStrategy::isFrontier(size_t i) const {
       n[axis] += step;
       if (!map_.contains(n)) continue;
       const VoxelCode nc = map_.code(map_.linear(n));
-      const bool unknown = predicted_is_known_ ? codeState(nc) == VoxelState::Unknown : codeSource(nc) != Source::Measured;
+      const bool unknown =
+          predicted_is_known_ ? codeState(nc) == VoxelState::Unknown : codeSource(nc) != Source::Measured;
       if (unknown) return true;
     }
   return false;
@@ -103,7 +104,7 @@ void FrontierStrategy::dropCosts(int id) {
 }
 
 void FrontierStrategy::addClusters(std::vector<uint32_t> voxels, std::map<std::vector<uint32_t>, Cluster>& replaced,
-                                  std::vector<int>& created) {
+                                   std::vector<int>& created) {
   // Split across the principal axis where the spread along it is too wide (FUEL's splitting).
   if (voxels.size() >= 2) {
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -189,10 +190,12 @@ void FrontierStrategy::mapChanged(const Eigen::Vector3d& center, double radius) 
         const size_t block = changes.blockLinear(b);
         const uint64_t since = block_seen_[block];
         const std::vector<MapChanges::BlockCells> cells =
-            since == kNeverLooked ? std::vector<MapChanges::BlockCells>{{static_cast<uint32_t>(block), every}}
-                                  : changes.cellsChangedSince(since, all_changes_, {{static_cast<uint32_t>(block), every}});
+            since == kNeverLooked
+                ? std::vector<MapChanges::BlockCells>{{static_cast<uint32_t>(block), every}}
+                : changes.cellsChangedSince(since, all_changes_, {{static_cast<uint32_t>(block), every}});
         const core::VoxelIndex from = lo.cwiseMax(b * maps::kBlockSize);
-        const core::VoxelIndex to = hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
+        const core::VoxelIndex to =
+            hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
         for (const MapChanges::BlockCells& c : cells)
           for (size_t w = 0; w < c.cells.size(); ++w)
             for (uint64_t bits = c.cells[w]; bits != 0; bits &= bits - 1) {
@@ -201,13 +204,16 @@ void FrontierStrategy::mapChanged(const Eigen::Vector3d& center, double radius) 
               const core::VoxelIndex v0 = changes.cellFirstVoxel(block, cell);
               for (int z = std::max(v0.z(), from.z()); z <= std::min(v0.z() + MapChanges::kCellSize - 1, to.z()); ++z)
                 for (int y = std::max(v0.y(), from.y()); y <= std::min(v0.y() + MapChanges::kCellSize - 1, to.y()); ++y)
-                  for (int x = std::max(v0.x(), from.x()); x <= std::min(v0.x() + MapChanges::kCellSize - 1, to.x()); ++x)
+                  for (int x = std::max(v0.x(), from.x()); x <= std::min(v0.x() + MapChanges::kCellSize - 1, to.x());
+                       ++x)
                     compare({x, y, z});
             }
         // Looked at all through when the box holds every voxel the block has in the map.
         const core::VoxelIndex in_lo = map_lo.cwiseMax(b * maps::kBlockSize);
-        const core::VoxelIndex in_hi = map_hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
-        if ((from.array() <= in_lo.array()).all() && (to.array() >= in_hi.array()).all()) block_seen_[block] = changes.revision();
+        const core::VoxelIndex in_hi =
+            map_hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
+        if ((from.array() <= in_lo.array()).all() && (to.array() >= in_hi.array()).all())
+          block_seen_[block] = changes.revision();
       }
   // In the map's voxel order, whatever order the blocks were looked at in (cluster ids follow it).
   std::sort(recoded.begin(), recoded.end());
@@ -325,8 +331,9 @@ void FrontierStrategy::forgetPathsThrough(const std::vector<uint32_t>& dirty) {
     tour_paths_.forget(changed.back());
   }
   for (auto p = pair_cost_.begin(); p != pair_cost_.end();) {
-    const bool touched = std::any_of(changed.begin(), changed.end(),
-                                     [&](const Eigen::AlignedBox3d& box) { return p->second.searched.intersects(box); });
+    const bool touched = std::any_of(changed.begin(), changed.end(), [&](const Eigen::AlignedBox3d& box) {
+      return p->second.searched.intersects(box);
+    });
     p = touched ? pair_cost_.erase(p) : std::next(p);
   }
 }
@@ -352,7 +359,8 @@ bool FrontierStrategy::inLineOfSight(const Eigen::Vector3d& from, const Eigen::V
 
 FrontierStrategy::Viewpoint FrontierStrategy::view(const Cluster& c, const Eigen::Vector3d& p) const {
   const size_t n = c.voxels.size();
-  const size_t stride = std::max<size_t>(1, (n + static_cast<size_t>(o_.coverage_samples) - 1) / static_cast<size_t>(o_.coverage_samples));
+  const size_t stride = std::max<size_t>(
+      1, (n + static_cast<size_t>(o_.coverage_samples) - 1) / static_cast<size_t>(o_.coverage_samples));
   std::vector<double> sums(static_cast<size_t>(caster_.sections()), 0.0);
   size_t sampled = 0;
   int section = 0;
@@ -374,9 +382,10 @@ void FrontierStrategy::evaluate(Cluster& c) {
   const int level = k % o_.viewpoint_levels;
   const int angle = k / o_.viewpoint_levels % o_.viewpoint_angles;
   const int ring = k / (o_.viewpoint_levels * o_.viewpoint_angles);
-  const double r = o_.viewpoint_rings == 1 ? 0.5 * (o_.viewpoint_radius_min + o_.viewpoint_radius_max)
-                                           : o_.viewpoint_radius_min + (o_.viewpoint_radius_max - o_.viewpoint_radius_min) *
-                                                                           ring / (o_.viewpoint_rings - 1.0);
+  const double r = o_.viewpoint_rings == 1
+                       ? 0.5 * (o_.viewpoint_radius_min + o_.viewpoint_radius_max)
+                       : o_.viewpoint_radius_min +
+                             (o_.viewpoint_radius_max - o_.viewpoint_radius_min) * ring / (o_.viewpoint_rings - 1.0);
   const double a = 2.0 * M_PI * (angle + 0.5 * (ring % 2)) / o_.viewpoint_angles;
   // The levels centre on the cluster's height, kept within the middle third of the bounds' height:
   // a frontier at the floor or the ceiling is seen from further up or down, not flown to.
@@ -431,8 +440,9 @@ double FrontierStrategy::pairCost(int from, int to) {
     const Viewpoint& a = targetViewpoints(clusters_.at(from)).front();
     const Viewpoint& b = targetViewpoints(clusters_.at(to)).front();
     const auto path = tour_paths_.find(a.position, b.position);
-    it = pair_cost_.emplace(key, PairCost{path ? legCost(pathLength(*path), a.yaw, b.yaw) : kNoPathCost,
-                                          tour_paths_.searched()})
+    it = pair_cost_
+             .emplace(key,
+                      PairCost{path ? legCost(pathLength(*path), a.yaw, b.yaw) : kNoPathCost, tour_paths_.searched()})
              .first;
   }
   return it->second.cost;
@@ -452,8 +462,9 @@ bool FrontierStrategy::entersUnseen(const Eigen::Vector3d& a, const Eigen::Vecto
   return false;
 }
 
-std::vector<dynamics::Waypoint> FrontierStrategy::waypoints(const std::vector<Eigen::Vector3d>& points, double start_yaw,
-                                                           const std::map<size_t, double>& views) const {
+std::vector<dynamics::Waypoint> FrontierStrategy::waypoints(const std::vector<Eigen::Vector3d>& points,
+                                                            double start_yaw,
+                                                            const std::map<size_t, double>& views) const {
   // Where a leg takes the robot's sphere into space the sensor has not measured, the camera faces
   // the leg's heading from before the leg begins, turning to the next heading (or to the view that
   // ends the leg) only within the distance the turn (on its ramp) takes at full speed before the
@@ -463,7 +474,8 @@ std::vector<dynamics::Waypoint> FrontierStrategy::waypoints(const std::vector<Ei
   // yaw turns to the next key on its own ramp while the robot flies at speed.
   const dynamics::RampLimits& l = options_.limits;
   const auto turn_distance = [&](double from, double to) {
-    return l.v_max * dynamics::RampProfile(dynamics::angleDifference(to, from), 0.0, l.yaw_rate_max, l.yaw_accel_max).duration();
+    return l.v_max *
+           dynamics::RampProfile(dynamics::angleDifference(to, from), 0.0, l.yaw_rate_max, l.yaw_accel_max).duration();
   };
   std::vector<bool> unseen(points.size(), false);  // leg k ends at points[k]
   for (size_t k = 1; k < points.size(); ++k) unseen[k] = entersUnseen(points[k - 1], points[k]);
@@ -487,7 +499,8 @@ std::vector<dynamics::Waypoint> FrontierStrategy::waypoints(const std::vector<Ei
       const double early = std::min(0.5 * length, turn_distance(yaw, h));
       const double late = std::min(0.5 * length, turn_distance(h, next));
       if (early > 1e-6 && early < length - late) out.push_back({a + d * (early / length), h, false, true});
-      if (late > 1e-6 && length - late > early + 1e-6) out.push_back({a + d * ((length - late) / length), h, false, true});
+      if (late > 1e-6 && length - late > early + 1e-6)
+        out.push_back({a + d * ((length - late) / length), h, false, true});
     }
     out.push_back({points[k], next, is_view, !is_view});
     yaw = next;
@@ -511,7 +524,8 @@ std::vector<int> FrontierStrategy::order(const std::vector<int>& targets, const 
   return out;
 }
 
-size_t FrontierStrategy::refine(const std::vector<int>& tour, const std::vector<std::vector<double>>& first_costs) const {
+size_t FrontierStrategy::refine(const std::vector<int>& tour,
+                                const std::vector<std::vector<double>>& first_costs) const {
   // Layered shortest path: layer 0 the first cluster's viewpoints (costs from the robot along their
   // paths), then each next cluster's viewpoints with straight-line leg costs (a lower bound).
   const size_t layers = std::min(tour.size(), static_cast<size_t>(o_.refine_clusters));
@@ -610,8 +624,9 @@ std::optional<PlannerTarget> FrontierStrategy::next(const dynamics::TrajectoryPo
     if (views.empty() || state.time < c.retry_at) continue;
     // Viewpoints the map has since made unsafe are dropped; their pair costs go with the best one.
     const Viewpoint best = views.front();
-    views.erase(std::remove_if(views.begin(), views.end(),
-                               [&](const Viewpoint& v) { return !tour_checker_.isValid(v.position) || nearUnknown(v.position); }),
+    views.erase(std::remove_if(
+                    views.begin(), views.end(),
+                    [&](const Viewpoint& v) { return !tour_checker_.isValid(v.position) || nearUnknown(v.position); }),
                 views.end());
     if (views.empty() || views.front().position != best.position) dropCosts(id);
     if (!views.empty()) nearest.push_back({(views.front().position - from.position).norm(), id});
@@ -684,17 +699,22 @@ std::optional<PlannerTarget> FrontierStrategy::next(const dynamics::TrajectoryPo
     // `rate`: with no goal kept, the tour starts at the cluster whose viewpoint sees most frontier
     // per second of the way there, as an NBV planner's next view would.
     const bool by_rate = kept < 0 && o_.ordering == "rate";
-    const int first = by_rate ? reachable[static_cast<size_t>(std::max_element(rates.begin(), rates.end()) - rates.begin())] : kept;
+    const int first =
+        by_rate ? reachable[static_cast<size_t>(std::max_element(rates.begin(), rates.end()) - rates.begin())] : kept;
     const auto goal = std::find(data_.tour.begin(), data_.tour.end(), first);
-    if (goal != data_.tour.end()) std::rotate(data_.tour.begin(), goal, goal + 1);
-    else if (by_rate) data_.tour.insert(data_.tour.begin(), first);
+    if (goal != data_.tour.end())
+      std::rotate(data_.tour.begin(), goal, goal + 1);
+    else if (by_rate)
+      data_.tour.insert(data_.tour.begin(), first);
     chosen = data_.tour.front();
     const std::vector<Viewpoint>& views = targetViewpoints(clusters_.at(chosen));
     std::vector<std::vector<double>> first_costs(1);
     std::vector<std::optional<std::vector<Eigen::Vector3d>>> first_paths;
     for (const Viewpoint& v : views) {
-      first_paths.push_back(&v == &views.front() ? std::optional(paths.at(chosen)) : paths_.find(from.position, v.position));
-      first_costs[0].push_back(first_paths.back() ? robot_cost(*first_paths.back(), v.yaw) : std::numeric_limits<double>::infinity());
+      first_paths.push_back(&v == &views.front() ? std::optional(paths.at(chosen))
+                                                 : paths_.find(from.position, v.position));
+      first_costs[0].push_back(first_paths.back() ? robot_cost(*first_paths.back(), v.yaw)
+                                                  : std::numeric_limits<double>::infinity());
     }
     const size_t pick = refine(data_.tour, first_costs);
     points = *first_paths[pick];

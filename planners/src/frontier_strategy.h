@@ -14,8 +14,8 @@
 #include <Eigen/Geometry>
 
 #include "grid_path.h"
-#include "scx/planners/frontier_options.h"
 #include "scx/planners/exploration_strategy.h"
+#include "scx/planners/frontier_options.h"
 #include "scx/planners/ray_caster.h"
 
 namespace scx::planners {
@@ -31,14 +31,14 @@ class FrontierStrategy final : public ExplorationStrategy {
     int id = -1;
     std::vector<uint32_t> voxels;  // linear indices in the planning map, ascending
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    int evaluated = 0;             // candidates evaluated
+    int evaluated = 0;                  // candidates evaluated
     std::vector<Viewpoint> viewpoints;  // the best first, at most viewpoints_kept
     // Until its own candidates are all evaluated, a cluster that replaced others flies to the
     // viewpoints of the one it shares most voxels with (a frontier seen a little more stays a goal).
     std::vector<Viewpoint> inherited;
-    int unreachable = 0;           // path searches from the robot that failed in a row
-    double retry_at = 0.0;         // [s] simulated: not a target before (after max_unreachable failures)
-    double wait = 0.0;             // [s] the next such wait (doubles at each)
+    int unreachable = 0;    // path searches from the robot that failed in a row
+    double retry_at = 0.0;  // [s] simulated: not a target before (after max_unreachable failures)
+    double wait = 0.0;      // [s] the next such wait (doubles at each)
   };
   // A cached cost between the best viewpoints of two clusters, and what its path search read.
   struct PairCost {
@@ -62,7 +62,9 @@ class FrontierStrategy final : public ExplorationStrategy {
   bool frontier(size_t voxel) const { return frontier_[voxel] != 0; }
   bool ready(const Cluster& c) const { return c.evaluated >= o_.candidates(); }
   // The viewpoints a target may be chosen from: its own once ready, else those it inherited.
-  const std::vector<Viewpoint>& targetViewpoints(const Cluster& c) const { return ready(c) ? c.viewpoints : c.inherited; }
+  const std::vector<Viewpoint>& targetViewpoints(const Cluster& c) const {
+    return ready(c) ? c.viewpoints : c.inherited;
+  }
   // The cost between two clusters' best viewpoints (cached, or searched and cached now).
   double pairCost(int from, int to);
   const std::map<std::pair<int, int>, PairCost>& pairCosts() const { return pair_cost_; }
@@ -131,8 +133,8 @@ class FrontierStrategy final : public ExplorationStrategy {
   std::map<std::pair<int, int>, PairCost> pair_cost_;
   int next_id_ = 0;
   size_t spent_ = 0;
-  int target_cluster_ = -1;      // the cluster the last motion went to view
-  Viewpoint target_;             // its viewpoint
+  int target_cluster_ = -1;              // the cluster the last motion went to view
+  Viewpoint target_;                     // its viewpoint
   std::vector<uint32_t> target_voxels_;  // its frontier voxels then
   PlanningData data_;
 };

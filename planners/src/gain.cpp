@@ -57,7 +57,8 @@ GainEvaluator::GainEvaluator(const PlanningMap& map, const GainOptions& options)
   CodeTransitions changed{}, revealing{}, blocking{};
   for (int a = 0; a < kVoxelCodes; ++a)
     for (int b = 0; b < kVoxelCodes; ++b) {
-      const bool blocks_a = caster_.blocks(static_cast<VoxelCode>(a)), blocks_b = caster_.blocks(static_cast<VoxelCode>(b));
+      const bool blocks_a = caster_.blocks(static_cast<VoxelCode>(a)),
+                 blocks_b = caster_.blocks(static_cast<VoxelCode>(b));
       const uint16_t bit = static_cast<uint16_t>(1u << b);
       if (table_[a] != table_[b] || blocks_a != blocks_b) changed[static_cast<size_t>(a)] |= bit;
       if (table_[b] != 0.0f || (blocks_a && !blocks_b)) revealing[static_cast<size_t>(a)] |= bit;
@@ -102,12 +103,12 @@ bool GainEvaluator::reuse(ViewCast& cast, const Eigen::Vector3d& position) {
   const auto zero = [](double s) { return s == 0.0; };
   const MapChanges& changes = map_.changes();
   const bool nothing = std::all_of(cast.sums.begin(), cast.sums.end(), zero);
-  const bool same = !changes.changedSince(cast.revision, changed_, cast.cells.all) ||
-                    (nothing && !changes.changedSince(cast.revision, revealing_, cast.cells.all) &&
-                     !changes.changedSince(cast.revision, blocking_, cast.cells.coarse)) ||
-                    (nothing && caster_.castsNothing(position, table_, entry_.weight,
-                                                     changes.cellsChangedSince(cast.revision, changed_, cast.cells.all),
-                                                     cast.cells));
+  const bool same =
+      !changes.changedSince(cast.revision, changed_, cast.cells.all) ||
+      (nothing && !changes.changedSince(cast.revision, revealing_, cast.cells.all) &&
+       !changes.changedSince(cast.revision, blocking_, cast.cells.coarse)) ||
+      (nothing && caster_.castsNothing(position, table_, entry_.weight,
+                                       changes.cellsChangedSince(cast.revision, changed_, cast.cells.all), cast.cells));
   // The cells listed hold what a cast now reads (the finest rays may stop earlier).
   if (same) cast.revision = map_.revision();
   return same;

@@ -19,9 +19,15 @@ const double kStep[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
 // whose free band for the robot's centre is narrower than a cell (a door a little wider than the
 // robot) is still found.
 constexpr int kProbes = 9;
-const double kProbe[kProbes][2] = {{0, 0},         {-1.0 / 3, 0},        {1.0 / 3, 0},
-                                   {0, -1.0 / 3},  {0, 1.0 / 3},         {-1.0 / 3, -1.0 / 3},
-                                   {1.0 / 3, -1.0 / 3}, {-1.0 / 3, 1.0 / 3}, {1.0 / 3, 1.0 / 3}};
+const double kProbe[kProbes][2] = {{0, 0},
+                                   {-1.0 / 3, 0},
+                                   {1.0 / 3, 0},
+                                   {0, -1.0 / 3},
+                                   {0, 1.0 / 3},
+                                   {-1.0 / 3, -1.0 / 3},
+                                   {1.0 / 3, -1.0 / 3},
+                                   {-1.0 / 3, 1.0 / 3},
+                                   {1.0 / 3, 1.0 / 3}};
 
 }  // namespace
 

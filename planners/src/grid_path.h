@@ -47,7 +47,7 @@ class GridPathFinder {
  private:
   bool open(int cell);
   bool motionValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-  Eigen::Vector3i coords(int cell) const;  // the cell's (x, y, z) in the grid
+  Eigen::Vector3i coords(int cell) const;      // the cell's (x, y, z) in the grid
   int cellAt(const Eigen::Vector3i& c) const;  // the inverse of coords
   // visit(neighbour, offset) for each of the up to 26 cells around `cell` inside the grid
   template <typename Visit>
@@ -70,9 +70,9 @@ class GridPathFinder {
   int max_expansions_ = 0;
   double max_detour_ = 0.0;
   Eigen::Vector3i dims_;
-  std::vector<int8_t> open_;  // -1 unknown, 0 blocked, k + 1 open at probe k
-  static constexpr int kSearches = 4;       // per find(), with the steps barred so far
-  std::set<std::pair<int, int>> untaken_;   // unchecked steps (from cell, to cell) found blocked
+  std::vector<int8_t> open_;               // -1 unknown, 0 blocked, k + 1 open at probe k
+  static constexpr int kSearches = 4;      // per find(), with the steps barred so far
+  std::set<std::pair<int, int>> untaken_;  // unchecked steps (from cell, to cell) found blocked
   // The search's state per cell, valid where stamp_ is the current search's number.
   std::vector<uint32_t> stamp_;
   std::vector<double> cost_;

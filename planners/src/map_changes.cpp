@@ -92,7 +92,8 @@ bool MapChanges::changedSince(uint64_t since, const Reads& reads, const core::Vo
         if (!blockChangedSince(since, reads, block)) continue;
         // The box's voxels in this block, by cells.
         const core::VoxelIndex from = lo.cwiseMax(b * maps::kBlockSize);
-        const core::VoxelIndex to = hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
+        const core::VoxelIndex to =
+            hi.cwiseMin(b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1));
         for (int z = from.z(); z <= to.z(); z += kCellSize - floorMod(z, kCellSize))
           for (int y = from.y(); y <= to.y(); y += kCellSize - floorMod(y, kCellSize))
             for (int x = from.x(); x <= to.x(); x += kCellSize - floorMod(x, kCellSize))

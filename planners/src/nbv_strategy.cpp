@@ -2,9 +2,9 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include "nbv_tree_search.h"
 #include "scx/core/error.h"
 #include "scx/planners/exploration_planner.h"
-#include "nbv_tree_search.h"
 
 namespace scx::planners {
 namespace {
@@ -13,7 +13,8 @@ class NbvStrategy final : public ExplorationStrategy {
  public:
   explicit NbvStrategy(const StrategyContext& c)
       : kind_(c.options.kind),
-        planner_(std::make_shared<NbvTreeSearch>(c.si, c.checker, c.kind_options.as<NbvTreeOptions>(), c.gain, c.options.limits, c.rng, c.section)) {
+        planner_(std::make_shared<NbvTreeSearch>(c.si, c.checker, c.kind_options.as<NbvTreeOptions>(), c.gain,
+                                                 c.options.limits, c.rng, c.section)) {
     planner_->setup();
   }
 
@@ -45,8 +46,8 @@ class NbvStrategy final : public ExplorationStrategy {
         target.gain = n.gain;
       }
       const dynamics::Waypoint reached{n.position, n.yaw};
-      target.cost += k == 0 && moving ? planner_->segmentCost(from, reached)
-                                      : planner_->segmentCost(target.path.back(), reached);
+      target.cost +=
+          k == 0 && moving ? planner_->segmentCost(from, reached) : planner_->segmentCost(target.path.back(), reached);
       target.path.push_back(reached);
       chosen_ = best;
     }
@@ -80,8 +81,8 @@ class NbvStrategy final : public ExplorationStrategy {
     const NbvTree& tree = planner_->tree();
     for (int id : tree.ids()) {
       const TreeNode& n = tree.node(id);
-      d.candidates.push_back({id, id == tree.root() ? -1 : n.parent, -1, n.position, n.yaw, n.gain, n.path_cost,
-                              n.utility});
+      d.candidates.push_back(
+          {id, id == tree.root() ? -1 : n.parent, -1, n.position, n.yaw, n.gain, n.path_cost, n.utility});
     }
     return d;
   }

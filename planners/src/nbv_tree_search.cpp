@@ -22,9 +22,15 @@ void NbvTreeOptions::check(const std::string& path) const {
 }
 
 NbvTreeSearch::NbvTreeSearch(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
-                       const NbvTreeOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
-                       core::Rng& rng, const std::string& section)
-    : ob::Planner(si, "NbvTree"), checker_(checker), options_(options), section_(section), gain_(gain), limits_(limits), rng_(rng) {
+                             const NbvTreeOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
+                             core::Rng& rng, const std::string& section)
+    : ob::Planner(si, "NbvTree"),
+      checker_(checker),
+      options_(options),
+      section_(section),
+      gain_(gain),
+      limits_(limits),
+      rng_(rng) {
   options.validate(section);
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
@@ -250,8 +256,8 @@ int NbvTreeSearch::advanceRoot() {
     }
     root_velocity_.setZero();  // the robot reaches a node at rest (or plans there ahead: rootAt)
     const double back = segmentCost(waypoint(best), waypoint(old_root));
-    tree_.moveRoot(best, [this](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); },
-                   back);
+    tree_.moveRoot(
+        best, [this](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); }, back);
     rebuildNearestNeighbours();
     return best;
   }
@@ -264,7 +270,8 @@ void NbvTreeSearch::rootAt(const dynamics::TrajectoryPoint& at) {
   const int id = tree_.insert(old_root, at.position, at.yaw, 0.0, back);
   newRecord(id);
   root_velocity_ = at.velocity;
-  tree_.moveRoot(id, [&](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); }, back);
+  tree_.moveRoot(
+      id, [&](int root, int node) { return attachCost(root, node, edgeCost(root, waypoint(node))); }, back);
   rebuildNearestNeighbours();
 }
 

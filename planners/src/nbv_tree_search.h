@@ -38,12 +38,12 @@
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
+#include "nbv_tree.h"
 #include "scx/core/rng.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/nbv_tree_options.h"
-#include "nbv_tree.h"
 #include "scx/planners/ompl_space.h"
 
 namespace scx::planners {
@@ -53,8 +53,8 @@ class NbvTreeSearch : public ompl::base::Planner {
   // The checker (the one the space's validity checkers use) and the gain evaluator (on its planning
   // map) must outlive the planner; the checker crops extensions (crop_segments).
   NbvTreeSearch(const ompl::base::SpaceInformationPtr& si, const CollisionChecker& checker,
-             const NbvTreeOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits,
-             core::Rng& rng, const std::string& section);
+                const NbvTreeOptions& options, GainEvaluator& gain, const dynamics::RampLimits& limits, core::Rng& rng,
+                const std::string& section);
   ~NbvTreeSearch() override;
 
   // Expands until ptc says stop (each check of ptc is one sampling attempt away from the last).
@@ -143,8 +143,8 @@ class NbvTreeSearch : public ompl::base::Planner {
   mutable std::vector<ompl::base::State*> data_states_;
   size_t attempts_ = 0;
   Eigen::Vector3d root_velocity_ = Eigen::Vector3d::Zero();  // the robot's at the root (rootAt)
-  std::vector<NodeRecord> records_;  // by node id
-  ViewCast cast_;                    // a new node's, before it has an id
+  std::vector<NodeRecord> records_;                          // by node id
+  ViewCast cast_;                                            // a new node's, before it has an id
 };
 
 }  // namespace scx::planners

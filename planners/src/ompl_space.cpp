@@ -48,8 +48,10 @@ void RngStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, do
 
 bool MapMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const bool valid = checker_.isMotionValid(statePosition(s1), statePosition(s2));
-  if (!valid) invalid_++;
-  else valid_++;
+  if (!valid)
+    invalid_++;
+  else
+    valid_++;
   return valid;
 }
 

@@ -12,8 +12,7 @@ void PlanningBounds::check(const std::string& path) const {
   core::require((max.array() > min.array()).all(), path + ".max", "must exceed min on every axis");
 }
 
-PlanningMap::PlanningMap(const PlanningBounds& bounds, double voxel_size)
-    : bounds_(bounds), voxel_size_(voxel_size) {
+PlanningMap::PlanningMap(const PlanningBounds& bounds, double voxel_size) : bounds_(bounds), voxel_size_(voxel_size) {
   bounds.validate("planner.bounds");
   core::require(voxel_size > 0.0, "planning map", "voxel size must be positive");
   origin_ = core::voxelIndex(bounds.min, voxel_size);
@@ -73,11 +72,14 @@ void PlanningMap::update(const Eigen::Vector3d& center, double radius, Revisions
   }
   if ((lo.array() > hi.array()).any()) return;
   const double r2 = radius * radius;
-  const auto offset = [&](const core::VoxelIndex& v) -> Eigen::Vector3d { return core::voxelCenter(v, voxel_size_) - center; };
+  const auto offset = [&](const core::VoxelIndex& v) -> Eigen::Vector3d {
+    return core::voxelCenter(v, voxel_size_) - center;
+  };
   const auto inside = [&](int x, int y, int z) {
     return everywhere || offset(core::VoxelIndex(x, y, z)).squaredNorm() <= r2;
   };
-  const core::BlockIndex block_lo = core::blockIndex(lo, maps::kBlockSize), block_hi = core::blockIndex(hi, maps::kBlockSize);
+  const core::BlockIndex block_lo = core::blockIndex(lo, maps::kBlockSize),
+                         block_hi = core::blockIndex(hi, maps::kBlockSize);
   // Rows are answered into scratch, to be compared with what the snapshot holds (write).
   VoxelCode row_codes[maps::kBlockSize];
   float row_probabilities[maps::kBlockSize], row_distances[maps::kBlockSize];
@@ -91,7 +93,8 @@ void PlanningMap::update(const Eigen::Vector3d& center, double radius, Revisions
         // The block's voxels in the grid; refreshed whole when the one farthest from the centre is
         // inside (otherwise those outside keep older answers).
         const core::VoxelIndex first = (b * maps::kBlockSize).cwiseMax(origin_);
-        const core::VoxelIndex last = (b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1)).cwiseMin(grid_hi);
+        const core::VoxelIndex last =
+            (b * maps::kBlockSize + core::VoxelIndex::Constant(maps::kBlockSize - 1)).cwiseMin(grid_hi);
         const bool whole = everywhere || offset(first).cwiseAbs().cwiseMax(offset(last).cwiseAbs()).squaredNorm() <= r2;
         seen = whole ? now : Revisions{};
         // Per row, the voxels inside the sphere are one stretch, answered in one call.
@@ -111,23 +114,26 @@ void PlanningMap::update(const Eigen::Vector3d& center, double radius, Revisions
   changes_.commit();
 }
 
-void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf,
-                                const Eigen::Vector3d& center, double radius) {
+void PlanningMap::updateFromMap(const maps::HierarchicalMap& map, const maps::Esdf* esdf, const Eigen::Vector3d& center,
+                                double radius) {
   std::vector<maps::MapAnswer> answers;
   const auto revisions_of = [&](const core::BlockIndex& b) {
     return Revisions{map.blockRevisions(b), esdf ? esdf->blockRevision(b) : 0};
   };
-  update(center, radius, revisions_of, [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
-    answers.resize(static_cast<size_t>(count));
-    map.queryRow(first, count, answers.data());
-    for (int k = 0; k < count; ++k) {
-      const maps::MapAnswer& a = answers[static_cast<size_t>(k)];
-      code[k] = voxelCode(a.state, a.source);
-      p[k] = a.probability;
-    }
-    if (esdf) esdf->distanceRow(first, count, kNoDistance, d);
-    else std::fill(d, d + count, kNoDistance);
-  });
+  update(center, radius, revisions_of,
+         [&](const core::VoxelIndex& first, int count, VoxelCode* code, float* p, float* d) {
+           answers.resize(static_cast<size_t>(count));
+           map.queryRow(first, count, answers.data());
+           for (int k = 0; k < count; ++k) {
+             const maps::MapAnswer& a = answers[static_cast<size_t>(k)];
+             code[k] = voxelCode(a.state, a.source);
+             p[k] = a.probability;
+           }
+           if (esdf)
+             esdf->distanceRow(first, count, kNoDistance, d);
+           else
+             std::fill(d, d + count, kNoDistance);
+         });
 }
 
 void PlanningMap::updateFromGroundTruth(const core::GroundTruthGrid& truth, const maps::HierarchicalMap& map,

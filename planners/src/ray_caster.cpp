@@ -27,8 +27,7 @@ RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, i
   const bool predicted_blocks = rayCastingModeEntry(options.mode, "planner.gain.ray_casting.mode").predicted_blocks;
   for (int c = 0; c < kVoxelCodes; ++c) {
     const VoxelCode code = static_cast<VoxelCode>(c);
-    blocks_[c] = codeState(code) == VoxelState::Occupied &&
-                 (codeSource(code) != Source::Predicted || predicted_blocks);
+    blocks_[c] = codeState(code) == VoxelState::Occupied && (codeSource(code) != Source::Predicted || predicted_blocks);
   }
   const double half_vfov = 0.5 * options.vertical_fov_deg * M_PI / 180.0;
   tan_half_vfov_ = std::tan(half_vfov);
@@ -73,7 +72,8 @@ RayCaster::RayCaster(const PlanningMap& map, const RayCastingOptions& options, i
       // The shares of the voxel l along `axis` from the corner of the origin's block.
       core::VoxelIndex v = corner;
       v[axis] = map.origin()[axis] + l;
-      block_share_[axis].push_back(static_cast<uint32_t>(map.changes().blockLinear(core::blockIndex(v, maps::kBlockSize))));
+      block_share_[axis].push_back(
+          static_cast<uint32_t>(map.changes().blockLinear(core::blockIndex(v, maps::kBlockSize))));
       cell_share_[axis].push_back(static_cast<uint32_t>(MapChanges::cellInBlock(v)));
     }
 }
@@ -123,8 +123,9 @@ void RayCaster::markNear(const Eigen::Vector3d& origin, const std::vector<MapCha
     for (size_t w = 0; w < b.cells.size(); ++w)
       for (uint64_t bits = b.cells[w]; bits != 0; bits &= bits - 1) {
         const int cell = static_cast<int>(64 * w) + __builtin_ctzll(bits);
-        const Eigen::Vector3d centre =
-            (map_.changes().cellFirstVoxel(b.block, cell).cast<double>() + Eigen::Vector3d::Constant(0.5 * MapChanges::kCellSize)) * v;
+        const Eigen::Vector3d centre = (map_.changes().cellFirstVoxel(b.block, cell).cast<double>() +
+                                        Eigen::Vector3d::Constant(0.5 * MapChanges::kCellSize)) *
+                                       v;
         const Eigen::Vector3d d = centre - origin;
         const double distance = d.norm();
         if (distance <= 2.0 * radius) {  // around the sensor: every direction
@@ -134,7 +135,8 @@ void RayCaster::markNear(const Eigen::Vector3d& origin, const std::vector<MapCha
         const double cone = std::asin(radius / distance) + kMargin;
         const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
         const int e0 = std::max(0, static_cast<int>(std::ceil((elevation - cone + half_vfov) / finest.d_elevation)));
-        const int e1 = std::min(finest.elevations - 1, static_cast<int>(std::floor((elevation + cone + half_vfov) / finest.d_elevation)));
+        const int e1 = std::min(finest.elevations - 1,
+                                static_cast<int>(std::floor((elevation + cone + half_vfov) / finest.d_elevation)));
         if (e0 > e1) continue;
         // The azimuths of the cone: sin(half width) = sin(cone) / cos(elevation), at the cone's steepest.
         const double steepest = std::abs(elevation) + cone;
@@ -142,17 +144,20 @@ void RayCaster::markNear(const Eigen::Vector3d& origin, const std::vector<MapCha
         const double width = around ? M_PI : std::asin(std::sin(cone) / std::cos(steepest)) + kMargin;
         const double azimuth = std::atan2(d.y(), d.x());
         const int a0 = static_cast<int>(std::ceil((azimuth - width) / finest.d_azimuth));
-        const int a1 = around ? a0 + finest.azimuths - 1 : static_cast<int>(std::floor((azimuth + width) / finest.d_azimuth));
+        const int a1 =
+            around ? a0 + finest.azimuths - 1 : static_cast<int>(std::floor((azimuth + width) / finest.d_azimuth));
         for (int e = e0; e <= e1; ++e)
           for (int a = a0; a <= a1; ++a)
-            near[static_cast<size_t>(e) * finest.azimuths + static_cast<size_t>(((a % finest.azimuths) + finest.azimuths) % finest.azimuths)] = 1;
+            near[static_cast<size_t>(e) * finest.azimuths +
+                 static_cast<size_t>(((a % finest.azimuths) + finest.azimuths) % finest.azimuths)] = 1;
       }
 }
 
 bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight,
                              const std::vector<MapChanges::BlockCells>& changed, CellsRead& cells) {
   if (walked_.near.empty()) {
-    for (const Level& level : levels_) walked_.near.emplace_back(static_cast<size_t>(level.azimuths) * level.elevations);
+    for (const Level& level : levels_)
+      walked_.near.emplace_back(static_cast<size_t>(level.azimuths) * level.elevations);
     changed_stamp_.assign(map_.changes().blockCount() * MapChanges::kCellsPerBlock, 0);
   }
   if (++walked_.stamp == 0) {
@@ -162,7 +167,8 @@ bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, 
   for (const MapChanges::BlockCells& b : changed)
     for (size_t w = 0; w < b.cells.size(); ++w)
       for (uint64_t bits = b.cells[w]; bits != 0; bits &= bits - 1)
-        changed_stamp_[b.block * MapChanges::kCellsPerBlock + 64 * w + static_cast<size_t>(__builtin_ctzll(bits))] = walked_.stamp;
+        changed_stamp_[b.block * MapChanges::kCellsPerBlock + 64 * w + static_cast<size_t>(__builtin_ctzll(bits))] =
+            walked_.stamp;
   markNear(origin, changed);
   // A coarser ray is near where one of its descendants on the finest level is.
   const int finest = static_cast<int>(levels_.size()) - 1;
@@ -179,8 +185,9 @@ bool RayCaster::castsNothing(const Eigen::Vector3d& origin, const float* value, 
   return walkRays(origin, value, gain_weight, nullptr, nullptr, &cells, &walked_);
 }
 
-bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight, double* section_sums,
-                         std::vector<VisibleVoxel>* visible, CellsRead* cells, const Walked* walked) {
+bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, GainWeight gain_weight,
+                         double* section_sums, std::vector<VisibleVoxel>* visible, CellsRead* cells,
+                         const Walked* walked) {
   if (!map_.containsPoint(origin)) return true;
   if (++cast_id_ == 0) {  // wrapped: forget all stamps
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -188,15 +195,17 @@ bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, Gain
     cast_id_ = 1;
   }
   if (walked) {  // the cells listed already
-    for (size_t i = 0; i < cells->all.size(); ++i) listed_[0][cells->all[i].block] = {cast_id_, static_cast<uint32_t>(i)};
-    for (size_t i = 0; i < cells->coarse.size(); ++i) listed_[1][cells->coarse[i].block] = {cast_id_, static_cast<uint32_t>(i)};
+    for (size_t i = 0; i < cells->all.size(); ++i)
+      listed_[0][cells->all[i].block] = {cast_id_, static_cast<uint32_t>(i)};
+    for (size_t i = 0; i < cells->coarse.size(); ++i)
+      listed_[1][cells->coarse[i].block] = {cast_id_, static_cast<uint32_t>(i)};
   }
   const double v = map_.voxelSize();
   const double v2 = v * v, v3 = v2 * v;
   const Eigen::Vector3i dims = map_.dims();
   const core::VoxelIndex grid_first = map_.origin();
-  const Eigen::Vector3d grid_origin = map_.origin().cast<double>() * v;  // world corner of voxel 0
-  const Eigen::Vector3d corner = grid_origin + Eigen::Vector3d::Constant(0.5 * v) - origin;  // voxel 0's centre, from the sensor
+  const Eigen::Vector3d grid_origin = map_.origin().cast<double>() * v;                      // world corner of voxel 0
+  const Eigen::Vector3d corner = grid_origin + Eigen::Vector3d::Constant(0.5 * v) - origin;  // voxel 0's centre
   const long stride[3] = {1, static_cast<long>(map_.strideY()), static_cast<long>(map_.strideZ())};
   const VoxelCode* codes = map_.codes();
   const float* probabilities = map_.probabilities();
@@ -272,9 +281,11 @@ bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, Gain
       const uint64_t bit = uint64_t{1} << (cell % 64);
       mask_all[cell / 64] |= bit;
       if (refinable) mask_coarse[cell / 64] |= bit;
-      if (walked && changed_stamp_[block * MapChanges::kCellsPerBlock + static_cast<size_t>(cell)] == walked->stamp) moves = true;
+      if (walked && changed_stamp_[block * MapChanges::kCellsPerBlock + static_cast<size_t>(cell)] == walked->stamp)
+        moves = true;
     };
-    constexpr int kCellStride[3] = {1, MapChanges::kCellsPerSide, MapChanges::kCellsPerSide * MapChanges::kCellsPerSide};
+    constexpr int kCellStride[3] = {1, MapChanges::kCellsPerSide,
+                                    MapChanges::kCellsPerSide * MapChanges::kCellsPerSide};
     if (cells) {
       enter_block();
       mark_cell();
@@ -284,7 +295,8 @@ bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, Gain
     const auto first_along = [&](int size) {
       return std::array<int, 3>{step[0] > 0 ? 0 : size - 1, step[1] > 0 ? 0 : size - 1, step[2] > 0 ? 0 : size - 1};
     };
-    const std::array<int, 3> cell_entry = first_along(MapChanges::kCellSize), block_entry = first_along(maps::kBlockSize);
+    const std::array<int, 3> cell_entry = first_along(MapChanges::kCellSize),
+                             block_entry = first_along(maps::kBlockSize);
     // One step across the boundary of `axis`; false when it leaves the grid.
     const auto advance = [&](int axis, int& coordinate, double& boundary) {
       coordinate += step[axis];
@@ -336,7 +348,9 @@ bool RayCaster::walkRays(const Eigen::Vector3d& origin, const float* value, Gain
           } else {
             section_sums[section] += contribution;
           }
-          if (visible) visible->push_back({static_cast<uint32_t>(idx), static_cast<uint16_t>(section), static_cast<float>(weight)});
+          if (visible)
+            visible->push_back(
+                {static_cast<uint32_t>(idx), static_cast<uint16_t>(section), static_cast<float>(weight)});
         }
       }
       if (blocks_[code]) {

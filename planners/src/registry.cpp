@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scx/core/error.h"
-#include "scx/core/registry.h"
 #include "ceres_backend.h"
-#include "scx/planners/exploration_planner.h"
-#include "ramp_backend.h"
 #include "frontier_strategy.h"
 #include "nbv_strategy.h"
+#include "ramp_backend.h"
+#include "scx/core/error.h"
+#include "scx/core/registry.h"
+#include "scx/planners/exploration_planner.h"
 #include "scx/planners/nbv_tree_options.h"
 
 namespace scx::planners {
@@ -31,11 +31,11 @@ float predictedOccupiedValue(uint8_t code) {
 double confidenceWeight(float probability) { return std::abs(0.5 - static_cast<double>(probability)); }
 
 const GainEntry kGains[] = {
-    {"exp", explorationValue, nullptr},           // eq:gain_exploration
-    {"sc", predictedValue, nullptr},              // eq:gain_sc
-    {"hybrid", hybridValue, nullptr},             // eq:gain_hybrid
-    {"occ", predictedOccupiedValue, nullptr},     // eq:gain_occ
-    {"conf", predictedValue, confidenceWeight},   // eq:gain_conf
+    {"exp", explorationValue, nullptr},          // eq:gain_exploration
+    {"sc", predictedValue, nullptr},             // eq:gain_sc
+    {"hybrid", hybridValue, nullptr},            // eq:gain_hybrid
+    {"occ", predictedOccupiedValue, nullptr},    // eq:gain_occ
+    {"conf", predictedValue, confidenceWeight},  // eq:gain_conf
 };
 
 const RayCastingModeEntry kRayCastingModes[] = {
@@ -70,8 +70,8 @@ double frontierBudget(const core::AnyOptions& o) { return o.as<FrontierOptions>(
 void checkOracle(const ExplorationPlannerOptions& o, const std::string& path) {
   const auto require = [&](const std::string& value, const char* wanted, const std::string& key, const char* why) {
     if (value != wanted)
-      throw Error(path + ".kind: 'oracle' needs " + path + "." + key + ": " + wanted + " (" + why + "), not '" +
-                  value + "'");
+      throw Error(path + ".kind: 'oracle' needs " + path + "." + key + ": " + wanted + " (" + why + "), not '" + value +
+                  "'");
   };
   require(o.gain.kind, "sc", "gain.kind", "the observable voxels not yet measured");
   require(o.gain.ray_casting.mode, "blocking", "gain.ray_casting.mode", "rays stop at the true surfaces");
@@ -87,7 +87,9 @@ const PlannerEntry kPlanners[] = {
 
 }  // namespace
 
-const GainEntry& gainEntry(const std::string& name, const std::string& path) { return core::findEntry(kGains, name, path); }
+const GainEntry& gainEntry(const std::string& name, const std::string& path) {
+  return core::findEntry(kGains, name, path);
+}
 const RayCastingModeEntry& rayCastingModeEntry(const std::string& name, const std::string& path) {
   return core::findEntry(kRayCastingModes, name, path);
 }
@@ -109,7 +111,8 @@ const char* plannerSection(const std::string& kind) {
 std::vector<PlannerSection> plannerSectionDefaults() {
   std::vector<PlannerSection> sections;
   for (const PlannerEntry& e : kPlanners) {
-    const bool listed = std::any_of(sections.begin(), sections.end(), [&](const auto& s) { return s.name == e.options; });
+    const bool listed =
+        std::any_of(sections.begin(), sections.end(), [&](const auto& s) { return s.name == e.options; });
     if (!listed) sections.push_back({e.options, e.defaults()});
   }
   return sections;

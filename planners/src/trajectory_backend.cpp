@@ -1,16 +1,20 @@
 #include "scx/planners/trajectory_backend.h"
 
-#include "scx/core/error.h"
 #include "ramp_backend.h"
+#include "scx/core/error.h"
 
 namespace scx::planners {
 
 const char* toString(Fallback fallback) {
   switch (fallback) {
-    case Fallback::None: return "none";
-    case Fallback::Solver: return "solver";
-    case Fallback::Collision: return "collision";
-    case Fallback::Limits: return "limits";
+    case Fallback::None:
+      return "none";
+    case Fallback::Solver:
+      return "solver";
+    case Fallback::Collision:
+      return "collision";
+    case Fallback::Limits:
+      return "limits";
   }
   return "none";
 }

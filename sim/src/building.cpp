@@ -22,7 +22,7 @@ void addWall(World& world, const Wall& wall, const std::string& context) {
   if (!along_x && std::abs(d.x()) > 1e-9) throw Error(context + ": walls must be axis-aligned");
   if (d.norm() < 1e-9) throw Error(context + ": wall has zero length");
   if (!(wall.thickness > 0) || !(wall.height > 0)) throw Error(context + ": thickness and height must be positive");
-  const int axis = along_x ? 0 : 1;   // the axis the wall runs along
+  const int axis = along_x ? 0 : 1;  // the axis the wall runs along
   const int across = 1 - axis;
   const double lo = std::min(wall.start[axis], wall.end[axis]);
   const double length = std::abs(d[axis]);
@@ -56,8 +56,7 @@ void addWall(World& world, const Wall& wall, const std::string& context) {
       throw Error(where + ": needs 0 <= bottom < top <= wall height");
     if (o.from < cursor - 1e-9) throw Error(where + ": overlaps the previous opening");
     box(cursor, o.from, centre - half, centre + half, 0.0, wall.height, label(core::SemanticClass::Wall));
-    if (o.bottom > 0)
-      box(o.from, o.to, centre - half, centre + half, 0.0, o.bottom, label(core::SemanticClass::Wall));
+    if (o.bottom > 0) box(o.from, o.to, centre - half, centre + half, 0.0, o.bottom, label(core::SemanticClass::Wall));
     if (o.top < wall.height)
       box(o.from, o.to, centre - half, centre + half, o.top, wall.height, label(core::SemanticClass::Wall));
     if (o.kind == Opening::Kind::Window)

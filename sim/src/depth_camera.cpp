@@ -55,8 +55,7 @@ RayScene::RayScene(const World& world) : impl_(std::make_unique<Impl>()) {
 
 RayScene::~RayScene() = default;
 
-bool RayScene::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
-                    Hit& hit) const {
+bool RayScene::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max, Hit& hit) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;

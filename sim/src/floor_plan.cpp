@@ -9,14 +9,14 @@
 namespace scx::sim::detail {
 namespace {
 
-constexpr double kDoorMargin = 0.15;      // [m] wall left on each side of a doorway
-constexpr double kCorridorWidth = 1.8;    // [m] corridor of offices and flats
+constexpr double kDoorMargin = 0.15;    // [m] wall left on each side of a doorway
+constexpr double kCorridorWidth = 1.8;  // [m] corridor of offices and flats
 constexpr int kPlanAttempts = 64;
 
 struct Segment {
-  int axis;          // runs along x (0) or y (1)
-  double coord;      // position across
-  double from, to;   // extent along
+  int axis;         // runs along x (0) or y (1)
+  double coord;     // position across
+  double from, to;  // extent along
   bool exterior;
 };
 
@@ -42,7 +42,7 @@ std::vector<Rect> partition(Rect root, int count, const GeneratorOptions& o, cor
     }
     if (pick < 0 || (!oversized && static_cast<int>(rects.size()) >= count)) break;
     const Rect r = rects[pick];
-    const bool split_x = r.width() >= r.depth();   // cut across the longer side
+    const bool split_x = r.width() >= r.depth();  // cut across the longer side
     const double length = split_x ? r.width() : r.depth();
     const double at = rng.uniform(o.min_room_side, length - o.min_room_side);
     Rect a = r, b = r;
@@ -123,8 +123,8 @@ bool tryPlan(const GeneratorOptions& o, core::Rng& rng, FloorPlan& plan) {
                                    {1, 0.0, 0.0, o.size.y(), true},
                                    {1, o.size.x(), 0.0, o.size.y(), true}};
   std::vector<Rect> rects;
-  const bool corridor = o.style != "apartment" && count >= 3 &&
-                        std::min(o.size.x(), o.size.y()) >= 2 * o.min_room_side + kCorridorWidth;
+  const bool corridor =
+      o.style != "apartment" && count >= 3 && std::min(o.size.x(), o.size.y()) >= 2 * o.min_room_side + kCorridorWidth;
   if (corridor) {
     // A corridor along the longer axis, rooms on both sides.
     const bool along_x = o.size.x() >= o.size.y();
@@ -167,7 +167,8 @@ bool tryPlan(const GeneratorOptions& o, core::Rng& rng, FloorPlan& plan) {
           c.to - c.from >= need)
         candidates.push_back(c);
     }
-  for (size_t i = candidates.size(); i > 1; --i) std::swap(candidates[i - 1], candidates[rng.uniformInt(0, static_cast<int>(i) - 1)]);
+  for (size_t i = candidates.size(); i > 1; --i)
+    std::swap(candidates[i - 1], candidates[rng.uniformInt(0, static_cast<int>(i) - 1)]);
   std::vector<int> parent(plan.rooms.size());
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<PlannedOpening> openings;
@@ -175,7 +176,8 @@ bool tryPlan(const GeneratorOptions& o, core::Rng& rng, FloorPlan& plan) {
     const int ra = findRoot(parent, c.a), rb = findRoot(parent, c.b);
     if (ra == rb && !rng.bernoulli(0.25)) continue;
     parent[ra] = rb;
-    const double centre = rng.uniform(c.from + kDoorMargin + 0.5 * o.door_width, c.to - kDoorMargin - 0.5 * o.door_width);
+    const double centre =
+        rng.uniform(c.from + kDoorMargin + 0.5 * o.door_width, c.to - kDoorMargin - 0.5 * o.door_width);
     Opening door{Opening::Kind::Doorway, centre - 0.5 * o.door_width, centre + 0.5 * o.door_width, 0.0,
                  std::min(o.door_height, plan.height - 0.1)};
     openings.push_back({{c.axis, c.coord, c.from, c.to, false}, door});

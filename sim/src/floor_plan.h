@@ -31,7 +31,7 @@ struct Door {
 };
 
 struct Room {
-  Rect rect;               // between wall centre lines
+  Rect rect;  // between wall centre lines
   RoomType type = RoomType::Living;
 };
 

@@ -11,9 +11,9 @@ namespace {
 
 using core::SemanticClass;
 
-constexpr double kWalkway = 0.7;        // [m] kept free between large pieces
-constexpr double kDoorKeepOut = 1.0;    // [m] free depth in front of a doorway
-constexpr double kWallGap = 0.03;       // [m] between furniture and the wall behind it
+constexpr double kWalkway = 0.7;      // [m] kept free between large pieces
+constexpr double kDoorKeepOut = 1.0;  // [m] free depth in front of a doorway
+constexpr double kWallGap = 0.03;     // [m] between furniture and the wall behind it
 constexpr int kTries = 40;
 
 uint8_t cls(SemanticClass c) { return static_cast<uint8_t>(c); }
@@ -89,7 +89,7 @@ void chair(PieceBuilder& b) {
 }
 
 struct Piece {
-  double width, depth;                     // footprint in the piece's frame
+  double width, depth;  // footprint in the piece's frame
   bool against_wall;
   std::function<void(PieceBuilder&, core::Rng&)> build;
 };
@@ -236,8 +236,8 @@ std::vector<Rect> furnish(const FloorPlan& plan, double density, core::Rng& rng,
     std::vector<Rect> keep_out;
     for (const Door& door : plan.doors) {
       const double r = 0.5 * 1.2;
-      keep_out.push_back(door.axis == 0 ? Rect{door.centre.x() - r, door.centre.y() - kDoorKeepOut,
-                                               door.centre.x() + r, door.centre.y() + kDoorKeepOut}
+      keep_out.push_back(door.axis == 0 ? Rect{door.centre.x() - r, door.centre.y() - kDoorKeepOut, door.centre.x() + r,
+                                               door.centre.y() + kDoorKeepOut}
                                         : Rect{door.centre.x() - kDoorKeepOut, door.centre.y() - r,
                                                door.centre.x() + kDoorKeepOut, door.centre.y() + r});
     }
@@ -256,10 +256,18 @@ std::vector<Rect> furnish(const FloorPlan& plan, double density, core::Rng& rng,
           if (along < piece.width + 0.1) continue;
           const double s = rng.uniform(0.05, along - piece.width - 0.05);
           switch (side) {
-            case 0: f = {{inner.x0 + s, inner.y0 + kWallGap}, {1, 0}, {0, 1}}; break;
-            case 1: f = {{inner.x1 - kWallGap, inner.y0 + s}, {0, 1}, {-1, 0}}; break;
-            case 2: f = {{inner.x1 - s, inner.y1 - kWallGap}, {-1, 0}, {0, -1}}; break;
-            default: f = {{inner.x0 + kWallGap, inner.y1 - s}, {0, -1}, {1, 0}}; break;
+            case 0:
+              f = {{inner.x0 + s, inner.y0 + kWallGap}, {1, 0}, {0, 1}};
+              break;
+            case 1:
+              f = {{inner.x1 - kWallGap, inner.y0 + s}, {0, 1}, {-1, 0}};
+              break;
+            case 2:
+              f = {{inner.x1 - s, inner.y1 - kWallGap}, {-1, 0}, {0, -1}};
+              break;
+            default:
+              f = {{inner.x0 + kWallGap, inner.y1 - s}, {0, -1}, {1, 0}};
+              break;
           }
         } else {
           const bool turned = rng.bernoulli(0.5);
@@ -270,13 +278,13 @@ std::vector<Rect> furnish(const FloorPlan& plan, double density, core::Rng& rng,
           f = turned ? Frame{o + Eigen::Vector2d(fw, 0), {0, 1}, {-1, 0}} : Frame{o, {1, 0}, {0, 1}};
         }
         const Eigen::Vector2d a = f.toWorld(0, 0), b = f.toWorld(piece.width, piece.depth);
-        const Rect foot{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()),
-                        std::max(a.y(), b.y())};
+        const Rect foot{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()), std::max(a.y(), b.y())};
         if (!inner.contains(foot)) continue;
         if (used_area + foot.area() > 0.4 * inner.area()) break;
         const bool blocked =
             std::any_of(keep_out.begin(), keep_out.end(), [&](const Rect& r) { return r.overlaps(foot); }) ||
-            std::any_of(in_room.begin(), in_room.end(), [&](const Rect& r) { return r.grown(kWalkway).overlaps(foot); });
+            std::any_of(in_room.begin(), in_room.end(),
+                        [&](const Rect& r) { return r.grown(kWalkway).overlaps(foot); });
         if (blocked) continue;
         PieceBuilder builder(f, world);
         piece.build(builder, rng);

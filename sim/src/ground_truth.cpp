@@ -31,8 +31,7 @@ core::VoxelIndex lastCellBelow(const Eigen::Vector3d& p, double v) {
 double upperFace(int i, double v) { return (i + 1) * v - kFaceTolerance * v; }
 
 template <class F>
-void forEachVoxel(const core::GroundTruthGrid& grid, const core::VoxelIndex& lo, const core::VoxelIndex& hi,
-                  F&& f) {
+void forEachVoxel(const core::GroundTruthGrid& grid, const core::VoxelIndex& lo, const core::VoxelIndex& hi, F&& f) {
   const core::VoxelIndex a = lo.cwiseMax(grid.origin());
   const core::VoxelIndex b = hi.cwiseMin(grid.origin() + grid.dims() - core::VoxelIndex::Ones());
   for (int z = a.z(); z <= b.z(); ++z)
@@ -41,8 +40,8 @@ void forEachVoxel(const core::GroundTruthGrid& grid, const core::VoxelIndex& lo,
 }
 
 // Separating-axis test of a triangle against an axis-aligned box (Akenine-Moller).
-bool triangleIntersectsBox(const Eigen::Vector3d& center, const Eigen::Vector3d& half,
-                           const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+bool triangleIntersectsBox(const Eigen::Vector3d& center, const Eigen::Vector3d& half, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d v0 = a - center, v1 = b - center, v2 = c - center;
   const Eigen::Vector3d edges[3] = {v1 - v0, v2 - v1, v0 - v2};
   auto separated = [&](const Eigen::Vector3d& axis) {

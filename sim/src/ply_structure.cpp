@@ -26,16 +26,18 @@ struct Element {
 };
 
 int typeSize(const std::string& type) {
-  static const std::pair<const char*, int> kTypes[] = {
-      {"char", 1},  {"uchar", 1},  {"int8", 1},  {"uint8", 1},  {"short", 2},   {"ushort", 2},   {"int16", 2},
-      {"uint16", 2}, {"int", 4},   {"uint", 4},  {"int32", 4},  {"uint32", 4},  {"float", 4},    {"float32", 4},
-      {"double", 8}, {"float64", 8}};
+  static const std::pair<const char*, int> kTypes[] = {{"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},
+                                                       {"short", 2}, {"ushort", 2},  {"int16", 2},  {"uint16", 2},
+                                                       {"int", 4},   {"uint", 4},    {"int32", 4},  {"uint32", 4},
+                                                       {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   for (const auto& [name, size] : kTypes)
     if (type == name) return size;
   return 0;
 }
 
-bool isIntegerType(const std::string& type) { return type != "float" && type != "float32" && type != "double" && type != "float64"; }
+bool isIntegerType(const std::string& type) {
+  return type != "float" && type != "float32" && type != "double" && type != "float64";
+}
 
 bool parseCount(const std::string& text, uint64_t& out) {
   if (text.empty() || text.size() > 19 || !std::all_of(text.begin(), text.end(), ::isdigit)) return false;
@@ -85,7 +87,8 @@ class Checker {
           if (p.count_size > 0) {
             uint64_t n = 0;
             const std::string t = token(e, i);
-            if (!parseCount(t, n)) fail("invalid list length '" + t.substr(0, 32) + "' in " + e.name + " " + std::to_string(i));
+            if (!parseCount(t, n))
+              fail("invalid list length '" + t.substr(0, 32) + "' in " + e.name + " " + std::to_string(i));
             listLength(n, e, i);
             for (uint64_t k = 0; k < n; ++k) number(token(e, i), true, e, i);
           } else {
@@ -93,7 +96,8 @@ class Checker {
           }
         }
         skipBlanks();
-        if (pos_ < bytes_.size() && bytes_[pos_] != '\n') fail("more values than declared in " + e.name + " " + std::to_string(i));
+        if (pos_ < bytes_.size() && bytes_[pos_] != '\n')
+          fail("more values than declared in " + e.name + " " + std::to_string(i));
         ++pos_;
       }
     }
@@ -103,7 +107,8 @@ class Checker {
 
  private:
   void skip(uint64_t n, const Element& e, uint64_t i) {
-    if (n > bytes_.size() - pos_) fail("truncated: " + e.name + " " + std::to_string(i) + " of " + std::to_string(e.count));
+    if (n > bytes_.size() - pos_)
+      fail("truncated: " + e.name + " " + std::to_string(i) + " of " + std::to_string(e.count));
     pos_ += n;
   }
 
@@ -144,8 +149,10 @@ class Checker {
 
   void number(const std::string& t, bool integer, const Element& e, uint64_t i) const {
     char* end = nullptr;
-    if (integer) std::strtoll(t.c_str(), &end, 10);
-    else std::strtod(t.c_str(), &end);
+    if (integer)
+      std::strtoll(t.c_str(), &end, 10);
+    else
+      std::strtod(t.c_str(), &end);
     if (end == t.c_str() || end != t.c_str() + t.size())  // a NUL inside the value ends strtod early
       fail("malformed value '" + t.substr(0, 32) + "' in " + e.name + " " + std::to_string(i));
   }
@@ -175,7 +182,8 @@ void checkPlyStructure(const std::vector<uint8_t>& bytes, const std::string& pat
     } else if (key == "element") {
       Element e;
       std::string n;
-      if (!(in >> e.name >> n) || !parseCount(n, e.count)) c.fail("invalid element line '" + lines[l].substr(0, 64) + "'");
+      if (!(in >> e.name >> n) || !parseCount(n, e.count))
+        c.fail("invalid element line '" + lines[l].substr(0, 64) + "'");
       const bool vertex = e.name == "vertex";
       requireWithinLimit(e.count, vertex ? limits.max_points : limits.max_faces, vertex ? "max_points" : "max_faces",
                          path, e.name + " elements");
@@ -203,8 +211,10 @@ void checkPlyStructure(const std::vector<uint8_t>& bytes, const std::string& pat
     }
   }
   if (format.empty()) c.fail("PLY header has no format line");
-  if (format == "ascii") c.asciiBody(elements);
-  else c.binaryBody(elements, format == "binary_big_endian");
+  if (format == "ascii")
+    c.asciiBody(elements);
+  else
+    c.binaryBody(elements, format == "binary_big_endian");
 }
 
 }  // namespace scx::sim::detail

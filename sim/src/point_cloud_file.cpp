@@ -190,8 +190,9 @@ std::vector<Eigen::Vector3d> parsePcd(const std::vector<uint8_t>& bytes, const s
     for (size_t p = 0; p < points; ++p) {
       for (size_t k = 0; k < values; ++k) {
         std::string token;
-        if (!(body >> token)) throw Error(path + ": truncated ASCII data (" + std::to_string(p) + " of " +
-                                          std::to_string(points) + " points)");
+        if (!(body >> token))
+          throw Error(path + ": truncated ASCII data (" + std::to_string(p) + " of " + std::to_string(points) +
+                      " points)");
         char* end = nullptr;
         row[k] = float32[k] ? std::strtof(token.c_str(), &end) : std::strtod(token.c_str(), &end);
         if (end == token.c_str() || *end != '\0')
@@ -220,7 +221,8 @@ std::vector<Eigen::Vector3d> parsePcd(const std::vector<uint8_t>& bytes, const s
     std::memcpy(&unpacked, &bytes[h.body + 4], 4);
     if (body_bytes - 8 < packed) throw Error(path + ": truncated compressed data");
     if (body_bytes - 8 > packed) throw trailing(body_bytes - 8 - packed);
-    if (unpacked % stride != 0 || unpacked / stride != points) throw Error(path + ": compressed size does not match POINTS and fields");
+    if (unpacked % stride != 0 || unpacked / stride != points)
+      throw Error(path + ": compressed size does not match POINTS and fields");
     requireWithinLimit(unpacked, limits.max_file_bytes, "max_file_bytes", path, "bytes of decompressed data");
     const auto raw = lzfDecompress(&bytes[h.body + 8], packed, unpacked, path);
     // Decompressed data is stored field by field: each field's values for all points in turn.

@@ -30,7 +30,8 @@ std::vector<uint8_t> topDownLabels(const core::GroundTruthGrid& grid) {
       uint8_t& label = labels[static_cast<size_t>(y) * d.x() + x];
       for (int z = std::min(d.z(), slice_top) - 1; z >= 0; --z) {
         const uint8_t l = grid.label(grid.origin() + core::VoxelIndex(x, y, z));
-        if (l == floor || (l != 0 && l != ceiling && z < slice_bottom)) label = floor;
+        if (l == floor || (l != 0 && l != ceiling && z < slice_bottom))
+          label = floor;
         else if (l != 0 && l != ceiling) {
           label = l;
           break;

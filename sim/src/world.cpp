@@ -21,8 +21,7 @@ void appendBox(TriangleSoup& soup, const Eigen::Vector3d& lo, const Eigen::Vecto
                                static_cast<float>((i & 2) ? hi.y() : lo.y()),
                                static_cast<float>((i & 4) ? hi.z() : lo.z()));
   // Corner i has bits (x, y, z); each face as two triangles, wound counter-clockwise seen from outside.
-  static const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
-                                  {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  static const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
   for (const auto& f : faces) {
     soup.triangles.emplace_back(base + f[0], base + f[2], base + f[1]);
     soup.triangles.emplace_back(base + f[0], base + f[3], base + f[2]);
@@ -129,12 +128,14 @@ void writeWorldPly(const TriangleSoup& soup, const std::string& path) {
       if (added) vertices.emplace_back(soup.triangles[t][k], soup.labels[t]);
       corners[3 * t + k] = it->second;
     }
-  const std::string header = "ply\nformat binary_little_endian 1.0\ncomment scx world, colours by class\n"
-                             "element vertex " + std::to_string(vertices.size()) +
-                             "\nproperty float x\nproperty float y\nproperty float z\n"
-                             "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-                             "element face " + std::to_string(soup.triangles.size()) +
-                             "\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\ncomment scx world, colours by class\n"
+      "element vertex " +
+      std::to_string(vertices.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "element face " +
+      std::to_string(soup.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   constexpr size_t kVertexBytes = 3 * 4 + 3;
   constexpr size_t kFaceBytes = 1 + 3 * 4;
   std::vector<uint8_t> out(header.size() + vertices.size() * kVertexBytes + soup.triangles.size() * kFaceBytes);

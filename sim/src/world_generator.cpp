@@ -15,8 +15,7 @@ constexpr double kSlabThickness = 0.1;   // [m] floor and ceiling slabs
 constexpr double kStartClearance = 0.6;  // [m] from walls and furniture footprints
 constexpr double kStartHeight = 1.2;     // [m]
 
-Eigen::Vector3d chooseStart(const detail::FloorPlan& plan, const std::vector<detail::Rect>& furniture,
-                            core::Rng& rng) {
+Eigen::Vector3d chooseStart(const detail::FloorPlan& plan, const std::vector<detail::Rect>& furniture, core::Rng& rng) {
   const double margin = 0.5 * plan.wall_thickness + kStartClearance;
   // Rooms in order of size, so the MAV starts in a large room when one has space.
   std::vector<detail::Rect> rooms;
@@ -64,8 +63,8 @@ void GeneratorOptions::applyPreset(const std::string& name, const std::string& p
 void GeneratorOptions::check(const std::string& path) const {
   using core::require;
   require(max_room_side >= min_room_side, path + ".min_room_side", "needs 1.5 <= min_room_side <= max_room_side");
-  require(size.x() >= min_room_side && size.y() >= min_room_side && size.x() <= 60 && size.y() <= 60,
-          path + ".size", "each side must be in [min_room_side, 60] m");
+  require(size.x() >= min_room_side && size.y() >= min_room_side && size.x() <= 60 && size.y() <= 60, path + ".size",
+          "each side must be in [min_room_side, 60] m");
   require(min_rooms >= 1 && max_rooms >= min_rooms && max_rooms <= 64, path + ".min_rooms",
           "needs 1 <= min_rooms <= max_rooms <= 64, got min_rooms " + std::to_string(min_rooms) + " and max_rooms " +
               std::to_string(max_rooms));

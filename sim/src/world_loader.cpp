@@ -63,11 +63,11 @@ TriangleMesh loadMesh(const std::string& path, double scale, const Eigen::Vector
   // Assimp reads the checked bytes, not the file again; validating its data structure first turns
   // out-of-range face indices into an error instead of a crash in the later steps.
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFileFromMemory(
-      bytes.data(), bytes.size(),
-      aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-          aiProcess_PreTransformVertices,
-      kind == WorldFileKind::Ply ? "ply" : "obj");
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                  aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                      aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices,
+                                  kind == WorldFileKind::Ply ? "ply" : "obj");
   if (!scene) throw Error(path + ": cannot read mesh: " + importer.GetErrorString());
   TriangleMesh mesh;
   mesh.label = label;
@@ -149,8 +149,9 @@ void requireStartInside(const World& world, const std::string& key) {
 
 Opening openingOf(const world_file::Opening& e, double s) {
   Opening o;
-  o.kind = e.kind == "doorway" ? Opening::Kind::Doorway : e.kind == "window" ? Opening::Kind::Window
-                                                                             : Opening::Kind::ClosedDoor;
+  o.kind = e.kind == "doorway"  ? Opening::Kind::Doorway
+           : e.kind == "window" ? Opening::Kind::Window
+                                : Opening::Kind::ClosedDoor;
   const bool window = o.kind == Opening::Kind::Window;
   o.from = *e.from * s;
   o.to = *e.to * s;
@@ -220,7 +221,8 @@ World loadYamlWorld(const std::string& path, const WorldLimits& limits) {
   for (size_t i = 0; i < file.boxes.size(); ++i) {
     const world_file::Box& b = file.boxes[i];
     const Box box{*b.min * s, *b.max * s, classOf(b.class_name)};
-    if (!(box.max.array() > box.min.array()).all()) throw Error(core::elementPath("boxes", i) + ": max must exceed min");
+    if (!(box.max.array() > box.min.array()).all())
+      throw Error(core::elementPath("boxes", i) + ": max must exceed min");
     world.boxes.push_back(box);
   }
   for (const auto& c : file.cylinders) {
@@ -279,8 +281,10 @@ World loadWorldFile(const std::string& path, const WorldLimits& limits) {
   World world;
   world.limits = limits;
   const auto objects = static_cast<uint8_t>(core::SemanticClass::Objects);
-  if (kind == WorldFileKind::Pcd) world.clouds.push_back(loadCloud(path, 1.0, std::nullopt, 0.1, objects, limits));
-  else world.meshes.push_back(loadMesh(path, 1.0, Eigen::Vector3d::Zero(), objects, limits));
+  if (kind == WorldFileKind::Pcd)
+    world.clouds.push_back(loadCloud(path, 1.0, std::nullopt, 0.1, objects, limits));
+  else
+    world.meshes.push_back(loadMesh(path, 1.0, Eigen::Vector3d::Zero(), objects, limits));
   world.name = std::filesystem::path(path).stem().string();
   world.start = automaticStart(world);
   return world;
@@ -297,7 +301,8 @@ void WorldOptions::check(const std::string& path) const {
 
 World loadWorld(const WorldOptions& options) {
   options.validate("world");
-  World world = options.file.empty() ? generateWorld(options.generator) : loadWorldFile(core::findDataFile(options.file), options.limits);
+  World world = options.file.empty() ? generateWorld(options.generator)
+                                     : loadWorldFile(core::findDataFile(options.file), options.limits);
   world.limits = options.limits;
   if (options.bounds) {
     const Eigen::AlignedBox3d geometry = world.bounds();

@@ -82,8 +82,9 @@ TEST(Config, DuplicateKeysAreRefusedWithFileLineAndPath) {
   // yaml-cpp kept both: the mission used the first seed and summary.json recorded the second.
   EXPECT_EQ(errorOf([] { scx::core::parseYaml("seed: 0\nworld: {}\nseed: 5\n", "s.yaml"); }),
             "s.yaml:3: seed: duplicate key");
-  EXPECT_EQ(errorOf([] { scx::core::parseYaml("map:\n  measured:\n    voxel_size: 0.1\n    voxel_size: 0.2\n", "s.yaml"); }),
-            "s.yaml:4: map.measured.voxel_size: duplicate key");
+  EXPECT_EQ(
+      errorOf([] { scx::core::parseYaml("map:\n  measured:\n    voxel_size: 0.1\n    voxel_size: 0.2\n", "s.yaml"); }),
+      "s.yaml:4: map.measured.voxel_size: duplicate key");
   EXPECT_EQ(errorOf([] { scx::core::parseYaml("rooms:\n  - {min: 1, min: 2}\n", "w.yaml"); }),
             "w.yaml:2: rooms[0].min: duplicate key");
   EXPECT_EQ(errorOf([] { scx::core::parseYaml("{[1]: 2}", "w.yaml"); }), "w.yaml:1: a key must be a plain scalar");

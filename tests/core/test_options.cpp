@@ -41,9 +41,12 @@ struct Toy : scx::core::Options<Toy> {
   }
   template <class V>
   void fields(V& v) {
-    v.preset("preset", preset, presets(), [this](const std::string& name, const std::string&) {
-      if (name == "big") radius = 2.0;
-    }, "sets radius");
+    v.preset(
+        "preset", preset, presets(),
+        [this](const std::string& name, const std::string&) {
+          if (name == "big") radius = 2.0;
+        },
+        "sets radius");
     v.choice("mode", mode, modes(), "the mode");
     v.number("radius", radius, Range::closed(0.5, 2.0).by(0.25), "m", "the radius");
     v.flag("loud", loud, "speaks");

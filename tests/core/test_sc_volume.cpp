@@ -56,8 +56,9 @@ TEST(ScVolume, PointsMinPutsTheMinimumCornerAtTheReturnsMinimum) {
     o.origin(none.T_W_C);
     FAIL();
   } catch (const scx::Error& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "predictor.volume.placement: 'points_min' places the volume from the depth image, which is not at hand here");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "predictor.volume.placement: 'points_min' places the volume from the depth image, which is not at hand here");
   }
   o.placement = "centre";
   EXPECT_THROW(o.validate("predictor.volume"), scx::Error);

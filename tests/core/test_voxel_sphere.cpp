@@ -30,8 +30,7 @@ TEST(VoxelSphere, VisitsExactlyTheVoxelsWhoseCentresLieWithinTheRadius) {
 
 TEST(VoxelSphere, StopsAtTheFirstVoxelThatFails) {
   size_t visited = 0;
-  EXPECT_FALSE(scx::core::everyVoxelInSphere({0, 0, 0}, 0.3, 0.1, [&](const VoxelIndex&, double) {
-    return ++visited < 3;
-  }));
+  EXPECT_FALSE(
+      scx::core::everyVoxelInSphere({0, 0, 0}, 0.3, 0.1, [&](const VoxelIndex&, double) { return ++visited < 3; }));
   EXPECT_EQ(visited, 3u);
 }

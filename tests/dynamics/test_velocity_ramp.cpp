@@ -50,12 +50,12 @@ TEST(RampProfile, FromAMovingStart) {
     double distance, v0, duration;
   };
   const Case cases[] = {
-      {2.0, 1.0, 1.5 + 1.0},                      // cruise 1.5 m at v_max, brake 0.5 m in 1 s
-      {2.0, 0.5, 0.5 + 1.125 + 1.0},              // speed up 0.375 m in 0.5 s, cruise 1.125 m, brake 0.5 m
+      {2.0, 1.0, 1.5 + 1.0},          // cruise 1.5 m at v_max, brake 0.5 m in 1 s
+      {2.0, 0.5, 0.5 + 1.125 + 1.0},  // speed up 0.375 m in 0.5 s, cruise 1.125 m, brake 0.5 m
       {0.5, 0.5, (std::sqrt(0.625) - 0.5) + std::sqrt(0.625)},  // triangle: peak sqrt(a d + v0^2 / 2)
-      {1.0, -1.0, 1.0 + 0.5 + 2.0},               // brake 1 s (0.5 m away), then 1.5 m from rest
-      {0.2, 1.0, 1.0 + 2.0 * std::sqrt(0.3)},     // cannot stop: brake (0.5 m), come back 0.3 m
-      {1.0, 2.0, 2.0 + 2.0 * 1.0},                // above v_max: brake from 2 m/s (2 m), back 1 m
+      {1.0, -1.0, 1.0 + 0.5 + 2.0},                             // brake 1 s (0.5 m away), then 1.5 m from rest
+      {0.2, 1.0, 1.0 + 2.0 * std::sqrt(0.3)},                   // cannot stop: brake (0.5 m), come back 0.3 m
+      {1.0, 2.0, 2.0 + 2.0 * 1.0},                              // above v_max: brake from 2 m/s (2 m), back 1 m
   };
   for (const Case& c : cases) {
     const RampProfile profile(c.distance, c.v0, 1.0, 1.0);
@@ -144,7 +144,7 @@ TEST(VelocityRamp, TheRestOfATrajectoryStartsAtItsSampleAndKeepsTheLaterSamples)
   for (const auto& p : t.samples()) later += p.time > mid;
   EXPECT_EQ(rest.samples().size(), later + 1);
   EXPECT_EQ(t.after(t.startTime() - 1.0).samples().size(), t.samples().size() + 1);  // at rest before the start
-  const Trajectory end = t.after(t.endTime() + 1.0);  // the end point, at rest
+  const Trajectory end = t.after(t.endTime() + 1.0);                                 // the end point, at rest
   ASSERT_EQ(end.samples().size(), 1u);
   EXPECT_TRUE(end.samples().front().position.isApprox(path[1].position));
   EXPECT_TRUE(Trajectory().after(0.0).empty());

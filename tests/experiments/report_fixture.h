@@ -38,7 +38,9 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
   const std::string run_dir = dir + "/runs/" + run.id;
   core::makeDirectories(run_dir);
   experiments::writeMetricsCsv(samples, run_dir + "/metrics.csv");
-  nlohmann::json summary = {{"seed", 0}, {"budget_s", run.budget_s}, {"collisions", run.collisions},
+  nlohmann::json summary = {{"seed", 0},
+                            {"budget_s", run.budget_s},
+                            {"collisions", run.collisions},
                             {"scx", {{"version", "0.4.0"}, {"commit", run.commit}}}};
   if (!run.flight.is_null()) summary["flight"] = run.flight;
   if (run.plan_s >= 0) summary.update({{"sim_time_s", run.budget_s}, {"stage_wall_time_s", {{"plan", run.plan_s}}}});

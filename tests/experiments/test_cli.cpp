@@ -51,8 +51,9 @@ std::string writeFile(const std::string& name, const std::string& text) {
   return path;
 }
 
-const char* kRoomWorld = "units: m\nrooms:\n  - {min: [-0.1, -0.1], max: [4.1, 3.1], height: 2.5, wall_thickness: 0.2}\n"
-                         "start: [2, 1.5, 1.2]\n";
+const char* kRoomWorld =
+    "units: m\nrooms:\n  - {min: [-0.1, -0.1], max: [4.1, 3.1], height: 2.5, wall_thickness: 0.2}\n"
+    "start: [2, 1.5, 1.2]\n";
 
 }  // namespace
 
@@ -90,8 +91,9 @@ TEST(Cli, WorldWritesMeshGroundTruthAndFloorPlan) {
 
 TEST(Cli, RenderWritesDepthInMillimetres) {
   const std::string world = scx::test::tempPath("cli_room.yaml");
-  scx::core::writeTextAtomic(world, "units: m\nrooms:\n  - {min: [-0.1, -0.1], max: [4.1, 3.1], height: 2.5, "
-                                    "wall_thickness: 0.2}\nstart: [2, 1.5, 1.2]\n");
+  scx::core::writeTextAtomic(world,
+                             "units: m\nrooms:\n  - {min: [-0.1, -0.1], max: [4.1, 3.1], height: 2.5, "
+                             "wall_thickness: 0.2}\nstart: [2, 1.5, 1.2]\n");
   const std::string out = scx::test::tempPath("cli_render");
   ASSERT_EQ(run({"render", "--world", world, "--pose", "3,1.5,1.25,0", "--out", out}), 0);
   const auto depth = scx::core::readPngGray16(out + "/depth.png");
@@ -132,7 +134,8 @@ TEST(Cli, EvalScJsonLeadsWithSscnetsInRoomProtocol) {
   EXPECT_EQ(j["frames"], 2);
   for (const char* count : {"tp", "fp", "fn"}) {
     EXPECT_LE(j[count].get<long>(), j["all_labelled"][count].get<long>()) << count;
-    EXPECT_LE(j["outside_frustum"][count].get<long>(), j["all_labelled"]["outside_frustum"][count].get<long>()) << count;
+    EXPECT_LE(j["outside_frustum"][count].get<long>(), j["all_labelled"]["outside_frustum"][count].get<long>())
+        << count;
   }
   EXPECT_GT(j["all_labelled"]["tp"].get<long>() + j["all_labelled"]["fn"].get<long>(), 0);
 }
@@ -140,7 +143,8 @@ TEST(Cli, EvalScJsonLeadsWithSscnetsInRoomProtocol) {
 TEST(Cli, WorldConfigTakesAScenarioOrAWorldFileByContent) {
   const std::string out = scx::test::tempPath("cli_world_kinds");
   const std::string world = writeFile("kinds_room.yaml", kRoomWorld);
-  const std::string cloud = writeFile("kinds_cloud.pcd", "# .PCD v0.7\nFIELDS x y z\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n");
+  const std::string cloud =
+      writeFile("kinds_cloud.pcd", "# .PCD v0.7\nFIELDS x y z\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n");
   const std::string scenario =
       writeFile("kinds_scenario.yaml", "world: {file: " + world + "}\nmap: {measured: {voxel_size: 0.1}}\n");
   for (const std::string& config : {world, cloud, scenario}) {
@@ -159,7 +163,8 @@ TEST(Cli, WorldConfigTakesAScenarioOrAWorldFileByContent) {
 TEST(Cli, WorldRefusesEveryUnknownKeyWithItsPath) {
   const std::string out = scx::test::tempPath("cli_world_keys");
   expectRefusal({"world", "--seed", "1", "--set", "foo=1", "--out", out}, "foo: unknown key");
-  expectRefusal({"world", "--set", "map.measured.voxel_sise=0.1", "--out", out}, "map.measured.voxel_sise: unknown key");
+  expectRefusal({"world", "--set", "map.measured.voxel_sise=0.1", "--out", out},
+                "map.measured.voxel_sise: unknown key");
   const std::string bogus = writeFile("bogus.yaml", "world: {seed: 1}\nbogus_section: {a: 1}\n");
   expectRefusal({"world", "--config", bogus, "--out", out}, "bogus_section: unknown key");
   const std::string foo = writeFile("foo.yaml", "foo: 1\n");
@@ -189,7 +194,8 @@ TEST(Cli, NegativeSeedsAreRefused) {
   const auto [code, err] = runCaptured({"world", "--seed", "-1", "--out", out});
   EXPECT_EQ(code, 2) << err;
   EXPECT_EQ(err.find("18446744073709551615"), std::string::npos) << err;
-  expectRefusal({"render", "--world", "seed:-1", "--out", out}, "world.seed: expected a non-negative integer, got '-1'");
+  expectRefusal({"render", "--world", "seed:-1", "--out", out},
+                "world.seed: expected a non-negative integer, got '-1'");
   EXPECT_EQ(runCaptured({"render", "--world", "seed:1", "--noise-seed", "-1", "--out", out}).first, 2);
 }
 
@@ -200,10 +206,12 @@ TEST(Cli, DuplicateKeysInAConfigAreRefused) {
 }
 
 TEST(Cli, UnknownSubcommandAndCameraSizeAreNamed) {
-  expectRefusal({"wrold"}, "unknown subcommand 'wrold'; expected one of world, render, explore, sweep, report, "
-                           "dataset, train, eval-sc, calibrate, view, plan, config");
+  expectRefusal({"wrold"},
+                "unknown subcommand 'wrold'; expected one of world, render, explore, sweep, report, "
+                "dataset, train, eval-sc, calibrate, view, plan, config");
   const std::string out = scx::test::tempPath("cli_camera");
-  expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out}, "camera.height: must be in [1, 8192] px, got 0");
+  expectRefusal({"render", "--world", "seed:0", "--height", "0", "--out", out},
+                "camera.height: must be in [1, 8192] px, got 0");
 }
 
 TEST(Cli, HostileWorldFilesGiveOneLineAndExitTwo) {
@@ -220,7 +228,8 @@ TEST(Cli, HostileWorldFilesGiveOneLineAndExitTwo) {
   const auto [code, err] = runCaptured({"world", "--config", room, "--set", "world.start=100,100,1", "--out", out});
   EXPECT_EQ(code, 2);
   EXPECT_EQ(err.rfind("scx: error: world.start: (100.000000, 100.000000, 1.000000) lies outside the world's bounds", 0),
-            0u) << err;
+            0u)
+      << err;
 }
 
 // Ctrl-C in a mission: the flight ends, the outputs are written with "completed": false, no
@@ -230,8 +239,9 @@ TEST(Cli, SigintEndsAMissionCleanlyAndUnfinished) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string world = writeFile("sigint_room.yaml", kRoomWorld);
-  const std::string config = writeFile("sigint_scenario.yaml", "world: {file: " + world + "}\npredictor: {kind: oracle}\n"
-                                       "mission: {budget_s: 900, eval_period: 1}\n");
+  const std::string config = writeFile("sigint_scenario.yaml", "world: {file: " + world +
+                                                                   "}\npredictor: {kind: oracle}\n"
+                                                                   "mission: {budget_s: 900, eval_period: 1}\n");
   const std::string out = dir + "/run", log = dir + "/stderr.txt";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);

@@ -28,12 +28,19 @@ TEST(Metrics, HandMadeMapHasKnownAnswers) {
   // 4 predicted occupied (wrong); 5 unknown; 6 predicted occupied (right).
   auto query = [](const core::VoxelIndex& v) {
     switch (v.x()) {
-      case 0: case 1: return maps::MapAnswer{VoxelState::Free, Source::Measured, 0.f};
-      case 2: return maps::MapAnswer{VoxelState::Occupied, Source::Measured, 1.f};
-      case 3: return maps::MapAnswer{VoxelState::Free, Source::Predicted, 0.2f};
-      case 4: return maps::MapAnswer{VoxelState::Occupied, Source::Predicted, 0.8f};
-      case 6: return maps::MapAnswer{VoxelState::Occupied, Source::Predicted, 0.9f};
-      default: return maps::MapAnswer{};
+      case 0:
+      case 1:
+        return maps::MapAnswer{VoxelState::Free, Source::Measured, 0.f};
+      case 2:
+        return maps::MapAnswer{VoxelState::Occupied, Source::Measured, 1.f};
+      case 3:
+        return maps::MapAnswer{VoxelState::Free, Source::Predicted, 0.2f};
+      case 4:
+        return maps::MapAnswer{VoxelState::Occupied, Source::Predicted, 0.8f};
+      case 6:
+        return maps::MapAnswer{VoxelState::Occupied, Source::Predicted, 0.9f};
+      default:
+        return maps::MapAnswer{};
     }
   };
   // The sensor observed 0..2, which a view layered on the measured layer answers as measured.
@@ -44,10 +51,10 @@ TEST(Metrics, HandMadeMapHasKnownAnswers) {
   EXPECT_DOUBLE_EQ(s.all.C, 4.0 / 7);
   EXPECT_DOUBLE_EQ(s.all.M, 3.0 / 7);
   EXPECT_DOUBLE_EQ(s.all.P, 4.0 / 6);
-  EXPECT_DOUBLE_EQ(s.all.P_f, 3.0 / 3);   // map free: 0, 1, 3 - all truly free
-  EXPECT_DOUBLE_EQ(s.all.P_o, 1.0 / 3);   // map occupied: 2, 4, 6 - only 6 truly occupied
-  EXPECT_DOUBLE_EQ(s.all.R_f, 3.0 / 5);   // truly free and known: 0..4
-  EXPECT_DOUBLE_EQ(s.all.R_o, 1.0 / 1);   // truly occupied and known: 6
+  EXPECT_DOUBLE_EQ(s.all.P_f, 3.0 / 3);  // map free: 0, 1, 3 - all truly free
+  EXPECT_DOUBLE_EQ(s.all.P_o, 1.0 / 3);  // map occupied: 2, 4, 6 - only 6 truly occupied
+  EXPECT_DOUBLE_EQ(s.all.R_f, 3.0 / 5);  // truly free and known: 0..4
+  EXPECT_DOUBLE_EQ(s.all.R_o, 1.0 / 1);  // truly occupied and known: 6
   // Unobserved by the sensor: 3, 4, 5, 6.
   EXPECT_DOUBLE_EQ(s.unobserved.E, 3.0 / 4);
   EXPECT_DOUBLE_EQ(s.unobserved.C, 2.0 / 4);
@@ -62,7 +69,8 @@ TEST(Metrics, MeasuredVolumeIsWhatTheSensorObservedWhateverTheView) {
   const auto predicted_only = [](const core::VoxelIndex& v) {
     return maps::MapAnswer{v.x() < 6 ? VoxelState::Free : VoxelState::Occupied, Source::Predicted, 0.5f};
   };
-  const auto s = experiments::evaluateMap(g, predicted_only, [](const core::VoxelIndex& v) { return v.x() <= 3; }, 0);
+  const auto s = experiments::evaluateMap(
+      g, predicted_only, [](const core::VoxelIndex& v) { return v.x() <= 3; }, 0);
   EXPECT_DOUBLE_EQ(s.all.M, 4.0 / 7);
   EXPECT_DOUBLE_EQ(s.all.C, 7.0 / 7);
   EXPECT_DOUBLE_EQ(s.unobserved.E, 3.0 / 3);  // 4, 5, 6
@@ -71,7 +79,8 @@ TEST(Metrics, MeasuredVolumeIsWhatTheSensorObservedWhateverTheView) {
 
 TEST(Metrics, EmptyMapHasNaNPrecision) {
   const auto s = experiments::evaluateMap(
-      lineWorld(), [](const core::VoxelIndex&) { return maps::MapAnswer{}; }, [](const core::VoxelIndex&) { return false; }, 0);
+      lineWorld(), [](const core::VoxelIndex&) { return maps::MapAnswer{}; },
+      [](const core::VoxelIndex&) { return false; }, 0);
   EXPECT_DOUBLE_EQ(s.all.E, 0.0);
   EXPECT_TRUE(std::isnan(s.all.P));
   EXPECT_TRUE(std::isnan(s.all.R_o));

@@ -160,7 +160,8 @@ map: {measured: {kind: tsdf}, view: {kind: measured}}
 predictor: {kind: oracle}
 planner: {gain: {kind: exp}, collision: {mode: conservative}}
 mission: {budget_s: 30, predict_rate: 0}
-)", {"seed=" + std::to_string(seed)}));
+)",
+                             {"seed=" + std::to_string(seed)}));
     const auto r = mission.run();
     EXPECT_FALSE(r.collision_time.has_value()) << "seed " << seed << " collided at " << r.collision_time.value_or(0);
     EXPECT_GT(r.metrics.back().all.M, 0.05) << "seed " << seed;
@@ -175,13 +176,15 @@ TEST(Mission, BadScenariosAreRefusedByPath) {
             "predictor.volume.voxel_size: is map.measured.voxel_size now (the SC volume lies on the map's grid)");
   EXPECT_EQ(scenario("map: {measured: {voxel_size: 0.1}}").predictor.volume.voxel_size, 0.1);
   EXPECT_NE(error("mission: {budget_s: -5}").find("mission.budget_s"), std::string::npos);
-  EXPECT_NE(error("map: {view: {kind: scfusion}}").find("map.measured.kind 'tsdf' does not keep (one that does: octomap)"),
-            std::string::npos);
+  EXPECT_NE(
+      error("map: {view: {kind: scfusion}}").find("map.measured.kind 'tsdf' does not keep (one that does: octomap)"),
+      std::string::npos);
   // Conservative planning on the SC layer alone would never leave the clearing radius.
   EXPECT_EQ(error("map: {view: {kind: sc_layer}}\nplanner: {collision: {mode: conservative}}"),
             "planner.collision.mode: 'conservative' traverses measured free space only, and map.view.kind 'sc_layer' "
             "answers no voxel as measured; plan optimistically on it");
-  EXPECT_EQ(scenario("map: {view: {kind: sc_layer}}\nplanner: {collision: {mode: optimistic}}").map.view.kind, "sc_layer");
+  EXPECT_EQ(scenario("map: {view: {kind: sc_layer}}\nplanner: {collision: {mode: optimistic}}").map.view.kind,
+            "sc_layer");
   // Found by fuzz_scenario: a planner section that is a scalar escaped as yaml-cpp's BadSubscript.
   EXPECT_EQ(error("planner: ramp}").find("planner: expected a mapping"), 0u);
 }
@@ -190,8 +193,8 @@ TEST(Mission, ThePlannersSensorModelIsTheCamerasUnlessSmaller) {
   // Defaults: range, vertical FoV and the window of the horizontal FoV from `camera`.
   const Scenario wide = scenario("camera: {width: 160, height: 120, hfov_deg: 120, max_range: 4}");
   EXPECT_DOUBLE_EQ(wide.planner.gain.ray_casting.range, 4.0);
-  EXPECT_NEAR(wide.planner.gain.ray_casting.vertical_fov_deg, 2.0 * std::atan(std::tan(M_PI / 3.0) * 0.75) * 180.0 / M_PI,
-              1e-9);
+  EXPECT_NEAR(wide.planner.gain.ray_casting.vertical_fov_deg,
+              2.0 * std::atan(std::tan(M_PI / 3.0) * 0.75) * 180.0 / M_PI, 1e-9);
   EXPECT_EQ(wide.planner.gain.yaw_window, 4);  // 120 deg of 30-deg sections
   EXPECT_EQ(scenario("{}").planner.gain.yaw_window, 3);
   // Smaller is allowed; larger is refused naming both keys.
@@ -298,8 +301,8 @@ TEST(Mission, PlannerViewOfSavedMapsIsTheRunsView) {
 
 TEST(Mission, RecordedRunReplaysToIdenticalMetrics) {
   // The room with scene completion by the oracle, recorded, then flown again from the recording.
-  const std::vector<std::string> with_sc = {"mission.budget_s=10", "mission.predict_rate=1", "map.view.kind=hierarchical",
-                                            "planner.gain.kind=sc"};
+  const std::vector<std::string> with_sc = {"mission.budget_s=10", "mission.predict_rate=1",
+                                            "map.view.kind=hierarchical", "planner.gain.kind=sc"};
   const std::string record = test::tempPath("room.rec");
   Mission recorded(scenario(kRoomScenario, with_sc), record);
   const auto r = recorded.run();
@@ -318,8 +321,8 @@ TEST(Mission, RecordedRunReplaysToIdenticalMetrics) {
 TEST(Mission, ReplayFollowsTheRecordedFramesAndReproducesTheRun) {
   // mission.replay takes the recorded poses instead of the planner's: the same map setup then gives
   // the recorded metrics bit for bit, whatever the planner section says.
-  const std::vector<std::string> with_sc = {"mission.budget_s=10", "mission.predict_rate=1", "map.view.kind=hierarchical",
-                                            "planner.gain.kind=sc"};
+  const std::vector<std::string> with_sc = {"mission.budget_s=10", "mission.predict_rate=1",
+                                            "map.view.kind=hierarchical", "planner.gain.kind=sc"};
   const std::string record = test::tempPath("followed.rec");
   const auto r = Mission(scenario(kRoomScenario, with_sc), record).run();
 
@@ -361,10 +364,12 @@ TEST(Mission, ReplayRefusesARecordingOfAnotherSetup) {
   // A recording whose run never ran (only its header was written) is refused, not replayed.
   const std::string empty = test::tempPath("empty.rec");
   { Mission never_run(scenario(kRoomScenario), empty); }
-  EXPECT_NE(test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=" + empty})); }).find("holds no frames"),
-            std::string::npos);
-  EXPECT_NE(test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=/nonexistent.rec"})); })
-                .find("/nonexistent.rec"),
+  EXPECT_NE(
+      test::errorOf([&] { Mission m(scenario(kRoomScenario, {"mission.replay=" + empty})); }).find("holds no frames"),
+      std::string::npos);
+  EXPECT_NE(test::errorOf([&] {
+              Mission m(scenario(kRoomScenario, {"mission.replay=/nonexistent.rec"}));
+            }).find("/nonexistent.rec"),
             std::string::npos);
 }
 
@@ -421,9 +426,9 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
     const double t = r.motions[m].time;
     if (t >= before.endTime()) continue;  // the last motion was flown to its end: no switch
     ++switches;
-    const std::string what = fmt::format("switch at {} to a {} motion by {} (fallback {})", t,
-                                         planners::toString(r.motions[m].kind), r.motions[m].trajectory_backend,
-                                         planners::toString(r.motions[m].fallback));
+    const std::string what =
+        fmt::format("switch at {} to a {} motion by {} (fallback {})", t, planners::toString(r.motions[m].kind),
+                    r.motions[m].trajectory_backend, planners::toString(r.motions[m].fallback));
     EXPECT_TRUE(samples.front().position.isApprox(before.sample(t).position, 1e-9)) << what;
     // The last sample of the old trajectory before t and the first of the new one after it.
     const auto& old_samples = before.samples();
@@ -437,8 +442,9 @@ mission: {budget_s: 40, predict_rate: 0, eval_period: 10}
   EXPECT_GT(refined, 3) << "the ceres back-end flew";
 }
 
-INSTANTIATE_TEST_SUITE_P(Mission, FlyingAhead,
-                         ::testing::Values(FlightCase{"TreeThroughEveryNode", {"planner.execution.shortcut=false"}},
-                                           FlightCase{"TreeShortcut", {"planner.execution.shortcut=true"}},
-                                           FlightCase{"Frontier", {"planner.kind=frontier", "planner.execution.replan_period=1.5"}}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Mission, FlyingAhead,
+    ::testing::Values(FlightCase{"TreeThroughEveryNode", {"planner.execution.shortcut=false"}},
+                      FlightCase{"TreeShortcut", {"planner.execution.shortcut=true"}},
+                      FlightCase{"Frontier", {"planner.kind=frontier", "planner.execution.replan_period=1.5"}}),
+    [](const auto& info) { return std::string(info.param.name); });

@@ -17,8 +17,10 @@ using scx::experiments::Scenario;
 void leafKeys(const YAML::Node& node, const std::string& prefix, std::multiset<std::string>& out) {
   for (const auto& kv : node) {
     const std::string key = prefix + kv.first.Scalar();
-    if (kv.second.IsMap()) leafKeys(kv.second, key + ".", out);
-    else out.insert(key);
+    if (kv.second.IsMap())
+      leafKeys(kv.second, key + ".", out);
+    else
+      out.insert(key);
   }
 }
 

@@ -23,7 +23,8 @@ nlohmann::json readJson(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-const std::vector<std::string> kSmallWorld{"--set", "world.generator.size=6,5", "--set", "world.generator.max_rooms=2",
+const std::vector<std::string> kSmallWorld{"--set", "world.generator.size=6,5",
+                                           "--set", "world.generator.max_rooms=2",
                                            "--set", "world.generator.min_rooms=2"};
 const char* kConfig = "experiments/configs/frontier_tsdf.yaml";
 
@@ -31,8 +32,9 @@ const char* kConfig = "experiments/configs/frontier_tsdf.yaml";
 const std::string& recordedRun() {
   static const std::string dir = [] {
     const std::string out = scx::test::tempPath("plan_run");
-    std::vector<std::string> args{"explore", "--config", kConfig, "--set", "mission.budget_s=8", "--record",
-                                  out + "/recording.screc", "--out", out, "--force"};
+    std::vector<std::string> args{
+        "explore", "--config", kConfig,  "--set", "mission.budget_s=8", "--record", out + "/recording.screc",
+        "--out",   out,        "--force"};
     args.insert(args.end(), kSmallWorld.begin(), kSmallWorld.end());
     EXPECT_EQ(runCliWith(args), 0);
     return out;
@@ -84,8 +86,9 @@ TEST(Plan, OnTheMapsARunSavedFromWhereItEnded) {
 
 TEST(Plan, OnARecordingAtATimeWithAnotherKind) {
   const std::string out = scx::test::tempPath("plan_replay");
-  std::vector<std::string> args{"plan", "--config", kConfig, "--replay", recordedRun() + "/recording.screc", "--at",
-                                "4", "--set", "planner.kind=nbv", "--out", out};
+  std::vector<std::string> args{"plan", "--config", kConfig, "--replay",         recordedRun() + "/recording.screc",
+                                "--at", "4",        "--set", "planner.kind=nbv", "--out",
+                                out};
   args.insert(args.end(), kSmallWorld.begin(), kSmallWorld.end());
   ASSERT_EQ(runCliWith(args), 0);
   const nlohmann::json plan = readJson(out + "/plan.json");

@@ -84,11 +84,13 @@ TEST(ReportStats, RunsAtOtherTimesAreInterpolatedAndNoted) {
             std::string::npos);
   // A run with a shorter budget cuts the group's curves at its end.
   EXPECT_EQ(meanCurve(r.runsOf("sc/short"), VoxelSet::All, &MapMetrics::C).time, (std::vector<double>{0, 60, 120}));
-  EXPECT_NE(commonTimesNote("sc/short", r.runsOf("sc/short")).find("its curves end at 120 s, where run sc__short__w0__seed1 ends"),
+  EXPECT_NE(commonTimesNote("sc/short", r.runsOf("sc/short"))
+                .find("its curves end at 120 s, where run sc__short__w0__seed1 ends"),
             std::string::npos);
   EXPECT_EQ(commonTimesNote("sc/base", {r.runsOf("sc/base")[0]}), "");
-  EXPECT_NE(test::errorOf([&] { valueAt(*r.runsOf("sc/short")[1], VoxelSet::All, &MapMetrics::C, 150); })
-                .find("run sc__short__w0__seed1: t = 150 s is outside its evaluations (0 to 120 s)"),
+  EXPECT_NE(test::errorOf([&] {
+              valueAt(*r.runsOf("sc/short")[1], VoxelSet::All, &MapMetrics::C, 150);
+            }).find("run sc__short__w0__seed1: t = 150 s is outside its evaluations (0 to 120 s)"),
             std::string::npos);
 }
 
@@ -104,12 +106,14 @@ TEST(ReportStats, ARunThatStopsShortOfItsBudgetIsLeftOutAndNoted) {
 
 TEST(ReportTables, PlanningWithStarsBoldBoundAndSpeedUps) {
   const SweepResults r = fixture("report_planning");
-  const ReportSpec spec = specOf(std::string(kLabels) +
-                                 "tables: [{kind: planning, baseline: a3d/base, bound: oracle/base}]");
+  const ReportSpec spec =
+      specOf(std::string(kLabels) + "tables: [{kind: planning, baseline: a3d/base, bound: oracle/base}]");
   const std::string md = tableMarkdown(r, spec, spec.tables[0]);
   EXPECT_EQ(row(md, "SC-Explorer"),
-            "| SC-Explorer | **2.5** ± 0.7 | **1.5** ± 0.7 | **2.5** ± 0.7 | **1.5** ± 0.7 | **54.2** ± 5.9 | **54.2** ± 5.9 |");
-  EXPECT_EQ(row(md, "Active3D"), "| Active3D | -\\* | 2.5\\* ± 0.7 | -\\* | 2.5\\* ± 0.7 | 30.8 ± 10.6 | 30.8 ± 10.6 |");
+            "| SC-Explorer | **2.5** ± 0.7 | **1.5** ± 0.7 | **2.5** ± 0.7 | **1.5** ± 0.7 | **54.2** ± 5.9 | **54.2** "
+            "± 5.9 |");
+  EXPECT_EQ(row(md, "Active3D"),
+            "| Active3D | -\\* | 2.5\\* ± 0.7 | -\\* | 2.5\\* ± 0.7 | 30.8 ± 10.6 | 30.8 ± 10.6 |");
   EXPECT_EQ(row(md, "Oracle"), "| Oracle | _1.0_ | _1.0_ | _1.0_ | _1.0_ | _80.0_ | _80.0_ |");
   // Speed-ups T_a3d / T - 1 with a3d's unreached runs at the budget: 180 / 150 - 1, 150 / 90 - 1.
   const std::string speed_ups = secondTable(md);
@@ -120,7 +124,8 @@ TEST(ReportTables, PlanningWithStarsBoldBoundAndSpeedUps) {
 
 TEST(ReportTables, MapTypesOnUnobservedVoxels) {
   const SweepResults r = fixture("report_map_types");
-  const ReportSpec spec = specOf(std::string(kLabels) + "tables: [{kind: map_types, set: unobserved, rows: [sc/base]}]");
+  const ReportSpec spec =
+      specOf(std::string(kLabels) + "tables: [{kind: map_types, set: unobserved, rows: [sc/base]}]");
   const std::string md = tableMarkdown(r, spec, spec.tables[0]);
   EXPECT_NE(md.find("| | F_E [%] | E_E [%] | F_P [%] | E_P [%] | F_C [%] | E_C [%] |"), std::string::npos);
   EXPECT_EQ(row(md, "SC-Explorer"),
@@ -148,8 +153,8 @@ TEST(ReportTables, GainsColumnGroupsAndAblationDeltas) {
 }
 
 TEST(ReportTables, FlightSpeedsStallsPlanningTrackingAndFallbacksPerGroup) {
-  const auto flight = [](double exploring, double to_m80, int stalls, double speed, double length, double mean, double max,
-                         double trajectories, int limits) {
+  const auto flight = [](double exploring, double to_m80, int stalls, double speed, double length, double mean,
+                         double max, double trajectories, int limits) {
     const auto unless_negative = [](double v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
     return nlohmann::json{{"path_length_m", length},
                           {"mean_speed_mps", speed},
@@ -164,7 +169,7 @@ TEST(ReportTables, FlightSpeedsStallsPlanningTrackingAndFallbacksPerGroup) {
   runs[0].flight = flight(0.9, 130, 0, 0.8, 144, 0.01, 0.05, 20, 0);
   runs[1].flight = flight(0.7, 100, 2, 0.6, 108, 0.03, 0.07, 10, 2);
   runs[2].flight = flight(-1, -1, 1, 0.5, 90, 0.02, 0.04, 50, 0);  // never reached M = 80 %
-  runs[0].plan_s = 1.8;  // 10 ms per simulated second of the 180-s budget
+  runs[0].plan_s = 1.8;                                            // 10 ms per simulated second of the 180-s budget
   runs[1].plan_s = 3.6;
   const std::string dir = test::tempPath("report_flight");
   test::writeFixtureSweep(dir, runs);
@@ -177,11 +182,13 @@ TEST(ReportTables, FlightSpeedsStallsPlanningTrackingAndFallbacksPerGroup) {
             std::string::npos)
       << md;
   // Fallbacks per run: collision 1/20 and 1/10 (5 and 10 %), limits 0 and 2/10 (0 and 20 %).
-  EXPECT_EQ(row(md, "SC-Explorer"),
-            "| SC-Explorer | **0.80** ± 0.14 | **115.0** ± 21.2 | **1.0** ± 1.4 | **0.70** ± 0.14 | 126.0 ± 25.5 | "
-            "15.0 ± 7.1 | **15.0** ± 7.1 | **2.0** ± 1.4 | 6.0 ± 1.4 | **0.0** ± 0.0 | 7.5 ± 3.5 | 10.0 ± 14.1 | 0/2 |");
+  EXPECT_EQ(
+      row(md, "SC-Explorer"),
+      "| SC-Explorer | **0.80** ± 0.14 | **115.0** ± 21.2 | **1.0** ± 1.4 | **0.70** ± 0.14 | 126.0 ± 25.5 | "
+      "15.0 ± 7.1 | **15.0** ± 7.1 | **2.0** ± 1.4 | 6.0 ± 1.4 | **0.0** ± 0.0 | 7.5 ± 3.5 | 10.0 ± 14.1 | 0/2 |");
   EXPECT_EQ(row(md, "Active3D (1 of 2 runs without flight data)"),
-            "| Active3D (1 of 2 runs without flight data) | n/a | n/a | **1.0** | 0.50 | 90.0 | 50.0 | n/a | **2.0** | **4.0** | "
+            "| Active3D (1 of 2 runs without flight data) | n/a | n/a | **1.0** | 0.50 | 90.0 | 50.0 | n/a | **2.0** | "
+            "**4.0** | "
             "**0.0** | **2.0** | **0.0** | 1/2 |");
 }
 
@@ -198,7 +205,8 @@ TEST(ReportMarkdown, LinksToItsOwnFilesGoThroughTheFolderItIsReadFrom) {
                            "see [the paper](https://x.org/a.pdf), [up](../README.md), [notes](#notes)",
                            "paper_scale"),
             "![full_C.png](paper_scale/full_C.png)\nAs files: [table1.csv](paper_scale/table1.csv), "
-            "[table1.tex](paper_scale/table1.tex).\nsee [the paper](https://x.org/a.pdf), [up](../README.md), [notes](#notes)");
+            "[table1.tex](paper_scale/table1.tex).\nsee [the paper](https://x.org/a.pdf), [up](../README.md), "
+            "[notes](#notes)");
 }
 
 TEST(ReportSpec, OrderLabelsAndTheRoundTripThroughSweepJson) {
@@ -225,7 +233,9 @@ figures:
   }
   const SweepResults r = fixture("report_order");
   EXPECT_EQ(spec.ordered(r.groups), (std::vector<std::string>{"oracle/base", "sc/base", "a3d/base"}));
-  EXPECT_EQ(test::errorOf([&] { checkReportGroups(spec, {"sc/base", "sc/base", "a3d/base", "oracle/base"}); }),
+  EXPECT_EQ(test::errorOf([&] {
+              checkReportGroups(spec, {"sc/base", "sc/base", "a3d/base", "oracle/base"});
+            }),
             "report.tables[0].rows: no runs of group 'sc/tau10' (groups: sc/base, a3d/base, oracle/base)");
 }
 
@@ -245,19 +255,20 @@ figures:
   const std::vector<std::string> groups{"sc/base", "a3d/base"};
   std::vector<std::string> notes;
   const ReportSpec kept = withoutMissingGroups(spec, groups, notes);
-  EXPECT_EQ(notes, (std::vector<std::string>{
-                       "report.tables[0].bound left out: no finished runs of group 'oracle/base'",
-                       "report.tables[0]: the row of 'sc/tau10' left out: no finished runs of group 'sc/tau10'",
-                       "report.tables[1]: the row of 'SC' left out: no finished runs of group 'oracle/base'",
-                       "report.tables[1] left out: none of its rows has finished runs",
-                       "report.tables[2] left out: no finished runs of group 'oracle/base'",
-                       "report.figures[0]: the curve of 'sc/tau10' (dashed 'sc/base') left out: no finished runs of "
-                       "group 'sc/tau10'",
-                       "report.figures[0]: the curve of 'a3d/base' (dashed 'oracle/base') left out: no finished runs of "
-                       "group 'oracle/base'",
-                       "report.figures[1].x: 'sc/tau10' left out: no finished runs of group 'sc/tau10'",
-                       "report.figures[2].x: 'oracle/base' left out: no finished runs of group 'oracle/base'",
-                       "report.figures[2] left out: none of its curves has finished runs"}));
+  EXPECT_EQ(notes,
+            (std::vector<std::string>{
+                "report.tables[0].bound left out: no finished runs of group 'oracle/base'",
+                "report.tables[0]: the row of 'sc/tau10' left out: no finished runs of group 'sc/tau10'",
+                "report.tables[1]: the row of 'SC' left out: no finished runs of group 'oracle/base'",
+                "report.tables[1] left out: none of its rows has finished runs",
+                "report.tables[2] left out: no finished runs of group 'oracle/base'",
+                "report.figures[0]: the curve of 'sc/tau10' (dashed 'sc/base') left out: no finished runs of "
+                "group 'sc/tau10'",
+                "report.figures[0]: the curve of 'a3d/base' (dashed 'oracle/base') left out: no finished runs of "
+                "group 'oracle/base'",
+                "report.figures[1].x: 'sc/tau10' left out: no finished runs of group 'sc/tau10'",
+                "report.figures[2].x: 'oracle/base' left out: no finished runs of group 'oracle/base'",
+                "report.figures[2] left out: none of its curves has finished runs"}));
   EXPECT_EQ(kept.order, (std::vector<std::string>{"sc/base"}));
   ASSERT_EQ(kept.tables.size(), 2u);
   EXPECT_EQ(kept.tables[0].baseline, "a3d/base");
@@ -274,8 +285,9 @@ figures:
 
 TEST(ReportSpec, MistakesAreNamedByTheirPath) {
   auto error = [](const std::string& yaml) { return test::errorOf([&] { specOf(yaml); }); };
-  EXPECT_EQ(error("tables: [{kind: planing}]"),
-            "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation, flight");
+  EXPECT_EQ(
+      error("tables: [{kind: planing}]"),
+      "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation, flight");
   EXPECT_EQ(error("tables: [{kind: planning, rows: [sc_base]}]"),
             "report.tables[0].rows[0]: 'sc_base' is not a group; expected <scenario>/<variant>");
   EXPECT_EQ(error("tables: [{kind: ablation}]"), "report.tables[0].reference: required (a group <scenario>/<variant>)");
@@ -284,7 +296,8 @@ TEST(ReportSpec, MistakesAreNamedByTheirPath) {
             "report.tables[0].rows[0].groups: 1 groups for 2 columns");
   EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [Q]}]"),
             "report.figures[0].metrics[0]: unknown metric 'Q'; expected one of E, C, M, P, P_f, P_o, R_f, R_o");
-  EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C], times: [60]}]"), "report.figures[0].times: unknown key");
+  EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C], times: [60]}]"),
+            "report.figures[0].times: unknown key");
   EXPECT_EQ(error("figures: [{kind: curves, name: 'a b', metrics: [C]}]"),
             "report.figures[0].name: required, letters, digits, '_' and '-' only (it names the PNG files)");
   EXPECT_EQ(error("figures: [{kind: curves, name: c, metrics: [C], groups: [a/b], dashed: [a/c, a/d]}]"),
@@ -310,11 +323,13 @@ TEST(ReportInputs, MissingAndMalformedFilesAreNamed) {
   const std::string run = dir + "/runs/sc__base__w0__seed1";
   // A run without its completion marker is not finished, whatever else its folder holds.
   std::filesystem::remove(run + "/complete.json");
-  EXPECT_NE(test::errorOf([&] { loadSweepResults(dir, false); }).find(run + "/complete.json: missing"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { loadSweepResults(dir, false); }).find(run + "/complete.json: missing"),
+            std::string::npos);
   const SweepResults skipped = loadSweepResults(dir, true);
   EXPECT_EQ(skipped.runs.size(), 4u);
   EXPECT_EQ(skipped.notes,
-            (std::vector<std::string>{"run sc__base__w0__seed1 left out: it is not finished (not run yet, stopped or failed)"}));
+            (std::vector<std::string>{
+                "run sc__base__w0__seed1 left out: it is not finished (not run yet, stopped or failed)"}));
   experiments::markRunFinished(run, {});
 
   core::writeTextAtomic(run + "/summary.json", "{\"budget_s\": 180,");
@@ -353,8 +368,9 @@ TEST(ReportInputs, AReportSectionThatNamesAbsentGroupsNamesSweepJson) {
   const std::string dir = test::tempPath("report_absent");
   test::writeFixtureSweep(dir, test::fixtureRuns(),
                           nlohmann::json::parse(R"({"tables": [{"kind": "planning", "baseline": "x/y"}]})"));
-  EXPECT_EQ(test::errorOf([&] { writeReport(dir, dir + "/report", {}); }),
-            dir + "/sweep.json: report.tables[0].baseline: no runs of group 'x/y' (groups: sc/base, a3d/base, oracle/base)");
+  EXPECT_EQ(
+      test::errorOf([&] { writeReport(dir, dir + "/report", {}); }),
+      dir + "/sweep.json: report.tables[0].baseline: no runs of group 'x/y' (groups: sc/base, a3d/base, oracle/base)");
   // Skipping missing runs, the table is written without the speed-ups, and the note says why.
   ReportOptions skip;
   skip.skip_missing = true;

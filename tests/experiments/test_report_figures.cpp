@@ -46,8 +46,8 @@ TEST(ReportFigures, EveryKindIsDrawnAndLinkedFromReportMd) {
                           "scx sweep --config fixture.yaml --out " + dir);
   const std::string out = dir + "/report";
   const auto outcome = experiments::writeReport(dir, out, {false, "scx report --in in --out out"});
-  const std::vector<std::string> pngs = {"full_C.png", "full_M.png", "ig_M.png", "fusion_coverage_C.png",
-                                         "confidence_t60s.png", "confidence_t150s.png"};
+  const std::vector<std::string> pngs = {
+      "full_C.png", "full_M.png", "ig_M.png", "fusion_coverage_C.png", "confidence_t60s.png", "confidence_t150s.png"};
   ASSERT_EQ(outcome.figures.size(), pngs.size());
   const std::string md = core::readText(out + "/report.md");
   for (size_t i = 0; i < pngs.size(); ++i) {
@@ -55,11 +55,14 @@ TEST(ReportFigures, EveryKindIsDrawnAndLinkedFromReportMd) {
     EXPECT_GT(std::filesystem::file_size(out + "/" + pngs[i]), 1000u) << pngs[i];
     EXPECT_NE(md.find("![" + pngs[i] + "](" + pngs[i] + ")"), std::string::npos) << pngs[i];
   }
-  for (const char* text : {"# Fixture study", "- sweep file: `fixture.yaml`", "- sweep: `scx sweep --config fixture.yaml", "- report: `scx report --in in",
-                           "- worlds: w0, w1", "- seeds: 0, 1", "As tab:full.", "As fig:full.", "| SC-Explorer | **2.5**",
-                           "over the runs of each curve, pooled over worlds and seeds: SC-Explorer 2, Active3D 2, Oracle 1. Time in minutes",
-                           "over the runs of each curve, pooled over worlds and seeds: SC-Explorer 2, Oracle 1.",
-                           "over the runs of each point, pooled over worlds and seeds: Active3D 2, SC-Explorer 2, Oracle 1."})
+  for (const char* text :
+       {"# Fixture study", "- sweep file: `fixture.yaml`", "- sweep: `scx sweep --config fixture.yaml",
+        "- report: `scx report --in in", "- worlds: w0, w1", "- seeds: 0, 1", "As tab:full.", "As fig:full.",
+        "| SC-Explorer | **2.5**",
+        "over the runs of each curve, pooled over worlds and seeds: SC-Explorer 2, Active3D 2, Oracle 1. Time in "
+        "minutes",
+        "over the runs of each curve, pooled over worlds and seeds: SC-Explorer 2, Oracle 1.",
+        "over the runs of each point, pooled over worlds and seeds: Active3D 2, SC-Explorer 2, Oracle 1."})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   // The oracle pairs with SC-Explorer: same colour, dashed; E of the coverage figure dotted on y2.
   const std::string ig = core::readText(out + "/ig_M.gp");
@@ -79,8 +82,10 @@ TEST(ReportFigures, EveryKindIsDrawnAndLinkedFromReportMd) {
     data >> px >> pmean >> pstd;
     EXPECT_NEAR(px, x, 1e-9);
     EXPECT_NEAR(pmean, mean, 1e-9);
-    if (std::isnan(std)) EXPECT_EQ(pstd, "NaN");
-    else EXPECT_NEAR(std::stod(pstd), std, 1e-6);
+    if (std::isnan(std))
+      EXPECT_EQ(pstd, "NaN");
+    else
+      EXPECT_NEAR(std::stod(pstd), std, 1e-6);
   }
 }
 
@@ -92,9 +97,10 @@ figures: [{kind: at_times, name: late, metrics: [C], times: [60, 600], x: {sc/ba
   const auto outcome = experiments::writeReport(dir, dir + "/report", {});
   ASSERT_EQ(outcome.figures.size(), 1u);
   EXPECT_NE(outcome.figures[0].find("late_t60s.png"), std::string::npos);
-  EXPECT_NE(std::find(outcome.notes.begin(), outcome.notes.end(),
-                      "report.figures[0].times: no figure at t = 600 s, beyond run sc__base__w0__seed0 (evaluated to 180 s)"),
-            outcome.notes.end());
+  EXPECT_NE(
+      std::find(outcome.notes.begin(), outcome.notes.end(),
+                "report.figures[0].times: no figure at t = 600 s, beyond run sc__base__w0__seed0 (evaluated to 180 s)"),
+      outcome.notes.end());
   EXPECT_NE(core::readText(outcome.markdown).find("no figure at t = 600 s"), std::string::npos);
 }
 

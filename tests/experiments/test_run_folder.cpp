@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "run_cli.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
 #include "scx/experiments/run_folder.h"
-#include "run_cli.h"
 #include "test_util.h"
 
 using namespace scx;
@@ -66,8 +66,9 @@ TEST(RunFolder, MotionRecordsAreMotionsCsvOrAnOlderRunsNbvCsv) {
 
 TEST(RunFolder, UnwritableFolderIsFoundBeforeFlying) {
   // /proc/self exists and takes no new file, also for root.
-  EXPECT_NE(test::errorOf([] { prepareRunFolder("/proc/self", true); }).find("/proc/self: the output folder is not writable"),
-            std::string::npos);
+  EXPECT_NE(
+      test::errorOf([] { prepareRunFolder("/proc/self", true); }).find("/proc/self: the output folder is not writable"),
+      std::string::npos);
 }
 
 TEST(RunFolder, MarkerRecordsTheSettings) {
@@ -100,7 +101,8 @@ TEST(RunFolder, ExploreWritesOnlyItsOwnFilesMarkerLastAndSurvivesAQuoteInThePath
     EXPECT_TRUE(own.count(name)) << name << " is not in runFileNames(): --force would leave it";
     EXPECT_LE(std::filesystem::last_write_time(out + "/" + name), marker_time) << name << " written after the marker";
   }
-  for (const char* f : {"metrics.csv", "summary.json", "coverage.png", "quality.png"}) EXPECT_TRUE(own.count(f) && namesIn(out).count(f)) << f;
+  for (const char* f : {"metrics.csv", "summary.json", "coverage.png", "quality.png"})
+    EXPECT_TRUE(own.count(f) && namesIn(out).count(f)) << f;
   // Again onto the same folder: refused (exit 2) without --force, rewritten with it.
   EXPECT_EQ(runCliWith({"explore", "--config", config, "--out", out}), 2);
   core::writeTextAtomic(out + "/explore.log", "a sweep's log");

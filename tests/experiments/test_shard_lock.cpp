@@ -37,8 +37,9 @@ TEST(ShardLock, OneHolderPerShardShardsOfOneSplitSideBySide) {
     const ShardLock a(dir, 0, 2);
     const ShardLock b(dir, 1, 2);  // the other shard of the same split
     const std::string again = test::errorOf([&] { ShardLock c(dir, 0, 2); });
-    EXPECT_NE(again.find("cannot take shard 0/2: shard 0/2 held by " + hostName() + " pid " + std::to_string(::getpid())),
-              std::string::npos)
+    EXPECT_NE(
+        again.find("cannot take shard 0/2: shard 0/2 held by " + hostName() + " pid " + std::to_string(::getpid())),
+        std::string::npos)
         << again;
     // Another split of the same runs would overlap the held shards.
     EXPECT_NE(test::errorOf([&] { ShardLock d(dir, 0, 3); }).find("splits the sweep differently than --shard 0/3"),
@@ -54,13 +55,13 @@ TEST(ShardLock, OneHolderPerShardShardsOfOneSplitSideBySide) {
 TEST(ShardLock, LockOfAKilledHolderIsTakenOver) {
   const std::string dir = test::tempPath("lock_stale");
   core::makeDirectories(dir + "/locks");
-  core::writeTextAtomic(dir + "/locks/shard-0-of-1.lock",
-                        "{\"host\": \"" + hostName() + "\", \"pid\": " + std::to_string(deadPid()) +
-                            ", \"start_time\": 1, \"slurm_job\": \"\"}");
+  core::writeTextAtomic(dir + "/locks/shard-0-of-1.lock", "{\"host\": \"" + hostName() +
+                                                              "\", \"pid\": " + std::to_string(deadPid()) +
+                                                              ", \"start_time\": 1, \"slurm_job\": \"\"}");
   // Our own pid with another start time: a reused pid, not the holder.
-  core::writeTextAtomic(dir + "/locks/shard-0-of-2.lock",
-                        "{\"host\": \"" + hostName() + "\", \"pid\": " + std::to_string(::getpid()) +
-                            ", \"start_time\": 1, \"slurm_job\": \"\"}");
+  core::writeTextAtomic(dir + "/locks/shard-0-of-2.lock", "{\"host\": \"" + hostName() +
+                                                              "\", \"pid\": " + std::to_string(::getpid()) +
+                                                              ", \"start_time\": 1, \"slurm_job\": \"\"}");
   for (const auto& h : shardLocks(dir)) EXPECT_FALSE(h.live) << h.file;
   const ShardLock lock(dir, 0, 1);
   const auto locks = shardLocks(dir);

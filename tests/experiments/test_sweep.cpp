@@ -3,8 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -168,8 +168,10 @@ report: {title: tiny}
   const std::string runs = dir + "/out/runs/";
   EXPECT_TRUE(std::filesystem::exists(experiments::recordingPath(dir + "/out", spec.runs[0].id)));
   // The measured variant is the recorded run's own setup: identical metrics; both fly its trajectory.
-  EXPECT_EQ(core::readText(runs + spec.runs[1].id + "/metrics.csv"), core::readText(runs + spec.runs[0].id + "/metrics.csv"));
-  EXPECT_NE(core::readText(runs + spec.runs[2].id + "/metrics.csv"), core::readText(runs + spec.runs[0].id + "/metrics.csv"));
+  EXPECT_EQ(core::readText(runs + spec.runs[1].id + "/metrics.csv"),
+            core::readText(runs + spec.runs[0].id + "/metrics.csv"));
+  EXPECT_NE(core::readText(runs + spec.runs[2].id + "/metrics.csv"),
+            core::readText(runs + spec.runs[0].id + "/metrics.csv"));
   const auto manifest = nlohmann::json::parse(core::readText(dir + "/out/sweep.json"));
   EXPECT_EQ(manifest["name"], "refuse");
   EXPECT_EQ(manifest["report"]["title"], "tiny");
@@ -181,8 +183,9 @@ TEST(Sweep, DuplicateRunIdsAreRefused) {
   const std::string dir = test::tempPath("sweep_duplicate");
   writeSweep(dir);
   core::writeTextAtomic(dir + "/dup.yaml", "scenarios: [room.yaml]\nseeds: [0, 1, 0]\n");
-  EXPECT_NE(test::errorOf([&] { experiments::loadSweep(dir + "/dup.yaml"); })
-                .find("run room__base__default__seed0 appears twice"),
+  EXPECT_NE(test::errorOf([&] {
+              experiments::loadSweep(dir + "/dup.yaml");
+            }).find("run room__base__default__seed0 appears twice"),
             std::string::npos);
 }
 
@@ -216,11 +219,14 @@ TEST(Sweep, ChangedSettingsAreRefusedSubsetsAreNot) {
   options.extra_overrides = {"mission.budget_s=2", "mission.eval_period=1"};
   const std::string error = test::errorOf([&] { experiments::runSweep(spec, options, dir + "/out"); });
   EXPECT_NE(error.find(dir + "/out: its finished runs were made with other settings: "), std::string::npos) << error;
-  EXPECT_NE(error.find("mission.budget_s=2 (was 3) (1 run(s), e.g. room__base__default__seed0)"), std::string::npos) << error;
+  EXPECT_NE(error.find("mission.budget_s=2 (was 3) (1 run(s), e.g. room__base__default__seed0)"), std::string::npos)
+      << error;
   EXPECT_NE(error.find("mission.eval_period=1 (was not set)"), std::string::npos) << error;
   EXPECT_EQ(core::readText(dir + "/out/sweep.json"), manifest);  // refused before anything is written
   options.extra_overrides = {};
-  EXPECT_NE(test::errorOf([&] { experiments::runSweep(spec, options, dir + "/out"); }).find("mission.budget_s not set (was 3)"),
+  EXPECT_NE(test::errorOf([&] {
+              experiments::runSweep(spec, options, dir + "/out");
+            }).find("mission.budget_s not set (was 3)"),
             std::string::npos);
   // The same settings over another selection, or one shard of it, resume.
   options.extra_overrides = {"mission.budget_s=3"};
@@ -257,7 +263,8 @@ TEST(Sweep, StatusCountsFinishedFailedRunningAndMissing) {
   }
   // Its holder gone, it is missing: a killed run is rerun, never counted.
   EXPECT_EQ(experiments::readSweepStatus(dir + "/out").runs[1].state, experiments::RunState::Missing);
-  EXPECT_NE(test::errorOf([&] { experiments::readSweepStatus(dir); }).find(dir + "/sweep.json: missing"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { experiments::readSweepStatus(dir); }).find(dir + "/sweep.json: missing"),
+            std::string::npos);
 }
 
 TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
@@ -271,7 +278,8 @@ TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
   const pid_t sweep = experiments::startChild(
       {SCX_BINARY, "sweep", "--config", dir + "/long.yaml", "--out", dir + "/out"}, {dir + "/sweep.log", false});
   const std::string log = dir + "/out/runs/room__base__default__seed0/explore.log";
-  for (int i = 0; i < kWaitSteps && !std::filesystem::exists(log); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < kWaitSteps && !std::filesystem::exists(log); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(std::filesystem::exists(log));
   // The mission's pid: the sweep's child.
   auto statOf = [](const std::string& pid) {
@@ -293,8 +301,8 @@ TEST(Sweep, OneSweepPerFolderAndMissionsDieWithTheSweep) {
   // A second sweep onto the same folder meanwhile is refused: it would run the same runs.
   SweepOptions options;
   options.scx_binary = SCX_BINARY;
-  const std::string second = test::errorOf(
-      [&] { experiments::runSweep(experiments::loadSweep(dir + "/long.yaml"), options, dir + "/out"); });
+  const std::string second =
+      test::errorOf([&] { experiments::runSweep(experiments::loadSweep(dir + "/long.yaml"), options, dir + "/out"); });
   EXPECT_NE(second.find("cannot take shard 0/1: shard 0/1 held by"), std::string::npos) << second;
   EXPECT_NE(second.find("pid " + std::to_string(sweep)), std::string::npos) << second;
   ::kill(sweep, SIGKILL);
@@ -335,10 +343,12 @@ TEST(Sweep, SlurmScriptRunsEachShardWithAbsolutePathsAndSubmitsOnlyWhatIsLeft) {
   // With shard 0's run finished, only shard 2 is left.
   options.shard_count = 3;
   ASSERT_EQ(experiments::runSweep(spec, options, dir + "/out").succeeded, 1u);
-  EXPECT_EQ(experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {}).tasks, (std::vector<int>{2}));
+  EXPECT_EQ(experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {}).tasks,
+            (std::vector<int>{2}));
   slurm.time = "ten minutes";
-  EXPECT_NE(test::errorOf([&] { experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {}); })
-                .find("--time ten minutes: expected HH:MM:SS"),
+  EXPECT_NE(test::errorOf([&] {
+              experiments::submitSlurmSweep(spec, options, slurm, dir + "/out", SCX_BINARY, {});
+            }).find("--time ten minutes: expected HH:MM:SS"),
             std::string::npos);
 }
 
@@ -356,8 +366,8 @@ TEST(Sweep, LogsEachRunsStartAndEndWithACountAndAnEta) {
   EXPECT_EQ(outcome.succeeded, 2u);
   for (const char* line : {"info] sweep tiny: 2 runs in this shard, 0 already finished, 2 to run, 1 at once\n",
                            "info] sweep tiny: [1/2] room__base__default__seed0 started\n",
-                           "info] sweep tiny: [1/2] room__base__default__seed0 finished after ",
-                           "; 1 left, ETA ", "info] sweep tiny: [2/2] room__base__default__seed1 started\n",
+                           "info] sweep tiny: [1/2] room__base__default__seed0 finished after ", "; 1 left, ETA ",
+                           "info] sweep tiny: [2/2] room__base__default__seed1 started\n",
                            "info] sweep tiny: [2/2] room__base__default__seed1 finished after "})
     EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
   EXPECT_NE(log.find("; 0 left\n"), std::string::npos) << log;

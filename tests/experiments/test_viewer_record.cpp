@@ -74,7 +74,7 @@ TEST(ViewerRecord, SamplesOnTheGridAndLogsOnlyChanges) {
   recorder.sensed(0.0, camera, measured, sc, labels);  // sample 0
   EXPECT_FALSE(sc.block({0, 0, 0})->updated);          // the recorder consumed the flag
 
-  predict(sc, {2, 0, 0}, 2.0f);                        // free -> occupied, but not sampled at 0.5
+  predict(sc, {2, 0, 0}, 2.0f);  // free -> occupied, but not sampled at 0.5
   measured.observed.insert({1, 0, 0});
   recorder.sensed(0.5, camera, measured, sc, labels);
   predict(sc, {1, 0, 0}, 1.0f);                        // unchanged state: no event
@@ -82,7 +82,7 @@ TEST(ViewerRecord, SamplesOnTheGridAndLogsOnlyChanges) {
   measured.observed.insert({40, 0, 0});  // in a block beyond camera_range + margin of every camera position
   predict(sc, {3, 0, 0}, 0.5f);
   recorder.sensed(1.5, camera, measured, sc, labels);
-  recorder.finish(measured, sc, labels);               // sample 2, at the last frame
+  recorder.finish(measured, sc, labels);  // sample 2, at the last frame
 
   const ViewerRecord& r = recorder.record();
   ASSERT_EQ(r.sample_times, (std::vector<double>{0.0, 1.0, 1.5}));

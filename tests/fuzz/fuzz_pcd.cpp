@@ -7,8 +7,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    const scx::sim::World world = scx::sim::loadWorldFile(scx::fuzz::inputFile("cloud.pcd", data, size),
-                                                          scx::fuzz::fuzzLimits());
+    const scx::sim::World world =
+        scx::sim::loadWorldFile(scx::fuzz::inputFile("cloud.pcd", data, size), scx::fuzz::fuzzLimits());
     scx::sim::buildGroundTruth(world, 0.1);
   } catch (const scx::Error&) {
   }

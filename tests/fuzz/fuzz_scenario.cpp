@@ -7,7 +7,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    const YAML::Node root = scx::core::parseYaml(std::string(reinterpret_cast<const char*>(data), size), "scenario.yaml");
+    const YAML::Node root =
+        scx::core::parseYaml(std::string(reinterpret_cast<const char*>(data), size), "scenario.yaml");
     if (root.IsMap()) scx::experiments::Scenario::fromYaml(root);
   } catch (const scx::Error&) {
   }

@@ -47,7 +47,8 @@ TEST(CameraRoom, BlockedCameraColumnRestrictsNothing) {
   auto gt = twoRooms();
   gt.setLabel({5, 10, 28}, 6);  // a tall cabinet above the camera
   const scx::core::ScVolumeOptions volume;
-  const std::vector<uint8_t> mask = scx::learning::cameraRoomMask(gt, volume, scx::core::cameraPose({0.44, 0.84, 1.2}, 0.0));
+  const std::vector<uint8_t> mask =
+      scx::learning::cameraRoomMask(gt, volume, scx::core::cameraPose({0.44, 0.84, 1.2}, 0.0));
   EXPECT_EQ(std::count(mask.begin(), mask.end(), 1), static_cast<std::ptrdiff_t>(volume.voxelCount()));
 }
 

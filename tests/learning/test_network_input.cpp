@@ -46,9 +46,9 @@ TEST(NetworkInput, ViewClassesAlongARay) {
   const scx::core::ScVolumeOptions volume;
   const auto in = scx::learning::makeNetworkInput(handMadeFrame(), volume, 5.0);
   EXPECT_EQ(in.view[linear(25, 23, 13)], ViewClass::ObservedSurface);
-  EXPECT_EQ(in.view[linear(12, 26, 13)], ViewClass::ObservedFree);    // depth 1.0 on pixel (2, 1)'s ray
-  EXPECT_EQ(in.view[linear(37, 20, 13)], ViewClass::Occluded);        // depth 3.0 behind it
-  EXPECT_EQ(in.view[linear(2, 59, 13)], ViewClass::OutsideFrustum);   // far to the left
+  EXPECT_EQ(in.view[linear(12, 26, 13)], ViewClass::ObservedFree);   // depth 1.0 on pixel (2, 1)'s ray
+  EXPECT_EQ(in.view[linear(37, 20, 13)], ViewClass::Occluded);       // depth 3.0 behind it
+  EXPECT_EQ(in.view[linear(2, 59, 13)], ViewClass::OutsideFrustum);  // far to the left
   const size_t n = volume.voxelCount();
   EXPECT_FLOAT_EQ(in.channels[n + linear(12, 26, 13)], 1.0f);
   EXPECT_FLOAT_EQ(in.channels[n + linear(37, 20, 13)], -1.0f);
@@ -60,8 +60,8 @@ TEST(NetworkInput, PositionAwareWeights) {
   std::vector<uint8_t> labels(27, 0);
   labels[13] = 3;  // the centre of a 3 x 3 x 3 volume
   const auto w = scx::learning::positionAwareWeights(labels, {3, 3, 3});
-  EXPECT_FLOAT_EQ(w[13], 1.5f);                 // all 26 neighbours differ
-  EXPECT_FLOAT_EQ(w[0], 1.0f + 0.5f / 26.0f);   // a corner: 7 neighbours, one of them the centre
+  EXPECT_FLOAT_EQ(w[13], 1.5f);                // all 26 neighbours differ
+  EXPECT_FLOAT_EQ(w[0], 1.0f + 0.5f / 26.0f);  // a corner: 7 neighbours, one of them the centre
   EXPECT_FLOAT_EQ(w[1], 1.0f + 0.5f / 26.0f);
 }
 

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "scx/core/binary_io.h"
-#include "scx/core/files.h"
 #include "scx/core/error.h"
+#include "scx/core/files.h"
 #include "scx/learning/dataset.h"
 #include "scx/learning/network_predictor.h"
 #include "scx/learning/training.h"

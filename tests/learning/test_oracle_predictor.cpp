@@ -23,9 +23,9 @@ scx::core::GroundTruthGrid handMadeGroundTruth() {
   for (size_t i = 0; i < gt.size(); ++i) {
     const VoxelIndex v = gt.voxelAt(i);
     uint8_t label = 0;
-    if (v.z() == -1) label = 2;                                              // floor
-    if (v.x() == 44 || v.y() == 19) label = 3;                               // walls
-    if (v.x() >= 20 && v.x() < 30 && v.y() >= -5 && v.y() < 5 && v.z() < 6) label = 7;  // sofa
+    if (v.z() == -1) label = 2;                                                           // floor
+    if (v.x() == 44 || v.y() == 19) label = 3;                                            // walls
+    if (v.x() >= 20 && v.x() < 30 && v.y() >= -5 && v.y() < 5 && v.z() < 6) label = 7;    // sofa
     if (v.x() >= 35 && v.x() < 40 && v.y() >= 8 && v.y() < 12 && v.z() < 20) label = 10;  // furniture
     gt.setLabel(v, label);
   }

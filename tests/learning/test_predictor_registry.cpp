@@ -24,15 +24,18 @@ TEST(PredictorRegistry, Kinds) {
 }
 
 TEST(PredictorRegistry, ReadsOptions) {
-  const auto o = read("kind: oracle\nvolume: {dims: [30, 20, 10], ahead: 1.5, z_min: 0.0}\noracle: {bypass_fusion: false}");
+  const auto o =
+      read("kind: oracle\nvolume: {dims: [30, 20, 10], ahead: 1.5, z_min: 0.0}\noracle: {bypass_fusion: false}");
   EXPECT_EQ(o.volume.dims, Eigen::Vector3i(30, 20, 10));
   EXPECT_DOUBLE_EQ(o.volume.ahead, 1.5);
   EXPECT_DOUBLE_EQ(o.volume.z_min, 0.0);
   EXPECT_FALSE(o.oracle.bypass_fusion);
   EXPECT_EQ(errorOf([] { read("kind: oracel"); }),
             "predictor.kind: unknown value 'oracel'; expected one of oracle, replay, network");
-  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20.5, 10]}"); }), "predictor.volume.dims[1]: expected an integer, got '20.5'");
-  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20]}"); }), "predictor.volume.dims: expected 3 integers, got a list");
+  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20.5, 10]}"); }),
+            "predictor.volume.dims[1]: expected an integer, got '20.5'");
+  EXPECT_EQ(errorOf([] { read("volume: {dims: [30, 20]}"); }),
+            "predictor.volume.dims: expected 3 integers, got a list");
   EXPECT_EQ(errorOf([] { read("oracle: {bypass: true}"); }), "predictor.oracle.bypass: unknown key");
 }
 

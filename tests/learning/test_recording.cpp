@@ -123,8 +123,8 @@ std::vector<uint8_t> layerBytes(const scx::maps::ScLayer& layer) {
 TEST(Recording, ReplaysBitForBit) {
   scx::learning::OraclePredictor oracle(run().gt, scx::core::ScVolumeOptions{});
   NoisyPredictor noisy(oracle, 3);
-  for (scx::learning::ScPredictor* predictor : {static_cast<scx::learning::ScPredictor*>(&oracle),
-                                                static_cast<scx::learning::ScPredictor*>(&noisy)}) {
+  for (scx::learning::ScPredictor* predictor :
+       {static_cast<scx::learning::ScPredictor*>(&oracle), static_cast<scx::learning::ScPredictor*>(&noisy)}) {
     std::vector<scx::core::DepthFrame> frames;
     std::vector<ScPrediction> predictions;
     const auto recorded = record(*predictor, false, &frames, &predictions);
@@ -145,8 +145,8 @@ TEST(Recording, ReplaysBitForBit) {
       EXPECT_EQ(frame.labels, frames[k].labels);
     }
     // ... which is no accident: another noise seed gives another depth.
-    const auto other = scx::learning::renderFrame(run().camera, frames[0].T_W_C, frames[0].time,
-                                                  loaded->frame(0).noise_seed + 1);
+    const auto other =
+        scx::learning::renderFrame(run().camera, frames[0].T_W_C, frames[0].time, loaded->frame(0).noise_seed + 1);
     EXPECT_NE(other.depth, frames[0].depth);
 
     // The replay predictor returns the recorded predictions for the recorded frames.

@@ -80,8 +80,7 @@ class AnalyticScene {
       for (int u = 0; u < k.width; ++u) {
         const Eigen::Vector3d ray = k.pixelRay(u, v);  // z = 1, so t is the depth
         const double t = cast(T_W_C.translation(), T_W_C.linear() * ray);
-        f.depth[static_cast<size_t>(v) * k.width + u] =
-            t * ray.norm() <= k.max_range ? static_cast<float>(t) : 0.0f;
+        f.depth[static_cast<size_t>(v) * k.width + u] = t * ray.norm() <= k.max_range ? static_cast<float>(t) : 0.0f;
       }
     return f;
   }

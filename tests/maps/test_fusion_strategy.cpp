@@ -134,7 +134,8 @@ TEST(FusionStrategy, ScFusionAddsOnceForUnobservedOccupied) {
   // Free predictions are discarded (the voxel stays unpredicted); logit(0.51) once, then marked.
   expectSequence(sequence(s, v, {{kEmpty, 0.0f}}), {0.0f});
   EXPECT_FALSE(v.predicted());
-  expectSequence(sequence(s, v, {{kFurniture, 0.9f}, {kSofa, 1.0f}, {kEmpty, 0.0f}}), {0.0400053f, 0.0400053f, 0.0400053f});
+  expectSequence(sequence(s, v, {{kFurniture, 0.9f}, {kSofa, 1.0f}, {kEmpty, 0.0f}}),
+                 {0.0400053f, 0.0400053f, 0.0400053f});
   EXPECT_EQ(v.predictions, 1);
   ScVoxel observed;
   s.update(observed, kFurniture, 0.9f, true);

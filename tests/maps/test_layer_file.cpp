@@ -55,8 +55,8 @@ TEST(LayerFile, TsdfRoundTripsExactly) {
     EXPECT_EQ(0, std::memcmp(&block->voxel(0), &b.tsdf().block(index)->voxel(0), sizeof(TsdfVoxel) * kBlockVoxels));
   // The ESDF is derived, rebuilt on loading: the same as the one updated frame by frame.
   for (const auto& [index, block] : a.esdf().layer().blocks())
-    EXPECT_EQ(0, std::memcmp(&block->voxel(0), &b.esdf().layer().block(index)->voxel(0),
-                             sizeof(EsdfVoxel) * kBlockVoxels));
+    EXPECT_EQ(
+        0, std::memcmp(&block->voxel(0), &b.esdf().layer().block(index)->voxel(0), sizeof(EsdfVoxel) * kBlockVoxels));
   // Saving again gives the same bytes, and no temporary file is left behind.
   const std::string again = test::tempPath("tsdf_again.map");
   loaded->save(again);
@@ -137,8 +137,9 @@ TEST(LayerFile, MismatchedFilesAreRefused) {
   // Another voxel type: the ESDF layer written as a map file, read as a TSDF.
   const std::string esdf_path = test::tempPath("mismatch_esdf.map");
   writeLayerFile(dynamic_cast<const TsdfLayer&>(*tsdf).esdf().layer(), esdf_path, "esdf");
-  EXPECT_NE(errorOf([&] { TsdfLayer::load(esdf_path, kVoxel, TsdfLayerOptions()); })
-                .find("voxel type 'esdf', expected 'tsdf'"),
+  EXPECT_NE(errorOf([&] {
+              TsdfLayer::load(esdf_path, kVoxel, TsdfLayerOptions());
+            }).find("voxel type 'esdf', expected 'tsdf'"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { loadMeasuredLayer(esdf_path, MeasuredLayerOptions()); }).find("is no measured layer"),
             std::string::npos);
@@ -146,11 +147,13 @@ TEST(LayerFile, MismatchedFilesAreRefused) {
   // An OctoMap file read as a TSDF, and a TSDF file read as an OctoMap.
   const std::string octo_path = test::tempPath("mismatch_octo.map");
   integrated("octomap")->save(octo_path);
-  EXPECT_NE(errorOf([&] { TsdfLayer::load(octo_path, kVoxel, TsdfLayerOptions()); })
-                .find("voxel type 'octomap', expected 'tsdf'"),
+  EXPECT_NE(errorOf([&] {
+              TsdfLayer::load(octo_path, kVoxel, TsdfLayerOptions());
+            }).find("voxel type 'octomap', expected 'tsdf'"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { OctomapLayer::load(tsdf_path, kVoxel, OctomapLayerOptions()); })
-                .find("voxel type 'tsdf', expected 'octomap'"),
+  EXPECT_NE(errorOf([&] {
+              OctomapLayer::load(tsdf_path, kVoxel, OctomapLayerOptions());
+            }).find("voxel type 'tsdf', expected 'octomap'"),
             std::string::npos);
 
   // Voxels of another size under the right name (a changed struct), and another block size.
@@ -161,9 +164,9 @@ TEST(LayerFile, MismatchedFilesAreRefused) {
   wide.allocateBlock(core::BlockIndex::Zero());
   const std::string wide_path = test::tempPath("mismatch_wide.map");
   writeLayerFile(wide, wide_path, "tsdf");
-  EXPECT_NE(errorOf([&] { TsdfLayer::load(wide_path, kVoxel, TsdfLayerOptions()); })
-                .find("voxels of 12 bytes, expected 8"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { TsdfLayer::load(wide_path, kVoxel, TsdfLayerOptions()); }).find("voxels of 12 bytes, expected 8"),
+      std::string::npos);
   core::BinaryWriter w = beginMapFile({kVoxel, 8, "tsdf", sizeof(TsdfVoxel)});
   w.write<uint64_t>(0);
   const std::string block_path = test::tempPath("mismatch_block.map");

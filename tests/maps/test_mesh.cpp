@@ -26,9 +26,9 @@ TsdfLayer boxRoom() {
   room.room = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4.98, 2.98));  // see analytic_scene.h
   const auto k = core::CameraIntrinsics::fromHorizontalFov(128, 128, 100.0 * M_PI / 180.0, 5.0);
   TsdfLayer layer(kVoxel, TsdfLayerOptions());
-  for (const Eigen::Vector3d& spot : {Eigen::Vector3d(3.01, 2.47, 1.51), Eigen::Vector3d(1.03, 0.99, 1.51),
-                                      Eigen::Vector3d(4.97, 1.01, 1.49), Eigen::Vector3d(4.99, 3.97, 1.52),
-                                      Eigen::Vector3d(1.01, 4.03, 1.48)}) {
+  for (const Eigen::Vector3d& spot :
+       {Eigen::Vector3d(3.01, 2.47, 1.51), Eigen::Vector3d(1.03, 0.99, 1.51), Eigen::Vector3d(4.97, 1.01, 1.49),
+        Eigen::Vector3d(4.99, 3.97, 1.52), Eigen::Vector3d(1.01, 4.03, 1.48)}) {
     for (int i = 0; i < 4; ++i) layer.integrate(room.render(core::cameraPose(spot, i * M_PI / 2), k));
     for (double pitch : {M_PI / 2, -M_PI / 2}) layer.integrate(room.render(core::cameraPose(spot, 0.0, pitch), k));
   }

@@ -37,7 +37,7 @@ TEST_P(OctomapExport, TheLibraryReadsBackEveryVoxelsState) {
         const Eigen::Vector3d c = core::voxelCenter(v, test::kWallRoomVoxel);
         const octomap::OcTreeNode* node = tree.search(c.x(), c.y(), c.z());
         const core::VoxelState expected = layer->state(v);
-        const core::VoxelState read = !node                      ? core::VoxelState::Unknown
+        const core::VoxelState read = !node                       ? core::VoxelState::Unknown
                                       : tree.isNodeOccupied(node) ? core::VoxelState::Occupied
                                                                   : core::VoxelState::Free;
         ASSERT_EQ(read, expected) << GetParam() << " voxel " << v.transpose();

@@ -2,8 +2,8 @@
 // MeasuredLayer queries on it.
 #include <gtest/gtest.h>
 
-#include "wall_room.h"
 #include "scx/maps/octomap_layer.h"
+#include "wall_room.h"
 
 using namespace scx;
 using namespace scx::maps;

@@ -58,8 +58,8 @@ void expectAccurate(const std::string& kind, double max_error_in_truncations) {
   const Layer<TsdfVoxel> layer = integrateSurvey(options);
   const double truncation = options.truncation_voxels * kVoxel;
   const Errors e = bandErrors(layer, truncation);
-  std::printf("%s: %zu voxels in the band, RMSE %.4f m (%.3f voxel), max %.4f m (%.3f voxel)\n",
-              kind.c_str(), e.count, e.rmse, e.rmse / kVoxel, e.max, e.max / kVoxel);
+  std::printf("%s: %zu voxels in the band, RMSE %.4f m (%.3f voxel), max %.4f m (%.3f voxel)\n", kind.c_str(), e.count,
+              e.rmse, e.rmse / kVoxel, e.max, e.max / kVoxel);
   EXPECT_GT(e.count, 90000u);  // the band of every face (~1e5 voxels) is covered
   EXPECT_LT(e.rmse, 0.5 * kVoxel);
   EXPECT_LT(e.max, max_error_in_truncations * truncation);

@@ -3,9 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "scx/core/error.h"
+#include "scx/maps/measured_layer_registry.h"
 #include "test_util.h"
 #include "wall_room.h"
-#include "scx/maps/measured_layer_registry.h"
 
 using namespace scx;
 using namespace scx::maps;
@@ -24,7 +24,7 @@ TEST(TsdfLayer, ClassificationRule) {
   EXPECT_EQ(classifyTsdf({0.04f, 1.0f}, kVoxel), core::VoxelState::Occupied);
   EXPECT_EQ(classifyTsdf({-0.2f, 0.5f}, kVoxel), core::VoxelState::Occupied);  // behind the surface
   EXPECT_EQ(classifyTsdf({0.0799f, 1.0f}, kVoxel), core::VoxelState::Occupied);
-  EXPECT_EQ(classifyTsdf({0.08f, 1.0f}, kVoxel), core::VoxelState::Free);      // not below one voxel
+  EXPECT_EQ(classifyTsdf({0.08f, 1.0f}, kVoxel), core::VoxelState::Free);  // not below one voxel
   EXPECT_EQ(classifyTsdf({0.24f, 1.0f}, kVoxel), core::VoxelState::Free);
 }
 
@@ -42,8 +42,8 @@ TEST(TsdfLayer, HeadOnWall) {
   EXPECT_NEAR(d, 0.10, 2e-4);
   EXPECT_EQ(layer.stateAt(Eigen::Vector3d(5.85, 2.5, 1.5)), core::VoxelState::Free);
   ASSERT_TRUE(layer.distance(Eigen::Vector3d(4.0, 2.5, 1.5), d));
-  EXPECT_FLOAT_EQ(d, 0.24f);  // carved: the truncation distance
-  ASSERT_TRUE(layer.distanceAt(at(6.1), d));   // centre 6.12: 0.14 m behind the wall
+  EXPECT_FLOAT_EQ(d, 0.24f);                  // carved: the truncation distance
+  ASSERT_TRUE(layer.distanceAt(at(6.1), d));  // centre 6.12: 0.14 m behind the wall
   EXPECT_NEAR(d, -0.14, 2e-4);
   EXPECT_EQ(layer.state(at(6.1)), core::VoxelState::Occupied);
   EXPECT_EQ(layer.state(at(6.3)), core::VoxelState::Unknown);  // beyond the truncation
@@ -61,7 +61,7 @@ TEST(TsdfLayer, ConstantWeightsWithoutCarving) {
   layer.integrate(wallFrame(2.0));
   layer.integrate(wallFrame(2.0));
   EXPECT_FLOAT_EQ(layer.tsdf().voxel(at(5.85))->weight, 2.0f);
-  EXPECT_EQ(layer.state(at(4.0)), core::VoxelState::Unknown);  // no free space outside the band
+  EXPECT_EQ(layer.state(at(4.0)), core::VoxelState::Unknown);   // no free space outside the band
   EXPECT_EQ(layer.state(at(5.73)), core::VoxelState::Unknown);  // centre 5.72: 0.26 m in front
   EXPECT_EQ(layer.state(at(5.81)), core::VoxelState::Free);     // centre 5.80: 0.18 m in front
 }
@@ -132,7 +132,8 @@ TEST(Registry, OptionsFromYaml) {
             "measured.tsdf.integrator.threads: only the projective integrator runs on several threads");
   EXPECT_EQ(parse("tsdf: {esdf: {sphere_radius: 3}}"),
             "measured.tsdf.esdf.sphere_radius: must be positive and below max_distance");
-  EXPECT_EQ(parse("kind: octomap\noctomap: {prob_miss: 0.6}"), "measured.octomap.prob_miss: must be in (0, 0.5), got 0.6");
+  EXPECT_EQ(parse("kind: octomap\noctomap: {prob_miss: 0.6}"),
+            "measured.octomap.prob_miss: must be in (0, 0.5), got 0.6");
   EXPECT_EQ(parse("octomap: {prob_miss: 0.6}"), "");  // the octomap section is not in use with a tsdf layer
   EXPECT_EQ(parse("voxel_size: 0"), "measured.voxel_size: must be positive, got 0");
 }

@@ -36,9 +36,8 @@ TEST(Pairing, SpeedUpsAndDifferencesAreTheHandComputedOnes) {
   EXPECT_DOUBLE_EQ(up.speed_up.mean, 0.5);
   EXPECT_EQ(describe(up), "+50 ± - % (1 of 1 pairs faster)");
   // Final C: 0.9 against 0.7.
-  const auto diff = pairedDifference(r, "a3d/base", "sc/base", [](const experiments::RunResult& run) {
-    return run.metrics.back().all.C;
-  });
+  const auto diff = pairedDifference(r, "a3d/base", "sc/base",
+                                     [](const experiments::RunResult& run) { return run.metrics.back().all.C; });
   EXPECT_EQ(diff.n, 1u);
   EXPECT_NEAR(diff.mean, 0.2, 1e-12);
 }
@@ -47,13 +46,16 @@ TEST(CompareWithPaper, LeavesOutScxOnlyRowsTheSweepDidNotRun) {
   const SweepResults r = fixture();
   Notebook nb;
   compareWithPaper(nb, r, {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8)},
-                   {{"SC", "sc/base", {"8.5"}}, {"Absent", "absent/base", {"4.7"}}, {"SC (scx)", "sc/base", {}},
+                   {{"SC", "sc/base", {"8.5"}},
+                    {"Absent", "absent/base", {"4.7"}},
+                    {"SC (scx)", "sc/base", {}},
                     {"Absent (scx)", "absent_scx/base", {}}});
   const std::string& md = nb.markdown();
   EXPECT_NE(md.find("| SC | "), std::string::npos);
   EXPECT_NE(md.find("| Absent | (no runs) / 4.7 |"), std::string::npos);
   EXPECT_NE(md.find(" / n/a |"), std::string::npos);
   EXPECT_EQ(md.find("Absent (scx)"), std::string::npos);
-  EXPECT_THROW(compareWithPaper(nb, r, {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8)}, {{"SC", "sc/base", {"1", "2"}}}),
-               Error);
+  EXPECT_THROW(
+      compareWithPaper(nb, r, {timeToColumn("T_C80 [min]", &MapMetrics::C, 0.8)}, {{"SC", "sc/base", {"1", "2"}}}),
+      Error);
 }

@@ -59,7 +59,8 @@ inline BenchmarkMap makeBenchmarkMap() {
   const sim::RayScene scene(b.world);
   const sim::DepthCamera camera(scene, sim::DepthCameraOptions{});
   const Eigen::Vector3d start = b.world.start;
-  for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-1.0, 0.5, 0), Eigen::Vector3d(0.5, -1.0, 0)}) {
+  for (const Eigen::Vector3d& offset :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-1.0, 0.5, 0), Eigen::Vector3d(0.5, -1.0, 0)}) {
     const core::VoxelIndex v = core::voxelIndex(start + offset, kVoxel);
     if (b.truth.contains(v) && !b.truth.occupied(v) && b.truth.observable(v)) b.viewpoints.push_back(start + offset);
   }

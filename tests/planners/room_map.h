@@ -29,8 +29,8 @@ inline planners::PlanningMap roomMap() {
   for (size_t i = 0; i < map.size(); ++i) {
     const core::VoxelIndex v = map.voxelAt(i);
     const Eigen::Vector3d c = core::voxelCenter(v, kRoomVoxel);
-    const double wall = std::min({c.x(), c.y(), c.z(), size.x() - c.x(), size.y() - c.y(), size.z() - c.z(),
-                                  std::abs(c.x() - 2.08) + 0.08});
+    const double wall = std::min(
+        {c.x(), c.y(), c.z(), size.x() - c.x(), size.y() - c.y(), size.z() - c.z(), std::abs(c.x() - 2.08) + 0.08});
     if (wall < 0.16) {
       map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
     } else if (c.x() > 3.5 && c.x() < 4.5 && c.y() > 1.5 && c.y() < 2.5 && c.z() < 0.8) {
@@ -60,7 +60,8 @@ inline void fill(planners::PlanningMap& map, const core::VoxelIndex& lo, const c
 inline void setRandomly(planners::PlanningMap& map, const core::VoxelIndex& v, core::Rng& rng) {
   const auto state = static_cast<core::VoxelState>(rng.uniformInt(0, 2));
   const auto source = static_cast<core::Source>(rng.uniformInt(0, 2));
-  const float distance = rng.bernoulli(0.5) ? static_cast<float>(rng.uniform(0.0, 0.5)) : planners::PlanningMap::kNoDistance;
+  const float distance =
+      rng.bernoulli(0.5) ? static_cast<float>(rng.uniform(0.0, 0.5)) : planners::PlanningMap::kNoDistance;
   map.set(v, state, source, static_cast<float>(rng.uniformInt(0, 4)) * 0.25f, distance);
 }
 

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "room_map.h"
 #include "scx/core/error.h"
 #include "scx/core/rng.h"
 #include "scx/planners/collision_checker.h"
-#include "room_map.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;
@@ -56,13 +56,20 @@ PlanningMap randomMap(scx::core::Rng& rng) {
     const VoxelIndex v = map.voxelAt(i);
     const double x = scx::core::voxelCenter(v, kVoxel).x();
     const double u = rng.uniform();
-    if (x < 1.0) map.set(v, VoxelState::Free, Source::Measured, 0.0f);
-    else if (x < 1.6) map.set(v, u < 0.002 ? VoxelState::Unknown : VoxelState::Free, Source::Predicted, 0.2f);
-    else if (u < 0.004) map.set(v, VoxelState::Unknown, Source::None, 0.5f);
-    else if (u < 0.006) map.set(v, VoxelState::Occupied, Source::Predicted, 0.8f);
-    else if (u < 0.008) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
-    else if (u < 0.05) map.set(v, VoxelState::Free, Source::Predicted, 0.2f);
-    else map.set(v, VoxelState::Free, Source::Measured, 0.0f);
+    if (x < 1.0)
+      map.set(v, VoxelState::Free, Source::Measured, 0.0f);
+    else if (x < 1.6)
+      map.set(v, u < 0.002 ? VoxelState::Unknown : VoxelState::Free, Source::Predicted, 0.2f);
+    else if (u < 0.004)
+      map.set(v, VoxelState::Unknown, Source::None, 0.5f);
+    else if (u < 0.006)
+      map.set(v, VoxelState::Occupied, Source::Predicted, 0.8f);
+    else if (u < 0.008)
+      map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+    else if (u < 0.05)
+      map.set(v, VoxelState::Free, Source::Predicted, 0.2f);
+    else
+      map.set(v, VoxelState::Free, Source::Measured, 0.0f);
   }
   return map;
 }
@@ -127,9 +134,9 @@ TEST(Collision, EverythingOutsideTheBoundsIsBlocked) {
   for (size_t i = 0; i < map.size(); ++i) map.set(map.voxelAt(i), VoxelState::Free, Source::Measured, 0.0f);
   const CollisionChecker checker(map, options("optimistic"));
   EXPECT_TRUE(checker.isValid({1.5, 1.5, 1.0}));
-  EXPECT_FALSE(checker.isValid({3.5, 1.5, 1.0}));   // centre outside
-  EXPECT_FALSE(checker.isValid({2.8, 1.5, 1.0}));   // sphere pokes out
-  EXPECT_FALSE(checker.isValid({1.5, 1.5, 0.2}));   // through the floor of the bounds
+  EXPECT_FALSE(checker.isValid({3.5, 1.5, 1.0}));  // centre outside
+  EXPECT_FALSE(checker.isValid({2.8, 1.5, 1.0}));  // sphere pokes out
+  EXPECT_FALSE(checker.isValid({1.5, 1.5, 0.2}));  // through the floor of the bounds
   EXPECT_TRUE(checker.isValid({2.6, 1.5, 1.0}));
   EXPECT_FALSE(checker.isMotionValid({1.5, 1.5, 1.0}, {3.5, 1.5, 1.0}));
 }
@@ -167,7 +174,8 @@ TEST(Collision, OptionsNameTheirField) {
     o.validate("planner.collision");
     FAIL();
   } catch (const scx::Error& e) {
-    EXPECT_EQ(std::string(e.what()), "planner.collision.check: unknown value 'corners'; expected one of centre, sphere");
+    EXPECT_EQ(std::string(e.what()),
+              "planner.collision.check: unknown value 'corners'; expected one of centre, sphere");
   }
 }
 
@@ -245,8 +253,8 @@ TEST(Collision, AMotionThatStillPassesIsValid) {
       CollisionChecker checker(map, options(mode, check));
       // In the room and in the closet (where the conservative sphere finds no predicted voxels).
       const auto point = [&] {
-        return Eigen::Vector3d(rng.bernoulli(0.5) ? rng.uniform(0.5, 1.6) : rng.uniform(2.6, 5.5), rng.uniform(0.5, 3.5),
-                               rng.uniform(0.5, 1.9));
+        return Eigen::Vector3d(rng.bernoulli(0.5) ? rng.uniform(0.5, 1.6) : rng.uniform(2.6, 5.5),
+                               rng.uniform(0.5, 3.5), rng.uniform(0.5, 1.9));
       };
       struct Kept {
         Eigen::Vector3d a, b;
@@ -256,7 +264,8 @@ TEST(Collision, AMotionThatStillPassesIsValid) {
       int still = 0, not_still = 0;
       for (int round = 0; round < 30; ++round) {
         // The robot stays, moves a little, or far; the map changes in a few places or not at all.
-        if (round % 3 != 0) checker.setRobotPosition(round % 3 == 1 ? checker.robotPosition() + Eigen::Vector3d(0.05, 0, 0) : point());
+        if (round % 3 != 0)
+          checker.setRobotPosition(round % 3 == 1 ? checker.robotPosition() + Eigen::Vector3d(0.05, 0, 0) : point());
         if (round % 2 == 0) scx::test::editRandomly(map, rng, 3);
         for (Kept& k : kept) {
           if (!checker.stillPasses(k.check, k.a, k.b)) {
@@ -269,7 +278,8 @@ TEST(Collision, AMotionThatStillPassesIsValid) {
           EXPECT_FALSE(checker.stillPasses(k.check, k.b, k.a));
         }
         for (int m = 0; m < 20; ++m) {
-          const Eigen::Vector3d a = point(), b = a + Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-1, 1), rng.uniform(-0.3, 0.3));
+          const Eigen::Vector3d a = point(), b = a + Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-1, 1),
+                                                                     rng.uniform(-0.3, 0.3));
           if (checker.isMotionValid(a, b)) kept.push_back({a, b, checker.passed(a, b)});
         }
       }

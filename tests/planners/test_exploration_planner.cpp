@@ -18,9 +18,9 @@
 using scx::planners::ExplorationPlanner;
 using scx::planners::ExplorationPlannerOptions;
 using scx::planners::FrontierOptions;
-using scx::planners::NbvTreeOptions;
 using scx::planners::MapView;
 using scx::planners::MotionKind;
+using scx::planners::NbvTreeOptions;
 
 namespace {
 
@@ -68,7 +68,7 @@ collision: {mode: optimistic, radius: 0.4, check: sphere}
 trajectory: {backend: ceres, ceres: {clearance: 0.5}}
 execution: {recovery_turns: 1, backtrack_depth: 4}
 )"),
-                                 "planner"));
+                               "planner"));
   EXPECT_EQ(o.kind, "frontier");
   EXPECT_EQ(o.completions, "ground_truth");
   EXPECT_FALSE(o.kindOptions<NbvTreeOptions>().crop_segments);
@@ -94,7 +94,8 @@ execution: {recovery_turns: 1, backtrack_depth: 4}
     bad.read(scx::core::ConfigNode(YAML::Load("gain: {kind: sc_gian}"), "planner"));
     FAIL();
   } catch (const scx::Error& e) {
-    EXPECT_EQ(std::string(e.what()), "planner.gain.kind: unknown value 'sc_gian'; expected one of exp, sc, hybrid, occ, conf");
+    EXPECT_EQ(std::string(e.what()),
+              "planner.gain.kind: unknown value 'sc_gian'; expected one of exp, sc, hybrid, occ, conf");
   }
   EXPECT_THROW(ExplorationPlannerOptions().read(scx::core::ConfigNode(YAML::Load("tree: {neighbors: 3}"), "planner")),
                scx::Error);
@@ -185,7 +186,8 @@ TEST(ExplorationPlanner, StepsExploreAndArePureFunctionsOfTheSeed) {
       paths[run].push_back(motion->path);
       // Halfway along, the target is not reached: no new motion.
       const double mid = 0.5 * (motion->trajectory.startTime() + motion->trajectory.endTime());
-      scx::planners::RobotState halfway{motion->trajectory.sample(mid).position, motion->trajectory.sample(mid).yaw, mid};
+      scx::planners::RobotState halfway{motion->trajectory.sample(mid).position, motion->trajectory.sample(mid).yaw,
+                                        mid};
       EXPECT_FALSE(planner.step(view(), halfway, 50).has_value());
       const auto end = motion->trajectory.samples().back();
       state = {end.position, end.yaw, end.time};
@@ -293,7 +295,8 @@ TEST(ExplorationPlanner, FlyingAheadReplansAtOnceWhereTheMapBlocksTheTrajectory)
   EXPECT_DOUBLE_EQ(first.time, t);
   EXPECT_TRUE(first.position.isApprox(at.position, 1e-12));
   EXPECT_TRUE(first.velocity.isApprox(at.velocity, 1e-12));
-  EXPECT_TRUE(next->trajectory_backend == scx::planners::kBraking || checker.isTrajectoryValid(next->trajectory.samples()))
+  EXPECT_TRUE(next->trajectory_backend == scx::planners::kBraking ||
+              checker.isTrajectoryValid(next->trajectory.samples()))
       << next->trajectory_backend;
 }
 
@@ -328,7 +331,7 @@ TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
   }
   EXPECT_EQ(kinds, (std::vector<MotionKind>{MotionKind::Turn, MotionKind::Turn, MotionKind::Backtrack}));
   EXPECT_NEAR(scx::dynamics::angleDifference(yaws[1], yaws[0]), 0.5 * M_PI, 1e-9);  // quarter turns
-  EXPECT_TRUE(motion->path.back().position.isApprox(start));  // back where the last segment began
+  EXPECT_TRUE(motion->path.back().position.isApprox(start));                        // back where the last segment began
 }
 
 TEST(ExplorationPlanner, Active3dFliesZeroUtilityChildrenAndBacktracksAlongABoundedStack) {
@@ -413,8 +416,9 @@ TEST(ExplorationPlanner, OraclePlansOnTheGroundTruth) {
     ExplorationPlanner refused(o, 5);
     FAIL();
   } catch (const scx::Error& e) {
-    EXPECT_EQ(std::string(e.what()), "planner.kind: 'oracle' needs planner.gain.kind: sc (the observable voxels not yet "
-                                     "measured), not 'hybrid'");
+    EXPECT_EQ(std::string(e.what()),
+              "planner.kind: 'oracle' needs planner.gain.kind: sc (the observable voxels not yet "
+              "measured), not 'hybrid'");
   }
   o.gain.kind = "sc";
   o.collision.mode = "conservative";

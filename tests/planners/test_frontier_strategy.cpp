@@ -58,7 +58,8 @@ struct Rig {
     options.gain.ray_casting.ray_spacing = 1.0;
     gain = std::make_unique<scx::planners::GainEvaluator>(map, options.gain);
     si = scx::planners::makeSpaceInformation(map.bounds(), rng, checker);
-    planner = std::make_unique<FrontierStrategy>(scx::planners::StrategyContext{options, options.kindOptions(), map, checker, *gain, rng, si, "planner.frontier"});
+    planner = std::make_unique<FrontierStrategy>(scx::planners::StrategyContext{
+        options, options.kindOptions(), map, checker, *gain, rng, si, "planner.frontier"});
   }
   static scx::planners::CollisionOptions collision(const std::string& mode) {
     scx::planners::CollisionOptions o;
@@ -151,7 +152,8 @@ TEST(OpenAtsp, TheHeuristicVisitsEveryNodeNoWorseThanNearestNeighbour) {
     int best = -1;
     for (int j = 0; j < n; ++j)
       if (!used[static_cast<size_t>(j)] &&
-          (best == -1 || c[static_cast<size_t>(nn.back())][static_cast<size_t>(j)] < c[static_cast<size_t>(nn.back())][static_cast<size_t>(best)]))
+          (best == -1 || c[static_cast<size_t>(nn.back())][static_cast<size_t>(j)] <
+                             c[static_cast<size_t>(nn.back())][static_cast<size_t>(best)]))
         best = j;
     used[static_cast<size_t>(best)] = true;
     nn.push_back(best);
@@ -220,7 +222,8 @@ TEST(GridPath, FindsADoorNarrowerForTheRobotsCentreThanACell) {
   PlanningMap map = box(VoxelState::Free, Source::Measured);
   for (size_t i = 0; i < map.size(); ++i) {
     const auto v = map.voxelAt(i);
-    if (v.x() >= 29 && v.x() <= 31 && (v.y() < 19 || v.y() > 24)) map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
+    if (v.x() >= 29 && v.x() <= 31 && (v.y() < 19 || v.y() > 24))
+      map.set(v, VoxelState::Occupied, Source::Measured, 1.0f);
   }
   scx::planners::CollisionChecker checker(map, Rig::collision("conservative"));
   const Eigen::Vector3d from(1.0, 0.8, 1.2), to(5.0, 0.8, 1.2);
@@ -294,8 +297,10 @@ TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
   PlanningMap map = box(VoxelState::Unknown, Source::None);
   for (size_t i = 0; i < map.size(); ++i) {
     const auto v = map.voxelAt(i);
-    if (v.x() < 30) map.set(v, VoxelState::Free, Source::Measured, 0.0f);
-    else if (v.x() < 35) map.set(v, VoxelState::Free, Source::Predicted, 0.1f);
+    if (v.x() < 30)
+      map.set(v, VoxelState::Free, Source::Measured, 0.0f);
+    else if (v.x() < 35)
+      map.set(v, VoxelState::Free, Source::Predicted, 0.1f);
   }
   for (const std::string definition : {"measured", "predicted"}) {
     Rig rig(map, definition);
@@ -309,7 +314,8 @@ TEST(Frontier, VoxelsAndClustersFollowTheirDefinition) {
     size_t clustered = 0;
     for (const auto& [id, c] : rig.planner->clusters()) {
       clustered += c.voxels.size();
-      EXPECT_LE(principalSpread(map, c.voxels), rig.options.kindOptions<scx::planners::FrontierOptions>().max_cluster_extent + 1e-9);
+      EXPECT_LE(principalSpread(map, c.voxels),
+                rig.options.kindOptions<scx::planners::FrontierOptions>().max_cluster_extent + 1e-9);
     }
     EXPECT_EQ(clustered, frontier) << definition;  // every cluster is larger than min_cluster_size here
   }
@@ -396,7 +402,8 @@ TEST(Frontier, TheCameraFacesTheWayOnlyWhereThePathEntersUnseenSpace) {
   // Measured free but for a band of predicted free space at 3 <= x < 4 m (traversable when optimistic).
   PlanningMap map = box(VoxelState::Free, Source::Measured);
   for (size_t i = 0; i < map.size(); ++i)
-    if (map.voxelAt(i).x() >= 30 && map.voxelAt(i).x() < 40) map.set(map.voxelAt(i), VoxelState::Free, Source::Predicted, 0.1f);
+    if (map.voxelAt(i).x() >= 30 && map.voxelAt(i).x() < 40)
+      map.set(map.voxelAt(i), VoxelState::Free, Source::Predicted, 0.1f);
   Rig rig(map, "measured", "tour", "optimistic");
   const double z = 1.2, start_yaw = 2.5, view_yaw = 1.0;
   rig.checker.setRobotPosition({1.0, 1.0, z});
@@ -405,7 +412,8 @@ TEST(Frontier, TheCameraFacesTheWayOnlyWhereThePathEntersUnseenSpace) {
   const auto path = rig.planner->waypoints(points, start_yaw, {{4, view_yaw}});
   const scx::dynamics::RampLimits& limits = rig.options.limits;
   const auto at = [&](const Eigen::Vector3d& p) {
-    const auto it = std::find_if(path.begin(), path.end(), [&](const auto& w) { return (w.position - p).norm() < 1e-12; });
+    const auto it =
+        std::find_if(path.begin(), path.end(), [&](const auto& w) { return (w.position - p).norm() < 1e-12; });
     EXPECT_NE(it, path.end());
     return *it;
   };
@@ -555,7 +563,8 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
     ++kept;
     EXPECT_EQ(old->second.voxels, c.voxels);
     ASSERT_EQ(old->second.viewpoints.size(), c.viewpoints.size());
-    for (size_t k = 0; k < c.viewpoints.size(); ++k) EXPECT_EQ(old->second.viewpoints[k].position, c.viewpoints[k].position);
+    for (size_t k = 0; k < c.viewpoints.size(); ++k)
+      EXPECT_EQ(old->second.viewpoints[k].position, c.viewpoints[k].position);
   }
   EXPECT_GT(kept, 0);
   EXPECT_LT(kept, static_cast<int>(before.size()));
@@ -563,8 +572,9 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
   // Every cached cost is a fresh search's on the new map; some survived the update, some did not.
   scx::planners::CollisionChecker far(map, incremental.options.collision);
   far.setRobotPosition(Eigen::Vector3d::Constant(1e9));
-  scx::planners::GridPathFinder fresh(map, far, incremental.options.kindOptions<scx::planners::FrontierOptions>().tour_path_resolution,
-                                      incremental.options.kindOptions<scx::planners::FrontierOptions>().max_path_cells);
+  scx::planners::GridPathFinder fresh(
+      map, far, incremental.options.kindOptions<scx::planners::FrontierOptions>().tour_path_resolution,
+      incremental.options.kindOptions<scx::planners::FrontierOptions>().max_path_cells);
   const scx::dynamics::RampLimits& l = incremental.options.limits;
   size_t compared = 0;
   for (const auto& [key, cost] : planner.pairCosts()) {
@@ -575,7 +585,8 @@ TEST(Frontier, AnUpdateLeavesTheStateAFromScratchComputationHas) {
     if (!path) continue;
     double length = 0.0;
     for (size_t k = 1; k < path->size(); ++k) length += ((*path)[k] - (*path)[k - 1]).norm();
-    EXPECT_NEAR(cost.cost, std::max(length / l.v_max, std::abs(scx::dynamics::angleDifference(b.yaw, a.yaw)) / l.yaw_rate_max),
+    EXPECT_NEAR(cost.cost,
+                std::max(length / l.v_max, std::abs(scx::dynamics::angleDifference(b.yaw, a.yaw)) / l.yaw_rate_max),
                 1e-9);
     ++compared;
   }

@@ -55,10 +55,11 @@ TEST_P(GainContract, AViewGainsWhereItsVoxelsAreWorthSomething) {
   const Eigen::Vector3d position(3.0, 3.0, 1.2);
   const float probability = 0.9f;
   // The answers a map gives: occupied or free, measured or predicted, or unknown in both layers.
-  const std::pair<VoxelState, Source> answers[] = {
-      {VoxelState::Occupied, Source::Measured},  {VoxelState::Free, Source::Measured},
-      {VoxelState::Occupied, Source::Predicted}, {VoxelState::Free, Source::Predicted},
-      {VoxelState::Unknown, Source::None}};
+  const std::pair<VoxelState, Source> answers[] = {{VoxelState::Occupied, Source::Measured},
+                                                   {VoxelState::Free, Source::Measured},
+                                                   {VoxelState::Occupied, Source::Predicted},
+                                                   {VoxelState::Free, Source::Predicted},
+                                                   {VoxelState::Unknown, Source::None}};
   for (const auto& [state, source] : answers) {
     const PlanningMap map = uniformMap(state, source, probability);
     const double value =

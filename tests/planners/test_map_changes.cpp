@@ -22,7 +22,6 @@ scx::planners::CodeTransitions unknownLikeFree() {
   return scx::planners::transitionsBetween(classes);
 }
 
-
 // Every change of code.
 scx::planners::CodeTransitions allTransitions() {
   std::array<uint8_t, scx::planners::kVoxelCodes> classes{};

@@ -7,11 +7,12 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
+#include "../../planners/src/nbv_tree_search.h"
 #include "benchmark_map.h"
 #include "room_map.h"
 #include "scx/core/rng.h"
@@ -19,7 +20,6 @@
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/ompl_space.h"
-#include "../../planners/src/nbv_tree_search.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scx/core/rng.h"
 #include "../../planners/src/nbv_tree.h"
+#include "scx/core/rng.h"
 
 using scx::planners::NbvTree;
 
@@ -47,7 +47,9 @@ int randomNode(const NbvTree& tree, scx::core::Rng& rng) {
   return ids[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(ids.size()) - 1))];
 }
 
-Eigen::Vector3d randomPosition(scx::core::Rng& rng) { return {rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0, 3)}; }
+Eigen::Vector3d randomPosition(scx::core::Rng& rng) {
+  return {rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0, 3)};
+}
 
 }  // namespace
 
@@ -118,7 +120,8 @@ TEST(NbvTree, RootMovesExecuteTheArgmaxAndKeepUtilitiesExact) {
     const size_t before = tree.size();
     const int old_root = tree.root();
     // Some of the other root children cannot be reached from the new root: they stay under the old one.
-    tree.moveRoot(best, [&](int, int) { return rng.bernoulli(0.5) ? rng.uniform(0.5, 5) : -1.0; }, 1.5);
+    tree.moveRoot(
+        best, [&](int, int) { return rng.bernoulli(0.5) ? rng.uniform(0.5, 5) : -1.0; }, 1.5);
     EXPECT_EQ(tree.root(), best);
     EXPECT_EQ(tree.node(best).gain, 0.0);
     EXPECT_EQ(tree.node(best).cost, 0.0);

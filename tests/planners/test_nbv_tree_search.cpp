@@ -8,13 +8,13 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 
+#include "../../planners/src/nbv_tree_search.h"
+#include "benchmark_map.h"
 #include "scx/core/rng.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/collision_checker.h"
 #include "scx/planners/gain.h"
 #include "scx/planners/ompl_space.h"
-#include "benchmark_map.h"
-#include "../../planners/src/nbv_tree_search.h"
 
 using scx::core::Source;
 using scx::core::VoxelIndex;
@@ -167,7 +167,8 @@ TEST(NbvTreeSearch, SegmentCostsAreFlightTimesFromRestOrFromTheSegmentBefore) {
       const scx::dynamics::Waypoint to{n.position, n.yaw};
       double expected = scx::dynamics::segmentTime({parent.position, parent.yaw}, to, limits);
       if (std::string(model) == "continuous" && n.parent != tree.root()) {
-        scx::dynamics::TrajectoryPoint at = from((parent.position - tree.node(parent.parent).position).normalized() * limits.v_max);
+        scx::dynamics::TrajectoryPoint at =
+            from((parent.position - tree.node(parent.parent).position).normalized() * limits.v_max);
         at.position = parent.position;
         at.yaw = parent.yaw;
         expected = scx::dynamics::segmentTime(at, to, limits);

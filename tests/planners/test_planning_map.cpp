@@ -72,8 +72,9 @@ TEST(PlanningMap, ARefreshCountsTheAnswersItChangesOnly) {
   MappedWorld w;
   const core::GroundTruthGrid truth = sim::buildGroundTruth(w.world, kVoxel);
   PlanningMap snapshot(w.bounds, kVoxel);
-  const MapChanges::Reads codes{snapshot.changes().track(transitionsBetween({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15})),
-                                false, false};
+  const MapChanges::Reads codes{
+      snapshot.changes().track(transitionsBetween({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15})), false,
+      false};
   snapshot.updateFromGroundTruth(truth, w.map, w.world.start, kRadius);
   const uint64_t first = snapshot.revision();
   EXPECT_GT(first, 0u);

@@ -9,17 +9,17 @@
 
 #include <gtest/gtest.h>
 
-#include "benchmark_map.h"
-#include "trajectory_checks.h"
-#include "scx/core/rng.h"
 #include "../../planners/src/ceres_backend.h"
-#include "scx/planners/ompl_space.h"
 #include "../../planners/src/nbv_tree_search.h"
 #include "../../planners/src/ramp_backend.h"
+#include "benchmark_map.h"
+#include "scx/core/rng.h"
+#include "scx/planners/ompl_space.h"
+#include "trajectory_checks.h"
 
 using scx::core::Source;
-using scx::dynamics::TrajectoryPoint;
 using scx::core::VoxelState;
+using scx::dynamics::TrajectoryPoint;
 using scx::dynamics::Waypoint;
 using scx::planners::PlanningMap;
 
@@ -36,8 +36,9 @@ constexpr double kVoxel = 0.08;
 double trapezoid(double d, double v, double a) { return d >= v * v / a ? d / v + v / a : 2.0 * std::sqrt(d / a); }
 
 double closedForm(const Waypoint& from, const Waypoint& to, const scx::dynamics::RampLimits& l) {
-  return std::max(trapezoid((to.position - from.position).norm(), l.v_max, l.a_max),
-                  trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), l.yaw_rate_max, l.yaw_accel_max));
+  return std::max(
+      trapezoid((to.position - from.position).norm(), l.v_max, l.a_max),
+      trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), l.yaw_rate_max, l.yaw_accel_max));
 }
 
 // The ceres back-end with the default options and limits, and a collision checker on an open map.
@@ -79,8 +80,9 @@ TEST(SegmentCost, TreeCostsAreTrapezoidTimesOfPositionAndYaw) {
     const auto& p = tree.node(n.parent);
     const Waypoint from{p.position, p.yaw}, to{n.position, n.yaw};
     EXPECT_NEAR(n.cost, closedForm(from, to, limits), 1e-9);
-    yaw_bound += trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), limits.yaw_rate_max,
-                           limits.yaw_accel_max) > trapezoid((to.position - from.position).norm(), limits.v_max, limits.a_max);
+    yaw_bound +=
+        trapezoid(std::abs(scx::dynamics::angleDifference(to.yaw, from.yaw)), limits.yaw_rate_max,
+                  limits.yaw_accel_max) > trapezoid((to.position - from.position).norm(), limits.v_max, limits.a_max);
   }
   EXPECT_GT(yaw_bound, 0);  // some segments are bound by their turn, not their length
 }
@@ -92,7 +94,8 @@ TEST(RampBackend, TimesEachSegmentByItsTrapezoid) {
   const auto timed = ramp.plan(atRest(path[0], 10.0), after(path), {});
   EXPECT_EQ(timed.backend, "ramp");
   EXPECT_DOUBLE_EQ(timed.trajectory.startTime(), 10.0);
-  EXPECT_NEAR(timed.trajectory.duration(), closedForm(path[0], path[1], limits) + closedForm(path[1], path[2], limits), 1e-9);
+  EXPECT_NEAR(timed.trajectory.duration(), closedForm(path[0], path[1], limits) + closedForm(path[1], path[2], limits),
+              1e-9);
   EXPECT_TRUE(timed.trajectory.samples().back().position.isApprox(path.back().position));
 }
 
@@ -168,7 +171,8 @@ TEST(CeresBackend, AMovingRobotTurnsAsSoonAsItCanSlowDownForIt) {
   ASSERT_EQ(timed.fallback, scx::planners::Fallback::None);
   const auto& s = timed.trajectory.samples();
   expectWithinLimits(s, o.limits);
-  const auto bent = std::find_if(s.begin(), s.end(), [&](const TrajectoryPoint& p) { return p.position.y() > start.position.y() + 0.05; });
+  const auto bent = std::find_if(s.begin(), s.end(),
+                                 [&](const TrajectoryPoint& p) { return p.position.y() > start.position.y() + 0.05; });
   ASSERT_NE(bent, s.end());
   EXPECT_LT(bent->position.x() - start.position.x(), 0.8);
   EXPECT_TRUE(s.back().position.isApprox(Eigen::Vector3d(2.0, 4.0, 1.2), 1e-9));
@@ -189,8 +193,7 @@ TEST(RampBackend, BrakesAMovingRobotBeforeItsSegments) {
   const TrajectoryPoint stop = timed.trajectory.sample(1.0);
   EXPECT_TRUE(stop.position.isApprox(start.position + 0.5 * start.velocity, 1e-9));
   EXPECT_NEAR(stop.velocity.norm(), 0.0, 1e-12);
-  EXPECT_NEAR(timed.trajectory.duration(),
-              1.0 + closedForm({stop.position, stop.yaw}, target.front(), limits), 1e-9);
+  EXPECT_NEAR(timed.trajectory.duration(), 1.0 + closedForm({stop.position, stop.yaw}, target.front(), limits), 1e-9);
   EXPECT_TRUE(s.back().position.isApprox(target.front().position));
 }
 
@@ -225,13 +228,15 @@ TEST(CeresBackend, FallsBackToRampWhenTheCurveIsBlocked) {
   const auto unchecked = ceres.plan(atRest(corner[0], 0.0), after(corner), {nullptr, nullptr});
   ASSERT_EQ(unchecked.backend, "ceres");
   double closest = INFINITY;
-  for (const auto& s : unchecked.trajectory.samples()) closest = std::min(closest, (s.position.head<2>() - post).norm());
+  for (const auto& s : unchecked.trajectory.samples())
+    closest = std::min(closest, (s.position.head<2>() - post).norm());
   ASSERT_LT(closest, 0.3);  // the curve cuts the corner into the post's reach
   const auto checked = ceres.plan(atRest(corner[0], 0.0), after(corner), {&checker, nullptr});
   EXPECT_EQ(checked.backend, "ramp");
   EXPECT_EQ(checked.fallback, scx::planners::Fallback::Collision);
   EXPECT_NEAR(checked.trajectory.duration(),
-              scx::planners::RampBackend({}).plan(atRest(corner[0], 0.0), after(corner), {}).trajectory.duration(), 1e-12);
+              scx::planners::RampBackend({}).plan(atRest(corner[0], 0.0), after(corner), {}).trajectory.duration(),
+              1e-12);
 }
 
 TEST(CeresBackend, ClearanceFromTheEsdfPushesCurvesAwayFromSurfaces) {
@@ -252,7 +257,8 @@ TEST(CeresBackend, ClearanceFromTheEsdfPushesCurvesAwayFromSurfaces) {
   scx::core::Rng rng(13);
   int segments = 0, improved = 0, timed = 0;
   for (int k = 0; k < 2000 && segments < 15; ++k) {
-    const Eigen::Vector3d a = bench.world.start + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-0.4, 0.4));
+    const Eigen::Vector3d a =
+        bench.world.start + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-0.4, 0.4));
     const Eigen::Vector3d b = a + Eigen::Vector3d(rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0);
     if (!checker.isMotionValid(a, b)) continue;
     const std::vector<Waypoint> path{{a, 0.0}, {b, 1.0}};

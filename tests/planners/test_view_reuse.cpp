@@ -122,7 +122,8 @@ TEST(ViewReuse, ACastWorthNothingDoesNotHoldWhereACoarseRayNowStopsEarlier) {
   // no ray reads it, and the sums are 0.
   const Eigen::Vector3d p(1.0, 0.5, 1.2);
   const double az = 94.5 * M_PI / 180.0;
-  const VoxelIndex hidden = scx::core::voxelIndex(p + 2.0 * Eigen::Vector3d(std::cos(az), std::sin(az), 0.0), scx::test::kRoomVoxel);
+  const VoxelIndex hidden =
+      scx::core::voxelIndex(p + 2.0 * Eigen::Vector3d(std::cos(az), std::sin(az), 0.0), scx::test::kRoomVoxel);
   map.set(hidden, VoxelState::Free, Source::Predicted, 0.3f);
   ViewCast cast;
   gain.cast(p, cast);
@@ -176,7 +177,8 @@ TEST(ViewReuse, ACastWorthNothingHoldsAsLongAsTheRaysNearTheChangesAddNothing) {
       scx::test::fill(map, obstacle, obstacle + VoxelIndex(2, 2, 2), VoxelState::Occupied, Source::Measured, 1.0f);
       scx::test::fill(map, hole, hole + VoxelIndex(2, 5, 2), VoxelState::Occupied, Source::Measured, 1.0f);
       hole = VoxelIndex(rng.uniformInt(2, 20), 32, rng.uniformInt(2, 25));
-      if (rng.bernoulli(0.3)) scx::test::fill(map, hole, hole + VoxelIndex(2, 5, 2), VoxelState::Free, Source::Measured, 0.0f);
+      if (rng.bernoulli(0.3))
+        scx::test::fill(map, hole, hole + VoxelIndex(2, 5, 2), VoxelState::Free, Source::Measured, 0.0f);
       ViewCast now;
       fresh.cast(p, now);
       const bool nothing = std::all_of(cast.sums.begin(), cast.sums.end(), [](double s) { return s == 0.0; });

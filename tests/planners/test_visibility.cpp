@@ -101,7 +101,9 @@ std::set<size_t> bruteForceVisible(const PlanningMap& map, const Eigen::Vector3d
 std::string difference(const PlanningMap& map, const std::set<size_t>& a, const std::set<size_t>& b) {
   std::string out;
   for (size_t i : a)
-    if (!b.count(i)) out += " (" + std::to_string(map.voxelAt(i).x()) + "," + std::to_string(map.voxelAt(i).y()) + "," + std::to_string(map.voxelAt(i).z()) + ")";
+    if (!b.count(i))
+      out += " (" + std::to_string(map.voxelAt(i).x()) + "," + std::to_string(map.voxelAt(i).y()) + "," +
+             std::to_string(map.voxelAt(i).z()) + ")";
   return out;
 }
 
@@ -179,10 +181,11 @@ TEST(Visibility, GainsEqualBruteForceSumsOverTheVisibleSet) {
   PlanningMap map(handBounds(), kVoxel);
   scx::core::Rng rng(7);
   // Every voxel class the gains tell apart; nothing blocks in non_blocking mode.
-  const std::pair<VoxelState, Source> classes[] = {
-      {VoxelState::Free, Source::Measured},     {VoxelState::Free, Source::Predicted},
-      {VoxelState::Occupied, Source::Predicted}, {VoxelState::Unknown, Source::Predicted},
-      {VoxelState::Unknown, Source::None}};
+  const std::pair<VoxelState, Source> classes[] = {{VoxelState::Free, Source::Measured},
+                                                   {VoxelState::Free, Source::Predicted},
+                                                   {VoxelState::Occupied, Source::Predicted},
+                                                   {VoxelState::Unknown, Source::Predicted},
+                                                   {VoxelState::Unknown, Source::None}};
   for (size_t i = 0; i < map.size(); ++i) {
     const auto& c = classes[rng.uniformInt(0, 4)];
     map.set(map.voxelAt(i), c.first, c.second, static_cast<float>(rng.uniform()));
@@ -255,7 +258,8 @@ TEST(Visibility, IterativeCastingEstimatesTheVisibleCountOnTheBenchmarkMap) {
     for (const auto& v : visible) estimate += v.weight;
     const double truth = static_cast<double>(
         bruteForceVisible(map, o, options.ray_casting.range, options.ray_casting.vertical_fov_deg, true).size());
-    RecordProperty("estimate_over_truth_" + std::to_string(&o - bench.viewpoints.data()), std::to_string(estimate / truth));
+    RecordProperty("estimate_over_truth_" + std::to_string(&o - bench.viewpoints.data()),
+                   std::to_string(estimate / truth));
     EXPECT_NEAR(estimate / truth, 1.0, 0.05) << "at " << o.transpose() << ": " << estimate << " vs " << truth;
   }
 }

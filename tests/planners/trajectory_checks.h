@@ -11,12 +11,14 @@
 
 namespace scx::test {
 
-using dynamics::TrajectoryPoint;
-using dynamics::Waypoint;
 using core::Source;
 using core::VoxelState;
+using dynamics::TrajectoryPoint;
+using dynamics::Waypoint;
 
-inline TrajectoryPoint atRest(const Waypoint& w, double time) { return TrajectoryPoint::atRest(time, w.position, w.yaw); }
+inline TrajectoryPoint atRest(const Waypoint& w, double time) {
+  return TrajectoryPoint::atRest(time, w.position, w.yaw);
+}
 
 // The path after its first waypoint (the start).
 inline std::vector<Waypoint> after(const std::vector<Waypoint>& path) { return {path.begin() + 1, path.end()}; }

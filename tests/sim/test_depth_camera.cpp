@@ -24,9 +24,7 @@ double analyticDepth(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir_w
   return t;
 }
 
-sim::World closedRoom() {
-  return sim::loadWorldFile(test::writeWorldFile("camera_room.yaml", test::kClosedRoomYaml));
-}
+sim::World closedRoom() { return sim::loadWorldFile(test::writeWorldFile("camera_room.yaml", test::kClosedRoomYaml)); }
 
 }  // namespace
 

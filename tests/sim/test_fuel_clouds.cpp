@@ -34,8 +34,9 @@ std::vector<Eigen::Vector3i> fuelRoom() {
 
 std::string header(size_t n, const char* data) {
   return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-         "WIDTH " + std::to_string(n) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(n) +
-         "\nDATA " + data + "\n";
+         "WIDTH " +
+         std::to_string(n) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(n) + "\nDATA " + data +
+         "\n";
 }
 
 std::string writeCloud(const std::string& name, bool binary) {
@@ -136,10 +137,12 @@ TEST(FuelClouds, BadBoundsAndPlanesAreRefusedByKey) {
   EXPECT_EQ(test::errorOf([&] { load(file, "bounds: {min: [0, 0, 0], max: [1, -1, 1]}\n"); }),
             "world.bounds: needs finite min < max in x, y and z");
   EXPECT_EQ(test::errorOf([&] { load(file, "bounds: {min: [0, 0, 0]}\n"); }), "world.bounds: needs 'min' and 'max'");
-  EXPECT_EQ(test::errorOf([&] { load(file, "floor_z: 2\nceiling_z: 1\n"); }), "world.ceiling_z: must lie above floor_z");
+  EXPECT_EQ(test::errorOf([&] { load(file, "floor_z: 2\nceiling_z: 1\n"); }),
+            "world.ceiling_z: must lie above floor_z");
   EXPECT_EQ(test::errorOf([&] { load(file, "bounds: {min: [3, 3, 0], max: [3.5, 3.5, 2]}\n"); }),
             "world.bounds: the start (2.00, 1.50, 1.20) lies outside them (3.00, 3.00, 0.00) .. (3.50, 3.50, 2.00) m");
-  EXPECT_EQ(test::errorOf([&] { load(file, "bounds: {min: [30, 30, 0], max: [31, 31, 2]}\n"); })
-                .rfind("world.bounds: do not overlap the world's geometry", 0),
+  EXPECT_EQ(test::errorOf([&] {
+              load(file, "bounds: {min: [30, 30, 0], max: [31, 31, 2]}\n");
+            }).rfind("world.bounds: do not overlap the world's geometry", 0),
             0u);
 }

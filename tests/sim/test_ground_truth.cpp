@@ -57,7 +57,8 @@ TEST(GroundTruth, ObservableSpaceOfClosedRoomIsInteriorPlusShell) {
 TEST(GroundTruth, DoorwayJoinsRoomsAndClosedDoorSeparatesThem) {
   const Eigen::Vector3d right_room(6.0, 1.5, 1.2);
   for (const std::string kind : {"doorway", "closed_door", "window"}) {
-    const auto world = scx::sim::loadWorldFile(scx::test::writeWorldFile(kind + ".yaml", scx::test::twoRoomsYaml(kind)));
+    const auto world =
+        scx::sim::loadWorldFile(scx::test::writeWorldFile(kind + ".yaml", scx::test::twoRoomsYaml(kind)));
     const GroundTruthGrid g = scx::sim::buildGroundTruth(world, 0.1);
     const VoxelIndex r = scx::core::voxelIndex(right_room, 0.1);
     EXPECT_FALSE(g.occupied(r));

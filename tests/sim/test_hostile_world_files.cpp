@@ -56,8 +56,10 @@ std::string binaryPoints(int n) {
 
 // A PLY of `faces` declared triangles over 4 vertices; `body` follows end_header.
 std::string plyHeader(const std::string& format, int faces) {
-  return "ply\nformat " + format + " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-         "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  return "ply\nformat " + format +
+         " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face " +
+         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
 }
 const std::string kAsciiVertices = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
 
@@ -152,7 +154,8 @@ TEST(HostileWorldFiles, PlyFaceWithoutCornersIsRefused) {
 
 TEST(HostileWorldFiles, MalformedObjIsRefused) {
   // Found by fuzz_mesh: assimp's OBJ reader gives up on it (and leaks, see tests/fuzz/lsan_suppressions.txt).
-  const std::vector<uint8_t> file = core::readFileBytes(std::string(SCX_SOURCE_DIR) + "/tests/fuzz/corpus/mesh/assimp_obj_leak.obj");
+  const std::vector<uint8_t> file =
+      core::readFileBytes(std::string(SCX_SOURCE_DIR) + "/tests/fuzz/corpus/mesh/assimp_obj_leak.obj");
   const std::string bytes(file.begin(), file.end());
   EXPECT_TRUE(has(refusal("leak.obj", bytes), "cannot read mesh"));
 }
@@ -168,9 +171,10 @@ TEST(HostileWorldFiles, PlyThatWouldHangAssimpIsRefused) {
 TEST(HostileWorldFiles, PlyWithMissingFacesOrTruncatedDataIsRefused) {
   std::string twelve;
   for (int i = 0; i < 12; ++i) twelve += "3 0 1 2\n";
-  EXPECT_TRUE(has(refusal("faces.ply", plyHeader("ascii", 1000) + kAsciiVertices + twelve), "truncated: face 12 of 1000"));
-  EXPECT_TRUE(has(refusal("trunc.ply", plyHeader("ascii", 2) + kAsciiVertices + "3 0 1 2\n3 0 1\n"),
-                  "truncated: face 1 of 2"));
+  EXPECT_TRUE(
+      has(refusal("faces.ply", plyHeader("ascii", 1000) + kAsciiVertices + twelve), "truncated: face 12 of 1000"));
+  EXPECT_TRUE(
+      has(refusal("trunc.ply", plyHeader("ascii", 2) + kAsciiVertices + "3 0 1 2\n3 0 1\n"), "truncated: face 1 of 2"));
   EXPECT_TRUE(has(refusal("extra.ply", plyHeader("ascii", 1) + kAsciiVertices + "3 0 1 2\n3 0 2 3\n"),
                   "data after the declared elements"));
   sim::WorldLimits small;
@@ -207,7 +211,8 @@ TEST(HostileWorldFiles, ACloudTooSmallToMeasureHasNoSpacing) {
 TEST(HostileWorldFiles, FilesAreKnownByTheirContent) {
   const std::string cloud = pcdHeader(kXyz, "1", "ascii") + "1 2 3\n";
   EXPECT_EQ(sim::loadWorldFile(write("cloud.txt", cloud)).clouds.size(), 1u);
-  EXPECT_EQ(sim::loadWorldFile(write("mesh.dat", plyHeader("ascii", 1) + kAsciiVertices + "3 0 1 2\n")).meshes.size(), 1u);
+  EXPECT_EQ(sim::loadWorldFile(write("mesh.dat", plyHeader("ascii", 1) + kAsciiVertices + "3 0 1 2\n")).meshes.size(),
+            1u);
   EXPECT_TRUE(has(refusal("notply.ply", "solid ascii\n"), "not a .ply file"));
   EXPECT_TRUE(has(refusal("x.bin", "abc"), "unknown world file type '.bin'"));
 }
@@ -216,13 +221,15 @@ TEST(HostileWorldFiles, OversizedFilesAndGridsAreRefusedWithTheirLimit) {
   sim::WorldLimits tiny;
   tiny.max_file_bytes = 10;
   EXPECT_TRUE(has(refusal("big.yaml", test::kClosedRoomYaml, tiny), "bytes exceed world.limits.max_file_bytes = 10"));
-  const std::string far = write("far.yaml", "units: m\nboxes:\n  - {min: [0, 0, 0], max: [1, 1, 1]}\n"
-                                            "  - {min: [1.0e7, 0, 0], max: [1.00001e7, 1, 1]}\nstart: [0.5, 0.5, 1.5]\n");
+  const std::string far = write("far.yaml",
+                                "units: m\nboxes:\n  - {min: [0, 0, 0], max: [1, 1, 1]}\n"
+                                "  - {min: [1.0e7, 0, 0], max: [1.00001e7, 1, 1]}\nstart: [0.5, 0.5, 1.5]\n");
   const auto world = sim::loadWorldFile(far);
   EXPECT_TRUE(has(test::errorOf([&] { sim::buildGroundTruth(world, 0.08); }),
                   "voxels at 0.080000 m exceed world.limits.max_grid_voxels = 2000000000"));
-  const std::string overflow = write("overflow.yaml", "units: m\nboxes:\n  - {min: [-1.0e300, 0, 0], max: [1.0e300, 1, 1]}\n"
-                                                      "start: [0, 0.5, 0.5]\n");
+  const std::string overflow = write("overflow.yaml",
+                                     "units: m\nboxes:\n  - {min: [-1.0e300, 0, 0], max: [1.0e300, 1, 1]}\n"
+                                     "start: [0, 0.5, 0.5]\n");
   EXPECT_TRUE(has(test::errorOf([&] { sim::buildGroundTruth(sim::loadWorldFile(overflow), 0.08); }),
                   "exceed world.limits.max_grid_voxels"));
 }
@@ -243,7 +250,8 @@ TEST(HostileWorldFiles, AStartOutsideTheWorldIsRefused) {
   sim::WorldOptions o;
   o.file = room;
   o.start = Eigen::Vector3d(100, 100, 1);
-  EXPECT_TRUE(has(test::errorOf([&] { sim::loadWorld(o); }), "world.start: (100.000000, 100.000000, 1.000000) lies outside"));
+  EXPECT_TRUE(
+      has(test::errorOf([&] { sim::loadWorld(o); }), "world.start: (100.000000, 100.000000, 1.000000) lies outside"));
   o.start = Eigen::Vector3d(2, 1.5, 1.0);
   EXPECT_EQ(sim::loadWorld(o).start, *o.start);
   std::string far = test::kClosedRoomYaml;
@@ -256,8 +264,9 @@ TEST(HostileWorldFiles, LimitsAreOptionsOfTheWorldSection) {
   o.read(core::ConfigNode(YAML::Load("limits: {max_points: 10, max_inflation: 0.2}"), "world"));
   EXPECT_EQ(o.limits.max_points, 10u);
   EXPECT_EQ(o.limits.max_inflation, 0.2);
-  EXPECT_EQ(test::errorOf([] { sim::WorldOptions().read(core::ConfigNode(YAML::Load("limits: {max_pionts: 1}"), "world")); }),
-            "world.limits.max_pionts: unknown key");
+  EXPECT_EQ(
+      test::errorOf([] { sim::WorldOptions().read(core::ConfigNode(YAML::Load("limits: {max_pionts: 1}"), "world")); }),
+      "world.limits.max_pionts: unknown key");
   o.limits.max_inflation = -1;
   EXPECT_EQ(test::errorOf([&] { o.validate("world"); }), "world.limits.max_inflation: must not be negative, got -1");
 }

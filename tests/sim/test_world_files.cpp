@@ -26,8 +26,8 @@ void writeBytes(const std::string& path, const std::string& bytes) { core::write
 
 std::string pcdHeader(size_t points, const std::string& data) {
   return "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " +
-         std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) +
-         "\nDATA " + data + "\n";
+         std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) + "\nDATA " +
+         data + "\n";
 }
 
 }  // namespace
@@ -100,9 +100,7 @@ TEST(WorldFiles, PointCloudsAsciiBinaryAndCompressed) {
 }
 
 TEST(WorldFiles, EveryKindOfBadFileIsRefusedWithItsError) {
-  auto has = [](const std::string& error, const std::string& part) {
-    return error.find(part) != std::string::npos;
-  };
+  auto has = [](const std::string& error, const std::string& part) { return error.find(part) != std::string::npos; };
   EXPECT_TRUE(has(loadError("empty.yaml", ""), "world file is empty"));
   EXPECT_TRUE(has(loadError("malformed.yaml", "units: m\nboxes: [ {min: [0,0"), "malformed YAML"));
   EXPECT_TRUE(has(loadError("unitless.yaml", "boxes:\n  - {min: [0,0,0], max: [1,1,1]}\n"), "has no 'units'"));
@@ -126,16 +124,19 @@ TEST(WorldFiles, EveryKindOfBadFileIsRefusedWithItsError) {
   EXPECT_TRUE(has(loadError("garbage.obj", "x\n"), "garbage.obj: cannot read mesh"));
   EXPECT_TRUE(has(loadError("text.obj", "this is not a mesh\n"), "text.obj: cannot read mesh"));
   EXPECT_TRUE(has(loadError("nofaces.obj", "v 0 0 0\nv 1 0 0\n"), "nofaces.obj: cannot read mesh"));
-  EXPECT_TRUE(has(loadError("points.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                          "property float y\nproperty float z\nend_header\n0 0 0\n"),
+  EXPECT_TRUE(has(loadError("points.ply",
+                            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                            "property float y\nproperty float z\nend_header\n0 0 0\n"),
                   "points.ply"));
   EXPECT_TRUE(has(loadError("empty.pcd", ""), "file is empty"));
   EXPECT_TRUE(has(loadError("nodata.pcd", "VERSION 0.7\nFIELDS x y z\nPOINTS 1\n"), "no DATA line"));
-  EXPECT_TRUE(has(loadError("noxyz.pcd", "FIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 1\nDATA ascii\n1 2 3\n"),
-                  "no x y z fields"));
+  EXPECT_TRUE(
+      has(loadError("noxyz.pcd", "FIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 1\nDATA ascii\n1 2 3\n"),
+          "no x y z fields"));
   EXPECT_TRUE(has(loadError("zeropoints.pcd", pcdHeader(0, "ascii")), "no points"));
   EXPECT_TRUE(has(loadError("shortascii.pcd", pcdHeader(2, "ascii") + "1 2 3\n4 5\n"), "truncated ASCII data"));
-  EXPECT_TRUE(has(loadError("shortbinary.pcd", pcdHeader(2, "binary") + std::string(13, '\0')), "truncated binary data"));
+  EXPECT_TRUE(
+      has(loadError("shortbinary.pcd", pcdHeader(2, "binary") + std::string(13, '\0')), "truncated binary data"));
   EXPECT_TRUE(has(loadError("badkind.pcd", pcdHeader(1, "zip") + "x"), "unknown PCD DATA kind 'zip'"));
 }
 

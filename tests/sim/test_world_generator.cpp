@@ -80,7 +80,8 @@ TEST(WorldGenerator, WorldsAreClosedConnectedAndFurnished) {
       std::set<int> classes(g.labels().begin(), g.labels().end());
       for (const auto c : {core::SemanticClass::Wall, core::SemanticClass::Floor, core::SemanticClass::Ceiling,
                            core::SemanticClass::Table, core::SemanticClass::Furniture, core::SemanticClass::Objects})
-        EXPECT_TRUE(classes.count(static_cast<int>(c))) << style << seed << " lacks " << core::className(static_cast<int>(c));
+        EXPECT_TRUE(classes.count(static_cast<int>(c)))
+            << style << seed << " lacks " << core::className(static_cast<int>(c));
     }
 }
 

@@ -39,7 +39,8 @@ walls:
     thickness: 0.2
     height: 2.5
     openings:
-      - {kind: )" + opening_kind + R"(, from: 1.0, to: 1.9}
+      - {kind: )" +
+         opening_kind + R"(, from: 1.0, to: 1.9}
 start: [2.0, 1.5, 1.2]
 )";
 }

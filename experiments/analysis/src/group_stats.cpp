@@ -97,8 +97,8 @@ double valueAt(const RunResult& run, VoxelSet set, MetricField field, double tim
   const std::vector<double> t = timesOf(run);
   const std::vector<double> v = seriesOf(run, set, field);
   if (time < t.front() - kSameTime || time > t.back() + kSameTime)
-    throw Error(fmt::format("run {}: t = {:g} s is outside its evaluations ({:g} to {:g} s)", run.id, time,
-                            t.front(), t.back()));
+    throw Error(fmt::format("run {}: t = {:g} s is outside its evaluations ({:g} to {:g} s)", run.id, time, t.front(),
+                            t.back()));
   const size_t hi = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), time - kSameTime) - t.begin());
   if (std::abs(t[hi] - time) <= kSameTime) return v[hi];
   const double w = (time - t[hi - 1]) / (t[hi] - t[hi - 1]);
@@ -132,7 +132,8 @@ std::string commonTimesNote(const std::string& group, const Runs& runs) {
     std::vector<double> own;  // the run's times on the curves' span
     for (const double t : timesOf(*r))
       if (t >= common.front() - kSameTime && t <= common.back() + kSameTime) own.push_back(t);
-    interpolated = interpolated || own.size() != common.size() || !std::equal(own.begin(), own.end(), common.begin(), same);
+    interpolated =
+        interpolated || own.size() != common.size() || !std::equal(own.begin(), own.end(), common.begin(), same);
   }
   std::vector<std::string> parts;
   if (interpolated)

@@ -17,11 +17,16 @@ namespace {
 
 std::string defaultTitle(TableSpec::Kind kind) {
   switch (kind) {
-    case TableSpec::Kind::Planning: return "Planning performance";
-    case TableSpec::Kind::MapTypes: return "Mapping performance";
-    case TableSpec::Kind::Gains: return "Information gains";
-    case TableSpec::Kind::Ablation: return "Ablation";
-    case TableSpec::Kind::Flight: return "Flight";
+    case TableSpec::Kind::Planning:
+      return "Planning performance";
+    case TableSpec::Kind::MapTypes:
+      return "Mapping performance";
+    case TableSpec::Kind::Gains:
+      return "Information gains";
+    case TableSpec::Kind::Ablation:
+      return "Ablation";
+    case TableSpec::Kind::Flight:
+      return "Flight";
   }
   return "";
 }
@@ -43,12 +48,14 @@ ReportSpec reportSpec(const SweepResults& results, bool skip_missing, std::vecto
 std::string overview(const SweepResults& results, const ReportOptions& options) {
   Runs runs;
   for (const auto& r : results.runs) runs.push_back(&r);
-  std::string out = fmt::format("Sweep `{}` (`{}`): {} runs in {} groups; a group is a scenario and variant, "
-                                "pooled over its worlds and seeds.\n\n",
-                                results.name, results.dir, results.runs.size(), results.groups.size());
+  std::string out = fmt::format(
+      "Sweep `{}` (`{}`): {} runs in {} groups; a group is a scenario and variant, "
+      "pooled over its worlds and seeds.\n\n",
+      results.name, results.dir, results.runs.size(), results.groups.size());
   if (!results.file.empty()) out += "- sweep file: `" + results.file + "`\n";
-  out += "- sweep: " + (results.command.empty() ? std::string("command not recorded in sweep.json")
-                                                  : "`" + results.command + "`") + "\n";
+  out += "- sweep: " +
+         (results.command.empty() ? std::string("command not recorded in sweep.json") : "`" + results.command + "`") +
+         "\n";
   if (!options.command.empty()) out += "- report: `" + options.command + "`\n";
   out += "- worlds: " + fmt::format("{}", fmt::join(worldsOf(runs), ", ")) + "\n";
   out += "- seeds: " + fmt::format("{}", fmt::join(seedsOf(runs), ", ")) + "\n\n";

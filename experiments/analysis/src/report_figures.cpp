@@ -18,8 +18,8 @@ std::vector<double> scaled(std::vector<double> values, double factor) {
   return values;
 }
 
-PlotSeries curveSeries(const SweepResults& results, const std::string& group, const std::string& title,
-                       VoxelSet set, const MetricInfo& metric, int color) {
+PlotSeries curveSeries(const SweepResults& results, const std::string& group, const std::string& title, VoxelSet set,
+                       const MetricInfo& metric, int color) {
   const Curve c = meanCurve(results.runsOf(group), set, metric.field);
   PlotSeries s{title, scaled(c.time, 1.0 / 60.0), scaled(c.mean, 100.0), scaled(c.std, 100.0)};
   s.color = color;
@@ -75,7 +75,8 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
     for (size_t i = 0; i < groups.size(); ++i)
       series.push_back(curveSeries(results, groups[i], spec.label(groups[i]), f.set, metric, static_cast<int>(i) + 1));
     for (size_t i = 0; i < f.dashed.size(); ++i) {
-      series.push_back(curveSeries(results, f.dashed[i], spec.label(f.dashed[i]), f.set, metric, static_cast<int>(i) + 1));
+      series.push_back(
+          curveSeries(results, f.dashed[i], spec.label(f.dashed[i]), f.set, metric, static_cast<int>(i) + 1));
       series.back().dash = Dash::Dashed;
     }
     PlotOptions options;
@@ -86,8 +87,8 @@ std::vector<std::string> curves(const SweepResults& results, const ReportSpec& s
     if (!f.secondary.empty()) {
       const MetricInfo& secondary = metricInfo(f.secondary, f.path);
       for (size_t i = 0; i < groups.size(); ++i) {
-        series.push_back(curveSeries(results, groups[i], spec.label(groups[i]) + " " + secondary.name, f.set,
-                                     secondary, static_cast<int>(i) + 1));
+        series.push_back(curveSeries(results, groups[i], spec.label(groups[i]) + " " + secondary.name, f.set, secondary,
+                                     static_cast<int>(i) + 1));
         series.back().y_std.clear();  // a band on each axis would hide the curves
         series.back().dash = Dash::Dotted;
         series.back().right_axis = true;
@@ -141,8 +142,8 @@ std::vector<std::string> atTimes(const SweepResults& results, const ReportSpec& 
       series.push_back(s);
     }
     PlotOptions options;
-    options.title = (f.title.empty() ? "metrics" : f.title) + fmt::format(" at t = {:g} min", time / 60.0) + setWords(f.set) +
-                    " (" + counts + ")";
+    options.title = (f.title.empty() ? "metrics" : f.title) + fmt::format(" at t = {:g} min", time / 60.0) +
+                    setWords(f.set) + " (" + counts + ")";
     options.x_label = f.x_label;
     options.y_label = "[%]";
     options.y_max = 100;
@@ -166,9 +167,10 @@ std::string runsCaption(const SweepResults& results, const ReportSpec& spec, con
   const std::string voxels = figure.set == VoxelSet::All ? "" : " of the voxels the sensor did not observe";
   return figure.kind == FigureSpec::Kind::Curves
              ? "Mean (line) and ± sample standard deviation (band) over the runs of each curve, pooled over worlds and "
-               "seeds: " + counts + ". Time in minutes, metrics in %" + voxels + "."
-             : "Mean and ± sample standard deviation over the runs of each point, pooled over worlds and seeds: " + counts +
-                   ". Metrics in %" + voxels + ".";
+               "seeds: " +
+                   counts + ". Time in minutes, metrics in %" + voxels + "."
+             : "Mean and ± sample standard deviation over the runs of each point, pooled over worlds and seeds: " +
+                   counts + ". Metrics in %" + voxels + ".";
 }
 
 }  // namespace scx::experiments

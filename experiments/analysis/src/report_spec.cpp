@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "scx/core/options.h"
 #include "scx/core/error.h"
+#include "scx/core/options.h"
 #include "scx/experiments/run_results.h"
 
 namespace scx::experiments {
@@ -17,7 +17,8 @@ namespace {
 
 void requireGroupName(const std::string& group, const std::string& path) {
   const auto slash = group.find('/');
-  if (slash == 0 || slash == std::string::npos || slash + 1 == group.size() || group.find('/', slash + 1) != std::string::npos)
+  if (slash == 0 || slash == std::string::npos || slash + 1 == group.size() ||
+      group.find('/', slash + 1) != std::string::npos)
     throw Error(path + ": '" + group + "' is not a group; expected <scenario>/<variant>");
 }
 
@@ -194,8 +195,8 @@ ReportSpec readSpec(const YAML::Node& node, const std::string& path) {
     const TableOptions& t = o.tables[i];
     TableSpec table;
     table.path = core::elementPath(core::keyPath(path, "tables"), i);
-    table.kind = static_cast<TableSpec::Kind>(
-        std::find(kTableKinds.begin(), kTableKinds.end(), t.kind) - kTableKinds.begin());
+    table.kind =
+        static_cast<TableSpec::Kind>(std::find(kTableKinds.begin(), kTableKinds.end(), t.kind) - kTableKinds.begin());
     table.title = t.title;
     table.caption = t.caption;
     table.set = voxelSet(t.set);
@@ -308,8 +309,11 @@ void checkReportGroups(const ReportSpec& spec, const std::vector<std::string>& g
   }
 }
 
-ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>& groups, std::vector<std::string>& notes) {
-  auto missing = [&](const std::string& g) { return !g.empty() && std::find(groups.begin(), groups.end(), g) == groups.end(); };
+ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>& groups,
+                                std::vector<std::string>& notes) {
+  auto missing = [&](const std::string& g) {
+    return !g.empty() && std::find(groups.begin(), groups.end(), g) == groups.end();
+  };
   auto drop = [&](const std::string& what, const std::string& group) {
     notes.push_back(what + " left out: no finished runs of group '" + group + "'");
   };
@@ -325,8 +329,10 @@ ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>&
     std::vector<TableRow> rows;
     for (const TableRow& row : t.rows) {
       const auto g = std::find_if(row.groups.begin(), row.groups.end(), missing);
-      if (g == row.groups.end()) rows.push_back(row);
-      else drop(t.path + ": the row of '" + (row.label.empty() ? *g : row.label) + "'", *g);
+      if (g == row.groups.end())
+        rows.push_back(row);
+      else
+        drop(t.path + ": the row of '" + (row.label.empty() ? *g : row.label) + "'", *g);
     }
     if (!t.rows.empty() && rows.empty()) {  // no rows would mean every group
       notes.push_back(t.path + " left out: none of its rows has finished runs");
@@ -347,7 +353,8 @@ ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>&
         curves.push_back(f.groups[i]);
         if (paired) dashed.push_back(f.dashed[i]);
       } else {
-        drop(f.path + ": the curve of '" + f.groups[i] + "'" + (paired ? " (dashed '" + f.dashed[i] + "')" : ""), absent);
+        drop(f.path + ": the curve of '" + f.groups[i] + "'" + (paired ? " (dashed '" + f.dashed[i] + "')" : ""),
+             absent);
       }
     }
     f.groups = std::move(curves);

@@ -34,7 +34,7 @@ struct Table {
   std::vector<Column> columns;
   std::vector<std::string> labels;  // one per row
   std::vector<std::vector<Cell>> rows;
-  std::vector<bool> bound;          // rows in italics and out of the ranking (an upper bound)
+  std::vector<bool> bound;  // rows in italics and out of the ranking (an upper bound)
   std::string footnote;
 };
 
@@ -82,8 +82,10 @@ std::string markdown(const Table& t) {
       std::string text = cell.text;
       if (text.empty()) {
         text = std::isfinite(cell.value) ? shown(cell.value) : "n/a";
-        if (t.bound[r]) text = "_" + text + "_";
-        else if (!bests[c].empty() && text == bests[c]) text = "**" + text + "**";
+        if (t.bound[r])
+          text = "_" + text + "_";
+        else if (!bests[c].empty() && text == bests[c])
+          text = "**" + text + "**";
       }
       if (cell.marked) text += "\\*";
       if (cell.text.empty() && std::isfinite(cell.std)) text += " ± " + shown(cell.std);
@@ -106,7 +108,8 @@ std::string csvField(const std::string& s) {
 // run reached the target, or the cell's text).
 std::string csv(const Table& t) {
   std::string out = "row";
-  for (const auto& c : t.columns) out += "," + csvField(c.title) + "," + csvField(c.title + " std") + "," + csvField(c.title + " note");
+  for (const auto& c : t.columns)
+    out += "," + csvField(c.title) + "," + csvField(c.title + " std") + "," + csvField(c.title + " note");
   out += "\n";
   const auto number = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
   for (size_t r = 0; r < t.rows.size(); ++r) {
@@ -124,13 +127,26 @@ std::string tex(const std::string& s) {
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
-    if (s.compare(i, 2, "±") == 0) { out += "$\\pm$"; ++i; continue; }
-    if (s.compare(i, 2, "×") == 0) { out += "$\\times$"; ++i; continue; }
-    if (c == '\\') out += "\\textbackslash{}";
-    else if (c == '~') out += "\\textasciitilde{}";
-    else if (c == '^') out += "\\textasciicircum{}";
-    else if (std::string("&%$#_{}").find(c) != std::string::npos) out += std::string("\\") + c;
-    else out += c;
+    if (s.compare(i, 2, "±") == 0) {
+      out += "$\\pm$";
+      ++i;
+      continue;
+    }
+    if (s.compare(i, 2, "×") == 0) {
+      out += "$\\times$";
+      ++i;
+      continue;
+    }
+    if (c == '\\')
+      out += "\\textbackslash{}";
+    else if (c == '~')
+      out += "\\textasciitilde{}";
+    else if (c == '^')
+      out += "\\textasciicircum{}";
+    else if (std::string("&%$#_{}").find(c) != std::string::npos)
+      out += std::string("\\") + c;
+    else
+      out += c;
   }
   return out;
 }
@@ -150,7 +166,9 @@ std::string latex(const Table& t) {
       std::string text = tex(cell.text);
       if (cell.text.empty()) {
         const std::string shown = std::isfinite(cell.value) ? rounded(cell.value, t.columns[c].decimals) : "n/a";
-        text = t.bound[r] ? "\\textit{" + shown + "}" : !bests[c].empty() && shown == bests[c] ? "\\textbf{" + shown + "}" : shown;
+        text = t.bound[r]                               ? "\\textit{" + shown + "}"
+               : !bests[c].empty() && shown == bests[c] ? "\\textbf{" + shown + "}"
+                                                        : shown;
       }
       if (cell.marked) text += "$^*$";
       if (cell.text.empty() && std::isfinite(cell.std)) text += " $\\pm$ " + rounded(cell.std, t.columns[c].decimals);
@@ -206,8 +224,9 @@ std::string setWords(VoxelSet set) {
 }
 
 // The paper's label named with its quantity and section, so that the text reads without the paper.
-const std::string kExpectedWords = "the final value averaged over budgets drawn uniformly up to the mission's (the "
-                                   "paper's expected performance E_f, Sec. V-C, eq:metric_expected)";
+const std::string kExpectedWords =
+    "the final value averaged over budgets drawn uniformly up to the mission's (the "
+    "paper's expected performance E_f, Sec. V-C, eq:metric_expected)";
 const std::string kMeanStdNote = "Mean ± sample standard deviation over each group's runs (worlds × seeds)";
 const std::string kStarNote =
     "\\* not every run reached the target: those count at the budget, so the mean is a lower bound (- : no run did)";
@@ -243,9 +262,8 @@ std::vector<Table> planning(const SweepResults& results, const ReportSpec& spec,
     cells.push_back(percentCell(expectedValue(results.runsOf(group), table.set, &MapMetrics::M)));
     addRow(t, spec.label(group), cells, group == table.bound);
   }
-  t.footnote = kMeanStdNote + ", " + setWords(table.set) +
-               ". T_X80: minutes till X reaches 80 %; E_X: expected X, " + kExpectedWords + ". " + kStarNote +
-               ". Best in bold" + boundNote(spec, table.bound);
+  t.footnote = kMeanStdNote + ", " + setWords(table.set) + ". T_X80: minutes till X reaches 80 %; E_X: expected X, " +
+               kExpectedWords + ". " + kStarNote + ". Best in bold" + boundNote(spec, table.bound);
   if (table.baseline.empty()) return {t};
 
   Table s;
@@ -254,8 +272,8 @@ std::vector<Table> planning(const SweepResults& results, const ReportSpec& spec,
     if (group == table.baseline) continue;
     std::vector<Cell> cells;
     for (const Target& target : targets)
-      cells.push_back(speedUpCell(timeTo(results, table.baseline, table.set, target),
-                                  timeTo(results, group, table.set, target)));
+      cells.push_back(
+          speedUpCell(timeTo(results, table.baseline, table.set, target), timeTo(results, group, table.set, target)));
     addRow(s, spec.label(group), cells, group == table.bound);
   }
   s.footnote = "Speed-up over " + spec.label(table.baseline) +
@@ -281,8 +299,9 @@ std::vector<Table> mapTypes(const SweepResults& results, const ReportSpec& spec,
     }
     addRow(t, spec.label(group), cells);
   }
-  t.footnote = kMeanStdNote + ", " + setWords(table.set) +
-               ". F: final (at the budget), E: expected (" + kExpectedWords + ") exploration E, precision P and "
+  t.footnote = kMeanStdNote + ", " + setWords(table.set) + ". F: final (at the budget), E: expected (" +
+               kExpectedWords +
+               ") exploration E, precision P and "
                "coverage C. Best in bold";
   return {t};
 }
@@ -319,10 +338,15 @@ Cell meanStdCell(const std::vector<double>& values, double scale = 1.0) {
 std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   const std::vector<std::string> reasons = {"solver", "collision", "limits"};  // planners::Fallback
   Table t;
-  t.columns = {{"v̄ until T_M80 [m/s]", Better::Higher, 2}, {"path until T_M80 [m]", Better::Lower},
-               {"stalls", Better::Lower, 1}, {"v̄ [m/s]", Better::Higher, 2}, {"path [m]"},
-               {"motions"}, {"plan [ms/s]", Better::Lower, 1},
-               {"tracking mean [cm]", Better::Lower}, {"tracking max [cm]", Better::Lower}};
+  t.columns = {{"v̄ until T_M80 [m/s]", Better::Higher, 2},
+               {"path until T_M80 [m]", Better::Lower},
+               {"stalls", Better::Lower, 1},
+               {"v̄ [m/s]", Better::Higher, 2},
+               {"path [m]"},
+               {"motions"},
+               {"plan [ms/s]", Better::Lower, 1},
+               {"tracking mean [cm]", Better::Lower},
+               {"tracking max [cm]", Better::Lower}};
   for (const auto& reason : reasons) t.columns.push_back({"fallbacks: " + reason + " [%]", Better::Lower});
   t.columns.push_back({"collisions"});
   for (const auto& group : rowGroups(results, spec, table)) {
@@ -352,21 +376,25 @@ std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, c
         fallbacks[reason].push_back(f.trajectories > 0 ? n / f.trajectories : 0.0);
       }
     }
-    std::vector<Cell> cells = {meanStdCell(exploring),  meanStdCell(to_m80),          meanStdCell(stalls),
-                               meanStdCell(speed),      meanStdCell(length),          meanStdCell(motions),
-                               meanStdCell(plan),       meanStdCell(mean_error, 100), meanStdCell(max_error, 100)};
+    std::vector<Cell> cells = {meanStdCell(exploring), meanStdCell(to_m80),          meanStdCell(stalls),
+                               meanStdCell(speed),     meanStdCell(length),          meanStdCell(motions),
+                               meanStdCell(plan),      meanStdCell(mean_error, 100), meanStdCell(max_error, 100)};
     for (const auto& reason : reasons) cells.push_back(meanStdCell(fallbacks[reason], 100));
     cells.push_back(textCell(fmt::format("{}/{}", collisions, runs)));
-    addRow(t, spec.label(group) + (without > 0 ? fmt::format(" ({} of {} runs without flight data)", without, runs) : ""), cells);
+    addRow(t,
+           spec.label(group) + (without > 0 ? fmt::format(" ({} of {} runs without flight data)", without, runs) : ""),
+           cells);
   }
-  t.footnote = kMeanStdNote +
-               ", from each run's flown states (trajectory.csv, at the render rate): v̄ until T_M80 is the path length "
-               "flown until M reached 80 % over that time (runs that never did are left out), v̄ over the whole "
-               "mission; path until T_M80 likewise; stalls: 30-s windows before T_M80 (or the budget) in which M grew by "
-               "under 0.1 point (disjoint, at the evaluation period); motions: trajectories that move the robot (each "
-               "replan is one); plan: the plan stage's wall time per simulated second; tracking error |flown − reference position| at the dynamics' output rate; fallbacks: "
-               "trajectories whose configured back-end was replaced by `ramp`, by reason, in % of the trajectories that "
-               "move the robot (turns in place excluded). Best in bold";
+  t.footnote =
+      kMeanStdNote +
+      ", from each run's flown states (trajectory.csv, at the render rate): v̄ until T_M80 is the path length "
+      "flown until M reached 80 % over that time (runs that never did are left out), v̄ over the whole "
+      "mission; path until T_M80 likewise; stalls: 30-s windows before T_M80 (or the budget) in which M grew by "
+      "under 0.1 point (disjoint, at the evaluation period); motions: trajectories that move the robot (each "
+      "replan is one); plan: the plan stage's wall time per simulated second; tracking error |flown − reference "
+      "position| at the dynamics' output rate; fallbacks: "
+      "trajectories whose configured back-end was replaced by `ramp`, by reason, in % of the trajectories that "
+      "move the robot (turns in place excluded). Best in bold";
   return {t};
 }
 
@@ -378,8 +406,9 @@ std::vector<Table> ablation(const SweepResults& results, const ReportSpec& spec,
     for (const Target& target : {kC80, kM80}) {
       const TargetTime time = timeTo(results, group, table.set, target);
       cells.push_back(timeCell(time));
-      cells.push_back(group == table.reference ? textCell("-")
-                                               : speedUpCell(timeTo(results, table.reference, table.set, target), time));
+      cells.push_back(group == table.reference
+                          ? textCell("-")
+                          : speedUpCell(timeTo(results, table.reference, table.set, target), time));
     }
     addRow(t, spec.label(group), cells);
   }
@@ -388,14 +417,18 @@ std::vector<Table> ablation(const SweepResults& results, const ReportSpec& spec,
   return {t};
 }
 
-
 std::vector<Table> tables(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   switch (table.kind) {
-    case TableSpec::Kind::Planning: return planning(results, spec, table);
-    case TableSpec::Kind::MapTypes: return mapTypes(results, spec, table);
-    case TableSpec::Kind::Gains: return gains(results, table);
-    case TableSpec::Kind::Ablation: return ablation(results, spec, table);
-    case TableSpec::Kind::Flight: return flight(results, spec, table);
+    case TableSpec::Kind::Planning:
+      return planning(results, spec, table);
+    case TableSpec::Kind::MapTypes:
+      return mapTypes(results, spec, table);
+    case TableSpec::Kind::Gains:
+      return gains(results, table);
+    case TableSpec::Kind::Ablation:
+      return ablation(results, spec, table);
+    case TableSpec::Kind::Flight:
+      return flight(results, spec, table);
   }
   return {};
 }
@@ -422,19 +455,21 @@ std::string runsMarkdown(const SweepResults& results, const ReportSpec& spec) {
     const Runs runs = results.runsOf(group);
     size_t collided = 0;
     for (const RunResult* r : runs) collided += r->collided ? 1 : 0;
-    std::vector<Cell> cells = {textCell("`" + group + "`"), textCell(std::to_string(runs.size())),
-                               textCell(fmt::format("{}", fmt::join(worldsOf(runs), ", "))),
-                               textCell(fmt::format("{}", fmt::join(seedsOf(runs), ", "))),
-                               textCell(fmt::format("{}/{} ({:.0f} %)", collided, runs.size(),
-                                                    100.0 * static_cast<double>(collided) / static_cast<double>(runs.size())))};
+    std::vector<Cell> cells = {
+        textCell("`" + group + "`"), textCell(std::to_string(runs.size())),
+        textCell(fmt::format("{}", fmt::join(worldsOf(runs), ", "))),
+        textCell(fmt::format("{}", fmt::join(seedsOf(runs), ", "))),
+        textCell(fmt::format("{}/{} ({:.0f} %)", collided, runs.size(),
+                             100.0 * static_cast<double>(collided) / static_cast<double>(runs.size())))};
     for (const Target& target : {kC50, kC80, kM50, kM80}) {
       const TargetTime time = timeTo(results, group, VoxelSet::All, target);
       cells.push_back(textCell(fmt::format("{}/{}", time.reached, time.runs)));
     }
     addRow(t, spec.label(group), cells);
   }
-  t.footnote = "Collisions: runs that collided / runs (a collided run's metrics stay frozen until its budget). "
-               "Reached: runs whose C or M reached 50 / 80 % over all observable voxels.";
+  t.footnote =
+      "Collisions: runs that collided / runs (a collided run's metrics stay frozen until its budget). "
+      "Reached: runs whose C or M reached 50 / 80 % over all observable voxels.";
   return markdown(t);
 }
 

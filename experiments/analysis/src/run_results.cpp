@@ -53,7 +53,8 @@ FlightSummary readFlight(const nlohmann::json& j, const std::string& path) {
   f.tracking_mean_m = number(tracking, "mean", path + " tracking_error_m");
   f.tracking_max_m = number(tracking, "max", path + " tracking_error_m");
   f.trajectories = number(j, "trajectories", path);
-  if (!j.contains("fallbacks") || !j["fallbacks"].is_object()) throw Error(path + ": 'fallbacks' missing or not an object");
+  if (!j.contains("fallbacks") || !j["fallbacks"].is_object())
+    throw Error(path + ": 'fallbacks' missing or not an object");
   for (const auto& [reason, count] : j["fallbacks"].items()) f.fallbacks[reason] = number(j["fallbacks"], reason, path);
   return f;
 }
@@ -96,7 +97,9 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
   if (summary.contains("stage_wall_time_s") && summary["stage_wall_time_s"].is_object() &&
       summary["stage_wall_time_s"].contains("plan") && summary.contains("sim_time_s")) {
     const double sim = number(summary, "sim_time_s", summary_path);
-    if (sim > 0) run.plan_ms_per_s = 1000.0 * number(summary["stage_wall_time_s"], "plan", summary_path + " stage_wall_time_s") / sim;
+    if (sim > 0)
+      run.plan_ms_per_s =
+          1000.0 * number(summary["stage_wall_time_s"], "plan", summary_path + " stage_wall_time_s") / sim;
   }
   if (summary.contains("scx") && summary["scx"].is_object() && summary["scx"].contains("commit") &&
       summary["scx"]["commit"].is_string())
@@ -108,8 +111,9 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
 SweepResults loadSweepResults(const std::string& dir, bool skip_missing) {
   const std::string path = dir + "/sweep.json";
   if (!std::filesystem::exists(path))
-    throw Error(path + ": missing (scx sweep writes it; rerunning the sweep's command writes it without "
-                       "rerunning finished runs)");
+    throw Error(path +
+                ": missing (scx sweep writes it; rerunning the sweep's command writes it without "
+                "rerunning finished runs)");
   const nlohmann::json sweep = readJson(path);
   if (!sweep.is_object() || !sweep.contains("name") || !sweep["name"].is_string() || !sweep.contains("runs") ||
       !sweep["runs"].is_array())

@@ -126,8 +126,7 @@ SlurmSubmission submitSlurmSweep(const SweepSpec& spec, const SweepOptions& opti
   }
   out.tasks.assign(todo.begin(), todo.end());
   if (slurm.dry_run || out.tasks.empty()) return out;
-  const CommandOutput submitted =
-      runCommand({"sbatch", "--parsable", "--array=" + arraySpec(out.tasks), out.script});
+  const CommandOutput submitted = runCommand({"sbatch", "--parsable", "--array=" + arraySpec(out.tasks), out.script});
   if (submitted.exit_code != 0)
     throw Error("sbatch " + out.script + " failed" +
                 (submitted.exit_code < 0 ? ": cannot run sbatch (is Slurm's client installed?)"

@@ -4,13 +4,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -19,16 +19,16 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include "scx/core/options.h"
 #include "scx/core/error.h"
 #include "scx/core/files.h"
-#include "scx/experiments/yaml_json.h"
-#include "scx/experiments/report_spec.h"
-#include "scx/experiments/run_folder.h"
-#include "scx/experiments/shard_lock.h"
+#include "scx/core/options.h"
 #include "scx/experiments/child_process.h"
 #include "scx/experiments/interrupt.h"
 #include "scx/experiments/log.h"
+#include "scx/experiments/report_spec.h"
+#include "scx/experiments/run_folder.h"
+#include "scx/experiments/shard_lock.h"
+#include "scx/experiments/yaml_json.h"
 
 namespace scx::experiments {
 namespace {
@@ -113,11 +113,13 @@ struct SweepFile : core::Options<SweepFile> {
     v.value("common", common, "", "--set assignments of every run, before the variant's and the world's");
   }
   void check(const std::string& path) const {
-    core::require(!scenarios.empty(), core::keyPath(path, "scenarios"), "a sweep needs a non-empty list of scenario files");
+    core::require(!scenarios.empty(), core::keyPath(path, "scenarios"),
+                  "a sweep needs a non-empty list of scenario files");
     core::require(!seeds.empty() || seed_count >= 1, core::keyPath(path, "seeds"),
                   "give 'seeds' (a list) or 'seed_count' (>= 1)");
     for (const double seed : seeds)
-      core::require(seed >= 0 && seed == std::floor(seed), core::keyPath(path, "seeds"), "seeds are non-negative integers");
+      core::require(seed >= 0 && seed == std::floor(seed), core::keyPath(path, "seeds"),
+                    "seeds are non-negative integers");
     requireAssignments(common, core::keyPath(path, "common"));
   }
 };
@@ -197,8 +199,9 @@ SweepSpec readSweep(const std::string& path) {
     for (int k = 0; k < file.seed_count; ++k) seeds.push_back(k);
   const std::vector<std::string>& common = file.common;
 
-  auto makeRun = [&](const std::string& scenario, const std::string& variant, const std::vector<std::string>& variant_sets,
-                     const std::string& world, const std::vector<std::string>& world_sets, double seed) {
+  auto makeRun = [&](const std::string& scenario, const std::string& variant,
+                     const std::vector<std::string>& variant_sets, const std::string& world,
+                     const std::vector<std::string>& world_sets, double seed) {
     SweepRun run;
     run.scenario = scenario;
     run.scenario_name = stemOf(scenario);
@@ -274,7 +277,9 @@ SweepSpec loadSweep(const std::string& path) {
 
 SweepSpec selectRuns(const SweepSpec& spec, const std::vector<std::string>& worlds,
                      const std::vector<unsigned long long>& seeds) {
-  auto has = [](const auto& list, const auto& value) { return std::find(list.begin(), list.end(), value) != list.end(); };
+  auto has = [](const auto& list, const auto& value) {
+    return std::find(list.begin(), list.end(), value) != list.end();
+  };
   for (const auto& w : worlds)
     if (std::none_of(spec.runs.begin(), spec.runs.end(), [&](const SweepRun& r) { return r.world == w; }))
       throw Error("--worlds: the sweep has no world '" + w + "'");
@@ -314,15 +319,17 @@ pid_t spawnRun(const SweepRun& run, const SweepOptions& options, const std::stri
   std::vector<std::string> args = {options.scx_binary, "explore", "--force", "--config", run.scenario, "--out", dir};
   for (const auto& o : plannedOverrides(run, options)) args.insert(args.end(), {"--set", o});
   if (run.records) args.insert(args.end(), {"--record", recordingPath(out_dir, run.id)});
-  if (!run.follows.empty()) args.insert(args.end(), {"--set", std::string(kReplayKey) + "=" + recordingPath(out_dir, run.follows)});
+  if (!run.follows.empty())
+    args.insert(args.end(), {"--set", std::string(kReplayKey) + "=" + recordingPath(out_dir, run.follows)});
   core::writeTextAtomic(logPath(out_dir, run.id), "");
   return startChild(args, {logPath(out_dir, run.id), true});
 }
 
 // The last line of a run's log says how its process ended (`scx sweep --status` reads it).
 void appendExitLine(const std::string& out_dir, const std::string& run_id, int status) {
-  const std::string line = WIFEXITED(status) ? fmt::format("{}exit status {}\n", kExitLinePrefix, WEXITSTATUS(status))
-                                             : fmt::format("{}killed by signal {}\n", kExitLinePrefix, WTERMSIG(status));
+  const std::string line = WIFEXITED(status)
+                               ? fmt::format("{}exit status {}\n", kExitLinePrefix, WEXITSTATUS(status))
+                               : fmt::format("{}killed by signal {}\n", kExitLinePrefix, WTERMSIG(status));
   if (FILE* f = std::fopen(logPath(out_dir, run_id).c_str(), "a")) {
     std::fputs(line.c_str(), f);
     std::fclose(f);
@@ -347,8 +354,10 @@ std::vector<std::string> differences(const std::vector<std::string>& planned, co
   std::vector<std::string> out;
   for (const auto& [key, value] : now) {
     const auto it = before.find(key);
-    if (it == before.end()) out.push_back(key + "=" + value + " (was not set)");
-    else if (it->second != value) out.push_back(key + "=" + value + " (was " + it->second + ")");
+    if (it == before.end())
+      out.push_back(key + "=" + value + " (was not set)");
+    else if (it->second != value)
+      out.push_back(key + "=" + value + " (was " + it->second + ")");
   }
   for (const auto& [key, value] : before)
     if (!now.count(key)) out.push_back(key + " not set (was " + value + ")");
@@ -360,8 +369,14 @@ std::vector<std::string> differences(const std::vector<std::string>& planned, co
 void writeSweepManifest(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir) {
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& r : spec.runs)
-    runs.push_back({{"id", r.id}, {"scenario", r.scenario_name}, {"variant", r.variant}, {"world", r.world},
-                    {"seed", r.seed}, {"overrides", r.overrides}, {"records", r.records}, {"follows", r.follows},
+    runs.push_back({{"id", r.id},
+                    {"scenario", r.scenario_name},
+                    {"variant", r.variant},
+                    {"world", r.world},
+                    {"seed", r.seed},
+                    {"overrides", r.overrides},
+                    {"records", r.records},
+                    {"follows", r.follows},
                     {"shard_key", r.shard_key}});
   // The shards of one sweep (a job array's tasks) keep the manifest, and so the command, that
   // their sweep's start wrote, rather than each naming itself.
@@ -373,8 +388,11 @@ void writeSweepManifest(const SweepSpec& spec, const SweepOptions& options, cons
       // rewritten below
     }
   }
-  const nlohmann::json manifest = {{"name", spec.name}, {"file", spec.file}, {"command", options.command},
-                                   {"set", options.extra_overrides}, {"report", yamlToJson(spec.report)},
+  const nlohmann::json manifest = {{"name", spec.name},
+                                   {"file", spec.file},
+                                   {"command", options.command},
+                                   {"set", options.extra_overrides},
+                                   {"report", yamlToJson(spec.report)},
                                    {"runs", runs}};
   core::writeTextAtomic(path, manifest.dump(2) + "\n");
 }
@@ -383,7 +401,8 @@ void checkSettingsUnchanged(const SweepSpec& spec, const SweepOptions& options, 
   std::map<std::string, std::vector<std::string>> runs_by_change;
   for (const SweepRun& run : spec.runs) {
     if (!finished(out_dir, run.id)) continue;
-    for (const auto& d : differences(plannedOverrides(run, options), finishedRunSettings(runDir(out_dir, run.id)).overrides))
+    for (const auto& d :
+         differences(plannedOverrides(run, options), finishedRunSettings(runDir(out_dir, run.id)).overrides))
       runs_by_change[d].push_back(run.id);
   }
   if (runs_by_change.empty()) return;
@@ -455,7 +474,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options, const 
         }
         ++done;
         outcome.failed.push_back(run.id + " (its recording " + run.follows + " failed)");
-        spdlog::warn("sweep {}: [{}/{}] {} not run: its recording {} failed", spec.name, done, to_run, run.id, run.follows);
+        spdlog::warn("sweep {}: [{}/{}] {} not run: its recording {} failed", spec.name, done, to_run, run.id,
+                     run.follows);
         it = todo.erase(it);
         continue;
       }

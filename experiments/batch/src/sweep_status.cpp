@@ -19,9 +19,9 @@ namespace scx::experiments {
 namespace {
 
 struct LogEnd {
-  bool ended = false;       // the sweep appended how the process ended
+  bool ended = false;  // the sweep appended how the process ended
   bool succeeded = false;
-  std::string error;        // the first error line, else the ending line
+  std::string error;  // the first error line, else the ending line
 };
 
 LogEnd readLog(const std::string& path) {
@@ -53,16 +53,21 @@ void addAnswer(std::vector<std::string>& out, const std::vector<std::string>& co
 
 const char* toString(RunState state) {
   switch (state) {
-    case RunState::Finished: return "finished";
-    case RunState::Failed: return "failed";
-    case RunState::Running: return "running";
-    case RunState::Missing: return "missing";
+    case RunState::Finished:
+      return "finished";
+    case RunState::Failed:
+      return "failed";
+    case RunState::Running:
+      return "running";
+    case RunState::Missing:
+      return "missing";
   }
   return "?";
 }
 
 size_t SweepStatus::count(RunState state) const {
-  return static_cast<size_t>(std::count_if(runs.begin(), runs.end(), [&](const RunStatus& r) { return r.state == state; }));
+  return static_cast<size_t>(
+      std::count_if(runs.begin(), runs.end(), [&](const RunStatus& r) { return r.state == state; }));
 }
 
 SweepStatus readSweepStatus(const std::string& out_dir) {
@@ -102,8 +107,8 @@ SweepStatus readSweepStatus(const std::string& out_dir) {
   }
   for (const std::string& job : slurmJobIds(out_dir)) {
     addAnswer(status.scheduler, {"squeue", "--noheader", "--array", "--jobs", job, "--format", "%i %T %M %R"});
-    addAnswer(status.scheduler,
-              {"sacct", "--noheader", "--allocations", "--parsable2", "--jobs", job, "--format", "JobID,State,ExitCode,Elapsed"});
+    addAnswer(status.scheduler, {"sacct", "--noheader", "--allocations", "--parsable2", "--jobs", job, "--format",
+                                 "JobID,State,ExitCode,Elapsed"});
   }
   return status;
 }

@@ -51,8 +51,9 @@ int runCli(int argc, char** argv) {
   auto* quiet_flag = app.add_flag("--quiet,-q", quiet, "only warnings and errors on stderr");
   app.add_flag("--verbose,-v", verbose, "also debug messages on stderr")->excludes(quiet_flag);
   app.fallthrough();  // both also after the subcommand
-  app.parse_complete_callback(
-      [&] { setUpLogging(quiet ? Verbosity::Quiet : verbose ? Verbosity::Verbose : Verbosity::Normal); });
+  app.parse_complete_callback([&] {
+    setUpLogging(quiet ? Verbosity::Quiet : verbose ? Verbosity::Verbose : Verbosity::Normal);
+  });
   addWorldCommand(app);
   addRenderCommand(app);
   addExploreCommand(app);

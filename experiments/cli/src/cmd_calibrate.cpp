@@ -18,7 +18,8 @@ void addCalibrateCommand(CLI::App& app) {
     int threads = 1;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "choose the empty-logit bias and store class-wise confidences p(c) in a model");
+  CLI::App* cmd =
+      app.add_subcommand("calibrate", "choose the empty-logit bias and store class-wise confidences p(c) in a model");
   cmd->add_option("--model", args->model, "model file (rewritten with its calibration)")->required();
   cmd->add_option("--data", args->data, "validation dataset directory")->required();
   cmd->add_option("--threads", args->threads, "LibTorch threads");
@@ -28,11 +29,13 @@ void addCalibrateCommand(CLI::App& app) {
     learning::setTorchThreads(args->threads);
     network->setEmptyLogitBias(0.0);
     learning::BiasSearch search;
-    for (const auto& sample : data.samples) learning::accumulateBiasSearch(search, network->classPlanes(sample.frame), sample);
+    for (const auto& sample : data.samples)
+      learning::accumulateBiasSearch(search, network->classPlanes(sample.frame), sample);
     for (size_t k = 0; k < search.biases.size(); ++k) {
       const learning::BinaryCounts &all = search.counts[k], &room = search.counts_in_room[k];
-      std::printf("empty-logit bias %.2f: P_o %.3f R_o %.3f IoU %.3f   in the camera's room: P_o %.3f R_o %.3f IoU %.3f\n",
-                  search.biases[k], all.precision(), all.recall(), all.iou(), room.precision(), room.recall(), room.iou());
+      std::printf(
+          "empty-logit bias %.2f: P_o %.3f R_o %.3f IoU %.3f   in the camera's room: P_o %.3f R_o %.3f IoU %.3f\n",
+          search.biases[k], all.precision(), all.recall(), all.iou(), room.precision(), room.recall(), room.iou());
     }
     network->setEmptyLogitBias(search.best());
     std::printf("chosen empty-logit bias %.2f\n", search.best());

@@ -38,7 +38,8 @@ void runConfig(const ConfigArgs& args) {
 
 void addConfigCommand(CLI::App& app) {
   auto args = std::make_shared<ConfigArgs>();
-  CLI::App* cmd = app.add_subcommand("config", "print the configuration a scenario runs with, defaults included (JSON)");
+  CLI::App* cmd =
+      app.add_subcommand("config", "print the configuration a scenario runs with, defaults included (JSON)");
   cmd->add_option("--config", args->config, "scenario YAML (default: every option at its default)")
       ->transform(existingDataFile());
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");

@@ -15,7 +15,8 @@ namespace scx::experiments {
 namespace {
 
 nlohmann::json countsJson(const learning::BinaryCounts& b) {
-  return {{"precision", b.precision()}, {"recall", b.recall()}, {"iou", b.iou()}, {"tp", b.tp}, {"fp", b.fp}, {"fn", b.fn}};
+  return {
+      {"precision", b.precision()}, {"recall", b.recall()}, {"iou", b.iou()}, {"tp", b.tp}, {"fp", b.fp}, {"fn", b.fn}};
 }
 
 }  // namespace

@@ -59,17 +59,18 @@ void runExplore(const ExploreArgs& args) {
   const MissionResult result = mission.run(observer);
   writeMissionOutputs(mission, result, args.out);
   if (!result.completed)
-    throw Error(fmt::format("mission stopped by {} at {:.1f} of {:.0f} s; wrote what it had to {} (summary.json: "
-                            "\"completed\": false)",
-                            interruptSignal() == SIGINT ? "SIGINT" : "SIGTERM", result.sim_time_s,
-                            scenario.mission.budget_s, args.out));
+    throw Error(fmt::format(
+        "mission stopped by {} at {:.1f} of {:.0f} s; wrote what it had to {} (summary.json: "
+        "\"completed\": false)",
+        interruptSignal() == SIGINT ? "SIGINT" : "SIGTERM", result.sim_time_s, scenario.mission.budget_s, args.out));
   markRunFinished(args.out, {args.config, args.overrides, args.record});
   const MapMetrics& f = result.metrics.back().all;
-  std::cout << fmt::format("mission: {:.0f} s simulated in {:.1f} s wall ({:.1f}x), {} collision(s); final C {:.3f}, "
-                           "M {:.3f}, P {:.3f}\nwrote {}/{{metrics.csv, summary.json, trajectory.csv, motions.csv, "
-                           "maps, plots}}\n",
-                           result.sim_time_s, result.wall_time_s, result.sim_time_s / std::max(1e-9, result.wall_time_s),
-                           result.collision_time ? 1 : 0, f.C, f.M, f.P, args.out);
+  std::cout << fmt::format(
+      "mission: {:.0f} s simulated in {:.1f} s wall ({:.1f}x), {} collision(s); final C {:.3f}, "
+      "M {:.3f}, P {:.3f}\nwrote {}/{{metrics.csv, summary.json, trajectory.csv, motions.csv, "
+      "maps, plots}}\n",
+      result.sim_time_s, result.wall_time_s, result.sim_time_s / std::max(1e-9, result.wall_time_s),
+      result.collision_time ? 1 : 0, f.C, f.M, f.P, args.out);
 }
 
 }  // namespace
@@ -77,7 +78,9 @@ void runExplore(const ExploreArgs& args) {
 void addExploreCommand(CLI::App& app) {
   auto args = std::make_shared<ExploreArgs>();
   CLI::App* cmd = app.add_subcommand("explore", "run one exploration mission from a scenario file");
-  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->transform(existingDataFile());
+  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")
+      ->required()
+      ->transform(existingDataFile());
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--record", args->record, "record frames, poses and predictions for replay studies");
   cmd->add_option("--out", args->out, "output directory (new or empty)")->required();

@@ -49,7 +49,8 @@ planners::RobotState lastTrajectoryState(const std::string& run_dir) {
   std::istringstream row(last);
   planners::RobotState s;
   char comma;
-  if (!(row >> s.time >> comma >> s.position.x() >> comma >> s.position.y() >> comma >> s.position.z() >> comma >> s.yaw))
+  if (!(row >> s.time >> comma >> s.position.x() >> comma >> s.position.y() >> comma >> s.position.z() >> comma >>
+        s.yaw))
     throw Error(path + ": no state rows (expected time_s,x,y,z,yaw_rad,...)");
   return s;
 }
@@ -79,13 +80,15 @@ void writeCandidatesPly(const planners::PlanningData& data, const std::string& p
     const double u = top > 0 ? std::clamp(c.utility / top, 0.0, 1.0) : 0.0;
     const bool chosen = c.id == data.chosen;
     out << fmt::format("{:.4f} {:.4f} {:.4f} {} {} {}\n", c.position.x(), c.position.y(), c.position.z(),
-                       chosen ? 0 : static_cast<int>(255 * u), chosen ? 255 : 0, chosen ? 0 : static_cast<int>(255 * (1 - u)));
+                       chosen ? 0 : static_cast<int>(255 * u), chosen ? 255 : 0,
+                       chosen ? 0 : static_cast<int>(255 * (1 - u)));
   }
   core::writeTextAtomic(path, out.str());
 }
 
 void runPlan(const PlanArgs& args) {
-  if (args.maps.empty() == args.replay.empty()) throw Error("plan: give exactly one of --maps RUN_DIR and --replay FILE");
+  if (args.maps.empty() == args.replay.empty())
+    throw Error("plan: give exactly one of --maps RUN_DIR and --replay FILE");
   if (!args.replay.empty() && !(args.at > 0.0)) throw Error("--at: a positive sim time [s] is needed with --replay");
   if (!(args.budget_s >= 0.0 && args.budget_s <= 3600.0)) throw Error("--budget-s: must be in [0, 3600] s");
   YAML::Node root = loadScenario(args.config, args.overrides);
@@ -110,8 +113,7 @@ void runPlan(const PlanArgs& args) {
   const planners::MapView view = mission.plannerView();
   const auto t1 = Clock::now();
 
-  const PlanOutcome outcome =
-      planOnce(mission, view, mission.scenario().planner, scenario.seed, state, args.budget_s);
+  const PlanOutcome outcome = planOnce(mission, view, mission.scenario().planner, scenario.seed, state, args.budget_s);
 
   nlohmann::json j = planJson(outcome, state, args.budget_s);
   j["config"] = yamlToJson(scenario.resolved);
@@ -122,16 +124,15 @@ void runPlan(const PlanArgs& args) {
   core::writeTextAtomic(args.out + "/plan.json", j.dump(2) + "\n");
   writeCandidatesPly(outcome.data, args.out + "/candidates.ply");
   const auto& motion = outcome.motion;
-  std::cout << fmt::format("plan: {} with {} {} from ({:.2f}, {:.2f}, {:.2f}): {}; {} candidates\nwrote {}/{{plan.json, "
-                           "candidates.ply}}\n",
-                           outcome.kind, outcome.budget, outcome.unit, state.position.x(),
-                           state.position.y(), state.position.z(),
-                           motion ? fmt::format("{} to ({:.2f}, {:.2f}, {:.2f}), utility {:.4g}",
-                                                planners::toString(motion->kind), motion->path.back().position.x(),
-                                                motion->path.back().position.y(), motion->path.back().position.z(),
-                                                motion->utility)
-                                  : std::string("no motion"),
-                           outcome.data.candidates.size(), args.out);
+  std::cout << fmt::format(
+      "plan: {} with {} {} from ({:.2f}, {:.2f}, {:.2f}): {}; {} candidates\nwrote {}/{{plan.json, "
+      "candidates.ply}}\n",
+      outcome.kind, outcome.budget, outcome.unit, state.position.x(), state.position.y(), state.position.z(),
+      motion ? fmt::format("{} to ({:.2f}, {:.2f}, {:.2f}), utility {:.4g}", planners::toString(motion->kind),
+                           motion->path.back().position.x(), motion->path.back().position.y(),
+                           motion->path.back().position.z(), motion->utility)
+             : std::string("no motion"),
+      outcome.data.candidates.size(), args.out);
 }
 
 }  // namespace
@@ -139,7 +140,9 @@ void runPlan(const PlanArgs& args) {
 void addPlanCommand(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "run the scenario's planner once on a saved or replayed map");
-  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")->required()->transform(existingDataFile());
+  cmd->add_option("--config", args->config, "scenario YAML (experiments/configs/*.yaml)")
+      ->required()
+      ->transform(existingDataFile());
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
   cmd->add_option("--maps", args->maps, "run directory of `scx explore` (measured.map, sc_layer.map, trajectory.csv)");
   cmd->add_option("--replay", args->replay, "recording of `scx explore --record`");

@@ -36,10 +36,9 @@ void writeCameraYaml(const std::string& path, const core::DepthFrame& frame) {
   YAML::Emitter e;
   const auto& k = frame.intrinsics;
   e << YAML::BeginMap << YAML::Key << "width" << YAML::Value << k.width << YAML::Key << "height" << YAML::Value
-    << k.height << YAML::Key << "fx" << YAML::Value << k.fx << YAML::Key << "fy" << YAML::Value << k.fy
-    << YAML::Key << "cx" << YAML::Value << k.cx << YAML::Key << "cy" << YAML::Value << k.cy << YAML::Key
-    << "max_range" << YAML::Value << k.max_range << YAML::Key << "T_W_C" << YAML::Value << YAML::Flow
-    << YAML::BeginSeq;
+    << k.height << YAML::Key << "fx" << YAML::Value << k.fx << YAML::Key << "fy" << YAML::Value << k.fy << YAML::Key
+    << "cx" << YAML::Value << k.cx << YAML::Key << "cy" << YAML::Value << k.cy << YAML::Key << "max_range"
+    << YAML::Value << k.max_range << YAML::Key << "T_W_C" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) e << frame.T_W_C.matrix()(r, c);
   e << YAML::EndSeq << YAML::EndMap;
@@ -58,8 +57,8 @@ void runRender(const RenderArgs& args) {
       args.pose.empty() ? std::vector<double>{world.start.x(), world.start.y(), world.start.z(), 0.0} : args.pose;
   const sim::RayScene scene(world);
   const sim::DepthCamera camera(scene, args.camera);
-  const Eigen::Isometry3d T_W_C = core::cameraPose(Eigen::Vector3d(pose[0], pose[1], pose[2]),
-                                                   pose[3] * M_PI / 180.0, args.pitch_deg * M_PI / 180.0);
+  const Eigen::Isometry3d T_W_C = core::cameraPose(Eigen::Vector3d(pose[0], pose[1], pose[2]), pose[3] * M_PI / 180.0,
+                                                   args.pitch_deg * M_PI / 180.0);
   core::Rng rng(args.noise_seed);
   const core::DepthFrame frame = camera.render(T_W_C, 0.0, &rng);
 

@@ -62,8 +62,8 @@ void submitToSlurm(const SweepArgs& args, const SweepSpec& spec, const SweepOpti
     std::cout << "sweep " << spec.name << ": wrote " << s.script << "; would submit tasks " << tasks << " of "
               << s.shard_count << " (sbatch --array=" << tasks << " " << s.script << ")\n";
   else
-    std::cout << "sweep " << spec.name << ": submitted job " << s.job_id << " (tasks " << tasks << " of " << s.shard_count
-              << "); watch it with: scx sweep --status " << args.out << "\n";
+    std::cout << "sweep " << spec.name << ": submitted job " << s.job_id << " (tasks " << tasks << " of "
+              << s.shard_count << "); watch it with: scx sweep --status " << args.out << "\n";
 }
 
 void runSweepCommand(const SweepArgs& args) {
@@ -104,11 +104,13 @@ void runSweepCommand(const SweepArgs& args) {
 void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   SlurmOptions& slurm = args->slurm_options;
-  CLI::App* cmd = app.add_subcommand("sweep", "run every mission of a sweep file, resumably, in parallel, sharded or on Slurm");
+  CLI::App* cmd =
+      app.add_subcommand("sweep", "run every mission of a sweep file, resumably, in parallel, sharded or on Slurm");
   cmd->add_option("--config", args->config, "sweep YAML (experiments/sweeps/*.yaml)")->transform(existingDataFile());
   cmd->add_option("--jobs", args->jobs, "missions at once")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", args->shard, "run only shard i of N: i/N (job arrays)");
-  cmd->add_option("--worlds", args->worlds, "run only these of the sweep's worlds (comma-separated names)")->delimiter(',');
+  cmd->add_option("--worlds", args->worlds, "run only these of the sweep's worlds (comma-separated names)")
+      ->delimiter(',');
   cmd->add_option("--seeds", args->seeds, "run only these of the sweep's seeds (comma-separated)")->delimiter(',');
   cmd->add_option("--set", args->overrides, "override applied to every run: key.path=value (repeatable)");
   cmd->add_option("--out", args->out, "output directory");
@@ -118,9 +120,11 @@ void addSweepCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--partition", slurm.partition, "--slurm: sbatch --partition");
   cmd->add_option("--time", slurm.time, "--slurm: sbatch --time, HH:MM:SS per task");
-  cmd->add_option("--cpus-per-task", slurm.cpus_per_task, "--slurm: CPUs per task, one run each")->check(CLI::PositiveNumber);
+  cmd->add_option("--cpus-per-task", slurm.cpus_per_task, "--slurm: CPUs per task, one run each")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--mem", slurm.mem, "--slurm: sbatch --mem per task, e.g. 8G");
-  cmd->add_option("--sbatch-arg", slurm.sbatch_args, "--slurm: a further sbatch option, as --sbatch-arg=--account=X (repeatable)");
+  cmd->add_option("--sbatch-arg", slurm.sbatch_args,
+                  "--slurm: a further sbatch option, as --sbatch-arg=--account=X (repeatable)");
   cmd->add_flag("--dry-run", slurm.dry_run, "--slurm: write the script, submit nothing");
   cmd->callback([args] { runSweepCommand(*args); });
 }

@@ -33,7 +33,8 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "seed of the initial weights and the shuffling")->check(CLI::NonNegativeNumber);
   cmd->add_option("--lr", o->trainer.learning_rate, "Adam learning rate");
   cmd->add_option("--lr-schedule", o->lr_schedule, "constant, or cosine down to --lr-final x --lr over all epochs");
-  cmd->add_option("--lr-final", o->lr_final_fraction, "the cosine schedule's final learning rate, as a fraction of --lr");
+  cmd->add_option("--lr-final", o->lr_final_fraction,
+                  "the cosine schedule's final learning rate, as a fraction of --lr");
   cmd->add_option("--max-samples", o->max_train_samples, "use at most this many training samples (0 = all)");
   cmd->add_option("--val-samples", o->val_samples, "validation samples per epoch (0 = all)");
   cmd->add_option("--depth-channels", o->network.depth_channels, "channels of the 2D depth branch");
@@ -58,10 +59,11 @@ void addTrainCommand(CLI::App& app) {
     };
     cb.epoch = [](const learning::EpochReport& r) {
       std::fprintf(stderr, "\n");
-      std::printf("epoch %d train_loss %.4f val_loss %.4f val_occluded P %.3f R %.3f IoU %.3f val_outside IoU %.3f "
-                  "time %.0f s\n",
-                  r.epoch, r.train_loss, r.val_loss, r.val.occluded.precision(), r.val.occluded.recall(),
-                  r.val.occluded.iou(), r.val.outside.iou(), r.seconds);
+      std::printf(
+          "epoch %d train_loss %.4f val_loss %.4f val_occluded P %.3f R %.3f IoU %.3f val_outside IoU %.3f "
+          "time %.0f s\n",
+          r.epoch, r.train_loss, r.val_loss, r.val.occluded.precision(), r.val.occluded.recall(), r.val.occluded.iou(),
+          r.val.outside.iou(), r.seconds);
       std::fflush(stdout);
     };
     learning::trainNetwork(*o, cb);

@@ -65,8 +65,7 @@ std::string runName(const std::string& run) {
 
 // A name inside one directory: no separators, no parent, no hidden files.
 bool plainName(const std::string& name) {
-  return !name.empty() && name[0] != '.' && name.find('/') == std::string::npos &&
-         name.find('\\') == std::string::npos;
+  return !name.empty() && name[0] != '.' && name.find('/') == std::string::npos && name.find('\\') == std::string::npos;
 }
 
 class Server {
@@ -111,7 +110,9 @@ class Server {
       for (const auto& entry : fs::directory_iterator(runs_[i], ec))
         if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
       std::sort(files.begin(), files.end());
-      list.push_back({{"name", runName(runs_[i])}, {"path", runs_[i]}, {"url", "runs/" + std::to_string(i) + "/"},
+      list.push_back({{"name", runName(runs_[i])},
+                      {"path", runs_[i]},
+                      {"url", "runs/" + std::to_string(i) + "/"},
                       {"files", files}});
     }
     return nlohmann::json{{"runs", list}}.dump();
@@ -134,8 +135,10 @@ class Server {
   }
 
   static void respond(int client, int status, const std::string& type, const std::string& body, bool head = false) {
-    const char* reason = status == 200 ? "OK" : status == 404 ? "Not Found" : status == 405 ? "Method Not Allowed"
-                                                                                            : "Bad Request";
+    const char* reason = status == 200   ? "OK"
+                         : status == 404 ? "Not Found"
+                         : status == 405 ? "Method Not Allowed"
+                                         : "Bad Request";
     std::string out = "HTTP/1.1 " + std::to_string(status) + " " + reason + "\r\nContent-Type: " + type +
                       "\r\nContent-Length: " + std::to_string(body.size()) +
                       "\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n";

@@ -13,10 +13,10 @@
 
 #include "commands.h"
 #include "scx/core/files.h"
-#include "scx/experiments/scenario.h"
-#include "scx/sim/ground_truth.h"
 #include "scx/experiments/log.h"
+#include "scx/experiments/scenario.h"
 #include "scx/experiments/top_view.h"
+#include "scx/sim/ground_truth.h"
 #include "scx/sim/world_export.h"
 #include "scx/sim/world_loader.h"
 
@@ -58,12 +58,13 @@ void runWorld(const WorldArgs& args) {
   plotTopView(args.out + "/floor_plan", grid, "world '" + world.name + "' from above");
   if (args.mesh_world) sim::writeMeshWorld(world, args.out + "/mesh_world");
   const auto b = world.bounds();
-  std::cout << fmt::format("world '{}': bounds [{:.2f}, {:.2f}, {:.2f}] .. [{:.2f}, {:.2f}, {:.2f}] m, start "
-                           "({:.2f}, {:.2f}, {:.2f}), {} observable voxels of {:.2f} m\n",
-                           world.name, b.min().x(), b.min().y(), b.min().z(), b.max().x(), b.max().y(),
-                           b.max().z(), world.start.x(), world.start.y(), world.start.z(),
-                           grid.observableCount(), grid.voxelSize())
-            << cloudLines(world) << "wrote " << args.out << "/{world.ply, ground_truth.bin, floor_plan.png, floor_plan.pdf"
+  std::cout << fmt::format(
+                   "world '{}': bounds [{:.2f}, {:.2f}, {:.2f}] .. [{:.2f}, {:.2f}, {:.2f}] m, start "
+                   "({:.2f}, {:.2f}, {:.2f}), {} observable voxels of {:.2f} m\n",
+                   world.name, b.min().x(), b.min().y(), b.min().z(), b.max().x(), b.max().y(), b.max().z(),
+                   world.start.x(), world.start.y(), world.start.z(), grid.observableCount(), grid.voxelSize())
+            << cloudLines(world) << "wrote " << args.out
+            << "/{world.ply, ground_truth.bin, floor_plan.png, floor_plan.pdf"
             << (args.mesh_world ? ", mesh_world/world.yaml" : "") << "}\n";
 }
 
@@ -80,7 +81,8 @@ void addWorldCommand(CLI::App& app) {
       ->excludes(config)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->overrides, "override a config value: key.path=value (repeatable)");
-  cmd->add_option("--voxel-size", args->voxel_size, "ground-truth voxel size [m] (default: map.measured.voxel_size, 0.08)")
+  cmd->add_option("--voxel-size", args->voxel_size,
+                  "ground-truth voxel size [m] (default: map.measured.voxel_size, 0.08)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--mesh-world", args->mesh_world, "also write the world as an imported mesh world (one PLY per class)");
   cmd->add_option("--out", args->out, "output directory")->required();

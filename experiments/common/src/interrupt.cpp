@@ -6,7 +6,8 @@ namespace scx::experiments {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
-struct sigaction g_old_int {}, g_old_term {};
+struct sigaction g_old_int {
+}, g_old_term{};
 
 // Async-signal-safe: a flag, or for a repeated signal the default action.
 void onSignal(int signal) {

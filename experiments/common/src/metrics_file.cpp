@@ -28,7 +28,8 @@ double parseValue(const std::string& text, const std::string& where) {
 std::vector<std::string> splitCells(const std::string& line) {
   std::vector<std::string> out;
   size_t start = 0;
-  for (size_t at; (at = line.find(',', start)) != std::string::npos; start = at + 1) out.push_back(line.substr(start, at - start));
+  for (size_t at; (at = line.find(',', start)) != std::string::npos; start = at + 1)
+    out.push_back(line.substr(start, at - start));
   out.push_back(line.substr(start));
   return out;
 }
@@ -37,10 +38,10 @@ std::vector<std::string> splitCells(const std::string& line) {
 
 const std::vector<MetricInfo>& metricInfos() {
   static const std::vector<MetricInfo> infos = {
-      {"E", "exploration", &MapMetrics::E},           {"C", "coverage", &MapMetrics::C},
-      {"M", "measured volume", &MapMetrics::M},       {"P", "precision", &MapMetrics::P},
-      {"P_f", "free precision", &MapMetrics::P_f},    {"P_o", "occupied precision", &MapMetrics::P_o},
-      {"R_f", "free recall", &MapMetrics::R_f},       {"R_o", "occupied recall", &MapMetrics::R_o}};
+      {"E", "exploration", &MapMetrics::E},        {"C", "coverage", &MapMetrics::C},
+      {"M", "measured volume", &MapMetrics::M},    {"P", "precision", &MapMetrics::P},
+      {"P_f", "free precision", &MapMetrics::P_f}, {"P_o", "occupied precision", &MapMetrics::P_o},
+      {"R_f", "free recall", &MapMetrics::R_f},    {"R_o", "occupied recall", &MapMetrics::R_o}};
   return infos;
 }
 

@@ -24,9 +24,10 @@ std::string clauses(const PlotSeries& s, size_t i, const std::string& file) {
   const std::string data = fmt::format("{} index {}", file, i);
   const std::string title = " title " + gnuplotQuoted(s.title) + " noenhanced";  // names, not markup
   if (s.points)
-    return fmt::format("{} using 1:2:(valid(3) ? $3 : 0) with yerrorbars pt 7 lc {}{}{}, "  // one run: no bar
-                       "{} using 1:2 with lines dt {} lc {}{} notitle",
-                       data, color, axes, title, data, dash, color, axes);
+    return fmt::format(
+        "{} using 1:2:(valid(3) ? $3 : 0) with yerrorbars pt 7 lc {}{}{}, "  // one run: no bar
+        "{} using 1:2 with lines dt {} lc {}{} notitle",
+        data, color, axes, title, data, dash, color, axes);
   std::string out;
   if (!s.y_std.empty())
     out = fmt::format("{} using 1:($2-$3):($2+$3) with filledcurves lc {}{} notitle, ", data, color, axes);
@@ -65,7 +66,8 @@ void plotLines(const std::string& stem, const std::vector<PlotSeries>& series, c
   if (std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.points; }))
     gp << "set offsets graph 0.05, graph 0.05, 0, 0\n";  // error bars clear of the frame
   gp << "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\nplot ";
-  for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << clauses(series[i], i, gnuplotQuoted(name + ".dat"));
+  for (size_t i = 0; i < series.size(); ++i)
+    gp << (i ? ", " : "") << clauses(series[i], i, gnuplotQuoted(name + ".dat"));
   gp << "\nset terminal pdfcairo size 6in,4in enhanced font 'sans,9'\nset output " << gnuplotQuoted(name + ".pdf")
      << "\nreplot\nset output\n";
   core::writeTextAtomic(stem + ".gp", gp.str());
@@ -85,7 +87,8 @@ void runGnuplot(const std::string& stem) {
   // No shell between us and gnuplot: a path may hold any character.
   const CommandOutput gnuplot = runCommand({"gnuplot", "-e", "cd " + gnuplotQuoted(dir), name + ".gp"});
   if (gnuplot.exit_code < 0)
-    throw Error("plot " + stem + ".png: cannot run gnuplot (is gnuplot-nox installed? scripts/install-deps.sh installs it)");
+    throw Error("plot " + stem +
+                ".png: cannot run gnuplot (is gnuplot-nox installed? scripts/install-deps.sh installs it)");
   if (gnuplot.exit_code != 0)
     throw Error("plot " + stem + ".png: gnuplot failed: " + gnuplot.output.substr(0, gnuplot.output.find('\n')));
 }

@@ -25,14 +25,38 @@ bool isTemporaryOf(const std::string& name, const std::string& file) { return na
 }  // namespace
 
 const std::vector<std::string>& runFileNames() {
-  static const std::vector<std::string> names = {
-      "metrics.csv",   "summary.json",      "trajectory.csv", "trajectory.tum", "measured.bt", kMotionRecordsFile, kOldMotionRecordsFile, "measured.map",
-      "sc_layer.map",  "measured_mesh.ply", "sc_voxels.ply",  "coverage.dat", "coverage.gp",
-      "coverage.png",  "coverage.pdf",      "quality.dat",    "quality.gp",   "quality.png", "quality.pdf",
-      "path.dat",      "path.gp",           "path.png",       "path.pdf",     "path_image.png",
-      "recording.screc",
-      "viewer_sc.bin.gz", "viewer_mesh.bin.gz", "viewer_world.bin.gz", "viewer_planner.bin.gz",
-      "viewer_frames.bin.gz", "viewer_completions.bin.gz", kCompletionMarker};
+  static const std::vector<std::string> names = {"metrics.csv",
+                                                 "summary.json",
+                                                 "trajectory.csv",
+                                                 "trajectory.tum",
+                                                 "measured.bt",
+                                                 kMotionRecordsFile,
+                                                 kOldMotionRecordsFile,
+                                                 "measured.map",
+                                                 "sc_layer.map",
+                                                 "measured_mesh.ply",
+                                                 "sc_voxels.ply",
+                                                 "coverage.dat",
+                                                 "coverage.gp",
+                                                 "coverage.png",
+                                                 "coverage.pdf",
+                                                 "quality.dat",
+                                                 "quality.gp",
+                                                 "quality.png",
+                                                 "quality.pdf",
+                                                 "path.dat",
+                                                 "path.gp",
+                                                 "path.png",
+                                                 "path.pdf",
+                                                 "path_image.png",
+                                                 "recording.screc",
+                                                 "viewer_sc.bin.gz",
+                                                 "viewer_mesh.bin.gz",
+                                                 "viewer_world.bin.gz",
+                                                 "viewer_planner.bin.gz",
+                                                 "viewer_frames.bin.gz",
+                                                 "viewer_completions.bin.gz",
+                                                 kCompletionMarker};
   return names;
 }
 

@@ -42,7 +42,8 @@ struct Mission::State {
   explicit State(const Scenario& sc)
       : scenario(sc),
         world(setUpStep("world loaded", [&] { return sim::loadWorld(sc.world); })),
-        truth(setUpStep("ground truth built", [&] { return sim::buildGroundTruth(world, sc.map.measured.voxel_size); })),
+        truth(
+            setUpStep("ground truth built", [&] { return sim::buildGroundTruth(world, sc.map.measured.voxel_size); })),
         scene(world),
         camera(scene, sc.camera),
         collision(world),
@@ -104,14 +105,16 @@ struct Mission::State {
     const YAML::Node recorded = YAML::Load(replay->header().scenario);
     for (const char* key : {"world", "camera"})
       if (YAML::Dump(recorded[key]) != YAML::Dump(scenario.resolved[key]))
-        throw Error("mission.replay: " + file + " was recorded with another `" + key + "` section than this scenario's");
+        throw Error("mission.replay: " + file + " was recorded with another `" + key +
+                    "` section than this scenario's");
     if (replay->header().predictor != predictor->kind())
       throw Error("mission.replay: " + file + " holds predictions of '" + replay->header().predictor +
                   "', the scenario's predictor is '" + predictor->kind() + "'");
     if (replay->predictionCount() > 0 &&
         std::abs(replay->prediction(0).voxel_size - scenario.map.measured.voxel_size) > 1e-12)
-      throw Error("mission.replay: " + file + " holds predictions at " + std::to_string(replay->prediction(0).voxel_size) +
-                  " m voxels, map.measured.voxel_size is " + std::to_string(scenario.map.measured.voxel_size) + " m");
+      throw Error("mission.replay: " + file + " holds predictions at " +
+                  std::to_string(replay->prediction(0).voxel_size) + " m voxels, map.measured.voxel_size is " +
+                  std::to_string(scenario.map.measured.voxel_size) + " m");
     replay_predictor = std::make_unique<learning::ReplayPredictor>(replay);
   }
 
@@ -287,8 +290,8 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed, const Stop
                                    s.planner->plansOnGroundTruth() ? &s.truth : nullptr, planner_revision};
       if (auto motion = s.planner->step(view, {now.position, now.yaw, t}, s.planner->budget(dt))) {
         current = motion->trajectory;
-        result.motions.push_back(
-            {t, motion->kind, motion->path.back(), motion->utility, motion->trajectory_backend, motion->fallback, current});
+        result.motions.push_back({t, motion->kind, motion->path.back(), motion->utility, motion->trajectory_backend,
+                                  motion->fallback, current});
         if (o.record_planner) result.planner_steps.push_back({t, s.planner->strategy()->data()});
       }
     }
@@ -351,8 +354,7 @@ void Mission::loadMaps(const std::string& run_dir) {
 planners::MapView Mission::plannerView() {
   State& s = *s_;
   s.measured->flush();
-  return {s.map.get(), s.measured->distanceField(), s.planner->plansOnGroundTruth() ? &s.truth : nullptr,
-          s.revision};
+  return {s.map.get(), s.measured->distanceField(), s.planner->plansOnGroundTruth() ? &s.truth : nullptr, s.revision};
 }
 
 }  // namespace scx::experiments

@@ -13,9 +13,9 @@
 #include "scx/core/files.h"
 #include "scx/core/semantic_class.h"
 #include "scx/experiments/build_info.h"
-#include "scx/experiments/run_folder.h"
 #include "scx/experiments/file_digest.h"
 #include "scx/experiments/plot.h"
+#include "scx/experiments/run_folder.h"
 #include "scx/experiments/top_view.h"
 #include "scx/experiments/viewer_outputs.h"
 #include "scx/experiments/viewer_record.h"
@@ -58,11 +58,13 @@ void writeScVoxelsPly(const Mission& mission, const std::string& path) {
                           core::classColor(label && *label ? *label : static_cast<int>(core::SemanticClass::Objects)));
     }
   }
-  std::string out = "ply\nformat binary_little_endian 1.0\ncomment scx SC voxels: predicted occupied, not measured, "
-                    "centres within the world's bounds\ncomment voxel_size " + fmt::format("{}", sc.voxelSize()) +
-                    " (m; the points are voxel centres)\nelement vertex " + std::to_string(points.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\n"
-                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\ncomment scx SC voxels: predicted occupied, not measured, "
+      "centres within the world's bounds\ncomment voxel_size " +
+      fmt::format("{}", sc.voxelSize()) + " (m; the points are voxel centres)\nelement vertex " +
+      std::to_string(points.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
   for (const auto& [p, c] : points) {
     out.append(reinterpret_cast<const char*>(p.data()), 12);
     out.append(reinterpret_cast<const char*>(c.data()), 3);
@@ -91,15 +93,17 @@ nlohmann::json flightSummary(const MissionResult& result, double budget_s) {
   const std::optional<double> t_m80 = timeToReach(times, measured, 0.8);
   const auto moves = [](const MotionRecord& n) { return n.kind != planners::MotionKind::Turn; };
   nlohmann::json fallbacks = nlohmann::json::object();
-  for (const planners::Fallback f : {planners::Fallback::Solver, planners::Fallback::Collision, planners::Fallback::Limits})
-    fallbacks[planners::toString(f)] = std::count_if(result.motions.begin(), result.motions.end(),
-                                                     [&](const MotionRecord& n) { return moves(n) && n.fallback == f; });
+  for (const planners::Fallback f :
+       {planners::Fallback::Solver, planners::Fallback::Collision, planners::Fallback::Limits})
+    fallbacks[planners::toString(f)] =
+        std::count_if(result.motions.begin(), result.motions.end(),
+                      [&](const MotionRecord& n) { return moves(n) && n.fallback == f; });
   const double flown_time = result.flown.empty() ? 0.0 : result.flown.back().time;
   const double length = pathLength(result.flown, flown_time);
   return {{"path_length_m", length},
           {"mean_speed_mps", flown_time > 0.0 ? length / flown_time : 0.0},
-          {"exploring_speed_mps", t_m80 && *t_m80 > 0.0 ? nlohmann::json(pathLength(result.flown, *t_m80) / *t_m80)
-                                                       : nlohmann::json(nullptr)},
+          {"exploring_speed_mps",
+           t_m80 && *t_m80 > 0.0 ? nlohmann::json(pathLength(result.flown, *t_m80) / *t_m80) : nlohmann::json(nullptr)},
           {"path_to_m80_m", t_m80 ? nlohmann::json(pathLength(result.flown, *t_m80)) : nlohmann::json(nullptr)},
           {"stalls", stallCount(times, measured, t_m80 ? *t_m80 : budget_s)},
           {"tracking_error_m", {{"mean", result.tracking.mean()}, {"max", result.tracking.max}}},
@@ -138,36 +142,37 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
   for (size_t i = 0; i < static_cast<size_t>(Stage::Count); ++i)
     stages[toString(static_cast<Stage>(i))] = result.stage_wall_s[i];
   const BuildInfo build = buildInfo();
-  return {{"scx", {{"version", build.version}, {"commit", build.commit}}},
-          {"config", yamlToJson(sc.effective)},
-          {"config_given", yamlToJson(sc.resolved)},
-          {"model", modelSummary(sc)},
-          {"seed", sc.seed},
-          {"world", worldSummary(mission.groundTruth())},
-          {"completed", result.completed},
-          {"sim_time_s", result.sim_time_s},
-          {"budget_s", sc.mission.budget_s},
-          {"wall_time_s", result.wall_time_s},
-          {"speed_up", result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0},
-          {"stage_wall_time_s", stages},
-          {"frames", result.frames},
-          {"predictions", result.predictions},
-          {"motions", result.motions.size()},
-          {"flight", flightSummary(result, sc.mission.budget_s)},
-          {"collisions", result.collision_time ? 1 : 0},
-          {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
-          {"final", metricsJson(result.metrics.back().all)},
-          {"final_unobserved", metricsJson(result.metrics.back().unobserved)},
-          {"time_to",
-           {{"C50", time_to(&MapMetrics::C, 0.5)},
-            {"C80", time_to(&MapMetrics::C, 0.8)},
-            {"M50", time_to(&MapMetrics::M, 0.5)},
-            {"M80", time_to(&MapMetrics::M, 0.8)}}},
-          {"expected",
-           {{"E_E", expectedPerformance(times, series(result.metrics, &MapMetrics::E))},
-            {"E_P", expectedPerformance(times, series(result.metrics, &MapMetrics::P))},
-            {"E_C", expectedPerformance(times, series(result.metrics, &MapMetrics::C))},
-            {"E_M", expectedPerformance(times, series(result.metrics, &MapMetrics::M))}}}};
+  return {
+      {"scx", {{"version", build.version}, {"commit", build.commit}}},
+      {"config", yamlToJson(sc.effective)},
+      {"config_given", yamlToJson(sc.resolved)},
+      {"model", modelSummary(sc)},
+      {"seed", sc.seed},
+      {"world", worldSummary(mission.groundTruth())},
+      {"completed", result.completed},
+      {"sim_time_s", result.sim_time_s},
+      {"budget_s", sc.mission.budget_s},
+      {"wall_time_s", result.wall_time_s},
+      {"speed_up", result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0},
+      {"stage_wall_time_s", stages},
+      {"frames", result.frames},
+      {"predictions", result.predictions},
+      {"motions", result.motions.size()},
+      {"flight", flightSummary(result, sc.mission.budget_s)},
+      {"collisions", result.collision_time ? 1 : 0},
+      {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
+      {"final", metricsJson(result.metrics.back().all)},
+      {"final_unobserved", metricsJson(result.metrics.back().unobserved)},
+      {"time_to",
+       {{"C50", time_to(&MapMetrics::C, 0.5)},
+        {"C80", time_to(&MapMetrics::C, 0.8)},
+        {"M50", time_to(&MapMetrics::M, 0.5)},
+        {"M80", time_to(&MapMetrics::M, 0.8)}}},
+      {"expected",
+       {{"E_E", expectedPerformance(times, series(result.metrics, &MapMetrics::E))},
+        {"E_P", expectedPerformance(times, series(result.metrics, &MapMetrics::P))},
+        {"E_C", expectedPerformance(times, series(result.metrics, &MapMetrics::C))},
+        {"E_M", expectedPerformance(times, series(result.metrics, &MapMetrics::M))}}}};
 }
 
 void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std::string& path) {
@@ -198,8 +203,8 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   motions << "time_s,kind,x,y,z,yaw_rad,utility,backend,fallback\n";
   for (const auto& n : result.motions)
     motions << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{},{}\n", n.time, planners::toString(n.kind),
-                           n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw,
-                           n.utility, n.trajectory_backend, planners::toString(n.fallback));
+                           n.target.position.x(), n.target.position.y(), n.target.position.z(), n.target.yaw, n.utility,
+                           n.trajectory_backend, planners::toString(n.fallback));
   core::writeTextAtomic(dir + "/" + kMotionRecordsFile, motions.str());
 
   mission.measured().save(dir + "/measured.map");
@@ -208,7 +213,8 @@ void writeMissionOutputs(const Mission& mission, const MissionResult& result, co
   maps::writeLayerFile(mission.scLayer(), dir + "/sc_layer.map", "sc");
   // TSDF layers: their zero level; others (OctoMap): the faces of the occupied voxels in the world's box.
   maps::Mesh mesh;
-  if (!mission.measured().surfaceMesh(mesh)) mesh = maps::occupiedVoxelMesh(mission.measured(), truth.origin(), truth.dims());
+  if (!mission.measured().surfaceMesh(mesh))
+    mesh = maps::occupiedVoxelMesh(mission.measured(), truth.origin(), truth.dims());
   maps::writeMeshPly(mesh, dir + "/measured_mesh.ply");
   writeScVoxelsPly(mission, dir + "/sc_voxels.ply");
   writeViewerOutputs(mission, result, dir);

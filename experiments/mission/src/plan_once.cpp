@@ -71,14 +71,19 @@ nlohmann::json planJson(const PlanOutcome& o, const planners::RobotState& state,
   }
   nlohmann::json candidates = nlohmann::json::array();
   for (const auto& c : o.data.candidates)
-    candidates.push_back({{"id", c.id}, {"parent", c.parent}, {"cluster", c.cluster},
-                          {"position", {c.position.x(), c.position.y(), c.position.z()}}, {"yaw", c.yaw},
-                          {"gain", c.gain}, {"cost_s", c.cost}, {"utility", c.utility}});
+    candidates.push_back({{"id", c.id},
+                          {"parent", c.parent},
+                          {"cluster", c.cluster},
+                          {"position", {c.position.x(), c.position.y(), c.position.z()}},
+                          {"yaw", c.yaw},
+                          {"gain", c.gain},
+                          {"cost_s", c.cost},
+                          {"utility", c.utility}});
   j["candidates"] = candidates;
   nlohmann::json clusters = nlohmann::json::array();
   for (const auto& c : o.data.clusters)
-    clusters.push_back({{"id", c.id}, {"centroid", {c.centroid.x(), c.centroid.y(), c.centroid.z()}},
-                        {"voxels", c.voxels.size()}});
+    clusters.push_back(
+        {{"id", c.id}, {"centroid", {c.centroid.x(), c.centroid.y(), c.centroid.z()}}, {"voxels", c.voxels.size()}});
   j["clusters"] = clusters;
   j["tour"] = o.data.tour;
   j["chosen"] = o.data.chosen;

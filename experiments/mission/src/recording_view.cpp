@@ -37,7 +37,8 @@ bool upToDate(const std::string& folder, const std::string& recording_file) {
 
 }  // namespace
 
-void writeRecordedFrames(const learning::Recording& recording, const sim::DepthCamera& camera, const std::string& path) {
+void writeRecordedFrames(const learning::Recording& recording, const sim::DepthCamera& camera,
+                         const std::string& path) {
   ViewerBytes out;
   out.append("SCXVFRM1", 8);
   const size_t count = recording.frameCount();

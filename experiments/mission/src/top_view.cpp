@@ -26,7 +26,8 @@ void plotTopView(const std::string& stem, const core::GroundTruthGrid& grid, con
   const Eigen::Vector3d lo = grid.origin().cast<double>() * v;
   const Eigen::Vector3d hi = (grid.origin() + grid.dims()).cast<double>() * v;
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 1000,800 enhanced font 'sans,11'\nset output " << gnuplotQuoted(name + ".png") << "\n"
+  gp << "set terminal pngcairo size 1000,800 enhanced font 'sans,11'\nset output " << gnuplotQuoted(name + ".png")
+     << "\n"
      << "set title " << gnuplotQuoted(title) << " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
      << "set size ratio -1\nset key outside right top\nset grid front lc rgb '#999999' dt 3\n"
      << fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", lo.x(), hi.x(), lo.y(), hi.y())

@@ -15,8 +15,8 @@ namespace {
 // where level 9 takes 38 s for 12.5 MB and level 1 1.9 s for 15.4 MB.
 constexpr int kGzipLevel = 6;
 
-void putMesh(ViewerBytes& out, const std::vector<Eigen::Vector3f>& vertices, const std::vector<Eigen::Vector3i>& triangles,
-             const std::vector<float>& attribute) {
+void putMesh(ViewerBytes& out, const std::vector<Eigen::Vector3f>& vertices,
+             const std::vector<Eigen::Vector3i>& triangles, const std::vector<float>& attribute) {
   out.append("SCXVMSH1", 8);
   out.put(static_cast<uint32_t>(vertices.size()));
   for (const auto& v : vertices) out.append(v.data(), 12);

@@ -42,7 +42,10 @@ ViewerRecorder::ViewerRecorder(double voxel_size, double sample_period, double c
     : sample_period_(sample_period),
       observe_radius_(camera_range + kObserveMargin),
       world_(world),
-      region_(world.min() - Eigen::Vector3d::Constant(kObserveMargin), world.max() + Eigen::Vector3d::Constant(kObserveMargin)), record_(voxel_size), sc_tracks_(voxel_size) {}
+      region_(world.min() - Eigen::Vector3d::Constant(kObserveMargin),
+              world.max() + Eigen::Vector3d::Constant(kObserveMargin)),
+      record_(voxel_size),
+      sc_tracks_(voxel_size) {}
 
 void ViewerRecorder::sensed(double time, const Eigen::Vector3d& camera_position, const maps::MeasuredLayer& measured,
                             maps::ScLayer& sc, const maps::Layer<uint8_t>& labels) {

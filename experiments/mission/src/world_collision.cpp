@@ -32,9 +32,7 @@ WorldCollision::WorldCollision(const sim::World& world) : impl_(std::make_unique
 
 WorldCollision::~WorldCollision() = default;
 
-bool WorldCollision::collides(const Eigen::Vector3d& center, double radius) const {
-  return distance(center) <= radius;
-}
+bool WorldCollision::collides(const Eigen::Vector3d& center, double radius) const { return distance(center) <= radius; }
 
 double WorldCollision::distance(const Eigen::Vector3d& center) const {
   // A point (sphere of radius 0) against the triangles: exact Euclidean distance to the surface.

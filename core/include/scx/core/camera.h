@@ -23,9 +23,7 @@ struct CameraIntrinsics {
   double horizontalFov() const;
   // Unnormalised ray direction through the centre of pixel (u, v), with z = 1: a hit at parameter t
   // has depth (z) t.
-  Eigen::Vector3d pixelRay(int u, int v) const {
-    return {(u + 0.5 - cx) / fx, (v + 0.5 - cy) / fy, 1.0};
-  }
+  Eigen::Vector3d pixelRay(int u, int v) const { return {(u + 0.5 - cx) / fx, (v + 0.5 - cy) / fy, 1.0}; }
   // Throws scx::Error naming `context` and the offending field.
   void validate(const std::string& context) const;
 };

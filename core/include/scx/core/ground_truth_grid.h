@@ -31,14 +31,12 @@ class GroundTruthGrid {
 
   bool contains(const VoxelIndex& v) const {
     const VoxelIndex l = v - origin_;
-    return l.x() >= 0 && l.y() >= 0 && l.z() >= 0 && l.x() < dims_.x() && l.y() < dims_.y() &&
-           l.z() < dims_.z();
+    return l.x() >= 0 && l.y() >= 0 && l.z() >= 0 && l.x() < dims_.x() && l.y() < dims_.y() && l.z() < dims_.z();
   }
   size_t linear(const VoxelIndex& v) const {
     const VoxelIndex l = v - origin_;
     return static_cast<size_t>(l.x()) +
-           static_cast<size_t>(dims_.x()) * (static_cast<size_t>(l.y()) +
-                                             static_cast<size_t>(dims_.y()) * l.z());
+           static_cast<size_t>(dims_.x()) * (static_cast<size_t>(l.y()) + static_cast<size_t>(dims_.y()) * l.z());
   }
   VoxelIndex voxelAt(size_t linear) const;
 

@@ -66,10 +66,10 @@ struct Range {
   static Range positive() { return {0.0, kInf, true, false}; }
   static Range nonNegative() { return {0.0, kInf, false, false}; }
   static Range atLeast(double a) { return {a, kInf, false, false}; }
-  static Range closed(double a, double b) { return {a, b, false, false}; }        // [a, b]
-  static Range open(double a, double b) { return {a, b, true, true}; }            // (a, b)
-  static Range openClosed(double a, double b) { return {a, b, true, false}; }     // (a, b]
-  static Range closedOpen(double a, double b) { return {a, b, false, true}; }     // [a, b)
+  static Range closed(double a, double b) { return {a, b, false, false}; }     // [a, b]
+  static Range open(double a, double b) { return {a, b, true, true}; }         // (a, b)
+  static Range openClosed(double a, double b) { return {a, b, true, false}; }  // (a, b]
+  static Range closedOpen(double a, double b) { return {a, b, false, true}; }  // [a, b)
   // The same interval with a suggested increment for OMPL's declareParam.
   Range by(double increment) const {
     Range r = *this;
@@ -98,7 +98,7 @@ struct OptionInfo {
   std::string allowed;  // the interval or "a | b | c"; empty where anything of the type goes
   std::string unit;
   std::string doc;
-  Range range;          // for numbers
+  Range range;  // for numbers
 };
 
 namespace detail {
@@ -120,8 +120,10 @@ void visitFields(const O& o, V& v) {
 
 template <class S, class V>
 void visitSection(S& sub, V& v) {
-  if constexpr (std::is_invocable_v<S&, V&>) sub(v);
-  else sub.fields(v);
+  if constexpr (std::is_invocable_v<S&, V&>)
+    sub(v);
+  else
+    sub.fields(v);
 }
 
 template <class T>
@@ -142,15 +144,19 @@ inline double degreesOf(double radians) { return radians * 180.0 / M_PI; }
 // A defined start value for an optional read (Eigen leaves T{} uninitialised).
 template <class T>
 T zero() {
-  if constexpr (std::is_arithmetic_v<T>) return T{};
-  else return T::Zero();
+  if constexpr (std::is_arithmetic_v<T>)
+    return T{};
+  else
+    return T::Zero();
 }
 
 struct Reader {
   ConfigNode& node;
 
   template <class T>
-  void number(const char* name, T& field, const Range&, const char*, const char*) { node.get(name, field); }
+  void number(const char* name, T& field, const Range&, const char*, const char*) {
+    node.get(name, field);
+  }
   void degrees(const char* name, double& field, const Range&, const char*) {
     double deg = degreesOf(field);
     node.get(name, deg);
@@ -162,14 +168,15 @@ struct Reader {
     node.getChoice(name, field, choices);
   }
   template <class Apply>
-  void preset(const char* name, std::string& field, const std::vector<std::string>& choices, Apply apply,
-              const char*) {
+  void preset(const char* name, std::string& field, const std::vector<std::string>& choices, Apply apply, const char*) {
     const bool given = node.has(name);
     node.getChoice(name, field, choices);
     if (given) apply(field, node.pathOf(name));
   }
   template <class T>
-  void value(const char* name, T& field, const char*, const char*) { node.get(name, field); }
+  void value(const char* name, T& field, const char*, const char*) {
+    node.get(name, field);
+  }
   template <class T, class... Ignored>
   void optional(const char* name, std::optional<T>& field, const Ignored&...) {
     if (!node.has(name)) return;
@@ -265,8 +272,8 @@ struct Lister {
 
   template <class T>
   void number(const char* name, const T& field, const Range& range, const char* unit, const char* doc) {
-    out.push_back({prefix + name, std::is_integral_v<T> ? "integer" : "number", yamlText(field), range.text(), unit,
-                   doc, range});
+    out.push_back(
+        {prefix + name, std::is_integral_v<T> ? "integer" : "number", yamlText(field), range.text(), unit, doc, range});
   }
   void degrees(const char* name, const double& field, const Range& range, const char* doc) {
     number(name, degreesOf(field), range, "deg", doc);

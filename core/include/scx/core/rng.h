@@ -15,9 +15,7 @@ class Rng {
   double uniform() { return static_cast<double>(engine_() >> 11) * (1.0 / 9007199254740992.0); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Uniform integer in [lo, hi] (inclusive).
-  int uniformInt(int lo, int hi) {
-    return lo + static_cast<int>(uniform() * static_cast<double>(hi - lo + 1));
-  }
+  int uniformInt(int lo, int hi) { return lo + static_cast<int>(uniform() * static_cast<double>(hi - lo + 1)); }
   bool bernoulli(double p) { return uniform() < p; }
   // Standard normal by Box-Muller.
   double normal();

@@ -57,8 +57,8 @@ struct ScPrediction {
   double voxel_size = kVoxelSize;
   VoxelIndex origin = VoxelIndex::Zero();
   Eigen::Vector3i dims{60, 60, 36};
-  std::vector<float> probs;     // voxelCount() x kNumClasses
-  std::vector<uint8_t> valid;   // 0 = no prediction (outside the world's bounds)
+  std::vector<float> probs;    // voxelCount() x kNumClasses
+  std::vector<uint8_t> valid;  // 0 = no prediction (outside the world's bounds)
 
   // No prediction yet, placed for the frame (its pose and time).
   static ScPrediction empty(const ScVolumeOptions& options, const DepthFrame& frame);

@@ -13,8 +13,7 @@ using VoxelIndex = Eigen::Vector3i;
 using BlockIndex = Eigen::Vector3i;
 
 inline VoxelIndex voxelIndex(const Eigen::Vector3d& p, double voxel_size) {
-  return {static_cast<int>(std::floor(p.x() / voxel_size)),
-          static_cast<int>(std::floor(p.y() / voxel_size)),
+  return {static_cast<int>(std::floor(p.x() / voxel_size)), static_cast<int>(std::floor(p.y() / voxel_size)),
           static_cast<int>(std::floor(p.z() / voxel_size))};
 }
 
@@ -32,8 +31,7 @@ inline BlockIndex blockIndex(const VoxelIndex& v, int block_size) {
 // Hash of an integer 3-vector for unordered containers (large primes, as voxblox does).
 struct IndexHash {
   size_t operator()(const Eigen::Vector3i& i) const {
-    return static_cast<size_t>(static_cast<uint64_t>(i.x()) * 73856093u ^
-                               static_cast<uint64_t>(i.y()) * 19349669u ^
+    return static_cast<size_t>(static_cast<uint64_t>(i.x()) * 73856093u ^ static_cast<uint64_t>(i.y()) * 19349669u ^
                                static_cast<uint64_t>(i.z()) * 83492791u);
   }
 };

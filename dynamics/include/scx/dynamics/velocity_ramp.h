@@ -13,11 +13,11 @@
 namespace scx::dynamics {
 
 struct RampLimits : core::Options<RampLimits> {
-  double v_max = 1.0;                  // [m/s]
-  double a_max = 1.0;                  // [m/s^2]
-  double yaw_rate_max = 0.5 * M_PI;    // [rad/s] (90 deg/s)
-  double yaw_accel_max = 0.5 * M_PI;   // [rad/s^2]
-  double sample_rate = 20.0;           // [Hz] of the sampled trajectory
+  double v_max = 1.0;                 // [m/s]
+  double a_max = 1.0;                 // [m/s^2]
+  double yaw_rate_max = 0.5 * M_PI;   // [rad/s] (90 deg/s)
+  double yaw_accel_max = 0.5 * M_PI;  // [rad/s^2]
+  double sample_rate = 20.0;          // [Hz] of the sampled trajectory
 
   template <class V>
   void fields(V& v) {

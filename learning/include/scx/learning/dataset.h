@@ -33,7 +33,7 @@ struct SplitSeeds {
   uint64_t capacity = 0;  // seeds available to the split
 };
 SplitSeeds splitSeeds(const std::string& split);  // one of splitNames() (throws scx::Error otherwise)
-const std::vector<std::string>& splitNames();      // train, val, test
+const std::vector<std::string>& splitNames();     // train, val, test
 
 // How the camera is placed: as a MAV flies.
 struct ViewSamplingOptions : core::Options<ViewSamplingOptions> {
@@ -87,9 +87,9 @@ constexpr uint8_t kMaskCameraRoomBit = 0x08;
 
 struct ScSample {
   uint64_t world_seed = 0;
-  core::DepthFrame frame;        // depth, pose and intrinsics (no labels)
-  std::vector<uint8_t> target;   // class per voxel, 255 = ignore
-  std::vector<uint8_t> mask;     // ViewClass, observable and camera-room bits per voxel
+  core::DepthFrame frame;       // depth, pose and intrinsics (no labels)
+  std::vector<uint8_t> target;  // class per voxel, 255 = ignore
+  std::vector<uint8_t> mask;    // ViewClass, observable and camera-room bits per voxel
 
   ViewClass view(size_t i) const { return static_cast<ViewClass>(mask[i] & kMaskViewBits); }
   bool observable(size_t i) const { return (mask[i] & kMaskObservableBit) != 0; }

@@ -33,12 +33,12 @@ struct BinaryCounts {
 };
 
 struct ScEvaluation {
-  BinaryCounts occluded;   // in the frustum, not observed
-  BinaryCounts outside;    // outside the frustum
+  BinaryCounts occluded;                           // in the frustum, not observed
+  BinaryCounts outside;                            // outside the frustum
   BinaryCounts occluded_in_room, outside_in_room;  // the same two, in the camera's room only
   std::array<uint64_t, core::kNumClasses> class_tp{}, class_fp{}, class_fn{};  // occluded in frustum
   size_t frames = 0;
-  double seconds = 0.0;    // spent in predict()
+  double seconds = 0.0;  // spent in predict()
 
   // IoU of class c (1..11) on the occluded in-frustum voxels; NaN when the class occurs in neither.
   double classIou(int c) const;

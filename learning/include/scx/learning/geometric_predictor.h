@@ -29,7 +29,8 @@ struct GeometricOptions : core::Options<GeometricOptions> {
     v.number("min_plane_voxels", min_plane_voxels, Range::atLeast(1), "", "observed voxels that make a plane");
     v.number("min_wall_height", min_wall_height, Range::positive(), "m", "a wall is at least this high");
     v.number("max_floor_height", max_floor_height, Range::any(), "m", "the floor is searched below");
-    v.number("min_ceiling_height", min_ceiling_height, Range::any(), "m", "the ceiling is searched above (above the floor's)");
+    v.number("min_ceiling_height", min_ceiling_height, Range::any(), "m",
+             "the ceiling is searched above (above the floor's)");
   }
   void check(const std::string& path) const;
 };

@@ -22,10 +22,10 @@ enum class ViewClass : uint8_t { OutsideFrustum = 0, ObservedFree = 1, ObservedS
 struct NetworkInput {
   static constexpr int kVolumeChannels = 2;
 
-  std::vector<float> depth;            // width x height, metres / depth_scale (0 = no return)
-  std::vector<int64_t> pixel_voxel;    // width x height
-  std::vector<ViewClass> view;         // voxelCount()
-  std::vector<float> channels;         // kVolumeChannels x voxelCount(), plane after plane
+  std::vector<float> depth;          // width x height, metres / depth_scale (0 = no return)
+  std::vector<int64_t> pixel_voxel;  // width x height
+  std::vector<ViewClass> view;       // voxelCount()
+  std::vector<float> channels;       // kVolumeChannels x voxelCount(), plane after plane
 };
 
 // Truncation of the flipped TSDF, in voxels.

@@ -17,7 +17,7 @@ namespace scx::learning {
 // The `predictor.network` section of a scenario file.
 struct NetworkOptions : core::Options<NetworkOptions> {
   std::string model = "learning/models/scx_sc_net.scxnet";  // the shipped network
-  int threads = 1;  // 2 is slower on a shared 2-core machine
+  int threads = 1;                                          // 2 is slower on a shared 2-core machine
 
   template <class V>
   void fields(V& v) {
@@ -32,7 +32,8 @@ class NetworkPredictor : public ScPredictor {
   explicit NetworkPredictor(std::shared_ptr<ScNetwork> network);
   // Loads options.model (scx::Error naming the file when missing, truncated or incompatible), sets the
   // thread count and checks that the model's volume is `volume`.
-  static std::unique_ptr<NetworkPredictor> fromOptions(const NetworkOptions& options, const core::ScVolumeOptions& volume);
+  static std::unique_ptr<NetworkPredictor> fromOptions(const NetworkOptions& options,
+                                                       const core::ScVolumeOptions& volume);
 
   std::string kind() const override { return "network"; }
   core::ScPrediction predict(const core::DepthFrame& frame) override;
@@ -48,6 +49,8 @@ class NetworkPredictor : public ScPredictor {
 // fusion). Throws scx::Error when the model was never calibrated.
 void applyCalibration(const ScNetwork& network, maps::FusionOptions& options);
 
-inline void NetworkPredictor::calibrateFusion(maps::FusionOptions& options) const { applyCalibration(*network_, options); }
+inline void NetworkPredictor::calibrateFusion(maps::FusionOptions& options) const {
+  applyCalibration(*network_, options);
+}
 
 }  // namespace scx::learning

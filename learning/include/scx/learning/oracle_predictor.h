@@ -3,8 +3,8 @@
 // outside the ground-truth grid's bounds carry no prediction (masked invalid).
 #include <string>
 
-#include "scx/core/options.h"
 #include "scx/core/ground_truth_grid.h"
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/learning/sc_predictor.h"
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "scx/core/options.h"
 #include "scx/core/ground_truth_grid.h"
+#include "scx/core/options.h"
 #include "scx/core/sc_prediction.h"
 #include "scx/learning/network_predictor.h"
 #include "scx/learning/oracle_predictor.h"

@@ -38,11 +38,11 @@
 namespace scx::learning {
 
 struct RecordingHeader {
-  std::string predictor;      // kind of the predictor that produced the predictions
-  bool bypass_fusion = false; // its ScPredictor::bypassesFusion()
-  uint64_t seed = 0;          // the run's seed
-  std::string scenario;       // the run's resolved scenario (YAML)
-  bool depth_stored = false;  // store every frame's depth and labels instead of re-rendering them
+  std::string predictor;       // kind of the predictor that produced the predictions
+  bool bypass_fusion = false;  // its ScPredictor::bypassesFusion()
+  uint64_t seed = 0;           // the run's seed
+  std::string scenario;        // the run's resolved scenario (YAML)
+  bool depth_stored = false;   // store every frame's depth and labels instead of re-rendering them
 
   bool operator==(const RecordingHeader& o) const;
 };

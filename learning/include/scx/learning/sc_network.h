@@ -34,8 +34,8 @@
 namespace scx::learning {
 
 struct NetworkConfig : core::Options<NetworkConfig> {
-  int depth_channels = 4;        // c2
-  int trunk_channels = 16;       // C
+  int depth_channels = 4;   // c2
+  int trunk_channels = 16;  // C
   std::vector<int> dilations{1, 2, 2};
   bool view_channels = true;
   uint64_t seed = 0;
@@ -57,7 +57,7 @@ struct NetworkConfig : core::Options<NetworkConfig> {
 struct InputConventions {
   core::CameraIntrinsics intrinsics;
   core::ScVolumeOptions volume;
-  double depth_scale = 5.0;      // [m] the depth input is depth / depth_scale
+  double depth_scale = 5.0;  // [m] the depth input is depth / depth_scale
 };
 
 // Class-weighted cross-entropy: weight 0.05 for empty, 1 for the others; label 255 ignored;

@@ -93,8 +93,8 @@ struct TrainOptions : core::Options<TrainOptions> {
 };
 
 struct EpochReport {
-  int epoch = 0;                 // 1-based
-  double train_loss = 0.0;       // mean over the epoch's steps
+  int epoch = 0;            // 1-based
+  double train_loss = 0.0;  // mean over the epoch's steps
   double val_loss = 0.0;
   ScEvaluation val;
   double seconds = 0.0;

@@ -115,8 +115,8 @@ class Esdf {
 
   EsdfOptions options_;
   Layer<EsdfVoxel> layer_;
-  int reach_;                         // [voxels] max_distance
-  int key_bits_;                      // per axis, of the keys' fractions that tell sites apart
+  int reach_;     // [voxels] max_distance
+  int key_bits_;  // per axis, of the keys' fractions that tell sites apart
   double key_fraction_;
 
   // The persistent transform over the grid box (cells x fastest). Sites are named by their cell's

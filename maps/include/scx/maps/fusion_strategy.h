@@ -38,8 +38,8 @@ struct FusionOptions : core::Options<FusionOptions> {
   // p(c) of eq:fusion_occupancy per class (index 0, empty, is unused): the calibration table of the
   // paper's release, with the paper's own values for floor (0.41), sofa (0.56) and furniture (0.30).
   // Read from YAML as a mapping by class name, e.g. {sofa: 0.6, wall: 0.35}.
-  std::array<double, core::kNumClasses> class_confidence{
-      0.0, 0.2248, 0.41, 0.3609, 0.0, 0.3199, 0.4557, 0.56, 0.3123, 0.0, 0.30, 0.33};
+  std::array<double, core::kNumClasses> class_confidence{0.0,    0.2248, 0.41,   0.3609, 0.0,  0.3199,
+                                                         0.4557, 0.56,   0.3123, 0.0,    0.30, 0.33};
   double scfusion_probability = 0.51;
   Eigen::Vector2d clamp{0.12, 0.97};
 
@@ -72,8 +72,7 @@ class FusionStrategy {
 
   // Fuses every voxel of the prediction that holds one, allocating blocks as needed. `measured` is
   // consulted by `scfusion` only (nullptr: the sensor has observed nothing).
-  void fuse(const core::ScPrediction& prediction, ScLayer& layer,
-            const MeasuredLayer* measured = nullptr) const;
+  void fuse(const core::ScPrediction& prediction, ScLayer& layer, const MeasuredLayer* measured = nullptr) const;
   // One voxel's update by a prediction of class `label` with occupancy probability `occupancy`;
   // `observed`: the sensor has observed the voxel (read by `scfusion` only).
   void update(ScVoxel& voxel, int label, float occupancy, bool observed) const;

@@ -45,9 +45,7 @@ class Block {
   Voxel& voxel(int linear) { return voxels_[linear]; }
   const Voxel& voxel(int linear) const { return voxels_[linear]; }
   Voxel& voxelAt(const core::VoxelIndex& global) { return voxels_[linear(global - firstVoxel())]; }
-  const Voxel& voxelAt(const core::VoxelIndex& global) const {
-    return voxels_[linear(global - firstVoxel())];
-  }
+  const Voxel& voxelAt(const core::VoxelIndex& global) const { return voxels_[linear(global - firstVoxel())]; }
 
   // Re-labels the block and clears every voxel, so that an allocation can be reused.
   void reset(const core::BlockIndex& index) {

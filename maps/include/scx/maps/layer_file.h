@@ -32,8 +32,7 @@ core::BinaryWriter beginMapFile(const MapFileHeader& header);
 // Opens a map file (magic, version and checksum verified) and reads its header.
 core::BinaryReader openMapFile(const std::string& path, MapFileHeader& header);
 // Refuses a header that differs from the expected one, naming the field.
-void expectMapFileHeader(const core::BinaryReader& reader, const MapFileHeader& found,
-                         const MapFileHeader& expected);
+void expectMapFileHeader(const core::BinaryReader& reader, const MapFileHeader& found, const MapFileHeader& expected);
 // Reads a block index, refusing one beyond kMaxFileBlockIndex.
 core::BlockIndex readBlockIndex(core::BinaryReader& reader);
 // The voxel type named in a map file, e.g. to choose the layer kind that reads it.

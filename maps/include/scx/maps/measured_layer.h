@@ -28,9 +28,7 @@ class MeasuredLayer {
   virtual void integrate(const core::DepthFrame& frame) = 0;
 
   virtual core::VoxelState state(const core::VoxelIndex& v) const = 0;
-  core::VoxelState stateAt(const Eigen::Vector3d& p) const {
-    return state(core::voxelIndex(p, voxelSize()));
-  }
+  core::VoxelState stateAt(const Eigen::Vector3d& p) const { return state(core::voxelIndex(p, voxelSize())); }
   // Observed by the sensor at least once (state is not Unknown).
   bool observed(const core::VoxelIndex& v) const { return state(v) != core::VoxelState::Unknown; }
   // observed() of the `count` voxels first, first + x, ..., first + (count - 1) x into out[0..count):

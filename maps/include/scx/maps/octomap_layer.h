@@ -13,7 +13,7 @@
 namespace octomap {
 class OcTree;
 class OcTreeNode;
-}
+}  // namespace octomap
 
 namespace scx::maps {
 

@@ -23,9 +23,7 @@ static_assert(sizeof(ScVoxel) == 8, "the SC voxel's size is reported against the
 
 using ScLayer = Layer<ScVoxel>;
 
-inline float logOdds(double probability) {
-  return static_cast<float>(std::log(probability / (1.0 - probability)));
-}
+inline float logOdds(double probability) { return static_cast<float>(std::log(probability / (1.0 - probability))); }
 inline float probabilityOf(float log_odds) { return 1.0f / (1.0f + std::exp(-log_odds)); }
 
 }  // namespace scx::maps

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "scx/core/depth_frame.h"
 #include "scx/core/options.h"
 #include "scx/core/shared_defaults.h"
-#include "scx/core/depth_frame.h"
 #include "scx/maps/layer.h"
 #include "scx/maps/tsdf_voxel.h"
 
@@ -48,7 +48,8 @@ struct TsdfIntegratorOptions : core::Options<TsdfIntegratorOptions> {
     v.choice("weighting", weighting, weightings(), "constant (1 per measurement) or depth (1 / z^2, as voxblox)");
     v.flag("weight_dropoff", weight_dropoff, "weights fall quadratically from -1 voxel to -truncation");
     v.number("max_weight", max_weight, Range::positive(), "", "a voxel's weight is capped here");
-    v.number("max_range", max_range, Range::positive(), "m", "along the ray; longer rays only carve free space up to it");
+    v.number("max_range", max_range, Range::positive(), "m",
+             "along the ray; longer rays only carve free space up to it");
     v.flag("carve_free_space", carve_free_space, "update the voxels between the camera and the truncation band");
     v.flag("normal_correction", normal_correction, "divide out 1 / cos(incidence) with the pixels' normals");
     v.number("threads", threads, Range::closed(1, 256), "", "of the integration");

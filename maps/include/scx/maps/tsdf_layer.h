@@ -33,8 +33,7 @@ class TsdfLayer final : public MeasuredLayer {
   TsdfLayer(double voxel_size, const TsdfLayerOptions& options);
   // Reads a map file of voxel type "tsdf" and rebuilds the ESDF; a file of another voxel size than
   // `voxel_size` is refused.
-  static std::unique_ptr<TsdfLayer> load(const std::string& path, double voxel_size,
-                                         const TsdfLayerOptions& options);
+  static std::unique_ptr<TsdfLayer> load(const std::string& path, double voxel_size, const TsdfLayerOptions& options);
 
   std::string kind() const override { return "tsdf"; }
   double voxelSize() const override { return tsdf_.voxelSize(); }

@@ -43,7 +43,8 @@ struct CollisionOptions : core::Options<CollisionOptions> {
     v.choice("mode", mode, collisionModes(), "what the robot may fly through");
     v.number("radius", radius, Range::positive(), "m", "the robot's sphere");
     v.number("clearing_radius", clearing_radius, Range::nonNegative(), "m", "around the robot, unknown counts as free");
-    v.number("motion_resolution", motion_resolution, Range::positive(), "m", "spacing of the sphere checks along a motion");
+    v.number("motion_resolution", motion_resolution, Range::positive(), "m",
+             "spacing of the sphere checks along a motion");
     v.choice("check", check, checks(), "how much of the sphere is looked at");
   }
 };
@@ -52,7 +53,7 @@ struct CollisionOptions : core::Options<CollisionOptions> {
 struct MotionCheck {
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   Eigen::Vector3d robot = Eigen::Vector3d::Zero();  // the clearing sphere's centre then
-  uint64_t revision = 0;                             // the planning map's then
+  uint64_t revision = 0;                            // the planning map's then
 };
 
 // What a voxel code means for the robot in a mode.
@@ -103,7 +104,7 @@ class CollisionChecker {
   Traversal table_[kVoxelCodes];
   bool centre_check_;
   MapChanges::Reads reads_;  // what a check reads: each code's traversal (and for the centre check
-                              // whether it is measured), and distances
+                             // whether it is measured), and distances
   Eigen::Vector3d robot_ = Eigen::Vector3d::Zero();
 };
 

@@ -49,8 +49,8 @@
 #include "scx/dynamics/trajectory.h"
 #include "scx/dynamics/velocity_ramp.h"
 #include "scx/planners/collision_checker.h"
-#include "scx/planners/gain.h"
 #include "scx/planners/exploration_strategy.h"
+#include "scx/planners/gain.h"
 #include "scx/planners/planning_map.h"
 #include "scx/planners/registry.h"
 #include "scx/planners/trajectory_backend.h"
@@ -86,8 +86,10 @@ struct ExecutionOptions : core::Options<ExecutionOptions> {
   void fields(V& v) {
     using core::Range;
     v.choice("replan", replan, replanModes(), "when the next target is chosen");
-    v.number("horizon", horizon, Range::openClosed(0, 60), "s", "(ahead) trajectory time left when the next plan starts");
-    v.number("replan_period", replan_period, Range::closed(0, 60), "s", "(ahead) replanning period of a motion (0: never)");
+    v.number("horizon", horizon, Range::openClosed(0, 60), "s",
+             "(ahead) trajectory time left when the next plan starts");
+    v.number("replan_period", replan_period, Range::closed(0, 60), "s",
+             "(ahead) replanning period of a motion (0: never)");
     v.number("reach_distance", reach_distance, Range::positive(), "m", "a target is reached within it");
     v.number("reach_yaw", reach_yaw, Range::positive(), "rad", "and within this yaw");
     v.number("reach_timeout", reach_timeout, Range::nonNegative(), "s",
@@ -117,7 +119,7 @@ struct ExplorationPlannerOptions : core::Options<ExplorationPlannerOptions> {
   std::vector<PlannerSection> kind_sections = plannerSectionDefaults();
   GainOptions gain;
   CollisionOptions collision;
-  dynamics::RampLimits limits;   // segment costs and trajectory timing
+  dynamics::RampLimits limits;  // segment costs and trajectory timing
   TrajectoryOptions trajectory;
   ExecutionOptions execution;
 

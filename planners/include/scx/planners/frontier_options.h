@@ -98,35 +98,56 @@ struct FrontierOptions : core::Options<FrontierOptions> {
     using core::Range;
     v.choice("definition", definition, definitions(), "what unknown means for a frontier");
     v.choice("ordering", ordering, orderings(), "how the next cluster is chosen");
-    v.number("evaluations_per_second", evaluations_per_second, Range::closed(1, 100000).by(1), "1/s", "the budget: viewpoint candidates evaluated per simulated second");
-    v.number("min_cluster_size", min_cluster_size, Range::closed(1, 10000).by(1), "voxels", "smaller components are ignored");
-    v.number("max_cluster_extent", max_cluster_extent, Range::closed(0.1, 100).by(0.1), "m", "spread of a cluster along its principal axis");
-    v.number("viewpoint_radius_min", viewpoint_radius_min, Range::closed(0, 20).by(0.1), "m", "of the innermost ring, from the centroid");
-    v.number("viewpoint_radius_max", viewpoint_radius_max, Range::closed(0, 20).by(0.1), "m", "of the outermost ring (at least _min)");
-    v.number("viewpoint_rings", viewpoint_rings, Range::closed(1, 32).by(1), "", "rings of candidates around a cluster");
+    v.number("evaluations_per_second", evaluations_per_second, Range::closed(1, 100000).by(1), "1/s",
+             "the budget: viewpoint candidates evaluated per simulated second");
+    v.number("min_cluster_size", min_cluster_size, Range::closed(1, 10000).by(1), "voxels",
+             "smaller components are ignored");
+    v.number("max_cluster_extent", max_cluster_extent, Range::closed(0.1, 100).by(0.1), "m",
+             "spread of a cluster along its principal axis");
+    v.number("viewpoint_radius_min", viewpoint_radius_min, Range::closed(0, 20).by(0.1), "m",
+             "of the innermost ring, from the centroid");
+    v.number("viewpoint_radius_max", viewpoint_radius_max, Range::closed(0, 20).by(0.1), "m",
+             "of the outermost ring (at least _min)");
+    v.number("viewpoint_rings", viewpoint_rings, Range::closed(1, 32).by(1), "",
+             "rings of candidates around a cluster");
     v.number("viewpoint_angles", viewpoint_angles, Range::closed(1, 256).by(1), "", "per ring");
     v.number("viewpoint_levels", viewpoint_levels, Range::closed(1, 16).by(1), "", "heights per ring position");
-    v.number("viewpoint_level_spacing", viewpoint_level_spacing, Range::closed(0, 5).by(0.1), "m", "between the heights");
-    v.number("viewpoint_clearance", viewpoint_clearance, Range::closed(0, 5).by(0.05), "m", "free of unknown space around a viewpoint (0: not checked)");
-    v.number("coverage_samples", coverage_samples, Range::closed(1, 100000).by(8), "", "cluster voxels whose visibility a candidate tests");
+    v.number("viewpoint_level_spacing", viewpoint_level_spacing, Range::closed(0, 5).by(0.1), "m",
+             "between the heights");
+    v.number("viewpoint_clearance", viewpoint_clearance, Range::closed(0, 5).by(0.05), "m",
+             "free of unknown space around a viewpoint (0: not checked)");
+    v.number("coverage_samples", coverage_samples, Range::closed(1, 100000).by(8), "",
+             "cluster voxels whose visibility a candidate tests");
     v.number("min_coverage", min_coverage, Range::closed(1, 100000).by(1), "voxels", "seen for a viewpoint to be kept");
     v.number("viewpoints_kept", viewpoints_kept, Range::closed(1, 64).by(1), "", "per cluster, the best");
     v.number("max_visits", max_visits, Range::closed(1, 255).by(1), "", "arrivals at one cluster before it is ignored");
-    v.number("visit_distance", visit_distance, Range::closed(0, 10).by(0.1), "m", "from its viewpoint (and facing it), where a replan counts as a visit");
-    v.number("max_looks", max_looks, Range::closed(1, 255).by(1), "", "planning steps a frontier voxel is in view at and stays frontier");
+    v.number("visit_distance", visit_distance, Range::closed(0, 10).by(0.1), "m",
+             "from its viewpoint (and facing it), where a replan counts as a visit");
+    v.number("max_looks", max_looks, Range::closed(1, 255).by(1), "",
+             "planning steps a frontier voxel is in view at and stays frontier");
     v.number("look_range", look_range, Range::closed(0, 20).by(0.1), "m", "within which a voxel in view counts a look");
-    v.number("max_unreachable", max_unreachable, Range::closed(1, 255).by(1), "", "failed path searches in a row before a cluster waits");
+    v.number("max_unreachable", max_unreachable, Range::closed(1, 255).by(1), "",
+             "failed path searches in a row before a cluster waits");
     v.number("unreachable_wait", unreachable_wait, Range::closed(0, 3600).by(5), "s", "the first wait");
     v.number("tour_size", tour_size, Range::closed(1, 64).by(1), "", "clusters in the tour (ordering: tour)");
-    v.number("refine_clusters", refine_clusters, Range::closed(1, 16).by(1), "", "first clusters of the tour whose viewpoints are refined together");
-    v.number("direction_weight", direction_weight, Range::closed(0, 100).by(0.5), "s/rad", "on the turn from the robot's velocity to its first leg");
-    v.number("path_resolution", path_resolution, Range::closed(0.05, 2).by(0.05), "m", "of the A* grid of paths from the robot (flown)");
-    v.number("tour_path_resolution", tour_path_resolution, Range::closed(0.05, 2).by(0.05), "m", "of the A* grid between viewpoints (the tour's costs and legs)");
-    v.number("max_path_cells", max_path_cells, Range::closed(1, 10000000).by(1000), "", "A* expansions per path before it gives up");
-    v.number("max_detour", max_detour, Range::closed(1, 100).by(0.5), "", "between viewpoints, A* gives up on paths longer than this times the straight distance");
-    v.number("max_targets", max_targets, Range::closed(1, 1000).by(1), "", "nearest clusters whose paths from the robot next() searches (more while none is reached)");
-    v.number("views_per_motion", views_per_motion, Range::closed(1, 16).by(1), "", "viewpoints of the tour one motion flies through (ordering: tour)");
-    v.number("horizon", horizon, Range::closed(0, 100).by(0.5), "m", "of the path one motion follows; 0: the whole path");
+    v.number("refine_clusters", refine_clusters, Range::closed(1, 16).by(1), "",
+             "first clusters of the tour whose viewpoints are refined together");
+    v.number("direction_weight", direction_weight, Range::closed(0, 100).by(0.5), "s/rad",
+             "on the turn from the robot's velocity to its first leg");
+    v.number("path_resolution", path_resolution, Range::closed(0.05, 2).by(0.05), "m",
+             "of the A* grid of paths from the robot (flown)");
+    v.number("tour_path_resolution", tour_path_resolution, Range::closed(0.05, 2).by(0.05), "m",
+             "of the A* grid between viewpoints (the tour's costs and legs)");
+    v.number("max_path_cells", max_path_cells, Range::closed(1, 10000000).by(1000), "",
+             "A* expansions per path before it gives up");
+    v.number("max_detour", max_detour, Range::closed(1, 100).by(0.5), "",
+             "between viewpoints, A* gives up on paths longer than this times the straight distance");
+    v.number("max_targets", max_targets, Range::closed(1, 1000).by(1), "",
+             "nearest clusters whose paths from the robot next() searches (more while none is reached)");
+    v.number("views_per_motion", views_per_motion, Range::closed(1, 16).by(1), "",
+             "viewpoints of the tour one motion flies through (ordering: tour)");
+    v.number("horizon", horizon, Range::closed(0, 100).by(0.5), "m",
+             "of the path one motion follows; 0: the whole path");
   }
   void check(const std::string& path) const;
   int candidates() const { return viewpoint_rings * viewpoint_angles * viewpoint_levels; }

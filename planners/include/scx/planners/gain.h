@@ -30,7 +30,6 @@
 
 namespace scx::planners {
 
-
 struct ViewGain {
   double gain = 0.0;
   double yaw = 0.0;

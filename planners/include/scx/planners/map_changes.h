@@ -73,7 +73,8 @@ class MapChanges {
   size_t blockLinear(const core::BlockIndex& b) const {
     const core::BlockIndex l = b - first_block_;
     return static_cast<size_t>(l.x()) +
-           static_cast<size_t>(block_dims_.x()) * (static_cast<size_t>(l.y()) + static_cast<size_t>(block_dims_.y()) * static_cast<size_t>(l.z()));
+           static_cast<size_t>(block_dims_.x()) *
+               (static_cast<size_t>(l.y()) + static_cast<size_t>(block_dims_.y()) * static_cast<size_t>(l.z()));
   }
   core::BlockIndex blockAt(size_t linear) const {
     const int i = static_cast<int>(linear);
@@ -87,14 +88,16 @@ class MapChanges {
   }
   // The first voxel of a cell of a block.
   core::VoxelIndex cellFirstVoxel(size_t block, int cell) const {
-    return blockAt(block) * maps::kBlockSize +
-           kCellSize * core::VoxelIndex(cell % kCellsPerSide, (cell / kCellsPerSide) % kCellsPerSide, cell / (kCellsPerSide * kCellsPerSide));
+    return blockAt(block) * maps::kBlockSize + kCellSize * core::VoxelIndex(cell % kCellsPerSide,
+                                                                            (cell / kCellsPerSide) % kCellsPerSide,
+                                                                            cell / (kCellsPerSide * kCellsPerSide));
   }
 
   // Whether what `reads` names changed after revision `since` for some voxel of the cells.
   bool changedSince(uint64_t since, const Reads& reads, const std::vector<BlockCells>& cells) const;
   // Those of the cells where it did.
-  std::vector<BlockCells> cellsChangedSince(uint64_t since, const Reads& reads, const std::vector<BlockCells>& cells) const;
+  std::vector<BlockCells> cellsChangedSince(uint64_t since, const Reads& reads,
+                                            const std::vector<BlockCells>& cells) const;
   // The same for the voxels of the box [lo, hi] (within the blocks), by the cells they lie in.
   bool changedSince(uint64_t since, const Reads& reads, const core::VoxelIndex& lo, const core::VoxelIndex& hi) const;
 
@@ -137,7 +140,7 @@ class MapChanges {
   core::BlockIndex first_block_ = core::BlockIndex::Zero();
   Eigen::Vector3i block_dims_ = Eigen::Vector3i::Zero();
   uint64_t revision_ = 0;
-  bool pending_ = false;  // some cell stamped with revision_ + 1
+  bool pending_ = false;           // some cell stamped with revision_ + 1
   std::vector<Revisions> blocks_;  // per block (blockLinear): the latest of its cells'
   std::vector<Revisions> cells_;   // per block, then per cell in the block
   mutable std::vector<Tracked> tracked_;

@@ -44,14 +44,16 @@ struct NbvTreeOptions : core::Options<NbvTreeOptions> {
     using core::Range;
     v.number("extension_range", extension_range, Range::closed(0.1, 10).by(0.1), "m", "longest extension of a sample");
     v.number("min_node_distance", min_node_distance, Range::closed(0, 5).by(0.1), "m", "least distance between nodes");
-    v.number("neighbours", neighbours, Range::closed(1, 200).by(1), "", "candidates for the best parent and for rewiring");
+    v.number("neighbours", neighbours, Range::closed(1, 200).by(1), "",
+             "candidates for the best parent and for rewiring");
     v.number("neighbour_radius", neighbour_radius, Range::closed(0.1, 20).by(0.1), "m",
              "of the candidates (at least extension_range)");
     v.number("sampling_attempts_per_second", sampling_attempts_per_second, Range::closed(1, 1e4).by(1), "1/s",
              "the planning budget (simulated seconds)");
     v.number("update_range", update_range, Range::closed(0, 100).by(0.5), "m",
              "around the robot, gains are refreshed at each root move");
-    v.number("path_segments", path_segments, Range::closed(1, 16).by(1), "", "segments of the best branch one motion flies");
+    v.number("path_segments", path_segments, Range::closed(1, 16).by(1), "",
+             "segments of the best branch one motion flies");
     v.flag("crop_segments", crop_segments, "cut a blocked extension back instead of dropping it");
     v.number("crop_margin", crop_margin, Range::closed(0, 5).by(0.05), "m", "kept from the first blocked check point");
     v.number("crop_min_length", crop_min_length, Range::closed(0, 10).by(0.05), "m",

@@ -27,11 +27,11 @@ struct FrontierClusterData {
 };
 
 struct PlanningData {
-  std::string kind;                         // the planner kind (planner.kind)
+  std::string kind;  // the planner kind (planner.kind)
   std::vector<PlanningCandidate> candidates;
   std::vector<FrontierClusterData> clusters;
-  std::vector<int> tour;                    // candidate ids in visiting order (the frontier tour)
-  int chosen = -1;                          // the candidate the last next() chose; -1 none
+  std::vector<int> tour;  // candidate ids in visiting order (the frontier tour)
+  int chosen = -1;        // the candidate the last next() chose; -1 none
 };
 
 }  // namespace scx::planners

@@ -22,8 +22,8 @@
 
 #include <Eigen/Geometry>
 
-#include "scx/core/options.h"
 #include "scx/core/ground_truth_grid.h"
+#include "scx/core/options.h"
 #include "scx/core/voxel_index.h"
 #include "scx/core/voxel_state.h"
 #include "scx/maps/esdf.h"
@@ -56,9 +56,9 @@ inline core::Source codeSource(VoxelCode c) { return static_cast<core::Source>((
 
 // Where the mission's map lives; the planner reads it through PlanningMap only.
 struct MapView {
-  const maps::HierarchicalMap* map = nullptr;          // required
-  const maps::Esdf* esdf = nullptr;                    // optional: the measured layer's ESDF
-  const core::GroundTruthGrid* ground_truth = nullptr; // the oracle planner's knowledge
+  const maps::HierarchicalMap* map = nullptr;           // required
+  const maps::Esdf* esdf = nullptr;                     // optional: the measured layer's ESDF
+  const core::GroundTruthGrid* ground_truth = nullptr;  // the oracle planner's knowledge
   // Changes whenever the map changed (e.g. the number of integrated frames); the planner refreshes
   // its snapshot when it differs from the last one it saw.
   uint64_t revision = 0;
@@ -76,8 +76,7 @@ class PlanningMap {
                      double radius = std::numeric_limits<double>::infinity());
   // The same for the oracle (see above); `map` tells which voxels are measured already.
   void updateFromGroundTruth(const core::GroundTruthGrid& truth, const maps::HierarchicalMap& map,
-                             const Eigen::Vector3d& center,
-                             double radius = std::numeric_limits<double>::infinity());
+                             const Eigen::Vector3d& center, double radius = std::numeric_limits<double>::infinity());
 
   double voxelSize() const { return voxel_size_; }
   const PlanningBounds& bounds() const { return bounds_; }

@@ -103,15 +103,15 @@ class RayCaster {
 
  private:
   struct Level {
-    int azimuths = 0, elevations = 0;   // grid size; elevations include both boundary rows
+    int azimuths = 0, elevations = 0;  // grid size; elevations include both boundary rows
     double d_azimuth = 0.0, d_elevation = 0.0;
-    double t_begin = 0.0, t_end = 0.0;  // [m] the stretch of each ray cast at this level
+    double t_begin = 0.0, t_end = 0.0;        // [m] the stretch of each ray cast at this level
     std::vector<Eigen::Vector3d> directions;  // azimuth fastest
     std::vector<double> solid_angle;          // per direction (boundary rows count half)
   };
   struct Ray {
     int level, azimuth, elevation;
-    double t_begin;  // [m] where this ray starts: its level's start, or where its parent met an obstacle
+    double t_begin;      // [m] where this ray starts: its level's start, or where its parent met an obstacle
     bool moved = false;  // (castsNothing) its start may differ from the earlier cast's
   };
   // What castsNothing() walks: per level, whether a ray's descendants on the finest level (and so

@@ -46,10 +46,10 @@ struct TrajectoryBackendEntry {
 // refuses the others (check), naming both keys.
 struct PlannerEntry {
   const char* name;
-  const char* options;              // its options section under `planner` (kinds may share one)
-  core::AnyOptions (*defaults)();   // that section's options struct, with its defaults
-  const char* budget_unit;          // what ExplorationStrategy::spend counts
-  bool ground_truth;                // plans on MapView::ground_truth instead of the hierarchical map
+  const char* options;             // its options section under `planner` (kinds may share one)
+  core::AnyOptions (*defaults)();  // that section's options struct, with its defaults
+  const char* budget_unit;         // what ExplorationStrategy::spend counts
+  bool ground_truth;               // plans on MapView::ground_truth instead of the hierarchical map
   // Units of budget per simulated second, from the kind's options section.
   double (*budget_rate)(const core::AnyOptions&);
   std::unique_ptr<ExplorationStrategy> (*make)(const StrategyContext&);

@@ -39,7 +39,8 @@ struct CeresBackendOptions : core::Options<CeresBackendOptions> {
   template <class V>
   void fields(V& v) {
     using core::Range;
-    v.number("control_spacing", control_spacing, Range::positive(), "m", "between B-spline control points along the path");
+    v.number("control_spacing", control_spacing, Range::positive(), "m",
+             "between B-spline control points along the path");
     v.number("smoothness_weight", smoothness_weight, Range::nonNegative(), "",
              "on second differences of the control points (acceleration)");
     v.number("clearance_weight", clearance_weight, Range::nonNegative(), "",

@@ -13,9 +13,9 @@ namespace scx::sim {
 struct Opening {
   enum class Kind { Doorway, ClosedDoor, Window };
   Kind kind = Kind::Doorway;
-  double from = 0.0;     // [m] along the wall, from its start point
+  double from = 0.0;  // [m] along the wall, from its start point
   double to = 0.0;
-  double bottom = 0.0;   // [m] above the wall's base
+  double bottom = 0.0;  // [m] above the wall's base
   double top = 2.1;
 };
 

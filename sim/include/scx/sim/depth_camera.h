@@ -7,10 +7,10 @@
 
 #include <Eigen/Geometry>
 
-#include "scx/core/options.h"
-#include "scx/core/shared_defaults.h"
 #include "scx/core/depth_frame.h"
+#include "scx/core/options.h"
 #include "scx/core/rng.h"
+#include "scx/core/shared_defaults.h"
 #include "scx/sim/world.h"
 
 namespace scx::sim {
@@ -29,7 +29,8 @@ struct DepthNoiseOptions : core::Options<DepthNoiseOptions> {
     using core::Range;
     v.flag("enabled", enabled, "noise and dropouts on");
     v.number("axial_base", axial_base, Range::nonNegative(), "m", "constant part of the axial sigma");
-    v.number("axial_quadratic", axial_quadratic, Range::nonNegative(), "1/m", "part of the axial sigma growing with z^2");
+    v.number("axial_quadratic", axial_quadratic, Range::nonNegative(), "1/m",
+             "part of the axial sigma growing with z^2");
     v.number("grazing_start_deg", grazing_start_deg, Range::open(0, 90), "deg", "incidence angle where dropouts begin");
     v.number("grazing_full_deg", grazing_full_deg, Range::openClosed(0, 90), "deg",
              "incidence angle where every pixel drops out");
@@ -65,9 +66,9 @@ class RayScene {
   RayScene& operator=(const RayScene&) = delete;
 
   struct Hit {
-    float t = 0.0f;                 // ray parameter (distance for a unit direction)
+    float t = 0.0f;  // ray parameter (distance for a unit direction)
     uint8_t label = 0;
-    Eigen::Vector3f normal = Eigen::Vector3f::Zero();   // geometric normal, unit length
+    Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // geometric normal, unit length
   };
   // Casts one ray; false when nothing is hit in (0, t_max].
   bool cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max, Hit& hit) const;

@@ -41,7 +41,7 @@ struct TriangleMesh {
 struct PointCloud {
   std::vector<Eigen::Vector3d> points;
   double inflation = 0.0;
-  double spacing = 0.0;              // [m] median nearest-neighbour distance of the points, at import
+  double spacing = 0.0;                 // [m] median nearest-neighbour distance of the points, at import
   bool inflation_from_spacing = false;  // no inflation was given: it closes the gaps of `spacing`
   double resolution = 0.1;
   uint8_t label = 0;

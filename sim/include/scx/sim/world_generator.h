@@ -46,9 +46,10 @@ struct GeneratorOptions : core::Options<GeneratorOptions> {
   template <class V>
   void fields(V& v) {
     using core::Range;
-    v.preset("preset", preset, presets(),
-             [this](const std::string& name, const std::string& path) { applyPreset(name, path); },
-             "a named set of the options below, which keys given beside it override");
+    v.preset(
+        "preset", preset, presets(),
+        [this](const std::string& name, const std::string& path) { applyPreset(name, path); },
+        "a named set of the options below, which keys given beside it override");
     v.number("seed", seed, Range::nonNegative(), "", "the world's seed (also world.seed)");
     v.choice("style", style, styles(), "the floor plan's kind");
     v.value("size", size, "m", "footprint [x, y], each side in [min_room_side, 60]");
@@ -61,8 +62,7 @@ struct GeneratorOptions : core::Options<GeneratorOptions> {
     v.number("door_width", door_width, Range::atLeast(0.6), "m", "at most min_room_side - 0.4");
     v.number("door_height", door_height, Range::atLeast(1.8), "m", "at most the lowest ceiling - 0.1");
     v.number("furniture_density", furniture_density, Range::closed(0, 2), "", "scales the furniture pieces per room");
-    v.number("window_probability", window_probability, Range::closed(0, 1), "",
-             "per exterior wall segment of a room");
+    v.number("window_probability", window_probability, Range::closed(0, 1), "", "per exterior wall segment of a room");
   }
   void check(const std::string& path) const;
 };

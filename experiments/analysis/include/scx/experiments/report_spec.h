@@ -51,13 +51,13 @@ namespace scx::experiments {
 enum class VoxelSet { All, Unobserved };  // MetricsSample::all or ::unobserved
 
 struct TableRow {
-  std::string label;                 // gains rows only; other rows show their group's label
-  std::vector<std::string> groups;   // one per column group (one, except for gains)
+  std::string label;                // gains rows only; other rows show their group's label
+  std::vector<std::string> groups;  // one per column group (one, except for gains)
 };
 
 struct TableSpec {
   enum class Kind { Planning, MapTypes, Gains, Ablation, Flight } kind = Kind::Planning;
-  std::string path;                  // e.g. "report.tables[1]", for errors
+  std::string path;  // e.g. "report.tables[1]", for errors
   std::string title, caption;
   VoxelSet set = VoxelSet::All;
   std::vector<TableRow> rows;        // empty: every group, in `order`
@@ -70,15 +70,15 @@ struct TableSpec {
 struct FigureSpec {
   enum class Kind { Curves, AtTimes } kind = Kind::Curves;
   std::string path;
-  std::string name;                  // file stem under REPORT_DIR
+  std::string name;  // file stem under REPORT_DIR
   std::string title, caption;
   VoxelSet set = VoxelSet::All;
   std::vector<std::string> metrics;
-  std::vector<std::string> groups;   // curves; empty: every group, in `order`
-  std::vector<std::string> dashed;   // curves: as many as `groups`
-  std::string secondary;             // curves: metric on the right axis, or ""
-  std::vector<double> times;         // at_times [s]
-  std::map<std::string, double> x;   // at_times: group -> parameter value
+  std::vector<std::string> groups;  // curves; empty: every group, in `order`
+  std::vector<std::string> dashed;  // curves: as many as `groups`
+  std::string secondary;            // curves: metric on the right axis, or ""
+  std::vector<double> times;        // at_times [s]
+  std::map<std::string, double> x;  // at_times: group -> parameter value
   std::string x_label = "parameter";
 };
 
@@ -112,6 +112,7 @@ void checkReportGroups(const ReportSpec& spec, const std::vector<std::string>& g
 // among `groups`, each omission a note: such a baseline, bound or figure group is dropped (with its
 // dashed partner), a table row naming one is dropped, and a table left with no rows of its own, or
 // an ablation without its reference, is left out whole.
-ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>& groups, std::vector<std::string>& notes);
+ReportSpec withoutMissingGroups(ReportSpec spec, const std::vector<std::string>& groups,
+                                std::vector<std::string>& notes);
 
 }  // namespace scx::experiments

@@ -25,28 +25,28 @@ struct FlightSummary {
 };
 
 struct RunResult {
-  std::string id;       // <scenario>__<variant>__<world>__seed<k>
-  std::string dir;      // its run folder (motions.csv, trajectory.csv, ... beside the files read here)
-  std::string group;    // <scenario>/<variant>
+  std::string id;     // <scenario>__<variant>__<world>__seed<k>
+  std::string dir;    // its run folder (motions.csv, trajectory.csv, ... beside the files read here)
+  std::string group;  // <scenario>/<variant>
   std::string world;
   unsigned long long seed = 0;
   double budget_s = 0;
   bool collided = false;
-  std::vector<MetricsSample> metrics;  // NaN where a ratio's denominator is empty
+  std::vector<MetricsSample> metrics;   // NaN where a ratio's denominator is empty
   std::optional<FlightSummary> flight;  // absent in the summaries of scx before it
-  double plan_ms_per_s = 0;            // the plan stage's wall time per simulated second (NaN where absent)
-  std::string commit;                  // the commit of the scx that made it (summary.json's scx.commit)
+  double plan_ms_per_s = 0;             // the plan stage's wall time per simulated second (NaN where absent)
+  std::string commit;                   // the commit of the scx that made it (summary.json's scx.commit)
 };
 
 struct SweepResults {
   std::string dir;
   std::string name;
-  std::string file;                // the sweep file, when sweep.json names it
-  std::string command;             // the command that ran the sweep, when sweep.json has it
-  nlohmann::json report;           // its report section, or null
-  std::vector<RunResult> runs;     // in the sweep's order
-  std::vector<std::string> groups; // in order of first appearance
-  std::vector<std::string> notes;  // runs left out, and why
+  std::string file;                 // the sweep file, when sweep.json names it
+  std::string command;              // the command that ran the sweep, when sweep.json has it
+  nlohmann::json report;            // its report section, or null
+  std::vector<RunResult> runs;      // in the sweep's order
+  std::vector<std::string> groups;  // in order of first appearance
+  std::vector<std::string> notes;   // runs left out, and why
 
   std::vector<const RunResult*> runsOf(const std::string& group) const;
 };

@@ -13,7 +13,8 @@
 namespace scx::experiments {
 
 struct SlurmOptions {
-  int array_size = 0;  // N of --shard i/N; 0: one per group of runs that must share a shard (a recording and its followers)
+  // N of --shard i/N; 0: one per group of runs that must share a shard (a recording and its followers).
+  int array_size = 0;
   std::string partition, time, mem;  // sbatch --partition, --time (HH:MM:SS), --mem; empty: Slurm's default
   int cpus_per_task = 1;
   std::vector<std::string> sbatch_args;  // further sbatch options, each one #SBATCH line

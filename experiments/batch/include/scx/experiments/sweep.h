@@ -36,38 +36,38 @@
 
 namespace scx::experiments {
 
-inline constexpr const char* kSweepLog = "explore.log";            // in each run's folder
-inline constexpr const char* kExitLinePrefix = "scx sweep: ";      // the log's last line: how the run ended
-inline constexpr const char* kReplayKey = "mission.replay";        // where a follower's recording lies
+inline constexpr const char* kSweepLog = "explore.log";        // in each run's folder
+inline constexpr const char* kExitLinePrefix = "scx sweep: ";  // the log's last line: how the run ended
+inline constexpr const char* kReplayKey = "mission.replay";    // where a follower's recording lies
 
 struct SweepRun {
   std::string id;
-  std::string scenario;                 // path of the scenario file
-  std::vector<std::string> overrides;   // --set assignments, in order
+  std::string scenario;                // path of the scenario file
+  std::vector<std::string> overrides;  // --set assignments, in order
   std::string scenario_name, variant, world;
   unsigned long long seed = 0;
-  bool records = false;                 // flown with --record, for the runs that follow it
-  std::string follows;                  // id of the recording run this one replays (empty: none)
-  size_t shard_key = 0;                 // runs of one key land in one shard (a recording and its followers)
+  bool records = false;  // flown with --record, for the runs that follow it
+  std::string follows;   // id of the recording run this one replays (empty: none)
+  size_t shard_key = 0;  // runs of one key land in one shard (a recording and its followers)
 };
 
 struct SweepSpec {
   std::string name;
-  std::string file;                     // the sweep file
-  std::vector<SweepRun> runs;           // recording runs first, then the cross product, in a fixed order
-  YAML::Node report;                    // the `report:` section (null when absent)
+  std::string file;            // the sweep file
+  std::vector<SweepRun> runs;  // recording runs first, then the cross product, in a fixed order
+  YAML::Node report;           // the `report:` section (null when absent)
 };
 
 // Reads a sweep file (scx::Error naming the file and the key on a problem).
 SweepSpec loadSweep(const std::string& path);
 
 struct SweepOptions {
-  int jobs = 1;          // processes at once
-  int shard_index = 0;   // this shard takes runs with index % shard_count == shard_index
+  int jobs = 1;         // processes at once
+  int shard_index = 0;  // this shard takes runs with index % shard_count == shard_index
   int shard_count = 1;
-  std::string scx_binary;  // the `scx` executable that runs each mission
+  std::string scx_binary;                    // the `scx` executable that runs each mission
   std::vector<std::string> extra_overrides;  // appended to every run (e.g. for smoke versions)
-  std::string command;     // the command line, recorded in sweep.json
+  std::string command;                       // the command line, recorded in sweep.json
 };
 
 struct SweepOutcome {

@@ -20,9 +20,9 @@ struct RunStatus {
 
 struct SweepStatus {
   std::string name;
-  std::vector<RunStatus> runs;              // in the sweep's order
+  std::vector<RunStatus> runs;  // in the sweep's order
   std::vector<ShardLockHolder> locks;
-  std::vector<std::string> scheduler;       // squeue / sacct lines about the sweep's Slurm jobs
+  std::vector<std::string> scheduler;  // squeue / sacct lines about the sweep's Slurm jobs
   size_t count(RunState state) const;
 };
 

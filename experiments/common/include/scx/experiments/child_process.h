@@ -8,7 +8,7 @@
 namespace scx::experiments {
 
 struct ChildOptions {
-  std::string output;          // file that takes stdout and stderr (appended to); empty: /dev/null
+  std::string output;            // file that takes stdout and stderr (appended to); empty: /dev/null
   bool die_with_parent = false;  // SIGKILL when the starting process dies (PR_SET_PDEATHSIG)
 };
 

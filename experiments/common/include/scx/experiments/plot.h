@@ -14,10 +14,10 @@ struct PlotSeries {
   std::vector<double> y;
   std::vector<double> y_std;  // optional: a shaded band (or error bars) of +- one standard deviation
   // Styles, for figures that pair series (the paper's network solid, oracle dashed, same colour):
-  int color = 0;               // gnuplot line colour index from 1; 0: the series' position
+  int color = 0;  // gnuplot line colour index from 1; 0: the series' position
   Dash dash = Dash::Solid;
-  bool right_axis = false;     // on the second y axis (PlotOptions::y2_label)
-  bool points = false;         // points with error bars instead of a line with a band
+  bool right_axis = false;  // on the second y axis (PlotOptions::y2_label)
+  bool points = false;      // points with error bars instead of a line with a band
 };
 
 struct PlotOptions {

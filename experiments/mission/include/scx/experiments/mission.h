@@ -50,17 +50,17 @@ struct TrackingError {
 
 // What the planner weighed when it chose at one replanning step (mission.record_planner).
 struct PlannerStepRecord {
-  double time = 0.0;              // [s] of the step
-  planners::PlanningData data;    // ExplorationStrategy::data() right after the step's choice
+  double time = 0.0;            // [s] of the step
+  planners::PlanningData data;  // ExplorationStrategy::data() right after the step's choice
 };
 
 struct MissionResult {
-  std::vector<MetricsSample> metrics;       // every eval_period from 0 to the budget
-  std::vector<dynamics::MavState> flown;    // at the render rate
+  std::vector<MetricsSample> metrics;     // every eval_period from 0 to the budget
+  std::vector<dynamics::MavState> flown;  // at the render rate
   TrackingError tracking;
   std::vector<MotionRecord> motions;
   std::vector<PlannerStepRecord> planner_steps;  // one per motion, where mission.record_planner
-  double sim_time_s = 0.0;                  // simulated time flown (the collision time if any)
+  double sim_time_s = 0.0;                       // simulated time flown (the collision time if any)
   std::optional<double> collision_time;
   std::array<double, static_cast<size_t>(Stage::Count)> stage_wall_s{};
   double wall_time_s = 0.0;
@@ -70,9 +70,9 @@ struct MissionResult {
 
 // Where a mission is, after each evaluation (every mission.eval_period of simulated time).
 struct MissionProgress {
-  double sim_time = 0.0, budget = 0.0;                   // [s] simulated
-  double wall_time = 0.0;                                // [s] since run() began: for display only
-  const std::vector<MetricsSample>* metrics = nullptr;   // every evaluation so far, the latest last
+  double sim_time = 0.0, budget = 0.0;                  // [s] simulated
+  double wall_time = 0.0;                               // [s] since run() began: for display only
+  const std::vector<MetricsSample>* metrics = nullptr;  // every evaluation so far, the latest last
 };
 
 // What run() reports while it flies, and how it is stopped early. Neither changes what the mission

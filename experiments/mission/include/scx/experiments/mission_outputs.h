@@ -31,5 +31,4 @@ void writeTrajectoryCsv(const std::vector<dynamics::MavState>& flown, const std:
 void writeTumTrajectory(const std::vector<dynamics::MavState>& flown, const std::string& path);
 void writeMissionOutputs(const Mission& mission, const MissionResult& result, const std::string& dir);
 
-
 }  // namespace scx::experiments

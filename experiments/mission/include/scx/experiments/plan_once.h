@@ -20,10 +20,10 @@ struct PlanOutcome {
   std::optional<planners::PlannedMotion> motion;  // none: nothing was worth a visit
   planners::PlanningData data;
   std::map<std::string, std::string> parameters;
-  std::string unit;                 // of the budget
-  int budget = 0;                   // units granted
-  size_t spent = 0;                 // units spent
-  double true_gain = 0.0;           // of the view at the motion's end (trueViewGain); 0 without one
+  std::string unit;        // of the budget
+  int budget = 0;          // units granted
+  size_t spent = 0;        // units spent
+  double true_gain = 0.0;  // of the view at the motion's end (trueViewGain); 0 without one
   double plan_wall_s = 0.0;
 };
 

@@ -54,7 +54,8 @@ struct MissionOptions : core::Options<MissionOptions> {
   void fields(V& v) {
     using core::Range;
     v.number("budget_s", budget_s, Range::openClosed(0, 86400), "s", "simulated mission time");
-    v.number("render_rate", render_rate, Range::closed(0.5, 60), "Hz", "depth frames integrated into the measured layer");
+    v.number("render_rate", render_rate, Range::closed(0.5, 60), "Hz",
+             "depth frames integrated into the measured layer");
     v.number("predict_rate", predict_rate, Range::nonNegative(), "Hz",
              "scene completions, at most render_rate (0: no scene completion)");
     v.number("map_update_rate", map_update_rate, Range::positive(), "Hz",

@@ -41,10 +41,10 @@ struct ScEvent {
 struct ViewerRecord {
   explicit ViewerRecord(double voxel_size) : first_observed(voxel_size) {}
 
-  std::vector<double> sample_times;           // [s] one per sample
-  std::vector<core::VoxelIndex> sc_voxels;    // every voxel a prediction reached, in order of first event
-  std::vector<ScEvent> events;                // in sample order
-  std::vector<uint32_t> events_per_sample;    // events[...] of sample s follow those of s - 1
+  std::vector<double> sample_times;         // [s] one per sample
+  std::vector<core::VoxelIndex> sc_voxels;  // every voxel a prediction reached, in order of first event
+  std::vector<ScEvent> events;              // in sample order
+  std::vector<uint32_t> events_per_sample;  // events[...] of sample s follow those of s - 1
   // The sample index at which each measured voxel was first observed, plus one (0 = never).
   maps::Layer<uint32_t> first_observed;
 
@@ -81,8 +81,8 @@ class ViewerRecorder {
 
   double sample_period_;
   double observe_radius_;
-  Eigen::AlignedBox3d world_;          // the world's bounds
-  Eigen::AlignedBox3d region_;         // the world's bounds and the margin
+  Eigen::AlignedBox3d world_;   // the world's bounds
+  Eigen::AlignedBox3d region_;  // the world's bounds and the margin
   double next_sample_ = 0.0;
   double last_time_ = -1.0;
   bool sampled_last_ = false;
