@@ -21,9 +21,11 @@ struct FixtureRun {
   std::vector<double> C;      // also M; E = min(1, C + 0.1), P = 0.9, unobserved_C = C / 2, others 0.5
   double budget_s = 180;
   int collisions = 0;
-  nlohmann::json flight = nullptr;  // summary.json's "flight", where not null
-  double plan_s = -1;               // the plan stage's wall time over the budget, where not negative
-  std::string commit = "f00d";      // summary.json's scx.commit
+  nlohmann::json flight = nullptr;     // summary.json's "flight", where not null
+  nlohmann::json clearance = nullptr;  // summary.json's "clearance", where not null
+  double body_radius = -1;             // config.mission.body_radius, where not negative
+  double plan_s = -1;                  // the plan stage's wall time over the budget, where not negative
+  std::string commit = "f00d";         // summary.json's scx.commit
 };
 
 inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
@@ -43,6 +45,8 @@ inline void writeFixtureRun(const std::string& dir, const FixtureRun& run) {
                             {"collisions", run.collisions},
                             {"scx", {{"version", "0.4.0"}, {"commit", run.commit}}}};
   if (!run.flight.is_null()) summary["flight"] = run.flight;
+  if (!run.clearance.is_null()) summary["clearance"] = run.clearance;
+  if (run.body_radius >= 0) summary["config"] = {{"mission", {{"body_radius", run.body_radius}}}};
   if (run.plan_s >= 0) summary.update({{"sim_time_s", run.budget_s}, {"stage_wall_time_s", {{"plan", run.plan_s}}}});
   core::writeTextAtomic(run_dir + "/summary.json", summary.dump());
   experiments::markRunFinished(run_dir, {});

@@ -192,6 +192,32 @@ TEST(ReportTables, FlightSpeedsStallsPlanningTrackingAndFallbacksPerGroup) {
             "**0.0** | **2.0** | **0.0** | 1/2 |");
 }
 
+TEST(ReportTables, SafetyClearancePerGroup) {
+  const auto clearance = [](double min, double p01, double below) {
+    return nlohmann::json{{"min_m", min}, {"p01_m", p01}, {"below_radius_s", below}};
+  };
+  auto runs = test::fixtureRuns();
+  runs[0].clearance = clearance(0.30, 0.34, 1.0);
+  runs[1].clearance = clearance(0.26, 0.32, 3.0);  // within 2 cm of the 0.25-m body
+  runs[2].clearance = clearance(0.40, 0.45, 0.0);
+  runs[3].clearance = clearance(0.28, 0.30, 2.0);  // no body radius in its config: counted close
+  for (int i : {0, 1, 2}) runs[i].body_radius = 0.25;
+  const std::string dir = test::tempPath("report_safety");
+  test::writeFixtureSweep(dir, runs);
+  const SweepResults r = loadSweepResults(dir, false);
+  const ReportSpec spec = specOf(std::string(kLabels) + "tables: [{kind: safety}]");
+  const std::string md = tableMarkdown(r, spec, spec.tables[0]);
+  EXPECT_NE(md.find("| | collisions | least clearance [cm] | min clearance [cm] | p01 clearance [cm] | "
+                    "below radius [s] | close runs |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(row(md, "SC-Explorer"), "| SC-Explorer | 0/2 | 26.0 | 28.0 ± 2.8 | 33.0 ± 1.4 | 2.0 ± 1.4 | 1/2 |");
+  EXPECT_EQ(row(md, "Active3D"),
+            "| Active3D | 1/2 | **28.0** | **34.0** ± 8.5 | **37.5** ± 10.6 | **1.0** ± 1.4 | 1/2 |");
+  EXPECT_EQ(row(md, "Oracle (1 of 1 runs without clearance)"),
+            "| Oracle (1 of 1 runs without clearance) | 0/1 | n/a | n/a | n/a | n/a | 0/0 |");
+}
+
 TEST(ReportTables, RunsPerGroupWorldsSeedsCollisionsAndTargetsReached) {
   const SweepResults r = fixture("report_runs");
   const std::string md = runsMarkdown(r, specOf(kLabels));
@@ -285,9 +311,9 @@ figures:
 
 TEST(ReportSpec, MistakesAreNamedByTheirPath) {
   auto error = [](const std::string& yaml) { return test::errorOf([&] { specOf(yaml); }); };
-  EXPECT_EQ(
-      error("tables: [{kind: planing}]"),
-      "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation, flight");
+  EXPECT_EQ(error("tables: [{kind: planing}]"),
+            "report.tables[0].kind: unknown value 'planing'; expected one of planning, map_types, gains, ablation, "
+            "flight, safety");
   EXPECT_EQ(error("tables: [{kind: planning, rows: [sc_base]}]"),
             "report.tables[0].rows[0]: 'sc_base' is not a group; expected <scenario>/<variant>");
   EXPECT_EQ(error("tables: [{kind: ablation}]"), "report.tables[0].reference: required (a group <scenario>/<variant>)");

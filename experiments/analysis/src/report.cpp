@@ -27,6 +27,8 @@ std::string defaultTitle(TableSpec::Kind kind) {
       return "Ablation";
     case TableSpec::Kind::Flight:
       return "Flight";
+    case TableSpec::Kind::Safety:
+      return "Safety";
   }
   return "";
 }

@@ -45,7 +45,7 @@ std::map<std::string, T> groupMapping(const YAML::Node& map, const std::string& 
   return out;
 }
 
-const std::vector<std::string> kTableKinds = {"planning", "map_types", "gains", "ablation", "flight"};
+const std::vector<std::string> kTableKinds = {"planning", "map_types", "gains", "ablation", "flight", "safety"};
 const std::vector<std::string> kFigureKinds = {"curves", "at_times"};
 const std::vector<std::string> kVoxelSets = {"all", "unobserved"};
 

@@ -398,6 +398,49 @@ std::vector<Table> flight(const SweepResults& results, const ReportSpec& spec, c
   return {t};
 }
 
+// A run counts as close where its least clearance leaves less than this between body and ground truth.
+constexpr double kSafetyMargin = 0.02;  // [m]
+
+std::vector<Table> safety(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
+  Table t;
+  t.columns = {{"collisions"},
+               {"least clearance [cm]", Better::Higher},
+               {"min clearance [cm]", Better::Higher},
+               {"p01 clearance [cm]", Better::Higher},
+               {"below radius [s]", Better::Lower, 1},
+               {"close runs"}};
+  for (const auto& group : rowGroups(results, spec, table)) {
+    std::vector<double> least, p01, below;
+    size_t collisions = 0, runs = 0, without = 0, close = 0;
+    for (const RunResult* run : results.runsOf(group)) {
+      ++runs;
+      collisions += run->collided;
+      if (!run->clearance) {
+        ++without;
+        continue;
+      }
+      const ClearanceSummary& c = *run->clearance;
+      least.push_back(c.min_m);
+      p01.push_back(c.p01_m);
+      below.push_back(c.below_radius_s);
+      close += !(c.min_m >= c.body_radius_m + kSafetyMargin);
+    }
+    Cell lowest;
+    if (!least.empty()) lowest.value = 100 * *std::min_element(least.begin(), least.end());
+    const size_t measured = runs - without;
+    addRow(t, spec.label(group) + (without > 0 ? fmt::format(" ({} of {} runs without clearance)", without, runs) : ""),
+           {textCell(fmt::format("{}/{}", collisions, runs)), lowest, meanStdCell(least, 100), meanStdCell(p01, 100),
+            meanStdCell(below), textCell(fmt::format("{}/{}", close, measured))});
+  }
+  t.footnote = kMeanStdNote +
+               " of each run's figure, from every state the dynamics output: clearance is the distance from the "
+               "body's centre to the nearest occupied ground-truth voxel (its cube); least: the smallest of any "
+               "run; min and p01: each run's least and 1st percentile; below radius: time closer than the "
+               "planner's collision radius; close runs: runs whose least clearance is under the body radius + " +
+               fmt::format("{:.0f}", 100 * kSafetyMargin) + " cm (also where the body radius is unknown)";
+  return {t};
+}
+
 std::vector<Table> ablation(const SweepResults& results, const ReportSpec& spec, const TableSpec& table) {
   Table t;
   t.columns = {{"T_C80 [min]"}, {"ΔT_C80 [%]"}, {"T_M80 [min]"}, {"ΔT_M80 [%]"}};
@@ -429,6 +472,8 @@ std::vector<Table> tables(const SweepResults& results, const ReportSpec& spec, c
       return ablation(results, spec, table);
     case TableSpec::Kind::Flight:
       return flight(results, spec, table);
+    case TableSpec::Kind::Safety:
+      return safety(results, spec, table);
   }
   return {};
 }

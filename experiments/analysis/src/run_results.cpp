@@ -59,6 +59,20 @@ FlightSummary readFlight(const nlohmann::json& j, const std::string& path) {
   return f;
 }
 
+// summary.json's "clearance" section, with the body radius of its config.
+ClearanceSummary readClearance(const nlohmann::json& summary, const std::string& path) {
+  const nlohmann::json& j = summary["clearance"];
+  ClearanceSummary c;
+  c.min_m = number(j, "min_m", path + " clearance");
+  c.p01_m = number(j, "p01_m", path + " clearance");
+  c.below_radius_s = number(j, "below_radius_s", path + " clearance");
+  const nlohmann::json* body = &summary;
+  for (const char* key : {"config", "mission", "body_radius"})
+    body = body && body->is_object() && body->contains(key) ? &(*body)[key] : nullptr;
+  c.body_radius_m = body && body->is_number() ? body->get<double>() : std::numeric_limits<double>::quiet_NaN();
+  return c;
+}
+
 std::vector<std::string> split(const std::string& s, const std::string& separator) {
   std::vector<std::string> out;
   size_t start = 0;
@@ -93,6 +107,8 @@ RunResult loadRun(const std::string& run_dir, const std::string& id) {
   run.budget_s = number(summary, "budget_s", summary_path);
   run.collided = number(summary, "collisions", summary_path) > 0;
   if (summary.contains("flight")) run.flight = readFlight(summary["flight"], summary_path + " flight");
+  if (summary.contains("clearance") && !summary["clearance"].is_null())
+    run.clearance = readClearance(summary, summary_path);
   run.plan_ms_per_s = std::numeric_limits<double>::quiet_NaN();
   if (summary.contains("stage_wall_time_s") && summary["stage_wall_time_s"].is_object() &&
       summary["stage_wall_time_s"].contains("plan") && summary.contains("sim_time_s")) {

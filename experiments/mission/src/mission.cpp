@@ -262,6 +262,7 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed, const Stop
   const double map_update_period = 1.0 / o.map_update_rate;
   double next_predict = 0.0, next_map_update = 0.0;
   uint64_t planner_revision = 0;  // what the planner sees: s.revision, sampled at map_update_rate
+  result.clearance.emplace(s.scenario.planner.collision.radius);
   auto sense = [&](double t) {
     const bool predict = t >= next_predict - kTimeEpsilon;
     if (predict) next_predict += predict_period;
@@ -301,11 +302,13 @@ void Mission::flyPlanner(MissionResult& result, const Sensed& sensed, const Stop
       flown = s.mav->fly(current, (step + 1) * dt);
     }
     for (const auto& st : flown) result.tracking.add((st.position - current.sample(st.time).position).norm());
-    for (const auto& st : flown)
+    for (const auto& st : flown) {
+      result.clearance->add(st.time, groundTruthClearance(s.truth, st.position));
       if (s.collision.collides(st.position, o.body_radius)) {
         result.collision_time = st.time;
         break;
       }
+    }
     if (result.collision_time) break;
     sense((step + 1) * dt);
   }

@@ -111,6 +111,12 @@ nlohmann::json flightSummary(const MissionResult& result, double budget_s) {
           {"fallbacks", fallbacks}};
 }
 
+// How close the body came to the ground truth's occupied voxels (clearance.h); null without a flight.
+nlohmann::json clearanceSummary(const std::optional<FlownClearance>& c) {
+  if (!c || c->empty()) return nullptr;
+  return {{"min_m", c->min()}, {"p01_m", c->percentile01()}, {"below_radius_s", c->belowRadiusSeconds()}};
+}
+
 // The evaluated volume: the ground-truth grid's box and its observable voxels (the metrics' denominator).
 nlohmann::json worldSummary(const core::GroundTruthGrid& truth) {
   const Eigen::Vector3d lo = truth.origin().cast<double>() * truth.voxelSize();
@@ -160,6 +166,7 @@ nlohmann::json missionSummary(const Mission& mission, const MissionResult& resul
       {"motions", result.motions.size()},
       {"flight", flightSummary(result, sc.mission.budget_s)},
       {"collisions", result.collision_time ? 1 : 0},
+      {"clearance", clearanceSummary(result.clearance)},
       {"collision_time_s", result.collision_time ? nlohmann::json(*result.collision_time) : nlohmann::json(nullptr)},
       {"final", metricsJson(result.metrics.back().all)},
       {"final_unobserved", metricsJson(result.metrics.back().unobserved)},

@@ -14,6 +14,7 @@
 //          rows: [{label: SC-Gain, groups: [net/sc, oracle/sc]}, ...]}
 //       - {kind: ablation, reference: sc_explorer/base, rows: [...]}           # tab:ablation
 //       - {kind: flight}
+//       - {kind: safety}
 //     figures:                                        # each: name, metrics, optional title, caption,
 //       - {kind: curves, name: full, metrics: [C, M]}                         #   groups, set
 //       - {kind: curves, name: ig, metrics: [M], groups: [...], dashed: [...]}
@@ -31,6 +32,10 @@
 //   flight     how the runs flew (summary.json's flight): mean speed until T_M80 and over the
 //              mission [m/s], path length [m], tracking error mean and max [cm], the trajectory
 //              back-end's fallbacks by reason [% of the trajectories that move the robot], collisions.
+//   safety     how close the runs flew (summary.json's clearance): collisions, the least clearance
+//              of any run and the distribution of the runs' least, 1st-percentile [cm] and time
+//              below the collision radius [s], and the runs whose least clearance left under 2 cm
+//              between the body and the ground truth.
 // Figures (PNG per metric, or per time for at_times; metrics E, C, M, P, P_f, P_o, R_f, R_o):
 //   curves     mean and +-std band over time, one colour per group; `dashed` pairs a second list of
 //              groups with `groups` position by position (same colours); `secondary` adds that
@@ -56,7 +61,7 @@ struct TableRow {
 };
 
 struct TableSpec {
-  enum class Kind { Planning, MapTypes, Gains, Ablation, Flight } kind = Kind::Planning;
+  enum class Kind { Planning, MapTypes, Gains, Ablation, Flight, Safety } kind = Kind::Planning;
   std::string path;  // e.g. "report.tables[1]", for errors
   std::string title, caption;
   VoxelSet set = VoxelSet::All;

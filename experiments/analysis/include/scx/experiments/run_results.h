@@ -24,6 +24,12 @@ struct FlightSummary {
   std::map<std::string, double> fallbacks;  // by reason (planners::Fallback's names), among them
 };
 
+// How close the body came to the ground truth (summary.json's "clearance"; clearance.h).
+struct ClearanceSummary {
+  double min_m = 0, p01_m = 0, below_radius_s = 0;
+  double body_radius_m = 0;  // mission.body_radius of the run's config; NaN where absent
+};
+
 struct RunResult {
   std::string id;     // <scenario>__<variant>__<world>__seed<k>
   std::string dir;    // its run folder (motions.csv, trajectory.csv, ... beside the files read here)
@@ -32,10 +38,11 @@ struct RunResult {
   unsigned long long seed = 0;
   double budget_s = 0;
   bool collided = false;
-  std::vector<MetricsSample> metrics;   // NaN where a ratio's denominator is empty
-  std::optional<FlightSummary> flight;  // absent in the summaries of scx before it
-  double plan_ms_per_s = 0;             // the plan stage's wall time per simulated second (NaN where absent)
-  std::string commit;                   // the commit of the scx that made it (summary.json's scx.commit)
+  std::vector<MetricsSample> metrics;         // NaN where a ratio's denominator is empty
+  std::optional<FlightSummary> flight;        // absent in the summaries of scx before it
+  std::optional<ClearanceSummary> clearance;  // absent before it, and null for a replay
+  double plan_ms_per_s = 0;                   // the plan stage's wall time per simulated second (NaN where absent)
+  std::string commit;                         // the commit of the scx that made it (summary.json's scx.commit)
 };
 
 struct SweepResults {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "scx/dynamics/mav_model.h"
+#include "scx/experiments/clearance.h"
 #include "scx/experiments/metrics.h"
 #include "scx/experiments/scenario.h"
 #include "scx/experiments/viewer_record.h"
@@ -58,6 +59,7 @@ struct MissionResult {
   std::vector<MetricsSample> metrics;     // every eval_period from 0 to the budget
   std::vector<dynamics::MavState> flown;  // at the render rate
   TrackingError tracking;
+  std::optional<FlownClearance> clearance;  // of the states flown (none in a replay, which flies nothing)
   std::vector<MotionRecord> motions;
   std::vector<PlannerStepRecord> planner_steps;  // one per motion, where mission.record_planner
   double sim_time_s = 0.0;                       // simulated time flown (the collision time if any)
