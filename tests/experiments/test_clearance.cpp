@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include "scx/core/rng.h"
 #include "scx/experiments/clearance.h"
+#include "scx/experiments/world_collision.h"
+#include "scx/sim/ground_truth.h"
+#include "scx/sim/world_generator.h"
 
 using scx::experiments::FlownClearance;
 using scx::experiments::groundTruthClearance;
@@ -37,6 +41,31 @@ TEST(Clearance, NearestIsFoundAmongSeveralVoxels) {
   g.setLabel(scx::core::VoxelIndex(14, 10, 10), 3);  // the cube [1.4, 1.5] x [1.0, 1.1]^2
   EXPECT_NEAR(groundTruthClearance(g, {1.3, 1.05, 1.05}), 0.1, 1e-12);
   EXPECT_NEAR(groundTruthClearance(g, {1.2, 1.05, 1.05}), 0.1, 1e-12);
+}
+
+// A voxel is occupied where its cube meets geometry, so the cubes hold every surface: the clearance
+// never exceeds the distance to the world's triangles, and a body of radius at most the clearance
+// touches nothing (the safety figures err on the safe side).
+TEST(Clearance, NeverExceedsTheDistanceToTheWorldsGeometry) {
+  scx::sim::GeneratorOptions options;
+  options.seed = 4;
+  const scx::sim::World world = scx::sim::generateWorld(options);
+  const scx::core::GroundTruthGrid truth = scx::sim::buildGroundTruth(world, 0.08);
+  const scx::experiments::WorldCollision geometry(world);
+  const Eigen::AlignedBox3d box = world.bounds();
+  scx::core::Rng rng(7);
+  int near = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Eigen::Vector3d p;
+    for (int a = 0; a < 3; ++a) p[a] = rng.uniform(box.min()[a], box.max()[a]);
+    const double clearance = groundTruthClearance(truth, p);
+    EXPECT_LE(clearance, geometry.distance(p) + 1e-6) << p.transpose();
+    if (clearance > 0.0) {
+      EXPECT_FALSE(geometry.collides(p, 0.999 * clearance)) << p.transpose();
+    }
+    near += clearance < 0.5;
+  }
+  EXPECT_GT(near, 200);  // the draws probe the surfaces, not only open space
 }
 
 TEST(Clearance, SummarisesMinimumFirstPercentileAndTimeBelowTheRadius) {

@@ -143,7 +143,7 @@ TEST(Mission, TheSummaryHoldsTheConfigurationInForce) {
 
 TEST(Mission, CollisionEndsTheRunAndFreezesItsMetrics) {
   // A body larger than the start's clearance touches the world at once.
-  Mission mission(scenario(kRoomScenario, {"mission.body_radius=1.5"}));
+  Mission mission(scenario(kRoomScenario, {"mission.body_radius=1.5", "planner.collision.radius=1.5"}));
   const auto r = mission.run();
   ASSERT_TRUE(r.collision_time.has_value());
   EXPECT_LT(*r.collision_time, 0.5);
@@ -185,6 +185,10 @@ TEST(Mission, BadScenariosAreRefusedByPath) {
             "answers no voxel as measured; plan optimistically on it");
   EXPECT_EQ(scenario("map: {view: {kind: sc_layer}}\nplanner: {collision: {mode: optimistic}}").map.view.kind,
             "sc_layer");
+  // The planner's sphere holds the simulated body.
+  EXPECT_EQ(error("mission: {body_radius: 0.4}"),
+            "planner.collision.radius: must be at least mission.body_radius (0.4 m), got 0.35");
+  EXPECT_EQ(scenario("mission: {body_radius: 0.35}").mission.body_radius, 0.35);
   // Found by fuzz_scenario: a planner section that is a scalar escaped as yaml-cpp's BadSubscript.
   EXPECT_EQ(error("planner: ramp}").find("planner: expected a mapping"), 0u);
 }

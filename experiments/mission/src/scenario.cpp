@@ -37,6 +37,11 @@ Scenario Scenario::fromYaml(const YAML::Node& root) {
 }
 
 void Scenario::check(const std::string&) const {
+  // The planner keeps its sphere off what it takes for occupied; a sphere smaller than the simulated
+  // body plans motions on which the body touches the world.
+  core::require(planner.collision.radius >= mission.body_radius, "planner.collision.radius",
+                "must be at least mission.body_radius (" + core::numberText(mission.body_radius) + " m), got " +
+                    core::numberText(planner.collision.radius));
   // Conservative checking traverses measured free space only: on a view without measurements the
   // robot could not leave its clearing radius, a run that explores nothing.
   const bool conservative =
