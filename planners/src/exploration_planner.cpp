@@ -160,6 +160,17 @@ std::optional<PlannedMotion> ExplorationPlanner::motion(MotionKind kind, const d
   return m;
 }
 
+std::optional<PlannedMotion> ExplorationPlanner::startupTurn(const RobotState& state, const MapView& view) {
+  const double turn = options_.execution.startup_turn;
+  const int pieces = static_cast<int>(std::ceil(turn / (0.5 * M_PI) - 1e-9));
+  std::vector<dynamics::Waypoint> path{{state.position, state.yaw}};
+  for (int k = 1; k <= pieces; ++k)
+    path.push_back({state.position, dynamics::angleDifference(state.yaw + turn * k / pieces, 0.0)});
+  strategy_->start(path.back());
+  return motion(MotionKind::Turn, dynamics::TrajectoryPoint::atRest(state.time, state.position, state.yaw),
+                std::move(path), view);
+}
+
 std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const RobotState& state, int budget) {
   const bool map_changed = strategy_ && view.revision != revision_;
   if (!strategy_)
@@ -176,6 +187,10 @@ std::optional<PlannedMotion> ExplorationPlanner::step(const MapView& view, const
                        !checker_->isTrajectoryValid(current_.after(state.time).samples());
   const bool ahead = !arrived && (blocked || plansAhead(state));
   if (!arrived && !ahead) return std::nullopt;
+  if (!started_up_) {
+    started_up_ = true;
+    if (options_.execution.startup_turn > 0.0) return startupTurn(state, view);
+  }
 
   // On arrival the robot starts from rest at its pose; ahead, from where its trajectory has it now,
   // also where it arrives (within reach_distance) while that trajectory still moves it.

@@ -74,6 +74,7 @@ TEST(Clearance, SummarisesMinimumFirstPercentileAndTimeBelowTheRadius) {
   // 200 states 0.1 s apart: clearance 1 m, except states 50 and 51 (0.3 m) and 120 (0.2 m).
   for (int i = 0; i < 200; ++i) c.add(0.1 * i, i == 50 || i == 51 ? 0.3 : i == 120 ? 0.2 : 1.0);
   EXPECT_EQ(c.min(), 0.2);
+  EXPECT_NEAR(c.minTime(), 12.0, 1e-12);
   EXPECT_EQ(c.percentile01(), 0.3);                 // rank 2 of 200
   EXPECT_NEAR(c.belowRadiusSeconds(), 0.3, 1e-12);  // the intervals ending at states 50, 51 and 120
   FlownClearance first(0.35);

@@ -300,6 +300,30 @@ TEST(ExplorationPlanner, FlyingAheadReplansAtOnceWhereTheMapBlocksTheTrajectory)
       << next->trajectory_backend;
 }
 
+TEST(ExplorationPlanner, TheStartUpTurnLooksAroundInPlaceBeforeTheFirstPlan) {
+  ExplorationPlannerOptions o = benchOptions();
+  o.execution.startup_turn = 2.0 * M_PI;
+  ExplorationPlanner planner(o, 3);
+  const Eigen::Vector3d start = bench().world.start;
+  auto turn = planner.step(view(), {start, 0.3, 0.0}, 50);
+  ASSERT_TRUE(turn.has_value());
+  EXPECT_EQ(turn->kind, MotionKind::Turn);
+  ASSERT_EQ(turn->path.size(), 5u);  // four quarter turns
+  for (size_t k = 0; k < turn->path.size(); ++k) {
+    EXPECT_TRUE(turn->path[k].position.isApprox(start));
+    EXPECT_NEAR(scx::dynamics::angleDifference(turn->path[k].yaw, 0.3 + 0.5 * M_PI * k), 0.0, 1e-9) << k;
+  }
+  for (const auto& s : turn->trajectory.samples()) EXPECT_LT((s.position - start).norm(), 1e-9);
+  const auto end = turn->trajectory.samples().back();
+  EXPECT_GT(end.time, 0.0);
+  auto next = planner.step(view(), {end.position, end.yaw, end.time}, 200);  // then it plans as without
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->kind, MotionKind::Explore);
+  // Without the turn, the first step plans at once.
+  ExplorationPlanner direct(benchOptions(), 3);
+  EXPECT_EQ(direct.step(view(), {start, 0.3, 0.0}, 50)->kind, MotionKind::Explore);
+}
+
 TEST(ExplorationPlanner, RecoversByTurningThenBacktracking) {
   // One step on the map with predictions, then the same measurements without any: the `sc` gain
   // finds nothing worth visiting any more.

@@ -39,13 +39,15 @@ double groundTruthClearance(const core::GroundTruthGrid& truth, const Eigen::Vec
 
 void FlownClearance::add(double time, double clearance) {
   if (!values_.empty() && clearance < radius_) below_radius_s_ += time - last_time_;
+  if (values_.empty() || clearance < min_) {
+    min_ = clearance;
+    min_time_ = time;
+  }
   values_.push_back(clearance);
   last_time_ = time;
 }
 
-double FlownClearance::min() const {
-  return values_.empty() ? kClearanceReach : *std::min_element(values_.begin(), values_.end());
-}
+double FlownClearance::min() const { return min_; }
 
 double FlownClearance::percentile01() const {
   if (values_.empty()) return kClearanceReach;

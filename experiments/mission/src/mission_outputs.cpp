@@ -114,7 +114,10 @@ nlohmann::json flightSummary(const MissionResult& result, double budget_s) {
 // How close the body came to the ground truth's occupied voxels (clearance.h); null without a flight.
 nlohmann::json clearanceSummary(const std::optional<FlownClearance>& c) {
   if (!c || c->empty()) return nullptr;
-  return {{"min_m", c->min()}, {"p01_m", c->percentile01()}, {"below_radius_s", c->belowRadiusSeconds()}};
+  return {{"min_m", c->min()},
+          {"min_time_s", c->minTime()},
+          {"p01_m", c->percentile01()},
+          {"below_radius_s", c->belowRadiusSeconds()}};
 }
 
 // The evaluated volume: the ground-truth grid's box and its observable voxels (the metrics' denominator).

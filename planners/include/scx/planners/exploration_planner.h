@@ -77,6 +77,10 @@ struct ExecutionOptions : core::Options<ExecutionOptions> {
   int recovery_turns = 0;
   int backtrack_depth = 10;
   double map_update_radius = 7.0;  // sensor and SC reach
+  // A turn in place before the first plan, so that the camera has seen around the start before the
+  // robot moves (0: none, the paper's: its first motion may leave the start through space nobody
+  // has seen, which the clearing radius and optimistic checking let it).
+  double startup_turn = 0.0;
   // Explore paths are shortcut before they are timed: a waypoint is dropped where a valid straight
   // motion passes it by (the paper flies through every node: false). See path_shortcut.h.
   bool shortcut = false;
@@ -98,6 +102,7 @@ struct ExecutionOptions : core::Options<ExecutionOptions> {
     v.number("recovery_turns", recovery_turns, Range::nonNegative(), "", "turns in place before back-tracking");
     v.number("backtrack_depth", backtrack_depth, Range::nonNegative(), "", "executed waypoints kept for back-tracking");
     v.number("map_update_radius", map_update_radius, Range::positive(), "m", "snapshot refresh around the robot");
+    v.degrees("startup_turn_deg", startup_turn, Range::closed(0, 720), "turn in place before the first plan");
     v.flag("shortcut", shortcut, "drop waypoints a valid straight motion passes by");
   }
 };
@@ -207,6 +212,8 @@ class ExplorationPlanner {
   // Moves the current motion's waypoints that the robot, now at `from`, has flown through (all of
   // them when it is at rest) to the executed path, keeping its last backtrack_depth waypoints.
   void recordFlown(const dynamics::TrajectoryPoint& from);
+  // The start-up turn from the robot's pose at rest: waypoints in place at most 90 deg apart.
+  std::optional<PlannedMotion> startupTurn(const RobotState& state, const MapView& view);
   // The motion along `path` from `from`, made the current one; nothing (and nothing changed) where
   // it is `optional` and the configured trajectory back-end could not make it.
   std::optional<PlannedMotion> motion(MotionKind kind, const dynamics::TrajectoryPoint& from,
@@ -228,6 +235,7 @@ class ExplorationPlanner {
   MotionKind current_kind_ = MotionKind::Explore;
   dynamics::Trajectory current_;  // the last motion's
   bool asked_ahead_ = false;      // at the horizon of the current motion
+  bool started_up_ = false;       // the start-up turn is behind (or none was asked for)
   double next_ask_ = 0.0;         // [s] when the replan period asks ahead next
   int turns_ = 0;
   std::deque<dynamics::Waypoint> executed_;  // the last positions flown through, for back-tracking

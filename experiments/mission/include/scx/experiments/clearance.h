@@ -4,7 +4,7 @@
 // ground-truth voxel, taken as its cube [index, index + 1) x voxel_size, not its centre. Distances
 // beyond kClearanceReach are not searched and count as kClearanceReach.
 //
-// summary.json's `clearance`: min_m (the least), p01_m (the 1st percentile, nearest rank) and
+// summary.json's `clearance`: min_m (the least) and min_time_s (when, the first time), p01_m (the 1st percentile, nearest rank) and
 // below_radius_s (the time spent closer than the planner's collision radius: each interval between
 // two states counts when the later state is closer).
 #include <vector>
@@ -28,6 +28,7 @@ class FlownClearance {
 
   bool empty() const { return values_.empty(); }
   double min() const;
+  double minTime() const { return min_time_; }
   double percentile01() const;
   double belowRadiusSeconds() const { return below_radius_s_; }
 
@@ -35,6 +36,7 @@ class FlownClearance {
   double radius_;
   std::vector<double> values_;
   double last_time_ = 0.0;
+  double min_ = kClearanceReach, min_time_ = 0.0;
   double below_radius_s_ = 0.0;
 };
 
