@@ -204,6 +204,11 @@ void convert(const YAML::Node& n, const std::string& path, std::vector<double>& 
   out.clear();
   for (size_t i = 0; i < n.size(); ++i) out.push_back(scalarAs<double>(n[i], elementPath(path, i), "a number"));
 }
+void convert(const YAML::Node& n, const std::string& path, std::vector<int>& out) {
+  if (!n.IsSequence()) throw Error(path + ": expected a list of integers, got " + describe(n));
+  out.clear();
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(scalarAs<int>(n[i], elementPath(path, i), "an integer"));
+}
 void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out) {
   if (!n.IsSequence()) throw Error(path + ": expected a list of strings, got " + describe(n));
   out.clear();
@@ -257,6 +262,7 @@ YAML::Node encode(const Eigen::Vector2d& v) { return encodeList(std::vector<doub
 YAML::Node encode(const Eigen::Vector3i& v) { return encodeList(std::vector<int>{v.x(), v.y(), v.z()}); }
 YAML::Node encode(const Eigen::Vector3d& v) { return encodeList(std::vector<double>{v.x(), v.y(), v.z()}); }
 YAML::Node encode(const std::vector<double>& v) { return encodeList(v); }
+YAML::Node encode(const std::vector<int>& v) { return encodeList(v); }
 YAML::Node encode(const std::vector<std::string>& v) { return encodeList(v); }
 
 void require(bool condition, const std::string& path, const std::string& problem) {

@@ -79,6 +79,7 @@ void convert(const YAML::Node& n, const std::string& path, Eigen::Vector2d& out)
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3i& out);
 void convert(const YAML::Node& n, const std::string& path, Eigen::Vector3d& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<double>& out);
+void convert(const YAML::Node& n, const std::string& path, std::vector<int>& out);
 void convert(const YAML::Node& n, const std::string& path, std::vector<std::string>& out);
 // The shortest text that reads back as `v` ("2.5", "30", "1e+06").
 std::string numberText(double v);
@@ -93,6 +94,7 @@ YAML::Node encode(const Eigen::Vector2d& v);
 YAML::Node encode(const Eigen::Vector3i& v);
 YAML::Node encode(const Eigen::Vector3d& v);
 YAML::Node encode(const std::vector<double>& v);
+YAML::Node encode(const std::vector<int>& v);
 YAML::Node encode(const std::vector<std::string>& v);
 
 template <class T>
