@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "out_of_range.h"
 #include "scx/experiments/scenario.h"
 #include "test_util.h"
 
 namespace {
+
+using scx::test::outOfRange;
 
 using scx::experiments::Scenario;
 
@@ -28,14 +31,6 @@ Scenario withOverrides(const std::vector<std::string>& overrides) {
   YAML::Node root(YAML::NodeType::Map);
   for (const auto& o : overrides) scx::core::applyOverride(root, o);
   return Scenario::fromYaml(root);
-}
-
-// A value of the key's type just outside its range (NaN where it has no bound).
-std::string outOfRange(const scx::core::OptionInfo& info) {
-  const scx::core::Range& r = info.range;
-  if (std::isfinite(r.max)) return scx::core::numberText(r.max + 1.0);
-  if (std::isfinite(r.min)) return scx::core::numberText(r.min_open ? r.min : r.min - 1.0);
-  return ".nan";
 }
 
 }  // namespace

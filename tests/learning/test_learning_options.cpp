@@ -1,24 +1,18 @@
 // The learning commands' option structs (scx dataset, scx train, the geometric predictor) validate
 // by their field lists: every number just outside its range is refused naming its key, and every
 // key set to its own listed value is accepted.
-#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "out_of_range.h"
 #include "scx/learning/dataset.h"
 #include "scx/learning/geometric_predictor.h"
 #include "scx/learning/training.h"
 
 namespace {
 
-// A value just outside the key's range (NaN where it has no bound).
-std::string outOfRange(const scx::core::OptionInfo& info) {
-  const scx::core::Range& r = info.range;
-  if (std::isfinite(r.max)) return scx::core::numberText(r.max + 1.0);
-  if (std::isfinite(r.min)) return scx::core::numberText(r.min_open ? r.min : r.min - 1.0);
-  return ".nan";
-}
+using scx::test::outOfRange;
 
 template <class O>
 void expectFieldListValidation(O o, const std::string& path) {
